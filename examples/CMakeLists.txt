@@ -1,0 +1,3 @@
+add_executable(gg_fig1 fig1_steady_energy.c)
+target_link_libraries(gg_fig1 PRIVATE granulargas m)
+target_compile_options(gg_fig1 PRIVATE ${GG_WARNINGS})

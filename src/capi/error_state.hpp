@@ -1,0 +1,57 @@
+// Failure reporting across the C boundary: a status plus a message, kept per
+// handle and per thread. Every C entry point runs its body through guard(),
+// which turns any escaping C++ exception into a status.
+#pragma once
+
+#include <new>
+#include <string>
+#include <utility>
+
+#include "granulargas/granulargas.h"
+
+namespace gg {
+
+// Records msg as this thread's last error and returns status.
+gg_status set_thread_error(gg_status status, std::string msg);
+
+struct Failure {
+    gg_status status;
+    std::string message;
+};
+
+// Runs body() and converts exceptions; `sink` (may be null) also receives
+// the message of any failure.
+template <class Body>
+gg_status guard(std::string* sink, Body&& body) {
+    gg_status st;
+    std::string msg;
+    try {
+        Failure f = body();
+        st = f.status;
+        msg = std::move(f.message);
+    } catch (const std::bad_alloc&) {
+        st = GG_ERR_OUT_OF_MEMORY;
+        msg = "out of memory";
+    } catch (const std::exception& e) {
+        st = GG_ERR_INTERNAL;
+        msg = std::string("internal error: ") + e.what();
+    } catch (...) {
+        st = GG_ERR_INTERNAL;
+        msg = "internal error: unknown exception";
+    }
+    if (st != GG_OK && st != GG_STOPPED) {
+        if (sink) {
+            try {
+                *sink = msg;
+            } catch (...) {
+            }
+        }
+        return set_thread_error(st, std::move(msg));
+    }
+    return st;
+}
+
+inline Failure ok() { return Failure{GG_OK, {}}; }
+inline Failure fail(gg_status s, std::string m) { return Failure{s, std::move(m)}; }
+
+}  // namespace gg

@@ -1,0 +1,432 @@
+// The C shims for gg_sim: argument checks, exception fences, and the mapping
+// between C arrays and the engine's state. No logic of the model lives here.
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "capi/error_state.hpp"
+#include "config/config.hpp"
+#include "engine/engine.hpp"
+#include "init/initial_state.hpp"
+#include "observers/observer_registry.hpp"
+
+struct gg_sim {
+    gg::Engine engine;
+    gg::InitSpec init;
+    gg::ObserverRegistry observers;
+    mutable std::string last_error;
+
+    gg_sim(const gg::EngineParams& p, const gg::InitSpec& i)
+        : engine(p), init(i), observers(this) {}
+
+    void refresh_sink() { engine.set_sink(observers.empty() ? nullptr : &observers); }
+};
+
+namespace {
+
+using gg::fail;
+using gg::Failure;
+using gg::ok;
+using gg::Vec;
+
+constexpr int64_t kNoLimit = std::numeric_limits<int64_t>::max();
+
+gg_status null_handle(const char* fn) {
+    return gg::set_thread_error(GG_ERR_NULL_POINTER, std::string(fn) + ": sim is NULL");
+}
+
+Failure in_callback(const char* fn) {
+    return fail(GG_ERR_IN_CALLBACK, std::string(fn) +
+                                        " may not be called from inside an observer callback; "
+                                        "the simulation is read-only there");
+}
+
+Failure check_length(const gg_sim* sim, int64_t length, const char* fn) {
+    const int64_t want = 2 * static_cast<int64_t>(sim->engine.size());
+    if (length != want)
+        return fail(GG_ERR_ARRAY_LENGTH, std::string(fn) + ": length = " + std::to_string(length) +
+                                             " but the simulation needs 2 N = " + std::to_string(want));
+    return ok();
+}
+
+Failure read_vectors(const double* a, int64_t length, std::vector<Vec>& out, const char* fn,
+                     const char* what) {
+    out.resize(static_cast<size_t>(length / 2));
+    for (int64_t k = 0; k < length; ++k) {
+        if (!std::isfinite(a[k]))
+            return fail(GG_ERR_NOT_FINITE, std::string(fn) + ": " + what + "[" + std::to_string(k) +
+                                               "] (disk " + std::to_string(k / 2) +
+                                               ") is not finite");
+        out[static_cast<size_t>(k / 2)][static_cast<int>(k % 2)] = a[k];
+    }
+    return ok();
+}
+
+Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r, const char* fn) {
+    for (size_t i = 0; i < r.size(); ++i)
+        for (int d = 0; d < gg::kDim; ++d)
+            if (!(r[i][d] >= 0.0 && r[i][d] < p.box_length))
+                return fail(GG_ERR_OUTSIDE_BOX, std::string(fn) + ": disk " + std::to_string(i) +
+                                                    " coordinate " + std::to_string(d) + " = " +
+                                                    std::to_string(r[i][d]) + " is outside [0, " +
+                                                    std::to_string(p.box_length) + ")");
+    const gg::OverlapPair o = gg::find_overlap(p.box_length, p.diameter, r, GG_OVERLAP_TOLERANCE);
+    if (o.i >= 0)
+        return fail(GG_ERR_OVERLAP, std::string(fn) + ": disks " + std::to_string(o.i) + " and " +
+                                        std::to_string(o.j) + " are " + std::to_string(o.distance) +
+                                        " apart, closer than the diameter " +
+                                        std::to_string(p.diameter));
+    return ok();
+}
+
+Failure map_run(gg_sim* sim, gg::RunResult r) {
+    switch (r) {
+        case gg::RunResult::Done: return ok();
+        case gg::RunResult::Stopped: return Failure{GG_STOPPED, {}};
+        case gg::RunResult::CallbackFailed:
+            return fail(GG_ERR_CALLBACK_FAILED, sim->observers.failure());
+        case gg::RunResult::NoEvents:
+            return fail(GG_ERR_NO_EVENTS,
+                        "no collision and no kick can happen any more, so the requested count "
+                        "is never reached");
+    }
+    return fail(GG_ERR_INTERNAL, "unknown run result");
+}
+
+Failure check_observer_def(const gg_observer_def* def, const void* callback, const char* fn) {
+    if (!def || !callback)
+        return fail(GG_ERR_NULL_POINTER, std::string(fn) + ": def and callback must not be NULL");
+    if (def->struct_size != sizeof(gg_observer_def))
+        return fail(GG_ERR_STRUCT_SIZE, std::string(fn) + ": def->struct_size = " +
+                                            std::to_string(def->struct_size) + ", expected " +
+                                            std::to_string(sizeof(gg_observer_def)) +
+                                            "; fill it with gg_observer_def_default()");
+    if (def->batch_size < 1 || def->batch_size > (int64_t{1} << 30))
+        return fail(GG_ERR_OUT_OF_RANGE, std::string(fn) + ": def->batch_size = " +
+                                             std::to_string(def->batch_size) +
+                                             " is outside [1, 2^30]");
+    return ok();
+}
+
+}  // namespace
+
+extern "C" {
+
+GG_API gg_status gg_config_default(gg_config* config, uint32_t struct_size) {
+    return gg::guard(nullptr, [&]() -> Failure {
+        if (!config) return fail(GG_ERR_NULL_POINTER, "gg_config_default: config is NULL");
+        if (struct_size != sizeof(gg_config))
+            return fail(GG_ERR_STRUCT_SIZE, "gg_config_default: struct_size = " +
+                                                std::to_string(struct_size) + ", this library's gg_config has " +
+                                                std::to_string(sizeof(gg_config)) + " bytes");
+        gg::fill_default_config(*config);
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_create(const gg_config* config, gg_sim** out) {
+    if (out) *out = nullptr;
+    return gg::guard(nullptr, [&]() -> Failure {
+        if (!out) return fail(GG_ERR_NULL_POINTER, "gg_sim_create: out is NULL");
+        if (!config) return fail(GG_ERR_NULL_POINTER, "gg_sim_create: config is NULL");
+        gg::EngineParams p;
+        gg::InitSpec init;
+        Failure f = gg::translate_config(*config, p, init);
+        if (f.status != GG_OK) return f;
+        auto sim = std::make_unique<gg_sim>(p, init);
+        std::vector<Vec> r;
+        std::string why;
+        const bool placed =
+            init.positions == GG_INIT_SQUARE_LATTICE
+                ? gg::place_square_lattice(p.box_length, p.diameter, p.n, r, why)
+                : gg::place_random(p.box_length, p.diameter, p.n, sim->engine.streams().placement, r, why);
+        if (!placed) return fail(GG_ERR_PLACEMENT_FAILED, "gg_sim_create: " + why);
+        std::vector<Vec> v = init.velocities == GG_INIT_MAXWELL
+                                 ? gg::maxwell_velocities(p.n, init.kT, p.mass,
+                                                          sim->engine.streams().velocities)
+                                 : std::vector<Vec>(static_cast<size_t>(p.n));
+        sim->engine.set_state(r, v);
+        *out = sim.release();
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_destroy(gg_sim* sim) {
+    if (!sim) return GG_OK;
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        if (sim->observers.in_callback()) return in_callback("gg_sim_destroy");
+        delete sim;
+        return ok();
+    });
+}
+
+GG_API const char* gg_sim_last_error(const gg_sim* sim) {
+    return sim ? sim->last_error.c_str() : "invalid handle";
+}
+
+GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out) {
+    if (!sim) return null_handle("gg_sim_get_config");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        if (!out) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_config: out is NULL");
+        if (out->struct_size != sizeof(gg_config))
+            return fail(GG_ERR_STRUCT_SIZE, "gg_sim_get_config: out->struct_size = " +
+                                                std::to_string(out->struct_size) + ", expected " +
+                                                std::to_string(sizeof(gg_config)));
+        gg::describe_config(sim->engine.params(), sim->init, *out);
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_advance_until(gg_sim* sim, double t_end) {
+    if (!sim) return null_handle("gg_sim_advance_until");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        if (sim->observers.in_callback()) return in_callback("gg_sim_advance_until");
+        if (!std::isfinite(t_end))
+            return fail(GG_ERR_NOT_FINITE, "gg_sim_advance_until: t_end is not finite");
+        if (t_end < sim->engine.time())
+            return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_advance_until: t_end = " + std::to_string(t_end) +
+                                                 " is before the current time " +
+                                                 std::to_string(sim->engine.time()));
+        return map_run(sim, sim->engine.run(t_end, kNoLimit, kNoLimit));
+    });
+}
+
+GG_API gg_status gg_sim_advance_time(gg_sim* sim, double duration) {
+    if (!sim) return null_handle("gg_sim_advance_time");
+    if (!std::isfinite(duration) || duration < 0.0) {
+        const gg_status st = std::isfinite(duration) ? GG_ERR_OUT_OF_RANGE : GG_ERR_NOT_FINITE;
+        sim->last_error = "gg_sim_advance_time: duration must be finite and >= 0";
+        return gg::set_thread_error(st, sim->last_error);
+    }
+    return gg_sim_advance_until(sim, sim->engine.time() + duration);
+}
+
+static gg_status advance_count(gg_sim* sim, int64_t count, bool collisions_only, const char* fn) {
+    if (!sim) return null_handle(fn);
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        if (sim->observers.in_callback()) return in_callback(fn);
+        if (count < 0)
+            return fail(GG_ERR_OUT_OF_RANGE, std::string(fn) + ": count = " + std::to_string(count) + " < 0");
+        const gg::Counters& c = sim->engine.counters();
+        const int64_t base = collisions_only ? c.collisions : c.collisions + c.kicks;
+        const int64_t target = count > kNoLimit - base ? kNoLimit : base + count;
+        const double inf = std::numeric_limits<double>::infinity();
+        return map_run(sim, collisions_only ? sim->engine.run(inf, target, kNoLimit)
+                                            : sim->engine.run(inf, kNoLimit, target));
+    });
+}
+
+GG_API gg_status gg_sim_advance_collisions(gg_sim* sim, int64_t count) {
+    return advance_count(sim, count, true, "gg_sim_advance_collisions");
+}
+
+GG_API gg_status gg_sim_advance_events(gg_sim* sim, int64_t count) {
+    return advance_count(sim, count, false, "gg_sim_advance_events");
+}
+
+GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
+    if (!sim) return null_handle("gg_sim_get_stats");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        if (!out) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_stats: out is NULL");
+        if (out->struct_size != sizeof(gg_stats))
+            return fail(GG_ERR_STRUCT_SIZE, "gg_sim_get_stats: out->struct_size = " +
+                                                std::to_string(out->struct_size) + ", expected " +
+                                                std::to_string(sizeof(gg_stats)));
+        const gg::Engine& e = sim->engine;
+        const gg::Counters& c = e.counters();
+        gg_stats s{};
+        s.struct_size = sizeof(gg_stats);
+        s.time = e.time();
+        s.n_particles = e.size();
+        s.collisions = c.collisions;
+        s.kicks = c.kicks;
+        s.events = c.collisions + c.kicks;
+        s.cell_crossings = c.cell_crossings;
+        s.stale_events = c.stale_events;
+        s.kinetic_energy = e.kinetic_energy();
+        const Vec mean = e.mean_velocity();
+        s.kinetic_energy_com = s.kinetic_energy - 0.5 * e.params().mass * e.size() * norm2(mean);
+        s.energy_injected = e.energy_injected();
+        s.energy_dissipated = e.energy_dissipated();
+        s.initial_kinetic_energy = e.initial_kinetic_energy();
+        *out = s;
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_get_positions(const gg_sim* sim, double* xy, int64_t length) {
+    if (!sim) return null_handle("gg_sim_get_positions");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        if (!xy) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_positions: xy is NULL");
+        Failure f = check_length(sim, length, "gg_sim_get_positions");
+        if (f.status != GG_OK) return f;
+        const double L = sim->engine.params().box_length;
+        for (int32_t i = 0; i < sim->engine.size(); ++i) {
+            const Vec r = sim->engine.position_now(i);
+            xy[2 * i] = gg::wrap_coordinate(r[0], L);
+            xy[2 * i + 1] = gg::wrap_coordinate(r[1], L);
+        }
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_get_velocities(const gg_sim* sim, int32_t frame, double* v, int64_t length) {
+    if (!sim) return null_handle("gg_sim_get_velocities");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        if (!v) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_velocities: v is NULL");
+        if (frame != GG_FRAME_LAB && frame != GG_FRAME_COM)
+            return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_get_velocities: frame = " + std::to_string(frame) +
+                                                 " is neither GG_FRAME_LAB nor GG_FRAME_COM");
+        Failure f = check_length(sim, length, "gg_sim_get_velocities");
+        if (f.status != GG_OK) return f;
+        const Vec shift = frame == GG_FRAME_COM ? sim->engine.mean_velocity() : Vec{};
+        for (int32_t i = 0; i < sim->engine.size(); ++i) {
+            const Vec w = sim->engine.velocity(i) - shift;
+            v[2 * i] = w[0];
+            v[2 * i + 1] = w[1];
+        }
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_set_positions(gg_sim* sim, const double* xy, int64_t length) {
+    if (!sim) return null_handle("gg_sim_set_positions");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        const char* fn = "gg_sim_set_positions";
+        if (sim->observers.in_callback()) return in_callback(fn);
+        if (!xy) return fail(GG_ERR_NULL_POINTER, "gg_sim_set_positions: xy is NULL");
+        Failure f = check_length(sim, length, fn);
+        if (f.status != GG_OK) return f;
+        std::vector<Vec> r;
+        f = read_vectors(xy, length, r, fn, "xy");
+        if (f.status != GG_OK) return f;
+        f = validate_positions(sim->engine.params(), r, fn);
+        if (f.status != GG_OK) return f;
+        sim->engine.set_positions(r);
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_set_velocities(gg_sim* sim, const double* v, int64_t length) {
+    if (!sim) return null_handle("gg_sim_set_velocities");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        const char* fn = "gg_sim_set_velocities";
+        if (sim->observers.in_callback()) return in_callback(fn);
+        if (!v) return fail(GG_ERR_NULL_POINTER, "gg_sim_set_velocities: v is NULL");
+        Failure f = check_length(sim, length, fn);
+        if (f.status != GG_OK) return f;
+        std::vector<Vec> w;
+        f = read_vectors(v, length, w, fn, "v");
+        if (f.status != GG_OK) return f;
+        sim->engine.set_velocities(w);
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_validate(const gg_sim* sim, double* worst_overlap) {
+    if (!sim) return null_handle("gg_sim_validate");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        const gg::Engine::Check c = sim->engine.check();
+        if (worst_overlap) *worst_overlap = c.worst_overlap;
+        if (!c.finite) return fail(GG_ERR_NOT_FINITE, "gg_sim_validate: " + c.message);
+        if (!c.inside) return fail(GG_ERR_OUTSIDE_BOX, "gg_sim_validate: " + c.message);
+        if (c.worst_overlap > GG_OVERLAP_TOLERANCE)
+            return fail(GG_ERR_OVERLAP, "gg_sim_validate: worst relative overlap " +
+                                            std::to_string(c.worst_overlap) + " exceeds " +
+                                            std::to_string(GG_OVERLAP_TOLERANCE));
+        return ok();
+    });
+}
+
+GG_API gg_status gg_observer_def_default(gg_observer_def* def, uint32_t struct_size) {
+    return gg::guard(nullptr, [&]() -> Failure {
+        if (!def) return fail(GG_ERR_NULL_POINTER, "gg_observer_def_default: def is NULL");
+        if (struct_size != sizeof(gg_observer_def))
+            return fail(GG_ERR_STRUCT_SIZE, "gg_observer_def_default: struct_size = " +
+                                                std::to_string(struct_size) + ", expected " +
+                                                std::to_string(sizeof(gg_observer_def)));
+        *def = gg_observer_def{};
+        def->struct_size = sizeof(gg_observer_def);
+        def->user_data = nullptr;
+        def->batch_size = 1;
+        def->sample_interval = 0.1;
+        def->sample_start = std::numeric_limits<double>::quiet_NaN();
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_observe_collisions(gg_sim* sim, const gg_observer_def* def,
+                                           gg_collision_callback callback, gg_observer_id* id) {
+    if (!sim) return null_handle("gg_sim_observe_collisions");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        const char* fn = "gg_sim_observe_collisions";
+        if (sim->observers.in_callback()) return in_callback(fn);
+        if (!id) return fail(GG_ERR_NULL_POINTER, "gg_sim_observe_collisions: id is NULL");
+        Failure f = check_observer_def(def, reinterpret_cast<const void*>(callback), fn);
+        if (f.status != GG_OK) return f;
+        *id = sim->observers.add_collisions(*def, callback);
+        sim->refresh_sink();
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_observe_kicks(gg_sim* sim, const gg_observer_def* def,
+                                      gg_kick_callback callback, gg_observer_id* id) {
+    if (!sim) return null_handle("gg_sim_observe_kicks");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        const char* fn = "gg_sim_observe_kicks";
+        if (sim->observers.in_callback()) return in_callback(fn);
+        if (!id) return fail(GG_ERR_NULL_POINTER, "gg_sim_observe_kicks: id is NULL");
+        Failure f = check_observer_def(def, reinterpret_cast<const void*>(callback), fn);
+        if (f.status != GG_OK) return f;
+        *id = sim->observers.add_kicks(*def, callback);
+        sim->refresh_sink();
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_observe_samples(gg_sim* sim, const gg_observer_def* def,
+                                        gg_sample_callback callback, gg_observer_id* id) {
+    if (!sim) return null_handle("gg_sim_observe_samples");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        const char* fn = "gg_sim_observe_samples";
+        if (sim->observers.in_callback()) return in_callback(fn);
+        if (!id) return fail(GG_ERR_NULL_POINTER, "gg_sim_observe_samples: id is NULL");
+        Failure f = check_observer_def(def, reinterpret_cast<const void*>(callback), fn);
+        if (f.status != GG_OK) return f;
+        if (def->batch_size != 1)
+            return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_observe_samples: batch_size must be 1 "
+                                             "(the state is read during the call)");
+        const double now = sim->engine.time();
+        const double t0 = std::isnan(def->sample_start) ? now : def->sample_start;
+        if (!std::isfinite(t0) || !std::isfinite(def->sample_interval))
+            return fail(GG_ERR_NOT_FINITE, "gg_sim_observe_samples: sample_start and "
+                                           "sample_interval must be finite");
+        if (t0 < now)
+            return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_observe_samples: sample_start = " +
+                                                 std::to_string(t0) + " is before the current time " +
+                                                 std::to_string(now));
+        if (!(def->sample_interval > 0.0) || !(t0 + def->sample_interval > t0))
+            return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_observe_samples: sample_interval = " +
+                                                 std::to_string(def->sample_interval) +
+                                                 " must be > 0 and large enough to advance the clock");
+        *id = sim->observers.add_samples(*def, t0, callback);
+        sim->refresh_sink();
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_remove_observer(gg_sim* sim, gg_observer_id id) {
+    if (!sim) return null_handle("gg_sim_remove_observer");
+    return gg::guard(&sim->last_error, [&]() -> Failure {
+        if (!sim->observers.remove(id))
+            return fail(GG_ERR_NOT_FOUND, "gg_sim_remove_observer: no observer with id " +
+                                              std::to_string(id));
+        if (!sim->observers.in_callback()) sim->refresh_sink();
+        return ok();
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,67 @@
+#include "collision/collision_rule.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gg {
+
+namespace {
+
+Vec rotate(const Vec& g, double theta) {
+    const double c = std::cos(theta), s = std::sin(theta);
+    Vec r;
+    r[0] = c * g[0] - s * g[1];
+    r[1] = s * g[0] + c * g[1];
+    return r;
+}
+
+// The angles theta in (-tmax, tmax) for which rotating g (already separating,
+// n . g <= 0) keeps n . rot(theta) g <= 0 form one interval around 0; draws
+// uniformly from it. Combined with a first unconditional draw that was
+// rejected, this yields exactly the uniform law on the separating angles,
+// i.e. rejection sampling without the loop.
+double separating_angle(const Vec& g, const Vec& n, double tmax, Xoshiro256pp& rng) {
+    const double kPi = 3.14159265358979323846;
+    // psi: angle of g measured from n, in [pi/2, 3pi/2] for a separating g.
+    double psi = std::atan2(n[0] * g[1] - n[1] * g[0], dot(n, g));
+    if (psi < 0.0) psi += 2.0 * kPi;
+    const double lo = std::max(-tmax, 0.5 * kPi - psi);
+    const double hi = std::min(tmax, 1.5 * kPi - psi);
+    if (!(hi > lo)) return 0.0;
+    return lo + (hi - lo) * rng.uniform();
+}
+
+}  // namespace
+
+CollisionRule::Outcome CollisionRule::apply(Vec& vi, Vec& vj, const Vec& n,
+                                            Xoshiro256pp& rng) const {
+    const Vec g = vi - vj;
+    const double gn = dot(n, g);
+    Outcome out{gn, 0.25 * mass * (1.0 - restitution * restitution) * gn * gn};
+    if (rotation_max <= 0.0) {
+        const double delta = 0.5 * (1.0 + restitution) * gn;
+        vi -= delta * n;
+        vj += delta * n;
+        return out;
+    }
+    const Vec g_plain = g - (1.0 + restitution) * gn * n;  // separating: n . g_plain = -R gn
+    Vec g_new = rotate(g_plain, rotation_max * rng.symmetric());
+    if (dot(n, g_new) > 0.0) {
+        switch (policy) {
+            case RotationPolicy::Skip:
+                g_new = g_plain;
+                break;
+            case RotationPolicy::Resample:
+                g_new = rotate(g_plain, separating_angle(g_plain, n, rotation_max, rng));
+                break;
+            case RotationPolicy::RotateAnyway:
+                break;
+        }
+    }
+    const Vec centre = 0.5 * (vi + vj);
+    vi = centre + 0.5 * g_new;
+    vj = centre - 0.5 * g_new;
+    return out;
+}
+
+}  // namespace gg

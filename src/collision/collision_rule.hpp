@@ -1,0 +1,29 @@
+// The collision rule of the paper's eq. (1) with the Deltour-Barrat rotation
+// of the post-collision relative velocity.
+#pragma once
+
+#include <cstdint>
+
+#include "geometry/vec.hpp"
+#include "rng/xoshiro256pp.hpp"
+
+namespace gg {
+
+enum class RotationPolicy : int32_t { Resample = 0, Skip = 1, RotateAnyway = 2 };
+
+struct CollisionRule {
+    double restitution = 1.0;   // R
+    double rotation_max = 0.0;  // theta_max, radians; 0 = off
+    RotationPolicy policy = RotationPolicy::Resample;
+    double mass = 1.0;
+
+    struct Outcome {
+        double normal_speed;       // n . (v_i - v_j) before, > 0 for an approaching pair
+        double energy_dissipated;  // (m/4)(1 - R^2) normal_speed^2
+    };
+
+    // n: unit vector from i to j. Updates vi and vj in place.
+    Outcome apply(Vec& vi, Vec& vj, const Vec& n, Xoshiro256pp& rng) const;
+};
+
+}  // namespace gg

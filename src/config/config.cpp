@@ -1,0 +1,181 @@
+#include "config/config.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace gg {
+
+void fill_default_config(gg_config& c) {
+    c = gg_config{};
+    c.struct_size = sizeof(gg_config);
+    c.n_particles = 1024;
+    c.box_length = 1.0;
+    c.diameter = 0.0;
+    c.area_fraction = 0.16;
+    c.mass = 1.0;
+    c.restitution = 0.8;
+    c.rotation_max = 5.0 * kPi / 180.0;
+    c.rotation_policy = GG_ROTATION_RESAMPLE;
+    c.drive = GG_DRIVE_PERIODIC;
+    c.kick_period = 0.002;
+    c.kick_amplitude = 0.001;
+    c.kick_distribution = GG_KICK_UNIFORM;
+    c.com_policy = GG_COM_SUBTRACT;
+    c.init_positions = GG_INIT_RANDOM;
+    c.init_velocities = GG_INIT_MAXWELL;
+    c.init_kT = 1e-3;
+    c.seed = 1;
+}
+
+namespace {
+
+std::string num(double x) {
+    std::ostringstream s;
+    s.precision(17);
+    s << x;
+    return s.str();
+}
+
+// Returns true and sets f when value is not finite.
+bool not_finite(const char* name, double x, Failure& f) {
+    if (std::isfinite(x)) return false;
+    f = fail(GG_ERR_NOT_FINITE, std::string("config.") + name + " is " + num(x) +
+                                    "; it must be a finite number");
+    return true;
+}
+
+bool out_of_range(const char* name, double x, bool ok, const char* range, Failure& f) {
+    if (ok) return false;
+    f = fail(GG_ERR_OUT_OF_RANGE,
+             std::string("config.") + name + " = " + num(x) + " is outside " + range);
+    return true;
+}
+
+bool bad_enum(const char* name, int32_t x, int32_t count, Failure& f) {
+    if (x >= 0 && x < count) return false;
+    f = fail(GG_ERR_OUT_OF_RANGE, std::string("config.") + name + " = " + std::to_string(x) +
+                                      " is not one of the " + std::to_string(count) +
+                                      " defined values");
+    return true;
+}
+
+}  // namespace
+
+Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
+    if (c.struct_size != sizeof(gg_config))
+        return fail(GG_ERR_STRUCT_SIZE, "config.struct_size = " + std::to_string(c.struct_size) +
+                                            " but this library's gg_config has " +
+                                            std::to_string(sizeof(gg_config)) +
+                                            " bytes; fill it with gg_config_default()");
+    Failure f = ok();
+    if (c.reserved0 != 0) return fail(GG_ERR_INVALID_ARGUMENT, "config.reserved0 must be 0");
+    if (c.n_particles < 1 || c.n_particles > 100000000)
+        return fail(GG_ERR_OUT_OF_RANGE, "config.n_particles = " + std::to_string(c.n_particles) +
+                                             " is outside [1, 10^8]");
+    const struct {
+        const char* name;
+        double value;
+    } doubles[] = {{"box_length", c.box_length},         {"diameter", c.diameter},
+                   {"area_fraction", c.area_fraction},   {"mass", c.mass},
+                   {"restitution", c.restitution},       {"rotation_max", c.rotation_max},
+                   {"kick_period", c.kick_period},       {"kick_amplitude", c.kick_amplitude},
+                   {"init_kT", c.init_kT}};
+    for (const auto& d : doubles)
+        if (not_finite(d.name, d.value, f)) return f;
+
+    if (out_of_range("box_length", c.box_length, c.box_length > 0.0, "(0, inf)", f)) return f;
+    if (out_of_range("mass", c.mass, c.mass > 0.0, "(0, inf)", f)) return f;
+    if (out_of_range("restitution", c.restitution, c.restitution >= 0.0 && c.restitution <= 1.0,
+                     "[0, 1]", f))
+        return f;
+    if (out_of_range("rotation_max", c.rotation_max, c.rotation_max >= 0.0 && c.rotation_max <= kPi,
+                     "[0, pi] radians", f))
+        return f;
+    if (out_of_range("diameter", c.diameter, c.diameter >= 0.0, "[0, inf) (0 = derive it)", f))
+        return f;
+    if (out_of_range("area_fraction", c.area_fraction, c.area_fraction >= 0.0,
+                     "[0, pi/(2 sqrt 3)] (0 = derive it)", f))
+        return f;
+    if (bad_enum("rotation_policy", c.rotation_policy, 3, f)) return f;
+    if (bad_enum("drive", c.drive, 3, f)) return f;
+    if (bad_enum("kick_distribution", c.kick_distribution, 2, f)) return f;
+    if (bad_enum("com_policy", c.com_policy, 2, f)) return f;
+    if (bad_enum("init_positions", c.init_positions, 2, f)) return f;
+    if (bad_enum("init_velocities", c.init_velocities, 2, f)) return f;
+
+    const double n = static_cast<double>(c.n_particles);
+    const double L = c.box_length;
+    double sigma = c.diameter;
+    if (c.diameter <= 0.0 && c.area_fraction <= 0.0)
+        return fail(GG_ERR_INVALID_ARGUMENT,
+                    "set config.diameter or config.area_fraction to a positive value "
+                    "(both are 0)");
+    if (c.area_fraction > 0.0) sigma = std::sqrt(4.0 * c.area_fraction * L * L / (kPi * n));
+    // Both given (as gg_sim_get_config returns them): they must agree.
+    if (c.diameter > 0.0 && c.area_fraction > 0.0 &&
+        std::fabs(sigma - c.diameter) > 1e-9 * c.diameter)
+        return fail(GG_ERR_INVALID_ARGUMENT,
+                    "config.diameter = " + num(c.diameter) + " and config.area_fraction = " +
+                        num(c.area_fraction) + " disagree (phi = pi N sigma^2 / (4 L^2) gives sigma = " +
+                        num(sigma) + "); set one of them to 0");
+    if (c.diameter > 0.0) sigma = c.diameter;
+    const double phi = kPi * n * sigma * sigma / (4.0 * L * L);
+    if (phi > kCloseFraction)
+        return fail(GG_ERR_OUT_OF_RANGE, "area fraction " + num(phi) +
+                                             " exceeds close packing pi/(2 sqrt 3) = 0.9069");
+    if (!(sigma < 0.5 * L))
+        return fail(GG_ERR_OUT_OF_RANGE, "diameter " + num(sigma) +
+                                             " must be smaller than half the box length " + num(L));
+
+    if (c.drive != GG_DRIVE_NONE) {
+        if (out_of_range("kick_period", c.kick_period, c.kick_period > 0.0,
+                         "(0, inf) while kicks are on", f))
+            return f;
+        if (out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude >= 0.0, "[0, inf)", f))
+            return f;
+    }
+    if (out_of_range("init_kT", c.init_kT, c.init_kT >= 0.0, "[0, inf)", f)) return f;
+
+    p.n = static_cast<int32_t>(c.n_particles);
+    p.box_length = L;
+    p.diameter = sigma;
+    p.mass = c.mass;
+    p.rule.restitution = c.restitution;
+    p.rule.rotation_max = c.rotation_max;
+    p.rule.policy = static_cast<RotationPolicy>(c.rotation_policy);
+    p.rule.mass = c.mass;
+    p.drive.kind = static_cast<DriveKind>(c.drive);
+    p.drive.distribution = static_cast<KickDistribution>(c.kick_distribution);
+    p.drive.period = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_period;
+    p.drive.amplitude = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_amplitude;
+    p.com = static_cast<ComPolicy>(c.com_policy);
+    p.seed = c.seed;
+    init.positions = c.init_positions;
+    init.velocities = c.init_velocities;
+    init.kT = c.init_kT;
+    return ok();
+}
+
+void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out) {
+    fill_default_config(out);
+    out.n_particles = p.n;
+    out.box_length = p.box_length;
+    out.diameter = p.diameter;
+    out.area_fraction = kPi * p.n * p.diameter * p.diameter / (4.0 * p.box_length * p.box_length);
+    out.mass = p.mass;
+    out.restitution = p.rule.restitution;
+    out.rotation_max = p.rule.rotation_max;
+    out.rotation_policy = static_cast<int32_t>(p.rule.policy);
+    out.drive = static_cast<int32_t>(p.drive.kind);
+    out.kick_period = p.drive.period;
+    out.kick_amplitude = p.drive.amplitude;
+    out.kick_distribution = static_cast<int32_t>(p.drive.distribution);
+    out.com_policy = static_cast<int32_t>(p.com);
+    out.init_positions = init.positions;
+    out.init_velocities = init.velocities;
+    out.init_kT = init.kT;
+    out.seed = p.seed;
+}
+
+}  // namespace gg

@@ -1,0 +1,317 @@
+#include "engine/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "collision/contact_time.hpp"
+
+namespace gg {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}
+
+Engine::Engine(const EngineParams& p)
+    : p_(p),
+      sigma2_(p.diameter * p.diameter),
+      contact_guard2_(p.diameter * p.diameter * (1.0 + 1e-8)),
+      grid_(p.box_length, p.diameter, p.n),
+      calendar_(p.n),
+      r_(static_cast<size_t>(p.n)),
+      v_(static_cast<size_t>(p.n)),
+      t_(static_cast<size_t>(p.n), 0.0),
+      counter_(static_cast<size_t>(p.n), 0),
+      last_partner_(static_cast<size_t>(p.n), -1),
+      pending_(static_cast<size_t>(p.n)),
+      rng_(p.seed) {
+    next_kick_ = p_.drive.next_kick_time(0, 0.0, rng_.kick_times);
+}
+
+Vec Engine::min_image(Vec d) const {
+    const double L = p_.box_length;
+    for (int k = 0; k < kDim; ++k) d[k] -= L * std::nearbyint(d[k] / L);
+    return d;
+}
+
+Vec Engine::mean_velocity() const {
+    Vec s;
+    for (const Vec& v : v_) s += v;
+    return s * (1.0 / p_.n);
+}
+
+double Engine::kinetic_energy() const {
+    CompensatedSum s;
+    for (const Vec& v : v_) s.add(norm2(v));
+    return 0.5 * p_.mass * s.value();
+}
+
+void Engine::set_positions(const std::vector<Vec>& r) {
+    r_ = r;
+    std::fill(t_.begin(), t_.end(), now_);
+    grid_.clear();
+    for (int32_t i = 0; i < p_.n; ++i) grid_.insert(i, grid_.coord_of(r_[i]));
+    std::fill(last_partner_.begin(), last_partner_.end(), -1);
+    predict_all();
+}
+
+void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
+    v_ = v;
+    injected_.reset();
+    dissipated_.reset();
+    initial_energy_ = kinetic_energy();
+    set_positions(r);
+}
+
+void Engine::set_velocities(const std::vector<Vec>& v) {
+    resync_all();
+    v_ = v;
+    std::fill(last_partner_.begin(), last_partner_.end(), -1);
+    injected_.reset();
+    dissipated_.reset();
+    initial_energy_ = kinetic_energy();
+    predict_all();
+}
+
+// Brings every disk's clock to now_, wraps positions into the box and
+// re-files disks whose cell changed.
+void Engine::resync_all() {
+    const double L = p_.box_length;
+    for (int32_t i = 0; i < p_.n; ++i) {
+        Vec r = r_[i] + v_[i] * (now_ - t_[i]);
+        for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
+        r_[i] = r;
+        t_[i] = now_;
+        const CellGrid::Coord c = grid_.coord_of(r);
+        if (c != grid_.coord(i)) grid_.move(i, c);
+    }
+}
+
+void Engine::predict_all() {
+    calendar_.clear();
+    for (int32_t i = 0; i < p_.n; ++i) predict(i, now_);
+}
+
+// Finds disk i's earliest event after time t and before the horizon (the
+// next kick) and files it, or removes i from the calendar.
+void Engine::predict(int32_t i, double t) {
+    double best = next_kick_;
+    Pending ev;
+    bool found = false;
+
+    // Cell crossing, from the cell index (not the position) so that round-off
+    // cannot make a disk bounce between two cells.
+    const CellGrid::Coord& c = grid_.coord(i);
+    const double cs = grid_.cell_size();
+    const Vec& vi = v_[i];
+    for (int d = 0; d < kDim; ++d) {
+        double tc;
+        if (vi[d] > 0.0)
+            tc = t_[i] + ((c[d] + 1) * cs - r_[i][d]) / vi[d];
+        else if (vi[d] < 0.0)
+            tc = t_[i] + (c[d] * cs - r_[i][d]) / vi[d];
+        else
+            continue;
+        if (tc < t) tc = t;
+        if (tc < best) {
+            best = tc;
+            ev.partner = -1;
+            ev.axis = static_cast<int8_t>(d);
+            ev.step = vi[d] > 0.0 ? 1 : -1;
+            found = true;
+        }
+    }
+
+    const Vec ri = r_[i] + vi * (t - t_[i]);
+    const bool guard_mutual = p_.rule.policy != RotationPolicy::RotateAnyway;
+    grid_.for_each_neighbour(c, [&](int32_t j, const Vec& shift) {
+        if (j == i) return;
+        const Vec dr = r_[j] + v_[j] * (t - t_[j]) + shift - ri;
+        const Vec dv = v_[j] - vi;
+        const double tau = contact_time(dr, dv, sigma2_);
+        if (!(t + tau < best)) return;
+        // A pair that has just collided with each other is separating by
+        // construction (unless the policy rotates anyway); round-off in
+        // n . g' ~ 0 (R = 0, grazing) must not make it collide again at once.
+        if (guard_mutual && last_partner_[i] == j && last_partner_[j] == i &&
+            norm2(dr) < contact_guard2_)
+            return;
+        best = t + tau;
+        ev.partner = j;
+        ev.partner_counter = counter_[j];
+        found = true;
+    });
+
+    if (found && best < next_kick_) {
+        pending_[i] = ev;
+        calendar_.set(i, best);
+    } else {
+        calendar_.erase(i);
+    }
+}
+
+void Engine::process_crossing(int32_t i, double t) {
+    const Pending ev = pending_[i];
+    r_[i] += v_[i] * (t - t_[i]);
+    t_[i] = t;
+    CellGrid::Coord c = grid_.coord(i);
+    const int32_t m = grid_.cells_per_side();
+    c[ev.axis] += ev.step;
+    if (c[ev.axis] >= m) {
+        c[ev.axis] = 0;
+        r_[i][ev.axis] -= p_.box_length;
+    } else if (c[ev.axis] < 0) {
+        c[ev.axis] = m - 1;
+        r_[i][ev.axis] += p_.box_length;
+    }
+    grid_.move(i, c);
+    ++counters_.cell_crossings;
+    predict(i, t);
+}
+
+void Engine::process_collision(int32_t i, double t, Control& control) {
+    const int32_t j = pending_[i].partner;
+    if (counter_[j] != pending_[i].partner_counter) {
+        ++counters_.stale_events;
+        predict(i, t);
+        return;
+    }
+    r_[i] += v_[i] * (t - t_[i]);
+    t_[i] = t;
+    r_[j] += v_[j] * (t - t_[j]);
+    t_[j] = t;
+    const Vec dr = min_image(r_[j] - r_[i]);
+    const Vec n = dr * (1.0 / std::sqrt(norm2(dr)));
+    const CollisionRule::Outcome out = p_.rule.apply(v_[i], v_[j], n, rng_.rotation);
+    ++counter_[i];
+    ++counter_[j];
+    last_partner_[i] = j;
+    last_partner_[j] = i;
+    ++counters_.collisions;
+    dissipated_.add(out.energy_dissipated);
+    predict(i, t);
+    predict(j, t);
+    if (sink_ && sink_->wants_collisions()) {
+        const Vec mid = r_[i] + 0.5 * dr;
+        CollisionRecord rec{t,
+                            i,
+                            j,
+                            wrap_coordinate(mid[0], p_.box_length),
+                            wrap_coordinate(mid[1], p_.box_length),
+                            out.normal_speed,
+                            out.energy_dissipated};
+        control = sink_->on_collision(rec);
+    }
+}
+
+void Engine::process_kick(Control& control) {
+    now_ = next_kick_;
+    resync_all();
+    const double m = p_.mass;
+    CompensatedSum gain;
+    Vec vsum;
+    for (int32_t i = 0; i < p_.n; ++i) {
+        const Vec xi = p_.drive.increment(rng_.kicks);
+        gain.add(dot(v_[i], xi) + 0.5 * norm2(xi));
+        v_[i] += xi;
+        vsum += v_[i];
+    }
+    double injected = m * gain.value();
+    if (p_.com == ComPolicy::Subtract) {
+        const Vec mean = vsum * (1.0 / p_.n);
+        for (Vec& v : v_) v -= mean;
+        injected -= 0.5 * m * p_.n * norm2(mean);
+    }
+    injected_.add(injected);
+    ++counters_.kicks;
+    std::fill(last_partner_.begin(), last_partner_.end(), -1);
+    next_kick_ = p_.drive.next_kick_time(counters_.kicks, now_, rng_.kick_times);
+    predict_all();
+    if (sink_ && sink_->wants_kicks())
+        control = sink_->on_kick(KickRecord{now_, counters_.kicks, injected});
+}
+
+RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_target) {
+    Control control = Control::Continue;
+    for (;;) {
+        if (counters_.collisions >= collision_target) break;
+        if (counters_.collisions + counters_.kicks >= event_target) break;
+        const double t_internal = calendar_.top_time();
+        const double t_next = std::min(t_internal, next_kick_);
+        if (!std::isfinite(t_next) && !std::isfinite(t_end)) {
+            // No collision and no kick will ever come: a count cannot be met.
+            if (sink_) sink_->flush();
+            return RunResult::NoEvents;
+        }
+        if (sink_) {
+            const double t_sample = sink_->next_sample_time();
+            if (t_sample < t_next && t_sample <= t_end) {
+                now_ = std::max(now_, t_sample);
+                control = sink_->on_sample(t_sample);
+                if (control != Control::Continue) break;
+                continue;
+            }
+        }
+        if (t_next > t_end) {
+            if (std::isfinite(t_end)) now_ = std::max(now_, t_end);
+            break;
+        }
+        if (t_internal < next_kick_) {
+            const int32_t i = calendar_.top();
+            now_ = t_internal;
+            if (pending_[i].partner < 0)
+                process_crossing(i, t_internal);
+            else
+                process_collision(i, t_internal, control);
+        } else {
+            process_kick(control);
+        }
+        if (control != Control::Continue) break;
+    }
+    if (sink_) {
+        const Control flushed = sink_->flush();
+        if (control == Control::Continue) control = flushed;
+    }
+    if (control == Control::Stop) return RunResult::Stopped;
+    if (control == Control::Fail) return RunResult::CallbackFailed;
+    return RunResult::Done;
+}
+
+Engine::Check Engine::check() const {
+    // Invariant: every event due at or before now_ has been processed, so a
+    // disk's synchronised position lies in the cell it is filed in (up to
+    // round-off), and that cell lies in the box.
+    Check out;
+    const double tol = 1e-9 * p_.box_length;
+    const double cs = grid_.cell_size();
+    for (int32_t i = 0; i < p_.n; ++i) {
+        const Vec r = position_now(i);
+        if (!all_finite(r) || !all_finite(v_[i])) {
+            out.finite = false;
+            out.message = "disk " + std::to_string(i) + " has a non-finite position or velocity";
+            return out;
+        }
+        for (int d = 0; d < kDim; ++d) {
+            const double lo = grid_.coord(i)[d] * cs;
+            if (r[d] < lo - tol || r[d] > lo + cs + tol) {
+                out.inside = false;
+                out.message = "disk " + std::to_string(i) + " has left its cell (coordinate " +
+                              std::to_string(d) + " = " + std::to_string(r[d]) + ")";
+                return out;
+            }
+        }
+    }
+    for (int32_t i = 0; i < p_.n; ++i) {
+        const Vec ri = position_now(i);
+        grid_.for_each_neighbour(grid_.coord(i), [&](int32_t j, const Vec& shift) {
+            if (j <= i) return;
+            const double d2 = norm2(position_now(j) + shift - ri);
+            if (d2 < sigma2_) {
+                const double ov = 1.0 - std::sqrt(d2) / p_.diameter;
+                if (ov > out.worst_overlap) out.worst_overlap = ov;
+            }
+        });
+    }
+    return out;
+}
+
+}  // namespace gg

@@ -1,0 +1,134 @@
+// The event-driven engine: state, event loop, kicks.
+//
+// Design, for the paper's regime (every kick changes every velocity, and only
+// a few collisions happen between kicks):
+// - Each disk carries its own clock: position r_i is valid at time t_i and is
+//   advanced lazily, r_i(t) = r_i + v_i (t - t_i).
+// - Predictions never reach past the next global velocity change (the next
+//   kick). Most disks then have no event at all within the window and are
+//   not in the calendar; a kick synchronises all disks (O(N), unavoidable)
+//   and predicts afresh only within the new window. Cell crossings are
+//   scheduled only when they fall inside the window.
+// - One event per disk; a prediction records its partner's collision counter
+//   and is found stale when it comes due, instead of being deleted.
+// - Stopping (end time, collision count) never modifies the state, so a run
+//   split over several calls is bitwise identical to one call.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "calendar/event_calendar.hpp"
+#include "collision/collision_rule.hpp"
+#include "drive/drive.hpp"
+#include "engine/compensated_sum.hpp"
+#include "engine/event_sink.hpp"
+#include "geometry/cell_grid.hpp"
+#include "geometry/vec.hpp"
+#include "rng/xoshiro256pp.hpp"
+
+namespace gg {
+
+enum class ComPolicy : int32_t { Subtract = 0, Free = 1 };
+
+struct EngineParams {
+    int32_t n = 0;
+    double box_length = 1.0;
+    double diameter = 0.0;
+    double mass = 1.0;
+    CollisionRule rule;
+    Drive drive;
+    ComPolicy com = ComPolicy::Subtract;
+    uint64_t seed = 1;
+};
+
+struct Counters {
+    int64_t collisions = 0;
+    int64_t kicks = 0;
+    int64_t cell_crossings = 0;
+    int64_t stale_events = 0;
+};
+
+// Why a run returned.
+enum class RunResult { Done, Stopped, CallbackFailed, NoEvents };
+
+class Engine {
+public:
+    explicit Engine(const EngineParams& p);
+
+    const EngineParams& params() const { return p_; }
+    int32_t size() const { return p_.n; }
+    double time() const { return now_; }
+    const Counters& counters() const { return counters_; }
+    double energy_injected() const { return injected_.value(); }
+    double energy_dissipated() const { return dissipated_.value(); }
+    double initial_kinetic_energy() const { return initial_energy_; }
+    RandomStreams& streams() { return rng_; }
+
+    // Replaces the state. Positions must lie in [0, L); the caller validates.
+    void set_positions(const std::vector<Vec>& r);
+    void set_velocities(const std::vector<Vec>& v);
+    void set_state(const std::vector<Vec>& r, const std::vector<Vec>& v);
+
+    // Position of disk i at the current time (not wrapped) and velocity.
+    Vec position_now(int32_t i) const { return r_[i] + v_[i] * (now_ - t_[i]); }
+    const Vec& velocity(int32_t i) const { return v_[i]; }
+    Vec mean_velocity() const;
+    double kinetic_energy() const;  // lab frame
+
+    // Runs until the first of: time t_end reached (events with time <= t_end
+    // are processed), the collision counter reaching collision_target, the
+    // event counter (collisions + kicks) reaching event_target.
+    RunResult run(double t_end, int64_t collision_target, int64_t event_target);
+
+    void set_sink(EventSink* sink) { sink_ = sink; }
+
+    // Consistency check of the stored state; see gg_sim_validate.
+    struct Check {
+        bool finite = true;
+        bool inside = true;
+        double worst_overlap = 0.0;  // max(1 - d / sigma) over overlapping pairs
+        std::string message;
+    };
+    Check check() const;
+
+private:
+    void resync_all();
+    void predict(int32_t i, double t);
+    void predict_all();
+    void process_crossing(int32_t i, double t);
+    void process_collision(int32_t i, double t, Control& control);
+    void process_kick(Control& control);
+    Vec min_image(Vec d) const;
+
+    struct Pending {
+        int32_t partner = -1;          // -1: cell crossing
+        uint32_t partner_counter = 0;
+        int8_t axis = 0;               // crossing: which axis
+        int8_t step = 0;               // crossing: +1 or -1
+    };
+
+    EngineParams p_;
+    double sigma2_;
+    double contact_guard2_;  // sigma^2 (1 + 1e-8): "still at contact"
+    double now_ = 0.0;
+    double next_kick_;       // also the prediction horizon
+    CellGrid grid_;
+    EventCalendar calendar_;
+    std::vector<Vec> r_;
+    std::vector<Vec> v_;
+    std::vector<double> t_;
+    std::vector<uint32_t> counter_;
+    std::vector<int32_t> last_partner_;
+    std::vector<Pending> pending_;
+    Counters counters_;
+    CompensatedSum injected_;
+    CompensatedSum dissipated_;
+    double initial_energy_ = 0.0;
+    RandomStreams rng_;
+    EventSink* sink_ = nullptr;
+};
+
+}  // namespace gg

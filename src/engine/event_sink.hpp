@@ -1,0 +1,41 @@
+// What the engine tells the outside world. The engine knows nothing of the C
+// callbacks; the observer registry implements this interface. A scene with
+// no observers has no sink and pays one predictable branch per event.
+#pragma once
+
+#include <cstdint>
+
+namespace gg {
+
+enum class Control { Continue, Stop, Fail };
+
+struct CollisionRecord {
+    double time;
+    int32_t i, j;
+    double x, y;  // midpoint, wrapped into the box
+    double normal_speed;
+    double energy_dissipated;
+};
+
+struct KickRecord {
+    double time;
+    int64_t index;
+    double energy_injected;
+};
+
+class EventSink {
+public:
+    virtual ~EventSink() = default;
+    virtual bool wants_collisions() const = 0;
+    virtual bool wants_kicks() const = 0;
+    virtual Control on_collision(const CollisionRecord& c) = 0;
+    virtual Control on_kick(const KickRecord& k) = 0;
+    // Earliest pending sample time, +inf if none.
+    virtual double next_sample_time() const = 0;
+    // Delivers every sample due at time t (the engine has set its clock to t).
+    virtual Control on_sample(double t) = 0;
+    // Delivers buffered batches; called when an advance call ends.
+    virtual Control flush() = 0;
+};
+
+}  // namespace gg

@@ -1,0 +1,52 @@
+#include "geometry/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gg {
+
+CellGrid::CellGrid(double L, double sigma, int64_t n) : length_(L) {
+    // Cells at least one diameter wide, so one layer of neighbours suffices,
+    // but no more cells than about two per disk: beyond that, empty cells
+    // only add cell-crossing events without removing candidate pairs.
+    const double max_by_sigma = std::floor(L / (sigma * (1.0 + 1e-12)));
+    const double max_by_count = std::floor(std::sqrt(2.0 * static_cast<double>(n))) + 1.0;
+    double m = std::min(max_by_sigma, max_by_count);
+    if (m < 3.0) m = 3.0;  // keep offsets -1, 0, +1 distinct cells
+    if (m > 46340.0) m = 46340.0;  // M^2 fits in int32 cell indices
+    m_ = static_cast<int32_t>(m);
+    cell_size_ = L / m_;
+    inv_cell_size_ = m_ / L;
+    k_ = std::max<int32_t>(1, static_cast<int32_t>(std::ceil(sigma * (1.0 + 1e-12) / cell_size_)));
+    head_.assign(static_cast<size_t>(m_) * m_, -1);
+    next_.assign(static_cast<size_t>(n), -1);
+    prev_.assign(static_cast<size_t>(n), -1);
+    coord_.assign(static_cast<size_t>(n), Coord{});
+}
+
+void CellGrid::insert(int32_t i, const Coord& c) {
+    const int64_t f = flat(c);
+    coord_[i] = c;
+    prev_[i] = -1;
+    next_[i] = head_[f];
+    if (head_[f] >= 0) prev_[head_[f]] = i;
+    head_[f] = i;
+}
+
+void CellGrid::remove(int32_t i) {
+    const int64_t f = flat(coord_[i]);
+    if (prev_[i] >= 0)
+        next_[prev_[i]] = next_[i];
+    else
+        head_[f] = next_[i];
+    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+    next_[i] = prev_[i] = -1;
+}
+
+void CellGrid::clear() {
+    std::fill(head_.begin(), head_.end(), -1);
+    std::fill(next_.begin(), next_.end(), -1);
+    std::fill(prev_.begin(), prev_.end(), -1);
+}
+
+}  // namespace gg

@@ -1,0 +1,103 @@
+// Periodic cell grid: the box is cut into M^D equal cells of side L / M, and
+// each cell keeps an intrusive doubly linked list of the disks inside it.
+//
+// A disk can only touch disks in the (2K+1)^D cells around its own, where K
+// is the number of cell layers needed to cover one diameter. Each offset in
+// that block names one periodic image (the shift of the neighbour's
+// position), so even boxes only a few diameters wide (M < 3 diameters) are
+// searched exactly: the same disk may then appear under several offsets,
+// once per image.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geometry/vec.hpp"
+
+namespace gg {
+
+class CellGrid {
+public:
+    using Coord = std::array<int32_t, kDim>;
+
+    CellGrid() = default;
+    // Builds an empty grid for n disks of diameter sigma in a box of side L.
+    CellGrid(double L, double sigma, int64_t n);
+
+    int32_t cells_per_side() const { return m_; }
+    double cell_size() const { return cell_size_; }
+    int32_t layers() const { return k_; }
+
+    // Cell coordinates of a position in [0, L) (clamped against round-off).
+    Coord coord_of(const Vec& r) const {
+        Coord c;
+        for (int d = 0; d < kDim; ++d) {
+            int32_t q = static_cast<int32_t>(r[d] * inv_cell_size_);
+            if (q < 0) q = 0;
+            if (q >= m_) q = m_ - 1;
+            c[d] = q;
+        }
+        return c;
+    }
+    int64_t flat(const Coord& c) const {
+        int64_t f = 0;
+        for (int d = kDim - 1; d >= 0; --d) f = f * m_ + c[d];
+        return f;
+    }
+
+    void insert(int32_t i, const Coord& c);
+    void remove(int32_t i);
+    void move(int32_t i, const Coord& c) {
+        remove(i);
+        insert(i, c);
+    }
+    const Coord& coord(int32_t i) const { return coord_[i]; }
+    void clear();
+
+    // Calls f(j, shift) for every disk j in the neighbour block of cell c,
+    // where shift is the periodic image offset to add to j's position.
+    template <class F>
+    void for_each_neighbour(const Coord& c, F&& f) const {
+        static_assert(kDim == 2, "neighbour loop written for 2D");
+        const int32_t k = k_;
+        for (int32_t oy = -k; oy <= k; ++oy) {
+            int32_t cy = c[1] + oy;
+            double sy = 0.0;
+            wrap(cy, sy);
+            for (int32_t ox = -k; ox <= k; ++ox) {
+                int32_t cx = c[0] + ox;
+                double sx = 0.0;
+                wrap(cx, sx);
+                Vec shift;
+                shift[0] = sx;
+                shift[1] = sy;
+                for (int32_t j = head_[static_cast<int64_t>(cy) * m_ + cx]; j >= 0; j = next_[j])
+                    f(j, shift);
+            }
+        }
+    }
+
+private:
+    void wrap(int32_t& c, double& shift) const {
+        while (c < 0) {
+            c += m_;
+            shift -= length_;
+        }
+        while (c >= m_) {
+            c -= m_;
+            shift += length_;
+        }
+    }
+
+    double length_ = 0.0;
+    int32_t m_ = 1;
+    int32_t k_ = 1;
+    double cell_size_ = 0.0;
+    double inv_cell_size_ = 0.0;
+    std::vector<int32_t> head_;
+    std::vector<int32_t> next_;
+    std::vector<int32_t> prev_;
+    std::vector<Coord> coord_;
+};
+
+}  // namespace gg

@@ -1,0 +1,98 @@
+#include "init/initial_state.hpp"
+
+#include <cmath>
+
+#include "geometry/cell_grid.hpp"
+
+namespace gg {
+
+bool place_random(double L, double sigma, int32_t n, Xoshiro256pp& rng, std::vector<Vec>& out,
+                  std::string& why) {
+    constexpr int kAttempts = 100000;
+    CellGrid grid(L, sigma, n);
+    out.assign(static_cast<size_t>(n), Vec{});
+    const double s2 = sigma * sigma;
+    for (int32_t i = 0; i < n; ++i) {
+        bool placed = false;
+        for (int attempt = 0; attempt < kAttempts && !placed; ++attempt) {
+            Vec r;
+            for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(L * rng.uniform(), L);
+            const CellGrid::Coord c = grid.coord_of(r);
+            bool free = true;
+            grid.for_each_neighbour(c, [&](int32_t j, const Vec& shift) {
+                if (free && norm2(out[j] + shift - r) < s2) free = false;
+            });
+            if (free) {
+                out[i] = r;
+                grid.insert(i, c);
+                placed = true;
+            }
+        }
+        if (!placed) {
+            why = "random placement found no room for disk " + std::to_string(i) + " of " +
+                  std::to_string(n) + " after " + std::to_string(kAttempts) +
+                  " attempts; use init_positions = GG_INIT_SQUARE_LATTICE for dense systems";
+            return false;
+        }
+    }
+    return true;
+}
+
+bool place_square_lattice(double L, double sigma, int32_t n, std::vector<Vec>& out,
+                          std::string& why) {
+    const int64_t side = static_cast<int64_t>(std::ceil(std::sqrt(static_cast<double>(n)) - 1e-9));
+    const int64_t s = side * side < n ? side + 1 : side;
+    const double a = L / static_cast<double>(s);
+    if (a < sigma) {
+        why = "a square lattice of " + std::to_string(s) + "^2 sites has spacing " +
+              std::to_string(a) + " < diameter " + std::to_string(sigma);
+        return false;
+    }
+    out.assign(static_cast<size_t>(n), Vec{});
+    for (int32_t i = 0; i < n; ++i) {
+        out[i][0] = (static_cast<double>(i % s) + 0.5) * a;
+        out[i][1] = (static_cast<double>(i / s) + 0.5) * a;
+    }
+    return true;
+}
+
+std::vector<Vec> maxwell_velocities(int32_t n, double kT, double mass, Xoshiro256pp& rng) {
+    std::vector<Vec> v(static_cast<size_t>(n));
+    if (kT <= 0.0 || n < 2) return v;
+    const double s = std::sqrt(kT / mass);
+    Vec mean;
+    for (Vec& w : v) {
+        for (int d = 0; d < kDim; ++d) w[d] = s * rng.normal();
+        mean += w;
+    }
+    mean *= 1.0 / n;
+    double sum2 = 0.0;
+    for (Vec& w : v) {
+        w -= mean;
+        sum2 += norm2(w);
+    }
+    if (sum2 > 0.0) {
+        const double scale = std::sqrt(2.0 * n * kT / (mass * sum2));
+        for (Vec& w : v) w *= scale;
+    }
+    return v;
+}
+
+OverlapPair find_overlap(double L, double sigma, const std::vector<Vec>& r, double tolerance) {
+    const int32_t n = static_cast<int32_t>(r.size());
+    CellGrid grid(L, sigma, n);
+    for (int32_t i = 0; i < n; ++i) grid.insert(i, grid.coord_of(r[i]));
+    const double limit = sigma * (1.0 - tolerance);
+    const double limit2 = limit * limit;
+    OverlapPair found;
+    for (int32_t i = 0; i < n && found.i < 0; ++i) {
+        grid.for_each_neighbour(grid.coord(i), [&](int32_t j, const Vec& shift) {
+            if (found.i >= 0 || j <= i) return;
+            const double d2 = norm2(r[j] + shift - r[i]);
+            if (d2 < limit2) found = OverlapPair{i, j, std::sqrt(d2)};
+        });
+    }
+    return found;
+}
+
+}  // namespace gg

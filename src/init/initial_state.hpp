@@ -1,0 +1,33 @@
+// Initial configurations and the overlap test shared with state validation.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geometry/vec.hpp"
+#include "rng/xoshiro256pp.hpp"
+
+namespace gg {
+
+// Random sequential addition. Returns false (and says why) if some disk found
+// no free place within a fixed number of attempts.
+bool place_random(double L, double sigma, int32_t n, Xoshiro256pp& rng, std::vector<Vec>& out,
+                  std::string& why);
+
+// Square lattice with ceil(sqrt(n)) sites a side, filled row by row.
+bool place_square_lattice(double L, double sigma, int32_t n, std::vector<Vec>& out,
+                          std::string& why);
+
+// Gaussian velocities with zero total momentum and kinetic energy exactly
+// n kT (2D); all zero if kT == 0 or n == 1.
+std::vector<Vec> maxwell_velocities(int32_t n, double kT, double mass, Xoshiro256pp& rng);
+
+// The first pair (i < j) closer than sigma (1 - tolerance), or {-1, -1}.
+struct OverlapPair {
+    int32_t i = -1, j = -1;
+    double distance = 0.0;
+};
+OverlapPair find_overlap(double L, double sigma, const std::vector<Vec>& r, double tolerance);
+
+}  // namespace gg

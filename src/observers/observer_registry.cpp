@@ -1,0 +1,141 @@
+#include "observers/observer_registry.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace gg {
+
+gg_observer_id ObserverRegistry::add_collisions(const gg_observer_def& def,
+                                                gg_collision_callback cb) {
+    collisions_.push_back({next_id_, cb, def.user_data, def.batch_size, {}, false});
+    collisions_.back().buffer.reserve(static_cast<size_t>(std::min<int64_t>(def.batch_size, 1 << 16)));
+    return next_id_++;
+}
+
+gg_observer_id ObserverRegistry::add_kicks(const gg_observer_def& def, gg_kick_callback cb) {
+    kicks_.push_back({next_id_, cb, def.user_data, def.batch_size, {}, false});
+    kicks_.back().buffer.reserve(static_cast<size_t>(std::min<int64_t>(def.batch_size, 1 << 16)));
+    return next_id_++;
+}
+
+gg_observer_id ObserverRegistry::add_samples(const gg_observer_def& def, double t0,
+                                             gg_sample_callback cb) {
+    samples_.push_back({next_id_, cb, def.user_data, t0, def.sample_interval, 0, false});
+    return next_id_++;
+}
+
+bool ObserverRegistry::remove(gg_observer_id id) {
+    bool found = false;
+    auto mark = [&](auto& list) {
+        for (auto& s : list)
+            if (s.id == id && !s.removed) {
+                s.removed = true;
+                found = true;
+            }
+    };
+    mark(collisions_);
+    mark(kicks_);
+    mark(samples_);
+    if (found) {
+        dirty_ = true;
+        if (depth_ == 0) compact();
+    }
+    return found;
+}
+
+void ObserverRegistry::compact() {
+    auto gone = [](const auto& s) { return s.removed; };
+    collisions_.erase(std::remove_if(collisions_.begin(), collisions_.end(), gone),
+                      collisions_.end());
+    kicks_.erase(std::remove_if(kicks_.begin(), kicks_.end(), gone), kicks_.end());
+    samples_.erase(std::remove_if(samples_.begin(), samples_.end(), gone), samples_.end());
+    dirty_ = false;
+}
+
+Control ObserverRegistry::judge(int32_t result, gg_observer_id id, const char* kind) {
+    if (result == GG_CONTINUE) return Control::Continue;
+    if (result == GG_STOP) return Control::Stop;
+    failure_ = std::string(kind) + " observer " + std::to_string(id) + " returned " +
+               std::to_string(result) + " (neither GG_CONTINUE nor GG_STOP)";
+    return Control::Fail;
+}
+
+template <class S>
+Control ObserverRegistry::deliver(S& s, const char* kind) {
+    if (s.buffer.empty() || s.removed) {
+        s.buffer.clear();
+        return Control::Continue;
+    }
+    ++depth_;
+    const int32_t r = s.callback(s.user, owner_, s.buffer.data(), static_cast<int64_t>(s.buffer.size()));
+    --depth_;
+    s.buffer.clear();
+    return judge(r, s.id, kind);
+}
+
+template <class S, class E>
+Control ObserverRegistry::push(std::vector<S>& streams, const E& ev, const char* kind) {
+    Control worst = Control::Continue;
+    // Index loop: callbacks may mark entries removed but never add any.
+    for (size_t k = 0; k < streams.size(); ++k) {
+        S& s = streams[k];
+        if (s.removed) continue;
+        s.buffer.push_back(ev);
+        if (static_cast<int64_t>(s.buffer.size()) >= s.batch) {
+            const Control c = deliver(s, kind);
+            if (c == Control::Fail || (c == Control::Stop && worst == Control::Continue)) worst = c;
+        }
+    }
+    if (dirty_ && depth_ == 0) compact();
+    return worst;
+}
+
+Control ObserverRegistry::on_collision(const CollisionRecord& c) {
+    gg_collision_event ev{c.time, c.i, c.j, c.x, c.y, c.normal_speed, c.energy_dissipated};
+    return push(collisions_, ev, "collision");
+}
+
+Control ObserverRegistry::on_kick(const KickRecord& k) {
+    gg_kick_event ev{k.time, k.index, k.energy_injected};
+    return push(kicks_, ev, "kick");
+}
+
+double ObserverRegistry::next_sample_time() const {
+    double t = std::numeric_limits<double>::infinity();
+    for (const Sampler& s : samples_)
+        if (!s.removed) t = std::min(t, s.next_time());
+    return t;
+}
+
+Control ObserverRegistry::on_sample(double t) {
+    Control worst = Control::Continue;
+    for (size_t k = 0; k < samples_.size(); ++k) {
+        Sampler& s = samples_[k];
+        if (s.removed || s.next_time() != t) continue;
+        const gg_sample_event ev{t, s.next_index};
+        ++s.next_index;
+        ++depth_;
+        const int32_t r = s.callback(s.user, owner_, &ev);
+        --depth_;
+        const Control c = judge(r, s.id, "sample");
+        if (c == Control::Fail || (c == Control::Stop && worst == Control::Continue)) worst = c;
+    }
+    if (dirty_ && depth_ == 0) compact();
+    return worst;
+}
+
+Control ObserverRegistry::flush() {
+    Control worst = Control::Continue;
+    auto all = [&](auto& list, const char* kind) {
+        for (size_t k = 0; k < list.size(); ++k) {
+            const Control c = deliver(list[k], kind);
+            if (c == Control::Fail || (c == Control::Stop && worst == Control::Continue)) worst = c;
+        }
+    };
+    all(collisions_, "collision");
+    all(kicks_, "kick");
+    if (dirty_ && depth_ == 0) compact();
+    return worst;
+}
+
+}  // namespace gg

@@ -1,0 +1,73 @@
+// The observers registered on one simulation and their delivery: the bridge
+// between the engine's EventSink and the C callbacks.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/event_sink.hpp"
+#include "granulargas/granulargas.h"
+
+namespace gg {
+
+class ObserverRegistry final : public EventSink {
+public:
+    explicit ObserverRegistry(const gg_sim* owner) : owner_(owner) {}
+
+    gg_observer_id add_collisions(const gg_observer_def& def, gg_collision_callback cb);
+    gg_observer_id add_kicks(const gg_observer_def& def, gg_kick_callback cb);
+    gg_observer_id add_samples(const gg_observer_def& def, double t0, gg_sample_callback cb);
+    bool remove(gg_observer_id id);
+    bool empty() const { return collisions_.empty() && kicks_.empty() && samples_.empty(); }
+
+    bool in_callback() const { return depth_ > 0; }
+    // Message of the last callback failure.
+    const std::string& failure() const { return failure_; }
+
+    bool wants_collisions() const override { return !collisions_.empty(); }
+    bool wants_kicks() const override { return !kicks_.empty(); }
+    Control on_collision(const CollisionRecord& c) override;
+    Control on_kick(const KickRecord& k) override;
+    double next_sample_time() const override;
+    Control on_sample(double t) override;
+    Control flush() override;
+
+private:
+    template <class Event, class Callback>
+    struct Stream {
+        gg_observer_id id;
+        Callback callback;
+        void* user;
+        int64_t batch;
+        std::vector<Event> buffer;
+        bool removed = false;
+    };
+    struct Sampler {
+        gg_observer_id id;
+        gg_sample_callback callback;
+        void* user;
+        double t0, dt;
+        int64_t next_index = 0;
+        bool removed = false;
+        double next_time() const { return t0 + static_cast<double>(next_index) * dt; }
+    };
+
+    template <class S, class E>
+    Control push(std::vector<S>& streams, const E& ev, const char* kind);
+    template <class S>
+    Control deliver(S& s, const char* kind);
+    Control judge(int32_t result, gg_observer_id id, const char* kind);
+    void compact();
+
+    const gg_sim* owner_;
+    gg_observer_id next_id_ = 1;
+    int depth_ = 0;
+    bool dirty_ = false;
+    std::string failure_;
+    std::vector<Stream<gg_collision_event, gg_collision_callback>> collisions_;
+    std::vector<Stream<gg_kick_event, gg_kick_callback>> kicks_;
+    std::vector<Sampler> samples_;
+};
+
+}  // namespace gg
