@@ -66,8 +66,10 @@ enum gg_status_code {
     GG_ERR_NOT_FOUND = 13,     /**< No observer with that id is registered. */
     GG_ERR_CALLBACK_FAILED = 14, /**< An observer callback returned an error value. */
     GG_ERR_INTERNAL = 15,      /**< A bug in granulargas; the message says where. Please report it. */
-    GG_ERR_NO_EVENTS = 16      /**< Nothing can happen any more (no collision, no kick), so the
+    GG_ERR_NO_EVENTS = 16,     /**< Nothing can happen any more (no collision, no kick), so the
                                     requested count of collisions or events is never reached. */
+    GG_ERR_COLLAPSE = 17       /**< Inelastic collapse: collisions pile up without the clock
+                                    advancing (see gg_sim_advance_until()); the state stays valid. */
 };
 
 /**
@@ -115,14 +117,16 @@ GG_API const char* gg_version_string(void);
 /** How the Deltour-Barrat rotation treats a rotated relative velocity that
  *  would make the pair approach again (see docs/model.md for the effect). */
 enum gg_rotation_policy {
-    /** Draw the angle again until the pair separates (the default). The
-     *  accepted angle is uniform on the separating part of the interval. */
-    GG_ROTATION_RESAMPLE = 0,
+    /** Rotate anyway (the default, the paper's rule read literally): a pair
+     *  left touching and approaching collides again at once, and each repeat
+     *  is counted and observed as a collision. Reproduces the paper's
+     *  collision rates (docs/model.md). */
+    GG_ROTATION_ROTATE_ANYWAY = 0,
+    /** Draw the angle again until the pair separates: the accepted angle is
+     *  uniform on the separating part of (-theta_max, theta_max). */
+    GG_ROTATION_RESAMPLE = 1,
     /** Keep the unrotated post-collision velocity for that collision. */
-    GG_ROTATION_SKIP = 1,
-    /** Rotate anyway; the pair, touching and approaching, collides again at
-     *  once (each repeat is counted and observed as a collision). */
-    GG_ROTATION_ROTATE_ANYWAY = 2
+    GG_ROTATION_SKIP = 2
 };
 
 /** When energy is injected. */
@@ -181,7 +185,7 @@ typedef struct gg_config {
     double mass;            /**< m > 0, mass of every disk. Default 1. */
     double restitution;     /**< R in [0, 1]. Default 0.8. */
     double rotation_max;    /**< theta_max in radians, in [0, pi]; 0 turns the rotation off. Default 5 degrees. */
-    int32_t rotation_policy; /**< A ::gg_rotation_policy. Default GG_ROTATION_RESAMPLE. */
+    int32_t rotation_policy; /**< A ::gg_rotation_policy. Default GG_ROTATION_ROTATE_ANYWAY. */
     int32_t drive;          /**< A ::gg_drive_kind. Default GG_DRIVE_PERIODIC. */
     double kick_period;     /**< T > 0 (required when drive != NONE). Default 0.002. */
     double kick_amplitude;  /**< dV >= 0, in velocity units. Default 0.001. */
@@ -252,7 +256,10 @@ GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out);
  * @return GG_OK; GG_STOPPED when an observer asked to stop (the time is then
  *         that of the event that was being delivered, or later for batched
  *         observers); GG_ERR_CALLBACK_FAILED; GG_ERR_IN_CALLBACK;
- *         GG_ERR_NOT_FINITE or GG_ERR_OUT_OF_RANGE for a bad t_end.
+ *         GG_ERR_NOT_FINITE or GG_ERR_OUT_OF_RANGE for a bad t_end;
+ *         GG_ERR_COLLAPSE when max(10^5, 100 N) collisions in a row happen at
+ *         the same time value (inelastic collapse, typically R near 0 with
+ *         the rotation off); the run stops there and can be inspected.
  */
 GG_API gg_status gg_sim_advance_until(gg_sim* sim, double t_end);
 

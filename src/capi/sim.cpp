@@ -1,5 +1,6 @@
 // The C shims for gg_sim: argument checks, exception fences, and the mapping
 // between C arrays and the engine's state. No logic of the model lives here.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -87,6 +88,11 @@ Failure map_run(gg_sim* sim, gg::RunResult r) {
         case gg::RunResult::Stopped: return Failure{GG_STOPPED, {}};
         case gg::RunResult::CallbackFailed:
             return fail(GG_ERR_CALLBACK_FAILED, sim->observers.failure());
+        case gg::RunResult::Collapse:
+            return fail(GG_ERR_COLLAPSE,
+                        "inelastic collapse: " + std::to_string(std::max<int64_t>(100000, 100 * int64_t{sim->engine.size()})) +
+                            " collisions in a row at t = " + std::to_string(sim->engine.time()) +
+                            " without the clock advancing; use a rotation (rotation_max > 0) or R > 0");
         case gg::RunResult::NoEvents:
             return fail(GG_ERR_NO_EVENTS,
                         "no collision and no kick can happen any more, so the requested count "

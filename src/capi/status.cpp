@@ -36,6 +36,7 @@ GG_API const char* gg_status_string(gg_status status) {
         case GG_ERR_CALLBACK_FAILED: return "an observer callback failed";
         case GG_ERR_INTERNAL: return "internal error";
         case GG_ERR_NO_EVENTS: return "no further event can happen";
+        case GG_ERR_COLLAPSE: return "inelastic collapse";
         default: return "unknown status";
     }
 }

@@ -9,12 +9,13 @@
 
 namespace gg {
 
-enum class RotationPolicy : int32_t { Resample = 0, Skip = 1, RotateAnyway = 2 };
+// Values match gg_rotation_policy.
+enum class RotationPolicy : int32_t { RotateAnyway = 0, Resample = 1, Skip = 2 };
 
 struct CollisionRule {
     double restitution = 1.0;   // R
     double rotation_max = 0.0;  // theta_max, radians; 0 = off
-    RotationPolicy policy = RotationPolicy::Resample;
+    RotationPolicy policy = RotationPolicy::RotateAnyway;
     double mass = 1.0;
 
     struct Outcome {

@@ -16,7 +16,7 @@ void fill_default_config(gg_config& c) {
     c.mass = 1.0;
     c.restitution = 0.8;
     c.rotation_max = 5.0 * kPi / 180.0;
-    c.rotation_policy = GG_ROTATION_RESAMPLE;
+    c.rotation_policy = GG_ROTATION_ROTATE_ANYWAY;
     c.drive = GG_DRIVE_PERIODIC;
     c.kick_period = 0.002;
     c.kick_amplitude = 0.001;

@@ -8,14 +8,24 @@
 namespace gg {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Cell size for the scene. Driven: windows between kicks are short, cell
+// crossings inside them are rare, so the smallest cells (one diameter) give
+// the fewest candidate pairs. Free: crossings compete with collisions, so no
+// more than about two cells per disk (measured: N = 10^5, phi = 0.16,
+// 4.5e5 collisions/s against 3.5e5 with one-diameter cells).
+double engine_cell_size(const EngineParams& p) {
+    if (p.drive.kind != DriveKind::None) return p.diameter;
+    return p.box_length / (std::sqrt(2.0 * p.n) + 1.0);
 }
+
+}  // namespace
 
 Engine::Engine(const EngineParams& p)
     : p_(p),
       sigma2_(p.diameter * p.diameter),
       contact_guard2_(p.diameter * p.diameter * (1.0 + 1e-8)),
-      grid_(p.box_length, p.diameter, p.n),
+      grid_(p.box_length, p.diameter, p.n, engine_cell_size(p)),
       calendar_(p.n),
       r_(static_cast<size_t>(p.n)),
       v_(static_cast<size_t>(p.n)),
@@ -23,6 +33,7 @@ Engine::Engine(const EngineParams& p)
       counter_(static_cast<size_t>(p.n), 0),
       last_partner_(static_cast<size_t>(p.n), -1),
       pending_(static_cast<size_t>(p.n)),
+      collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
       rng_(p.seed) {
     next_kick_ = p_.drive.next_kick_time(0, 0.0, rng_.kick_times);
 }
@@ -230,6 +241,18 @@ void Engine::process_kick(Control& control) {
         control = sink_->on_kick(KickRecord{now_, counters_.kicks, injected});
 }
 
+// True when the collision about to happen would be one too many at a time
+// value that has not moved: an inelastic collapse, whose collisions converge
+// geometrically in time until they all land on one double.
+bool Engine::collapsing(double t) {
+    if (t != last_collision_time_) {
+        last_collision_time_ = t;
+        same_time_collisions_ = 0;
+        return false;
+    }
+    return ++same_time_collisions_ >= collapse_limit_;
+}
+
 RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_target) {
     Control control = Control::Continue;
     for (;;) {
@@ -258,10 +281,15 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
         if (t_internal < next_kick_) {
             const int32_t i = calendar_.top();
             now_ = t_internal;
-            if (pending_[i].partner < 0)
+            if (pending_[i].partner < 0) {
                 process_crossing(i, t_internal);
-            else
+            } else {
+                if (collapsing(t_internal)) {
+                    if (sink_) sink_->flush();
+                    return RunResult::Collapse;
+                }
                 process_collision(i, t_internal, control);
+            }
         } else {
             process_kick(control);
         }

@@ -52,7 +52,7 @@ struct Counters {
 };
 
 // Why a run returned.
-enum class RunResult { Done, Stopped, CallbackFailed, NoEvents };
+enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse };
 
 class Engine {
 public:
@@ -100,6 +100,7 @@ private:
     void predict_all();
     void process_crossing(int32_t i, double t);
     void process_collision(int32_t i, double t, Control& control);
+    bool collapsing(double t);
     void process_kick(Control& control);
     Vec min_image(Vec d) const;
 
@@ -124,6 +125,10 @@ private:
     std::vector<int32_t> last_partner_;
     std::vector<Pending> pending_;
     Counters counters_;
+    // Inelastic-collapse watch: collisions in a row at one time value.
+    double last_collision_time_ = -1.0;
+    int64_t same_time_collisions_ = 0;
+    int64_t collapse_limit_;
     CompensatedSum injected_;
     CompensatedSum dissipated_;
     double initial_energy_ = 0.0;

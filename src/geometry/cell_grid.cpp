@@ -5,13 +5,10 @@
 
 namespace gg {
 
-CellGrid::CellGrid(double L, double sigma, int64_t n) : length_(L) {
-    // Cells at least one diameter wide, so one layer of neighbours suffices,
-    // but no more cells than about two per disk: beyond that, empty cells
-    // only add cell-crossing events without removing candidate pairs.
-    const double max_by_sigma = std::floor(L / (sigma * (1.0 + 1e-12)));
-    const double max_by_count = std::floor(std::sqrt(2.0 * static_cast<double>(n))) + 1.0;
-    double m = std::min(max_by_sigma, max_by_count);
+CellGrid::CellGrid(double L, double sigma, int64_t n, double min_cell) : length_(L) {
+    // Cells at least one diameter (and at least min_cell) wide, so that one
+    // layer of neighbours suffices.
+    double m = std::floor(L / (std::max(sigma, min_cell) * (1.0 + 1e-12)));
     if (m < 3.0) m = 3.0;  // keep offsets -1, 0, +1 distinct cells
     if (m > 46340.0) m = 46340.0;  // M^2 fits in int32 cell indices
     m_ = static_cast<int32_t>(m);

@@ -21,8 +21,9 @@ public:
     using Coord = std::array<int32_t, kDim>;
 
     CellGrid() = default;
-    // Builds an empty grid for n disks of diameter sigma in a box of side L.
-    CellGrid(double L, double sigma, int64_t n);
+    // Builds an empty grid for n disks of diameter sigma in a box of side L,
+    // with cells no smaller than min_cell (and never smaller than sigma).
+    CellGrid(double L, double sigma, int64_t n, double min_cell = 0.0);
 
     int32_t cells_per_side() const { return m_; }
     double cell_size() const { return cell_size_; }

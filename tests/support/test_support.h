@@ -1,0 +1,89 @@
+/* Helpers shared by the cmocka tests: building scenes and reading results
+   through the public C interface only. */
+#ifndef GG_TEST_SUPPORT_H
+#define GG_TEST_SUPPORT_H
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <cmocka.h>
+
+#include "granulargas/granulargas.h"
+
+#define GG_PI 3.14159265358979323846
+
+/* Fails the test with the library's message when a call does not return GG_OK. */
+#define assert_gg_ok(call)                                                          \
+    do {                                                                            \
+        gg_status st_ = (call);                                                     \
+        if (st_ != GG_OK) fail_msg("%s -> %s: %s", #call, gg_status_string(st_),     \
+                                   gg_last_error());                                \
+    } while (0)
+
+/* Defaults with the given overrides applied by the caller afterwards. */
+static inline gg_config test_config(void) {
+    gg_config c;
+    assert_int_equal(gg_config_default(&c, sizeof c), GG_OK);
+    return c;
+}
+
+/* An undriven elastic gas without rotation. */
+static inline gg_config elastic_config(int64_t n, double phi, uint64_t seed) {
+    gg_config c = test_config();
+    c.n_particles = n;
+    c.area_fraction = phi;
+    c.restitution = 1.0;
+    c.rotation_max = 0.0;
+    c.drive = GG_DRIVE_NONE;
+    c.init_kT = 0.5;
+    c.seed = seed;
+    return c;
+}
+
+static inline gg_sim* create_sim(const gg_config* c) {
+    gg_sim* sim = NULL;
+    assert_gg_ok(gg_sim_create(c, &sim));
+    assert_non_null(sim);
+    return sim;
+}
+
+static inline gg_stats read_stats(const gg_sim* sim) {
+    gg_stats s;
+    s.struct_size = sizeof s;
+    assert_gg_ok(gg_sim_get_stats(sim, &s));
+    return s;
+}
+
+static inline double sim_diameter(const gg_sim* sim) {
+    gg_config c;
+    c.struct_size = sizeof c;
+    assert_gg_ok(gg_sim_get_config(sim, &c));
+    return c.diameter;
+}
+
+/* Total momentum per unit mass, sum of v. */
+static inline void total_momentum(const gg_sim* sim, double p[2]) {
+    const gg_stats s = read_stats(sim);
+    double* v = (double*)test_malloc(sizeof(double) * 2 * (size_t)s.n_particles);
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 2 * s.n_particles));
+    p[0] = p[1] = 0.0;
+    for (int64_t i = 0; i < s.n_particles; ++i) {
+        p[0] += v[2 * i];
+        p[1] += v[2 * i + 1];
+    }
+    test_free(v);
+}
+
+/* |a - b| <= tol * |b|, with a readable failure. */
+#define assert_rel_close(a, b, tol)                                                 \
+    do {                                                                            \
+        const double a_ = (a), b_ = (b), t_ = (tol);                                \
+        if (!(fabs(a_ - b_) <= t_ * fabs(b_)))                                      \
+            fail_msg("%s = %.17g differs from %s = %.17g by %.3e relative (> %.1e)", \
+                     #a, a_, #b, b_, fabs(a_ - b_) / fabs(b_), t_);                 \
+    } while (0)
+
+#endif

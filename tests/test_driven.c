@@ -1,0 +1,290 @@
+/* The driven inelastic gas: energy bookkeeping, the drive's statistics and
+   the paper's Fig. 1 relaxation to its steady state. */
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_multifit_nlinear.h>
+#include <gsl/gsl_statistics_double.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "support/test_support.h"
+
+/* initial kinetic energy + injected - dissipated = final kinetic energy. */
+static void check_balance(gg_config c, double duration, const char* what) {
+    gg_sim* sim = create_sim(&c);
+    double worst = 0.0;
+    for (int k = 0; k < 10; ++k) {
+        assert_gg_ok(gg_sim_advance_time(sim, duration / 10));
+        const gg_stats s = read_stats(sim);
+        const double scale = s.initial_kinetic_energy + s.energy_injected;
+        const double miss = s.initial_kinetic_energy + s.energy_injected - s.energy_dissipated -
+                            s.kinetic_energy;
+        if (fabs(miss) / scale > worst) worst = fabs(miss) / scale;
+    }
+    const gg_stats s = read_stats(sim);
+    print_message("%-34s %7lld collisions %6lld kicks: |balance| / (E0 + in) = %.1e\n", what,
+                  (long long)s.collisions, (long long)s.kicks, worst);
+    assert_true(s.collisions > 1000 && s.kicks > 1000);
+    assert_true(s.energy_dissipated > 0.1 * s.energy_injected);
+    assert_true(worst <= 1e-12);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+static void test_energy_balance_closes(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 256;
+    check_balance(c, 20.0, "periodic uniform kicks, R = 0.8");
+    c.restitution = 0.1;
+    check_balance(c, 20.0, "R = 0.1, rotate anyway");
+    c.rotation_policy = GG_ROTATION_RESAMPLE;
+    check_balance(c, 20.0, "R = 0.1, resample");
+    c.rotation_policy = GG_ROTATION_SKIP;
+    check_balance(c, 20.0, "R = 0.1, skip");
+    c = test_config();
+    c.n_particles = 256;
+    c.drive = GG_DRIVE_POISSON;
+    check_balance(c, 20.0, "Poisson kicks");
+    c.kick_distribution = GG_KICK_GAUSSIAN;
+    check_balance(c, 20.0, "Poisson Gaussian kicks");
+    c.com_policy = GG_COM_FREE;
+    check_balance(c, 20.0, "free centre of mass");
+}
+
+/* R = 0 without the rotation: the inelastic collapse of McNamara and Young.
+   The run must stop with its own status instead of hanging, and what it
+   leaves behind is still a valid state with a closed energy balance. */
+static void test_collapse_is_reported(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 256;
+    c.restitution = 0.0;
+    c.rotation_max = 0.0;
+    gg_sim* sim = create_sim(&c);
+    const gg_status st = gg_sim_advance_time(sim, 5.0);
+    assert_int_equal(st, GG_ERR_COLLAPSE);
+    assert_non_null(strstr(gg_sim_last_error(sim), "collapse"));
+    const gg_stats s = read_stats(sim);
+    print_message("collapse at t = %.6f after %lld collisions\n", s.time, (long long)s.collisions);
+    assert_gg_ok(gg_sim_validate(sim, NULL));
+    const double miss = s.initial_kinetic_energy + s.energy_injected - s.energy_dissipated -
+                        s.kinetic_energy;
+    assert_true(fabs(miss) <= 1e-12 * (s.initial_kinetic_energy + s.energy_injected));
+    /* Asking again gives the same answer at once. */
+    assert_int_equal(gg_sim_advance_time(sim, 1.0), GG_ERR_COLLAPSE);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+typedef struct {
+    double sum, sum2;
+    int64_t count;
+    double last_time;
+    double spacing_sum, spacing_sum2;
+} kick_log;
+
+static int32_t log_kicks(void* user, const gg_sim* sim, const gg_kick_event* ev, int64_t n) {
+    (void)sim;
+    kick_log* log = (kick_log*)user;
+    for (int64_t k = 0; k < n; ++k) {
+        log->sum += ev[k].energy_injected;
+        log->sum2 += ev[k].energy_injected * ev[k].energy_injected;
+        const double gap = ev[k].time - log->last_time;
+        log->spacing_sum += gap;
+        log->spacing_sum2 += gap * gap;
+        log->last_time = ev[k].time;
+        log->count++;
+    }
+    return GG_CONTINUE;
+}
+
+/* Mean energy per kick: each disk gains (m/2) <xi^2> = (m/2)(2 dV^2/3), and
+   removing the centre-of-mass velocity takes back a fraction 1/N. */
+static void check_kick_statistics(int32_t drive, int32_t distribution, const char* what) {
+    gg_config c = test_config();
+    c.n_particles = 128;
+    c.drive = drive;
+    c.kick_distribution = distribution;
+    gg_sim* sim = create_sim(&c);
+    kick_log log = {0};
+    gg_observer_def def;
+    gg_observer_id id;
+    assert_gg_ok(gg_observer_def_default(&def, sizeof def));
+    def.user_data = &log;
+    def.batch_size = 64;
+    assert_gg_ok(gg_sim_observe_kicks(sim, &def, log_kicks, &id));
+    assert_gg_ok(gg_sim_advance_time(sim, 40.0));
+    const double n = (double)c.n_particles, dv = c.kick_amplitude;
+    const double expected = n * 0.5 * c.mass * (2.0 * dv * dv / 3.0) * (1.0 - 1.0 / n);
+    const double mean = log.sum / (double)log.count;
+    const double sd = sqrt(log.sum2 / (double)log.count - mean * mean);
+    const double err = sd / sqrt((double)log.count);
+    const double gap = log.spacing_sum / (double)log.count;
+    print_message("%-22s %lld kicks, <dE+> = %.5e +- %.1e (expected %.5e), <gap> = %.6f\n", what,
+                  (long long)log.count, mean, err, expected, gap);
+    assert_true(fabs(mean - expected) <= 4.0 * err);
+    if (drive == GG_DRIVE_PERIODIC) {
+        assert_int_equal(log.count, 20000);
+        assert_true(fabs(gap - c.kick_period) < 1e-12);
+    } else {
+        /* Exponential spacings: mean T, standard deviation T. */
+        const double gap_sd = sqrt(log.spacing_sum2 / (double)log.count - gap * gap);
+        assert_true(fabs(gap - c.kick_period) <= 4.0 * c.kick_period / sqrt((double)log.count));
+        assert_true(fabs(gap_sd / c.kick_period - 1.0) < 0.05);
+    }
+    assert_int_equal(log.count, read_stats(sim).kicks);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+static void test_kick_statistics(void** state) {
+    (void)state;
+    check_kick_statistics(GG_DRIVE_PERIODIC, GG_KICK_UNIFORM, "periodic, uniform");
+    check_kick_statistics(GG_DRIVE_PERIODIC, GG_KICK_GAUSSIAN, "periodic, Gaussian");
+    check_kick_statistics(GG_DRIVE_POISSON, GG_KICK_UNIFORM, "Poisson, uniform");
+}
+
+/* ---- Fig. 1: relaxation E(t) = E_inf + A exp(-b t) ---------------------- */
+
+typedef struct {
+    const double* t;
+    const double* e;
+    size_t n;
+} series;
+
+static int relax_f(const gsl_vector* x, void* data, gsl_vector* f) {
+    const series* s = (const series*)data;
+    const double einf = gsl_vector_get(x, 0), a = gsl_vector_get(x, 1), b = gsl_vector_get(x, 2);
+    for (size_t k = 0; k < s->n; ++k)
+        gsl_vector_set(f, k, einf + a * exp(-b * s->t[k]) - s->e[k]);
+    return GSL_SUCCESS;
+}
+
+static int relax_df(const gsl_vector* x, void* data, gsl_matrix* J) {
+    const series* s = (const series*)data;
+    const double a = gsl_vector_get(x, 1), b = gsl_vector_get(x, 2);
+    for (size_t k = 0; k < s->n; ++k) {
+        const double ex = exp(-b * s->t[k]);
+        gsl_matrix_set(J, k, 0, 1.0);
+        gsl_matrix_set(J, k, 1, ex);
+        gsl_matrix_set(J, k, 2, -a * s->t[k] * ex);
+    }
+    return GSL_SUCCESS;
+}
+
+/* Weighted fit; returns chi^2 per degree of freedom, parameters and errors. */
+static double fit_relaxation(const series* s, const double* sigma, double p[3], double err[3]) {
+    gsl_multifit_nlinear_fdf fdf;
+    fdf.f = relax_f;
+    fdf.df = relax_df;
+    fdf.fvv = NULL;
+    fdf.n = s->n;
+    fdf.p = 3;
+    fdf.params = (void*)s;
+    gsl_multifit_nlinear_parameters params = gsl_multifit_nlinear_default_parameters();
+    gsl_multifit_nlinear_workspace* w =
+        gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &params, s->n, 3);
+    gsl_vector* weights = gsl_vector_alloc(s->n);
+    for (size_t k = 0; k < s->n; ++k) gsl_vector_set(weights, k, 1.0 / (sigma[k] * sigma[k]));
+    double x0[3] = {s->e[s->n - 1], s->e[0] - s->e[s->n - 1], 0.5};
+    gsl_vector_view x = gsl_vector_view_array(x0, 3);
+    gsl_multifit_nlinear_winit(&x.vector, weights, &fdf, w);
+    int info = 0;
+    const int st = gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 0.0, NULL, NULL, &info, w);
+    assert_int_equal(st, GSL_SUCCESS);
+    gsl_matrix* covar = gsl_matrix_alloc(3, 3);
+    gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, covar);
+    const double chi = gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w));
+    for (int k = 0; k < 3; ++k) {
+        p[k] = gsl_vector_get(gsl_multifit_nlinear_position(w), (size_t)k);
+        err[k] = sqrt(gsl_matrix_get(covar, (size_t)k, (size_t)k));
+    }
+    gsl_matrix_free(covar);
+    gsl_vector_free(weights);
+    gsl_multifit_nlinear_free(w);
+    return chi * chi / (double)(s->n - 3);
+}
+
+static gg_config fig1_config(uint64_t seed) {
+    gg_config c = test_config(); /* N = 1024, phi = 0.16, R = 0.8, dV = 0.001, T = 0.002 */
+    c.mass = 2.0;
+    c.init_kT = 1.65e-3; /* the paper's E(0) = E_inf + A */
+    c.seed = seed;
+    return c;
+}
+
+static double energy_per_particle(const gg_sim* sim) {
+    const gg_stats s = read_stats(sim);
+    return s.kinetic_energy_com / (double)s.n_particles;
+}
+
+#define RUNS 8
+#define POINTS 61
+
+static void test_fig1_relaxation(void** state) {
+    (void)state;
+    /* Eight independent relaxations over 0 <= t <= 15 (about six relaxation
+       times), averaged; the seed-to-seed scatter gives each point's error. */
+    static double e[RUNS][POINTS];
+    double t[POINTS], mean[POINTS], sigma[POINTS];
+    for (int r = 0; r < RUNS; ++r) {
+        const gg_config c = fig1_config(100 + (uint64_t)r);
+        gg_sim* sim = create_sim(&c);
+        for (int k = 0; k < POINTS; ++k) {
+            t[k] = 0.25 * k;
+            assert_gg_ok(gg_sim_advance_until(sim, t[k]));
+            e[r][k] = energy_per_particle(sim);
+        }
+        assert_gg_ok(gg_sim_destroy(sim));
+    }
+    for (int k = 0; k < POINTS; ++k) {
+        double col[RUNS];
+        for (int r = 0; r < RUNS; ++r) col[r] = e[r][k];
+        mean[k] = gsl_stats_mean(col, 1, RUNS);
+        sigma[k] = gsl_stats_sd_m(col, 1, RUNS, mean[k]) / sqrt((double)RUNS);
+        if (k == 0) sigma[k] = 1e-3 * mean[k]; /* the start is exact */
+    }
+    const series s = {t, mean, POINTS};
+    double p[3], err[3];
+    const double chi2 = fit_relaxation(&s, sigma, p, err);
+    print_message("fit: E_inf = %.4e +- %.1e, A = %.3e +- %.1e, b' = %.3f +- %.3f, "
+                  "chi2/dof = %.2f (paper: 1.21e-3, 4.42e-4, 0.38)\n",
+                  p[0], err[0], p[1], err[1], p[2], err[2], chi2);
+    /* Exponential: the fit describes the mean curve within its errors. */
+    assert_true(chi2 < 2.0);
+    assert_true(fabs(p[0] / 1.21e-3 - 1.0) < 0.05);
+    assert_true(p[1] > 0.0);
+    /* b' from the linearised balance of kick input and Enskog dissipation is
+       about 0.44; the paper fitted 0.38. */
+    assert_true(p[2] > 0.25 && p[2] < 0.6);
+
+    /* The steady state itself, from one long run: 150 time units after a
+       warm-up of 15, in 30 blocks of 5 (two relaxation times). */
+    const gg_config c = fig1_config(7);
+    gg_sim* sim = create_sim(&c);
+    assert_gg_ok(gg_sim_advance_until(sim, 15.0));
+    double blocks[30];
+    for (int b = 0; b < 30; ++b) {
+        double acc = 0.0;
+        for (int k = 1; k <= 100; ++k) {
+            assert_gg_ok(gg_sim_advance_until(sim, 15.0 + 5.0 * b + 0.05 * k));
+            acc += energy_per_particle(sim);
+        }
+        blocks[b] = acc / 100.0;
+    }
+    const double steady = gsl_stats_mean(blocks, 1, 30);
+    const double steady_err = gsl_stats_sd_m(blocks, 1, 30, steady) / sqrt(30.0);
+    print_message("steady E = %.4e +- %.1e per particle (paper 1.21e-3: %+.1f%%)\n", steady,
+                  steady_err, 100.0 * (steady / 1.21e-3 - 1.0));
+    assert_true(fabs(steady / 1.21e-3 - 1.0) < 0.05);
+    /* The fit's asymptote and the long average agree within their errors. */
+    assert_true(fabs(steady - p[0]) < 4.0 * hypot(steady_err, err[0]));
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_energy_balance_closes),
+        cmocka_unit_test(test_collapse_is_reported),
+        cmocka_unit_test(test_kick_statistics),
+        cmocka_unit_test(test_fig1_relaxation),
+    };
+    return cmocka_run_group_tests_name("driven", tests, NULL, NULL);
+}

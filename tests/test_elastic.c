@@ -1,0 +1,89 @@
+/* An undriven elastic gas: exact conservation laws and the Enskog collision
+   frequency. */
+#include <stdlib.h>
+
+#include "support/test_support.h"
+
+/* Runs `total` collisions in `checkpoints` steps; at each, the state must
+   validate, the kinetic energy match the initial one to 1e-12 relative and
+   the total momentum (zero initially) stay at round-off. */
+static void check_conservation(const gg_config* c, int64_t total, int checkpoints) {
+    gg_sim* sim = create_sim(c);
+    const gg_stats s0 = read_stats(sim);
+    const double n = (double)c->n_particles;
+    const double v_rms = sqrt(2.0 * s0.kinetic_energy / (c->mass * n));
+    double worst_overlap = 0.0, worst_energy = 0.0, worst_momentum = 0.0;
+    for (int k = 0; k < checkpoints; ++k) {
+        assert_gg_ok(gg_sim_advance_collisions(sim, total / checkpoints));
+        double overlap = 0.0;
+        assert_gg_ok(gg_sim_validate(sim, &overlap));
+        if (overlap > worst_overlap) worst_overlap = overlap;
+        const gg_stats s = read_stats(sim);
+        const double de = fabs(s.kinetic_energy - s0.kinetic_energy) / s0.kinetic_energy;
+        if (de > worst_energy) worst_energy = de;
+        double p[2];
+        total_momentum(sim, p);
+        const double dp = hypot(p[0], p[1]) / (n * v_rms);
+        if (dp > worst_momentum) worst_momentum = dp;
+    }
+    const gg_stats s = read_stats(sim);
+    assert_int_equal(s.collisions, total / checkpoints * checkpoints);
+    assert_true(s.energy_dissipated == 0.0);
+    print_message("phi = %.2f: %lld collisions, worst |dE|/E = %.2e, |P| / (N v_rms) = %.2e, "
+                  "worst overlap %.2e\n",
+                  c->area_fraction, (long long)s.collisions, worst_energy, worst_momentum,
+                  worst_overlap);
+    assert_true(worst_energy <= 1e-12);
+    assert_true(worst_momentum <= 1e-13);
+    assert_true(worst_overlap <= GG_OVERLAP_TOLERANCE);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+static void test_conservation_dilute(void** state) {
+    (void)state;
+    const gg_config c = elastic_config(1024, 0.16, 11);
+    check_conservation(&c, 1000000, 100);
+}
+
+static void test_conservation_dense(void** state) {
+    (void)state;
+    gg_config c = elastic_config(1024, 0.6, 12);
+    c.init_positions = GG_INIT_SQUARE_LATTICE;
+    check_conservation(&c, 500000, 50);
+}
+
+/* Enskog: omega = 2 sigma n chi sqrt(pi kT / m), Henderson's
+   chi = (1 - 7 phi / 16) / (1 - phi)^2, kT = m <v^2> / 2. */
+static double enskog_ratio(int64_t n, double phi, uint64_t seed, int64_t collisions) {
+    gg_config c = elastic_config(n, phi, seed);
+    gg_sim* sim = create_sim(&c);
+    assert_gg_ok(gg_sim_advance_collisions(sim, collisions / 10)); /* forget the start */
+    const gg_stats a = read_stats(sim);
+    assert_gg_ok(gg_sim_advance_collisions(sim, collisions));
+    const gg_stats b = read_stats(sim);
+    const double sigma = sim_diameter(sim);
+    const double kT = b.kinetic_energy / (double)n; /* 2D: E = N kT */
+    const double chi = (1.0 - 7.0 * phi / 16.0) / ((1.0 - phi) * (1.0 - phi));
+    const double omega = 2.0 * sigma * (double)n * chi * sqrt(GG_PI * kT / c.mass);
+    const double measured = 2.0 * (double)(b.collisions - a.collisions) / ((double)n * (b.time - a.time));
+    assert_gg_ok(gg_sim_destroy(sim));
+    print_message("phi = %.2f, N = %lld: omega = %.5f, Enskog %.5f, ratio %.5f\n", phi,
+                  (long long)n, measured, omega, measured / omega);
+    return measured / omega;
+}
+
+static void test_enskog_collision_frequency(void** state) {
+    (void)state;
+    /* 2e6 collisions: statistical error of the rate about 0.1%. */
+    assert_true(fabs(enskog_ratio(1024, 0.16, 21, 2000000) - 1.0) <= 0.015);
+    assert_true(fabs(enskog_ratio(1024, 0.05, 22, 1000000) - 1.0) <= 0.015);
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_conservation_dilute),
+        cmocka_unit_test(test_conservation_dense),
+        cmocka_unit_test(test_enskog_collision_frequency),
+    };
+    return cmocka_run_group_tests_name("elastic", tests, NULL, NULL);
+}
