@@ -1,3 +1,7 @@
 add_executable(gg_fig1 fig1_steady_energy.c)
 target_link_libraries(gg_fig1 PRIVATE granulargas m)
 target_compile_options(gg_fig1 PRIVATE ${GG_WARNINGS})
+
+add_executable(gg_rotation_policies rotation_policies.c)
+target_link_libraries(gg_rotation_policies PRIVATE granulargas m)
+target_compile_options(gg_rotation_policies PRIVATE ${GG_WARNINGS})
