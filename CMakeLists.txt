@@ -1,6 +1,9 @@
 cmake_minimum_required(VERSION 3.20)
-project(granulargas VERSION 0.1.0 DESCRIPTION "Driven granular gas of inelastic hard disks, event-driven"
+project(granulargas VERSION 0.1.0
+        DESCRIPTION "Driven granular gas of inelastic hard disks, exact event-driven dynamics"
         LANGUAGES C CXX)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -77,6 +80,33 @@ target_link_libraries(granulargas_static INTERFACE stdc++ m)
 add_library(granulargas::granulargas ALIAS granulargas)
 add_library(granulargas::granulargas_static ALIAS granulargas_static)
 
+# ---- install: libraries, headers, pkg-config, CMake package, docs --------
+install(TARGETS granulargas granulargas_static EXPORT granulargasTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/granulargas/granulargas.h include/granulargas/export.h
+              ${PROJECT_BINARY_DIR}/include/granulargas/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/granulargas)
+# The .pc file finds its prefix from its own location, so an installed tree
+# can be moved (cmake --install --prefix DIR works whatever was configured).
+file(RELATIVE_PATH GG_PC_PREFIX_FROM_PCDIR
+     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" GG_PC_PREFIX_FROM_PCDIR "${GG_PC_PREFIX_FROM_PCDIR}")
+configure_file(pkgconfig/granulargas.pc.in ${PROJECT_BINARY_DIR}/granulargas.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/granulargas.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+set(GG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/granulargas)
+install(EXPORT granulargasTargets NAMESPACE granulargas:: DESTINATION ${GG_CMAKE_DIR})
+configure_package_config_file(cmake/granulargasConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/granulargasConfig.cmake INSTALL_DESTINATION ${GG_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/granulargasConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/granulargasConfig.cmake
+              ${PROJECT_BINARY_DIR}/granulargasConfigVersion.cmake
+        DESTINATION ${GG_CMAKE_DIR})
+install(FILES README.md docs/model.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(GG_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
@@ -84,4 +114,16 @@ endif()
 if(GG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# ---- documentation: Doxygen on the public headers, warnings as errors ----
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(docs/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(docs
+    COMMAND ${DOXYGEN_EXECUTABLE} ${PROJECT_BINARY_DIR}/Doxyfile
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+    COMMENT "Doxygen: public headers and docs/*.md -> ${PROJECT_BINARY_DIR}/docs/html"
+    VERBATIM)
+  install(DIRECTORY ${PROJECT_BINARY_DIR}/docs/html DESTINATION ${CMAKE_INSTALL_DOCDIR} OPTIONAL)
 endif()

@@ -20,3 +20,34 @@ gg_add_test(test_elastic "physics")
 gg_add_test(test_driven "physics")
 gg_add_test(test_reproducibility "api;physics")
 gg_add_test(test_observers "api")
+
+# Packaging: install into a temporary prefix and link hosts against it.
+# The Fortran host needs gfortran (installed by the README's first command).
+find_program(GG_GFORTRAN gfortran REQUIRED)
+add_test(NAME install_and_link
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+set_tests_properties(install_and_link PROPERTIES LABELS "packaging" TIMEOUT 300)
+
+# ABI hygiene: only gg_* is exported, at version node GRANULARGAS_<major>.
+add_test(NAME exported_symbols
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_exports.sh
+                 $<TARGET_FILE:granulargas> ${PROJECT_VERSION_MAJOR})
+set_tests_properties(exported_symbols PROPERTIES LABELS "packaging")
+
+# Every public header compiles on its own as C99 and as C++17, pedantic: a
+# translation unit that includes only that header (plus one declaration,
+# since ISO C forbids an empty translation unit).
+file(GLOB GG_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/granulargas/*.h)
+list(APPEND GG_PUBLIC_HEADERS granulargas/version.h)
+foreach(header ${GG_PUBLIC_HEADERS})
+  get_filename_component(stem ${header} NAME_WE)
+  set(tu ${CMAKE_CURRENT_BINARY_DIR}/header_${stem}.c)
+  file(WRITE ${tu} "#include \"${header}\"\ntypedef int gg_header_${stem}_is_self_contained;\n")
+  set(flags -Wall -Wextra -pedantic -Werror -fsyntax-only
+      -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_BINARY_DIR}/include)
+  add_test(NAME header_c99_${stem} COMMAND ${CMAKE_C_COMPILER} -std=c99 ${flags} -x c ${tu})
+  add_test(NAME header_cxx17_${stem} COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 ${flags} -x c++ ${tu})
+  set_tests_properties(header_c99_${stem} header_cxx17_${stem} PROPERTIES LABELS "packaging")
+endforeach()

@@ -13,6 +13,51 @@ static void test_version_pair(void** state) {
                      GG_VERSION_MAJOR * 10000 + GG_VERSION_MINOR * 100 + GG_VERSION_PATCH);
 }
 
+/* Released values never change: status codes, enum values and the layout
+   of every public struct are part of the ABI (docs/abi.md). abidiff checks
+   the layouts reachable from functions; this also pins enum constants. */
+static void test_released_values_are_pinned(void** state) {
+    (void)state;
+    const int32_t statuses[] = {GG_OK, GG_STOPPED, GG_ERR_NULL_POINTER, GG_ERR_STRUCT_SIZE,
+                                GG_ERR_NOT_FINITE, GG_ERR_OUT_OF_RANGE, GG_ERR_INVALID_ARGUMENT,
+                                GG_ERR_ARRAY_LENGTH, GG_ERR_OVERLAP, GG_ERR_OUTSIDE_BOX,
+                                GG_ERR_PLACEMENT_FAILED, GG_ERR_OUT_OF_MEMORY, GG_ERR_IN_CALLBACK,
+                                GG_ERR_NOT_FOUND, GG_ERR_CALLBACK_FAILED, GG_ERR_INTERNAL,
+                                GG_ERR_NO_EVENTS, GG_ERR_COLLAPSE};
+    for (int32_t k = 0; k < (int32_t)(sizeof statuses / sizeof statuses[0]); ++k)
+        assert_int_equal(statuses[k], k);
+    assert_int_equal(GG_ROTATION_ROTATE_ANYWAY, 0);
+    assert_int_equal(GG_ROTATION_RESAMPLE, 1);
+    assert_int_equal(GG_ROTATION_SKIP, 2);
+    assert_int_equal(GG_DRIVE_NONE, 0);
+    assert_int_equal(GG_DRIVE_PERIODIC, 1);
+    assert_int_equal(GG_DRIVE_POISSON, 2);
+    assert_int_equal(GG_KICK_UNIFORM, 0);
+    assert_int_equal(GG_KICK_GAUSSIAN, 1);
+    assert_int_equal(GG_COM_SUBTRACT, 0);
+    assert_int_equal(GG_COM_FREE, 1);
+    assert_int_equal(GG_INIT_RANDOM, 0);
+    assert_int_equal(GG_INIT_SQUARE_LATTICE, 1);
+    assert_int_equal(GG_INIT_MAXWELL, 0);
+    assert_int_equal(GG_INIT_AT_REST, 1);
+    assert_int_equal(GG_FRAME_LAB, 0);
+    assert_int_equal(GG_FRAME_COM, 1);
+    assert_int_equal(GG_CONTINUE, 0);
+    assert_int_equal(GG_STOP, 1);
+    /* Version 0.1 layouts (x86_64 and every LP64 platform). */
+    assert_int_equal(sizeof(gg_config), 120);
+    assert_int_equal(offsetof(gg_config, n_particles), 8);
+    assert_int_equal(offsetof(gg_config, rotation_policy), 64);
+    assert_int_equal(offsetof(gg_config, kick_distribution), 88);
+    assert_int_equal(offsetof(gg_config, seed), 112);
+    assert_int_equal(sizeof(gg_stats), 104);
+    assert_int_equal(offsetof(gg_stats, kinetic_energy), 64);
+    assert_int_equal(sizeof(gg_observer_def), 40);
+    assert_int_equal(sizeof(gg_collision_event), 56);
+    assert_int_equal(sizeof(gg_kick_event), 24);
+    assert_int_equal(sizeof(gg_sample_event), 16);
+}
+
 static void test_status_strings_are_distinct(void** state) {
     (void)state;
     for (gg_status a = GG_OK; a <= GG_ERR_COLLAPSE; ++a) {
@@ -298,6 +343,7 @@ static void test_no_events_left(void** state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_version_pair),
+        cmocka_unit_test(test_released_values_are_pinned),
         cmocka_unit_test(test_status_strings_are_distinct),
         cmocka_unit_test(test_config_default),
         cmocka_unit_test(test_bad_configs_are_refused),

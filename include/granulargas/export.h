@@ -2,7 +2,7 @@
  * @file export.h
  * @brief Symbol visibility macro for the granulargas C interface.
  *
- * Every public function is declared with ::GG_API. Building the library
+ * Every public function is declared with GG_API. Building the library
  * defines `GG_BUILDING_LIBRARY` so that the symbols are exported from a
  * library compiled with `-fvisibility=hidden`; a static build of a consumer
  * may define `GG_STATIC` to drop the attribute. Nothing else is exported.

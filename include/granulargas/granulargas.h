@@ -94,10 +94,11 @@ GG_API const char* gg_last_error(void);
 /**@{*/
 
 /**
- * @brief Version of the loaded library, MAJOR * 10000 + MINOR * 100 + PATCH.
+ * @brief Version of the loaded library.
  *
  * Compare with ::GG_VERSION_NUMBER from the headers the program was built
  * with. Thread-safe; cannot fail.
+ * @return MAJOR * 10000 + MINOR * 100 + PATCH.
  */
 GG_API uint32_t gg_version(void);
 
@@ -219,16 +220,20 @@ typedef struct gg_sim gg_sim;
 
 /**
  * @brief Validate a configuration and build a simulation with its initial state.
- * @param config Read only; copied.
- * @param out    Receives the new handle, or NULL on failure (nothing leaks).
- * @return GG_OK, or the status of the first invalid field with a message
- *         naming it (see gg_last_error()); GG_ERR_PLACEMENT_FAILED when random
- *         placement cannot fit the disks; GG_ERR_OUT_OF_MEMORY.
+ * @param config Read only; copied (the caller keeps ownership).
+ * @param out    Receives the new handle, owned by the caller until
+ *               gg_sim_destroy(); set to NULL on failure (nothing leaks).
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_NOT_FINITE,
+ *         GG_ERR_OUT_OF_RANGE or GG_ERR_INVALID_ARGUMENT for the first bad
+ *         field, with a message naming it (gg_last_error());
+ *         GG_ERR_PLACEMENT_FAILED when random placement cannot fit the
+ *         disks; GG_ERR_OUT_OF_MEMORY. Thread-safe (touches no shared state).
  */
 GG_API gg_status gg_sim_create(const gg_config* config, gg_sim** out);
 
 /**
- * @brief Destroy a simulation and everything it owns. NULL is accepted.
+ * @brief Destroy a simulation and everything it owns.
+ * @param sim A handle from gg_sim_create(), or NULL (then nothing happens).
  * @return GG_OK, or GG_ERR_IN_CALLBACK (and nothing is destroyed) when
  *         called from one of this simulation's observer callbacks.
  */
@@ -236,39 +241,52 @@ GG_API gg_status gg_sim_destroy(gg_sim* sim);
 
 /**
  * @brief Message of the last failing call on this handle.
+ * @param sim A handle, or NULL.
  * @return A string owned by the handle, valid until the next call on it;
- *         "" if none failed. "invalid handle" for NULL.
+ *         "" if none failed; "invalid handle" for NULL. Never NULL.
  */
 GG_API const char* gg_sim_last_error(const gg_sim* sim);
 
 /**
- * @brief The effective configuration (derived diameter and area fraction
- *        filled in).
+ * @brief The effective configuration, with the derived diameter and area
+ *        fraction both filled in (they agree, so the result can be passed
+ *        to gg_sim_create() again).
+ * @param sim A handle.
  * @param out Caller's struct; out->struct_size must be set by the caller.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE.
  */
 GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out);
 
 /**
  * @brief Run until simulated time `t_end`; every event with time <= t_end
- *        is processed. The state is not touched by stopping, so splitting a
- *        run into several calls gives the bitwise identical run.
- * @param t_end Finite, >= the current time.
+ *        is processed. Stopping does not touch the state, so a run split
+ *        over several calls is bitwise identical to one call.
+ * @param sim   A handle.
+ * @param t_end Finite, >= the current time, in simulation time units.
  * @return GG_OK; GG_STOPPED when an observer asked to stop (the time is then
- *         that of the event that was being delivered, or later for batched
+ *         that of the event being delivered, or later for batched
  *         observers); GG_ERR_CALLBACK_FAILED; GG_ERR_IN_CALLBACK;
  *         GG_ERR_NOT_FINITE or GG_ERR_OUT_OF_RANGE for a bad t_end;
- *         GG_ERR_COLLAPSE when max(10^5, 100 N) collisions in a row happen at
- *         the same time value (inelastic collapse, typically R near 0 with
- *         the rotation off); the run stops there and can be inspected.
+ *         GG_ERR_COLLAPSE when max(10^5, 100 N) collisions in a row happen
+ *         at the same time value (inelastic collapse, typically R near 0
+ *         with the rotation off); the run stops there and the state can
+ *         be inspected.
  */
 GG_API gg_status gg_sim_advance_until(gg_sim* sim, double t_end);
 
-/** @brief gg_sim_advance_until(sim, now + duration); duration finite and >= 0. */
+/**
+ * @brief Run for a span of simulated time: gg_sim_advance_until(sim, now + duration).
+ * @param sim      A handle.
+ * @param duration Finite and >= 0.
+ * @return As gg_sim_advance_until().
+ */
 GG_API gg_status gg_sim_advance_time(gg_sim* sim, double duration);
 
 /**
- * @brief Run until `count` more collisions have happened (count >= 0).
- *        The time is then that of the last of them.
+ * @brief Run until `count` more collisions have happened. The time is then
+ *        that of the last of them.
+ * @param sim   A handle.
+ * @param count >= 0.
  * @return As gg_sim_advance_until(), and GG_ERR_NO_EVENTS when no further
  *         collision or kick can ever happen (the state is then unchanged).
  */
@@ -276,7 +294,10 @@ GG_API gg_status gg_sim_advance_collisions(gg_sim* sim, int64_t count);
 
 /**
  * @brief Run until `count` more events (collisions plus kicks, the paper's
- *        definition of an event) have happened (count >= 0).
+ *        definition of an event) have happened.
+ * @param sim   A handle.
+ * @param count >= 0.
+ * @return As gg_sim_advance_collisions().
  */
 GG_API gg_status gg_sim_advance_events(gg_sim* sim, int64_t count);
 
@@ -295,12 +316,14 @@ typedef struct gg_stats {
     double kinetic_energy_com; /**< The same in the centre-of-mass frame. */
     double energy_injected;    /**< Total energy injected by kicks (after centre-of-mass removal). */
     double energy_dissipated;  /**< Total energy lost in collisions. */
-    double initial_kinetic_energy; /**< Kinetic energy when the state was last set (create or gg_sim_set_velocities). */
+    double initial_kinetic_energy; /**< Kinetic energy when the velocities were last set (create or gg_sim_set_velocities()). */
 } gg_stats;
 
 /**
  * @brief Read counters and energies. O(N) for the energies.
- * @param out out->struct_size must be sizeof(gg_stats) (or an older size).
+ * @param sim A handle.
+ * @param out Caller's struct; out->struct_size must be sizeof(gg_stats).
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE.
  */
 GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out);
 
@@ -312,43 +335,59 @@ enum gg_frame {
 
 /**
  * @brief Positions at the current time, wrapped into [0, L)^2.
- * @param xy     Caller's array of `length` doubles.
+ * @param sim    A handle.
+ * @param xy     Caller's array of `length` doubles, filled x0, y0, x1, y1, ...
  * @param length Must be 2 N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH.
  */
 GG_API gg_status gg_sim_get_positions(const gg_sim* sim, double* xy, int64_t length);
 
 /**
  * @brief Velocities, in the lab or the centre-of-mass frame.
+ * @param sim    A handle.
  * @param frame  A ::gg_frame.
- * @param v      Caller's array of `length` doubles.
+ * @param v      Caller's array of `length` doubles, filled vx0, vy0, ...
  * @param length Must be 2 N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_OUT_OF_RANGE for a bad frame;
+ *         GG_ERR_ARRAY_LENGTH.
  */
 GG_API gg_status gg_sim_get_velocities(const gg_sim* sim, int32_t frame, double* v, int64_t length);
 
 /**
- * @brief Replace all positions (interleaved, 2 N doubles, each in [0, L)).
- * @return GG_ERR_NOT_FINITE, GG_ERR_OUTSIDE_BOX, or GG_ERR_OVERLAP if two
- *         disks are closer than sigma (1 - ::GG_OVERLAP_TOLERANCE); on error
- *         the simulation is unchanged. GG_ERR_IN_CALLBACK from a callback.
+ * @brief Replace all positions. The array is copied.
+ * @param sim    A handle.
+ * @param xy     2 N doubles, interleaved, each in [0, L).
+ * @param length Must be 2 N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH;
+ *         GG_ERR_NOT_FINITE; GG_ERR_OUTSIDE_BOX; GG_ERR_OVERLAP if two disks
+ *         are closer than sigma (1 - ::GG_OVERLAP_TOLERANCE);
+ *         GG_ERR_IN_CALLBACK. On any error the simulation is unchanged.
  */
 GG_API gg_status gg_sim_set_positions(gg_sim* sim, const double* xy, int64_t length);
 
 /**
- * @brief Replace all velocities (interleaved, 2 N finite doubles), as given:
- *        no centre-of-mass removal. Resets initial_kinetic_energy and the
- *        cumulative injected and dissipated energies to 0.
+ * @brief Replace all velocities, as given (no centre-of-mass removal). The
+ *        array is copied. Resets initial_kinetic_energy, and the cumulative
+ *        injected and dissipated energies to 0.
+ * @param sim    A handle.
+ * @param v      2 N finite doubles, interleaved.
+ * @param length Must be 2 N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH;
+ *         GG_ERR_NOT_FINITE; GG_ERR_IN_CALLBACK. On any error the
+ *         simulation is unchanged.
  */
 GG_API gg_status gg_sim_set_velocities(gg_sim* sim, const double* v, int64_t length);
 
-/** Relative overlap, 1 - d / sigma, that the validation accepts. */
+/** Relative overlap, 1 - d / sigma, that validation accepts. */
 #define GG_OVERLAP_TOLERANCE 1e-9
 
 /**
- * @brief Check the state: all positions and velocities finite, positions
- *        in the box, no pair closer than sigma (1 - ::GG_OVERLAP_TOLERANCE).
- *        O(N) with the cell grid. Allowed from callbacks.
- * @param worst_overlap If not NULL, receives max over pairs of 1 - d / sigma
- *        for pairs closer than sigma, else 0.
+ * @brief Check the state: all positions and velocities finite, every disk
+ *        inside the box (in the cell it is filed in), no pair closer than
+ *        sigma (1 - ::GG_OVERLAP_TOLERANCE). O(N). Allowed from callbacks.
+ * @param sim           A handle.
+ * @param worst_overlap If not NULL, receives the largest 1 - d / sigma over
+ *                      pairs closer than sigma, else 0.
  * @return GG_OK, GG_ERR_NOT_FINITE, GG_ERR_OUTSIDE_BOX or GG_ERR_OVERLAP.
  */
 GG_API gg_status gg_sim_validate(const gg_sim* sim, double* worst_overlap);
@@ -369,14 +408,14 @@ enum gg_callback_result {
 /** Identifies a registered observer (> 0). */
 typedef int64_t gg_observer_id;
 
-/** One collision, as seen just before the velocities change. */
+/** One collision. */
 typedef struct gg_collision_event {
     double time;              /**< Time of contact. */
     int64_t i;                /**< First disk (index in 0..N-1). */
     int64_t j;                /**< Second disk. */
     double x;                 /**< Contact point (midpoint of the pair), x, in [0, L). */
     double y;                 /**< Contact point, y, in [0, L). */
-    double normal_speed;      /**< |n . (v_i - v_j)| before the collision, >= 0. */
+    double normal_speed;      /**< n . (v_i - v_j) before the collision, > 0 (approach speed). */
     double energy_dissipated; /**< (m/4)(1 - R^2) normal_speed^2. */
 } gg_collision_event;
 
@@ -393,10 +432,16 @@ typedef struct gg_sample_event {
     int64_t index; /**< k, starting at 0 for t0. */
 } gg_sample_event;
 
-/** Receives `count` >= 1 collisions in time order. Returns a ::gg_callback_result. */
+/**
+ * Receives collisions. `events` (count >= 1, in time order) is valid only
+ * during the call. Returns a ::gg_callback_result.
+ */
 typedef int32_t (*gg_collision_callback)(void* user_data, const gg_sim* sim,
                                          const gg_collision_event* events, int64_t count);
-/** Receives `count` >= 1 kicks in time order. Returns a ::gg_callback_result. */
+/**
+ * Receives kicks. `events` (count >= 1, in time order) is valid only during
+ * the call. Returns a ::gg_callback_result.
+ */
 typedef int32_t (*gg_kick_callback)(void* user_data, const gg_sim* sim,
                                     const gg_kick_event* events, int64_t count);
 /** Receives one sample; the state read through `sim` is that at sample->time. */
@@ -415,51 +460,69 @@ typedef struct gg_observer_def {
     uint32_t struct_size;  /**< sizeof(gg_observer_def); set by gg_observer_def_default(). */
     uint32_t reserved0;    /**< Must be 0. */
     void* user_data;       /**< Passed back to the callback; not owned. Default NULL. */
-    int64_t batch_size;    /**< Events per call, >= 1 (1 = each event). Default 1. */
+    int64_t batch_size;    /**< Events per call, in [1, 2^30] (1 = each event). Default 1. */
     double sample_interval; /**< dt > 0 for sample observers (ignored otherwise). Default 0.1. */
     double sample_start;   /**< First sample time t0 (>= now); NaN means "now". Default NaN. */
 } gg_observer_def;
 
-/** @brief Fill an observer definition with the defaults. */
+/**
+ * @brief Fill an observer definition with the defaults.
+ * @param def         Caller's struct, overwritten.
+ * @param struct_size sizeof(gg_observer_def) as the caller sees it.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE. Thread-safe.
+ */
 GG_API gg_status gg_observer_def_default(gg_observer_def* def, uint32_t struct_size);
 
 /**
- * @brief Register a collision observer.
- * @param id Receives the observer's id.
- * @return GG_ERR_IN_CALLBACK from a callback; GG_ERR_OUT_OF_RANGE for a bad batch_size.
+ * @brief Register a collision observer. It is called after each collision
+ *        (or batch), in registration order with the other observers.
+ * @param sim      A handle.
+ * @param def      Delivery options; copied.
+ * @param callback The function to call; must stay valid while registered.
+ * @param id       Receives the observer's id.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_OUT_OF_RANGE
+ *         for a bad batch_size; GG_ERR_IN_CALLBACK from a callback.
  */
 GG_API gg_status gg_sim_observe_collisions(gg_sim* sim, const gg_observer_def* def,
                                            gg_collision_callback callback, gg_observer_id* id);
 
-/** @brief Register a kick observer (see gg_sim_observe_collisions()). */
+/**
+ * @brief Register a kick observer.
+ * @param sim      A handle.
+ * @param def      Delivery options; copied.
+ * @param callback The function to call; must stay valid while registered.
+ * @param id       Receives the observer's id.
+ * @return As gg_sim_observe_collisions().
+ */
 GG_API gg_status gg_sim_observe_kicks(gg_sim* sim, const gg_observer_def* def,
                                       gg_kick_callback callback, gg_observer_id* id);
 
 /**
- * @brief Register a sample observer, called at t0, t0 + dt, ... (events at
- *        the sample time are processed before the sample). batch_size must be 1.
+ * @brief Register a sample observer, called at t0, t0 + dt, ...; events at
+ *        the sample time are processed before the sample.
+ * @param sim      A handle.
+ * @param def      Delivery options; batch_size must be 1; sample_interval
+ *                 > 0 and large enough to advance the clock; sample_start
+ *                 >= the current time or NaN. Copied.
+ * @param callback The function to call; must stay valid while registered.
+ * @param id       Receives the observer's id.
+ * @return As gg_sim_observe_collisions(), and GG_ERR_NOT_FINITE or
+ *         GG_ERR_OUT_OF_RANGE for bad sample times.
  */
 GG_API gg_status gg_sim_observe_samples(gg_sim* sim, const gg_observer_def* def,
                                         gg_sample_callback callback, gg_observer_id* id);
 
 /**
- * @brief Remove an observer. Allowed from callbacks (also to remove the
- *        calling observer): no delivery to it happens after this returns;
- *        events buffered for it are discarded.
- * @return GG_ERR_NOT_FOUND if no such observer is registered.
+ * @brief Remove an observer. Allowed from callbacks, also to remove the
+ *        calling observer: nothing is delivered to it after this returns,
+ *        and events buffered for it are discarded.
+ * @param sim A handle.
+ * @param id  An id returned by one of the gg_sim_observe_* calls.
+ * @return GG_OK; GG_ERR_NOT_FOUND if no such observer is registered.
  */
 GG_API gg_status gg_sim_remove_observer(gg_sim* sim, gg_observer_id id);
 
 /**@}*/
-
-/**
- * @page callbacks What a callback may call
- * From inside an observer callback the simulation is read-only: the
- * gg_sim_get_*, gg_sim_validate and gg_sim_last_error calls work and see the
- * state at the time of the delivered event; gg_sim_remove_observer works.
- * gg_sim_advance_*, gg_sim_set_*, gg_sim_observe_* and gg_sim_destroy return
- * GG_ERR_IN_CALLBACK and change nothing.
- */
 
 #ifdef __cplusplus
 }

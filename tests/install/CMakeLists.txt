@@ -1,0 +1,11 @@
+# A consumer project that finds an installed granulargas with find_package.
+cmake_minimum_required(VERSION 3.20)
+project(granulargas_consumer LANGUAGES C)
+option(CONSUMER_STATIC "Link the static library" OFF)
+find_package(granulargas 0.1 REQUIRED)
+add_executable(consumer consumer.c)
+if(CONSUMER_STATIC)
+  target_link_libraries(consumer PRIVATE granulargas::granulargas_static m)
+else()
+  target_link_libraries(consumer PRIVATE granulargas::granulargas m)
+endif()

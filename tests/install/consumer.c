@@ -1,0 +1,28 @@
+/* A host program built against an installed granulargas: runs a short
+   driven simulation and checks its energy balance. Exit 0 on success. */
+#include <granulargas/granulargas.h>
+#include <math.h>
+#include <stdio.h>
+
+int main(void) {
+    if (gg_version() != GG_VERSION_NUMBER) {
+        fprintf(stderr, "headers %s, library %s\n", GG_VERSION_STRING, gg_version_string());
+        return 1;
+    }
+    gg_config c;
+    gg_sim* sim = NULL;
+    gg_config_default(&c, sizeof c);
+    c.n_particles = 256;
+    if (gg_sim_create(&c, &sim) != GG_OK || gg_sim_advance_time(sim, 2.0) != GG_OK) {
+        fprintf(stderr, "run failed: %s\n", gg_last_error());
+        return 1;
+    }
+    gg_stats s;
+    s.struct_size = sizeof s;
+    gg_sim_get_stats(sim, &s);
+    const double miss = s.initial_kinetic_energy + s.energy_injected - s.energy_dissipated - s.kinetic_energy;
+    printf("granulargas %s: %lld collisions, %lld kicks, balance %.1e\n", gg_version_string(),
+           (long long)s.collisions, (long long)s.kicks, miss);
+    gg_sim_destroy(sim);
+    return s.collisions > 0 && s.kicks == 1000 && fabs(miss) < 1e-12 ? 0 : 1;
+}

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Installs granulargas into a temporary prefix and builds a host program
+# against it five ways: pkg-config shared, pkg-config static, find_package
+# shared, find_package static, and a static Fortran host. Each must link and
+# run; the shared ones must resolve against the installed SONAME.
+# (grep without -q in pipelines: -q closes the pipe early and pipefail
+# would report the writer's SIGPIPE.)
+# Usage: run_install_test.sh BUILD_DIR SOURCE_DIR VERSION
+set -euo pipefail
+build=$1 src=$2 version=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+cmake --install "$build" --prefix "$prefix" > /dev/null
+libdir=$(dirname "$(find "$prefix" -name libgranulargas.so.0 | head -n 1)")
+export PKG_CONFIG_PATH=$libdir/pkgconfig
+soname=libgranulargas.so.${version%%.*}
+
+got=$(pkg-config --modversion granulargas)
+[ "$got" = "$version" ] || { echo "pkg-config reports $got, expected $version"; exit 1; }
+echo "pkg-config --modversion granulargas: $got"
+
+expect_shared() {  # the program needs the SONAME and loads it from the prefix
+  readelf -d "$1" | grep "NEEDED.*\[$soname\]" > /dev/null || { echo "$1 does not need $soname"; exit 1; }
+  ldd "$1" | grep "$soname => $libdir/$soname" > /dev/null || { ldd "$1"; echo "$1 not resolved to $libdir"; exit 1; }
+}
+expect_static() {  # no libgranulargas at run time, and no C++ runtime added by hand
+  if readelf -d "$1" | grep "NEEDED.*libgranulargas" > /dev/null; then echo "$1 links libgranulargas dynamically"; exit 1; fi
+  nm "$1" | grep " T gg_sim_create$" > /dev/null || { echo "$1 lacks gg_sim_create"; exit 1; }
+}
+# pkg-config --static --libs gives "-L... -lgranulargas <private libs>";
+# -Bstatic around -lgranulargas picks the archive over the shared library.
+static_libs() {
+  pkg-config --static --libs granulargas | sed 's/-lgranulargas/-Wl,-Bstatic -lgranulargas -Wl,-Bdynamic/'
+}
+
+echo "== pkg-config, shared"
+cc -std=c99 -o "$work/pc_shared" "$src/tests/install/consumer.c" \
+   $(pkg-config --cflags --libs granulargas) -lm -Wl,-rpath,"$libdir"
+expect_shared "$work/pc_shared"
+"$work/pc_shared"
+
+echo "== pkg-config, static"
+cc -std=c99 -o "$work/pc_static" "$src/tests/install/consumer.c" \
+   $(pkg-config --cflags granulargas) $(static_libs)
+expect_static "$work/pc_static"
+"$work/pc_static"
+
+for kind in shared static; do
+  echo "== find_package, $kind"
+  flag=OFF; [ $kind = static ] && flag=ON
+  cmake -S "$src/tests/install" -B "$work/fp_$kind" -DCMAKE_PREFIX_PATH="$prefix" \
+        -DCONSUMER_STATIC=$flag > /dev/null
+  cmake --build "$work/fp_$kind" > /dev/null
+  if [ $kind = shared ]; then expect_shared "$work/fp_$kind/consumer"; else expect_static "$work/fp_$kind/consumer"; fi
+  "$work/fp_$kind/consumer"
+done
+
+echo "== Fortran host, static, pkg-config"
+( cd "$work" && gfortran -std=f2008 -Wall -Werror -c "$src/bindings/fortran/granulargas.f90" \
+    "$src/tests/install/consumer.f90" )
+gfortran -o "$work/fortran_static" "$work/granulargas.o" "$work/consumer.o" $(static_libs)
+expect_static "$work/fortran_static"
+"$work/fortran_static"
+echo "install test: 5 hosts linked and ran"
