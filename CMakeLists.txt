@@ -109,6 +109,7 @@ install(FILES README.md docs/model.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(GG_BUILD_EXAMPLES)
   add_subdirectory(examples)
+  add_subdirectory(bench)
 endif()
 
 if(GG_BUILD_TESTS)

@@ -23,11 +23,14 @@ gg_add_test(test_observers "api")
 
 # Packaging: install into a temporary prefix and link hosts against it.
 # The Fortran host needs gfortran (installed by the README's first command).
-find_program(GG_GFORTRAN gfortran REQUIRED)
-add_test(NAME install_and_link
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh
-                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
-set_tests_properties(install_and_link PROPERTIES LABELS "packaging" TIMEOUT 300)
+# Not in sanitizer builds: uninstrumented hosts cannot load an ASan library.
+if(NOT GG_SANITIZE)
+  find_program(GG_GFORTRAN gfortran REQUIRED)
+  add_test(NAME install_and_link
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+  set_tests_properties(install_and_link PROPERTIES LABELS "packaging" TIMEOUT 300)
+endif()
 
 # ABI hygiene: only gg_* is exported, at version node GRANULARGAS_<major>.
 add_test(NAME exported_symbols

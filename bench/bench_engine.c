@@ -1,0 +1,136 @@
+/*
+ * Engine benchmarks (not tests): collisions per second of the free elastic
+ * gas against N and density, and the cost of the paper's driven regime.
+ * Prints one tab-separated line per case, with a header, so the output can
+ * be pasted into docs/performance.md or read by a script.
+ *
+ * Usage: gg_bench [--large] [--seconds S]
+ *   --large      also run N = 10^6
+ *   --seconds S  target wall time per case (default 2)
+ */
+#define _POSIX_C_SOURCE 199309L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "granulargas/granulargas.h"
+
+static double now_seconds(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Resident memory in bytes (Linux), to estimate bytes per disk. */
+static double resident_bytes(void) {
+    FILE* f = fopen("/proc/self/statm", "r");
+    long pages = 0, rss = 0;
+    if (!f) return NAN;
+    if (fscanf(f, "%ld %ld", &pages, &rss) != 2) rss = 0;
+    fclose(f);
+    return (double)rss * 4096.0;
+}
+
+static gg_sim* make(gg_config* c) {
+    gg_sim* sim = NULL;
+    if (gg_sim_create(c, &sim) != GG_OK) {
+        fprintf(stderr, "gg_sim_create: %s\n", gg_last_error());
+        exit(1);
+    }
+    return sim;
+}
+
+static gg_stats stats(const gg_sim* sim) {
+    gg_stats s;
+    s.struct_size = sizeof s;
+    gg_sim_get_stats(sim, &s);
+    return s;
+}
+
+/* Free elastic gas: collisions per wall second after a warm-up. */
+static void bench_elastic(int64_t n, double phi, double seconds) {
+    gg_config c;
+    gg_config_default(&c, sizeof c);
+    c.n_particles = n;
+    c.area_fraction = phi;
+    c.restitution = 1.0;
+    c.rotation_max = 0.0;
+    c.drive = GG_DRIVE_NONE;
+    c.init_kT = 0.5;
+    if (phi > 0.45) c.init_positions = GG_INIT_SQUARE_LATTICE;
+    const double rss0 = resident_bytes();
+    gg_sim* sim = make(&c);
+    const double rss1 = resident_bytes();
+    gg_sim_advance_collisions(sim, 2 * n); /* warm-up: two collisions per disk */
+    int64_t batch = 100000;
+    double wall = 0.0;
+    int64_t done = 0;
+    const gg_stats a = stats(sim);
+    while (wall < seconds) {
+        const double t0 = now_seconds();
+        gg_sim_advance_collisions(sim, batch);
+        wall += now_seconds() - t0;
+        done += batch;
+        if (wall < 0.1 * seconds) batch *= 2;
+    }
+    const gg_stats b = stats(sim);
+    printf("elastic\t%lld\t%.2f\t%.4g\t%.1f\t%.3f\t%.0f\n", (long long)n, phi, done / wall,
+           1e9 * wall / done, (double)(b.cell_crossings - a.cell_crossings) / done,
+           (rss1 - rss0) / n);
+    fflush(stdout);
+    gg_sim_destroy(sim);
+}
+
+/* The paper's driven regime: simulated time per wall second, ns per disk per kick. */
+static void bench_driven(const char* name, int64_t n, double period, double seconds) {
+    gg_config c;
+    gg_config_default(&c, sizeof c);
+    c.n_particles = n;
+    c.kick_period = period;
+    c.mass = 2.0;
+    c.init_kT = 1.2e-3;
+    gg_sim* sim = make(&c);
+    gg_sim_advance_time(sim, 2.0);
+    const gg_stats a = stats(sim);
+    double wall = 0.0, span = 0.25;
+    while (wall < seconds) {
+        const double t0 = now_seconds();
+        gg_sim_advance_time(sim, span);
+        wall += now_seconds() - t0;
+        if (wall < 0.1 * seconds) span *= 2;
+    }
+    const gg_stats b = stats(sim);
+    const double sim_time = b.time - a.time;
+    const double kicks = (double)(b.kicks - a.kicks);
+    printf("driven-%s\t%lld\t%.4g\t%.4g\t%.1f\t%.3g\t%.3g\n", name, (long long)n, period,
+           sim_time / wall, 1e9 * wall / (kicks * (double)n),
+           (double)(b.collisions - a.collisions) / kicks, (double)(b.collisions - a.collisions) / wall);
+    fflush(stdout);
+    gg_sim_destroy(sim);
+}
+
+int main(int argc, char** argv) {
+    int large = 0;
+    double seconds = 2.0;
+    for (int k = 1; k < argc; ++k) {
+        if (!strcmp(argv[k], "--large")) large = 1;
+        else if (!strcmp(argv[k], "--seconds") && k + 1 < argc) seconds = atof(argv[++k]);
+        else {
+            fprintf(stderr, "usage: %s [--large] [--seconds S]\n", argv[0]);
+            return 2;
+        }
+    }
+    printf("# granulargas %s engine benchmark, one core\n", gg_version_string());
+    printf("case\tN\tphi\tcollisions_per_s\tns_per_collision\tcrossings_per_collision\tbytes_per_disk\n");
+    const double phis[] = {0.16, 0.5};
+    for (int p = 0; p < 2; ++p)
+        for (int64_t n = 1000; n <= (large ? 1000000 : 100000); n *= 10)
+            bench_elastic(n, phis[p], seconds);
+    printf("case\tN\tT\tsim_time_per_s\tns_per_disk_per_kick\tcollisions_per_kick\tcollisions_per_s\n");
+    bench_driven("fig1", 1024, 0.002, seconds);
+    bench_driven("fig6corner", 1024, 0.0001, seconds);
+    bench_driven("fig1", 10000, 0.002, seconds);
+    return 0;
+}
