@@ -32,6 +32,8 @@ configure_file(include/granulargas/version.h.in
 
 set(GG_SOURCES
   src/calendar/event_calendar.cpp
+  src/checkpoint/checkpoint_format.cpp
+  src/capi/checkpoint_api.cpp
   src/capi/sim.cpp
   src/capi/status.cpp
   src/collision/collision_rule.cpp

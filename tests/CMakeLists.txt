@@ -20,6 +20,7 @@ gg_add_test(test_elastic "physics")
 gg_add_test(test_driven "physics")
 gg_add_test(test_reproducibility "api;physics")
 gg_add_test(test_observers "api")
+gg_add_test(test_checkpoint "api;physics")
 
 # Packaging: install into a temporary prefix and link hosts against it.
 # The Fortran host needs gfortran (installed by the README's first command).

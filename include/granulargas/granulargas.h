@@ -68,8 +68,11 @@ enum gg_status_code {
     GG_ERR_INTERNAL = 15,      /**< A bug in granulargas; the message says where. Please report it. */
     GG_ERR_NO_EVENTS = 16,     /**< Nothing can happen any more (no collision, no kick), so the
                                     requested count of collisions or events is never reached. */
-    GG_ERR_COLLAPSE = 17       /**< Inelastic collapse: collisions pile up without the clock
+    GG_ERR_COLLAPSE = 17,      /**< Inelastic collapse: collisions pile up without the clock
                                     advancing (see gg_sim_advance_until()); the state stays valid. */
+    GG_ERR_CHECKPOINT = 18,    /**< A checkpoint is truncated, damaged, of another format
+                                    version or byte order, or describes an impossible state. */
+    GG_ERR_IO = 19             /**< A file could not be opened, read or written (message says why). */
 };
 
 /**
@@ -391,6 +394,70 @@ GG_API gg_status gg_sim_set_velocities(gg_sim* sim, const double* v, int64_t len
  * @return GG_OK, GG_ERR_NOT_FINITE, GG_ERR_OUTSIDE_BOX or GG_ERR_OVERLAP.
  */
 GG_API gg_status gg_sim_validate(const gg_sim* sim, double* worst_overlap);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------ */
+/** @name Checkpoints                                                       */
+/* ------------------------------------------------------------------------ */
+/**@{*/
+
+/**
+ * @brief Size in bytes of a checkpoint of the current state.
+ * @param sim  A handle.
+ * @param size Receives the number of bytes gg_sim_save_buffer() will write.
+ * @return GG_OK; GG_ERR_NULL_POINTER. O(N).
+ */
+GG_API gg_status gg_sim_checkpoint_size(const gg_sim* sim, int64_t* size);
+
+/**
+ * @brief Write a checkpoint into a caller's buffer.
+ *
+ * A checkpoint holds everything that determines the rest of the run: state,
+ * clocks, counters, energy totals, random streams, cell lists and the event
+ * calendar. A simulation loaded from it continues bitwise identically to one
+ * that never stopped. Observers are not saved (they are the host's).
+ * The format (versioned, with a checksum) is described in docs/abi.md.
+ * @param sim      A handle.
+ * @param buffer   Caller's memory of `capacity` bytes.
+ * @param capacity Must be at least gg_sim_checkpoint_size().
+ * @param written  Receives the number of bytes written; may be NULL.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH if the buffer is
+ *         too small (nothing is written).
+ */
+GG_API gg_status gg_sim_save_buffer(const gg_sim* sim, void* buffer, int64_t capacity,
+                                    int64_t* written);
+
+/**
+ * @brief Create a simulation from a checkpoint in memory.
+ * @param buffer The checkpoint bytes; read only.
+ * @param size   Their number.
+ * @param out    Receives the new handle (owned by the caller), or NULL on
+ *               failure: a simulation is never half loaded.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_CHECKPOINT for truncated,
+ *         damaged, foreign or inconsistent data; the configuration errors of
+ *         gg_sim_create(); GG_ERR_OUT_OF_MEMORY.
+ */
+GG_API gg_status gg_sim_load_buffer(const void* buffer, int64_t size, gg_sim** out);
+
+/**
+ * @brief Write a checkpoint to a file, atomically: the data go to
+ *        `path` + ".tmp", which is then renamed to `path`, so a crash never
+ *        leaves a half-written checkpoint under `path`.
+ * @param sim  A handle.
+ * @param path A file name (UTF-8 / the platform's encoding).
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_IO with the system's reason.
+ */
+GG_API gg_status gg_sim_save_file(const gg_sim* sim, const char* path);
+
+/**
+ * @brief Create a simulation from a checkpoint file.
+ * @param path A file written by gg_sim_save_file() or holding the bytes of
+ *             gg_sim_save_buffer().
+ * @param out  Receives the new handle, or NULL on failure.
+ * @return As gg_sim_load_buffer(), and GG_ERR_IO if the file cannot be read.
+ */
+GG_API gg_status gg_sim_load_file(const char* path, gg_sim** out);
 
 /**@}*/
 

@@ -61,3 +61,23 @@ void EventCalendar::sift_down(size_t k) {
 }
 
 }  // namespace gg
+
+namespace gg {
+
+bool EventCalendar::consistent(int64_t n) const {
+    if (pos_.size() != static_cast<size_t>(n) || heap_.size() > static_cast<size_t>(n)) return false;
+    int64_t filed = 0;
+    for (int64_t i = 0; i < n; ++i) {
+        const int32_t p = pos_[static_cast<size_t>(i)];
+        if (p == -1) continue;
+        if (p < 0 || static_cast<size_t>(p) >= heap_.size() || heap_[static_cast<size_t>(p)].who != i)
+            return false;
+        ++filed;
+    }
+    if (filed != static_cast<int64_t>(heap_.size())) return false;
+    for (size_t k = 1; k < heap_.size(); ++k)
+        if (before(heap_[k], heap_[(k - 1) / 2]) || !(heap_[k].time == heap_[k].time)) return false;
+    return heap_.empty() || heap_[0].time == heap_[0].time;
+}
+
+}  // namespace gg

@@ -20,6 +20,7 @@ public:
     explicit EventCalendar(int64_t n = 0) : pos_(static_cast<size_t>(n), -1) {}
 
     bool empty() const { return heap_.empty(); }
+    bool contains(int32_t i) const { return pos_[static_cast<size_t>(i)] >= 0; }
     int64_t size() const { return static_cast<int64_t>(heap_.size()); }
     int32_t top() const { return heap_.front().who; }
     double top_time() const {
@@ -32,10 +33,19 @@ public:
     void erase(int32_t i);
     void clear();
 
+    template <class A, class Self>
+    static void archive(A& a, Self& self) {
+        a.field(self.heap_);
+        a.field(self.pos_);
+    }
+    // After loading: a valid heap whose index matches its slots.
+    bool consistent(int64_t n) const;
+
 private:
     struct Slot {
         double time;
         int32_t who;
+        int32_t padding = 0;  // explicit, so checkpoints hold no stray bytes
     };
     static bool before(const Slot& a, const Slot& b) {
         return a.time < b.time || (a.time == b.time && a.who < b.who);

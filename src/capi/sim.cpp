@@ -11,19 +11,8 @@
 #include "config/config.hpp"
 #include "engine/engine.hpp"
 #include "init/initial_state.hpp"
+#include "capi/sim_handle.hpp"
 #include "observers/observer_registry.hpp"
-
-struct gg_sim {
-    gg::Engine engine;
-    gg::InitSpec init;
-    gg::ObserverRegistry observers;
-    mutable std::string last_error;
-
-    gg_sim(const gg::EngineParams& p, const gg::InitSpec& i)
-        : engine(p), init(i), observers(this) {}
-
-    void refresh_sink() { engine.set_sink(observers.empty() ? nullptr : &observers); }
-};
 
 namespace {
 

@@ -37,6 +37,8 @@ GG_API const char* gg_status_string(gg_status status) {
         case GG_ERR_INTERNAL: return "internal error";
         case GG_ERR_NO_EVENTS: return "no further event can happen";
         case GG_ERR_COLLAPSE: return "inelastic collapse";
+        case GG_ERR_CHECKPOINT: return "invalid checkpoint";
+        case GG_ERR_IO: return "input/output error";
         default: return "unknown status";
     }
 }

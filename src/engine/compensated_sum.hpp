@@ -18,6 +18,11 @@ public:
     }
     double value() const { return sum_ + comp_; }
     void reset() { sum_ = comp_ = 0.0; }
+    template <class A, class Self>
+    static void archive(A& a, Self& self) {
+        a.field(self.sum_);
+        a.field(self.comp_);
+    }
 
 private:
     double sum_ = 0.0;

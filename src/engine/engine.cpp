@@ -304,6 +304,34 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
     return RunResult::Done;
 }
 
+std::string Engine::loaded_state_problem() const {
+    const size_t n = static_cast<size_t>(p_.n);
+    if (r_.size() != n || v_.size() != n || t_.size() != n || counter_.size() != n ||
+        last_partner_.size() != n || pending_.size() != n)
+        return "per-disk arrays do not have N entries";
+    if (!std::isfinite(now_) || std::isnan(next_kick_) || next_kick_ < now_)
+        return "clock or next kick time invalid";
+    if (counters_.collisions < 0 || counters_.kicks < 0 || counters_.cell_crossings < 0 ||
+        counters_.stale_events < 0 || same_time_collisions_ < 0)
+        return "negative counter";
+    if (!grid_.consistent(p_.n)) return "cell lists inconsistent";
+    if (!calendar_.consistent(p_.n)) return "event calendar inconsistent";
+    for (size_t i = 0; i < n; ++i) {
+        if (!all_finite(r_[i]) || !all_finite(v_[i]) || !std::isfinite(t_[i]) || t_[i] > now_)
+            return "disk " + std::to_string(i) + " has an invalid position, velocity or clock";
+        if (last_partner_[i] < -1 || last_partner_[i] >= p_.n) return "partner index out of range";
+        const Pending& e = pending_[i];
+        if (!calendar_.contains(static_cast<int32_t>(i))) continue;
+        if (e.partner < -1 || e.partner >= p_.n || e.axis < 0 || e.axis >= kDim ||
+            (e.partner < 0 && e.step != 1 && e.step != -1))
+            return "pending event of disk " + std::to_string(i) + " invalid";
+    }
+    const Check c = check();
+    if (!c.finite || !c.inside) return c.message;
+    if (c.worst_overlap > 1e-9) return "disks overlap by " + std::to_string(c.worst_overlap);
+    return "";
+}
+
 Engine::Check Engine::check() const {
     // Invariant: every event due at or before now_ has been processed, so a
     // disk's synchronised position lies in the cell it is filed in (up to

@@ -94,6 +94,33 @@ public:
     };
     Check check() const;
 
+    // Checkpoints: every field that determines the future of the run, in one
+    // list used both to write and to read.
+    template <class A, class Self>
+    static void archive(A& a, Self& self) {
+        a.field(self.now_);
+        a.field(self.next_kick_);
+        a.field(self.r_);
+        a.field(self.v_);
+        a.field(self.t_);
+        a.field(self.counter_);
+        a.field(self.last_partner_);
+        a.field(self.pending_);
+        a.field(self.counters_);
+        CompensatedSum::archive(a, self.injected_);
+        CompensatedSum::archive(a, self.dissipated_);
+        a.field(self.initial_energy_);
+        a.field(self.last_collision_time_);
+        a.field(self.same_time_collisions_);
+        RandomStreams::archive(a, self.rng_);
+        CellGrid::archive(a, self.grid_);
+        EventCalendar::archive(a, self.calendar_);
+    }
+    // After loading: "" if the state is one the engine could have produced
+    // (sizes, index ranges, list and heap structure, finiteness), else what
+    // is wrong. Guards against crafted or damaged checkpoints.
+    std::string loaded_state_problem() const;
+
 private:
     void resync_all();
     void predict(int32_t i, double t);
@@ -109,6 +136,7 @@ private:
         uint32_t partner_counter = 0;
         int8_t axis = 0;               // crossing: which axis
         int8_t step = 0;               // crossing: +1 or -1
+        int16_t padding = 0;           // explicit, so checkpoints hold no stray bytes
     };
 
     EngineParams p_;

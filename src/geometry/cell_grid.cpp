@@ -47,3 +47,29 @@ void CellGrid::clear() {
 }
 
 }  // namespace gg
+
+namespace gg {
+
+bool CellGrid::consistent(int64_t n) const {
+    const size_t cells = static_cast<size_t>(m_) * static_cast<size_t>(m_);
+    if (head_.size() != cells || next_.size() != static_cast<size_t>(n) ||
+        prev_.size() != static_cast<size_t>(n) || coord_.size() != static_cast<size_t>(n))
+        return false;
+    std::vector<char> seen(static_cast<size_t>(n), 0);
+    int64_t filed = 0;
+    for (size_t cell = 0; cell < cells; ++cell) {
+        int32_t before = -1;
+        for (int32_t i = head_[cell]; i != -1; i = next_[i]) {
+            if (i < 0 || i >= n || seen[i] || prev_[i] != before) return false;
+            for (int d = 0; d < kDim; ++d)
+                if (coord_[i][d] < 0 || coord_[i][d] >= m_) return false;
+            if (static_cast<size_t>(flat(coord_[i])) != cell) return false;
+            seen[i] = 1;
+            before = i;
+            ++filed;
+        }
+    }
+    return filed == n;
+}
+
+}  // namespace gg

@@ -78,6 +78,16 @@ public:
         }
     }
 
+    template <class A, class Self>
+    static void archive(A& a, Self& self) {
+        a.field(self.head_);
+        a.field(self.next_);
+        a.field(self.prev_);
+        a.field(self.coord_);
+    }
+    // After loading: lists well formed, every disk filed once, in its cell.
+    bool consistent(int64_t n) const;
+
 private:
     void wrap(int32_t& c, double& shift) const {
         while (c < 0) {

@@ -85,6 +85,13 @@ public:
         has_spare_ = false;
     }
 
+    template <class A, class Self>
+    static void archive(A& a, Self& self) {
+        for (auto& w : self.s_) a.field(w);
+        a.field(self.spare_);
+        a.field(self.has_spare_);
+    }
+
 private:
     static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     static uint64_t splitmix64(uint64_t& x) {
@@ -108,6 +115,15 @@ struct RandomStreams {
     Xoshiro256pp kicks;      // velocity increments
     Xoshiro256pp kick_times; // Poisson kick spacing
     Xoshiro256pp rotation;   // Deltour-Barrat angles
+
+    template <class A, class Self>
+    static void archive(A& a, Self& self) {
+        Xoshiro256pp::archive(a, self.placement);
+        Xoshiro256pp::archive(a, self.velocities);
+        Xoshiro256pp::archive(a, self.kicks);
+        Xoshiro256pp::archive(a, self.kick_times);
+        Xoshiro256pp::archive(a, self.rotation);
+    }
 
     explicit RandomStreams(uint64_t seed) {
         Xoshiro256pp base(seed);

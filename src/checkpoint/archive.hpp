@@ -1,0 +1,87 @@
+// Byte archives for checkpoints. Each stateful class has one
+// `template <class A, class Self> static void archive(A&, Self&)` listing its
+// fields once; ArchiveWriter appends them, ArchiveReader reads them back and
+// turns any shortfall into a failed read instead of an overrun. Layout is the
+// host's native one (the header records the byte order and refuses others).
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+#include <vector>
+
+namespace gg {
+
+class ArchiveWriter {
+public:
+    template <class T>
+    void field(const T& x) {
+        static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+        const auto* p = reinterpret_cast<const unsigned char*>(&x);
+        bytes_.insert(bytes_.end(), p, p + sizeof(T));
+    }
+    template <class T>
+    void field(const std::vector<T>& v) {
+        static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+        const uint64_t n = v.size();
+        field(n);
+        const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+        bytes_.insert(bytes_.end(), p, p + n * sizeof(T));
+    }
+    std::vector<unsigned char>& bytes() { return bytes_; }
+
+private:
+    std::vector<unsigned char> bytes_;
+};
+
+class ArchiveReader {
+public:
+    ArchiveReader(const unsigned char* data, size_t size) : p_(data), left_(size) {}
+
+    template <class T>
+    void field(T& x) {
+        static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+        if (!ok_ || left_ < sizeof(T)) {
+            ok_ = false;
+            x = T{};
+            return;
+        }
+        std::memcpy(&x, p_, sizeof(T));
+        p_ += sizeof(T);
+        left_ -= sizeof(T);
+    }
+    template <class T>
+    void field(std::vector<T>& v) {
+        uint64_t n = 0;
+        field(n);
+        if (!ok_ || n > left_ / sizeof(T)) {
+            ok_ = false;
+            v.clear();
+            return;
+        }
+        v.resize(static_cast<size_t>(n));
+        if (n) std::memcpy(v.data(), p_, static_cast<size_t>(n) * sizeof(T));
+        p_ += n * sizeof(T);
+        left_ -= static_cast<size_t>(n) * sizeof(T);
+    }
+    bool ok() const { return ok_; }
+    size_t left() const { return left_; }
+
+private:
+    const unsigned char* p_;
+    size_t left_;
+    bool ok_ = true;
+};
+
+// FNV-1a, 64 bit: every step is a bijection of the state, so any change of a
+// single byte changes the result. An integrity check, not a cryptographic one.
+inline constexpr uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
+inline uint64_t fnv1a64(const unsigned char* p, size_t n, uint64_t h = kFnvOffset) {
+    for (size_t k = 0; k < n; ++k) {
+        h ^= p[k];
+        h *= 0x100000001b3ULL;
+    }
+    return h;
+}
+
+}  // namespace gg

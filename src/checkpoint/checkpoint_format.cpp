@@ -1,0 +1,76 @@
+#include "checkpoint/checkpoint_format.hpp"
+
+#include <cstring>
+#include <string>
+
+#include "checkpoint/archive.hpp"
+
+namespace gg {
+
+namespace {
+constexpr unsigned char kMagic[8] = {'G', 'G', 'C', 'K', 'P', 'T', '\r', '\n'};
+constexpr uint32_t kByteOrder = 0x01020304;
+
+template <class T>
+void put(std::vector<unsigned char>& out, size_t at, T x) {
+    std::memcpy(out.data() + at, &x, sizeof x);
+}
+template <class T>
+T get(const unsigned char* p, size_t at) {
+    T x;
+    std::memcpy(&x, p + at, sizeof x);
+    return x;
+}
+// Covers the header (but its own field) and the payload.
+uint64_t checksum(const unsigned char* data, size_t payload) {
+    return fnv1a64(data + kCheckpointHeaderSize, payload, fnv1a64(data, 32));
+}
+}  // namespace
+
+std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engine& engine) {
+    ArchiveWriter w;
+    w.bytes().resize(kCheckpointHeaderSize);
+    w.field(config);
+    Engine::archive(w, engine);
+    std::vector<unsigned char>& out = w.bytes();
+    const size_t payload = out.size() - kCheckpointHeaderSize;
+    std::memcpy(out.data(), kMagic, sizeof kMagic);
+    put<uint32_t>(out, 8, kCheckpointVersion);
+    put<uint32_t>(out, 12, kByteOrder);
+    put<uint32_t>(out, 16, GG_VERSION_NUMBER);
+    put<uint32_t>(out, 20, 0);
+    put<uint64_t>(out, 24, payload);
+    put<uint64_t>(out, 32, checksum(out.data(), payload));
+    return std::move(out);
+}
+
+Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config& config,
+                               const unsigned char*& rest, size_t& rest_size) {
+    if (size < kCheckpointHeaderSize || std::memcmp(data, kMagic, sizeof kMagic) != 0)
+        return fail(GG_ERR_CHECKPOINT, "not a granulargas checkpoint (no magic header)");
+    const uint32_t version = get<uint32_t>(data, 8);
+    if (version != kCheckpointVersion)
+        return fail(GG_ERR_CHECKPOINT, "checkpoint format version " + std::to_string(version) +
+                                           "; this library reads version " +
+                                           std::to_string(kCheckpointVersion));
+    if (get<uint32_t>(data, 12) != kByteOrder)
+        return fail(GG_ERR_CHECKPOINT, "checkpoint written on a machine of the other byte order");
+    const uint64_t payload = get<uint64_t>(data, 24);
+    if (payload != size - kCheckpointHeaderSize)
+        return fail(GG_ERR_CHECKPOINT, "checkpoint truncated or padded: header announces " +
+                                           std::to_string(payload) + " bytes of payload, " +
+                                           std::to_string(size - kCheckpointHeaderSize) +
+                                           " are present");
+    const unsigned char* body = data + kCheckpointHeaderSize;
+    if (checksum(data, payload) != get<uint64_t>(data, 32))
+        return fail(GG_ERR_CHECKPOINT, "checkpoint damaged: checksum mismatch");
+    if (get<uint32_t>(data, 20) != 0) return fail(GG_ERR_CHECKPOINT, "checkpoint header: reserved field set");
+    ArchiveReader r(body, payload);
+    r.field(config);
+    if (!r.ok()) return fail(GG_ERR_CHECKPOINT, "checkpoint too short for its configuration");
+    rest = body + sizeof(gg_config);
+    rest_size = payload - sizeof(gg_config);
+    return ok();
+}
+
+}  // namespace gg

@@ -1,0 +1,38 @@
+// The checkpoint format, version 1:
+//
+//   offset  size  field
+//        0     8  magic "GGCKPT\r\n" (the CR LF catches text-mode transfers)
+//        8     4  format version (1)
+//       12     4  byte order marker 0x01020304 as written by the host
+//       16     4  library version that wrote it, MAJOR*10000+MINOR*100+PATCH
+//       20     4  reserved, 0
+//       24     8  payload size in bytes
+//       32     8  FNV-1a 64 of bytes 0..31 followed by the payload
+//       40     -  payload: gg_config as returned by gg_sim_get_config, then
+//                 Engine::archive (state, clocks, counters, random streams,
+//                 cell lists, event calendar)
+//
+// Observers are the host's and are not saved.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "capi/error_state.hpp"
+#include "engine/engine.hpp"
+#include "granulargas/granulargas.h"
+
+namespace gg {
+
+inline constexpr uint32_t kCheckpointVersion = 1;
+inline constexpr size_t kCheckpointHeaderSize = 40;
+
+std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engine& engine);
+
+// Checks the header and the checksum and reads the configuration; on success
+// `rest` and `rest_size` describe the engine part of the payload.
+Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config& config,
+                               const unsigned char*& rest, size_t& rest_size);
+
+}  // namespace gg
