@@ -18,10 +18,14 @@ endif()
 option(GG_BUILD_TESTS "Build the cmocka test suite" ON)
 option(GG_BUILD_EXAMPLES "Build the example programs" ON)
 option(GG_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GG_FUZZ "Build the libFuzzer targets (needs clang; implies ASan and UBSan)" OFF)
 
-if(GG_SANITIZE)
+if(GG_SANITIZE OR GG_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GG_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Warnings are errors on our own code only.
@@ -67,8 +71,10 @@ set_target_properties(granulargas PROPERTIES
   SOVERSION ${PROJECT_VERSION_MAJOR}
   LINK_DEPENDS ${PROJECT_SOURCE_DIR}/src/granulargas.map)
 target_link_options(granulargas PRIVATE
-  -Wl,--version-script=${PROJECT_SOURCE_DIR}/src/granulargas.map
-  -Wl,--no-undefined)
+  -Wl,--version-script=${PROJECT_SOURCE_DIR}/src/granulargas.map)
+if(NOT GG_FUZZ)  # clang leaves the sanitizer runtime out of shared libraries
+  target_link_options(granulargas PRIVATE -Wl,--no-undefined)
+endif()
 target_link_libraries(granulargas PRIVATE m)
 
 add_library(granulargas_static STATIC $<TARGET_OBJECTS:granulargas_objects>)
@@ -117,6 +123,10 @@ endif()
 if(GG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(GG_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # ---- documentation: Doxygen on the public headers, warnings as errors ----

@@ -5,3 +5,7 @@ target_compile_options(gg_fig1 PRIVATE ${GG_WARNINGS})
 add_executable(gg_rotation_policies rotation_policies.c)
 target_link_libraries(gg_rotation_policies PRIVATE granulargas m)
 target_compile_options(gg_rotation_policies PRIVATE ${GG_WARNINGS})
+
+add_executable(gg_scene scene.c)
+target_link_libraries(gg_scene PRIVATE granulargas)
+target_compile_options(gg_scene PRIVATE ${GG_WARNINGS})

@@ -21,6 +21,9 @@ gg_add_test(test_driven "physics")
 gg_add_test(test_reproducibility "api;physics")
 gg_add_test(test_observers "api")
 gg_add_test(test_checkpoint "api;physics")
+gg_add_test(test_stress "stress")
+add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
+                  COMMENT "Long stress runs: N = 10^6 and 10^9 collisions (about an hour)")
 
 # Packaging: install into a temporary prefix and link hosts against it.
 # The Fortran host needs gfortran (installed by the README's first command).
@@ -55,3 +58,10 @@ foreach(header ${GG_PUBLIC_HEADERS})
   add_test(NAME header_cxx17_${stem} COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 ${flags} -x c++ ${tu})
   set_tests_properties(header_c99_${stem} header_cxx17_${stem} PROPERTIES LABELS "packaging")
 endforeach()
+
+# The scene program: interrupted and resumed runs lose and duplicate nothing.
+if(GG_BUILD_EXAMPLES)
+  add_test(NAME scene_resume
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene/test_scene_resume.sh $<TARGET_FILE:gg_scene>)
+  set_tests_properties(scene_resume PROPERTIES LABELS "stress" TIMEOUT 300)
+endif()

@@ -38,6 +38,7 @@ static void test_released_values_are_pinned(void** state) {
     assert_int_equal(GG_COM_FREE, 1);
     assert_int_equal(GG_INIT_RANDOM, 0);
     assert_int_equal(GG_INIT_SQUARE_LATTICE, 1);
+    assert_int_equal(GG_INIT_HEX_LATTICE, 2);
     assert_int_equal(GG_INIT_MAXWELL, 0);
     assert_int_equal(GG_INIT_AT_REST, 1);
     assert_int_equal(GG_FRAME_LAB, 0);
@@ -45,12 +46,13 @@ static void test_released_values_are_pinned(void** state) {
     assert_int_equal(GG_CONTINUE, 0);
     assert_int_equal(GG_STOP, 1);
     /* Version 0.1 layouts (x86_64 and every LP64 platform). */
-    assert_int_equal(sizeof(gg_config), 120);
+    assert_int_equal(sizeof(gg_config), 128);
+    assert_int_equal(offsetof(gg_config, tc_time), 120);
     assert_int_equal(offsetof(gg_config, n_particles), 8);
     assert_int_equal(offsetof(gg_config, rotation_policy), 64);
     assert_int_equal(offsetof(gg_config, kick_distribution), 88);
     assert_int_equal(offsetof(gg_config, seed), 112);
-    assert_int_equal(sizeof(gg_stats), 104);
+    assert_int_equal(sizeof(gg_stats), 112);
     assert_int_equal(offsetof(gg_stats, kinetic_energy), 64);
     assert_int_equal(sizeof(gg_observer_def), 40);
     assert_int_equal(sizeof(gg_collision_event), 56);
@@ -123,6 +125,9 @@ static void rotation_too_big(gg_config* c) { c->rotation_max = 4.0; }
 static void rotation_nan(gg_config* c) { c->rotation_max = nan_value(); }
 static void kt_negative(gg_config* c) { c->init_kT = -1.0; }
 static void kt_nan(gg_config* c) { c->init_kT = nan_value(); }
+static void tc_negative(gg_config* c) { c->tc_time = -1e-6; }
+static void tc_nan(gg_config* c) { c->tc_time = nan_value(); }
+static void bad_init(gg_config* c) { c->init_positions = 3; }
 static void bad_drive(gg_config* c) { c->drive = 7; }
 static void bad_policy(gg_config* c) { c->rotation_policy = -1; }
 static void bad_com(gg_config* c) { c->com_policy = 2; }
@@ -159,6 +164,9 @@ static const bad_case kBadCases[] = {
     {"theta_max NaN", rotation_nan, GG_ERR_NOT_FINITE, "rotation_max"},
     {"kT < 0", kt_negative, GG_ERR_OUT_OF_RANGE, "init_kT"},
     {"kT NaN", kt_nan, GG_ERR_NOT_FINITE, "init_kT"},
+    {"tc < 0", tc_negative, GG_ERR_OUT_OF_RANGE, "tc_time"},
+    {"tc NaN", tc_nan, GG_ERR_NOT_FINITE, "tc_time"},
+    {"unknown initial positions", bad_init, GG_ERR_OUT_OF_RANGE, "init_positions"},
     {"unknown drive", bad_drive, GG_ERR_OUT_OF_RANGE, "drive"},
     {"unknown rotation policy", bad_policy, GG_ERR_OUT_OF_RANGE, "rotation_policy"},
     {"unknown centre-of-mass policy", bad_com, GG_ERR_OUT_OF_RANGE, "com_policy"},

@@ -50,27 +50,72 @@ static void test_energy_balance_closes(void** state) {
     check_balance(c, 20.0, "free centre of mass");
 }
 
-/* R = 0 without the rotation: the inelastic collapse of McNamara and Young.
-   The run must stop with its own status instead of hanging, and what it
-   leaves behind is still a valid state with a closed energy balance. */
-static void test_collapse_is_reported(void** state) {
+/* R = 0 without the rotation, the setting of inelastic collapse (McNamara
+   and Young): collapse sequences shrink the relative velocities
+   geometrically until they are below the resolution of the velocities
+   themselves; the disks then rest in contact and time goes on. */
+static void test_zero_restitution_without_rotation(void** state) {
     (void)state;
     gg_config c = test_config();
     c.n_particles = 256;
     c.restitution = 0.0;
     c.rotation_max = 0.0;
     gg_sim* sim = create_sim(&c);
-    const gg_status st = gg_sim_advance_time(sim, 5.0);
-    assert_int_equal(st, GG_ERR_COLLAPSE);
-    assert_non_null(strstr(gg_sim_last_error(sim), "collapse"));
+    assert_gg_ok(gg_sim_advance_time(sim, 5.0));
     const gg_stats s = read_stats(sim);
-    print_message("collapse at t = %.6f after %lld collisions\n", s.time, (long long)s.collisions);
+    print_message("R = 0, no rotation: %lld collisions, %lld round-off contacts in 5 time units\n",
+                  (long long)s.collisions, (long long)s.roundoff_contacts);
     assert_gg_ok(gg_sim_validate(sim, NULL));
     const double miss = s.initial_kinetic_energy + s.energy_injected - s.energy_dissipated -
                         s.kinetic_energy;
     assert_true(fabs(miss) <= 1e-12 * (s.initial_kinetic_energy + s.energy_injected));
-    /* Asking again gives the same answer at once. */
-    assert_int_equal(gg_sim_advance_time(sim, 1.0), GG_ERR_COLLAPSE);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+/* The TC model: a collision within tc of either disk's previous collision
+   is elastic, and only those. */
+typedef struct {
+    double* last;
+    double tc;
+    int64_t elastic, inelastic, wrong;
+} tc_log;
+
+static int32_t check_tc(void* user, const gg_sim* sim, const gg_collision_event* ev, int64_t n) {
+    (void)sim;
+    tc_log* log = (tc_log*)user;
+    for (int64_t k = 0; k < n; ++k) {
+        const gg_collision_event* e = &ev[k];
+        const int recent = e->time - log->last[e->i] < log->tc || e->time - log->last[e->j] < log->tc;
+        const int elastic = e->energy_dissipated == 0.0;
+        if (recent != elastic) log->wrong++;
+        if (elastic) log->elastic++; else log->inelastic++;
+        log->last[e->i] = log->last[e->j] = e->time;
+    }
+    return GG_CONTINUE;
+}
+
+static void test_tc_model(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 256;
+    c.restitution = 0.1;
+    c.rotation_max = 0.0;
+    c.tc_time = 2e-3;
+    gg_sim* sim = create_sim(&c);
+    double last[256];
+    for (int k = 0; k < 256; ++k) last[k] = -1e300;
+    tc_log log = {last, c.tc_time, 0, 0, 0};
+    gg_observer_def def;
+    gg_observer_id id;
+    assert_gg_ok(gg_observer_def_default(&def, sizeof def));
+    def.user_data = &log;
+    def.batch_size = 128;
+    assert_gg_ok(gg_sim_observe_collisions(sim, &def, check_tc, &id));
+    assert_gg_ok(gg_sim_advance_time(sim, 10.0));
+    print_message("TC model, tc = %g: %lld elastic, %lld inelastic collisions\n", c.tc_time,
+                  (long long)log.elastic, (long long)log.inelastic);
+    assert_int_equal(log.wrong, 0);
+    assert_true(log.elastic > 10 && log.inelastic > 1000);
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
@@ -282,7 +327,8 @@ static void test_fig1_relaxation(void** state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_energy_balance_closes),
-        cmocka_unit_test(test_collapse_is_reported),
+        cmocka_unit_test(test_zero_restitution_without_rotation),
+        cmocka_unit_test(test_tc_model),
         cmocka_unit_test(test_kick_statistics),
         cmocka_unit_test(test_fig1_relaxation),
     };

@@ -24,6 +24,7 @@ module granulargas
     integer(c_int32_t) :: init_positions = 0, init_velocities = 0
     real(c_double) :: init_kT = 0
     integer(c_int64_t) :: seed = 0
+    real(c_double) :: tc_time = 0
   end type
 
   type, bind(c), public :: gg_stats
@@ -34,6 +35,7 @@ module granulargas
     real(c_double) :: kinetic_energy = 0, kinetic_energy_com = 0
     real(c_double) :: energy_injected = 0, energy_dissipated = 0
     real(c_double) :: initial_kinetic_energy = 0
+    integer(c_int64_t) :: roundoff_contacts = 0
   end type
 
   public :: gg_version, gg_config_default, gg_sim_create, gg_sim_destroy

@@ -161,7 +161,10 @@ enum gg_init_positions {
     /** Random sequential addition of non-overlapping disks (phi up to about 0.5). */
     GG_INIT_RANDOM = 0,
     /** A square lattice of ceil(sqrt(N))^2 sites, the first N filled (phi < pi/4). */
-    GG_INIT_SQUARE_LATTICE = 1
+    GG_INIT_SQUARE_LATTICE = 1,
+    /** A triangular lattice (rows offset by half a spacing), the densest
+     *  start: up to about phi = 0.85 for N = 10^3, closer to 0.9069 for large N. */
+    GG_INIT_HEX_LATTICE = 2
 };
 
 /** Initial velocities. */
@@ -199,6 +202,9 @@ typedef struct gg_config {
     int32_t init_velocities; /**< A ::gg_init_velocities. Default GG_INIT_MAXWELL. */
     double init_kT;         /**< kT >= 0 of the initial Maxwellian, energy units. Default 1e-3. */
     uint64_t seed;          /**< Seed of all random streams; same seed, same run. Default 1. */
+    double tc_time;         /**< TC model (Luding and McNamara) against inelastic collapse: a
+                                 collision within tc_time of either disk's previous collision is
+                                 elastic (R = 1). 0 turns it off. Default 0. */
 } gg_config;
 
 /**
@@ -320,6 +326,10 @@ typedef struct gg_stats {
     double energy_injected;    /**< Total energy injected by kicks (after centre-of-mass removal). */
     double energy_dissipated;  /**< Total energy lost in collisions. */
     double initial_kinetic_energy; /**< Kinetic energy when the velocities were last set (create or gg_sim_set_velocities()). */
+    int64_t roundoff_contacts; /**< Predicted contacts that the collision found not approaching
+                                    (touching pairs whose normal speed is lost in round-off):
+                                    handled as resting contacts, no velocity change, not counted
+                                    as collisions. See docs/model.md. */
 } gg_stats;
 
 /**

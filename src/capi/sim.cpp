@@ -133,16 +133,29 @@ GG_API gg_status gg_sim_create(const gg_config* config, gg_sim** out) {
         auto sim = std::make_unique<gg_sim>(p, init);
         std::vector<Vec> r;
         std::string why;
-        const bool placed =
-            init.positions == GG_INIT_SQUARE_LATTICE
-                ? gg::place_square_lattice(p.box_length, p.diameter, p.n, r, why)
-                : gg::place_random(p.box_length, p.diameter, p.n, sim->engine.streams().placement, r, why);
+        bool placed = false;
+        switch (init.positions) {
+            case GG_INIT_SQUARE_LATTICE:
+                placed = gg::place_square_lattice(p.box_length, p.diameter, p.n, r, why);
+                break;
+            case GG_INIT_HEX_LATTICE:
+                placed = gg::place_hex_lattice(p.box_length, p.diameter, p.n, r, why);
+                break;
+            default:
+                placed = gg::place_random(p.box_length, p.diameter, p.n,
+                                          sim->engine.streams().placement, r, why);
+                break;
+        }
         if (!placed) return fail(GG_ERR_PLACEMENT_FAILED, "gg_sim_create: " + why);
         std::vector<Vec> v = init.velocities == GG_INIT_MAXWELL
                                  ? gg::maxwell_velocities(p.n, init.kT, p.mass,
                                                           sim->engine.streams().velocities)
                                  : std::vector<Vec>(static_cast<size_t>(p.n));
         sim->engine.set_state(r, v);
+        const gg::Engine::Check check = sim->engine.check();
+        if (!check.finite || !std::isfinite(sim->engine.kinetic_energy()))
+            return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_create: init_kT / mass = " + std::to_string(init.kT / p.mass) +
+                                                 " gives velocities or energies that overflow double precision");
         *out = sim.release();
         return ok();
     });
@@ -246,6 +259,7 @@ GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
         s.energy_injected = e.energy_injected();
         s.energy_dissipated = e.energy_dissipated();
         s.initial_kinetic_energy = e.initial_kinetic_energy();
+        s.roundoff_contacts = c.roundoff_contacts;
         *out = s;
         return ok();
     });

@@ -21,10 +21,12 @@ struct CollisionRule {
     struct Outcome {
         double normal_speed;       // n . (v_i - v_j) before, > 0 for an approaching pair
         double energy_dissipated;  // (m/4)(1 - R^2) normal_speed^2
+        bool separating;           // the new relative velocity points apart (exactly, not as rounded)
     };
 
-    // n: unit vector from i to j. Updates vi and vj in place.
-    Outcome apply(Vec& vi, Vec& vj, const Vec& n, Xoshiro256pp& rng) const;
+    // n: unit vector from i to j. Updates vi and vj in place, with
+    // restitution R (the rule's own, or 1 for a TC-model elastic collision).
+    Outcome apply(Vec& vi, Vec& vj, const Vec& n, Xoshiro256pp& rng, double R) const;
 };
 
 }  // namespace gg

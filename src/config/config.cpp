@@ -80,7 +80,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
                    {"area_fraction", c.area_fraction},   {"mass", c.mass},
                    {"restitution", c.restitution},       {"rotation_max", c.rotation_max},
                    {"kick_period", c.kick_period},       {"kick_amplitude", c.kick_amplitude},
-                   {"init_kT", c.init_kT}};
+                   {"init_kT", c.init_kT},               {"tc_time", c.tc_time}};
     for (const auto& d : doubles)
         if (not_finite(d.name, d.value, f)) return f;
 
@@ -101,7 +101,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
     if (bad_enum("drive", c.drive, 3, f)) return f;
     if (bad_enum("kick_distribution", c.kick_distribution, 2, f)) return f;
     if (bad_enum("com_policy", c.com_policy, 2, f)) return f;
-    if (bad_enum("init_positions", c.init_positions, 2, f)) return f;
+    if (bad_enum("init_positions", c.init_positions, 3, f)) return f;
     if (bad_enum("init_velocities", c.init_velocities, 2, f)) return f;
 
     const double n = static_cast<double>(c.n_particles);
@@ -124,6 +124,10 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
     if (phi > kCloseFraction)
         return fail(GG_ERR_OUT_OF_RANGE, "area fraction " + num(phi) +
                                              " exceeds close packing pi/(2 sqrt 3) = 0.9069");
+    if (!(sigma * sigma > 0.0) || !std::isfinite(sigma * sigma))
+        return fail(GG_ERR_OUT_OF_RANGE, "diameter " + num(sigma) +
+                                             " cannot be squared in double precision; scale the "
+                                             "box or the area fraction");
     if (!(sigma < 0.5 * L))
         return fail(GG_ERR_OUT_OF_RANGE, "diameter " + num(sigma) +
                                              " must be smaller than half the box length " + num(L));
@@ -136,6 +140,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
             return f;
     }
     if (out_of_range("init_kT", c.init_kT, c.init_kT >= 0.0, "[0, inf)", f)) return f;
+    if (out_of_range("tc_time", c.tc_time, c.tc_time >= 0.0, "[0, inf) (0 = off)", f)) return f;
 
     p.n = static_cast<int32_t>(c.n_particles);
     p.box_length = L;
@@ -151,6 +156,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
     p.drive.amplitude = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_amplitude;
     p.com = static_cast<ComPolicy>(c.com_policy);
     p.seed = c.seed;
+    p.tc_time = c.tc_time;
     init.positions = c.init_positions;
     init.velocities = c.init_velocities;
     init.kT = c.init_kT;
@@ -176,6 +182,7 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.init_velocities = init.velocities;
     out.init_kT = init.kT;
     out.seed = p.seed;
+    out.tc_time = p.tc_time;
 }
 
 }  // namespace gg

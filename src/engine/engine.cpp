@@ -32,6 +32,8 @@ Engine::Engine(const EngineParams& p)
       t_(static_cast<size_t>(p.n), 0.0),
       counter_(static_cast<size_t>(p.n), 0),
       last_partner_(static_cast<size_t>(p.n), -1),
+      separating_(static_cast<size_t>(p.n), 0),
+      last_collision_(static_cast<size_t>(p.n), -std::numeric_limits<double>::infinity()),
       pending_(static_cast<size_t>(p.n)),
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
       rng_(p.seed) {
@@ -133,17 +135,17 @@ void Engine::predict(int32_t i, double t) {
     }
 
     const Vec ri = r_[i] + vi * (t - t_[i]);
-    const bool guard_mutual = p_.rule.policy != RotationPolicy::RotateAnyway;
     grid_.for_each_neighbour(c, [&](int32_t j, const Vec& shift) {
         if (j == i) return;
         const Vec dr = r_[j] + v_[j] * (t - t_[j]) + shift - ri;
         const Vec dv = v_[j] - vi;
-        const double tau = contact_time(dr, dv, sigma2_);
+        const double tau = contact_time(dr, dv, sigma2_, norm2(vi) + norm2(v_[j]));
         if (!(t + tau < best)) return;
-        // A pair that has just collided with each other is separating by
-        // construction (unless the policy rotates anyway); round-off in
-        // n . g' ~ 0 (R = 0, grazing) must not make it collide again at once.
-        if (guard_mutual && last_partner_[i] == j && last_partner_[j] == i &&
+        // A pair whose last event was with each other and left it separating
+        // (as measured by the collision itself) cannot meet again while at
+        // contact: round-off in n . g' ~ 0 (R = 0, grazing) must not make it
+        // collide again at once.
+        if (last_partner_[i] == j && last_partner_[j] == i && separating_[i] &&
             norm2(dr) < contact_guard2_)
             return;
         best = t + tau;
@@ -192,11 +194,28 @@ void Engine::process_collision(int32_t i, double t, Control& control) {
     t_[j] = t;
     const Vec dr = min_image(r_[j] - r_[i]);
     const Vec n = dr * (1.0 / std::sqrt(norm2(dr)));
-    const CollisionRule::Outcome out = p_.rule.apply(v_[i], v_[j], n, rng_.rotation);
-    ++counter_[i];
-    ++counter_[j];
     last_partner_[i] = j;
     last_partner_[j] = i;
+    if (!(dot(n, v_[i] - v_[j]) > 0.0)) {
+        // Predicted as approaching (b < 0 by round-off) but not approaching
+        // by the collision's own measure: a resting contact. No velocity
+        // changes, no collision is counted; the pair is marked separating so
+        // that it is not predicted again until either disk changes.
+        separating_[i] = separating_[j] = 1;
+        ++counters_.roundoff_contacts;
+        predict(i, t);
+        predict(j, t);
+        return;
+    }
+    // TC model: a disk that collided less than tc ago collides elastically.
+    const bool elastic = p_.tc_time > 0.0 && (t - last_collision_[i] < p_.tc_time ||
+                                              t - last_collision_[j] < p_.tc_time);
+    const CollisionRule::Outcome out =
+        p_.rule.apply(v_[i], v_[j], n, rng_.rotation, elastic ? 1.0 : p_.rule.restitution);
+    last_collision_[i] = last_collision_[j] = t;
+    separating_[i] = separating_[j] = out.separating ? 1 : 0;
+    ++counter_[i];
+    ++counter_[j];
     ++counters_.collisions;
     dissipated_.add(out.energy_dissipated);
     predict(i, t);
@@ -307,7 +326,8 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
 std::string Engine::loaded_state_problem() const {
     const size_t n = static_cast<size_t>(p_.n);
     if (r_.size() != n || v_.size() != n || t_.size() != n || counter_.size() != n ||
-        last_partner_.size() != n || pending_.size() != n)
+        last_partner_.size() != n || separating_.size() != n || last_collision_.size() != n ||
+        pending_.size() != n)
         return "per-disk arrays do not have N entries";
     if (!std::isfinite(now_) || std::isnan(next_kick_) || next_kick_ < now_)
         return "clock or next kick time invalid";

@@ -42,6 +42,7 @@ struct EngineParams {
     Drive drive;
     ComPolicy com = ComPolicy::Subtract;
     uint64_t seed = 1;
+    double tc_time = 0.0;  // TC model: collisions this soon after a disk's last one are elastic
 };
 
 struct Counters {
@@ -49,6 +50,7 @@ struct Counters {
     int64_t kicks = 0;
     int64_t cell_crossings = 0;
     int64_t stale_events = 0;
+    int64_t roundoff_contacts = 0;  // predicted contacts found not approaching (no velocity change)
 };
 
 // Why a run returned.
@@ -105,6 +107,8 @@ public:
         a.field(self.t_);
         a.field(self.counter_);
         a.field(self.last_partner_);
+        a.field(self.separating_);
+        a.field(self.last_collision_);
         a.field(self.pending_);
         a.field(self.counters_);
         CompensatedSum::archive(a, self.injected_);
@@ -151,6 +155,8 @@ private:
     std::vector<double> t_;
     std::vector<uint32_t> counter_;
     std::vector<int32_t> last_partner_;
+    std::vector<uint8_t> separating_;     // last event with last_partner_ left the pair separating
+    std::vector<double> last_collision_;  // time of each disk's last collision (TC model)
     std::vector<Pending> pending_;
     Counters counters_;
     // Inelastic-collapse watch: collisions in a row at one time value.

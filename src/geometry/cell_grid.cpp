@@ -9,6 +9,9 @@ CellGrid::CellGrid(double L, double sigma, int64_t n, double min_cell) : length_
     // Cells at least one diameter (and at least min_cell) wide, so that one
     // layer of neighbours suffices.
     double m = std::floor(L / (std::max(sigma, min_cell) * (1.0 + 1e-12)));
+    // At most about 8 cells per disk: tiny disks in a big box would
+    // otherwise ask for gigabytes of empty cells (found by fuzz_config).
+    m = std::min(m, std::floor(std::sqrt(8.0 * static_cast<double>(n))) + 1.0);
     if (m < 3.0) m = 3.0;  // keep offsets -1, 0, +1 distinct cells
     if (m > 46340.0) m = 46340.0;  // M^2 fits in int32 cell indices
     m_ = static_cast<int32_t>(m);

@@ -1,5 +1,6 @@
 #include "init/initial_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/cell_grid.hpp"
@@ -52,6 +53,39 @@ bool place_square_lattice(double L, double sigma, int32_t n, std::vector<Vec>& o
     for (int32_t i = 0; i < n; ++i) {
         out[i][0] = (static_cast<double>(i % s) + 0.5) * a;
         out[i][1] = (static_cast<double>(i / s) + 0.5) * a;
+    }
+    return true;
+}
+
+bool place_hex_lattice(double L, double sigma, int32_t n, std::vector<Vec>& out, std::string& why) {
+    int64_t best_nx = 0, best_ny = 0;
+    double best_d = 0.0;
+    const int64_t limit = static_cast<int64_t>(std::sqrt(2.0 * n)) + 2;
+    for (int64_t nx = 1; nx <= limit; ++nx) {
+        int64_t ny = (n + nx - 1) / nx;
+        if (ny % 2) ++ny;
+        if (ny < 2) ny = 2;
+        const double a = L / static_cast<double>(nx), h = L / static_cast<double>(ny);
+        const double d = std::min({a, std::hypot(0.5 * a, h), 2.0 * h});
+        if (d > best_d) {
+            best_d = d;
+            best_nx = nx;
+            best_ny = ny;
+        }
+    }
+    if (best_d < sigma) {
+        why = "the densest triangular lattice for " + std::to_string(n) +
+              " disks has spacing " + std::to_string(best_d) + " < diameter " +
+              std::to_string(sigma) + " (lattice " + std::to_string(best_nx) + " x " +
+              std::to_string(best_ny) + ")";
+        return false;
+    }
+    const double a = L / static_cast<double>(best_nx), h = L / static_cast<double>(best_ny);
+    out.assign(static_cast<size_t>(n), Vec{});
+    for (int32_t i = 0; i < n; ++i) {
+        const int64_t row = i / best_nx, col = i % best_nx;
+        out[i][0] = wrap_coordinate((static_cast<double>(col) + 0.25 + 0.5 * static_cast<double>(row % 2)) * a, L);
+        out[i][1] = (static_cast<double>(row) + 0.5) * h;
     }
     return true;
 }

@@ -19,6 +19,10 @@ bool place_random(double L, double sigma, int32_t n, Xoshiro256pp& rng, std::vec
 bool place_square_lattice(double L, double sigma, int32_t n, std::vector<Vec>& out,
                           std::string& why);
 
+// Triangular lattice: ny rows (even, for periodicity) of nx sites, odd rows
+// shifted by half a spacing; nx is chosen to maximise the closest distance.
+bool place_hex_lattice(double L, double sigma, int32_t n, std::vector<Vec>& out, std::string& why);
+
 // Gaussian velocities with zero total momentum and kinetic energy exactly
 // n kT (2D); all zero if kT == 0 or n == 1.
 std::vector<Vec> maxwell_velocities(int32_t n, double kT, double mass, Xoshiro256pp& rng);
