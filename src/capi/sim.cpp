@@ -90,7 +90,10 @@ Failure map_run(gg_sim* sim, gg::RunResult r) {
     return fail(GG_ERR_INTERNAL, "unknown run result");
 }
 
-Failure check_observer_def(const gg_observer_def* def, const void* callback, const char* fn) {
+Failure check_observer_def(const gg_sim* sim, const gg_observer_def* def, const void* callback,
+                           const gg_observer_id* id, const char* fn) {
+    if (sim->observers.in_callback()) return in_callback(fn);
+    if (!id) return fail(GG_ERR_NULL_POINTER, std::string(fn) + ": id is NULL");
     if (!def || !callback)
         return fail(GG_ERR_NULL_POINTER, std::string(fn) + ": def and callback must not be NULL");
     if (def->struct_size != sizeof(gg_observer_def))
@@ -370,10 +373,8 @@ GG_API gg_status gg_sim_observe_collisions(gg_sim* sim, const gg_observer_def* d
                                            gg_collision_callback callback, gg_observer_id* id) {
     if (!sim) return null_handle("gg_sim_observe_collisions");
     return gg::guard(&sim->last_error, [&]() -> Failure {
-        const char* fn = "gg_sim_observe_collisions";
-        if (sim->observers.in_callback()) return in_callback(fn);
-        if (!id) return fail(GG_ERR_NULL_POINTER, "gg_sim_observe_collisions: id is NULL");
-        Failure f = check_observer_def(def, reinterpret_cast<const void*>(callback), fn);
+        Failure f = check_observer_def(sim, def, reinterpret_cast<const void*>(callback), id,
+                                       "gg_sim_observe_collisions");
         if (f.status != GG_OK) return f;
         *id = sim->observers.add_collisions(*def, callback);
         sim->refresh_sink();
@@ -385,10 +386,8 @@ GG_API gg_status gg_sim_observe_kicks(gg_sim* sim, const gg_observer_def* def,
                                       gg_kick_callback callback, gg_observer_id* id) {
     if (!sim) return null_handle("gg_sim_observe_kicks");
     return gg::guard(&sim->last_error, [&]() -> Failure {
-        const char* fn = "gg_sim_observe_kicks";
-        if (sim->observers.in_callback()) return in_callback(fn);
-        if (!id) return fail(GG_ERR_NULL_POINTER, "gg_sim_observe_kicks: id is NULL");
-        Failure f = check_observer_def(def, reinterpret_cast<const void*>(callback), fn);
+        Failure f = check_observer_def(sim, def, reinterpret_cast<const void*>(callback), id,
+                                       "gg_sim_observe_kicks");
         if (f.status != GG_OK) return f;
         *id = sim->observers.add_kicks(*def, callback);
         sim->refresh_sink();
@@ -400,10 +399,8 @@ GG_API gg_status gg_sim_observe_samples(gg_sim* sim, const gg_observer_def* def,
                                         gg_sample_callback callback, gg_observer_id* id) {
     if (!sim) return null_handle("gg_sim_observe_samples");
     return gg::guard(&sim->last_error, [&]() -> Failure {
-        const char* fn = "gg_sim_observe_samples";
-        if (sim->observers.in_callback()) return in_callback(fn);
-        if (!id) return fail(GG_ERR_NULL_POINTER, "gg_sim_observe_samples: id is NULL");
-        Failure f = check_observer_def(def, reinterpret_cast<const void*>(callback), fn);
+        Failure f = check_observer_def(sim, def, reinterpret_cast<const void*>(callback), id,
+                                       "gg_sim_observe_samples");
         if (f.status != GG_OK) return f;
         if (def->batch_size != 1)
             return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_observe_samples: batch_size must be 1 "
