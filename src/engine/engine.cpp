@@ -99,9 +99,58 @@ void Engine::resync_all() {
     }
 }
 
+// Predicts every disk at once (after a kick or a new state, when every disk
+// is synchronised to now_): crossings per disk, then each candidate pair
+// once from the cell grid's half-shell sweep, updating both disks. Gives
+// the same predictions as predict() for each disk; it only shares the pair
+// work. Right after a kick no pair is "just separated" (last_partner_ was
+// reset), so the contact guard of predict() has nothing to exclude; after
+// set_state the same holds.
 void Engine::predict_all() {
     calendar_.clear();
-    for (int32_t i = 0; i < p_.n; ++i) predict(i, now_);
+    const double t = now_;
+    const double horizon = next_kick_;
+    best_.assign(static_cast<size_t>(p_.n), horizon);
+    const double cs = grid_.cell_size();
+    for (int32_t i = 0; i < p_.n; ++i) {
+        const CellGrid::Coord& c = grid_.coord(i);
+        const Vec& vi = v_[i];
+        for (int d = 0; d < kDim; ++d) {
+            double tc;
+            if (vi[d] > 0.0)
+                tc = t_[i] + ((c[d] + 1) * cs - r_[i][d]) / vi[d];
+            else if (vi[d] < 0.0)
+                tc = t_[i] + (c[d] * cs - r_[i][d]) / vi[d];
+            else
+                continue;
+            if (tc < t) tc = t;
+            if (tc < best_[i]) {
+                best_[i] = tc;
+                pending_[i].partner = -1;
+                pending_[i].axis = static_cast<int8_t>(d);
+                pending_[i].step = vi[d] > 0.0 ? 1 : -1;
+            }
+        }
+    }
+    grid_.for_each_pair([&](int32_t i, int32_t j, const Vec& shift) {
+        // All clocks equal now_, so positions are the stored ones.
+        const Vec dr = r_[j] + shift - r_[i];
+        const Vec dv = v_[j] - v_[i];
+        const double tau = contact_time(dr, dv, sigma2_, norm2(v_[i]) + norm2(v_[j]));
+        const double tc = t + tau;
+        if (tc < best_[i]) {
+            best_[i] = tc;
+            pending_[i].partner = j;
+            pending_[i].partner_counter = counter_[j];
+        }
+        if (tc < best_[j]) {
+            best_[j] = tc;
+            pending_[j].partner = i;
+            pending_[j].partner_counter = counter_[i];
+        }
+    });
+    for (int32_t i = 0; i < p_.n; ++i)
+        if (best_[i] < horizon) calendar_.set(i, best_[i]);
 }
 
 // Finds disk i's earliest event after time t and before the horizon (the

@@ -158,6 +158,7 @@ private:
     std::vector<uint8_t> separating_;     // last event with last_partner_ left the pair separating
     std::vector<double> last_collision_;  // time of each disk's last collision (TC model)
     std::vector<Pending> pending_;
+    std::vector<double> best_;  // scratch for predict_all (not state)
     Counters counters_;
     // Inelastic-collapse watch: collisions in a row at one time value.
     double last_collision_time_ = -1.0;

@@ -88,6 +88,37 @@ public:
     // After loading: lists well formed, every disk filed once, in its cell.
     bool consistent(int64_t n) const;
 
+    // Calls f(i, j, shift) once for every pair of disks (and periodic image)
+    // that can touch: the same cell with j after i, and half of the
+    // neighbour offsets. Each unordered pair and image is visited once, so
+    // predicting all disks this way computes every pair once instead of
+    // twice. shift is the image offset to add to j's position.
+    template <class F>
+    void for_each_pair(F&& f) const {
+        static_assert(kDim == 2, "pair loop written for 2D");
+        const int32_t k = k_;
+        const int32_t n = static_cast<int32_t>(next_.size());
+        for (int32_t i = 0; i < n; ++i) {
+            const Coord& c = coord_[i];
+            // Same cell: only the disks after i in the list.
+            const Vec none{};
+            for (int32_t j = next_[i]; j >= 0; j = next_[j]) f(i, j, none);
+            for (int32_t oy = 0; oy <= k; ++oy) {
+                for (int32_t ox = oy == 0 ? 1 : -k; ox <= k; ++ox) {
+                    int32_t ny = c[1] + oy, nx = c[0] + ox;
+                    double sy = 0.0, sx = 0.0;
+                    wrap(ny, sy);
+                    wrap(nx, sx);
+                    Vec shift;
+                    shift[0] = sx;
+                    shift[1] = sy;
+                    for (int32_t j = head_[static_cast<int64_t>(ny) * m_ + nx]; j >= 0; j = next_[j])
+                        if (j != i) f(i, j, shift);
+                }
+            }
+        }
+    }
+
 private:
     void wrap(int32_t& c, double& shift) const {
         while (c < 0) {
