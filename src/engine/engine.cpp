@@ -111,27 +111,7 @@ void Engine::predict_all() {
     const double t = now_;
     const double horizon = next_kick_;
     best_.assign(static_cast<size_t>(p_.n), horizon);
-    const double cs = grid_.cell_size();
-    for (int32_t i = 0; i < p_.n; ++i) {
-        const CellGrid::Coord& c = grid_.coord(i);
-        const Vec& vi = v_[i];
-        for (int d = 0; d < kDim; ++d) {
-            double tc;
-            if (vi[d] > 0.0)
-                tc = t_[i] + ((c[d] + 1) * cs - r_[i][d]) / vi[d];
-            else if (vi[d] < 0.0)
-                tc = t_[i] + (c[d] * cs - r_[i][d]) / vi[d];
-            else
-                continue;
-            if (tc < t) tc = t;
-            if (tc < best_[i]) {
-                best_[i] = tc;
-                pending_[i].partner = -1;
-                pending_[i].axis = static_cast<int8_t>(d);
-                pending_[i].step = vi[d] > 0.0 ? 1 : -1;
-            }
-        }
-    }
+    for (int32_t i = 0; i < p_.n; ++i) earliest_crossing(i, t, best_[i], pending_[i]);
     grid_.for_each_pair([&](int32_t i, int32_t j, const Vec& shift) {
         // All clocks equal now_, so positions are the stored ones.
         const Vec dr = r_[j] + shift - r_[i];
@@ -153,18 +133,15 @@ void Engine::predict_all() {
         if (best_[i] < horizon) calendar_.set(i, best_[i]);
 }
 
-// Finds disk i's earliest event after time t and before the horizon (the
-// next kick) and files it, or removes i from the calendar.
-void Engine::predict(int32_t i, double t) {
-    double best = next_kick_;
-    Pending ev;
-    bool found = false;
-
-    // Cell crossing, from the cell index (not the position) so that round-off
-    // cannot make a disk bounce between two cells.
+// Lowers `best` to the time disk i leaves its cell, if earlier, and records
+// the crossing in ev. Computed from the cell index (not the position) so that
+// round-off cannot make a disk bounce between two cells. Returns whether it
+// lowered best.
+bool Engine::earliest_crossing(int32_t i, double t, double& best, Pending& ev) const {
     const CellGrid::Coord& c = grid_.coord(i);
     const double cs = grid_.cell_size();
     const Vec& vi = v_[i];
+    bool lowered = false;
     for (int d = 0; d < kDim; ++d) {
         double tc;
         if (vi[d] > 0.0)
@@ -179,9 +156,20 @@ void Engine::predict(int32_t i, double t) {
             ev.partner = -1;
             ev.axis = static_cast<int8_t>(d);
             ev.step = vi[d] > 0.0 ? 1 : -1;
-            found = true;
+            lowered = true;
         }
     }
+    return lowered;
+}
+
+// Finds disk i's earliest event after time t and before the horizon (the
+// next kick) and files it, or removes i from the calendar.
+void Engine::predict(int32_t i, double t) {
+    double best = next_kick_;
+    Pending ev;
+    bool found = earliest_crossing(i, t, best, ev);
+    const CellGrid::Coord& c = grid_.coord(i);
+    const Vec& vi = v_[i];
 
     const Vec ri = r_[i] + vi * (t - t_[i]);
     grid_.for_each_neighbour(c, [&](int32_t j, const Vec& shift) {

@@ -128,6 +128,8 @@ public:
 private:
     void resync_all();
     void predict(int32_t i, double t);
+    struct Pending;
+    bool earliest_crossing(int32_t i, double t, double& best, Pending& ev) const;
     void predict_all();
     void process_crossing(int32_t i, double t);
     void process_collision(int32_t i, double t, Control& control);
