@@ -15,12 +15,9 @@
 namespace {
 
 using gg::fail;
+using gg::null_handle;
 using gg::Failure;
 using gg::ok;
-
-gg_status null_handle(const char* fn) {
-    return gg::set_thread_error(GG_ERR_NULL_POINTER, std::string(fn) + ": sim is NULL");
-}
 
 std::vector<unsigned char> encode(const gg_sim* sim) {
     gg_config c;

@@ -14,6 +14,11 @@ namespace gg {
 // Records msg as this thread's last error and returns status.
 gg_status set_thread_error(gg_status status, std::string msg);
 
+// The failure of any call given a NULL handle (no handle to hold the message).
+inline gg_status null_handle(const char* fn) {
+    return set_thread_error(GG_ERR_NULL_POINTER, std::string(fn) + ": sim is NULL");
+}
+
 struct Failure {
     gg_status status;
     std::string message;

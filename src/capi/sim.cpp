@@ -17,15 +17,12 @@
 namespace {
 
 using gg::fail;
+using gg::null_handle;
 using gg::Failure;
 using gg::ok;
 using gg::Vec;
 
 constexpr int64_t kNoLimit = std::numeric_limits<int64_t>::max();
-
-gg_status null_handle(const char* fn) {
-    return gg::set_thread_error(GG_ERR_NULL_POINTER, std::string(fn) + ": sim is NULL");
-}
 
 Failure in_callback(const char* fn) {
     return fail(GG_ERR_IN_CALLBACK, std::string(fn) +
