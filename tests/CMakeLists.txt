@@ -29,6 +29,18 @@ gg_add_test(test_measure_velocity "physics")
 gg_add_test(test_measure_fit "api;physics")
 gg_add_test(test_measure_correlations "physics")
 gg_add_test(test_measure_structure "physics")
+# Internal units, compiled from their sources (not part of the C API): data
+# structures whose correctness the physics tests can only see indirectly.
+function(gg_add_unit_test name)
+  add_executable(${name} internal/${name}.cpp ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE PkgConfig::CMOCKA)
+  target_compile_options(${name} PRIVATE ${GG_WARNINGS})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "unit" TIMEOUT 600)
+endfunction()
+gg_add_unit_test(test_event_calendar ${PROJECT_SOURCE_DIR}/src/calendar/event_calendar.cpp)
+
 add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
                   COMMENT "Long stress runs: N = 10^6 and 10^9 collisions (about an hour)")
 

@@ -1,38 +1,45 @@
 #include "calendar/event_calendar.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace gg {
 
-void EventCalendar::set(int32_t i, double t) {
-    const int32_t p = pos_[static_cast<size_t>(i)];
-    if (p < 0) {
-        heap_.push_back(Slot{t, i});
-        pos_[static_cast<size_t>(i)] = static_cast<int32_t>(heap_.size() - 1);
-        sift_up(heap_.size() - 1);
-        return;
-    }
-    const double old = heap_[static_cast<size_t>(p)].time;
-    heap_[static_cast<size_t>(p)].time = t;
-    if (t < old)
-        sift_up(static_cast<size_t>(p));
-    else
-        sift_down(static_cast<size_t>(p));
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Events per bucket the width aims at, and the band outside which a
+// revolution of the ring triggers a retune.
+constexpr double kTargetPerBucket = 8.0;
+constexpr double kRetuneBelow = 2.0;
+constexpr double kRetuneAbove = 32.0;
+constexpr int64_t kMinBuckets = 16;
+}  // namespace
+
+EventCalendar::EventCalendar(int64_t n, bool bucketed)
+    : bucketed_(bucketed),
+      time_(static_cast<size_t>(n), kInf),
+      where_(static_cast<size_t>(n), kAbsent),
+      next_(static_cast<size_t>(n), -1),
+      prev_(static_cast<size_t>(n), -1) {
+    head_.assign(static_cast<size_t>(nb_ + 1), -1);  // nb_ is declared after head_
 }
 
-void EventCalendar::erase(int32_t i) {
-    const int32_t p = pos_[static_cast<size_t>(i)];
-    if (p < 0) return;
-    pos_[static_cast<size_t>(i)] = -1;
+// ---- the front heap -------------------------------------------------------
+
+void EventCalendar::heap_push(int32_t i, double t) {
+    heap_.push_back(Slot{t, i});
+    where_[static_cast<size_t>(i)] = static_cast<int32_t>(heap_.size() - 1);
+    sift_up(heap_.size() - 1);
+    ++front_entries_;
+}
+
+void EventCalendar::heap_remove(size_t k) {
     const Slot last = heap_.back();
     heap_.pop_back();
-    if (static_cast<size_t>(p) == heap_.size()) return;
-    place(static_cast<size_t>(p), last);
-    sift_up(static_cast<size_t>(p));
-    sift_down(static_cast<size_t>(pos_[static_cast<size_t>(last.who)]));
-}
-
-void EventCalendar::clear() {
-    for (const Slot& s : heap_) pos_[static_cast<size_t>(s.who)] = -1;
-    heap_.clear();
+    if (k == heap_.size()) return;
+    place(k, last);
+    sift_up(k);
+    sift_down(static_cast<size_t>(where_[static_cast<size_t>(last.who)]));
 }
 
 void EventCalendar::sift_up(size_t k) {
@@ -60,24 +67,270 @@ void EventCalendar::sift_down(size_t k) {
     place(k, s);
 }
 
-}  // namespace gg
+// ---- bucket lists -----------------------------------------------------------
 
-namespace gg {
+void EventCalendar::link(int32_t i, int64_t slot) {
+    const size_t u = static_cast<size_t>(i);
+    const int32_t h = head_[static_cast<size_t>(slot)];
+    next_[u] = h;
+    prev_[u] = -1;
+    if (h >= 0) prev_[static_cast<size_t>(h)] = i;
+    head_[static_cast<size_t>(slot)] = i;
+    where_[u] = list_code(slot);
+    if (slot == nb_)
+        ++overflow_count_;
+    else
+        ++ring_count_;
+}
+
+void EventCalendar::unlink(int32_t i) {
+    const size_t u = static_cast<size_t>(i);
+    const int64_t slot = slot_of_code(where_[u]);
+    if (prev_[u] >= 0)
+        next_[static_cast<size_t>(prev_[u])] = next_[u];
+    else
+        head_[static_cast<size_t>(slot)] = next_[u];
+    if (next_[u] >= 0) prev_[static_cast<size_t>(next_[u])] = prev_[u];
+    where_[u] = kAbsent;
+    if (slot == nb_)
+        --overflow_count_;
+    else
+        --ring_count_;
+}
+
+// ---- filing -----------------------------------------------------------------
+
+// Files i at time t without moving the front (count_ already includes i).
+void EventCalendar::insert(int32_t i, double t) {
+    time_[static_cast<size_t>(i)] = t;
+    if (!bucketed_) {
+        heap_push(i, t);
+        return;
+    }
+    const int64_t b = bucket_of(t);
+    if (b <= cur_)
+        heap_push(i, t);
+    else if (b < cur_ + nb_)
+        link(i, b & (nb_ - 1));
+    else
+        link(i, nb_);
+}
+
+void EventCalendar::set(int32_t i, double t) {
+    const size_t u = static_cast<size_t>(i);
+    const int32_t w = where_[u];
+    if (w >= 0) {
+        // In the front: stays there if its bucket is still current.
+        if (!bucketed_ || bucket_of(t) <= cur_) {
+            const double old = heap_[static_cast<size_t>(w)].time;
+            heap_[static_cast<size_t>(w)].time = t;
+            time_[u] = t;
+            if (t < old)
+                sift_up(static_cast<size_t>(w));
+            else
+                sift_down(static_cast<size_t>(w));
+            return;
+        }
+        heap_remove(static_cast<size_t>(w));
+        where_[u] = kAbsent;
+    } else if (w != kAbsent) {
+        unlink(i);
+    } else {
+        if (count_ == 0 && bucketed_) {
+            // Empty calendar: the front may jump to the new event's bucket.
+            cur_ = bucket_of(t);
+            next_redistribute_ = cur_ + nb_ / 2;
+            tune_cur_ = cur_;
+            front_entries_ = 0;
+        }
+        ++count_;
+    }
+    insert(i, t);
+    if (heap_.empty()) advance();
+}
+
+void EventCalendar::erase(int32_t i) {
+    const size_t u = static_cast<size_t>(i);
+    const int32_t w = where_[u];
+    if (w == kAbsent) return;
+    if (w >= 0) {
+        heap_remove(static_cast<size_t>(w));
+        where_[u] = kAbsent;
+    } else {
+        unlink(i);
+    }
+    time_[u] = kInf;
+    --count_;
+    if (heap_.empty() && count_ > 0) advance();
+}
+
+void EventCalendar::clear() {
+    for (const Slot& s : heap_) {
+        where_[static_cast<size_t>(s.who)] = kAbsent;
+        time_[static_cast<size_t>(s.who)] = kInf;
+    }
+    heap_.clear();
+    if (ring_count_ + overflow_count_ > 0) {
+        for (int32_t& h : head_) {
+            for (int32_t j = h; j >= 0; j = next_[static_cast<size_t>(j)]) {
+                where_[static_cast<size_t>(j)] = kAbsent;
+                time_[static_cast<size_t>(j)] = kInf;
+            }
+            h = -1;
+        }
+    }
+    count_ = ring_count_ = overflow_count_ = 0;
+}
+
+// ---- moving the front -------------------------------------------------------
+
+// Refiles overflow events that now fall inside the ring. Afterwards every
+// overflow event lies at least nb_ buckets past cur_; the next call comes
+// nb_ / 2 buckets later, so none can be passed over in between.
+void EventCalendar::redistribute() {
+    int32_t j = head_[static_cast<size_t>(nb_)];
+    while (j >= 0) {
+        const int32_t after = next_[static_cast<size_t>(j)];
+        const double t = time_[static_cast<size_t>(j)];
+        const int64_t b = bucket_of(t);
+        if (b < cur_ + nb_) {
+            unlink(j);
+            if (b <= cur_)
+                heap_push(j, t);
+            else
+                link(j, b & (nb_ - 1));
+        }
+        j = after;
+    }
+    next_redistribute_ = cur_ + nb_ / 2;
+}
+
+// The front is empty and events remain: moves cur_ to the next bucket that
+// holds any, and sorts that bucket into the front.
+void EventCalendar::advance() {
+    for (;;) {
+        if (ring_count_ == 0) {
+            if (overflow_count_ == 0) return;  // unreachable while the counts hold
+            // Only overflow is left: jump straight to its earliest bucket.
+            int64_t first = std::numeric_limits<int64_t>::max();
+            for (int32_t j = head_[static_cast<size_t>(nb_)]; j >= 0; j = next_[static_cast<size_t>(j)])
+                first = std::min(first, bucket_of(time_[static_cast<size_t>(j)]));
+            cur_ = first;
+            redistribute();
+        } else {
+            ++cur_;
+            if (cur_ >= next_redistribute_) redistribute();
+            const size_t slot = static_cast<size_t>(cur_ & (nb_ - 1));
+            int32_t j = head_[slot];
+            head_[slot] = -1;
+            while (j >= 0) {
+                const int32_t after = next_[static_cast<size_t>(j)];
+                --ring_count_;
+                heap_push(j, time_[static_cast<size_t>(j)]);
+                j = after;
+            }
+        }
+        if (!heap_.empty()) break;
+    }
+    // Retune after each revolution if the event rate has left the band.
+    const int64_t passed = cur_ - tune_cur_;
+    if (passed >= nb_) {
+        const double per_bucket = static_cast<double>(front_entries_) / static_cast<double>(passed);
+        tune_cur_ = cur_;
+        front_entries_ = 0;
+        if (per_bucket < kRetuneBelow || per_bucket > kRetuneAbove) {
+            const double factor = std::clamp(kTargetPerBucket / std::max(per_bucket, 1e-3), 0.125, 8.0);
+            rebuild(width_ * factor);
+        }
+    }
+}
+
+// Refiles every entry for bucket width `width` (inf: all in the front),
+// with the ring sized to the number of entries.
+void EventCalendar::rebuild(double width) {
+    std::vector<int32_t> entries;
+    entries.reserve(static_cast<size_t>(count_));
+    double first = kInf;
+    for (const Slot& s : heap_) entries.push_back(s.who);
+    for (const int32_t h : head_)
+        for (int32_t j = h; j >= 0; j = next_[static_cast<size_t>(j)]) entries.push_back(j);
+    for (const int32_t i : entries) {
+        first = std::min(first, time_[static_cast<size_t>(i)]);
+        where_[static_cast<size_t>(i)] = kAbsent;
+    }
+    heap_.clear();
+    width_ = width;
+    inv_width_ = (std::isfinite(width) && width > 0.0) ? 1.0 / width : 0.0;
+    origin_ = std::isfinite(first) ? first : 0.0;
+    nb_ = kMinBuckets;
+    while (nb_ < static_cast<int64_t>(entries.size()) / 2) nb_ *= 2;
+    head_.assign(static_cast<size_t>(nb_ + 1), -1);
+    ring_count_ = overflow_count_ = 0;
+    cur_ = 0;
+    next_redistribute_ = nb_ / 2;
+    for (const int32_t i : entries) insert(i, time_[static_cast<size_t>(i)]);
+    tune_cur_ = cur_;
+    front_entries_ = 0;
+}
+
+void EventCalendar::retune() {
+    if (!bucketed_ || count_ == 0) return;
+    double first = kInf;
+    double sum = 0.0;
+    for (size_t i = 0; i < time_.size(); ++i) {
+        if (where_[i] == kAbsent) continue;
+        first = std::min(first, time_[i]);
+        sum += time_[i];
+    }
+    const double lead = sum / static_cast<double>(count_) - first;
+    const double width = lead > 0.0 ? kTargetPerBucket * lead / static_cast<double>(count_) : kInf;
+    rebuild(width > 0.0 ? width : kInf);
+}
+
+void EventCalendar::refile_after_load() {
+    load_ok_ = time_.size() == where_.size();
+    if (!load_ok_) return;
+    std::fill(where_.begin(), where_.end(), kAbsent);
+    heap_.clear();
+    width_ = kInf;
+    inv_width_ = 0.0;
+    head_.assign(static_cast<size_t>(nb_ + 1), -1);
+    count_ = ring_count_ = overflow_count_ = 0;
+    cur_ = 0;
+    for (size_t i = 0; i < time_.size(); ++i) {
+        const double t = time_[i];
+        if (t == kInf) continue;
+        if (!std::isfinite(t)) {
+            load_ok_ = false;
+            return;
+        }
+        ++count_;
+        insert(static_cast<int32_t>(i), t);
+    }
+    retune();
+}
 
 bool EventCalendar::consistent(int64_t n) const {
-    if (pos_.size() != static_cast<size_t>(n) || heap_.size() > static_cast<size_t>(n)) return false;
+    const size_t un = static_cast<size_t>(n);
+    if (!load_ok_ || time_.size() != un || where_.size() != un) return false;
     int64_t filed = 0;
-    for (int64_t i = 0; i < n; ++i) {
-        const int32_t p = pos_[static_cast<size_t>(i)];
-        if (p == -1) continue;
-        if (p < 0 || static_cast<size_t>(p) >= heap_.size() || heap_[static_cast<size_t>(p)].who != i)
+    for (size_t i = 0; i < un; ++i) {
+        const int32_t w = where_[i];
+        if (w == kAbsent) {
+            if (time_[i] != kInf) return false;
+            continue;
+        }
+        if (!std::isfinite(time_[i])) return false;
+        if (w >= 0 && (static_cast<size_t>(w) >= heap_.size() ||
+                       heap_[static_cast<size_t>(w)].who != static_cast<int32_t>(i)))
             return false;
         ++filed;
     }
-    if (filed != static_cast<int64_t>(heap_.size())) return false;
+    if (filed != count_ || static_cast<int64_t>(heap_.size()) + ring_count_ + overflow_count_ != count_)
+        return false;
     for (size_t k = 1; k < heap_.size(); ++k)
-        if (before(heap_[k], heap_[(k - 1) / 2]) || !(heap_[k].time == heap_[k].time)) return false;
-    return heap_.empty() || heap_[0].time == heap_[0].time;
+        if (before(heap_[k], heap_[(k - 1) / 2])) return false;
+    return count_ == 0 || !heap_.empty();
 }
 
 }  // namespace gg

@@ -1,64 +1,129 @@
-// The event calendar: at most one pending event per disk, in an indexed
-// binary min-heap ordered by (time, disk index). Updating a disk's event is
-// O(log n) in place; nothing is ever deleted lazily here — staleness of a
-// *partner* is detected by the engine with per-disk collision counters.
+// The event calendar: at most one pending event per disk, ordered by
+// (time, disk index). Staleness of a *partner* is detected by the engine with
+// per-disk collision counters; nothing is deleted lazily here.
 //
-// In the driven regime the calendar holds only the few disks that have an
-// event before the next kick, so it stays tiny; in a free gas it holds one
-// entry per disk.
+// Two layouts behind one interface, chosen by the engine for the scene:
+// - Heap only (driven scenes): an indexed binary min-heap. Between two kicks
+//   the calendar holds only the few disks with an event before the next kick,
+//   and it is cleared at every kick, so a small heap is the fastest.
+// - Bucketed (free scenes, every disk always has an event): a calendar queue
+//   after Paul (J. Comput. Phys. 221, 615 (2007)) as used by Smallenburg
+//   (2022). Time is cut into buckets of width w; a ring of nb buckets holds
+//   intrusive unsorted lists, events beyond the ring wait in an overflow list,
+//   and only the current bucket is kept sorted, in a small "front" heap. An
+//   update is then O(1) except inside the front, instead of O(log N) sift
+//   steps through a heap of N entries (26 % of the run time at N = 10^4 in
+//   the heap version). The width is tuned from the entries themselves to
+//   about eight events per bucket, and retuned after every revolution of
+//   the ring if the rate has drifted.
+//
+// Whatever the layout or the width, the order of events is the total order on
+// (time, index): the layout never changes a result, only its cost. This is
+// also why a checkpoint stores only each disk's event time, and the
+// structure is rebuilt on load.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace gg {
 
 class EventCalendar {
 public:
-    explicit EventCalendar(int64_t n = 0) : pos_(static_cast<size_t>(n), -1) {}
+    explicit EventCalendar(int64_t n = 0, bool bucketed = false);
 
-    bool empty() const { return heap_.empty(); }
-    bool contains(int32_t i) const { return pos_[static_cast<size_t>(i)] >= 0; }
-    int64_t size() const { return static_cast<int64_t>(heap_.size()); }
+    bool empty() const { return count_ == 0; }
+    bool contains(int32_t i) const { return where_[static_cast<size_t>(i)] != kAbsent; }
+    int64_t size() const { return count_; }
     int32_t top() const { return heap_.front().who; }
     double top_time() const {
         return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().time;
     }
+    double time_of(int32_t i) const { return time_[static_cast<size_t>(i)]; }
+    // Bucketed layout: the current bucket width (inf before the first retune).
+    double bucket_width() const { return width_; }
 
-    // Inserts or moves disk i's event to time t.
+    // Inserts or moves disk i's event to time t (finite).
     void set(int32_t i, double t);
     // Removes disk i's event if it has one.
     void erase(int32_t i);
     void clear();
+    // Bucketed layout: chooses the bucket width from the entries now filed
+    // (their mean lead over the earliest) and refiles them. The engine calls
+    // it after filing every disk at once; a no-op for the heap layout.
+    void retune();
 
     template <class A, class Self>
     static void archive(A& a, Self& self) {
-        a.field(self.heap_);
-        a.field(self.pos_);
+        a.field(self.time_);
+        if constexpr (!std::is_const_v<Self>) self.refile_after_load();
     }
-    // After loading: a valid heap whose index matches its slots.
+    // After loading: one entry per disk, no NaN times, structure valid.
     bool consistent(int64_t n) const;
 
 private:
+    static constexpr int32_t kAbsent = -1;
+    // where_[i]: kAbsent, a front-heap position (>= 0), or list slot s
+    // encoded as -2 - s (slot nb_ is the overflow list).
+    static int32_t list_code(int64_t slot) { return static_cast<int32_t>(-2 - slot); }
+    static int64_t slot_of_code(int32_t code) { return -2 - static_cast<int64_t>(code); }
+
     struct Slot {
         double time;
         int32_t who;
-        int32_t padding = 0;  // explicit, so checkpoints hold no stray bytes
     };
     static bool before(const Slot& a, const Slot& b) {
         return a.time < b.time || (a.time == b.time && a.who < b.who);
     }
+
+    int64_t bucket_of(double t) const {
+        const double x = (t - origin_) * inv_width_;
+        if (!(x > 0.0)) return 0;
+        if (x > 1e18) return static_cast<int64_t>(1e18);
+        return static_cast<int64_t>(x);
+    }
+    void insert(int32_t i, double t);
+    void advance();
+    void redistribute();
+    void rebuild(double width);
+    void refile_after_load();
+
+    void heap_push(int32_t i, double t);
+    void heap_remove(size_t k);
     void sift_up(size_t k);
     void sift_down(size_t k);
     void place(size_t k, const Slot& s) {
         heap_[k] = s;
-        pos_[static_cast<size_t>(s.who)] = static_cast<int32_t>(k);
+        where_[static_cast<size_t>(s.who)] = static_cast<int32_t>(k);
     }
+    void link(int32_t i, int64_t slot);
+    void unlink(int32_t i);
 
-    std::vector<Slot> heap_;
-    std::vector<int32_t> pos_;
+    bool bucketed_;
+    std::vector<double> time_;    // per disk; +inf when absent (the archived state)
+    std::vector<int32_t> where_;  // per disk, see kAbsent and list_code
+    std::vector<int32_t> next_;   // per disk: bucket list links
+    std::vector<int32_t> prev_;
+    std::vector<Slot> heap_;      // the front: every event with bucket <= cur_
+    std::vector<int32_t> head_;   // nb_ ring lists, then the overflow list
+    int64_t count_ = 0;
+    int64_t ring_count_ = 0;
+    int64_t overflow_count_ = 0;
+    // Bucket geometry. inv_width_ = 0 files every event in bucket 0, i.e. in
+    // the front heap: the state before the first retune.
+    double origin_ = 0.0;
+    double width_ = std::numeric_limits<double>::infinity();
+    double inv_width_ = 0.0;
+    int64_t nb_ = 1;
+    int64_t cur_ = 0;               // absolute index of the front's bucket
+    int64_t next_redistribute_ = 0;  // overflow is refiled when cur_ gets here
+    // Rate watch for retuning: entries that reached the front since tune_cur_.
+    int64_t tune_cur_ = 0;
+    int64_t front_entries_ = 0;
+    bool load_ok_ = true;
 };
 
 }  // namespace gg

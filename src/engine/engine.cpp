@@ -26,7 +26,7 @@ Engine::Engine(const EngineParams& p)
       sigma2_(p.diameter * p.diameter),
       contact_guard2_(p.diameter * p.diameter * (1.0 + 1e-8)),
       grid_(p.box_length, p.diameter, p.n, engine_cell_size(p)),
-      calendar_(p.n),
+      calendar_(p.n, p.drive.kind == DriveKind::None),
       m_(static_cast<size_t>(p.n)),
       counter_(static_cast<size_t>(p.n), 0),
       last_partner_(static_cast<size_t>(p.n), -1),
@@ -131,6 +131,7 @@ void Engine::predict_all() {
     });
     for (int32_t i = 0; i < p_.n; ++i)
         if (best_[i] < horizon) calendar_.set(i, best_[i]);
+    calendar_.retune();
 }
 
 // Lowers `best` to the time disk i leaves its cell, if earlier, and records

@@ -1,0 +1,187 @@
+// The event calendar against a reference ordered set: whatever the layout
+// (heap only, or bucketed with its ring, overflow and retuning), the top must
+// always be the (time, index) minimum of what was filed. Internal unit test:
+// the calendar is compiled in directly, it is not part of the C API.
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+extern "C" {  // Debian's cmocka.h has no C++ guard
+#include <cmocka.h>
+}
+
+#include <cmath>
+#include <cstring>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "calendar/event_calendar.hpp"
+#include "checkpoint/archive.hpp"
+#include "rng/xoshiro256pp.hpp"
+
+namespace {
+
+using Reference = std::set<std::pair<double, int32_t>>;
+
+struct Model {
+    gg::EventCalendar cal;
+    Reference ref;
+    std::vector<double> at;
+    Model(int32_t n, bool bucketed) : cal(n, bucketed), at(static_cast<size_t>(n), INFINITY) {}
+    void set(int32_t i, double t) {
+        if (std::isfinite(at[i])) ref.erase({at[i], i});
+        at[i] = t;
+        ref.insert({t, i});
+        cal.set(i, t);
+    }
+    void erase(int32_t i) {
+        if (std::isfinite(at[i])) ref.erase({at[i], i});
+        at[i] = INFINITY;
+        cal.erase(i);
+    }
+    void clear() {
+        ref.clear();
+        for (double& t : at) t = INFINITY;
+        cal.clear();
+    }
+    void check_top() const {
+        assert_int_equal(cal.size(), static_cast<int64_t>(ref.size()));
+        if (ref.empty()) {
+            assert_true(std::isinf(cal.top_time()));
+            return;
+        }
+        assert_true(cal.top_time() == ref.begin()->first);
+        assert_int_equal(cal.top(), ref.begin()->second);
+    }
+};
+
+// Event-driven use: the top disk is always rescheduled (or dropped), other
+// disks are moved at random, times never run backwards. Lead times follow an
+// exponential law with a rare far tail (overflow) and exact ties.
+void drive_model(Model& m, gg::Xoshiro256pp& rng, int64_t steps, double mean_lead) {
+    const int32_t n = static_cast<int32_t>(m.at.size());
+    for (int32_t i = 0; i < n; ++i) m.set(i, mean_lead * rng.exponential());
+    m.cal.retune();
+    m.check_top();
+    for (int64_t s = 0; s < steps; ++s) {
+        if (m.ref.empty()) break;
+        const double now = m.ref.begin()->first;
+        const int32_t top = m.ref.begin()->second;
+        const double u = rng.uniform();
+        auto lead = [&] {
+            const double v = rng.uniform();
+            if (v < 0.01) return 1000.0 * mean_lead * rng.uniform();  // far future
+            if (v < 0.03) return 0.0;                                   // a tie with now
+            return mean_lead * rng.exponential();
+        };
+        if (u < 0.05) {
+            m.erase(top);
+            m.set(static_cast<int32_t>(rng.uniform() * n), now + lead());
+        } else {
+            m.set(top, now + lead());
+            if (u < 0.5) m.set(static_cast<int32_t>(rng.uniform() * n), now + lead());
+        }
+        m.check_top();
+        if (s % 4096 == 0) assert_true(m.cal.consistent(n));
+    }
+}
+
+void test_heap_layout(void** state) {
+    (void)state;
+    gg::Xoshiro256pp rng(11);
+    Model m(500, false);
+    drive_model(m, rng, 100000, 1.0);
+}
+
+void test_bucketed_layout(void** state) {
+    (void)state;
+    gg::Xoshiro256pp rng(12);
+    Model m(3000, true);
+    drive_model(m, rng, 300000, 1.0);
+}
+
+// The event rate changes by orders of magnitude (a cooling gas): the width is
+// retuned, the order stays exact.
+void test_bucketed_rate_drift(void** state) {
+    (void)state;
+    gg::Xoshiro256pp rng(13);
+    Model m(2000, true);
+    drive_model(m, rng, 50000, 1.0);
+    const double w1 = m.cal.bucket_width();
+    // The rate falls 300-fold without an explicit retune: the revolutions
+    // of the ring must widen the buckets by themselves.
+    for (int k = 0; k < 200000; ++k) {
+        const double now = m.ref.begin()->first;
+        m.set(m.ref.begin()->second, now + 300.0 * rng.exponential());
+        m.check_top();
+    }
+    assert_true(m.cal.bucket_width() > 30.0 * w1);
+    drive_model(m, rng, 50000, 300.0);
+    drive_model(m, rng, 50000, 1e-4);
+}
+
+// Few entries in a big calendar, a clear in the middle, refilling one by one.
+void test_bucketed_sparse_and_clear(void** state) {
+    (void)state;
+    gg::Xoshiro256pp rng(14);
+    Model m(1000, true);
+    drive_model(m, rng, 20000, 1.0);
+    for (int32_t i = 10; i < 1000; ++i) m.erase(i);
+    m.check_top();
+    for (int k = 0; k < 20000 && !m.ref.empty(); ++k) {
+        const double now = m.ref.begin()->first;
+        m.set(m.ref.begin()->second, now + 50.0 * rng.exponential());
+        m.check_top();
+    }
+    m.clear();
+    m.check_top();
+    m.set(7, 3.0);
+    m.set(3, 1.0);
+    m.check_top();
+    assert_true(m.cal.consistent(1000));
+}
+
+// A checkpoint holds only the times; the refiled calendar gives the same
+// order, and a damaged time is refused.
+void test_archive_round_trip(void** state) {
+    (void)state;
+    gg::Xoshiro256pp rng(15);
+    Model m(800, true);
+    drive_model(m, rng, 10000, 1.0);
+    gg::ArchiveWriter w;
+    gg::EventCalendar::archive(w, static_cast<const gg::EventCalendar&>(m.cal));
+    gg::EventCalendar loaded(800, true);
+    gg::ArchiveReader r(w.bytes().data(), w.bytes().size());
+    gg::EventCalendar::archive(r, loaded);
+    assert_true(r.ok());
+    assert_true(loaded.consistent(800));
+    for (int k = 0; k < 5000 && !m.ref.empty(); ++k) {
+        assert_int_equal(loaded.top(), m.cal.top());
+        assert_true(loaded.top_time() == m.cal.top_time());
+        const int32_t i = m.cal.top();
+        const double t = m.cal.top_time() + rng.exponential();
+        m.set(i, t);
+        loaded.set(i, t);
+    }
+    std::vector<unsigned char> bad = w.bytes();
+    const double nan = NAN;
+    std::memcpy(bad.data() + sizeof(uint64_t) + 5 * sizeof(double), &nan, sizeof nan);
+    gg::EventCalendar damaged(800, true);
+    gg::ArchiveReader rb(bad.data(), bad.size());
+    gg::EventCalendar::archive(rb, damaged);
+    assert_false(damaged.consistent(800));
+}
+
+}  // namespace
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_heap_layout),
+        cmocka_unit_test(test_bucketed_layout),
+        cmocka_unit_test(test_bucketed_rate_drift),
+        cmocka_unit_test(test_bucketed_sparse_and_clear),
+        cmocka_unit_test(test_archive_round_trip),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
