@@ -110,39 +110,44 @@ void Engine::predict_all() {
     calendar_.clear();
     const double t = now_;
     const double horizon = next_kick_;
-    best_.assign(static_cast<size_t>(p_.n), horizon);
-    for (int32_t i = 0; i < p_.n; ++i) earliest_crossing(i, t, best_[i], pending_[i]);
+    for (int32_t i = 0; i < p_.n; ++i) {
+        pending_[i] = Pending{};
+        earliest_crossing(i, t, pending_[i]);
+    }
     grid_.for_each_pair([&](int32_t i, int32_t j, const Vec& shift) {
         // All clocks equal now_, so positions are the stored ones.
         const Vec dr = m_[j].r + shift - m_[i].r;
         const Vec dv = m_[j].v - m_[i].v;
         const double tau = contact_time(dr, dv, sigma2_, norm2(m_[i].v) + norm2(m_[j].v));
         const double tc = t + tau;
-        if (tc < best_[i]) {
-            best_[i] = tc;
+        if (!(tc < horizon)) return;
+        if (tc < pending_[i].collision_time) {
+            pending_[i].collision_time = tc;
             pending_[i].partner = j;
             pending_[i].partner_counter = counter_[j];
         }
-        if (tc < best_[j]) {
-            best_[j] = tc;
+        if (tc < pending_[j].collision_time) {
+            pending_[j].collision_time = tc;
             pending_[j].partner = i;
             pending_[j].partner_counter = counter_[i];
         }
     });
-    for (int32_t i = 0; i < p_.n; ++i)
-        if (best_[i] < horizon) calendar_.set(i, best_[i]);
+    for (int32_t i = 0; i < p_.n; ++i) {
+        const double te = pending_[i].time();
+        if (te < horizon) calendar_.set(i, te);
+    }
     calendar_.retune();
 }
 
-// Lowers `best` to the time disk i leaves its cell, if earlier, and records
-// the crossing in ev. Computed from the cell index (not the position) so that
-// round-off cannot make a disk bounce between two cells. Returns whether it
-// lowered best.
-bool Engine::earliest_crossing(int32_t i, double t, double& best, Pending& ev) const {
+// Sets ev's crossing to the time disk i leaves its cell (+inf at or past
+// the horizon). Computed from the cell index (not the position) so that
+// round-off cannot make a disk bounce between two cells.
+void Engine::earliest_crossing(int32_t i, double t, Pending& ev) const {
     const CellGrid::Coord& c = grid_.coord(i);
     const double cs = grid_.cell_size();
     const Vec& vi = m_[i].v;
-    bool lowered = false;
+    double best = next_kick_;
+    ev.crossing_time = std::numeric_limits<double>::infinity();
     for (int d = 0; d < kDim; ++d) {
         double tc;
         if (vi[d] > 0.0)
@@ -154,26 +159,22 @@ bool Engine::earliest_crossing(int32_t i, double t, double& best, Pending& ev) c
         if (tc < t) tc = t;
         if (tc < best) {
             best = tc;
-            ev.partner = -1;
+            ev.crossing_time = tc;
             ev.axis = static_cast<int8_t>(d);
             ev.step = vi[d] > 0.0 ? 1 : -1;
-            lowered = true;
         }
     }
-    return lowered;
 }
 
-// Finds disk i's earliest event after time t and before the horizon (the
-// next kick) and files it, or removes i from the calendar.
-void Engine::predict(int32_t i, double t) {
-    double best = next_kick_;
-    Pending ev;
-    bool found = earliest_crossing(i, t, best, ev);
-    const CellGrid::Coord& c = grid_.coord(i);
+// Lowers ev's collision candidate to disk i's earliest contact after time t
+// (and before the horizon) with the disks in the cells at offsets
+// [x0, x1] x [y0, y1] around its own.
+void Engine::earliest_collision(int32_t i, double t, int32_t x0, int32_t x1, int32_t y0,
+                                int32_t y1, Pending& ev) const {
+    double best = std::min(ev.collision_time, next_kick_);
     const Vec& vi = m_[i].v;
-
     const Vec ri = m_[i].r + vi * (t - m_[i].t);
-    grid_.for_each_neighbour(c, [&](int32_t j, const Vec& shift) {
+    grid_.for_each_in_block(grid_.coord(i), x0, x1, y0, y1, [&](int32_t j, const Vec& shift) {
         if (j == i) return;
         const Vec dr = m_[j].r + m_[j].v * (t - m_[j].t) + shift - ri;
         const Vec dv = m_[j].v - vi;
@@ -187,36 +188,61 @@ void Engine::predict(int32_t i, double t) {
             norm2(dr) < contact_guard2_)
             return;
         best = t + tau;
+        ev.collision_time = best;
         ev.partner = j;
         ev.partner_counter = counter_[j];
-        found = true;
     });
-
-    if (found && best < next_kick_) {
-        pending_[i] = ev;
-        calendar_.set(i, best);
-    } else {
-        calendar_.erase(i);
-    }
 }
 
+// Files disk i's pending event, or removes i from the calendar if it has none
+// before the horizon.
+void Engine::file(int32_t i) {
+    const double te = pending_[i].time();
+    if (te < next_kick_)
+        calendar_.set(i, te);
+    else
+        calendar_.erase(i);
+}
+
+// Finds disk i's earliest event after time t, searching its whole block.
+void Engine::predict(int32_t i, double t) {
+    Pending& ev = pending_[i];
+    ev.collision_time = std::numeric_limits<double>::infinity();
+    ev.partner = -1;
+    earliest_crossing(i, t, ev);
+    const int32_t k = grid_.layers();
+    earliest_collision(i, t, -k, k, -k, k, ev);
+    file(i);
+}
+
+// Moves disk i into the next cell. Its collision candidate stays valid (no
+// velocity changed) and was the earliest over the old block; only the layer
+// of cells the disk now borders can offer an earlier one.
 void Engine::process_crossing(int32_t i, double t) {
-    const Pending ev = pending_[i];
+    Pending& ev = pending_[i];
+    const int axis = ev.axis;
+    const int32_t step = ev.step;
     m_[i].r += m_[i].v * (t - m_[i].t);
     m_[i].t = t;
     CellGrid::Coord c = grid_.coord(i);
     const int32_t m = grid_.cells_per_side();
-    c[ev.axis] += ev.step;
-    if (c[ev.axis] >= m) {
-        c[ev.axis] = 0;
-        m_[i].r[ev.axis] -= p_.box_length;
-    } else if (c[ev.axis] < 0) {
-        c[ev.axis] = m - 1;
-        m_[i].r[ev.axis] += p_.box_length;
+    c[axis] += step;
+    if (c[axis] >= m) {
+        c[axis] = 0;
+        m_[i].r[axis] -= p_.box_length;
+    } else if (c[axis] < 0) {
+        c[axis] = m - 1;
+        m_[i].r[axis] += p_.box_length;
     }
     grid_.move(i, c);
     ++counters_.cell_crossings;
-    predict(i, t);
+    earliest_crossing(i, t, ev);
+    const int32_t k = grid_.layers();
+    if (axis == 0)
+        earliest_collision(i, t, step * k, step * k, -k, k, ev);
+    else
+        earliest_collision(i, t, -k, k, step * k, step * k, ev);
+    file(i);
 }
 
 void Engine::process_collision(int32_t i, double t, Control& control) {
@@ -338,7 +364,7 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
         if (t_internal < next_kick_) {
             const int32_t i = calendar_.top();
             now_ = t_internal;
-            if (pending_[i].partner < 0) {
+            if (pending_[i].is_crossing()) {
                 process_crossing(i, t_internal);
             } else {
                 if (collapsing(t_internal)) {
@@ -380,8 +406,12 @@ std::string Engine::loaded_state_problem() const {
         if (last_partner_[i] < -1 || last_partner_[i] >= p_.n) return "partner index out of range";
         const Pending& e = pending_[i];
         if (!calendar_.contains(static_cast<int32_t>(i))) continue;
-        if (e.partner < -1 || e.partner >= p_.n || e.axis < 0 || e.axis >= kDim ||
-            (e.partner < 0 && e.step != 1 && e.step != -1))
+        const bool bad_crossing =
+            e.is_crossing() && (e.axis < 0 || e.axis >= kDim || (e.step != 1 && e.step != -1));
+        const bool bad_collision =
+            !e.is_crossing() && (e.partner < 0 || e.partner >= p_.n);
+        if (bad_crossing || bad_collision || std::isnan(e.collision_time) ||
+            std::isnan(e.crossing_time) || calendar_.time_of(static_cast<int32_t>(i)) != e.time())
             return "pending event of disk " + std::to_string(i) + " invalid";
     }
     const Check c = check();

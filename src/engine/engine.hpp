@@ -124,10 +124,13 @@ public:
     std::string loaded_state_problem() const;
 
 private:
+    struct Pending;
     void resync_all();
     void predict(int32_t i, double t);
-    struct Pending;
-    bool earliest_crossing(int32_t i, double t, double& best, Pending& ev) const;
+    void earliest_crossing(int32_t i, double t, Pending& ev) const;
+    void earliest_collision(int32_t i, double t, int32_t x0, int32_t x1, int32_t y0, int32_t y1,
+                            Pending& ev) const;
+    void file(int32_t i);
     void predict_all();
     void process_crossing(int32_t i, double t);
     void process_collision(int32_t i, double t, Control& control);
@@ -135,12 +138,22 @@ private:
     void process_kick(Control& control);
     Vec min_image(Vec d) const;
 
+    // A disk's next event: its earliest collision candidate and the time it
+    // leaves its cell, kept apart so that a cell crossing keeps the candidate
+    // found so far and searches only the cells it newly borders. Times at or
+    // past the horizon (the next kick) are stored as +inf. The filed event is
+    // the earlier of the two; the crossing wins a tie.
     struct Pending {
-        int32_t partner = -1;          // -1: cell crossing
-        uint32_t partner_counter = 0;
+        double collision_time = std::numeric_limits<double>::infinity();
+        double crossing_time = std::numeric_limits<double>::infinity();
+        int32_t partner = -1;          // -1: no collision candidate
+        uint32_t partner_counter = 0;  // partner's collision counter at prediction
         int8_t axis = 0;               // crossing: which axis
         int8_t step = 0;               // crossing: +1 or -1
         int16_t padding = 0;           // explicit, so checkpoints hold no stray bytes
+        int32_t padding2 = 0;
+        bool is_crossing() const { return crossing_time <= collision_time; }
+        double time() const { return crossing_time <= collision_time ? crossing_time : collision_time; }
     };
 
     EngineParams p_;
@@ -164,7 +177,6 @@ private:
     std::vector<uint8_t> separating_;     // last event with last_partner_ left the pair separating
     std::vector<double> last_collision_;  // time of each disk's last collision (TC model)
     std::vector<Pending> pending_;
-    std::vector<double> best_;  // scratch for predict_all (not state)
     Counters counters_;
     // Inelastic-collapse watch: collisions in a row at one time value.
     double last_collision_time_ = -1.0;

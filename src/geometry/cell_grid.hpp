@@ -59,21 +59,30 @@ public:
     // where shift is the periodic image offset to add to j's position.
     template <class F>
     void for_each_neighbour(const Coord& c, F&& f) const {
+        for_each_in_block(c, -k_, k_, -k_, k_, f);
+    }
+
+    // The same over the cells at offsets [x0, x1] x [y0, y1] from c (each
+    // within [-K, K]). A disk that has just entered cell c by a step s along
+    // one axis sees new neighbours only in the layer at offset s K on that
+    // axis: the rest of its block was its block before.
+    template <class F>
+    void for_each_in_block(const Coord& c, int32_t x0, int32_t x1, int32_t y0, int32_t y1,
+                           F&& f) const {
         static_assert(kDim == 2, "neighbour loop written for 2D");
-        const int32_t k = k_;
-        for (int32_t oy = -k; oy <= k; ++oy) {
+        for (int32_t oy = y0; oy <= y1; ++oy) {
             int32_t cy = c[1] + oy;
             double sy = 0.0;
             wrap(cy, sy);
-            for (int32_t ox = -k; ox <= k; ++ox) {
+            const int32_t* row = head_.data() + static_cast<int64_t>(cy) * m_;
+            for (int32_t ox = x0; ox <= x1; ++ox) {
                 int32_t cx = c[0] + ox;
                 double sx = 0.0;
                 wrap(cx, sx);
                 Vec shift;
                 shift[0] = sx;
                 shift[1] = sy;
-                for (int32_t j = head_[static_cast<int64_t>(cy) * m_ + cx]; j >= 0; j = next_[j])
-                    f(j, shift);
+                for (int32_t j = row[cx]; j >= 0; j = next_[j]) f(j, shift);
             }
         }
     }
