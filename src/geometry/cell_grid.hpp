@@ -75,6 +75,16 @@ public:
             double sy = 0.0;
             wrap(cy, sy);
             const int32_t* row = head_.data() + static_cast<int64_t>(cy) * m_;
+            const int32_t xa = c[0] + x0, xb = c[0] + x1;
+            if (xa >= 0 && xb < m_) {
+                // The usual case: the row does not wrap in x.
+                Vec shift;
+                shift[0] = 0.0;
+                shift[1] = sy;
+                for (int32_t cx = xa; cx <= xb; ++cx)
+                    for (int32_t j = row[cx]; j >= 0; j = next_[j]) f(j, shift);
+                continue;
+            }
             for (int32_t ox = x0; ox <= x1; ++ox) {
                 int32_t cx = c[0] + ox;
                 double sx = 0.0;
@@ -107,11 +117,20 @@ public:
         static_assert(kDim == 2, "pair loop written for 2D");
         const int32_t k = k_;
         const int32_t n = static_cast<int32_t>(next_.size());
+        const Vec none{};
         for (int32_t i = 0; i < n; ++i) {
             const Coord& c = coord_[i];
             // Same cell: only the disks after i in the list.
-            const Vec none{};
             for (int32_t j = next_[i]; j >= 0; j = next_[j]) f(i, j, none);
+            if (k == 1 && c[0] > 0 && c[0] < m_ - 1 && c[1] < m_ - 1) {
+                // The usual case, one layer and no wrapping: the four cells
+                // (+1, 0), (-1, +1), (0, +1), (+1, +1) in the order of the
+                // general loop below, all distinct from i's own.
+                const int32_t* here = head_.data() + static_cast<int64_t>(c[1]) * m_ + c[0];
+                for (const int32_t* h : {here + 1, here + m_ - 1, here + m_, here + m_ + 1})
+                    for (int32_t j = *h; j >= 0; j = next_[j]) f(i, j, none);
+                continue;
+            }
             for (int32_t oy = 0; oy <= k; ++oy) {
                 for (int32_t ox = oy == 0 ? 1 : -k; ox <= k; ++ox) {
                     int32_t ny = c[1] + oy, nx = c[0] + ox;
