@@ -19,3 +19,12 @@ add_custom_target(bench-accuracy COMMAND gg_bench_accuracy DEPENDS gg_bench_accu
 add_executable(gg_bench_naive naive_baseline.c)
 target_link_libraries(gg_bench_naive PRIVATE granulargas m)
 target_compile_options(gg_bench_naive PRIVATE ${GG_WARNINGS})
+
+# Internal: reaches the engine behind the handle, so it links the static
+# library and sees src/.
+add_executable(gg_bench_scenes bench_scenes.cpp)
+target_include_directories(gg_bench_scenes PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(gg_bench_scenes PRIVATE granulargas_static PkgConfig::GSL PkgConfig::FFTW)
+target_compile_options(gg_bench_scenes PRIVATE ${GG_WARNINGS})
+add_custom_target(bench-scenes COMMAND gg_bench_scenes DEPENDS gg_bench_scenes USES_TERMINAL
+                  COMMENT "Specialised event loops against the generic one, scene by scene")

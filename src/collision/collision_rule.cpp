@@ -35,15 +35,10 @@ double separating_angle(const Vec& g, const Vec& n, double tmax, Xoshiro256pp& r
 
 CollisionRule::Outcome CollisionRule::apply(Vec& vi, Vec& vj, const Vec& n, Xoshiro256pp& rng,
                                             double R) const {
+    if (rotation_max <= 0.0) return reflect(vi, vj, n, R);
     const Vec g = vi - vj;
     const double gn = dot(n, g);
     Outcome out{gn, 0.25 * mass * (1.0 - R * R) * gn * gn, true};
-    if (rotation_max <= 0.0) {
-        const double delta = 0.5 * (1.0 + R) * gn;
-        vi -= delta * n;
-        vj += delta * n;
-        return out;
-    }
     const Vec g_plain = g - (1.0 + R) * gn * n;  // separating: n . g_plain = -R gn
     Vec g_new = rotate(g_plain, rotation_max * rng.symmetric());
     if (dot(n, g_new) > 0.0) {

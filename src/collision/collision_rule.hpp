@@ -27,6 +27,17 @@ struct CollisionRule {
     // n: unit vector from i to j. Updates vi and vj in place, with
     // restitution R (the rule's own, or 1 for a TC-model elastic collision).
     Outcome apply(Vec& vi, Vec& vj, const Vec& n, Xoshiro256pp& rng, double R) const;
+
+    // apply() for a rule without rotation (rotation_max <= 0), inline for the
+    // engine's specialised loops; the same arithmetic, so the same result.
+    Outcome reflect(Vec& vi, Vec& vj, const Vec& n, double R) const {
+        const double gn = dot(n, vi - vj);
+        const Outcome out{gn, 0.25 * mass * (1.0 - R * R) * gn * gn, true};
+        const double delta = 0.5 * (1.0 + R) * gn;
+        vi -= delta * n;
+        vj += delta * n;
+        return out;
+    }
 };
 
 }  // namespace gg

@@ -9,6 +9,18 @@ namespace gg {
 
 namespace {
 
+// The features a scene's event loop is compiled for. A feature that is off is
+// removed from the loop by `if constexpr`; the generic loop has all of them
+// on and tests each one's parameters at run time.
+template <bool Rotation, bool Inelastic, bool TcModel, bool Observed>
+struct Scene {
+    static constexpr bool rotation = Rotation;    // Deltour-Barrat rotation drawn per collision
+    static constexpr bool inelastic = Inelastic;  // R < 1: dissipation accounted per collision
+    static constexpr bool tc_model = TcModel;     // per-disk last-collision times kept
+    static constexpr bool observed = Observed;    // an event sink is attached
+};
+using GenericScene = Scene<true, true, true, true>;
+
 // Cell size for the scene. Driven: windows between kicks are short, cell
 // crossings inside them are rare, so the smallest cells (one diameter) give
 // the fewest candidate pairs. Free: crossings compete with collisions, so no
@@ -245,6 +257,7 @@ void Engine::process_crossing(int32_t i, double t) {
     file(i);
 }
 
+template <class S>
 void Engine::process_collision(int32_t i, double t, Control& control) {
     const int32_t j = pending_[i].partner;
     if (counter_[j] != pending_[i].partner_counter) {
@@ -272,18 +285,29 @@ void Engine::process_collision(int32_t i, double t, Control& control) {
         return;
     }
     // TC model: a disk that collided less than tc ago collides elastically.
-    const bool elastic = p_.tc_time > 0.0 && (t - last_collision_[i] < p_.tc_time ||
-                                              t - last_collision_[j] < p_.tc_time);
-    const CollisionRule::Outcome out =
-        p_.rule.apply(m_[i].v, m_[j].v, n, rng_.rotation, elastic ? 1.0 : p_.rule.restitution);
-    last_collision_[i] = last_collision_[j] = t;
+    double R = 1.0;
+    if constexpr (S::inelastic) {
+        R = p_.rule.restitution;
+        if constexpr (S::tc_model) {
+            if (p_.tc_time > 0.0 && (t - last_collision_[i] < p_.tc_time ||
+                                     t - last_collision_[j] < p_.tc_time))
+                R = 1.0;
+        }
+    }
+    CollisionRule::Outcome out;
+    if constexpr (S::rotation)
+        out = p_.rule.apply(m_[i].v, m_[j].v, n, rng_.rotation, R);
+    else
+        out = p_.rule.reflect(m_[i].v, m_[j].v, n, R);
+    if constexpr (S::tc_model) last_collision_[i] = last_collision_[j] = t;
     separating_[i] = separating_[j] = out.separating ? 1 : 0;
     ++counter_[i];
     ++counter_[j];
     ++counters_.collisions;
-    dissipated_.add(out.energy_dissipated);
+    if constexpr (S::inelastic) dissipated_.add(out.energy_dissipated);
     predict(i, t);
     predict(j, t);
+    if constexpr (!S::observed) return;
     if (sink_ && sink_->wants_collisions()) {
         const Vec mid = m_[i].r + 0.5 * dr;
         CollisionRecord rec{t,
@@ -337,6 +361,30 @@ bool Engine::collapsing(double t) {
 }
 
 RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_target) {
+    using Loop = RunResult (Engine::*)(double, int64_t, int64_t);
+    // Indexed by rotation * 8 + inelastic * 4 + tc_model * 2 + observed.
+    static constexpr Loop kLoops[16] = {
+        &Engine::run_loop<Scene<false, false, false, false>>, &Engine::run_loop<Scene<false, false, false, true>>,
+        &Engine::run_loop<Scene<false, false, true, false>>,  &Engine::run_loop<Scene<false, false, true, true>>,
+        &Engine::run_loop<Scene<false, true, false, false>>,  &Engine::run_loop<Scene<false, true, false, true>>,
+        &Engine::run_loop<Scene<false, true, true, false>>,   &Engine::run_loop<Scene<false, true, true, true>>,
+        &Engine::run_loop<Scene<true, false, false, false>>,  &Engine::run_loop<Scene<true, false, false, true>>,
+        &Engine::run_loop<Scene<true, false, true, false>>,   &Engine::run_loop<Scene<true, false, true, true>>,
+        &Engine::run_loop<Scene<true, true, false, false>>,   &Engine::run_loop<Scene<true, true, false, true>>,
+        &Engine::run_loop<Scene<true, true, true, false>>,    &Engine::run_loop<GenericScene>,
+    };
+    if (!specialised_) return run_loop<GenericScene>(t_end, collision_target, event_target);
+    const bool rotation = p_.rule.rotation_max > 0.0;
+    const bool inelastic = p_.rule.restitution != 1.0;
+    // The TC model only ever makes a collision elastic: moot when all are.
+    const bool tc_model = inelastic && p_.tc_time > 0.0;
+    const bool observed = sink_ != nullptr;
+    const int index = (rotation ? 8 : 0) + (inelastic ? 4 : 0) + (tc_model ? 2 : 0) + (observed ? 1 : 0);
+    return (this->*kLoops[index])(t_end, collision_target, event_target);
+}
+
+template <class S>
+RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event_target) {
     Control control = Control::Continue;
     for (;;) {
         if (counters_.collisions >= collision_target) break;
@@ -348,7 +396,7 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
             if (sink_) sink_->flush();
             return RunResult::NoEvents;
         }
-        if (sink_) {
+        if (S::observed && sink_) {
             const double t_sample = sink_->next_sample_time();
             if (t_sample < t_next && t_sample <= t_end) {
                 now_ = std::max(now_, t_sample);
@@ -371,7 +419,7 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
                     if (sink_) sink_->flush();
                     return RunResult::Collapse;
                 }
-                process_collision(i, t_internal, control);
+                process_collision<S>(i, t_internal, control);
             }
         } else {
             process_kick(control);

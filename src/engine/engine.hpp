@@ -87,6 +87,13 @@ public:
 
     void set_sink(EventSink* sink) { sink_ = sink; }
 
+    // Scene specialisation: run() enters an event loop compiled for the
+    // features the scene uses (rotation, restitution below 1, the TC model,
+    // observers), so a feature that is off costs no branch per event. Off:
+    // every run takes the generic loop, which tests each feature at run
+    // time. Both give bit-identical results; gg_bench_scenes times them.
+    void set_specialised(bool on) { specialised_ = on; }
+
     // Consistency check of the stored state; see gg_sim_validate.
     struct Check {
         bool finite = true;
@@ -133,6 +140,9 @@ private:
     void file(int32_t i);
     void predict_all();
     void process_crossing(int32_t i, double t);
+    template <class Scene>
+    RunResult run_loop(double t_end, int64_t collision_target, int64_t event_target);
+    template <class Scene>
     void process_collision(int32_t i, double t, Control& control);
     bool collapsing(double t);
     void process_kick(Control& control);
@@ -187,6 +197,7 @@ private:
     double initial_energy_ = 0.0;
     RandomStreams rng_;
     EventSink* sink_ = nullptr;
+    bool specialised_ = true;
 };
 
 }  // namespace gg
