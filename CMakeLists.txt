@@ -50,6 +50,7 @@ set(GG_SOURCES
   src/collision/collision_rule.cpp
   src/config/config.cpp
   src/engine/engine.cpp
+  src/engine/renumber.cpp
   src/geometry/cell_grid.cpp
   src/init/initial_state.cpp
   src/measure/collision_rate.cpp

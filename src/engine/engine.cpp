@@ -48,6 +48,9 @@ Engine::Engine(const EngineParams& p)
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
       rng_(p.seed) {
     next_kick_ = p_.drive.next_kick_time(0, 0.0, rng_.kick_times);
+    id_of_.resize(static_cast<size_t>(p.n));
+    slot_of_.resize(static_cast<size_t>(p.n));
+    for (int32_t k = 0; k < p.n; ++k) id_of_[k] = slot_of_[k] = k;
 }
 
 Vec Engine::min_image(Vec d) const {
@@ -69,18 +72,19 @@ double Engine::kinetic_energy() const {
 }
 
 void Engine::set_positions(const std::vector<Vec>& r) {
-    for (size_t i = 0; i < m_.size(); ++i) {
-        m_[i].r = r[i];
-        m_[i].t = now_;
+    for (size_t k = 0; k < m_.size(); ++k) {
+        m_[k].r = r[static_cast<size_t>(id_of_[k])];
+        m_[k].t = now_;
     }
     grid_.clear();
     for (int32_t i = 0; i < p_.n; ++i) grid_.insert(i, grid_.coord_of(m_[i].r));
     std::fill(last_partner_.begin(), last_partner_.end(), -1);
+    renumber(false);
     predict_all();
 }
 
 void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
-    for (size_t i = 0; i < m_.size(); ++i) m_[i].v = v[i];
+    for (size_t k = 0; k < m_.size(); ++k) m_[k].v = v[static_cast<size_t>(id_of_[k])];
     injected_.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy();
@@ -89,7 +93,7 @@ void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
 
 void Engine::set_velocities(const std::vector<Vec>& v) {
     resync_all();
-    for (size_t i = 0; i < m_.size(); ++i) m_[i].v = v[i];
+    for (size_t k = 0; k < m_.size(); ++k) m_[k].v = v[static_cast<size_t>(id_of_[k])];
     std::fill(last_partner_.begin(), last_partner_.end(), -1);
     injected_.reset();
     dissipated_.reset();
@@ -311,8 +315,8 @@ void Engine::process_collision(int32_t i, double t, Control& control) {
     if (sink_ && sink_->wants_collisions()) {
         const Vec mid = m_[i].r + 0.5 * dr;
         CollisionRecord rec{t,
-                            i,
-                            j,
+                            id_of_[i],
+                            id_of_[j],
                             wrap_coordinate(mid[0], p_.box_length),
                             wrap_coordinate(mid[1], p_.box_length),
                             out.normal_speed,
@@ -343,6 +347,9 @@ void Engine::process_kick(Control& control) {
     ++counters_.kicks;
     std::fill(last_partner_.begin(), last_partner_.end(), -1);
     next_kick_ = p_.drive.next_kick_time(counters_.kicks, now_, rng_.kick_times);
+    // Every disk is synchronised and the calendar is about to be rebuilt:
+    // the cheapest moment to restore the storage order.
+    if (renumbering() && counters_.kicks % kRenumberKicks == 0) renumber(false);
     predict_all();
     if (sink_ && sink_->wants_kicks())
         control = sink_->on_kick(KickRecord{now_, counters_.kicks, injected});
@@ -421,6 +428,7 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
                 }
                 process_collision<S>(i, t_internal, control);
             }
+            if (counters_.collisions + counters_.cell_crossings >= next_renumber_) renumber(true);
         } else {
             process_kick(control);
         }
@@ -446,6 +454,12 @@ std::string Engine::loaded_state_problem() const {
     if (counters_.collisions < 0 || counters_.kicks < 0 || counters_.cell_crossings < 0 ||
         counters_.stale_events < 0 || same_time_collisions_ < 0)
         return "negative counter";
+    if (id_of_.size() != n || slot_of_.size() != n) return "disk order arrays do not have N entries";
+    for (size_t k = 0; k < n; ++k) {
+        const int32_t id = id_of_[k];
+        if (id < 0 || static_cast<size_t>(id) >= n || slot_of_[static_cast<size_t>(id)] != static_cast<int32_t>(k))
+            return "disk order arrays are not inverse permutations";
+    }
     if (!grid_.consistent(p_.n)) return "cell lists inconsistent";
     if (!calendar_.consistent(p_.n)) return "event calendar inconsistent";
     for (size_t i = 0; i < n; ++i) {
@@ -476,27 +490,27 @@ Engine::Check Engine::check() const {
     const double tol = 1e-9 * p_.box_length;
     const double cs = grid_.cell_size();
     for (int32_t i = 0; i < p_.n; ++i) {
-        const Vec r = position_now(i);
+        const Vec r = position_at_slot(i);
         if (!all_finite(r) || !all_finite(m_[i].v)) {
             out.finite = false;
-            out.message = "disk " + std::to_string(i) + " has a non-finite position or velocity";
+            out.message = "disk " + std::to_string(id_of_[i]) + " has a non-finite position or velocity";
             return out;
         }
         for (int d = 0; d < kDim; ++d) {
             const double lo = grid_.coord(i)[d] * cs;
             if (r[d] < lo - tol || r[d] > lo + cs + tol) {
                 out.inside = false;
-                out.message = "disk " + std::to_string(i) + " has left its cell (coordinate " +
+                out.message = "disk " + std::to_string(id_of_[i]) + " has left its cell (coordinate " +
                               std::to_string(d) + " = " + std::to_string(r[d]) + ")";
                 return out;
             }
         }
     }
     for (int32_t i = 0; i < p_.n; ++i) {
-        const Vec ri = position_now(i);
+        const Vec ri = position_at_slot(i);
         grid_.for_each_neighbour(grid_.coord(i), [&](int32_t j, const Vec& shift) {
             if (j <= i) return;
-            const double d2 = norm2(position_now(j) + shift - ri);
+            const double d2 = norm2(position_at_slot(j) + shift - ri);
             if (d2 < sigma2_) {
                 const double ov = 1.0 - std::sqrt(d2) / p_.diameter;
                 if (ov > out.worst_overlap) out.worst_overlap = ov;

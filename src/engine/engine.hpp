@@ -56,6 +56,13 @@ struct Counters {
 // Why a run returned.
 enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse };
 
+// Storage order (engine/renumber.cpp): systems from this size on keep their
+// disks in cell order, refreshed every kRenumberEvents x N collisions and
+// crossings (free scenes) or every kRenumberKicks kicks (driven scenes).
+inline constexpr int32_t kRenumberMinDisks = 16384;
+inline constexpr int64_t kRenumberEvents = 8;
+inline constexpr int64_t kRenumberKicks = 64;
+
 class Engine {
 public:
     explicit Engine(const EngineParams& p);
@@ -74,9 +81,11 @@ public:
     void set_velocities(const std::vector<Vec>& v);
     void set_state(const std::vector<Vec>& r, const std::vector<Vec>& v);
 
-    // Position of disk i at the current time (not wrapped) and velocity.
-    Vec position_now(int32_t i) const { return m_[i].r + m_[i].v * (now_ - m_[i].t); }
-    const Vec& velocity(int32_t i) const { return m_[i].v; }
+    // Position of disk `id` at the current time (not wrapped) and velocity.
+    // Disk ids are the caller's; the engine stores disks in its own order
+    // (see renumber()), and every interface here speaks ids.
+    Vec position_now(int32_t id) const { return position_at_slot(slot_of_[id]); }
+    const Vec& velocity(int32_t id) const { return m_[slot_of_[id]].v; }
     Vec mean_velocity() const;
     double kinetic_energy() const;  // lab frame
 
@@ -110,6 +119,9 @@ public:
         a.field(self.now_);
         a.field(self.next_kick_);
         a.field(self.m_);
+        a.field(self.id_of_);
+        a.field(self.slot_of_);
+        a.field(self.next_renumber_);
         a.field(self.counter_);
         a.field(self.last_partner_);
         a.field(self.separating_);
@@ -132,6 +144,9 @@ public:
 
 private:
     struct Pending;
+    Vec position_at_slot(int32_t k) const { return m_[k].r + m_[k].v * (now_ - m_[k].t); }
+    bool renumbering() const;
+    void renumber(bool refile_calendar);
     void resync_all();
     void predict(int32_t i, double t);
     void earliest_crossing(int32_t i, double t, Pending& ev) const;
@@ -181,7 +196,14 @@ private:
         Vec v;
         double t = 0.0;
     };
+    // Everything per disk below is indexed by storage slot. Slots follow the
+    // cell grid's row-major order, refreshed by renumber() as the disks move,
+    // so that the neighbours a prediction visits sit in nearby memory; id_of_
+    // and slot_of_ translate to and from the caller's ids.
     std::vector<Motion> m_;
+    std::vector<int32_t> id_of_;
+    std::vector<int32_t> slot_of_;
+    int64_t next_renumber_ = std::numeric_limits<int64_t>::max();  // free scenes: event count (collisions + crossings) of the next renumbering
     std::vector<uint32_t> counter_;
     std::vector<int32_t> last_partner_;
     std::vector<uint8_t> separating_;     // last event with last_partner_ left the pair separating

@@ -1,0 +1,100 @@
+// Keeping disks stored in cell order.
+//
+// A prediction visits the disks of the cells around one disk. With disks
+// stored in the caller's order those neighbours are scattered over the whole
+// state, and past a few 10^4 disks nearly every visit misses the cache
+// (cachegrind, N = 10^5: 12 million last-level misses in 6e5 collisions).
+// Stored in the grid's row-major cell order, the disks of one row of cells
+// are contiguous, so a block of 3 x 3 cells is three short runs of memory.
+// Disks drift out of order as they move, so the order is refreshed: in a
+// free scene after every kRenumberEvents x N collisions and crossings, in a
+// driven one every kRenumberKicks kicks (when every disk is synchronised and
+// the calendar is rebuilt anyway). Small systems fit in cache and are never
+// renumbered.
+//
+// Renumbering changes which slot a disk occupies, never its state; the
+// caller sees ids throughout. It is part of the dynamics' bookkeeping in one
+// respect: events at exactly equal times are ordered by slot, and kicks draw
+// their increments in slot order, so runs are reproducible for a given
+// configuration and seed (the schedule depends only on event counts, and is
+// checkpointed), but not equal to a run with a different schedule.
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "engine/engine.hpp"
+
+namespace gg {
+
+bool Engine::renumbering() const { return p_.n >= kRenumberMinDisks; }
+
+// Restores row-major cell order: a stable counting sort of the slots by cell,
+// then every per-disk array, the cross references between disks (partners),
+// the cell lists and (if refile_calendar) the calendar follow. Disks must be
+// filed in their current cells (true between events).
+void Engine::renumber(bool refile_calendar) {
+    const int64_t n = p_.n;
+    const bool free_scene = p_.drive.kind == DriveKind::None;
+    next_renumber_ = renumbering() && free_scene
+                         ? counters_.collisions + counters_.cell_crossings + kRenumberEvents * n
+                         : std::numeric_limits<int64_t>::max();
+    if (!renumbering()) return;
+
+    // old slot of each new slot, by a counting sort on the flat cell index
+    const int64_t cells = static_cast<int64_t>(grid_.cells_per_side()) * grid_.cells_per_side();
+    std::vector<int32_t> start(static_cast<size_t>(cells + 1), 0);
+    for (int32_t k = 0; k < n; ++k) ++start[static_cast<size_t>(grid_.flat(grid_.coord(k)) + 1)];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    std::vector<int32_t> old_of(static_cast<size_t>(n));
+    std::vector<int32_t> new_of(static_cast<size_t>(n));
+    for (int32_t k = 0; k < n; ++k) {
+        const int32_t to = start[static_cast<size_t>(grid_.flat(grid_.coord(k)))]++;
+        old_of[static_cast<size_t>(to)] = k;
+        new_of[static_cast<size_t>(k)] = to;
+    }
+
+    // Calendar times in old slots, before anything moves.
+    std::vector<double> due;
+    if (refile_calendar) {
+        due.assign(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+        for (int32_t k = 0; k < n; ++k)
+            if (calendar_.contains(k)) due[static_cast<size_t>(k)] = calendar_.time_of(k);
+    }
+
+    auto permute = [&](auto& v) {
+        auto copy = v;
+        for (int64_t to = 0; to < n; ++to) v[static_cast<size_t>(to)] = copy[static_cast<size_t>(old_of[to])];
+    };
+    permute(m_);
+    permute(counter_);
+    permute(separating_);
+    permute(last_collision_);
+    permute(pending_);
+    permute(last_partner_);
+    permute(id_of_);
+    for (int32_t k = 0; k < n; ++k) {
+        slot_of_[static_cast<size_t>(id_of_[k])] = k;
+        int32_t& lp = last_partner_[k];
+        if (lp >= 0) lp = new_of[static_cast<size_t>(lp)];
+        int32_t& partner = pending_[k].partner;
+        if (partner >= 0) partner = new_of[static_cast<size_t>(partner)];
+    }
+
+    // Cell lists: coordinates follow their disks; lists are refiled in slot
+    // order (inserting at the head, so each list runs from high to low slot).
+    std::vector<CellGrid::Coord> coords(static_cast<size_t>(n));
+    for (int32_t k = 0; k < n; ++k) coords[static_cast<size_t>(k)] = grid_.coord(old_of[k]);
+    grid_.clear();
+    for (int32_t k = 0; k < n; ++k) grid_.insert(k, coords[static_cast<size_t>(k)]);
+
+    if (refile_calendar) {
+        calendar_.clear();
+        for (int32_t k = 0; k < n; ++k) {
+            const double t = due[static_cast<size_t>(old_of[k])];
+            if (t != std::numeric_limits<double>::infinity()) calendar_.set(k, t);
+        }
+        calendar_.retune();
+    }
+}
+
+}  // namespace gg
