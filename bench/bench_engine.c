@@ -2,7 +2,10 @@
  * Engine benchmarks (not tests): collisions per second of the free elastic
  * gas against N and density, and the cost of the paper's driven regime.
  * Prints one tab-separated line per case, with a header, so the output can
- * be pasted into docs/performance.md or read by a script.
+ * be pasted into docs/performance.md or read by a script. Each case's time
+ * is split into three consecutive rounds and the best round is reported:
+ * wall-clock rates on a shared virtual machine vary by tens of percent from
+ * second to second, most of all for memory-bound large N.
  *
  * Usage: gg_bench [--large] [--seconds S]
  *   --large      also run N = 10^6
@@ -54,19 +57,25 @@ static void bench_elastic(int64_t n, double phi, double seconds) {
     const double rss1 = resident_bytes();
     gg_sim_advance_collisions(sim, 2 * n); /* warm-up: two collisions per disk */
     int64_t batch = 100000;
-    double wall = 0.0;
-    int64_t done = 0;
+    double best = INFINITY; /* seconds per collision */
+    int64_t total = 0;
     const gg_stats a = stats(sim);
-    while (wall < seconds) {
-        const double t0 = now_seconds();
-        gg_sim_advance_collisions(sim, batch);
-        wall += now_seconds() - t0;
-        done += batch;
-        if (wall < 0.1 * seconds) batch *= 2;
+    for (int round = 0; round < 3; ++round) {
+        double wall = 0.0;
+        int64_t done = 0;
+        while (wall < seconds / 3) {
+            const double t0 = now_seconds();
+            gg_sim_advance_collisions(sim, batch);
+            wall += now_seconds() - t0;
+            done += batch;
+            if (wall < 0.03 * seconds) batch *= 2;
+        }
+        best = fmin(best, wall / (double)done);
+        total += done;
     }
     const gg_stats b = stats(sim);
-    printf("elastic\t%lld\t%.2f\t%.4g\t%.1f\t%.3f\t%.0f\n", (long long)n, phi, done / wall,
-           1e9 * wall / done, (double)(b.cell_crossings - a.cell_crossings) / done,
+    printf("elastic\t%lld\t%.2f\t%.4g\t%.1f\t%.3f\t%.0f\n", (long long)n, phi, 1.0 / best,
+           1e9 * best, (double)(b.cell_crossings - a.cell_crossings) / (double)total,
            (rss1 - rss0) / n);
     fflush(stdout);
     gg_sim_destroy(sim);
@@ -82,20 +91,29 @@ static void bench_driven(const char* name, int64_t n, double period, double seco
     c.init_kT = 1.2e-3;
     gg_sim* sim = make(&c);
     gg_sim_advance_time(sim, 2.0);
-    const gg_stats a = stats(sim);
-    double wall = 0.0, span = 0.25;
-    while (wall < seconds) {
-        const double t0 = now_seconds();
-        gg_sim_advance_time(sim, span);
-        wall += now_seconds() - t0;
-        if (wall < 0.1 * seconds) span *= 2;
+    double span = 0.25;
+    double best_wall = 0.0, best_time = 0.0, best_kicks = 0.0, best_collisions = 0.0;
+    for (int round = 0; round < 3; ++round) {
+        const gg_stats a = stats(sim);
+        double wall = 0.0;
+        while (wall < seconds / 3) {
+            const double t0 = now_seconds();
+            gg_sim_advance_time(sim, span);
+            wall += now_seconds() - t0;
+            if (wall < 0.03 * seconds) span *= 2;
+        }
+        const gg_stats b = stats(sim);
+        /* best = most simulated time per wall second */
+        if (round == 0 || (b.time - a.time) / wall > best_time / best_wall) {
+            best_wall = wall;
+            best_time = b.time - a.time;
+            best_kicks = (double)(b.kicks - a.kicks);
+            best_collisions = (double)(b.collisions - a.collisions);
+        }
     }
-    const gg_stats b = stats(sim);
-    const double sim_time = b.time - a.time;
-    const double kicks = (double)(b.kicks - a.kicks);
     printf("driven-%s\t%lld\t%.4g\t%.4g\t%.1f\t%.3g\t%.3g\n", name, (long long)n, period,
-           sim_time / wall, 1e9 * wall / (kicks * (double)n),
-           (double)(b.collisions - a.collisions) / kicks, (double)(b.collisions - a.collisions) / wall);
+           best_time / best_wall, 1e9 * best_wall / (best_kicks * (double)n),
+           best_collisions / best_kicks, best_collisions / best_wall);
     fflush(stdout);
     gg_sim_destroy(sim);
 }

@@ -6,7 +6,10 @@
 // interleaved rounds. Internal benchmark: it reaches the engine behind the
 // handle, which the C API does not expose.
 //
-// Usage: gg_bench_scenes [--repeats K] [--scale S]   (defaults 5, 1)
+// Usage: gg_bench_scenes [--repeats K] [--scale S] [--case C]
+//   defaults 5 rounds, scale 1 (the amount of simulated work), all cases;
+//   --case C runs only case C (0-based), e.g. to count instructions per
+//   event loop under callgrind.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -71,13 +74,16 @@ double run(const SceneCase& sc, bool specialised, std::vector<double>& state) {
 int main(int argc, char** argv) {
     int repeats = 5;
     double scale = 1.0;
+    int only = -1;
     for (int k = 1; k < argc; ++k) {
         if (!std::strcmp(argv[k], "--repeats") && k + 1 < argc)
             repeats = std::atoi(argv[++k]);
         else if (!std::strcmp(argv[k], "--scale") && k + 1 < argc)
             scale = std::atof(argv[++k]);
+        else if (!std::strcmp(argv[k], "--case") && k + 1 < argc)
+            only = std::atoi(argv[++k]);
         else {
-            std::fprintf(stderr, "usage: %s [--repeats K] [--scale S]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--repeats K] [--scale S] [--case C]\n", argv[0]);
             return 2;
         }
     }
@@ -103,7 +109,9 @@ int main(int argc, char** argv) {
 
     std::printf("# scene specialisation: best of %d rounds, wall seconds\n", repeats);
     std::printf("scene\tgeneric_s\tspecialised_s\tgain\tbit_identical\n");
-    for (const SceneCase& sc : cases) {
+    for (size_t index = 0; index < cases.size(); ++index) {
+        if (only >= 0 && static_cast<size_t>(only) != index) continue;
+        const SceneCase& sc = cases[index];
         double best_generic = INFINITY, best_special = INFINITY;
         bool same = true;
         for (int r = 0; r < repeats; ++r) {

@@ -3,13 +3,15 @@
 # Usage: gnuplot -e "acc='FILE'" accuracy.gp   (writes accuracy.svg)
 set terminal svg size 640,440 dynamic font "sans,12" noenhanced
 set output "accuracy.svg"
-set logscale xy; set grid lc rgb "#dddddd"; set key top right
+set logscale xy; set grid lc rgb "#dddddd"; set key bottom left
 set format y "%.0e"
+set xrange [0.1:20]; set yrange [3e-4:5e-2]
 set xlabel "wall time (s, one core)"; set ylabel "error (one standard error)"
 set title "Fig. 1 system: error against run time (16 blocks; jackknife for a2)"
-plot acc u 2:6 every ::1 w lp pt 7 t "gamma, relative", \
-     acc u 2:4 every ::1 w lp pt 5 t "E, relative", \
-     acc u 2:8 every ::1 w lp pt 4 dt 2 t "T_g, relative", \
-     acc u 2:10 every ::1 w lp pt 9 t "a2, absolute", \
-     acc u 2:12 every ::1 w lp pt 11 t "alpha, absolute", \
-     [0.3:20] 1.2e-2 * (x / 0.3)**-0.5 w l lc rgb "#888888" dt 3 t "wall^-1/2"
+guide(x) = 1.5e-2 * (x / 0.15)**-0.5
+plot acc u 2:6 w lp lw 2 pt 7 t "gamma, relative", \
+     acc u 2:4 w lp lw 2 pt 5 t "E, relative", \
+     acc u 2:8 w lp lw 1 pt 4 t "T_g, relative", \
+     acc u 2:10 w lp lw 2 pt 9 t "a2, absolute", \
+     acc u 2:12 w lp lw 2 pt 11 t "alpha, absolute", \
+     guide(x) w l lc rgb "#888888" dt 3 t "proportional to wall^-1/2"
