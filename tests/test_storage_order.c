@@ -6,41 +6,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "support/test_support.h"
+#include "support/snapshot.h"
 
 /* The smallest system that is renumbered (kRenumberMinDisks). A free gas is
    renumbered every 8 N collisions and crossings (kRenumberEvents), a driven
    one every 64 kicks (kRenumberKicks); the windows below are placed to span
    one. */
 enum { N_LARGE = 16384, RENUMBER_EVENTS = 8 * N_LARGE };
-
-typedef struct {
-    double* xy;
-    double* v;
-    gg_stats stats;
-} snapshot;
-
-static snapshot take(const gg_sim* sim) {
-    snapshot s;
-    s.stats = read_stats(sim);
-    const int64_t len = 2 * s.stats.n_particles;
-    s.xy = (double*)test_malloc(sizeof(double) * (size_t)len);
-    s.v = (double*)test_malloc(sizeof(double) * (size_t)len);
-    assert_gg_ok(gg_sim_get_positions(sim, s.xy, len));
-    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, s.v, len));
-    return s;
-}
-
-static void release(snapshot* s) {
-    test_free(s->xy);
-    test_free(s->v);
-}
-
-static int identical(const snapshot* a, const snapshot* b) {
-    const size_t bytes = sizeof(double) * 2 * (size_t)a->stats.n_particles;
-    return memcmp(a->xy, b->xy, bytes) == 0 && memcmp(a->v, b->v, bytes) == 0 &&
-           memcmp(&a->stats, &b->stats, sizeof a->stats) == 0;
-}
 
 static gg_config free_gas(void) { return elastic_config(N_LARGE, 0.3, 7); }
 
