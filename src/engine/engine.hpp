@@ -10,7 +10,13 @@
 //   and predicts afresh only within the new window. Cell crossings are
 //   scheduled only when they fall inside the window.
 // - One event per disk; a prediction records its partner's collision counter
-//   and is found stale when it comes due, instead of being deleted.
+//   and is found stale when it comes due, instead of being deleted. The
+//   collision candidate is kept apart from the cell crossing, so a crossing
+//   searches only the cells the disk newly borders.
+// - Free scenes use the calendar queue, driven ones the plain heap
+//   (calendar/event_calendar.hpp); large systems store disks in cell order
+//   (engine/renumber.cpp); each run enters an event loop compiled for the
+//   scene's features (run_loop<Scene>).
 // - Stopping (end time, collision count) never modifies the state, so a run
 //   split over several calls is bitwise identical to one call.
 #pragma once
