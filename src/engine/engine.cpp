@@ -133,8 +133,7 @@ void Engine::predict_all() {
     grid_.for_each_pair([&](int32_t i, int32_t j, const Vec& shift) {
         // All clocks equal now_, so positions are the stored ones.
         const Vec dr = m_[j].r + shift - m_[i].r;
-        const Vec dv = m_[j].v - m_[i].v;
-        const double tau = contact_time(dr, dv, sigma2_, norm2(m_[i].v) + norm2(m_[j].v));
+        const double tau = contact_time(dr, m_[i].v, m_[j].v, sigma2_);
         const double tc = t + tau;
         if (!(tc < horizon)) return;
         if (tc < pending_[i].collision_time) {
@@ -193,8 +192,7 @@ void Engine::earliest_collision(int32_t i, double t, int32_t x0, int32_t x1, int
     grid_.for_each_in_block(grid_.coord(i), x0, x1, y0, y1, [&](int32_t j, const Vec& shift) {
         if (j == i) return;
         const Vec dr = m_[j].r + m_[j].v * (t - m_[j].t) + shift - ri;
-        const Vec dv = m_[j].v - vi;
-        const double tau = contact_time(dr, dv, sigma2_, norm2(vi) + norm2(m_[j].v));
+        const double tau = contact_time(dr, vi, m_[j].v, sigma2_);
         if (!(t + tau < best)) return;
         // A pair whose last event was with each other and left it separating
         // (as measured by the collision itself) cannot meet again while at
