@@ -59,7 +59,9 @@ GG_API gg_status gg_sim_checkpoint_size(const gg_sim* sim, int64_t* size) {
     if (!sim) return null_handle("gg_sim_checkpoint_size");
     return gg::guard(&sim->last_error, [&]() -> Failure {
         if (!size) return fail(GG_ERR_NULL_POINTER, "gg_sim_checkpoint_size: size is NULL");
-        *size = static_cast<int64_t>(encode(sim).size());
+        gg_config c;
+        gg::describe_config(sim->engine.params(), sim->init, c);
+        *size = static_cast<int64_t>(gg::checkpoint_size(c, sim->engine));
         return ok();
     });
 }
@@ -69,10 +71,13 @@ GG_API gg_status gg_sim_save_buffer(const gg_sim* sim, void* buffer, int64_t cap
     if (!sim) return null_handle("gg_sim_save_buffer");
     return gg::guard(&sim->last_error, [&]() -> Failure {
         if (!buffer) return fail(GG_ERR_NULL_POINTER, "gg_sim_save_buffer: buffer is NULL");
-        const std::vector<unsigned char> bytes = encode(sim);
-        if (capacity < static_cast<int64_t>(bytes.size()))
+        gg_config c;
+        gg::describe_config(sim->engine.params(), sim->init, c);
+        const size_t need = gg::checkpoint_size(c, sim->engine);
+        if (capacity < static_cast<int64_t>(need))
             return fail(GG_ERR_ARRAY_LENGTH, "gg_sim_save_buffer: capacity " + std::to_string(capacity) +
-                                                 " < checkpoint size " + std::to_string(bytes.size()));
+                                                 " < checkpoint size " + std::to_string(need));
+        const std::vector<unsigned char> bytes = encode(sim);
         std::memcpy(buffer, bytes.data(), bytes.size());
         if (written) *written = static_cast<int64_t>(bytes.size());
         return ok();

@@ -34,6 +34,26 @@ private:
     std::vector<unsigned char> bytes_;
 };
 
+// Counts the bytes ArchiveWriter would append, without writing them (so that
+// asking a checkpoint's size costs no copy of the state).
+class ArchiveSizer {
+public:
+    template <class T>
+    void field(const T&) {
+        static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+        size_ += sizeof(T);
+    }
+    template <class T>
+    void field(const std::vector<T>& v) {
+        static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+        size_ += sizeof(uint64_t) + v.size() * sizeof(T);
+    }
+    size_t size() const { return size_; }
+
+private:
+    size_t size_ = 0;
+};
+
 class ArchiveReader {
 public:
     ArchiveReader(const unsigned char* data, size_t size) : p_(data), left_(size) {}

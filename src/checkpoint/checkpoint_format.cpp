@@ -44,6 +44,13 @@ std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engin
     return std::move(out);
 }
 
+size_t checkpoint_size(const gg_config& config, const Engine& engine) {
+    ArchiveSizer z;
+    z.field(config);
+    Engine::archive(z, engine);
+    return kCheckpointHeaderSize + z.size();
+}
+
 Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config& config,
                                const unsigned char*& rest, size_t& rest_size) {
     if (size < kCheckpointHeaderSize || std::memcmp(data, kMagic, sizeof kMagic) != 0)

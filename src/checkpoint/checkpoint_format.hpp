@@ -29,6 +29,8 @@ inline constexpr uint32_t kCheckpointVersion = 1;
 inline constexpr size_t kCheckpointHeaderSize = 40;
 
 std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engine& engine);
+// Bytes write_checkpoint() would return, computed without writing them.
+size_t checkpoint_size(const gg_config& config, const Engine& engine);
 
 // Checks the header and the checksum and reads the configuration; on success
 // `rest` and `rest_size` describe the engine part of the payload.
