@@ -419,7 +419,8 @@ GG_API gg_status gg_sim_validate(const gg_sim* sim, double* worst_overlap);
  * @brief Size in bytes of a checkpoint of the current state.
  * @param sim  A handle.
  * @param size Receives the number of bytes gg_sim_save_buffer() will write.
- * @return GG_OK; GG_ERR_NULL_POINTER. O(N).
+ * @return GG_OK; GG_ERR_NULL_POINTER. Cheap: it adds up the sizes of the
+ *         state's arrays and copies nothing.
  */
 GG_API gg_status gg_sim_checkpoint_size(const gg_sim* sim, int64_t* size);
 
