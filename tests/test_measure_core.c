@@ -23,8 +23,7 @@ static void test_defaults_and_bad_definitions(void** state) {
 
     gg_config c = test_config();
     c.n_particles = 64;
-    gg_sim* sim = NULL;
-    assert_gg_ok(gg_sim_create(&c, &sim));
+    gg_sim* sim = create_sim(&c);
     assert_gg_ok(gg_sim_advance_until(sim, 1.0));
     gg_measure* m = NULL;
     int n = 0;
@@ -60,11 +59,9 @@ static void test_results_by_name(void** state) {
     (void)state;
     gg_config c = test_config();
     c.n_particles = 64;
-    gg_sim* sim = NULL;
-    assert_gg_ok(gg_sim_create(&c, &sim));
+    gg_sim* sim = create_sim(&c);
     gg_measure_def d = def_of(GG_MEASURE_ENERGY);
-    gg_measure* m = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &m));
+    gg_measure* m = create_measure(sim, &d);
 
     int64_t count = 0;
     assert_gg_ok(gg_measure_result_count(m, &count));
@@ -144,8 +141,7 @@ static void test_calls_from_callbacks(void** state) {
     (void)state;
     gg_config c = test_config();
     c.n_particles = 32;
-    gg_sim* sim = NULL;
-    assert_gg_ok(gg_sim_create(&c, &sim));
+    gg_sim* sim = create_sim(&c);
     in_callback_probe p = {0};
     gg_measure_def d = def_of(GG_MEASURE_ENERGY);
     assert_gg_ok(gg_measure_create(sim, &d, &p.m));
@@ -261,17 +257,14 @@ static void test_user_observer_agrees_exactly(void** state) {
     c.n_particles = 256;
     c.mass = 2.0;
     c.seed = 7;
-    gg_sim* sim = NULL;
-    assert_gg_ok(gg_sim_create(&c, &sim));
+    gg_sim* sim = create_sim(&c);
     assert_gg_ok(gg_sim_advance_until(sim, 0.35));
     gg_measure_def d = def_of(GG_MEASURE_ENERGY);
     d.interval = 0.05;
-    gg_measure* energy = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &energy));
+    gg_measure* energy = create_measure(sim, &d);
     d = def_of(GG_MEASURE_COLLISION_RATE);
     d.interval = 0.05;
-    gg_measure* rate = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &rate));
+    gg_measure* rate = create_measure(sim, &d);
 
     user_energy u = {&c, calloc(200, sizeof(double)), 0, calloc(512, sizeof(double))};
     int64_t collisions = 0;
@@ -314,16 +307,13 @@ static void test_fig1_steady_energy_and_rate(void** state) {
     gg_config c = test_config();
     c.mass = 2.0;
     c.seed = 11;
-    gg_sim* sim = NULL;
-    assert_gg_ok(gg_sim_create(&c, &sim));
+    gg_sim* sim = create_sim(&c);
     gg_measure_def d = def_of(GG_MEASURE_ENERGY);
     d.fit_min = 10.0;
-    gg_measure* energy = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &energy));
+    gg_measure* energy = create_measure(sim, &d);
     d = def_of(GG_MEASURE_COLLISION_RATE);
     d.start = 10.0;
-    gg_measure* rate = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &rate));
+    gg_measure* rate = create_measure(sim, &d);
     gg_stats st = {.struct_size = sizeof st};
     assert_gg_ok(gg_sim_advance_until(sim, 10.0));
     assert_gg_ok(gg_sim_get_stats(sim, &st));

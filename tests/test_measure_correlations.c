@@ -195,8 +195,7 @@ static void test_elastic_gas_uncorrelated(void** state) {
     gg_measure_def d;
     assert_gg_ok(gg_measure_def_default(&d, GG_MEASURE_CORRELATIONS, sizeof d));
     d.interval = 0.05;
-    gg_measure* m = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &m));
+    gg_measure* m = create_measure(sim, &d);
     assert_gg_ok(gg_sim_advance_time(sim, 60.0));
     double cell = 0;
     assert_gg_ok(gg_measure_get_scalar(m, "cell_size", &cell));

@@ -8,14 +8,6 @@
 
 #include "support/measure_support.h"
 
-/* Uniform in [0, 1) from the test's own generator, on a raw state. */
-static double rng_uniform(uint64_t* s) {
-    test_rng r = {*s};
-    const double u = rng_uniform01(&r);
-    *s = r.s;
-    return u;
-}
-
 static gg_measure* detached(const gg_measure_def* d) {
     gg_config c = test_config();
     gg_measure* m = NULL;
@@ -59,10 +51,10 @@ static void test_white_noise_places(void** state) {
     const int64_t n = 2048 * 64;
     double* x = (double*)test_malloc(sizeof(double) * (size_t)n);
     double* y = (double*)test_malloc(sizeof(double) * (size_t)n);
-    uint64_t s = 7;
+    test_rng s = {7};
     for (int64_t k = 0; k < n; ++k) {
-        x[k] = rng_uniform(&s);
-        y[k] = rng_uniform(&s);
+        x[k] = rng_uniform01(&s);
+        y[k] = rng_uniform01(&s);
     }
     gg_measure_def d = def_of(GG_MEASURE_DISSIPATION_PLACES);
     gg_measure* m = detached(&d);
@@ -138,11 +130,11 @@ static void test_random_walk_places(void** state) {
     const double h = 1e-4, q = h * h / 3;
     double* x = (double*)test_malloc(sizeof(double) * (size_t)n);
     double* y = (double*)test_malloc(sizeof(double) * (size_t)n);
-    uint64_t s = 11;
+    test_rng s = {11};
     x[0] = y[0] = 0.5;
     for (int64_t k = 1; k < n; ++k) {
-        x[k] = x[k - 1] + h * (2 * rng_uniform(&s) - 1);
-        y[k] = y[k - 1] + h * (2 * rng_uniform(&s) - 1);
+        x[k] = x[k - 1] + h * (2 * rng_uniform01(&s) - 1);
+        y[k] = y[k - 1] + h * (2 * rng_uniform01(&s) - 1);
     }
     gg_measure_def d = def_of(GG_MEASURE_DISSIPATION_PLACES);
     d.fit_min = 5e-3;
@@ -259,9 +251,9 @@ static void test_power_law_energies(void** state) {
     const int64_t n = 200000, zeros = 1000;
     const double a = 1e-6, b = 1e-2;
     double* de = (double*)test_malloc(sizeof(double) * (size_t)n);
-    uint64_t s = 3;
+    test_rng s = {3};
     for (int64_t k = 0; k < n; ++k) {
-        const double r = sqrt(a) + rng_uniform(&s) * (sqrt(b) - sqrt(a));
+        const double r = sqrt(a) + rng_uniform01(&s) * (sqrt(b) - sqrt(a));
         de[k] = k % (n / zeros) == 0 ? 0.0 : r * r;
     }
     gg_measure_def d = def_of(GG_MEASURE_DISSIPATED_ENERGY);
@@ -304,9 +296,9 @@ static void test_cutoff_closes_balance(void** state) {
     const int64_t n = 200000, kicks = 1000;
     const double delta = 1e-2, dt = 1e-3;
     double* de = (double*)test_malloc(sizeof(double) * (size_t)n);
-    uint64_t s = 5;
+    test_rng s = {5};
     for (int64_t k = 0; k < n; ++k) {
-        const double u = rng_uniform(&s);
+        const double u = rng_uniform01(&s);
         de[k] = delta * u * u;
     }
     gg_measure_def d = def_of(GG_MEASURE_DISSIPATED_ENERGY);
@@ -349,8 +341,8 @@ static void test_exponential_energies(void** state) {
     const int64_t n = 100000;
     const double scale = 1e-4;
     double* de = (double*)test_malloc(sizeof(double) * (size_t)n);
-    uint64_t s = 9;
-    for (int64_t k = 0; k < n; ++k) de[k] = -scale * log1p(-rng_uniform(&s));
+    test_rng s = {9};
+    for (int64_t k = 0; k < n; ++k) de[k] = -scale * log1p(-rng_uniform01(&s));
     gg_measure_def d = def_of(GG_MEASURE_DISSIPATED_ENERGY);
     gg_measure* m = detached(&d);
     feed_energies(m, de, n, 1e-3);
@@ -459,9 +451,8 @@ static void test_real_run_bookkeeping(void** state) {
 
     gg_measure_def dp = def_of(GG_MEASURE_DISSIPATION_PLACES);
     gg_measure_def de = def_of(GG_MEASURE_DISSIPATED_ENERGY);
-    gg_measure *places = NULL, *energy = NULL;
-    assert_gg_ok(gg_measure_create(sim, &dp, &places));
-    assert_gg_ok(gg_measure_create(sim, &de, &energy));
+    gg_measure* places = create_measure(sim, &dp);
+    gg_measure* energy = create_measure(sim, &de);
     assert_gg_ok(gg_sim_advance_time(sim, 60.0));
     const gg_stats s1 = read_stats(sim);
     const int64_t collisions = s1.collisions - s0.collisions;
@@ -524,9 +515,8 @@ static void test_elastic_run(void** state) {
     gg_sim* sim = create_sim(&c);
     gg_measure_def dp = def_of(GG_MEASURE_DISSIPATION_PLACES);
     gg_measure_def de = def_of(GG_MEASURE_DISSIPATED_ENERGY);
-    gg_measure *places = NULL, *energy = NULL;
-    assert_gg_ok(gg_measure_create(sim, &dp, &places));
-    assert_gg_ok(gg_measure_create(sim, &de, &energy));
+    gg_measure* places = create_measure(sim, &dp);
+    gg_measure* energy = create_measure(sim, &de);
     assert_gg_ok(gg_sim_advance_collisions(sim, 40000));
     const gg_stats s = read_stats(sim);
     assert_true(get_scalar(energy, "zero_count") == (double)s.collisions);

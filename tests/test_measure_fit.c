@@ -6,10 +6,11 @@
 
 #include "support/measure_support.h"
 
-static double rng_uniform(test_rng* r) { return rng_uniform_open(r); }
+/* One standard normal: the first of a Box-Muller pair. */
 static double rng_gauss(test_rng* r) {
-    const double u = rng_uniform(r), v = rng_uniform(r);
-    return sqrt(-2.0 * log(u)) * cos(2.0 * GG_PI * v);
+    double a, b;
+    rng_normal_pair(r, &a, &b);
+    return a;
 }
 
 /* The paper's eq. (8) constants (Fig. 2b) and eq. (9) fit (Fig. 6). */

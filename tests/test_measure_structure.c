@@ -229,8 +229,7 @@ static void test_custom_observer_agrees(void** state) {
     d.interval = 0.1;
     d.start = 0.6;
     d.stop = 0.75; /* samples at 0.6 and 0.7 */
-    gg_measure* m = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &m));
+    gg_measure* m = create_measure(sim, &d);
     first_bin f;
     memset(&f, 0, sizeof f);
     f.xy = (double*)test_malloc(sizeof(double) * 400);
@@ -273,8 +272,7 @@ static void test_elastic_gas(void** state) {
     assert_gg_ok(gg_measure_def_default(&d, GG_MEASURE_STRUCTURE, sizeof d));
     d.range_max = 2.0 * GG_PI * 8.0;
     d.interval = 0.05;
-    gg_measure* m = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &m));
+    gg_measure* m = create_measure(sim, &d);
     assert_gg_ok(gg_sim_advance_time(sim, 40.0));
     int64_t n = 0;
     double* sv = get_array(m, "S_v", &n);

@@ -344,8 +344,7 @@ static void driven_run(int32_t policy) {
     assert_gg_ok(gg_sim_advance_time(sim, 2.0));
     gg_measure_def d = tracer_def();
     d.particle_count = COUNT;
-    gg_measure* m = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &m));
+    gg_measure* m = create_measure(sim, &d);
 
     own_observer o = {N, 0, 3 * N / COUNT, NULL, NULL, NULL, NULL, NULL, NULL, NULL};
     o.prev = test_calloc(2 * N, sizeof(double));

@@ -7,16 +7,6 @@
 #include "support/measure_support.h"
 
 
-static double rng_uniform(test_rng* r) { return rng_uniform_open(r); }
-
-/* Box-Muller: two independent standard normals. */
-static void rng_gauss2(test_rng* r, double* a, double* b) {
-    const double u = rng_uniform(r), v = rng_uniform(r);
-    const double rad = sqrt(-2.0 * log(u));
-    *a = rad * cos(2.0 * GG_PI * v);
-    *b = rad * sin(2.0 * GG_PI * v);
-}
-
 static double array_sum(const double* a, int64_t n) {
     double s = 0;
     for (int64_t i = 0; i < n; ++i) s += a[i];
@@ -53,11 +43,11 @@ static gg_measure* detached_velocity(int64_t n, gg_measure_def* out_def) {
    first sample's <v^2>. */
 typedef void (*draw_fn)(test_rng*, double*, double*);
 
-static void draw_gauss(test_rng* r, double* a, double* b) { rng_gauss2(r, a, b); }
+static void draw_gauss(test_rng* r, double* a, double* b) { rng_normal_pair(r, a, b); }
 /* Components uniform on (-1, 1). */
 static void draw_uniform(test_rng* r, double* a, double* b) {
-    *a = 2.0 * rng_uniform(r) - 1.0;
-    *b = 2.0 * rng_uniform(r) - 1.0;
+    *a = 2.0 * rng_uniform_open(r) - 1.0;
+    *b = 2.0 * rng_uniform_open(r) - 1.0;
 }
 
 static double feed(gg_measure* m, int64_t n, int samples, draw_fn draw, uint64_t seed, double* first_mean) {
@@ -280,8 +270,7 @@ static void test_elastic_gas(void** state) {
     gg_measure_def d;
     assert_gg_ok(gg_measure_def_default(&d, GG_MEASURE_VELOCITY, sizeof d));
     d.interval = 0.1;
-    gg_measure* m = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &m));
+    gg_measure* m = create_measure(sim, &d);
 
     recompute_log log = {N, 0, SAMPLES + 1, 0.0, NULL, NULL};
     log.v = (double*)test_malloc(sizeof(double) * 2 * N);
@@ -387,11 +376,9 @@ static void test_snapshots(void** state) {
     assert_gg_ok(gg_measure_def_default(&d, GG_MEASURE_SNAPSHOTS, sizeof d));
     d.interval = 0.05;
     d.capacity = CAP;
-    gg_measure* com = NULL;
-    gg_measure* lab = NULL;
-    assert_gg_ok(gg_measure_create(sim, &d, &com));
+    gg_measure* com = create_measure(sim, &d);
     d.frame = GG_FRAME_LAB;
-    assert_gg_ok(gg_measure_create(sim, &d, &lab));
+    gg_measure* lab = create_measure(sim, &d);
 
     snap_log log = {N, 0, TAKEN, NULL, NULL, NULL, NULL};
     log.t = (double*)test_malloc(sizeof(double) * TAKEN);

@@ -15,6 +15,14 @@ static inline gg_measure_def def_of(int32_t kind) {
     return d;
 }
 
+/* A measurement attached to sim, or the test fails with the library's message. */
+static inline gg_measure* create_measure(gg_sim* sim, const gg_measure_def* d) {
+    gg_measure* m = NULL;
+    assert_gg_ok(gg_measure_create(sim, d, &m));
+    assert_non_null(m);
+    return m;
+}
+
 static inline double get_scalar(const gg_measure* m, const char* name) {
     double v = NAN;
     assert_gg_ok(gg_measure_get_scalar(m, name, &v));
@@ -51,6 +59,14 @@ static inline double rng_uniform01(test_rng* r) {
 /* Uniform in (0, 1), never 0 or 1. */
 static inline double rng_uniform_open(test_rng* r) {
     return ((double)(rng_next(r) >> 11) + 0.5) / 9007199254740992.0;
+}
+
+/* Box-Muller: two independent standard normals from two open uniforms. */
+static inline void rng_normal_pair(test_rng* r, double* a, double* b) {
+    const double u = rng_uniform_open(r), v = rng_uniform_open(r);
+    const double rad = sqrt(-2.0 * log(u));
+    *a = rad * cos(2.0 * GG_PI * v);
+    *b = rad * sin(2.0 * GG_PI * v);
 }
 
 #endif
