@@ -250,10 +250,15 @@ void EventCalendar::advance() {
 void EventCalendar::rebuild(double width) {
     std::vector<int32_t> entries;
     entries.reserve(static_cast<size_t>(count_));
-    double first = kInf;
     for (const Slot& s : heap_) entries.push_back(s.who);
     for (const int32_t h : head_)
         for (int32_t j = h; j >= 0; j = next_[static_cast<size_t>(j)]) entries.push_back(j);
+    refile(entries, width);
+}
+
+// Files exactly `entries` (at their time_) into an emptied structure.
+void EventCalendar::refile(const std::vector<int32_t>& entries, double width) {
+    double first = kInf;
     for (const int32_t i : entries) {
         first = std::min(first, time_[static_cast<size_t>(i)]);
         where_[static_cast<size_t>(i)] = kAbsent;
@@ -265,6 +270,7 @@ void EventCalendar::rebuild(double width) {
     nb_ = kMinBuckets;
     while (nb_ < static_cast<int64_t>(entries.size()) / 2) nb_ *= 2;
     head_.assign(static_cast<size_t>(nb_ + 1), -1);
+    count_ = static_cast<int64_t>(entries.size());
     ring_count_ = overflow_count_ = 0;
     cur_ = 0;
     next_redistribute_ = nb_ / 2;
@@ -290,13 +296,7 @@ void EventCalendar::retune() {
 void EventCalendar::refile_after_load() {
     load_ok_ = time_.size() == where_.size();
     if (!load_ok_) return;
-    std::fill(where_.begin(), where_.end(), kAbsent);
-    heap_.clear();
-    width_ = kInf;
-    inv_width_ = 0.0;
-    head_.assign(static_cast<size_t>(nb_ + 1), -1);
-    count_ = ring_count_ = overflow_count_ = 0;
-    cur_ = 0;
+    std::vector<int32_t> entries;
     for (size_t i = 0; i < time_.size(); ++i) {
         const double t = time_[i];
         if (t == kInf) continue;
@@ -304,9 +304,10 @@ void EventCalendar::refile_after_load() {
             load_ok_ = false;
             return;
         }
-        ++count_;
-        insert(static_cast<int32_t>(i), t);
+        entries.push_back(static_cast<int32_t>(i));
     }
+    std::fill(where_.begin(), where_.end(), kAbsent);  // drop whatever the fresh engine filed
+    refile(entries, kInf);
     retune();
 }
 

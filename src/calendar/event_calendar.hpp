@@ -89,6 +89,7 @@ private:
     void advance();
     void redistribute();
     void rebuild(double width);
+    void refile(const std::vector<int32_t>& entries, double width);
     void refile_after_load();
 
     void heap_push(int32_t i, double t);
