@@ -49,8 +49,8 @@ Engine::Engine(const EngineParams& p)
       rng_(p.seed) {
     next_kick_ = p_.drive.next_kick_time(0, 0.0, rng_.kick_times);
     id_of_.resize(static_cast<size_t>(p.n));
-    slot_of_.resize(static_cast<size_t>(p.n));
-    for (int32_t k = 0; k < p.n; ++k) id_of_[k] = slot_of_[k] = k;
+    for (int32_t k = 0; k < p.n; ++k) id_of_[k] = k;
+    derive_slots();
 }
 
 Vec Engine::min_image(Vec d) const {

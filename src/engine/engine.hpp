@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "calendar/event_calendar.hpp"
@@ -126,7 +127,7 @@ public:
         a.field(self.next_kick_);
         a.field(self.m_);
         a.field(self.id_of_);
-        a.field(self.slot_of_);
+        if constexpr (!std::is_const_v<Self>) self.derive_slots();  // slot_of_ is id_of_'s inverse
         a.field(self.next_renumber_);
         a.field(self.counter_);
         a.field(self.last_partner_);
@@ -153,6 +154,7 @@ private:
     Vec position_at_slot(int32_t k) const { return m_[k].r + m_[k].v * (now_ - m_[k].t); }
     bool renumbering() const;
     void renumber(bool refile_calendar);
+    void derive_slots();
     void resync_all();
     void predict(int32_t i, double t);
     void earliest_crossing(int32_t i, double t, Pending& ev) const;

@@ -72,8 +72,8 @@ void Engine::renumber(bool refile_calendar) {
     permute(pending_);
     permute(last_partner_);
     permute(id_of_);
+    derive_slots();
     for (int32_t k = 0; k < n; ++k) {
-        slot_of_[static_cast<size_t>(id_of_[k])] = k;
         int32_t& lp = last_partner_[k];
         if (lp >= 0) lp = new_of[static_cast<size_t>(lp)];
         int32_t& partner = pending_[k].partner;
@@ -94,6 +94,17 @@ void Engine::renumber(bool refile_calendar) {
             if (t != std::numeric_limits<double>::infinity()) calendar_.set(k, t);
         }
         calendar_.retune();
+    }
+}
+
+// slot_of_ from id_of_. Ids out of range or repeated (a damaged checkpoint)
+// leave slots that loaded_state_problem() finds not inverse.
+void Engine::derive_slots() {
+    const size_t n = static_cast<size_t>(p_.n);
+    slot_of_.assign(n, -1);
+    for (size_t k = 0; k < id_of_.size(); ++k) {
+        const int32_t id = id_of_[k];
+        if (id >= 0 && static_cast<size_t>(id) < n) slot_of_[static_cast<size_t>(id)] = static_cast<int32_t>(k);
     }
 }
 
