@@ -28,3 +28,7 @@ target_link_libraries(gg_bench_scenes PRIVATE granulargas_static PkgConfig::GSL 
 target_compile_options(gg_bench_scenes PRIVATE ${GG_WARNINGS})
 add_custom_target(bench-scenes COMMAND gg_bench_scenes DEPENDS gg_bench_scenes USES_TERMINAL
                   COMMENT "Specialised event loops against the generic one, scene by scene")
+
+add_executable(gg_bench_fixed bench_fixed_work.c)
+target_link_libraries(gg_bench_fixed PRIVATE granulargas m)
+target_compile_options(gg_bench_fixed PRIVATE ${GG_WARNINGS})
