@@ -40,13 +40,6 @@ static gg_sim* make(gg_config* c) {
     return sim;
 }
 
-static gg_stats stats(const gg_sim* sim) {
-    gg_stats s;
-    s.struct_size = sizeof s;
-    gg_sim_get_stats(sim, &s);
-    return s;
-}
-
 /* Free elastic gas: collisions per wall second after a warm-up. */
 static void bench_elastic(int64_t n, double phi, double seconds) {
     gg_config c = elastic_gas(n, phi);

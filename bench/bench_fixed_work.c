@@ -21,13 +21,6 @@
 
 #include "bench_support.h"
 
-static gg_stats stats(const gg_sim* sim) {
-    gg_stats s;
-    s.struct_size = sizeof s;
-    gg_sim_get_stats(sim, &s);
-    return s;
-}
-
 int main(int argc, char** argv) {
     if (argc != 5 || (strcmp(argv[1], "elastic") && strcmp(argv[1], "driven"))) {
         fprintf(stderr, "usage: %s elastic N PHI COLLISIONS | driven N T SPAN\n", argv[0]);

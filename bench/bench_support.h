@@ -1,5 +1,5 @@
-/* Shared by the benchmark programs: a wall clock, and the free elastic gas
-   they all time. */
+/* Shared by the benchmark programs: a wall clock, the simulation's stats,
+   and the free elastic gas they all time. */
 #ifndef GG_BENCH_SUPPORT_H
 #define GG_BENCH_SUPPORT_H
 
@@ -12,6 +12,14 @@ static inline double now_seconds(void) {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The simulation's counters and totals now. */
+static inline gg_stats stats(const gg_sim* sim) {
+    gg_stats s;
+    s.struct_size = sizeof s;
+    gg_sim_get_stats(sim, &s);
+    return s;
 }
 
 /* N undriven elastic disks without rotation at area fraction phi. */

@@ -141,12 +141,11 @@ static void bench(int64_t n, double phi, double seconds) {
 
     /* The engine's first advance makes its initial predictions: untimed. */
     gg_sim_advance_events(sim, 1);
-    gg_stats a = {.struct_size = sizeof a}, b = {.struct_size = sizeof b};
-    gg_sim_get_stats(sim, &a);
+    const gg_stats a = stats(sim);
     const double t1 = now_seconds();
     gg_sim_advance_until(sim, span);
     const double engine_wall = now_seconds() - t1;
-    gg_sim_get_stats(sim, &b);
+    const gg_stats b = stats(sim);
     const int64_t engine_collisions = b.collisions - a.collisions;
     printf("%lld\t%.2f\t%.4g\t%lld\t%lld\t%.3g\t%.3g\t%.0f\n", (long long)n, phi, span,
            (long long)naive_collisions, (long long)engine_collisions, naive_collisions / naive_wall,
