@@ -1,24 +1,24 @@
-add_executable(gg_bench bench_engine.c)
-target_link_libraries(gg_bench PRIVATE granulargas m)
-target_compile_options(gg_bench PRIVATE ${GG_WARNINGS})
-add_custom_target(bench COMMAND gg_bench DEPENDS gg_bench USES_TERMINAL
-                  COMMENT "Engine benchmark (Release build recommended)")
+# gg_add_bench(program source [TARGET name COMMENT text]): a benchmark
+# program against the shared library, with an optional target that runs it.
+function(gg_add_bench program source)
+  cmake_parse_arguments(B "" "TARGET;COMMENT" "" ${ARGN})
+  add_executable(${program} ${source})
+  target_link_libraries(${program} PRIVATE granulargas m)
+  target_compile_options(${program} PRIVATE ${GG_WARNINGS})
+  if(B_TARGET)
+    add_custom_target(${B_TARGET} COMMAND ${program} DEPENDS ${program} USES_TERMINAL
+                      COMMENT "${B_COMMENT}")
+  endif()
+endfunction()
 
-add_executable(gg_bench_observers bench_observers.c)
-target_link_libraries(gg_bench_observers PRIVATE granulargas m)
-target_compile_options(gg_bench_observers PRIVATE ${GG_WARNINGS})
-add_custom_target(bench-observers COMMAND gg_bench_observers DEPENDS gg_bench_observers USES_TERMINAL
-                  COMMENT "Cost of observers and measurements in the paper's regime")
-
-add_executable(gg_bench_accuracy bench_accuracy.c)
-target_link_libraries(gg_bench_accuracy PRIVATE granulargas m)
-target_compile_options(gg_bench_accuracy PRIVATE ${GG_WARNINGS})
-add_custom_target(bench-accuracy COMMAND gg_bench_accuracy DEPENDS gg_bench_accuracy USES_TERMINAL
-                  COMMENT "Statistical error of the paper's headline numbers against wall time")
-
-add_executable(gg_bench_naive naive_baseline.c)
-target_link_libraries(gg_bench_naive PRIVATE granulargas m)
-target_compile_options(gg_bench_naive PRIVATE ${GG_WARNINGS})
+gg_add_bench(gg_bench bench_engine.c TARGET bench
+             COMMENT "Engine benchmark (Release build recommended)")
+gg_add_bench(gg_bench_observers bench_observers.c TARGET bench-observers
+             COMMENT "Cost of observers and measurements in the paper's regime")
+gg_add_bench(gg_bench_accuracy bench_accuracy.c TARGET bench-accuracy
+             COMMENT "Statistical error of the paper's headline numbers against wall time")
+gg_add_bench(gg_bench_naive naive_baseline.c)
+gg_add_bench(gg_bench_fixed bench_fixed_work.c)
 
 # Internal: reaches the engine behind the handle, so it links the static
 # library and sees src/.
@@ -28,7 +28,3 @@ target_link_libraries(gg_bench_scenes PRIVATE granulargas_static PkgConfig::GSL 
 target_compile_options(gg_bench_scenes PRIVATE ${GG_WARNINGS})
 add_custom_target(bench-scenes COMMAND gg_bench_scenes DEPENDS gg_bench_scenes USES_TERMINAL
                   COMMENT "Specialised event loops against the generic one, scene by scene")
-
-add_executable(gg_bench_fixed bench_fixed_work.c)
-target_link_libraries(gg_bench_fixed PRIVATE granulargas m)
-target_compile_options(gg_bench_fixed PRIVATE ${GG_WARNINGS})
