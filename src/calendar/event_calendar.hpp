@@ -42,6 +42,14 @@ public:
     double top_time() const {
         return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().time;
     }
+    // The disk whose event probably comes after top()'s (the earlier child
+    // of the front's root), or -1. A hint for prefetching its data while
+    // top() is processed; the order of events never depends on it.
+    int32_t likely_next() const {
+        const size_t n = heap_.size();
+        if (n < 2) return -1;
+        return (n == 2 || before(heap_[1], heap_[2])) ? heap_[1].who : heap_[2].who;
+    }
     double time_of(int32_t i) const { return time_[static_cast<size_t>(i)]; }
     // Bucketed layout: the current bucket width (inf before the first retune).
     double bucket_width() const { return width_; }

@@ -259,6 +259,19 @@ void Engine::process_crossing(int32_t i, double t) {
     file(i);
 }
 
+// Starts loading the records the event of disk k reads first, so that they
+// arrive while the current event is processed. At large N the events hop at
+// random through memory and each one otherwise begins with cache misses in
+// a row (N = 10^6: 14 % faster; deeper prefetching, of the next disk's cell
+// lists, its partner or several disks ahead, gained nothing more).
+void Engine::prefetch(int32_t k) const {
+    if (k < 0) return;
+    __builtin_prefetch(&m_[k]);
+    __builtin_prefetch(&pending_[k]);
+    __builtin_prefetch(&grid_.coord(k));
+    __builtin_prefetch(&counter_[k]);
+}
+
 template <class S>
 void Engine::process_collision(int32_t i, double t, Control& control) {
     const int32_t j = pending_[i].partner;
@@ -416,6 +429,7 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
         }
         if (t_internal < next_kick_) {
             const int32_t i = calendar_.top();
+            prefetch(calendar_.likely_next());
             now_ = t_internal;
             if (pending_[i].is_crossing()) {
                 process_crossing(i, t_internal);

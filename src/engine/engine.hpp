@@ -163,6 +163,7 @@ private:
     void file(int32_t i);
     void predict_all();
     void process_crossing(int32_t i, double t);
+    void prefetch(int32_t k) const;
     template <class Scene>
     RunResult run_loop(double t_end, int64_t collision_target, int64_t event_target);
     template <class Scene>
