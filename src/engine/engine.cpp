@@ -158,26 +158,29 @@ void Engine::predict_all() {
 // the horizon). Computed from the cell index (not the position) so that
 // round-off cannot make a disk bounce between two cells.
 void Engine::earliest_crossing(int32_t i, double t, Pending& ev) const {
+    // Written with selects: the signs of the velocity and which wall comes
+    // first are coin flips (10 % of all branch mispredictions as branches).
+    // A zero velocity component never crosses; the result is the one the
+    // first-wins loop over the axes would give, ties to axis 0.
+    constexpr double inf = std::numeric_limits<double>::infinity();
     const CellGrid::Coord& c = grid_.coord(i);
     const double cs = grid_.cell_size();
-    const Vec& vi = m_[i].v;
-    double best = next_kick_;
-    ev.crossing_time = std::numeric_limits<double>::infinity();
-    for (int d = 0; d < kDim; ++d) {
-        double tc;
-        if (vi[d] > 0.0)
-            tc = m_[i].t + ((c[d] + 1) * cs - m_[i].r[d]) / vi[d];
-        else if (vi[d] < 0.0)
-            tc = m_[i].t + (c[d] * cs - m_[i].r[d]) / vi[d];
-        else
-            continue;
-        if (tc < t) tc = t;
-        if (tc < best) {
-            best = tc;
-            ev.crossing_time = tc;
-            ev.axis = static_cast<int8_t>(d);
-            ev.step = vi[d] > 0.0 ? 1 : -1;
-        }
+    const Motion& d = m_[i];
+    double tc[kDim];
+    for (int k = 0; k < kDim; ++k) {
+        const double wall = (c[k] + (d.v[k] > 0.0 ? 1 : 0)) * cs;
+        const double x = d.t + (wall - d.r[k]) / d.v[k];
+        tc[k] = d.v[k] == 0.0 ? inf : (x < t ? t : x);
+    }
+    static_assert(kDim == 2, "written for 2D");
+    const bool any0 = tc[0] < next_kick_;
+    const bool take1 = tc[1] < (any0 ? tc[0] : next_kick_);
+    const bool any = any0 | take1;
+    const int axis = take1 ? 1 : 0;
+    ev.crossing_time = any ? tc[axis] : inf;
+    if (any) {
+        ev.axis = static_cast<int8_t>(axis);
+        ev.step = d.v[axis] > 0.0 ? 1 : -1;
     }
 }
 
