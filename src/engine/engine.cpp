@@ -185,14 +185,15 @@ void Engine::earliest_crossing(int32_t i, double t, Pending& ev) const {
 }
 
 // Lowers ev's collision candidate to disk i's earliest contact after time t
-// (and before the horizon) with the disks in the cells at offsets
-// [x0, x1] x [y0, y1] around its own.
-void Engine::earliest_collision(int32_t i, double t, int32_t x0, int32_t x1, int32_t y0,
-                                int32_t y1, Pending& ev) const {
+// (and before the horizon) with the disks that `block` visits: block(f)
+// calls f(j, shift) for each disk j (and periodic image) of some cells
+// around i's own.
+template <class Block>
+void Engine::earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const {
     double best = std::min(ev.collision_time, next_kick_);
     const Vec& vi = m_[i].v;
     const Vec ri = m_[i].r + vi * (t - m_[i].t);
-    grid_.for_each_in_block(grid_.coord(i), x0, x1, y0, y1, [&](int32_t j, const Vec& shift) {
+    block([&](int32_t j, const Vec& shift) {
         if (j == i) return;
         const Vec dr = m_[j].r + m_[j].v * (t - m_[j].t) + shift - ri;
         const double tau = contact_time(dr, vi, m_[j].v, sigma2_);
@@ -227,8 +228,12 @@ void Engine::predict(int32_t i, double t) {
     ev.collision_time = std::numeric_limits<double>::infinity();
     ev.partner = -1;
     earliest_crossing(i, t, ev);
+    const CellGrid::Coord& c = grid_.coord(i);
     const int32_t k = grid_.layers();
-    earliest_collision(i, t, -k, k, -k, k, ev);
+    if (k == 1)
+        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_cells<3, 3>(c, -1, -1, f); });
+    else
+        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_block(c, -k, k, -k, k, f); });
     file(i);
 }
 
@@ -255,10 +260,14 @@ void Engine::process_crossing(int32_t i, double t) {
     ++counters_.cell_crossings;
     earliest_crossing(i, t, ev);
     const int32_t k = grid_.layers();
-    if (axis == 0)
-        earliest_collision(i, t, step * k, step * k, -k, k, ev);
+    if (k == 1 && axis == 0)
+        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_cells<1, 3>(c, step, -1, f); });
+    else if (k == 1)
+        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_cells<3, 1>(c, -1, step, f); });
+    else if (axis == 0)
+        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_block(c, step * k, step * k, -k, k, f); });
     else
-        earliest_collision(i, t, -k, k, step * k, step * k, ev);
+        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_block(c, -k, k, step * k, step * k, f); });
     file(i);
 }
 

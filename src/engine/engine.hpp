@@ -158,8 +158,8 @@ private:
     void resync_all();
     void predict(int32_t i, double t);
     void earliest_crossing(int32_t i, double t, Pending& ev) const;
-    void earliest_collision(int32_t i, double t, int32_t x0, int32_t x1, int32_t y0, int32_t y1,
-                            Pending& ev) const;
+    template <class Block>
+    void earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const;
     void file(int32_t i);
     void predict_all();
     void process_crossing(int32_t i, double t);

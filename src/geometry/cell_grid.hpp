@@ -97,6 +97,28 @@ public:
         }
     }
 
+    // The same visits in the same order as
+    // for_each_in_block(c, x0, x0 + NX - 1, y0, y0 + NY - 1, f), with the
+    // numbers of rows and cells known at compile time whenever the block
+    // does not wrap. The engine alternates between full blocks (3 x 3) and
+    // layers (1 x 3, 3 x 1), and loops with run-time counts mispredicted
+    // their exits at every switch (a fifth of all mispredictions).
+    template <int NX, int NY, class F>
+    void for_each_in_cells(const Coord& c, int32_t x0, int32_t y0, F&& f) const {
+        const int32_t xa = c[0] + x0, ya = c[1] + y0;
+        if (xa < 0 || xa + NX > m_ || ya < 0 || ya + NY > m_) {
+            for_each_in_block(c, x0, x0 + NX - 1, y0, y0 + NY - 1, f);
+            return;
+        }
+        const Vec none{};
+        const int32_t* row = head_.data() + static_cast<int64_t>(ya) * m_ + xa;
+#pragma GCC unroll 4
+        for (int oy = 0; oy < NY; ++oy, row += m_)
+#pragma GCC unroll 4
+            for (int ox = 0; ox < NX; ++ox)
+                for (int32_t j = row[ox]; j >= 0; j = next_[j]) f(j, none);
+    }
+
     template <class A, class Self>
     static void archive(A& a, Self& self) {
         a.field(self.head_);
