@@ -41,6 +41,7 @@ function(gg_add_unit_test name)
   set_tests_properties(${name} PROPERTIES LABELS "unit" TIMEOUT 600)
 endfunction()
 gg_add_unit_test(test_event_calendar ${PROJECT_SOURCE_DIR}/src/calendar/event_calendar.cpp)
+gg_add_unit_test(test_cell_grid ${PROJECT_SOURCE_DIR}/src/geometry/cell_grid.cpp)
 
 add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
                   COMMENT "Long stress runs: N = 10^6 and 10^9 collisions (about an hour)")

@@ -52,6 +52,63 @@ static void test_conservation_dense(void** state) {
     check_conservation(&c, 500000, 50);
 }
 
+/* Motion along the axes: velocity components that are exactly zero must
+   never produce a cell crossing on their axis, and the rest must follow
+   straight lines between exact collisions. Box L = 1, 64 disks: two meet
+   head on along y = L/2, one moves along x = L/8 in y only, the others are
+   at rest on the line y = 7L/8 away from every path. Until just after the
+   head-on collision, every position is known exactly. */
+static void test_axis_aligned_motion(void** state) {
+    (void)state;
+    enum { n = 64 };
+    gg_config c = elastic_config(n, 0.0, 21);
+    c.area_fraction = 0.0;
+    c.diameter = 0.01;
+    gg_sim* sim = create_sim(&c);
+    const double L = 1.0, sigma = 0.01, u = 0.5, w = 0.7;
+    double r[2 * n], v[2 * n];
+    r[0] = 0.25, r[1] = 0.5, v[0] = u, v[1] = 0.0;     /* head on, from the left */
+    r[2] = 0.75, r[3] = 0.5, v[2] = -u, v[3] = 0.0;    /* and from the right */
+    r[4] = 0.125, r[5] = 0.05, v[4] = 0.0, v[5] = w;   /* along y only */
+    for (int k = 3; k < n; ++k) {                       /* at rest */
+        r[2 * k] = 0.2 + 0.75 * (k - 3) / (n - 3);
+        r[2 * k + 1] = 0.875;
+        v[2 * k] = v[2 * k + 1] = 0.0;
+    }
+    assert_gg_ok(gg_sim_set_positions(sim, r, 2 * n));
+    assert_gg_ok(gg_sim_set_velocities(sim, v, 2 * n));
+    const double t_contact = (0.5 - sigma) / (2.0 * u);
+    const double t_end = t_contact + 0.01;  /* after: 0 and 1 separate by 2 u 0.01 */
+    assert_gg_ok(gg_sim_advance_until(sim, t_end));
+    const gg_stats s = read_stats(sim);
+    assert_int_equal(s.collisions, 1);
+    assert_true(s.cell_crossings > 0);
+    double rn[2 * n], vn[2 * n];
+    assert_gg_ok(gg_sim_get_positions(sim, rn, 2 * n));
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, vn, 2 * n));
+    /* Elastic head on between equal masses: the velocities exchange. */
+    assert_true(fabs(vn[0] + u) <= 1e-15 && vn[1] == 0.0);
+    assert_true(fabs(vn[2] - u) <= 1e-15 && vn[3] == 0.0);
+    const double back = u * (t_end - t_contact);
+    assert_true(fabs(rn[0] - (0.5 - sigma / 2 - back)) <= 1e-12);
+    assert_true(fabs(rn[2] - (0.5 + sigma / 2 + back)) <= 1e-12);
+    assert_true(rn[1] == 0.5 && rn[3] == 0.5);
+    /* The y mover: x exactly unchanged, y on its line (wrapped). */
+    assert_true(rn[4] == 0.125 && vn[4] == 0.0 && vn[5] == w);
+    const double y = fmod(0.05 + w * t_end, L);
+    assert_true(fabs(rn[5] - y) <= 1e-12);
+    for (int k = 3; k < n; ++k) {
+        assert_true(rn[2 * k] == r[2 * k] && rn[2 * k + 1] == r[2 * k + 1]);
+        assert_true(vn[2 * k] == 0.0 && vn[2 * k + 1] == 0.0);
+    }
+    print_message("axis-aligned: 1 collision at t = %.6f, %lld crossings\n", t_contact,
+                  (long long)s.cell_crossings);
+    double overlap = 0.0;
+    assert_gg_ok(gg_sim_validate(sim, &overlap));
+    assert_true(overlap <= GG_OVERLAP_TOLERANCE);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
 /* Enskog: omega = 2 sigma n chi sqrt(pi kT / m), Henderson's
    chi = (1 - 7 phi / 16) / (1 - phi)^2, kT = m <v^2> / 2. */
 static double enskog_ratio(int64_t n, double phi, uint64_t seed, int64_t collisions) {
@@ -83,6 +140,7 @@ int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_conservation_dilute),
         cmocka_unit_test(test_conservation_dense),
+        cmocka_unit_test(test_axis_aligned_motion),
         cmocka_unit_test(test_enskog_collision_frequency),
     };
     return cmocka_run_group_tests_name("elastic", tests, NULL, NULL);
