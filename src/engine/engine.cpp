@@ -21,14 +21,23 @@ struct Scene {
 };
 using GenericScene = Scene<true, true, true, true>;
 
-// Cell size for the scene. Driven: windows between kicks are short, cell
-// crossings inside them are rare, so the smallest cells (one diameter) give
-// the fewest candidate pairs. Free: crossings compete with collisions, so no
-// more than about two cells per disk (measured: N = 10^5, phi = 0.16,
-// 4.5e5 collisions/s against 3.5e5 with one-diameter cells).
+// Cell size for the scene (the grid never makes cells smaller than one
+// diameter, nor more than about eight per disk). Driven: windows between
+// kicks are short, cell crossings inside them are rare, so the smallest
+// cells give the fewest candidate pairs. Free: crossings compete with
+// candidates. Per collision, crossings cost about A / (n sigma s) (mean free
+// path over cell side s) and the disks of a block B n s^2, least in total
+// at q = n s^2 disks per cell proportional to n^(-1/3), i.e. to phi^(-1/3).
+// Measured (docs/performance.md, N = 10^4): q = 0.2 at phi = 0.16 (one
+// diameter: from phi = 0.15 up the grid's floor decides), 0.3 at phi = 0.05,
+// 0.5 at phi = 0.01.
 double engine_cell_size(const EngineParams& p) {
     if (p.drive.kind != DriveKind::None) return p.diameter;
-    return p.box_length / (std::sqrt(2.0 * p.n) + 1.0);
+    constexpr double kPi = 3.14159265358979323846;
+    const double density = p.n / (p.box_length * p.box_length);
+    const double phi = 0.25 * kPi * density * p.diameter * p.diameter;
+    const double per_cell = 0.2 * std::cbrt(0.16 / phi);
+    return std::sqrt(per_cell / density);
 }
 
 }  // namespace
