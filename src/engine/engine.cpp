@@ -110,18 +110,20 @@ void Engine::set_velocities(const std::vector<Vec>& v) {
     predict_all();
 }
 
-// Brings every disk's clock to now_, wraps positions into the box and
-// re-files disks whose cell changed.
-void Engine::resync_all() {
+// Brings disk i's clock to now_, wraps its position into the box and
+// re-files it if its cell changed.
+inline void Engine::resync(int32_t i) {
     const double L = p_.box_length;
-    for (int32_t i = 0; i < p_.n; ++i) {
-        Vec r = m_[i].r + m_[i].v * (now_ - m_[i].t);
-        for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
-        m_[i].r = r;
-        m_[i].t = now_;
-        const CellGrid::Coord c = grid_.coord_of(r);
-        if (c != grid_.coord(i)) grid_.move(i, c);
-    }
+    Vec r = m_[i].r + m_[i].v * (now_ - m_[i].t);
+    for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
+    m_[i].r = r;
+    m_[i].t = now_;
+    const CellGrid::Coord c = grid_.coord_of(r);
+    if (c != grid_.coord(i)) grid_.move(i, c);
+}
+
+void Engine::resync_all() {
+    for (int32_t i = 0; i < p_.n; ++i) resync(i);
 }
 
 // Predicts every disk at once (after a kick or a new state, when every disk
@@ -359,11 +361,13 @@ void Engine::process_collision(int32_t i, double t, Control& control) {
 
 void Engine::process_kick(Control& control) {
     now_ = next_kick_;
-    resync_all();
     const double m = p_.mass;
     CompensatedSum gain;
     Vec vsum;
+    // One pass: each disk is synchronised and kicked in turn (the same
+    // order of cell moves and of random draws as two passes).
     for (int32_t i = 0; i < p_.n; ++i) {
+        resync(i);
         const Vec xi = p_.drive.increment(rng_.kicks);
         gain.add(dot(m_[i].v, xi) + 0.5 * norm2(xi));
         m_[i].v += xi;

@@ -155,6 +155,7 @@ private:
     bool renumbering() const;
     void renumber(bool refile_calendar);
     void derive_slots();
+    void resync(int32_t i);
     void resync_all();
     void predict(int32_t i, double t);
     void earliest_crossing(int32_t i, double t, Pending& ev) const;
