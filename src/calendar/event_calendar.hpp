@@ -50,6 +50,14 @@ public:
         if (n < 2) return -1;
         return (n == 2 || before(heap_[1], heap_[2])) ? heap_[1].who : heap_[2].who;
     }
+    // Starts loading disk i's entry, ahead of a set(i, ...).
+    void prefetch(int32_t i) const {
+        const size_t u = static_cast<size_t>(i);
+        __builtin_prefetch(&time_[u]);
+        __builtin_prefetch(&where_[u]);
+        __builtin_prefetch(&next_[u]);
+        __builtin_prefetch(&prev_[u]);
+    }
     double time_of(int32_t i) const { return time_[static_cast<size_t>(i)]; }
     // Bucketed layout: the current bucket width (inf before the first retune).
     double bucket_width() const { return width_; }

@@ -303,6 +303,11 @@ void Engine::process_collision(int32_t i, double t, Control& control) {
         predict(i, t);
         return;
     }
+    // The partner's prediction comes after i's: start loading what it will
+    // touch (its cell, its pending event, its calendar entry) now.
+    __builtin_prefetch(&pending_[j]);
+    __builtin_prefetch(&grid_.coord(j));
+    calendar_.prefetch(j);
     m_[i].r += m_[i].v * (t - m_[i].t);
     m_[i].t = t;
     m_[j].r += m_[j].v * (t - m_[j].t);
