@@ -286,7 +286,8 @@ void Engine::process_crossing(int32_t i, double t) {
 // arrive while the current event is processed. At large N the events hop at
 // random through memory and each one otherwise begins with cache misses in
 // a row (N = 10^6: 14 % faster; deeper prefetching, of the next disk's cell
-// lists, its partner or several disks ahead, gained nothing more).
+// lists and partner or of several disks ahead, gained nothing more). A
+// collision prefetches its own partner's records in process_collision.
 void Engine::prefetch(int32_t k) const {
     if (k < 0) return;
     __builtin_prefetch(&m_[k]);
