@@ -240,11 +240,7 @@ void Engine::predict(int32_t i, double t) {
     ev.partner = -1;
     earliest_crossing(i, t, ev);
     const CellGrid::Coord& c = grid_.coord(i);
-    const int32_t k = grid_.layers();
-    if (k == 1)
-        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_cells<3, 3>(c, -1, -1, f); });
-    else
-        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_block(c, -k, k, -k, k, f); });
+    earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_neighbour(c, f); });
     file(i);
 }
 
@@ -270,15 +266,7 @@ void Engine::process_crossing(int32_t i, double t) {
     grid_.move(i, c);
     ++counters_.cell_crossings;
     earliest_crossing(i, t, ev);
-    const int32_t k = grid_.layers();
-    if (k == 1 && axis == 0)
-        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_cells<1, 3>(c, step, -1, f); });
-    else if (k == 1)
-        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_cells<3, 1>(c, -1, step, f); });
-    else if (axis == 0)
-        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_block(c, step * k, step * k, -k, k, f); });
-    else
-        earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_block(c, -k, k, step * k, step * k, f); });
+    earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_layer(c, axis, step, f); });
     file(i);
 }
 

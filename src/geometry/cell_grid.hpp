@@ -59,7 +59,29 @@ public:
     // where shift is the periodic image offset to add to j's position.
     template <class F>
     void for_each_neighbour(const Coord& c, F&& f) const {
-        for_each_in_block(c, -k_, k_, -k_, k_, f);
+        if (k_ == 1)
+            for_each_in_cells<3, 3>(c, -1, -1, f);
+        else
+            for_each_in_block(c, -k_, k_, -k_, k_, f);
+    }
+
+    // The same over the layer of cells a disk newly borders when it has
+    // entered cell c by a step (+1 or -1) along axis (0 or 1): the cells at
+    // offset step K on that axis, across the whole block on the other.
+    template <class F>
+    void for_each_in_layer(const Coord& c, int axis, int32_t step, F&& f) const {
+        if (k_ == 1) {
+            if (axis == 0)
+                for_each_in_cells<1, 3>(c, step, -1, f);
+            else
+                for_each_in_cells<3, 1>(c, -1, step, f);
+            return;
+        }
+        const int32_t s = step * k_;
+        if (axis == 0)
+            for_each_in_block(c, s, s, -k_, k_, f);
+        else
+            for_each_in_block(c, -k_, k_, s, s, f);
     }
 
     // The same over the cells at offsets [x0, x1] x [y0, y1] from c (each

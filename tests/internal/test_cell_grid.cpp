@@ -1,8 +1,9 @@
 // The cell grid's neighbour walks against each other: the fixed-count walk
-// for_each_in_cells<NX, NY> (the engine's fast path for blocks and crossing
-// layers) must visit exactly the disks, images and order of the general
-// for_each_in_block, from every cell of grids with and without wrapping,
-// with one layer (K = 1) and with several (boxes under three diameters).
+// for_each_in_cells<NX, NY> (the fast path of for_each_neighbour and
+// for_each_in_layer, the walks the engine calls) must visit exactly the
+// disks, images and order of the general for_each_in_block, from every
+// cell of grids with and without wrapping, with one layer (K = 1) and with
+// several (boxes under three diameters).
 // Both walks are also checked against a brute-force list of the cells'
 // contents. Internal unit test: the grid is not part of the C API.
 #include <stdarg.h>
@@ -97,6 +98,15 @@ void check_all_cells(const Scene& s, double L) {
             const Visits block = record([&](auto&& f) { s.grid.for_each_in_block(c, -k, k, -k, k, f); });
             assert_true(block == expected(s, c, -k, k, -k, k, L));
             visits += static_cast<int64_t>(block.size());
+            // The walks the engine calls, whichever path they take inside.
+            assert_true(block == record([&](auto&& f) { s.grid.for_each_neighbour(c, f); }));
+            for (int32_t step : {-1, 1}) {
+                const int32_t o = step * k;
+                assert_true(record([&](auto&& f) { s.grid.for_each_in_layer(c, 0, step, f); }) ==
+                            expected(s, c, o, o, -k, k, L));
+                assert_true(record([&](auto&& f) { s.grid.for_each_in_layer(c, 1, step, f); }) ==
+                            expected(s, c, -k, k, o, o, L));
+            }
             if (k != 1) continue;  // the fixed-count shapes are for one layer
             const Visits full = record([&](auto&& f) { s.grid.for_each_in_cells<3, 3>(c, -1, -1, f); });
             assert_true(full == block);
