@@ -21,7 +21,6 @@ Vec rotate(const Vec& g, double theta) {
 // rejected, this yields exactly the uniform law on the separating angles,
 // i.e. rejection sampling without the loop.
 double separating_angle(const Vec& g, const Vec& n, double tmax, Xoshiro256pp& rng) {
-    const double kPi = 3.14159265358979323846;
     // psi: angle of g measured from n, in [pi/2, 3pi/2] for a separating g.
     double psi = std::atan2(n[0] * g[1] - n[1] * g[0], dot(n, g));
     if (psi < 0.0) psi += 2.0 * kPi;

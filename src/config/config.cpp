@@ -168,7 +168,7 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.n_particles = p.n;
     out.box_length = p.box_length;
     out.diameter = p.diameter;
-    out.area_fraction = kPi * p.n * p.diameter * p.diameter / (4.0 * p.box_length * p.box_length);
+    out.area_fraction = area_fraction(p);
     out.mass = p.mass;
     out.restitution = p.rule.restitution;
     out.rotation_max = p.rule.rotation_max;

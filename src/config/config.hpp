@@ -7,7 +7,6 @@
 
 namespace gg {
 
-inline constexpr double kPi = 3.14159265358979323846;
 // Densest packing of equal disks, pi / (2 sqrt 3).
 inline constexpr double kCloseFraction = 0.90689968211710892529;
 

@@ -33,10 +33,8 @@ using GenericScene = Scene<true, true, true, true>;
 // 0.5 at phi = 0.01.
 double engine_cell_size(const EngineParams& p) {
     if (p.drive.kind != DriveKind::None) return p.diameter;
-    constexpr double kPi = 3.14159265358979323846;
     const double density = p.n / (p.box_length * p.box_length);
-    const double phi = 0.25 * kPi * density * p.diameter * p.diameter;
-    const double per_cell = 0.2 * std::cbrt(0.16 / phi);
+    const double per_cell = 0.2 * std::cbrt(0.16 / area_fraction(p));
     return std::sqrt(per_cell / density);
 }
 

@@ -52,6 +52,11 @@ struct EngineParams {
     double tc_time = 0.0;  // TC model: collisions this soon after a disk's last one are elastic
 };
 
+// phi = pi N sigma^2 / (4 L^2).
+inline double area_fraction(const EngineParams& p) {
+    return kPi * p.n * p.diameter * p.diameter / (4.0 * p.box_length * p.box_length);
+}
+
 struct Counters {
     int64_t collisions = 0;
     int64_t kicks = 0;

@@ -8,6 +8,7 @@
 namespace gg {
 
 inline constexpr int kDim = 2;
+inline constexpr double kPi = 3.14159265358979323846;
 
 template <int D>
 struct VecN {
