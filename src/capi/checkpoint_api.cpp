@@ -19,11 +19,18 @@ using gg::null_handle;
 using gg::Failure;
 using gg::ok;
 
-std::vector<unsigned char> encode(const gg_sim* sim) {
+// The configuration a checkpoint of sim records.
+gg_config saved_config(const gg_sim* sim) {
     gg_config c;
     gg::describe_config(sim->engine.params(), sim->init, c);
-    return gg::write_checkpoint(c, sim->engine);
+    return c;
 }
+
+std::vector<unsigned char> encode(const gg_sim* sim) {
+    return gg::write_checkpoint(saved_config(sim), sim->engine);
+}
+
+size_t encoded_size(const gg_sim* sim) { return gg::checkpoint_size(saved_config(sim), sim->engine); }
 
 Failure decode(const unsigned char* data, size_t size, gg_sim** out) {
     gg_config c;
@@ -59,9 +66,7 @@ GG_API gg_status gg_sim_checkpoint_size(const gg_sim* sim, int64_t* size) {
     if (!sim) return null_handle("gg_sim_checkpoint_size");
     return gg::guard(&sim->last_error, [&]() -> Failure {
         if (!size) return fail(GG_ERR_NULL_POINTER, "gg_sim_checkpoint_size: size is NULL");
-        gg_config c;
-        gg::describe_config(sim->engine.params(), sim->init, c);
-        *size = static_cast<int64_t>(gg::checkpoint_size(c, sim->engine));
+        *size = static_cast<int64_t>(encoded_size(sim));
         return ok();
     });
 }
@@ -71,9 +76,7 @@ GG_API gg_status gg_sim_save_buffer(const gg_sim* sim, void* buffer, int64_t cap
     if (!sim) return null_handle("gg_sim_save_buffer");
     return gg::guard(&sim->last_error, [&]() -> Failure {
         if (!buffer) return fail(GG_ERR_NULL_POINTER, "gg_sim_save_buffer: buffer is NULL");
-        gg_config c;
-        gg::describe_config(sim->engine.params(), sim->init, c);
-        const size_t need = gg::checkpoint_size(c, sim->engine);
+        const size_t need = encoded_size(sim);
         if (capacity < static_cast<int64_t>(need))
             return fail(GG_ERR_ARRAY_LENGTH, "gg_sim_save_buffer: capacity " + std::to_string(capacity) +
                                                  " < checkpoint size " + std::to_string(need));
