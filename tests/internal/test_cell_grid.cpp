@@ -33,8 +33,8 @@ struct Scene {
 
 // n disks of diameter sigma at uniform random positions (overlaps do not
 // matter to the grid), filed in a box of side L.
-Scene random_scene(double L, double sigma, int32_t n, double min_cell, uint64_t seed) {
-    Scene s{gg::CellGrid(L, sigma, n, min_cell), {}};
+Scene random_scene(double L, double sigma, int32_t n, uint64_t seed) {
+    Scene s{gg::CellGrid(L, sigma, n), {}};
     gg::Xoshiro256pp rng(seed);
     for (int32_t i = 0; i < n; ++i) {
         gg::Vec p;
@@ -127,7 +127,7 @@ void check_all_cells(const Scene& s, double L) {
 void test_walks_agree_dilute(void** state) {
     (void)state;
     // 0.5 disks per cell on average: empty cells, single disks, short lists.
-    const Scene s = random_scene(40.0, 1.0, 800, 0.0, 1);
+    const Scene s = random_scene(40.0, 1.0, 800, 1);
     assert_int_equal(s.grid.layers(), 1);
     check_all_cells(s, 40.0);
 }
@@ -135,7 +135,7 @@ void test_walks_agree_dilute(void** state) {
 void test_walks_agree_crowded(void** state) {
     (void)state;
     // Several disks per cell, so lists longer than any unrolled depth.
-    const Scene s = random_scene(12.0, 1.0, 700, 0.0, 2);
+    const Scene s = random_scene(12.0, 1.0, 700, 2);
     assert_int_equal(s.grid.layers(), 1);
     check_all_cells(s, 12.0);
 }
@@ -144,7 +144,7 @@ void test_walks_agree_small_box(void** state) {
     (void)state;
     // Three cells a side: every block wraps, and each disk is seen under
     // several images.
-    const Scene s = random_scene(3.5, 1.0, 9, 0.0, 3);
+    const Scene s = random_scene(3.5, 1.0, 9, 3);
     assert_int_equal(s.grid.cells_per_side(), 3);
     check_all_cells(s, 3.5);
 }
@@ -153,7 +153,7 @@ void test_walks_agree_several_layers(void** state) {
     (void)state;
     // A box under three diameters: cells smaller than a disk, K > 1, the
     // general walk only.
-    const Scene s = random_scene(2.5, 1.0, 4, 0.0, 4);
+    const Scene s = random_scene(2.5, 1.0, 4, 4);
     assert_true(s.grid.layers() > 1);
     check_all_cells(s, 2.5);
 }
