@@ -24,6 +24,113 @@ EventCalendar::EventCalendar(int64_t n, bool bucketed)
     head_.assign(static_cast<size_t>(nb_ + 1), -1);  // nb_ is declared after head_
 }
 
+// ---- the front --------------------------------------------------------------
+
+void EventCalendar::front_push(int32_t i, double t) {
+    if (!sorted_) {
+        heap_push(i, t);
+        return;
+    }
+    if (front_size() >= kMaxSortedFront) {
+        front_to_heap();
+        heap_push(i, t);
+        return;
+    }
+    sorted_insert(Slot{t, i});
+    ++front_entries_;
+}
+
+void EventCalendar::front_remove(size_t k) {
+    if (sorted_)
+        sorted_erase(k);
+    else
+        heap_remove(k);
+}
+
+void EventCalendar::front_update(size_t k, double t) {
+    if (!sorted_) {
+        const double old = heap_[k].time;
+        heap_[k].time = t;
+        if (t < old)
+            sift_up(k);
+        else
+            sift_down(k);
+        return;
+    }
+    const int32_t i = heap_[k].who;
+    sorted_erase(k);
+    sorted_insert(Slot{t, i});
+}
+
+void EventCalendar::front_append(int32_t i, double t) {
+    if (!sorted_) {
+        heap_push(i, t);
+        return;
+    }
+    heap_.push_back(Slot{t, i});
+    ++front_entries_;
+}
+
+void EventCalendar::settle_front() {
+    if (!sorted_) return;
+    std::sort(heap_.begin() + static_cast<std::ptrdiff_t>(begin_), heap_.end(),
+              [](const Slot& a, const Slot& b) { return before(a, b); });
+    if (front_size() > kMaxSortedFront) {
+        front_to_heap();  // writes the positions
+        return;
+    }
+    for (size_t k = begin_; k < heap_.size(); ++k) where_[static_cast<size_t>(heap_[k].who)] = static_cast<int32_t>(k);
+}
+
+// Inserts s at its place in the sorted front, moving the later entries up by
+// one (new events in the current bucket are rarely among its first).
+void EventCalendar::sorted_insert(const Slot& s) {
+    if (begin_ > 0 && heap_.size() == heap_.capacity()) compact_front();
+    heap_.push_back(s);
+    size_t k = heap_.size() - 1;
+    while (k > begin_ && before(s, heap_[k - 1])) {
+        place(k, heap_[k - 1]);
+        --k;
+    }
+    place(k, s);
+}
+
+// Removes entry k: the earliest by advancing begin_, an entry in the later
+// half by moving the ones after it down, one in the earlier half by moving
+// the ones before it up.
+void EventCalendar::sorted_erase(size_t k) {
+    if (k == begin_) {
+        ++begin_;
+    } else if (k - begin_ >= front_size() / 2) {
+        for (size_t m = k + 1; m < heap_.size(); ++m) place(m - 1, heap_[m]);
+        heap_.pop_back();
+    } else {
+        for (size_t m = k; m > begin_; --m) place(m, heap_[m - 1]);
+        ++begin_;
+    }
+    if (front_empty()) {
+        heap_.clear();
+        begin_ = 0;
+    }
+}
+
+// Moves the live front to the start of the array (taken entries would
+// otherwise make it grow without bound while the front never empties).
+void EventCalendar::compact_front() {
+    const size_t n = front_size();
+    for (size_t m = 0; m < n; ++m) place(m, heap_[begin_ + m]);
+    heap_.resize(n);
+    begin_ = 0;
+}
+
+// Turns the sorted front into the heap discipline until the next tuning. A
+// sorted array is a valid heap: only the positions move.
+void EventCalendar::front_to_heap() {
+    compact_front();
+    for (size_t m = 0; m < heap_.size(); ++m) where_[static_cast<size_t>(heap_[m].who)] = static_cast<int32_t>(m);
+    sorted_ = false;
+}
+
 // ---- the front heap -------------------------------------------------------
 
 void EventCalendar::heap_push(int32_t i, double t) {
@@ -101,15 +208,19 @@ void EventCalendar::unlink(int32_t i) {
 // ---- filing -----------------------------------------------------------------
 
 // Files i at time t without moving the front (count_ already includes i).
-void EventCalendar::insert(int32_t i, double t) {
+void EventCalendar::insert(int32_t i, double t, bool bulk) {
     time_[static_cast<size_t>(i)] = t;
     if (!bucketed_) {
         heap_push(i, t);
         return;
     }
     const int64_t b = bucket_of(t);
-    if (b <= cur_)
-        heap_push(i, t);
+    if (b <= cur_) {
+        if (bulk)
+            front_append(i, t);
+        else
+            front_push(i, t);
+    }
     else if (b < cur_ + nb_)
         link(i, b & (nb_ - 1));
     else
@@ -122,16 +233,11 @@ void EventCalendar::set(int32_t i, double t) {
     if (w >= 0) {
         // In the front: stays there if its bucket is still current.
         if (!bucketed_ || bucket_of(t) <= cur_) {
-            const double old = heap_[static_cast<size_t>(w)].time;
-            heap_[static_cast<size_t>(w)].time = t;
             time_[u] = t;
-            if (t < old)
-                sift_up(static_cast<size_t>(w));
-            else
-                sift_down(static_cast<size_t>(w));
+            front_update(static_cast<size_t>(w), t);
             return;
         }
-        heap_remove(static_cast<size_t>(w));
+        front_remove(static_cast<size_t>(w));
         where_[u] = kAbsent;
     } else if (w != kAbsent) {
         unlink(i);
@@ -146,7 +252,7 @@ void EventCalendar::set(int32_t i, double t) {
         ++count_;
     }
     insert(i, t);
-    if (heap_.empty()) advance();
+    if (front_empty()) advance();
 }
 
 void EventCalendar::erase(int32_t i) {
@@ -154,22 +260,23 @@ void EventCalendar::erase(int32_t i) {
     const int32_t w = where_[u];
     if (w == kAbsent) return;
     if (w >= 0) {
-        heap_remove(static_cast<size_t>(w));
+        front_remove(static_cast<size_t>(w));
         where_[u] = kAbsent;
     } else {
         unlink(i);
     }
     time_[u] = kInf;
     --count_;
-    if (heap_.empty() && count_ > 0) advance();
+    if (front_empty() && count_ > 0) advance();
 }
 
 void EventCalendar::clear() {
-    for (const Slot& s : heap_) {
-        where_[static_cast<size_t>(s.who)] = kAbsent;
-        time_[static_cast<size_t>(s.who)] = kInf;
+    for (size_t k = begin_; k < heap_.size(); ++k) {
+        where_[static_cast<size_t>(heap_[k].who)] = kAbsent;
+        time_[static_cast<size_t>(heap_[k].who)] = kInf;
     }
     heap_.clear();
+    begin_ = 0;
     if (ring_count_ + overflow_count_ > 0) {
         for (int32_t& h : head_) {
             for (int32_t j = h; j >= 0; j = next_[static_cast<size_t>(j)]) {
@@ -196,7 +303,7 @@ void EventCalendar::redistribute() {
         if (b < cur_ + nb_) {
             unlink(j);
             if (b <= cur_)
-                heap_push(j, t);
+                front_append(j, t);
             else
                 link(j, b & (nb_ - 1));
         }
@@ -208,6 +315,8 @@ void EventCalendar::redistribute() {
 // The front is empty and events remain: moves cur_ to the next bucket that
 // holds any, and sorts that bucket into the front.
 void EventCalendar::advance() {
+    heap_.clear();
+    begin_ = 0;
     for (;;) {
         if (ring_count_ == 0) {
             if (overflow_count_ == 0) return;  // unreachable while the counts hold
@@ -226,12 +335,13 @@ void EventCalendar::advance() {
             while (j >= 0) {
                 const int32_t after = next_[static_cast<size_t>(j)];
                 --ring_count_;
-                heap_push(j, time_[static_cast<size_t>(j)]);
+                front_append(j, time_[static_cast<size_t>(j)]);
                 j = after;
             }
         }
-        if (!heap_.empty()) break;
+        if (!front_empty()) break;
     }
+    settle_front();
     // Retune after each revolution if the event rate has left the band.
     const int64_t passed = cur_ - tune_cur_;
     if (passed >= nb_) {
@@ -250,7 +360,7 @@ void EventCalendar::advance() {
 void EventCalendar::rebuild(double width) {
     std::vector<int32_t> entries;
     entries.reserve(static_cast<size_t>(count_));
-    for (const Slot& s : heap_) entries.push_back(s.who);
+    for (size_t k = begin_; k < heap_.size(); ++k) entries.push_back(heap_[k].who);
     for (const int32_t h : head_)
         for (int32_t j = h; j >= 0; j = next_[static_cast<size_t>(j)]) entries.push_back(j);
     refile(entries, width);
@@ -264,8 +374,10 @@ void EventCalendar::refile(const std::vector<int32_t>& entries, double width) {
         where_[static_cast<size_t>(i)] = kAbsent;
     }
     heap_.clear();
+    begin_ = 0;
     width_ = width;
     inv_width_ = (std::isfinite(width) && width > 0.0) ? 1.0 / width : 0.0;
+    sorted_ = bucketed_ && inv_width_ > 0.0;
     origin_ = std::isfinite(first) ? first : 0.0;
     nb_ = kMinBuckets;
     while (nb_ < static_cast<int64_t>(entries.size()) / 2) nb_ *= 2;
@@ -274,7 +386,8 @@ void EventCalendar::refile(const std::vector<int32_t>& entries, double width) {
     ring_count_ = overflow_count_ = 0;
     cur_ = 0;
     next_redistribute_ = nb_ / 2;
-    for (const int32_t i : entries) insert(i, time_[static_cast<size_t>(i)]);
+    for (const int32_t i : entries) insert(i, time_[static_cast<size_t>(i)], true);
+    settle_front();
     tune_cur_ = cur_;
     front_entries_ = 0;
 }
@@ -322,16 +435,22 @@ bool EventCalendar::consistent(int64_t n) const {
             continue;
         }
         if (!std::isfinite(time_[i])) return false;
-        if (w >= 0 && (static_cast<size_t>(w) >= heap_.size() ||
+        if (w >= 0 && (static_cast<size_t>(w) < begin_ || static_cast<size_t>(w) >= heap_.size() ||
                        heap_[static_cast<size_t>(w)].who != static_cast<int32_t>(i)))
             return false;
         ++filed;
     }
-    if (filed != count_ || static_cast<int64_t>(heap_.size()) + ring_count_ + overflow_count_ != count_)
+    if (filed != count_ || static_cast<int64_t>(front_size()) + ring_count_ + overflow_count_ != count_)
         return false;
-    for (size_t k = 1; k < heap_.size(); ++k)
-        if (before(heap_[k], heap_[(k - 1) / 2])) return false;
-    return count_ == 0 || !heap_.empty();
+    if (sorted_) {
+        for (size_t k = begin_ + 1; k < heap_.size(); ++k)
+            if (before(heap_[k], heap_[k - 1])) return false;
+    } else {
+        if (begin_ != 0) return false;
+        for (size_t k = 1; k < heap_.size(); ++k)
+            if (before(heap_[k], heap_[(k - 1) / 2])) return false;
+    }
+    return count_ == 0 || !front_empty();
 }
 
 }  // namespace gg

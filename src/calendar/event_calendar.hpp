@@ -10,12 +10,20 @@
 //   after Paul (J. Comput. Phys. 221, 615 (2007)) as used by Smallenburg
 //   (2022). Time is cut into buckets of width w; a ring of nb buckets holds
 //   intrusive unsorted lists, events beyond the ring wait in an overflow list,
-//   and only the current bucket is kept sorted, in a small "front" heap. An
+//   and only the current bucket is kept sorted, in a small "front". An
 //   update is then O(1) except inside the front, instead of O(log N) sift
 //   steps through a heap of N entries (26 % of the run time at N = 10^4 in
 //   the heap version). The width is tuned from the entries themselves to
 //   about eight events per bucket, and retuned after every revolution of
 //   the ring if the rate has drifted.
+//
+// The front itself: once the width is tuned, a sorted array whose live part
+// starts at begin_, so that taking the earliest event (most updates move the
+// top disk to a later bucket) is ++begin_ instead of a sift through the
+// heap, and a bucket enters it by one sort. A heap otherwise: in the heap
+// layout, before the first tuning (every event then sits in the front), and
+// whenever the front outgrows kMaxSortedFront (a burst the width has not
+// followed yet), until the next tuning.
 //
 // Whatever the layout or the width, the order of events is the total order on
 // (time, index): the layout never changes a result, only its cost. This is
@@ -38,16 +46,18 @@ public:
     bool empty() const { return count_ == 0; }
     bool contains(int32_t i) const { return where_[static_cast<size_t>(i)] != kAbsent; }
     int64_t size() const { return count_; }
-    int32_t top() const { return heap_.front().who; }
+    int32_t top() const { return heap_[begin_].who; }
     double top_time() const {
-        return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.front().time;
+        return front_empty() ? std::numeric_limits<double>::infinity() : heap_[begin_].time;
     }
-    // The disk whose event probably comes after top()'s (the earlier child
-    // of the front's root), or -1. A hint for prefetching its data while
-    // top() is processed; the order of events never depends on it.
+    // The disk whose event probably comes after top()'s (the sorted front's
+    // second entry, or the earlier child of the heap's root), or -1. A hint
+    // for prefetching its data while top() is processed; the order of events
+    // never depends on it.
     int32_t likely_next() const {
-        const size_t n = heap_.size();
+        const size_t n = heap_.size() - begin_;
         if (n < 2) return -1;
+        if (sorted_) return heap_[begin_ + 1].who;
         return (n == 2 || before(heap_[1], heap_[2])) ? heap_[1].who : heap_[2].who;
     }
     // Starts loading disk i's entry, ahead of a set(i, ...).
@@ -82,7 +92,10 @@ public:
 
 private:
     static constexpr int32_t kAbsent = -1;
-    // where_[i]: kAbsent, a front-heap position (>= 0), or list slot s
+    // Largest sorted front; a larger one is turned into a heap (an insert
+    // into the sorted array moves every later entry).
+    static constexpr size_t kMaxSortedFront = 128;
+    // where_[i]: kAbsent, a position in heap_ (>= 0), or list slot s
     // encoded as -2 - s (slot nb_ is the overflow list).
     static int32_t list_code(int64_t slot) { return static_cast<int32_t>(-2 - slot); }
     static int64_t slot_of_code(int32_t code) { return -2 - static_cast<int64_t>(code); }
@@ -101,13 +114,29 @@ private:
         if (x > 1e18) return static_cast<int64_t>(1e18);
         return static_cast<int64_t>(x);
     }
-    void insert(int32_t i, double t);
+    // bulk: a front entry is only appended; the caller settles the front.
+    void insert(int32_t i, double t, bool bulk = false);
     void advance();
     void redistribute();
     void rebuild(double width);
     void refile(const std::vector<int32_t>& entries, double width);
     void refile_after_load();
 
+    bool front_empty() const { return begin_ == heap_.size(); }
+    size_t front_size() const { return heap_.size() - begin_; }
+    // The front in either discipline: add, remove the entry at position k
+    // (its where_ is left to the caller), and move entry k to time t.
+    void front_push(int32_t i, double t);
+    void front_remove(size_t k);
+    void front_update(size_t k, double t);
+    // Appends without ordering; settle_front() then sorts (or heapifies)
+    // the whole front and writes the positions.
+    void front_append(int32_t i, double t);
+    void settle_front();
+    void sorted_insert(const Slot& s);
+    void sorted_erase(size_t k);
+    void compact_front();
+    void front_to_heap();
     void heap_push(int32_t i, double t);
     void heap_remove(size_t k);
     void sift_up(size_t k);
@@ -124,7 +153,9 @@ private:
     std::vector<int32_t> where_;  // per disk, see kAbsent and list_code
     std::vector<int32_t> next_;   // per disk: bucket list links
     std::vector<int32_t> prev_;
-    std::vector<Slot> heap_;      // the front: every event with bucket <= cur_
+    std::vector<Slot> heap_;      // the front, heap_[begin_, end): every event with bucket <= cur_
+    size_t begin_ = 0;            // sorted front: entries before it are taken; heap: 0
+    bool sorted_ = false;         // the front's discipline, see the top
     std::vector<int32_t> head_;   // nb_ ring lists, then the overflow list
     int64_t count_ = 0;
     int64_t ring_count_ = 0;

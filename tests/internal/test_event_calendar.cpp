@@ -142,6 +142,45 @@ void test_bucketed_sparse_and_clear(void** state) {
     assert_true(m.cal.consistent(1000));
 }
 
+// The sorted front of a tuned calendar under its two awkward cases: a front
+// that never empties (every event is rescheduled inside the current bucket,
+// so the taken entries pile up before begin_ until compacted), and a burst
+// of events into the current bucket that outgrows the sorted array and
+// turns it into a heap, and then back after a retune.
+void test_bucketed_front(void** state) {
+    (void)state;
+    gg::Xoshiro256pp rng(16);
+    const int32_t n = 1000;
+    Model m(n, true);
+    drive_model(m, rng, 20000, 1.0);
+    const double w = m.cal.bucket_width();
+    assert_true(std::isfinite(w));
+    for (int k = 0; k < 50000; ++k) {
+        const double now = m.ref.begin()->first;
+        m.set(m.ref.begin()->second, now + 1e-4 * w * rng.uniform());
+        m.check_top();
+        if (k % 1000 == 0) assert_true(m.cal.consistent(n));
+    }
+    const double now = m.ref.begin()->first;
+    for (int32_t i = 0; i < 600; ++i) {
+        m.set(static_cast<int32_t>(rng.uniform() * n), now + 0.5 * w * rng.uniform());
+        m.check_top();
+    }
+    assert_true(m.cal.consistent(n));
+    for (int k = 0; k < 2000; ++k) {  // drain the burst through the heap
+        const double t = m.ref.begin()->first;
+        const int32_t top = m.ref.begin()->second;
+        if (k % 3 == 0)
+            m.set(static_cast<int32_t>(rng.uniform() * n), t + 0.1 * w * rng.uniform());
+        m.set(top, t + 1.0 + rng.exponential());
+        m.check_top();
+    }
+    assert_true(m.cal.consistent(n));
+    m.cal.retune();
+    assert_true(m.cal.consistent(n));
+    drive_model(m, rng, 20000, 1.0);
+}
+
 // A checkpoint holds only the times; the refiled calendar gives the same
 // order, and a damaged time is refused.
 void test_archive_round_trip(void** state) {
@@ -181,6 +220,7 @@ int main(void) {
         cmocka_unit_test(test_bucketed_layout),
         cmocka_unit_test(test_bucketed_rate_drift),
         cmocka_unit_test(test_bucketed_sparse_and_clear),
+        cmocka_unit_test(test_bucketed_front),
         cmocka_unit_test(test_archive_round_trip),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
