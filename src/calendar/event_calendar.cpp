@@ -230,6 +230,18 @@ void EventCalendar::insert(int32_t i, double t, bool bulk) {
 void EventCalendar::set(int32_t i, double t) {
     const size_t u = static_cast<size_t>(i);
     const int32_t w = where_[u];
+    if (sorted_ && w >= 0 && static_cast<size_t>(w) == begin_) {
+        // The usual update of a tuned calendar: the top disk's next event,
+        // in a later bucket of the ring (the general path below, in short).
+        const int64_t b = bucket_of(t);
+        if (b > cur_ && b < cur_ + nb_) {
+            ++begin_;
+            time_[u] = t;
+            link(i, b & (nb_ - 1));
+            if (front_empty()) advance();
+            return;
+        }
+    }
     if (w >= 0) {
         // In the front: stays there if its bucket is still current.
         if (!bucketed_ || bucket_of(t) <= cur_) {
