@@ -68,6 +68,26 @@ public:
         __builtin_prefetch(&next_[u]);
         __builtin_prefetch(&prev_[u]);
     }
+    // Bucketed layout: one step of a cursor along the next bucket's list,
+    // requesting its entry's links and time. Called once per event, it has
+    // walked the bucket by the time the front runs out (about as many
+    // events as the bucket holds), so that advance() finds the list in
+    // cache instead of chasing it miss after miss. A hint only: lists that
+    // change meanwhile just make it request the wrong lines.
+    void prefetch_next_bucket() const {
+        if (!sorted_) return;
+        const int64_t b = cur_ + 1;
+        if (ahead_bucket_ != b) {
+            ahead_bucket_ = b;
+            ahead_ = head_[static_cast<size_t>(b & (nb_ - 1))];
+        } else if (ahead_ >= 0) {
+            ahead_ = next_[static_cast<size_t>(ahead_)];
+        }
+        if (ahead_ < 0) return;
+        __builtin_prefetch(&next_[static_cast<size_t>(ahead_)]);
+        __builtin_prefetch(&time_[static_cast<size_t>(ahead_)]);
+        __builtin_prefetch(&where_[static_cast<size_t>(ahead_)]);
+    }
     double time_of(int32_t i) const { return time_[static_cast<size_t>(i)]; }
     // Bucketed layout: the current bucket width (inf before the first retune).
     double bucket_width() const { return width_; }
@@ -172,6 +192,9 @@ private:
     int64_t tune_cur_ = 0;
     int64_t front_entries_ = 0;
     bool load_ok_ = true;
+    // prefetch_next_bucket()'s cursor: not state, never archived.
+    mutable int64_t ahead_bucket_ = -1;
+    mutable int32_t ahead_ = -1;
 };
 
 }  // namespace gg

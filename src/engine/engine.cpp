@@ -447,6 +447,7 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
         if (t_internal < next_kick_) {
             const int32_t i = calendar_.top();
             prefetch(calendar_.likely_next());
+            calendar_.prefetch_next_bucket();
             now_ = t_internal;
             if (pending_[i].is_crossing()) {
                 process_crossing(i, t_internal);
