@@ -20,33 +20,36 @@ CellGrid::CellGrid(double L, double sigma, int64_t n, double min_cell) : length_
     k_ = std::max<int32_t>(1, static_cast<int32_t>(std::ceil(sigma * (1.0 + 1e-12) / cell_size_)));
     head_.assign(static_cast<size_t>(m_) * m_, -1);
     next_.assign(static_cast<size_t>(n), -1);
-    prev_.assign(static_cast<size_t>(n), -1);
     coord_.assign(static_cast<size_t>(n), Coord{});
 }
 
 void CellGrid::insert(int32_t i, const Coord& c) {
     const int64_t f = flat(c);
     coord_[i] = c;
-    prev_[i] = -1;
     next_[i] = head_[f];
-    if (head_[f] >= 0) prev_[head_[f]] = i;
     head_[f] = i;
 }
 
 void CellGrid::remove(int32_t i) {
-    const int64_t f = flat(coord_[i]);
-    if (prev_[i] >= 0)
-        next_[prev_[i]] = next_[i];
-    else
-        head_[f] = next_[i];
-    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
-    next_[i] = prev_[i] = -1;
+    int32_t* link = &head_[flat(coord_[i])];
+    while (*link != i) {
+        if (*link < 0) return;  // not filed: nothing to unlink
+        link = &next_[*link];
+    }
+    *link = next_[i];
+    next_[i] = -1;
 }
 
 void CellGrid::clear() {
     std::fill(head_.begin(), head_.end(), -1);
     std::fill(next_.begin(), next_.end(), -1);
-    std::fill(prev_.begin(), prev_.end(), -1);
+}
+
+std::vector<int32_t> CellGrid::predecessors() const {
+    std::vector<int32_t> prev(next_.size(), -1);
+    for (const int32_t h : head_)
+        for (int32_t i = h; i >= 0 && next_[i] >= 0; i = next_[i]) prev[next_[i]] = i;
+    return prev;
 }
 
 }  // namespace gg
@@ -54,16 +57,18 @@ void CellGrid::clear() {
 namespace gg {
 
 bool CellGrid::consistent(int64_t n) const {
+    std::vector<int32_t> stored;
+    stored.swap(loaded_prev_);  // checked once, then released
     const size_t cells = static_cast<size_t>(m_) * static_cast<size_t>(m_);
     if (head_.size() != cells || next_.size() != static_cast<size_t>(n) ||
-        prev_.size() != static_cast<size_t>(n) || coord_.size() != static_cast<size_t>(n))
+        coord_.size() != static_cast<size_t>(n) || (!stored.empty() && stored.size() != static_cast<size_t>(n)))
         return false;
     std::vector<char> seen(static_cast<size_t>(n), 0);
     int64_t filed = 0;
     for (size_t cell = 0; cell < cells; ++cell) {
         int32_t before = -1;
         for (int32_t i = head_[cell]; i != -1; i = next_[i]) {
-            if (i < 0 || i >= n || seen[i] || prev_[i] != before) return false;
+            if (i < 0 || i >= n || seen[i] || (!stored.empty() && stored[i] != before)) return false;
             for (int d = 0; d < kDim; ++d)
                 if (coord_[i][d] < 0 || coord_[i][d] >= m_) return false;
             if (static_cast<size_t>(flat(coord_[i])) != cell) return false;

@@ -1,5 +1,8 @@
 // Periodic cell grid: the box is cut into M^D equal cells of side L / M, and
-// each cell keeps an intrusive doubly linked list of the disks inside it.
+// each cell keeps an intrusive singly linked list of the disks inside it.
+// Singly: a removal walks its cell's list from the head (a cell holds about
+// one disk), and a move then writes no other disk's links, where a doubly
+// linked list wrote two neighbours' back links on every cell crossing.
 //
 // A disk can only touch disks in the (2K+1)^D cells around its own, where K
 // is the number of cell layers needed to cover one diameter. Each offset in
@@ -10,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "geometry/vec.hpp"
@@ -141,14 +145,23 @@ public:
                 for (int32_t j = row[ox]; j >= 0; j = next_[j]) f(j, none);
     }
 
+    // The checkpoint format holds each disk's predecessor in its list too
+    // (the lists were doubly linked up to 0.1.0's round 4): derived when
+    // written, checked by consistent() when read.
     template <class A, class Self>
     static void archive(A& a, Self& self) {
         a.field(self.head_);
         a.field(self.next_);
-        a.field(self.prev_);
+        if constexpr (std::is_const_v<Self>) {
+            const std::vector<int32_t> prev = self.predecessors();
+            a.field(prev);
+        } else {
+            a.field(self.loaded_prev_);
+        }
         a.field(self.coord_);
     }
-    // After loading: lists well formed, every disk filed once, in its cell.
+    // After loading: lists well formed, every disk filed once, in its cell,
+    // the stored predecessors those of the lists. Releases them.
     bool consistent(int64_t n) const;
 
     // Calls f(i, j, shift) once for every pair of disks (and periodic image)
@@ -192,6 +205,7 @@ public:
     }
 
 private:
+    std::vector<int32_t> predecessors() const;
     void wrap(int32_t& c, double& shift) const {
         while (c < 0) {
             c += m_;
@@ -210,8 +224,10 @@ private:
     double inv_cell_size_ = 0.0;
     std::vector<int32_t> head_;
     std::vector<int32_t> next_;
-    std::vector<int32_t> prev_;
     std::vector<Coord> coord_;
+    // Predecessors read from a checkpoint, until consistent() has checked
+    // them; not state (derived from head_ and next_).
+    mutable std::vector<int32_t> loaded_prev_;
 };
 
 }  // namespace gg
