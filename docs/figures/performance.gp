@@ -1,6 +1,6 @@
 # Cost per collision and per kick against N, from gg_bench's output; dashed:
-# the same benchmark program against the library as it was before the
-# session-3 optimisations (bench_before.txt), both run at the same time.
+# the same benchmark program against the library at the start of the
+# round (bench_before.txt), the runs of the two alternating.
 # Usage: gnuplot -e "bench='FILE'" performance.gp   (writes performance.svg)
 set terminal svg size 900,400 dynamic font "sans,12" noenhanced
 set output "performance.svg"
