@@ -123,8 +123,8 @@ void EventCalendar::compact_front() {
     begin_ = 0;
 }
 
-// Turns the sorted front into the heap discipline until the next tuning. A
-// sorted array is a valid heap: only the positions move.
+// Turns the sorted front into the heap discipline until the front next
+// empties. A sorted array is a valid heap: only the positions move.
 void EventCalendar::front_to_heap() {
     compact_front();
     for (size_t m = 0; m < heap_.size(); ++m) where_[static_cast<size_t>(heap_[m].who)] = static_cast<int32_t>(m);
@@ -329,6 +329,9 @@ void EventCalendar::redistribute() {
 void EventCalendar::advance() {
     heap_.clear();
     begin_ = 0;
+    // An empty front may change its discipline for free: a heap taken for a
+    // burst (front_to_heap) ends with the front that needed it.
+    sorted_ = bucketed_ && inv_width_ > 0.0;
     for (;;) {
         if (ring_count_ == 0) {
             if (overflow_count_ == 0) return;  // unreachable while the counts hold

@@ -23,7 +23,7 @@
 // heap, and a bucket enters it by one sort. A heap otherwise: in the heap
 // layout, before the first tuning (every event then sits in the front), and
 // whenever the front outgrows kMaxSortedFront (a burst the width has not
-// followed yet), until the next tuning.
+// followed yet), until that front has emptied.
 //
 // Whatever the layout or the width, the order of events is the total order on
 // (time, index): the layout never changes a result, only its cost. This is

@@ -146,7 +146,7 @@ void test_bucketed_sparse_and_clear(void** state) {
 // that never empties (every event is rescheduled inside the current bucket,
 // so the taken entries pile up before begin_ until compacted), and a burst
 // of events into the current bucket that outgrows the sorted array and
-// turns it into a heap, and then back after a retune.
+// turns it into a heap until it has drained.
 void test_bucketed_front(void** state) {
     (void)state;
     gg::Xoshiro256pp rng(16);
