@@ -207,14 +207,14 @@ void EventCalendar::unlink(int32_t i) {
 
 // ---- filing -----------------------------------------------------------------
 
-// Files i at time t without moving the front (count_ already includes i).
-void EventCalendar::insert(int32_t i, double t, bool bulk) {
+// Files i at time t, in bucket b = bucket_of(t), without moving the front
+// (count_ already includes i).
+void EventCalendar::insert(int32_t i, double t, int64_t b, bool bulk) {
     time_[static_cast<size_t>(i)] = t;
     if (!bucketed_) {
         heap_push(i, t);
         return;
     }
-    const int64_t b = bucket_of(t);
     if (b <= cur_) {
         if (bulk)
             front_append(i, t);
@@ -230,21 +230,19 @@ void EventCalendar::insert(int32_t i, double t, bool bulk) {
 void EventCalendar::set(int32_t i, double t) {
     const size_t u = static_cast<size_t>(i);
     const int32_t w = where_[u];
-    if (sorted_ && w >= 0 && static_cast<size_t>(w) == begin_) {
-        // The usual update of a tuned calendar: the top disk's next event,
-        // in a later bucket of the ring (the general path below, in short).
-        const int64_t b = bucket_of(t);
-        if (b > cur_ && b < cur_ + nb_) {
-            ++begin_;
-            time_[u] = t;
-            link(i, b & (nb_ - 1));
-            if (front_empty()) advance();
-            return;
-        }
+    const int64_t b = bucket_of(t);  // 0 in the heap layout, as cur_
+    if (sorted_ && w >= 0 && static_cast<size_t>(w) == begin_ && b > cur_ && b < cur_ + nb_) {
+        // The usual update of a tuned calendar, the general path below in
+        // short: the top disk's next event, in a later bucket of the ring.
+        ++begin_;
+        time_[u] = t;
+        link(i, b & (nb_ - 1));
+        if (front_empty()) advance();
+        return;
     }
     if (w >= 0) {
         // In the front: stays there if its bucket is still current.
-        if (!bucketed_ || bucket_of(t) <= cur_) {
+        if (b <= cur_) {
             time_[u] = t;
             front_update(static_cast<size_t>(w), t);
             return;
@@ -256,14 +254,14 @@ void EventCalendar::set(int32_t i, double t) {
     } else {
         if (count_ == 0 && bucketed_) {
             // Empty calendar: the front may jump to the new event's bucket.
-            cur_ = bucket_of(t);
+            cur_ = b;
             next_redistribute_ = cur_ + nb_ / 2;
             tune_cur_ = cur_;
             front_entries_ = 0;
         }
         ++count_;
     }
-    insert(i, t);
+    insert(i, t, b);
     if (front_empty()) advance();
 }
 
@@ -401,7 +399,10 @@ void EventCalendar::refile(const std::vector<int32_t>& entries, double width) {
     ring_count_ = overflow_count_ = 0;
     cur_ = 0;
     next_redistribute_ = nb_ / 2;
-    for (const int32_t i : entries) insert(i, time_[static_cast<size_t>(i)], true);
+    for (const int32_t i : entries) {
+        const double t = time_[static_cast<size_t>(i)];
+        insert(i, t, bucket_of(t), true);
+    }
     settle_front();
     tune_cur_ = cur_;
     front_entries_ = 0;

@@ -135,7 +135,7 @@ private:
         return static_cast<int64_t>(x);
     }
     // bulk: a front entry is only appended; the caller settles the front.
-    void insert(int32_t i, double t, bool bulk = false);
+    void insert(int32_t i, double t, int64_t b, bool bulk = false);
     void advance();
     void redistribute();
     void rebuild(double width);
