@@ -115,7 +115,8 @@ void EventCalendar::sorted_erase(size_t k) {
 }
 
 // Moves the live front to the start of the array (taken entries would
-// otherwise make it grow without bound while the front never empties).
+// otherwise make it grow without bound while the front never empties),
+// writing every live entry's position.
 void EventCalendar::compact_front() {
     const size_t n = front_size();
     for (size_t m = 0; m < n; ++m) place(m, heap_[begin_ + m]);
@@ -124,10 +125,10 @@ void EventCalendar::compact_front() {
 }
 
 // Turns the sorted front into the heap discipline until the front next
-// empties. A sorted array is a valid heap: only the positions move.
+// empties. A sorted array is a valid heap: only the positions move, and
+// compact_front() writes them all.
 void EventCalendar::front_to_heap() {
     compact_front();
-    for (size_t m = 0; m < heap_.size(); ++m) where_[static_cast<size_t>(heap_[m].who)] = static_cast<int32_t>(m);
     sorted_ = false;
 }
 
