@@ -157,6 +157,7 @@ public:
             a.field(prev);
         } else {
             a.field(self.loaded_prev_);
+            self.prev_loaded_ = true;
         }
         a.field(self.coord_);
     }
@@ -228,6 +229,7 @@ private:
     // Predecessors read from a checkpoint, until consistent() has checked
     // them; not state (derived from head_ and next_).
     mutable std::vector<int32_t> loaded_prev_;
+    mutable bool prev_loaded_ = false;
 };
 
 }  // namespace gg
