@@ -117,6 +117,36 @@ static void test_speed_range(void** state) {
     report("speeds 1e-9 .. 1e3, elastic", &o);
     assert_int_equal(o.status, GG_OK);
     assert_gg_ok(gg_sim_destroy(sim));
+
+    /* One disk in free flight along x, in a lane the 1023 others (at rest,
+       in the lower half of the box) leave empty: every event is one of its
+       cell crossings, it covers many boxes between the scheduled moves of
+       the positions' epoch, and the moves it triggers itself (kEpochSpan)
+       fall in the middle of a crossing. After 1000 boxes it must be where
+       free flight puts it. */
+    c = elastic_config(1024, 0.16, 5);
+    sim = create_sim(&c);
+    for (int i = 0; i < 1024; ++i) {
+        v[2 * i] = (i % 32 + 0.5) / 32.0; /* 1/32 and 1/64 apart, above one diameter (0.0141) */
+        v[2 * i + 1] = (i / 32 + 0.5) / 64.0;
+    }
+    v[0] = 0.1234;
+    v[1] = 0.75;
+    assert_gg_ok(gg_sim_set_positions(sim, v, 2048));
+    for (int i = 0; i < 2048; ++i) v[i] = 0.0;
+    v[0] = 1.0;
+    assert_gg_ok(gg_sim_set_velocities(sim, v, 2048));
+    const outcome o2 = run_checked(sim, 1000.0, 0, 20);
+    report("free flight over 1000 boxes", &o2);
+    assert_int_equal(o2.status, GG_OK);
+    assert_int_equal(o2.collisions, 0);
+    assert_gg_ok(gg_sim_get_positions(sim, v, 2048));
+    double dx = v[0] - fmod(0.1234 + 1000.0, 1.0);
+    dx -= nearbyint(dx);
+    print_message("free flight over 1000 boxes: x off by %.1e, y off by %.1e\n", dx, v[1] - 0.75);
+    assert_true(fabs(dx) < 1e-11);
+    assert_true(v[1] == 0.75);
+    assert_gg_ok(gg_sim_destroy(sim));
 }
 
 static void test_driving_extremes(void** state) {

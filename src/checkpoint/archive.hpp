@@ -28,6 +28,15 @@ public:
         const auto* p = reinterpret_cast<const unsigned char*>(v.data());
         bytes_.insert(bytes_.end(), p, p + n * sizeof(T));
     }
+    // Writes what field(std::vector<T>) would for the n elements element(k),
+    // without building that vector: for a stored form that differs from the
+    // one in memory.
+    template <class T, class F>
+    void vector_of(size_t n, F&& element) {
+        static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+        field(static_cast<uint64_t>(n));
+        for (size_t k = 0; k < n; ++k) field(static_cast<const T&>(element(k)));
+    }
     std::vector<unsigned char>& bytes() { return bytes_; }
 
 private:
@@ -47,6 +56,11 @@ public:
     void field(const std::vector<T>& v) {
         static_assert(std::is_trivially_copyable<T>::value, "plain data only");
         size_ += sizeof(uint64_t) + v.size() * sizeof(T);
+    }
+    template <class T, class F>
+    void vector_of(size_t n, F&&) {
+        static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+        size_ += sizeof(uint64_t) + n * sizeof(T);
     }
     size_t size() const { return size_; }
 

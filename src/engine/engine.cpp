@@ -47,9 +47,7 @@ Engine::Engine(const EngineParams& p)
       grid_(p.box_length, p.diameter, p.n, engine_cell_size(p)),
       calendar_(p.n, p.drive.kind == DriveKind::None),
       m_(static_cast<size_t>(p.n)),
-      counter_(static_cast<size_t>(p.n), 0),
-      last_partner_(static_cast<size_t>(p.n), -1),
-      separating_(static_cast<size_t>(p.n), 0),
+      separated_from_(static_cast<size_t>(p.n), -1),
       last_collision_(static_cast<size_t>(p.n), -std::numeric_limits<double>::infinity()),
       pending_(static_cast<size_t>(p.n)),
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
@@ -79,13 +77,11 @@ double Engine::kinetic_energy() const {
 }
 
 void Engine::set_positions(const std::vector<Vec>& r) {
-    for (size_t k = 0; k < m_.size(); ++k) {
-        m_[k].r = r[static_cast<size_t>(id_of_[k])];
-        m_[k].t = now_;
-    }
+    for (size_t k = 0; k < m_.size(); ++k) m_[k].r = r[static_cast<size_t>(id_of_[k])];
+    epoch_ = now_;
     grid_.clear();
     for (int32_t i = 0; i < p_.n; ++i) grid_.insert(i, grid_.coord_of(m_[i].r));
-    std::fill(last_partner_.begin(), last_partner_.end(), -1);
+    std::fill(separated_from_.begin(), separated_from_.end(), -1);
     renumber(false);
     predict_all();
 }
@@ -101,46 +97,76 @@ void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
 void Engine::set_velocities(const std::vector<Vec>& v) {
     resync_all();
     for (size_t k = 0; k < m_.size(); ++k) m_[k].v = v[static_cast<size_t>(id_of_[k])];
-    std::fill(last_partner_.begin(), last_partner_.end(), -1);
+    std::fill(separated_from_.begin(), separated_from_.end(), -1);
     injected_.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy();
     predict_all();
 }
 
-// Brings disk i's clock to now_, wraps its position into the box and
-// re-files it if its cell changed.
+// Stores disk i's position at now_, wrapped into the box, and re-files it
+// if its cell changed (round-off at a cell wall; only where every disk is
+// about to be predicted afresh). Afterwards i's record is valid at now_:
+// the caller moves the epoch there once every disk is.
 inline void Engine::resync(int32_t i) {
     const double L = p_.box_length;
-    Vec r = m_[i].r + m_[i].v * (now_ - m_[i].t);
+    Vec r = m_[i].r + m_[i].v * (now_ - epoch_);
     for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
     m_[i].r = r;
-    m_[i].t = now_;
     const CellGrid::Coord c = grid_.coord_of(r);
     if (c != grid_.coord(i)) grid_.move(i, c);
 }
 
 void Engine::resync_all() {
     for (int32_t i = 0; i < p_.n; ++i) resync(i);
+    epoch_ = now_;
+}
+
+// Moves the epoch to now_ without touching cells or pending events (free
+// scenes, between events): every position is extrapolated, none wrapped, so
+// each disk stays exactly where its cell and its predicted crossing say.
+void Engine::move_epoch() {
+    const double dt = now_ - epoch_;
+    if (dt == 0.0) return;
+    for (Motion& d : m_) d.r += d.v * dt;
+    epoch_ = now_;
+}
+
+void Engine::adopt_motion(const std::vector<StoredMotion>& stored) {
+    m_.resize(stored.size());
+    double epoch = stored.empty() ? now_ : stored[0].t;
+    for (const StoredMotion& d : stored) {
+        if (!std::isfinite(d.t)) epoch = std::numeric_limits<double>::quiet_NaN();
+        if (d.t > epoch) epoch = d.t;
+    }
+    epoch_ = epoch;
+    for (size_t k = 0; k < stored.size(); ++k) {
+        const StoredMotion& d = stored[k];
+        m_[k].v = d.v;
+        m_[k].r = d.t == epoch ? d.r : d.r + d.v * (epoch - d.t);
+    }
 }
 
 // Predicts every disk at once (after a kick or a new state, when every disk
 // is synchronised to now_): crossings per disk, then each candidate pair
 // once from the cell grid's half-shell sweep, updating both disks. Gives
 // the same predictions as predict() for each disk; it only shares the pair
-// work. Right after a kick no pair is "just separated" (last_partner_ was
+// work. Right after a kick no pair is "just separated" (separated_from_ was
 // reset), so the contact guard of predict() has nothing to exclude; after
 // set_state the same holds.
 void Engine::predict_all() {
+    move_epoch();  // a no-op where the callers have just synchronised every disk
     calendar_.clear();
     const double t = now_;
     const double horizon = next_kick_;
     for (int32_t i = 0; i < p_.n; ++i) {
+        const uint32_t counter = pending_[i].counter;
         pending_[i] = Pending{};
+        pending_[i].counter = counter;
         earliest_crossing(i, t, pending_[i]);
     }
     grid_.for_each_pair([&](int32_t i, int32_t j, const Vec& shift) {
-        // All clocks equal now_, so positions are the stored ones.
+        // The epoch is now_, so positions are the stored ones.
         const Vec dr = m_[j].r + shift - m_[i].r;
         const double tau = contact_time(dr, m_[i].v, m_[j].v, sigma2_);
         const double tc = t + tau;
@@ -148,12 +174,12 @@ void Engine::predict_all() {
         if (tc < pending_[i].collision_time) {
             pending_[i].collision_time = tc;
             pending_[i].partner = j;
-            pending_[i].partner_counter = counter_[j];
+            pending_[i].partner_counter = pending_[j].counter;
         }
         if (tc < pending_[j].collision_time) {
             pending_[j].collision_time = tc;
             pending_[j].partner = i;
-            pending_[j].partner_counter = counter_[i];
+            pending_[j].partner_counter = pending_[i].counter;
         }
     });
     for (int32_t i = 0; i < p_.n; ++i) {
@@ -178,7 +204,7 @@ void Engine::earliest_crossing(int32_t i, double t, Pending& ev) const {
     double tc[kDim];
     for (int k = 0; k < kDim; ++k) {
         const double wall = (c[k] + (d.v[k] > 0.0 ? 1 : 0)) * cs;
-        const double x = d.t + (wall - d.r[k]) / d.v[k];
+        const double x = epoch_ + (wall - d.r[k]) / d.v[k];
         tc[k] = d.v[k] == 0.0 ? inf : (x < t ? t : x);
     }
     static_assert(kDim == 2, "written for 2D");
@@ -201,23 +227,23 @@ template <class Block>
 void Engine::earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const {
     double best = std::min(ev.collision_time, next_kick_);
     const Vec& vi = m_[i].v;
-    const Vec ri = m_[i].r + vi * (t - m_[i].t);
+    const double dt = t - epoch_;
+    const Vec ri = m_[i].r + vi * dt;
     block([&](int32_t j, const Vec& shift) {
         if (j == i) return;
-        const Vec dr = m_[j].r + m_[j].v * (t - m_[j].t) + shift - ri;
+        const Vec dr = m_[j].r + m_[j].v * dt + shift - ri;
         const double tau = contact_time(dr, vi, m_[j].v, sigma2_);
         if (!(t + tau < best)) return;
         // A pair whose last event was with each other and left it separating
         // (as measured by the collision itself) cannot meet again while at
         // contact: round-off in n . g' ~ 0 (R = 0, grazing) must not make it
         // collide again at once.
-        if (last_partner_[i] == j && last_partner_[j] == i && separating_[i] &&
-            norm2(dr) < contact_guard2_)
+        if (separated_from_[i] == j && separated_from_[j] == i && norm2(dr) < contact_guard2_)
             return;
         best = t + tau;
         ev.collision_time = best;
         ev.partner = j;
-        ev.partner_counter = counter_[j];
+        ev.partner_counter = pending_[j].counter;
     });
 }
 
@@ -249,8 +275,13 @@ void Engine::process_crossing(int32_t i, double t) {
     Pending& ev = pending_[i];
     const int axis = ev.axis;
     const int32_t step = ev.step;
-    m_[i].r += m_[i].v * (t - m_[i].t);
-    m_[i].t = t;
+    // A disk far faster than the rest (a free scene started so) can travel
+    // many boxes between two epochs; its record r_i(e) then lies as far
+    // away, and positions would lose as many bits. Past kEpochSpan boxes
+    // along this axis the epoch moves now: the speed of the other disks
+    // never triggers it, and in a gas of one temperature the scheduled moves
+    // (renumber()) always come first.
+    if (std::abs(m_[i].v[axis]) * (t - epoch_) > kEpochSpan * p_.box_length) move_epoch();
     CellGrid::Coord c = grid_.coord(i);
     const int32_t m = grid_.cells_per_side();
     c[axis] += step;
@@ -279,36 +310,33 @@ void Engine::prefetch(int32_t k) const {
     __builtin_prefetch(&m_[k]);
     __builtin_prefetch(&pending_[k]);
     __builtin_prefetch(&grid_.coord(k));
-    __builtin_prefetch(&counter_[k]);
 }
 
 template <class S>
 void Engine::process_collision(int32_t i, double t, Control& control) {
     const int32_t j = pending_[i].partner;
-    if (counter_[j] != pending_[i].partner_counter) {
+    if (pending_[j].counter != pending_[i].partner_counter) {
         ++counters_.stale_events;
         predict(i, t);
         return;
     }
     // The partner's prediction comes after i's: start loading what it will
-    // touch (its cell, its pending event, its calendar entry) now.
-    __builtin_prefetch(&pending_[j]);
+    // touch (its cell and its calendar entry; its pending event has just
+    // been read) now.
     __builtin_prefetch(&grid_.coord(j));
     calendar_.prefetch(j);
-    m_[i].r += m_[i].v * (t - m_[i].t);
-    m_[i].t = t;
-    m_[j].r += m_[j].v * (t - m_[j].t);
-    m_[j].t = t;
-    const Vec dr = min_image(m_[j].r - m_[i].r);
+    const double dt = t - epoch_;
+    const Vec ri = m_[i].r + m_[i].v * dt;
+    const Vec rj = m_[j].r + m_[j].v * dt;
+    const Vec dr = min_image(rj - ri);
     const Vec n = dr * (1.0 / std::sqrt(norm2(dr)));
-    last_partner_[i] = j;
-    last_partner_[j] = i;
     if (!(dot(n, m_[i].v - m_[j].v) > 0.0)) {
         // Predicted as approaching (b < 0 by round-off) but not approaching
         // by the collision's own measure: a resting contact. No velocity
         // changes, no collision is counted; the pair is marked separating so
         // that it is not predicted again until either disk changes.
-        separating_[i] = separating_[j] = 1;
+        separated_from_[i] = j;
+        separated_from_[j] = i;
         ++counters_.roundoff_contacts;
         predict(i, t);
         predict(j, t);
@@ -329,17 +357,22 @@ void Engine::process_collision(int32_t i, double t, Control& control) {
         out = p_.rule.apply(m_[i].v, m_[j].v, n, rng_.rotation, R);
     else
         out = p_.rule.reflect(m_[i].v, m_[j].v, n, R);
+    // The new velocities' positions at the epoch, so that both disks are at
+    // ri, rj at time t.
+    m_[i].r = ri - m_[i].v * dt;
+    m_[j].r = rj - m_[j].v * dt;
     if constexpr (S::tc_model) last_collision_[i] = last_collision_[j] = t;
-    separating_[i] = separating_[j] = out.separating ? 1 : 0;
-    ++counter_[i];
-    ++counter_[j];
+    separated_from_[i] = out.separating ? j : -1;
+    separated_from_[j] = out.separating ? i : -1;
+    ++pending_[i].counter;
+    ++pending_[j].counter;
     ++counters_.collisions;
     if constexpr (S::inelastic) dissipated_.add(out.energy_dissipated);
     predict(i, t);
     predict(j, t);
     if constexpr (!S::observed) return;
     if (sink_ && sink_->wants_collisions()) {
-        const Vec mid = m_[i].r + 0.5 * dr;
+        const Vec mid = ri + 0.5 * dr;
         CollisionRecord rec{t,
                             id_of_[i],
                             id_of_[j],
@@ -365,6 +398,7 @@ void Engine::process_kick(Control& control) {
         m_[i].v += xi;
         vsum += m_[i].v;
     }
+    epoch_ = now_;
     double injected = m * gain.value();
     if (p_.com == ComPolicy::Subtract) {
         const Vec mean = vsum * (1.0 / p_.n);
@@ -373,7 +407,7 @@ void Engine::process_kick(Control& control) {
     }
     injected_.add(injected);
     ++counters_.kicks;
-    std::fill(last_partner_.begin(), last_partner_.end(), -1);
+    std::fill(separated_from_.begin(), separated_from_.end(), -1);
     next_kick_ = p_.drive.next_kick_time(counters_.kicks, now_, rng_.kick_times);
     // Every disk is synchronised and the calendar is about to be rebuilt:
     // the cheapest moment to restore the storage order.
@@ -475,12 +509,13 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
 
 std::string Engine::loaded_state_problem() const {
     const size_t n = static_cast<size_t>(p_.n);
-    if (m_.size() != n || counter_.size() != n ||
-        last_partner_.size() != n || separating_.size() != n || last_collision_.size() != n ||
+    if (m_.size() != n ||
+        separated_from_.size() != n || last_collision_.size() != n ||
         pending_.size() != n)
         return "per-disk arrays do not have N entries";
     if (!std::isfinite(now_) || std::isnan(next_kick_) || next_kick_ < now_)
         return "clock or next kick time invalid";
+    if (!std::isfinite(epoch_) || epoch_ > now_) return "a disk's clock is invalid or past the present";
     if (counters_.collisions < 0 || counters_.kicks < 0 || counters_.cell_crossings < 0 ||
         counters_.stale_events < 0 || same_time_collisions_ < 0)
         return "negative counter";
@@ -493,9 +528,9 @@ std::string Engine::loaded_state_problem() const {
     if (!grid_.consistent(p_.n)) return "cell lists inconsistent";
     if (!calendar_.consistent(p_.n)) return "event calendar inconsistent";
     for (size_t i = 0; i < n; ++i) {
-        if (!all_finite(m_[i].r) || !all_finite(m_[i].v) || !std::isfinite(m_[i].t) || m_[i].t > now_)
-            return "disk " + std::to_string(i) + " has an invalid position, velocity or clock";
-        if (last_partner_[i] < -1 || last_partner_[i] >= p_.n) return "partner index out of range";
+        if (!all_finite(m_[i].r) || !all_finite(m_[i].v))
+            return "disk " + std::to_string(i) + " has an invalid position or velocity";
+        if (separated_from_[i] < -1 || separated_from_[i] >= p_.n) return "partner index out of range";
         const Pending& e = pending_[i];
         if (!calendar_.contains(static_cast<int32_t>(i))) continue;
         const bool bad_crossing =

@@ -2,8 +2,12 @@
 //
 // Design, for the paper's regime (every kick changes every velocity, and only
 // a few collisions happen between kicks):
-// - Each disk carries its own clock: position r_i is valid at time t_i and is
-//   advanced lazily, r_i(t) = r_i + v_i (t - t_i).
+// - Positions are advanced lazily from one shared epoch e: disk i stores
+//   r_i(e), its position extrapolated back to e, and r_i(t) = r_i(e) +
+//   v_i (t - e). A velocity change rewrites r_i(e) for the new velocity; a
+//   cell crossing writes nothing but a periodic wrap. The epoch moves to the
+//   present at every kick and, in free scenes, every kRenumberEvents x N
+//   events, so t - e stays a few free flights.
 // - Predictions never reach past the next global velocity change (the next
 //   kick). Most disks then have no event at all within the window and are
 //   not in the calendar; a kick synchronises all disks (O(N), unavoidable)
@@ -74,6 +78,9 @@ enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse };
 inline constexpr int32_t kRenumberMinDisks = 16384;
 inline constexpr int64_t kRenumberEvents = 8;
 inline constexpr int64_t kRenumberKicks = 64;
+// The epoch of the positions also moves when a disk has travelled this many
+// box lengths along an axis since the last move (Engine::process_crossing).
+inline constexpr double kEpochSpan = 16.0;
 
 class Engine {
 public:
@@ -130,15 +137,30 @@ public:
     static void archive(A& a, Self& self) {
         a.field(self.now_);
         a.field(self.next_kick_);
-        a.field(self.m_);
+        archive_motion(a, self);
         a.field(self.id_of_);
         if constexpr (!std::is_const_v<Self>) self.derive_slots();  // slot_of_ is id_of_'s inverse
         a.field(self.next_renumber_);
-        a.field(self.counter_);
-        a.field(self.last_partner_);
-        a.field(self.separating_);
+        // The collision counters live in the pending events; checkpoints keep
+        // them apart, as an array before the events, whose own field reads 0.
+        std::vector<uint32_t> counters;  // reading only
+        if constexpr (std::is_const_v<Self>)
+            a.template vector_of<uint32_t>(self.pending_.size(), [&](size_t k) { return self.pending_[k].counter; });
+        else
+            a.field(counters);
+        archive_separated(a, self);
         a.field(self.last_collision_);
-        a.field(self.pending_);
+        if constexpr (std::is_const_v<Self>) {
+            a.template vector_of<Pending>(self.pending_.size(), [&](size_t k) {
+                Pending e = self.pending_[k];
+                e.counter = 0;
+                return e;
+            });
+        } else {
+            a.field(self.pending_);
+            if (counters.size() != self.pending_.size()) self.pending_.clear();  // reported by loaded_state_problem()
+            for (size_t k = 0; k < self.pending_.size(); ++k) self.pending_[k].counter = counters[k];
+        }
         a.field(self.counters_);
         CompensatedSum::archive(a, self.injected_);
         CompensatedSum::archive(a, self.dissipated_);
@@ -148,6 +170,12 @@ public:
         RandomStreams::archive(a, self.rng_);
         CellGrid::archive(a, self.grid_);
         EventCalendar::archive(a, self.calendar_);
+        // A free scene of an older library below kRenumberMinDisks had no
+        // schedule; it now also moves the epoch (renumber()).
+        if constexpr (!std::is_const_v<Self>)
+            if (self.p_.drive.kind == DriveKind::None && self.next_renumber_ == std::numeric_limits<int64_t>::max())
+                self.next_renumber_ = self.counters_.collisions + self.counters_.cell_crossings +
+                                      kRenumberEvents * self.p_.n;
     }
     // After loading: "" if the state is one the engine could have produced
     // (sizes, index ranges, list and heap structure, finiteness), else what
@@ -155,13 +183,63 @@ public:
     std::string loaded_state_problem() const;
 
 private:
+    // Checkpoint format 1 stores per disk a position, a velocity and the
+    // time the position is valid at (from before the shared epoch). Written:
+    // r_i(e), v_i and e for every disk. Read: the epoch is the latest of
+    // those times, and a record valid at an earlier one (written by an older
+    // library) is extrapolated to it.
+    struct StoredMotion {
+        Vec r;
+        Vec v;
+        double t = 0.0;
+    };
+    template <class A, class Self>
+    static void archive_motion(A& a, Self& self) {
+        if constexpr (std::is_const_v<Self>) {
+            a.template vector_of<StoredMotion>(self.m_.size(), [&](size_t k) {
+                return StoredMotion{self.m_[k].r, self.m_[k].v, self.epoch_};
+            });
+        } else {
+            std::vector<StoredMotion> stored;
+            a.field(stored);
+            self.adopt_motion(stored);
+        }
+    }
+    void adopt_motion(const std::vector<StoredMotion>& stored);
+    // Checkpoint format 1 stores two arrays here: each disk's last partner,
+    // and whether that collision left the pair separating. Written:
+    // separated_from_, and a 1 wherever it is set. Read: the partner where
+    // the flag is set. (Older libraries also wrote last partners of
+    // collisions that did not leave the pair separating; no prediction ever
+    // read those.)
+    template <class A, class Self>
+    static void archive_separated(A& a, Self& self) {
+        if constexpr (std::is_const_v<Self>) {
+            a.field(self.separated_from_);
+            a.template vector_of<uint8_t>(self.separated_from_.size(), [&](size_t k) {
+                return static_cast<uint8_t>(self.separated_from_[k] >= 0 ? 1 : 0);
+            });
+        } else {
+            std::vector<uint8_t> separating;
+            a.field(self.separated_from_);
+            a.field(separating);
+            if (separating.size() != self.separated_from_.size()) {
+                self.separated_from_.clear();  // loaded_state_problem() reports the size
+                return;
+            }
+            for (size_t k = 0; k < separating.size(); ++k)
+                if (!separating[k]) self.separated_from_[k] = -1;
+        }
+    }
+
     struct Pending;
-    Vec position_at_slot(int32_t k) const { return m_[k].r + m_[k].v * (now_ - m_[k].t); }
+    Vec position_at_slot(int32_t k) const { return m_[k].r + m_[k].v * (now_ - epoch_); }
     bool renumbering() const;
     void renumber(bool refile_calendar);
     void derive_slots();
     void resync(int32_t i);
     void resync_all();
+    void move_epoch();
     void predict(int32_t i, double t);
     void earliest_crossing(int32_t i, double t, Pending& ev) const;
     template <class Block>
@@ -191,7 +269,10 @@ private:
         int8_t axis = 0;               // crossing: which axis
         int8_t step = 0;               // crossing: +1 or -1
         int16_t padding = 0;           // explicit, so checkpoints hold no stray bytes
-        int32_t padding2 = 0;
+        // Not part of the prediction: this disk's collision count (mod 2^32),
+        // kept here because a staleness check reads it together with the
+        // partner's pending event, and a prediction is then one line fewer.
+        uint32_t counter = 0;
         bool is_crossing() const { return crossing_time <= collision_time; }
         double time() const { return crossing_time <= collision_time ? crossing_time : collision_time; }
     };
@@ -203,25 +284,28 @@ private:
     double next_kick_;       // also the prediction horizon
     CellGrid grid_;
     EventCalendar calendar_;
-    // Position (valid at the disk's own time t), velocity and that time, in
-    // one record: a neighbour visited in predict() costs one cache line, not
-    // three (the neighbour loop is most of the run time at large N).
-    struct Motion {
+    // Position at the epoch and velocity, in one record of 32 bytes aligned
+    // to 32: a neighbour visited in predict() costs exactly one cache line
+    // (the neighbour loop is most of the run time at large N; a 40-byte
+    // record with the disk's own clock straddled two lines every other time).
+    struct alignas(32) Motion {
         Vec r;
         Vec v;
-        double t = 0.0;
     };
+    static_assert(sizeof(Motion) == 32, "one half cache line per disk");
     // Everything per disk below is indexed by storage slot. Slots follow the
     // cell grid's row-major order, refreshed by renumber() as the disks move,
     // so that the neighbours a prediction visits sit in nearby memory; id_of_
     // and slot_of_ translate to and from the caller's ids.
     std::vector<Motion> m_;
+    double epoch_ = 0.0;  // the time every m_[i].r is valid at
     std::vector<int32_t> id_of_;
     std::vector<int32_t> slot_of_;
     int64_t next_renumber_ = std::numeric_limits<int64_t>::max();  // free scenes: event count (collisions + crossings) of the next renumbering
-    std::vector<uint32_t> counter_;
-    std::vector<int32_t> last_partner_;
-    std::vector<uint8_t> separating_;     // last event with last_partner_ left the pair separating
+    // The disk whose collision with this one was its last event and left the
+    // pair separating, or -1: the pair is not predicted to meet again while
+    // at contact (earliest_collision). Reset at kicks and new states.
+    std::vector<int32_t> separated_from_;
     std::vector<double> last_collision_;  // time of each disk's last collision (TC model)
     std::vector<Pending> pending_;
     Counters counters_;

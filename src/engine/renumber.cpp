@@ -35,9 +35,12 @@ bool Engine::renumbering() const { return p_.n >= kRenumberMinDisks; }
 void Engine::renumber(bool refile_calendar) {
     const int64_t n = p_.n;
     const bool free_scene = p_.drive.kind == DriveKind::None;
-    next_renumber_ = renumbering() && free_scene
-                         ? counters_.collisions + counters_.cell_crossings + kRenumberEvents * n
-                         : std::numeric_limits<int64_t>::max();
+    // Free scenes of any size come here on this schedule: the epoch of the
+    // positions moves to the present (every disk is synchronised at a kick
+    // already), so that t - epoch stays a few free flights.
+    next_renumber_ = free_scene ? counters_.collisions + counters_.cell_crossings + kRenumberEvents * n
+                                : std::numeric_limits<int64_t>::max();
+    move_epoch();
     if (!renumbering()) return;
 
     // old slot of each new slot, by a counting sort on the flat cell index
@@ -66,15 +69,13 @@ void Engine::renumber(bool refile_calendar) {
         for (int64_t to = 0; to < n; ++to) v[static_cast<size_t>(to)] = copy[static_cast<size_t>(old_of[to])];
     };
     permute(m_);
-    permute(counter_);
-    permute(separating_);
     permute(last_collision_);
     permute(pending_);
-    permute(last_partner_);
+    permute(separated_from_);
     permute(id_of_);
     derive_slots();
     for (int32_t k = 0; k < n; ++k) {
-        int32_t& lp = last_partner_[k];
+        int32_t& lp = separated_from_[k];
         if (lp >= 0) lp = new_of[static_cast<size_t>(lp)];
         int32_t& partner = pending_[k].partner;
         if (partner >= 0) partner = new_of[static_cast<size_t>(partner)];
