@@ -409,18 +409,39 @@ void EventCalendar::refile(const std::vector<int32_t>& entries, double width) {
     front_entries_ = 0;
 }
 
-void EventCalendar::retune() {
-    if (!bucketed_ || count_ == 0) return;
+double EventCalendar::tuned_width(const std::vector<int32_t>& entries) const {
+    if (!bucketed_ || entries.empty()) return kInf;
     double first = kInf;
     double sum = 0.0;
-    for (size_t i = 0; i < time_.size(); ++i) {
-        if (where_[i] == kAbsent) continue;
-        first = std::min(first, time_[i]);
-        sum += time_[i];
+    for (const int32_t i : entries) {
+        const double t = time_[static_cast<size_t>(i)];
+        first = std::min(first, t);
+        sum += t;
     }
-    const double lead = sum / static_cast<double>(count_) - first;
-    const double width = lead > 0.0 ? kTargetPerBucket * lead / static_cast<double>(count_) : kInf;
-    rebuild(width > 0.0 ? width : kInf);
+    const double count = static_cast<double>(entries.size());
+    const double lead = sum / count - first;
+    const double width = lead > 0.0 ? kTargetPerBucket * lead / count : kInf;
+    return width > 0.0 ? width : kInf;
+}
+
+void EventCalendar::retune() {
+    if (!bucketed_ || count_ == 0) return;
+    std::vector<int32_t> entries;
+    entries.reserve(static_cast<size_t>(count_));
+    for (size_t i = 0; i < time_.size(); ++i)
+        if (where_[i] != kAbsent) entries.push_back(static_cast<int32_t>(i));
+    rebuild(tuned_width(entries));
+}
+
+void EventCalendar::assign(const std::vector<double>& times) {
+    clear();
+    std::vector<int32_t> entries;
+    for (size_t i = 0; i < times.size() && i < time_.size(); ++i) {
+        if (times[i] == kInf) continue;
+        time_[i] = times[i];
+        entries.push_back(static_cast<int32_t>(i));
+    }
+    refile(entries, tuned_width(entries));
 }
 
 void EventCalendar::refile_after_load() {
@@ -437,8 +458,7 @@ void EventCalendar::refile_after_load() {
         entries.push_back(static_cast<int32_t>(i));
     }
     std::fill(where_.begin(), where_.end(), kAbsent);  // drop whatever the fresh engine filed
-    refile(entries, kInf);
-    retune();
+    refile(entries, tuned_width(entries));
 }
 
 bool EventCalendar::consistent(int64_t n) const {

@@ -98,9 +98,14 @@ public:
     void erase(int32_t i);
     void clear();
     // Bucketed layout: chooses the bucket width from the entries now filed
-    // (their mean lead over the earliest) and refiles them. The engine calls
-    // it after filing every disk at once; a no-op for the heap layout.
+    // (their mean lead over the earliest) and refiles them; a no-op for the
+    // heap layout.
     void retune();
+    // Replaces every entry at once: disk i's event at times[i], none where
+    // it is +inf (times has one entry per disk). The bucketed layout files
+    // them straight at the width retune() would choose, in one pass, instead
+    // of one set() each at the old width and a retune.
+    void assign(const std::vector<double>& times);
 
     template <class A, class Self>
     static void archive(A& a, Self& self) {
@@ -141,6 +146,8 @@ private:
     void rebuild(double width);
     void refile(const std::vector<int32_t>& entries, double width);
     void refile_after_load();
+    // The width retune() aims at for these entries (inf in the heap layout).
+    double tuned_width(const std::vector<int32_t>& entries) const;
 
     bool front_empty() const { return begin_ == heap_.size(); }
     size_t front_size() const { return heap_.size() - begin_; }

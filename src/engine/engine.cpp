@@ -156,7 +156,6 @@ void Engine::adopt_motion(const std::vector<StoredMotion>& stored) {
 // set_state the same holds.
 void Engine::predict_all() {
     move_epoch();  // a no-op where the callers have just synchronised every disk
-    calendar_.clear();
     const double t = now_;
     const double horizon = next_kick_;
     for (int32_t i = 0; i < p_.n; ++i) {
@@ -182,11 +181,23 @@ void Engine::predict_all() {
             pending_[j].partner_counter = pending_[i].counter;
         }
     });
+    if (p_.drive.kind != DriveKind::None) {
+        // Driven: a handful of disks have an event before the next kick, and
+        // this runs at every kick; filing just those is the cheapest.
+        calendar_.clear();
+        for (int32_t i = 0; i < p_.n; ++i) {
+            const double te = pending_[i].time();
+            if (te < horizon) calendar_.set(i, te);
+        }
+        return;
+    }
+    // Free: every disk has an event; filed at once at the tuned width.
+    std::vector<double> due(static_cast<size_t>(p_.n), std::numeric_limits<double>::infinity());
     for (int32_t i = 0; i < p_.n; ++i) {
         const double te = pending_[i].time();
-        if (te < horizon) calendar_.set(i, te);
+        if (te < horizon) due[static_cast<size_t>(i)] = te;
     }
-    calendar_.retune();
+    calendar_.assign(due);
 }
 
 // Sets ev's crossing to the time disk i leaves its cell (+inf at or past

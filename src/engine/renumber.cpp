@@ -89,12 +89,8 @@ void Engine::renumber(bool refile_calendar) {
     for (int32_t k = 0; k < n; ++k) grid_.insert(k, coords[static_cast<size_t>(k)]);
 
     if (refile_calendar) {
-        calendar_.clear();
-        for (int32_t k = 0; k < n; ++k) {
-            const double t = due[static_cast<size_t>(old_of[k])];
-            if (t != std::numeric_limits<double>::infinity()) calendar_.set(k, t);
-        }
-        calendar_.retune();
+        permute(due);
+        calendar_.assign(due);
     }
 }
 

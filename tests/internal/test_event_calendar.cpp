@@ -45,6 +45,13 @@ struct Model {
         for (double& t : at) t = INFINITY;
         cal.clear();
     }
+    void assign(const std::vector<double>& times) {
+        ref.clear();
+        at = times;
+        for (size_t i = 0; i < at.size(); ++i)
+            if (std::isfinite(at[i])) ref.insert({at[i], static_cast<int32_t>(i)});
+        cal.assign(times);
+    }
     void check_top() const {
         assert_int_equal(cal.size(), static_cast<int64_t>(ref.size()));
         if (ref.empty()) {
@@ -183,6 +190,45 @@ void test_bucketed_front(void** state) {
 
 // A checkpoint holds only the times; the refiled calendar gives the same
 // order, and a damaged time is refused.
+// Refilling everything at once (the engine's renumbering and its free-scene
+// predict_all): the order and the tuned width are those of filing each event
+// with set() and retuning, from an empty calendar or over a running one.
+void test_assign(void** state) {
+    (void)state;
+    gg::Xoshiro256pp rng(16);
+    for (const bool bucketed : {true, false}) {
+        const int32_t n = 2000;
+        Model m(n, bucketed);
+        drive_model(m, rng, 20000, 1.0);
+        for (int round = 0; round < 3; ++round) {
+            const double now = m.ref.begin()->first;
+            std::vector<double> times(static_cast<size_t>(n), INFINITY);
+            for (int32_t i = 0; i < n; ++i) {
+                const double v = rng.uniform();
+                if (v < 0.1) continue;                                        // no event
+                times[i] = v < 0.12 ? now : now + (v < 0.13 ? 500.0 : 1.0) * rng.exponential();  // ties, overflow
+            }
+            m.assign(times);
+            m.check_top();
+            assert_true(m.cal.consistent(n));
+            gg::EventCalendar one_by_one(n, bucketed);
+            for (int32_t i = 0; i < n; ++i)
+                if (std::isfinite(times[i])) one_by_one.set(i, times[i]);
+            one_by_one.retune();
+            assert_true(m.cal.bucket_width() == one_by_one.bucket_width());
+            for (int k = 0; k < 30000 && !m.ref.empty(); ++k) {
+                const double t = m.ref.begin()->first;
+                m.set(m.ref.begin()->second, t + rng.exponential());
+                m.check_top();
+            }
+            assert_true(m.cal.consistent(n));
+        }
+        m.assign(std::vector<double>(static_cast<size_t>(n), INFINITY));
+        m.check_top();
+        assert_true(m.cal.empty());
+    }
+}
+
 void test_archive_round_trip(void** state) {
     (void)state;
     gg::Xoshiro256pp rng(15);
@@ -221,6 +267,7 @@ int main(void) {
         cmocka_unit_test(test_bucketed_rate_drift),
         cmocka_unit_test(test_bucketed_sparse_and_clear),
         cmocka_unit_test(test_bucketed_front),
+        cmocka_unit_test(test_assign),
         cmocka_unit_test(test_archive_round_trip),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
