@@ -240,6 +240,8 @@ void Engine::earliest_collision(int32_t i, double t, Pending& ev, Block&& block)
     const Vec& vi = m_[i].v;
     const double dt = t - epoch_;
     const Vec ri = m_[i].r + vi * dt;
+    // Read once: the walk's stores into ev could alias it for the compiler.
+    const int32_t separated = separated_from_[i];
     block([&](int32_t j, const Vec& shift) {
         if (j == i) return;
         const Vec dr = m_[j].r + m_[j].v * dt + shift - ri;
@@ -249,7 +251,7 @@ void Engine::earliest_collision(int32_t i, double t, Pending& ev, Block&& block)
         // (as measured by the collision itself) cannot meet again while at
         // contact: round-off in n . g' ~ 0 (R = 0, grazing) must not make it
         // collide again at once.
-        if (separated_from_[i] == j && separated_from_[j] == i && norm2(dr) < contact_guard2_)
+        if (j == separated && separated_from_[j] == i && norm2(dr) < contact_guard2_)
             return;
         best = t + tau;
         ev.collision_time = best;
