@@ -48,7 +48,7 @@ Engine::Engine(const EngineParams& p)
       calendar_(p.n, p.drive.kind == DriveKind::None),
       m_(static_cast<size_t>(p.n)),
       separated_from_(static_cast<size_t>(p.n), -1),
-      last_collision_(static_cast<size_t>(p.n), -std::numeric_limits<double>::infinity()),
+      last_collision_(uses_tc_model(p) ? static_cast<size_t>(p.n) : 0, -std::numeric_limits<double>::infinity()),
       pending_(static_cast<size_t>(p.n)),
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
       rng_(p.seed) {
@@ -360,8 +360,8 @@ void Engine::process_collision(int32_t i, double t, Control& control) {
     if constexpr (S::inelastic) {
         R = p_.rule.restitution;
         if constexpr (S::tc_model) {
-            if (p_.tc_time > 0.0 && (t - last_collision_[i] < p_.tc_time ||
-                                     t - last_collision_[j] < p_.tc_time))
+            if (!last_collision_.empty() && (t - last_collision_[i] < p_.tc_time ||
+                                             t - last_collision_[j] < p_.tc_time))
                 R = 1.0;
         }
     }
@@ -374,7 +374,8 @@ void Engine::process_collision(int32_t i, double t, Control& control) {
     // ri, rj at time t.
     m_[i].r = ri - m_[i].v * dt;
     m_[j].r = rj - m_[j].v * dt;
-    if constexpr (S::tc_model) last_collision_[i] = last_collision_[j] = t;
+    if constexpr (S::tc_model)
+        if (!last_collision_.empty()) last_collision_[i] = last_collision_[j] = t;
     separated_from_[i] = out.separating ? j : -1;
     separated_from_[j] = out.separating ? i : -1;
     ++pending_[i].counter;
@@ -458,8 +459,7 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
     if (!specialised_) return run_loop<GenericScene>(t_end, collision_target, event_target);
     const bool rotation = p_.rule.rotation_max > 0.0;
     const bool inelastic = p_.rule.restitution != 1.0;
-    // The TC model only ever makes a collision elastic: moot when all are.
-    const bool tc_model = inelastic && p_.tc_time > 0.0;
+    const bool tc_model = uses_tc_model(p_);
     const bool observed = sink_ != nullptr;
     const int index = (rotation ? 8 : 0) + (inelastic ? 4 : 0) + (tc_model ? 2 : 0) + (observed ? 1 : 0);
     return (this->*kLoops[index])(t_end, collision_target, event_target);
@@ -523,7 +523,7 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
 std::string Engine::loaded_state_problem() const {
     const size_t n = static_cast<size_t>(p_.n);
     if (m_.size() != n ||
-        separated_from_.size() != n || last_collision_.size() != n ||
+        separated_from_.size() != n || last_collision_.size() != (uses_tc_model(p_) ? n : 0) ||
         pending_.size() != n)
         return "per-disk arrays do not have N entries";
     if (!std::isfinite(now_) || std::isnan(next_kick_) || next_kick_ < now_)

@@ -56,6 +56,10 @@ struct EngineParams {
     double tc_time = 0.0;  // TC model: collisions this soon after a disk's last one are elastic
 };
 
+// The TC model changes a collision only if some collisions are inelastic;
+// only then are per-disk last-collision times kept.
+inline bool uses_tc_model(const EngineParams& p) { return p.rule.restitution != 1.0 && p.tc_time > 0.0; }
+
 // phi = pi N sigma^2 / (4 L^2).
 inline double area_fraction(const EngineParams& p) {
     return kPi * p.n * p.diameter * p.diameter / (4.0 * p.box_length * p.box_length);
@@ -149,7 +153,7 @@ public:
         else
             a.field(counters);
         archive_separated(a, self);
-        a.field(self.last_collision_);
+        archive_last_collisions(a, self);
         if constexpr (std::is_const_v<Self>) {
             a.template vector_of<Pending>(self.pending_.size(), [&](size_t k) {
                 Pending e = self.pending_[k];
@@ -206,6 +210,21 @@ private:
         }
     }
     void adopt_motion(const std::vector<StoredMotion>& stored);
+    // Checkpoint format 1 stores N last-collision times; a scene without the
+    // TC model keeps none and writes -inf for each.
+    template <class A, class Self>
+    static void archive_last_collisions(A& a, Self& self) {
+        if constexpr (std::is_const_v<Self>) {
+            a.template vector_of<double>(self.pending_.size(), [&](size_t k) {
+                return self.last_collision_.empty() ? -std::numeric_limits<double>::infinity()
+                                                    : self.last_collision_[k];
+            });
+        } else {
+            a.field(self.last_collision_);
+            if (!uses_tc_model(self.p_) && self.last_collision_.size() == static_cast<size_t>(self.p_.n))
+                std::vector<double>().swap(self.last_collision_);  // a wrong size is reported instead
+        }
+    }
     // Checkpoint format 1 stores two arrays here: each disk's last partner,
     // and whether that collision left the pair separating. Written:
     // separated_from_, and a 1 wherever it is set. Read: the partner where
@@ -306,7 +325,7 @@ private:
     // pair separating, or -1: the pair is not predicted to meet again while
     // at contact (earliest_collision). Reset at kicks and new states.
     std::vector<int32_t> separated_from_;
-    std::vector<double> last_collision_;  // time of each disk's last collision (TC model)
+    std::vector<double> last_collision_;  // time of each disk's last collision; empty without the TC model
     std::vector<Pending> pending_;
     Counters counters_;
     // Inelastic-collapse watch: collisions in a row at one time value.

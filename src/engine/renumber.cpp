@@ -69,7 +69,7 @@ void Engine::renumber(bool refile_calendar) {
         for (int64_t to = 0; to < n; ++to) v[static_cast<size_t>(to)] = copy[static_cast<size_t>(old_of[to])];
     };
     permute(m_);
-    permute(last_collision_);
+    if (!last_collision_.empty()) permute(last_collision_);
     permute(pending_);
     permute(separated_from_);
     permute(id_of_);
