@@ -153,8 +153,13 @@ public:
         a.field(self.head_);
         a.field(self.next_);
         if constexpr (std::is_const_v<Self>) {
-            const std::vector<int32_t> prev = self.predecessors();
-            a.field(prev);
+            // Derived on the first element written: sizing a checkpoint
+            // (ArchiveSizer) asks for none and so derives nothing.
+            std::vector<int32_t> prev;
+            a.template vector_of<int32_t>(self.next_.size(), [&](size_t k) {
+                if (prev.empty()) prev = self.predecessors();
+                return prev[k];
+            });
         } else {
             a.field(self.loaded_prev_);
             self.prev_loaded_ = true;
