@@ -10,9 +10,33 @@
 
 #include "granulargas/granulargas.h"
 
+/* A unit stops after this many collisions, through a collision observer
+   that asks to stop. A dense inelastic gas without rotation (R = 0.001,
+   phi = 0.53, N = 128 to 272) collides 0.8e6 to 6e6 times within the time
+   span below, 99 % of them in zero-time sequences that resolve themselves
+   before the engine's collapse limit (1e5 in a row at one time); one unit
+   then took 3 to 10 s in the instrumented build (CI saw a libFuzzer
+   timeout). No check between time slices bounds that, since one slice can
+   hold the whole build-up, and no event count bounds the cell crossings (a
+   fast disk in a dilute gas crosses cells for ever between collisions),
+   which the time span does. So every fuzzed run goes through the observed
+   event loops; the unobserved ones are the same template without the
+   observer calls and are run by the test suite. */
+#define GG_FUZZ_COLLISION_BUDGET 150000
+
+static int32_t gg_fuzz_stop_after_budget(void* user, const gg_sim* sim,
+                                         const gg_collision_event* events, int64_t count) {
+    (void)sim;
+    (void)events;
+    int64_t* seen = (int64_t*)user;
+    *seen += count;
+    return *seen >= GG_FUZZ_COLLISION_BUDGET ? GG_STOP : GG_CONTINUE;
+}
+
 /* Advances the simulation over about 5% of the time a typical disk needs to
-   cross the box, if that is a bounded amount of work. Returns the status,
-   or GG_OK when skipped. */
+   cross the box, if that is a bounded amount of work, or until the
+   collision budget is spent. Returns the status (GG_OK also when the budget
+   stopped the run or the run was skipped). */
 static gg_status run_bounded(gg_sim* sim) {
     gg_config c;
     gg_stats s;
@@ -21,14 +45,32 @@ static gg_status run_bounded(gg_sim* sim) {
     if (gg_sim_get_config(sim, &c) != GG_OK || gg_sim_get_stats(sim, &s) != GG_OK) __builtin_trap();
     if (s.n_particles > 512 || !(c.box_length >= 1e-6 && c.box_length <= 1e6)) return GG_OK;
     const double L = c.box_length;
-    const double v_rms = sqrt(2.0 * s.kinetic_energy / ((double)s.n_particles * c.mass));
-    double v = v_rms;
+    /* From the velocities, not from the kinetic energy: with a denormal
+       mass (5e-324) m / 2 rounds to 0, the energy reads 0 while the disks
+       move at 1e8 box lengths per unit time, and a span derived from the
+       energy would let them cross cells 1e10 times. */
+    double vel[2 * 512];
+    if (gg_sim_get_velocities(sim, GG_FRAME_LAB, vel, 2 * s.n_particles) != GG_OK) __builtin_trap();
+    double v2 = 0.0;
+    for (int64_t k = 0; k < 2 * s.n_particles; ++k) v2 += vel[k] * vel[k];
+    double v = sqrt(v2 / (double)s.n_particles);
     if (c.drive != GG_DRIVE_NONE && c.kick_amplitude > v) v = c.kick_amplitude;
     if (!(v <= 1e3 * L)) return GG_OK;
     if (v < 1e-6 * L) v = 1e-6 * L;
     const double duration = 0.05 * L / v;
     if (c.drive != GG_DRIVE_NONE && !(c.kick_period >= duration / 2000.0)) return GG_OK;
-    return gg_sim_advance_time(sim, duration);
+    int64_t seen = 0;
+    gg_observer_def def;
+    gg_observer_id budget;
+    if (gg_observer_def_default(&def, sizeof def) != GG_OK) __builtin_trap();
+    def.user_data = &seen;
+    def.batch_size = 1000;
+    if (gg_sim_observe_collisions(sim, &def, gg_fuzz_stop_after_budget, &budget) != GG_OK)
+        __builtin_trap();
+    gg_status st = gg_sim_advance_time(sim, duration);
+    if (st == GG_STOPPED && seen >= GG_FUZZ_COLLISION_BUDGET) st = GG_OK;
+    if (gg_sim_remove_observer(sim, budget) != GG_OK) __builtin_trap();
+    return st;
 }
 
 #endif
