@@ -19,6 +19,7 @@ gg_add_bench(gg_bench_accuracy bench_accuracy.c TARGET bench-accuracy
              COMMENT "Statistical error of the paper's headline numbers against wall time")
 gg_add_bench(gg_bench_naive naive_baseline.c)
 gg_add_bench(gg_bench_fixed bench_fixed_work.c)
+gg_add_bench(gg_bench_memory_latency memory_latency.c)
 
 # Internal: reaches the engine behind the handle, so it links the static
 # library and sees src/.
