@@ -10,6 +10,10 @@
 
 #include "granulargas/granulargas.h"
 
+/* Units run only scenes up to this many disks: creation and every kick are
+   O(N). run_bounded's velocity buffer is sized by it. */
+#define GG_FUZZ_MAX_DISKS 512
+
 /* A unit stops after this many collisions, through a collision observer
    that asks to stop. A dense inelastic gas without rotation (R = 0.001,
    phi = 0.53, N = 128 to 272) collides 0.8e6 to 6e6 times within the time
@@ -43,13 +47,13 @@ static gg_status run_bounded(gg_sim* sim) {
     c.struct_size = sizeof c;
     s.struct_size = sizeof s;
     if (gg_sim_get_config(sim, &c) != GG_OK || gg_sim_get_stats(sim, &s) != GG_OK) __builtin_trap();
-    if (s.n_particles > 512 || !(c.box_length >= 1e-6 && c.box_length <= 1e6)) return GG_OK;
+    if (s.n_particles > GG_FUZZ_MAX_DISKS || !(c.box_length >= 1e-6 && c.box_length <= 1e6)) return GG_OK;
     const double L = c.box_length;
     /* From the velocities, not from the kinetic energy: with a denormal
        mass (5e-324) m / 2 rounds to 0, the energy reads 0 while the disks
        move at 1e8 box lengths per unit time, and a span derived from the
        energy would let them cross cells 1e10 times. */
-    double vel[2 * 512];
+    double vel[2 * GG_FUZZ_MAX_DISKS];
     if (gg_sim_get_velocities(sim, GG_FRAME_LAB, vel, 2 * s.n_particles) != GG_OK) __builtin_trap();
     double v2 = 0.0;
     for (int64_t k = 0; k < 2 * s.n_particles; ++k) v2 += vel[k] * vel[k];

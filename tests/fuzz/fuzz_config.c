@@ -9,7 +9,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     gg_config c;
     gg_config_default(&c, sizeof c);
     memcpy(&c, data, size < sizeof c ? size : sizeof c);
-    if (c.n_particles > 512) return 0; /* creation is O(N); keep units small */
+    if (c.n_particles > GG_FUZZ_MAX_DISKS) return 0;
     gg_sim* sim = NULL;
     if (gg_sim_create(&c, &sim) != GG_OK) {
         if (sim) __builtin_trap();
