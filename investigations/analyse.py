@@ -941,6 +941,24 @@ def section_q4():
             say("  local MSD_com exponent at lags " + ", ".join(loc))
 
 
+def section_fig4b():
+    say("# Fig. 4(b): alpha (20480-place windows, full range) against R, with and without repeats")
+    say("campaigns fig2 (R = 0.1 .. 0.5, 30 + 100, 4 seeds), mu (R = 0.3, 0.6, 30 + 400, 4 seeds), "
+        "policy_r08 (R = 0.8, m = 2, 30 + 200, 4 seeds)")
+    rows = [("fig2", f"{{p}}_R{R}_s*", R) for R in [0.1, 0.2, 0.3, 0.4, 0.5]]
+    rows += [("mu", f"R{R}_{{p}}_s*", R) for R in [0.3, 0.6]] + [("policy_r08", "{p}_s*", 0.8)]
+    for camp, pat, R in rows:
+        line = []
+        for p in ["anyway", "resample"]:
+            runs = load(camp, pat.format(p=p))
+            if not runs:
+                continue
+            a = [np.mean(r["all_alpha_windows"]) for r in runs if r["all_alpha_windows"]]
+            b = [np.mean(r["norep_alpha_windows"]) for r in runs if r["norep_alpha_windows"]]
+            line.append(f"{p}: {fmt(a, 3)}" + (f", without repeats {fmt(b, 3)}" if p == "anyway" else ""))
+        say(f"R = {R} ({camp}): " + "; ".join(line))
+
+
 SECTIONS = {k[len("section_"):]: v for k, v in list(globals().items()) if k.startswith("section_")}
 
 
