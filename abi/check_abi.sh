@@ -1,30 +1,26 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # ABI gate: compares a freshly built libgranulargas.so (built with -g) with
-# the committed baseline abi/granulargas.abi using abigail's abidiff.
+# the committed baseline abi/granulargas.abi, the interface of 0.1.0, using
+# abigail's abidiff. The baseline is never regenerated within major version
+# 0: every 0.x library must keep 0.1.0's interface (docs/abi.md).
 #   abidiff's exit status is a bit mask: 1 error, 2 usage error,
 #   4 ABI change, 8 incompatible change. abidiff sets 8 only for removed
 #   symbols; a changed struct layout behind an existing function is only 4.
 #   So the gate also reads abidiff's summary: any removed or changed
 #   function or variable fails, and only additions pass (reported).
+#   abi/appendable.suppr lets the struct_size-versioned structs grow at
+#   their end (the library accepts every released size); nothing else.
 # Usage: abi/check_abi.sh BUILD_DIR        (a build with debug information)
-#        abi/check_abi.sh BUILD_DIR --update   (write a new baseline: releases only)
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(dirname "$here")
 build=$1
 lib=$build/libgranulargas.so
 baseline=$here/granulargas.abi
-headers=(--headers-dir "$src/include/granulargas" --headers-dir "$build/include/granulargas")
 
-if [ "${2:-}" = "--update" ]; then
-  abidw "${headers[@]}" --drop-private-types --exported-interfaces-only --no-corpus-path --short-locs \
-        --out-file "$baseline" "$lib" || exit 1
-  echo "wrote $baseline"
-  exit 0
-fi
-
-report=$(abidiff --drop-private-types --exported-interfaces-only --headers-dir2 "$src/include/granulargas" \
+report=$(abidiff --drop-private-types --exported-interfaces-only --suppressions "$here/appendable.suppr" \
+                 --headers-dir2 "$src/include/granulargas" \
                  --headers-dir2 "$build/include/granulargas" "$baseline" "$lib")
 rc=$?
 echo "abidiff $baseline $lib -> exit $rc"
@@ -35,8 +31,8 @@ if (( rc & 4 )); then
   summary=$(echo "$report" | grep -E "^(Functions|Variables) changes summary:")
   if echo "$summary" | grep -E "[1-9][0-9]* (Removed|Changed)" > /dev/null; then
     echo "ABI gate: existing interface changed (removed or changed entries above); fails."
-    echo "A deliberate change (e.g. a field appended to a struct_size-versioned struct)"
-    echo "needs a new baseline: see docs/abi.md."
+    echo "Only new functions, new enum values and fields appended to the structs of"
+    echo "abi/appendable.suppr are compatible: see docs/abi.md."
     exit 1
   fi
   echo "ABI gate: only additions (reported above); passes"

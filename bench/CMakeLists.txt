@@ -17,6 +17,8 @@ gg_add_bench(gg_bench_observers bench_observers.c TARGET bench-observers
              COMMENT "Cost of observers and measurements in the paper's regime")
 gg_add_bench(gg_bench_accuracy bench_accuracy.c TARGET bench-accuracy
              COMMENT "Statistical error of the paper's headline numbers against wall time")
+gg_add_bench(gg_bench_details bench_details.c TARGET bench-details
+             COMMENT "A custom measurement at collisions: detailed records against reading the state")
 gg_add_bench(gg_bench_naive naive_baseline.c)
 gg_add_bench(gg_bench_fixed bench_fixed_work.c)
 gg_add_bench(gg_bench_memory_latency memory_latency.c)

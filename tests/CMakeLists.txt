@@ -15,13 +15,20 @@ function(gg_add_test name labels)
 endfunction()
 
 gg_add_test(test_api "api")
+# Hostile and careless use of the 0.1.0 interface (one test uses two threads).
+find_package(Threads REQUIRED)
+gg_add_test(test_hostile "api")
+target_link_libraries(test_hostile PRIVATE Threads::Threads)
 gg_add_test(test_collision_rule "physics")
 gg_add_test(test_elastic "physics")
 gg_add_test(test_driven "physics")
 gg_add_test(test_reproducibility "api;physics")
 gg_add_test(test_observers "api")
+gg_add_test(test_details "api;physics")
+gg_add_test(test_contract "api")
 gg_add_test(test_measure_core "api;physics")
 gg_add_test(test_checkpoint "api;physics")
+target_compile_definitions(test_checkpoint PRIVATE GG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gg_add_test(test_stress "stress")
 gg_add_test(test_measure_tracers "physics")
 gg_add_test(test_measure_dissipation "physics")
@@ -44,6 +51,14 @@ gg_add_unit_test(test_indexed_heap ${PROJECT_SOURCE_DIR}/src/calendar/indexed_he
 gg_add_unit_test(test_calendar_queue ${PROJECT_SOURCE_DIR}/src/calendar/calendar_queue.cpp
                  ${PROJECT_SOURCE_DIR}/src/calendar/indexed_heap.cpp)
 gg_add_unit_test(test_cell_grid ${PROJECT_SOURCE_DIR}/src/geometry/cell_grid.cpp)
+# The engine with the whole library's objects (static), for its guards.
+add_executable(test_engine_guards internal/test_engine_guards.cpp)
+target_include_directories(test_engine_guards PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include
+                           ${PROJECT_BINARY_DIR}/include)
+target_link_libraries(test_engine_guards PRIVATE granulargas_static PkgConfig::CMOCKA)
+target_compile_options(test_engine_guards PRIVATE ${GG_WARNINGS})
+add_test(NAME test_engine_guards COMMAND test_engine_guards)
+set_tests_properties(test_engine_guards PROPERTIES LABELS "unit" TIMEOUT 60)
 
 add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
                   COMMENT "Long stress runs: N = 10^6 and 10^9 collisions (about an hour)")
@@ -73,6 +88,18 @@ if(GG_CARGO AND NOT GG_SANITIZE)
 elseif(NOT GG_CARGO)
   message(STATUS "cargo not found: the Rust bindings are not tested")
 endif()
+
+# The ABI promise: a host compiled against the 0.1.0 headers alone (linked by
+# file, so that no newer header is on its include path), run against this
+# library.
+add_executable(test_abi_host_0_1_0 abi/host_0_1_0.c)
+target_include_directories(test_abi_host_0_1_0 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/abi/v0_1_0)
+target_link_libraries(test_abi_host_0_1_0 PRIVATE $<TARGET_FILE:granulargas> PkgConfig::CMOCKA m)
+add_dependencies(test_abi_host_0_1_0 granulargas)
+target_compile_options(test_abi_host_0_1_0 PRIVATE ${GG_WARNINGS})
+set_target_properties(test_abi_host_0_1_0 PROPERTIES BUILD_RPATH $<TARGET_FILE_DIR:granulargas>)
+add_test(NAME test_abi_host_0_1_0 COMMAND test_abi_host_0_1_0)
+set_tests_properties(test_abi_host_0_1_0 PROPERTIES LABELS "api;packaging")
 
 # ABI hygiene: only gg_* is exported, at version node GRANULARGAS_<major>.
 add_test(NAME exported_symbols

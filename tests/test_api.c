@@ -26,7 +26,7 @@ static void test_released_values_are_pinned(void** state) {
                                 GG_ERR_PLACEMENT_FAILED, GG_ERR_OUT_OF_MEMORY, GG_ERR_IN_CALLBACK,
                                 GG_ERR_NOT_FOUND, GG_ERR_CALLBACK_FAILED, GG_ERR_INTERNAL,
                                 GG_ERR_NO_EVENTS, GG_ERR_COLLAPSE, GG_ERR_CHECKPOINT, GG_ERR_IO,
-                                GG_ERR_NOT_ENOUGH_DATA, GG_ERR_FIT_FAILED};
+                                GG_ERR_NOT_ENOUGH_DATA, GG_ERR_FIT_FAILED, GG_ERR_BUSY};
     for (int32_t k = 0; k < (int32_t)(sizeof statuses / sizeof statuses[0]); ++k)
         assert_int_equal(statuses[k], k);
     assert_int_equal(GG_ROTATION_ROTATE_ANYWAY, 0);
@@ -55,12 +55,28 @@ static void test_released_values_are_pinned(void** state) {
     assert_int_equal(offsetof(gg_config, rotation_policy), 64);
     assert_int_equal(offsetof(gg_config, kick_distribution), 88);
     assert_int_equal(offsetof(gg_config, seed), 112);
-    assert_int_equal(sizeof(gg_stats), 112);
+    assert_int_equal(sizeof(gg_stats), 120); /* 0.2: repeat_collisions appended to 0.1's 112 */
     assert_int_equal(offsetof(gg_stats, kinetic_energy), 64);
+    assert_int_equal(offsetof(gg_stats, roundoff_contacts), 104);
+    assert_int_equal(offsetof(gg_stats, repeat_collisions), 112);
     assert_int_equal(sizeof(gg_observer_def), 40);
     assert_int_equal(sizeof(gg_collision_event), 56);
     assert_int_equal(sizeof(gg_kick_event), 24);
     assert_int_equal(sizeof(gg_sample_event), 16);
+    /* Version 0.2 additions. */
+    assert_int_equal(GG_COLLISION_REPEAT, 1);
+    assert_int_equal(GG_COLLISION_LEAVES_APPROACHING, 2);
+    assert_int_equal(GG_COLLISION_TC_ELASTIC, 4);
+    assert_int_equal(GG_COLLISION_ANGLE_REDRAWN, 8);
+    assert_int_equal(sizeof(gg_collision_detail), 168);
+    assert_int_equal(offsetof(gg_collision_detail, event), 0);
+    assert_int_equal(offsetof(gg_collision_detail, vi_before), 56);
+    assert_int_equal(offsetof(gg_collision_detail, normal), 120);
+    assert_int_equal(offsetof(gg_collision_detail, tangential_speed), 136);
+    assert_int_equal(offsetof(gg_collision_detail, flags), 160);
+    assert_int_equal(sizeof(gg_collision_model), 40);
+    assert_int_equal(offsetof(gg_collision_model, rotation_policy), 24);
+    assert_int_equal(offsetof(gg_collision_model, tc_time), 32);
     /* Measurements (granulargas/measure.h). */
     assert_int_equal(GG_MEASURE_ENERGY, 1);
     assert_int_equal(GG_MEASURE_COLLISION_RATE, 2);
@@ -83,13 +99,13 @@ static void test_released_values_are_pinned(void** state) {
 
 static void test_status_strings_are_distinct(void** state) {
     (void)state;
-    for (gg_status a = GG_OK; a <= GG_ERR_FIT_FAILED; ++a) {
+    for (gg_status a = GG_OK; a <= GG_ERR_BUSY; ++a) {
         assert_string_not_equal(gg_status_string(a), "unknown status");
         for (gg_status b = GG_OK; b < a; ++b)
             assert_string_not_equal(gg_status_string(a), gg_status_string(b));
     }
     assert_string_equal(gg_status_string(-1), "unknown status");
-    assert_string_equal(gg_status_string(GG_ERR_FIT_FAILED + 1), "unknown status");
+    assert_string_equal(gg_status_string(GG_ERR_BUSY + 1), "unknown status");
 }
 
 static void test_config_default(void** state) {

@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L
 /* Checkpoints: a resumed run is the run that never stopped, bit for bit,
    and a damaged, truncated or foreign checkpoint is refused cleanly. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -142,14 +143,19 @@ static void test_damage_is_refused(void** state) {
         assert_null(b);
     }
 
-    /* Another format version (1: the layout of development builds before
-       this one), with a consistent checksum. */
-    memcpy(bad, buf, (size_t)size);
-    bad[8] = 1;
-    const uint64_t hv = checksum(bad, (size_t)size);
-    memcpy(bad + 32, &hv, sizeof hv);
-    assert_int_equal(gg_sim_load_buffer(bad, size, &b), GG_ERR_CHECKPOINT);
-    assert_non_null(strstr(gg_last_error(), "version 1"));
+    /* Another format version, with a consistent checksum: unknown ones, 1
+       (written by 0.1.0 and the development builds after it, no longer
+       read), and 2, whose payload has no repeats after the engine state. */
+    const unsigned char versions[] = {4, 0, 1, 2};
+    for (size_t k = 0; k < sizeof versions; ++k) {
+        memcpy(bad, buf, (size_t)size);
+        bad[8] = versions[k];
+        const uint64_t hv = checksum(bad, (size_t)size);
+        memcpy(bad + 32, &hv, sizeof hv);
+        assert_int_equal(gg_sim_load_buffer(bad, size, &b), GG_ERR_CHECKPOINT);
+        assert_null(b);
+        if (versions[k] != 2) assert_non_null(strstr(gg_last_error(), "version"));
+    }
 
     /* Crafted payloads (damage with a recomputed checksum): refused or, if
        the state happens to be possible, loaded and runnable; never a crash. */
@@ -177,8 +183,66 @@ static void test_damage_is_refused(void** state) {
     assert_gg_ok(gg_sim_destroy(a));
 }
 
+/* A checkpoint of format 1, written by 0.1.0 (tests/data/make_checkpoint_0_1_0.c):
+   this library no longer reads that layout, and says so. */
+static void test_refuses_what_0_1_0_wrote(void** state) {
+    (void)state;
+    const char* path = GG_TEST_DATA_DIR "/checkpoint_0_1_0.ggckpt";
+    FILE* f = fopen(path, "rb");
+    assert_non_null(f);
+    unsigned char header[40];
+    assert_int_equal(fread(header, 1, sizeof header, f), sizeof header);
+    fclose(f);
+    uint32_t version, writer;
+    memcpy(&version, header + 8, 4);
+    memcpy(&writer, header + 16, 4);
+    assert_int_equal(version, 1);
+    assert_int_equal(writer, 100);
+    gg_sim* sim = (gg_sim*)header;
+    assert_int_equal(gg_sim_create_from_file(path, &sim), GG_ERR_CHECKPOINT);
+    assert_null(sim);
+    assert_non_null(strstr(gg_last_error(), "format version 1"));
+}
+
+/* A checkpoint of format 2 (this library's before immediate repeats were
+   stored): the engine state alone. Made here by cutting the repeats off a
+   format-3 checkpoint; it loads with the repeat count at 0 and continues as
+   the run it was cut from. */
+static void test_reads_format_2(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 256;
+    c.restitution = 0.1; /* repeats, and partners stored */
+    gg_sim* a = create_sim(&c);
+    assert_gg_ok(gg_sim_advance_time(a, 1.0));
+    assert_true(read_stats(a).repeat_collisions > 0);
+    int64_t size;
+    unsigned char* buf = save(a, &size);
+    /* The repeats: an int64 count, then an array (uint64 length, int32 each). */
+    const size_t tail = 8 + 8 + 4 * (size_t)c.n_particles;
+    const uint64_t payload = (uint64_t)size - 40 - tail;
+    buf[8] = 2;
+    memcpy(buf + 24, &payload, sizeof payload);
+    const uint64_t h = checksum(buf, (size_t)size - tail);
+    memcpy(buf + 32, &h, sizeof h);
+    gg_sim* b = NULL;
+    assert_gg_ok(gg_sim_create_from_buffer(buf, size - (int64_t)tail, &b));
+    assert_int_equal(read_stats(b).repeat_collisions, 0);
+    assert_gg_ok(gg_sim_advance_time(a, 1.0));
+    assert_gg_ok(gg_sim_advance_time(b, 1.0));
+    const gg_stats sa = read_stats(a), sb = read_stats(b);
+    assert_int_equal(sa.collisions, sb.collisions);
+    assert_true(sa.kinetic_energy == sb.kinetic_energy);
+    assert_true(sb.repeat_collisions > 0 && sb.repeat_collisions <= sa.repeat_collisions);
+    test_free(buf);
+    assert_gg_ok(gg_sim_destroy(b));
+    assert_gg_ok(gg_sim_destroy(a));
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_refuses_what_0_1_0_wrote),
+        cmocka_unit_test(test_reads_format_2),
         cmocka_unit_test(test_resume_is_bitwise),
         cmocka_unit_test(test_file_round_trip),
         cmocka_unit_test(test_damage_is_refused),

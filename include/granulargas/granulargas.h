@@ -22,12 +22,24 @@
  * - Arrays of 2D vectors are interleaved: x0, y0, x1, y1, ...; their length
  *   is always passed as a number of doubles and checked.
  * - Threads: one ::gg_sim handle must not be used by two threads at once;
- *   any number of handles may run in parallel in different threads.
+ *   any number of handles may run in parallel in different threads. A call
+ *   on a handle that another thread is using at that moment is refused
+ *   with GG_ERR_BUSY and does nothing (an ownership flag taken for the
+ *   duration of each call; callbacks on the thread that runs the handle
+ *   may call its functions as documented).
  * - Ownership: the library owns everything behind a handle; arrays passed
  *   in are copied, arrays passed out are filled in the caller's memory.
- * - ABI: option structs begin with `struct_size`; fill them with their
- *   `*_default()` function. Fields are only ever appended; enum values and
- *   status codes are append-only; released signatures never change.
+ * - ABI: structs passed by pointer begin with `struct_size`: fill option
+ *   structs with their `*_default()` function and output structs with their
+ *   `*_init()` function (or set `struct_size` yourself). Fields are only ever
+ *   appended. Every call accepts each `struct_size` that some released
+ *   version had (docs/abi.md lists them): fields an older caller does not
+ *   have take their defaults, and output structs are written only up to
+ *   the caller's size. Other sizes are refused with GG_ERR_STRUCT_SIZE.
+ *   Enum values and status codes are append-only; released signatures never
+ *   change. Event records delivered as arrays (gg_collision_event, ...) have
+ *   no `struct_size`: their layout is frozen, and a richer record comes with
+ *   its own registration function (gg_sim_observe_collision_details()).
  */
 #ifndef GRANULARGAS_GRANULARGAS_H
 #define GRANULARGAS_GRANULARGAS_H
@@ -64,19 +76,26 @@ enum gg_status_code {
     GG_ERR_PLACEMENT_FAILED = 10, /**< Random placement could not fit the disks; use a lattice. */
     GG_ERR_OUT_OF_MEMORY = 11, /**< An allocation failed. */
     GG_ERR_IN_CALLBACK = 12,   /**< The function may not be called from inside an observer callback. */
-    GG_ERR_NOT_FOUND = 13,     /**< No observer with that id is registered. */
+    GG_ERR_NOT_FOUND = 13,     /**< No observer with that id is registered, or (measure.h) no
+                                    result with that name. */
     GG_ERR_CALLBACK_FAILED = 14, /**< An observer callback returned an error value. */
     GG_ERR_INTERNAL = 15,      /**< A bug in granulargas; the message says where. Please report it. */
-    GG_ERR_NO_EVENTS = 16,     /**< Nothing can happen any more (no collision, no kick), so the
-                                    requested count of collisions or events is never reached. */
-    GG_ERR_COLLAPSE = 17,      /**< Inelastic collapse: collisions pile up without the clock
-                                    advancing (see gg_sim_advance_until()); the state stays valid. */
+    GG_ERR_NO_EVENTS = 16,     /**< The requested count of collisions or events is never reached:
+                                    nothing can happen any more, or no collision came within the
+                                    bound of gg_sim_advance_collisions(). */
+    GG_ERR_COLLAPSE = 17,      /**< Inelastic collapse: collisions (or, for disks too fast for
+                                    the clock's resolution, cell crossings) pile up without the
+                                    clock advancing (see gg_sim_advance_until()); the state stays
+                                    valid and the handle stays collapsed until its state or
+                                    collision model is set anew. */
     GG_ERR_CHECKPOINT = 18,    /**< A checkpoint is truncated, damaged, of another format
                                     version or byte order, or describes an impossible state. */
     GG_ERR_IO = 19,            /**< A file could not be opened, read or written (message says why). */
     GG_ERR_NOT_ENOUGH_DATA = 20, /**< A measurement result needs more data than recorded so far
                                       (for example a fit with too few points). */
-    GG_ERR_FIT_FAILED = 21     /**< A fit did not converge or is degenerate (message says why). */
+    GG_ERR_FIT_FAILED = 21,    /**< A fit did not converge or is degenerate (message says why). */
+    GG_ERR_BUSY = 22           /**< The handle is in use by another thread at this moment; the call
+                                    did nothing (one handle, one thread at a time). Since 0.2. */
 };
 
 /**
@@ -114,6 +133,39 @@ GG_API uint32_t gg_version(void);
  * @return A static string. Thread-safe; cannot fail.
  */
 GG_API const char* gg_version_string(void);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------ */
+/** @name Limits                                                            */
+/* ------------------------------------------------------------------------ */
+/**@{*/
+
+/**
+ * @brief Largest magnitude the library lets its arithmetic reach, so that no
+ *        energy, squared speed or sum of them overflows double precision
+ *        (DBL_MAX is 1.8e308; the margin leaves room for 10^28 kicks of an
+ *        elastic driven gas heating up).
+ *
+ * Refused with GG_ERR_OUT_OF_RANGE, naming the value, wherever it enters
+ * (gg_sim_create(), gg_sim_set_velocities(), loading a checkpoint,
+ * gg_measure_feed_sample()): a mass with m N > GG_MAGNITUDE_LIMIT or
+ * m < 1 / GG_MAGNITUDE_LIMIT, and any velocity component, kick amplitude dV
+ * or initial thermal speed v with m N v^2 > GG_MAGNITUDE_LIMIT or
+ * (v L)^2 > GG_MAGNITUDE_LIMIT.
+ */
+#define GG_MAGNITUDE_LIMIT 1e280
+
+/**
+ * @brief Smallest sample interval, as a fraction of the system's time scale
+ *        tau, that a sample observer or a measurement accepts.
+ *
+ * tau is fixed when the observer is registered: the kick period T for a
+ * driven gas; otherwise sigma / u, u the rms speed relative to the centre of
+ * mass; 1 time unit for a gas at rest without drive. A smaller
+ * interval would make an advance deliver billions of samples per collision.
+ */
+#define GG_MIN_SAMPLE_FRACTION 1e-6
 
 /**@}*/
 
@@ -174,7 +226,9 @@ enum gg_init_positions {
 /** Initial velocities. */
 enum gg_init_velocities {
     /** Gaussian components, total momentum removed, rescaled so that the
-     *  kinetic energy is exactly N kT (2D: kT = m <v^2> / 2). */
+     *  kinetic energy is exactly N kT (2D: kT = m <v^2> / 2). A single disk
+     *  (N = 1) with its momentum removed is at rest: its energy is 0
+     *  whatever kT (give it a velocity with gg_sim_set_velocities()). */
     GG_INIT_MAXWELL = 0,
     /** All disks at rest. */
     GG_INIT_AT_REST = 1
@@ -193,18 +247,19 @@ typedef struct gg_config {
     double box_length;      /**< L > 0, side of the periodic square box. Default 1. */
     double diameter;        /**< sigma > 0, or 0 to derive it from area_fraction. Default 0. */
     double area_fraction;   /**< phi in (0, pi/(2 sqrt 3)], or 0 to derive it from diameter. Default 0.16. */
-    double mass;            /**< m > 0, mass of every disk. Default 1. */
+    double mass;            /**< m > 0, mass of every disk, within ::GG_MAGNITUDE_LIMIT. Default 1. */
     double restitution;     /**< R in [0, 1]. Default 0.8. */
     double rotation_max;    /**< theta_max in radians, in [0, pi]; 0 turns the rotation off. Default 5 degrees. */
     int32_t rotation_policy; /**< A ::gg_rotation_policy. Default GG_ROTATION_ROTATE_ANYWAY. */
     int32_t drive;          /**< A ::gg_drive_kind. Default GG_DRIVE_PERIODIC. */
     double kick_period;     /**< T > 0 (required when drive != NONE). Default 0.002. */
-    double kick_amplitude;  /**< dV >= 0, in velocity units. Default 0.001. */
+    double kick_amplitude;  /**< dV >= 0, in velocity units, within ::GG_MAGNITUDE_LIMIT. Default 0.001. */
     int32_t kick_distribution; /**< A ::gg_kick_distribution. Default GG_KICK_UNIFORM. */
     int32_t com_policy;     /**< A ::gg_com_policy. Default GG_COM_SUBTRACT. */
     int32_t init_positions; /**< A ::gg_init_positions. Default GG_INIT_RANDOM. */
     int32_t init_velocities; /**< A ::gg_init_velocities. Default GG_INIT_MAXWELL. */
-    double init_kT;         /**< kT >= 0 of the initial Maxwellian, energy units. Default 1e-3. */
+    double init_kT;         /**< kT >= 0 of the initial Maxwellian, energy units; the velocities it
+                                 gives must lie within ::GG_MAGNITUDE_LIMIT. Default 1e-3. */
     uint64_t seed;          /**< Seed of all random streams; same seed, same run. Default 1. */
     double tc_time;         /**< TC model (Luding and McNamara) against inelastic collapse: a
                                  collision within tc_time of either disk's previous collision is
@@ -238,7 +293,8 @@ typedef struct gg_sim gg_sim;
  *               gg_sim_destroy(); set to NULL on failure (nothing leaks).
  * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_NOT_FINITE,
  *         GG_ERR_OUT_OF_RANGE or GG_ERR_INVALID_ARGUMENT for the first bad
- *         field, with a message naming it (gg_last_error());
+ *         field, with a message naming it (gg_last_error()), including
+ *         values beyond ::GG_MAGNITUDE_LIMIT;
  *         GG_ERR_PLACEMENT_FAILED when random placement cannot fit the
  *         disks; GG_ERR_OUT_OF_MEMORY. Thread-safe (touches no shared state).
  */
@@ -248,7 +304,8 @@ GG_API gg_status gg_sim_create(const gg_config* config, gg_sim** out);
  * @brief Destroy a simulation and everything it owns.
  * @param sim A handle from gg_sim_create(), or NULL (then nothing happens).
  * @return GG_OK, or GG_ERR_IN_CALLBACK (and nothing is destroyed) when
- *         called from one of this simulation's observer callbacks.
+ *         called from one of this simulation's observer callbacks;
+ *         GG_ERR_BUSY while another thread uses the handle.
  */
 GG_API gg_status gg_sim_destroy(gg_sim* sim);
 
@@ -265,7 +322,8 @@ GG_API const char* gg_sim_last_error(const gg_sim* sim);
  *        fraction both filled in (they agree, so the result can be passed
  *        to gg_sim_create() again).
  * @param sim A handle.
- * @param out Caller's struct; out->struct_size must be set by the caller.
+ * @param out Caller's struct; out->struct_size must be set by the caller
+ *            (gg_config_default() does); written up to that size.
  * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE.
  */
 GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out);
@@ -282,8 +340,23 @@ GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out);
  *         GG_ERR_NOT_FINITE or GG_ERR_OUT_OF_RANGE for a bad t_end;
  *         GG_ERR_COLLAPSE when max(10^5, 100 N) collisions in a row happen
  *         at the same time value (inelastic collapse, typically R near 0
- *         with the rotation off); the run stops there and the state can
- *         be inspected.
+ *         with the rotation off); the run stops there, before the
+ *         collision that would have been one too many, and the state is
+ *         valid and can be read and saved. The handle then stays collapsed:
+ *         every advance returns GG_ERR_COLLAPSE at once, without progress,
+ *         until gg_sim_set_velocities(), gg_sim_set_positions() or
+ *         gg_sim_set_collision_model() gives it a new state or model
+ *         (a checkpoint keeps the collapsed state, as it keeps everything).
+ *         Also GG_ERR_COLLAPSE, with its own message, when the clock
+ *         cannot advance: 65536 cell crossings at one time value (checked
+ *         every max(65536, 8 N) events), a disk crossing cells faster than
+ *         the clock resolves
+ *         there (about 10^13 box lengths per time unit at t = 1); the disks
+ *         are then filed afresh where they are, and slower velocities
+ *         resume the run;
+ *         GG_ERR_NOT_FINITE if the state has become non-finite (a guard
+ *         that the limits of ::GG_MAGNITUDE_LIMIT keep from firing);
+ *         GG_ERR_BUSY.
  */
 GG_API gg_status gg_sim_advance_until(gg_sim* sim, double t_end);
 
@@ -298,10 +371,19 @@ GG_API gg_status gg_sim_advance_time(gg_sim* sim, double duration);
 /**
  * @brief Run until `count` more collisions have happened. The time is then
  *        that of the last of them.
+ * A count that may never be reached ends in bounded time with
+ * GG_ERR_NO_EVENTS. Without drive (or with kicks of dV = 0, which change no
+ * relative velocity): at once when nothing moves; at the first check
+ * (after max(65536, 8 N) cell crossings, or at a kick) when every disk has
+ * the same velocity (exactly: no pair can ever meet); otherwise at the first
+ * check after no collision has happened while the disks moved, at their
+ * rms speed relative to the centre of mass, 100 L^2 / sigma (a pair whose
+ * relative orbit closes without touching has covered it by then;
+ * docs/model.md). The time is then where the search gave up, and the run
+ * can go on from there.
  * @param sim   A handle.
  * @param count >= 0.
- * @return As gg_sim_advance_until(), and GG_ERR_NO_EVENTS when no further
- *         collision or kick can ever happen (the state is then unchanged).
+ * @return As gg_sim_advance_until(), and GG_ERR_NO_EVENTS as above.
  */
 GG_API gg_status gg_sim_advance_collisions(gg_sim* sim, int64_t count);
 
@@ -314,9 +396,14 @@ GG_API gg_status gg_sim_advance_collisions(gg_sim* sim, int64_t count);
  */
 GG_API gg_status gg_sim_advance_events(gg_sim* sim, int64_t count);
 
-/** Counters and energies of a simulation. Set struct_size before reading. */
+/**
+ * @brief Counters and energies of a simulation. Fill struct_size with
+ *        gg_stats_init() (or set it) before reading.
+ *
+ * Sizes accepted: 112 (0.1) and 120 (0.2, repeat_collisions).
+ */
 typedef struct gg_stats {
-    uint32_t struct_size;      /**< sizeof(gg_stats) of the caller; set by the caller. */
+    uint32_t struct_size;      /**< sizeof(gg_stats) of the caller; set by gg_stats_init(). */
     uint32_t reserved0;        /**< Written as 0. */
     double time;               /**< Current simulated time. */
     int64_t n_particles;       /**< N. */
@@ -329,18 +416,37 @@ typedef struct gg_stats {
     double kinetic_energy_com; /**< The same in the centre-of-mass frame. */
     double energy_injected;    /**< Total energy injected by kicks (after centre-of-mass removal). */
     double energy_dissipated;  /**< Total energy lost in collisions. */
-    double initial_kinetic_energy; /**< Kinetic energy when the velocities were last set (create or gg_sim_set_velocities()). */
+    double initial_kinetic_energy; /**< Kinetic energy when the velocities were last set (create or
+                                        gg_sim_set_velocities()); 0 for a single disk created with
+                                        GG_INIT_MAXWELL, which is at rest. */
     int64_t roundoff_contacts; /**< Predicted contacts that the collision found not approaching
                                     (touching pairs whose normal speed is lost in round-off):
                                     handled as resting contacts, no velocity change, not counted
                                     as collisions. See docs/model.md. */
+    int64_t repeat_collisions; /**< Since 0.2. Collisions that were immediate repeats (also counted
+                                    in `collisions`): the pair's previous collision left it touching
+                                    and approaching (GG_ROTATION_ROTATE_ANYWAY only). Defined in
+                                    docs/model.md; flagged GG_COLLISION_REPEAT in
+                                    gg_sim_observe_collision_details(). A checkpoint of format 2
+                                    (before 0.2) restarts it at 0. */
 } gg_stats;
+
+/**
+ * @brief Prepare a ::gg_stats for gg_sim_get_stats(): zeroes it and sets
+ *        struct_size.
+ * @param stats       Caller's struct, overwritten up to struct_size bytes.
+ * @param struct_size sizeof(gg_stats) as the caller sees it.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE for a size no
+ *         version had. Thread-safe. Since 0.2.
+ */
+GG_API gg_status gg_stats_init(gg_stats* stats, uint32_t struct_size);
 
 /**
  * @brief Read counters and energies. O(N) for the energies.
  * @param sim A handle.
- * @param out Caller's struct; out->struct_size must be sizeof(gg_stats).
- * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE.
+ * @param out Caller's struct; out->struct_size must be set (gg_stats_init());
+ *            written up to that size.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_BUSY.
  */
 GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out);
 
@@ -371,27 +477,53 @@ GG_API gg_status gg_sim_get_positions(const gg_sim* sim, double* xy, int64_t len
 GG_API gg_status gg_sim_get_velocities(const gg_sim* sim, int32_t frame, double* v, int64_t length);
 
 /**
+ * @brief Positions and velocities of the disks first, ..., first + count - 1
+ *        only: what gg_sim_get_positions() and gg_sim_get_velocities() give
+ *        for them, at O(count) cost in the lab frame (the centre-of-mass
+ *        frame costs one O(N) mean). For observers that need a few disks.
+ * @param sim    A handle.
+ * @param first  First disk, in [0, N].
+ * @param count  Number of disks, >= 0, first + count <= N.
+ * @param frame  A ::gg_frame for the velocities.
+ * @param xy     Caller's array of `length` doubles for the positions
+ *               (wrapped into [0, L)), or NULL to skip them.
+ * @param v      Caller's array of `length` doubles for the velocities, or
+ *               NULL to skip them.
+ * @param length Must be 2 count.
+ * @return GG_OK; GG_ERR_NULL_POINTER (sim, or both arrays NULL);
+ *         GG_ERR_OUT_OF_RANGE for a bad range or frame; GG_ERR_ARRAY_LENGTH;
+ *         GG_ERR_BUSY. Allowed from callbacks. Since 0.2.
+ */
+GG_API gg_status gg_sim_get_disks(const gg_sim* sim, int64_t first, int64_t count, int32_t frame,
+                                  double* xy, double* v, int64_t length);
+
+/**
  * @brief Replace all positions. The array is copied.
  * @param sim    A handle.
  * @param xy     2 N doubles, interleaved, each in [0, L).
  * @param length Must be 2 N.
+ * Ends a collapse (GG_ERR_COLLAPSE): the collapse watch starts afresh.
  * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH;
  *         GG_ERR_NOT_FINITE; GG_ERR_OUTSIDE_BOX; GG_ERR_OVERLAP if two disks
  *         are closer than sigma (1 - ::GG_OVERLAP_TOLERANCE);
- *         GG_ERR_IN_CALLBACK. On any error the simulation is unchanged.
+ *         GG_ERR_IN_CALLBACK; GG_ERR_BUSY. On any error the simulation is
+ *         unchanged.
  */
 GG_API gg_status gg_sim_set_positions(gg_sim* sim, const double* xy, int64_t length);
 
 /**
  * @brief Replace all velocities, as given (no centre-of-mass removal). The
  *        array is copied. Resets initial_kinetic_energy, and the cumulative
- *        injected and dissipated energies to 0.
+ *        injected and dissipated energies to 0. Ends a collapse
+ *        (GG_ERR_COLLAPSE): the collapse watch starts afresh.
  * @param sim    A handle.
  * @param v      2 N finite doubles, interleaved.
  * @param length Must be 2 N.
  * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH;
- *         GG_ERR_NOT_FINITE; GG_ERR_IN_CALLBACK. On any error the
- *         simulation is unchanged.
+ *         GG_ERR_NOT_FINITE; GG_ERR_OUT_OF_RANGE for a component beyond
+ *         ::GG_MAGNITUDE_LIMIT (the message names the disk);
+ *         GG_ERR_IN_CALLBACK; GG_ERR_BUSY. On any error the simulation is
+ *         unchanged.
  */
 GG_API gg_status gg_sim_set_velocities(gg_sim* sim, const double* v, int64_t length);
 
@@ -399,15 +531,66 @@ GG_API gg_status gg_sim_set_velocities(gg_sim* sim, const double* v, int64_t len
 #define GG_OVERLAP_TOLERANCE 1e-9
 
 /**
- * @brief Check the state: all positions and velocities finite, every disk
- *        inside the box (in the cell it is filed in), no pair closer than
+ * @brief Check the state: all positions, velocities and energies (kinetic,
+ *        injected, dissipated) finite, every disk inside the box (in the
+ *        cell it is filed in), no pair closer than
  *        sigma (1 - ::GG_OVERLAP_TOLERANCE). O(N). Allowed from callbacks.
  * @param sim           A handle.
  * @param worst_overlap If not NULL, receives the largest 1 - d / sigma over
  *                      pairs closer than sigma, else 0.
- * @return GG_OK, GG_ERR_NOT_FINITE, GG_ERR_OUTSIDE_BOX or GG_ERR_OVERLAP.
+ * @return GG_OK, GG_ERR_NOT_FINITE, GG_ERR_OUTSIDE_BOX, GG_ERR_OVERLAP or
+ *         GG_ERR_BUSY.
  */
 GG_API gg_status gg_sim_validate(const gg_sim* sim, double* worst_overlap);
+
+/**
+ * @brief The collision rule of a simulation: the part of ::gg_config that
+ *        may change during a run. Fill with gg_collision_model_default() or
+ *        gg_sim_get_collision_model(). Since 0.2.
+ */
+typedef struct gg_collision_model {
+    uint32_t struct_size;    /**< sizeof(gg_collision_model) of the caller. */
+    uint32_t reserved0;      /**< Must be 0. */
+    double restitution;      /**< R in [0, 1], as gg_config::restitution. */
+    double rotation_max;     /**< theta_max in [0, pi], as gg_config::rotation_max. */
+    int32_t rotation_policy; /**< A ::gg_rotation_policy. */
+    int32_t reserved1;       /**< Must be 0. */
+    double tc_time;          /**< >= 0, as gg_config::tc_time (0 = off). */
+} gg_collision_model;
+
+/**
+ * @brief Fill a collision model with the defaults of gg_config_default().
+ * @param model       Caller's struct, overwritten up to struct_size bytes.
+ * @param struct_size sizeof(gg_collision_model) as the caller sees it.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE. Thread-safe.
+ */
+GG_API gg_status gg_collision_model_default(gg_collision_model* model, uint32_t struct_size);
+
+/**
+ * @brief Read the current collision model.
+ * @param sim A handle.
+ * @param out Caller's struct with struct_size set; written up to that size.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_BUSY.
+ */
+GG_API gg_status gg_sim_get_collision_model(const gg_sim* sim, gg_collision_model* out);
+
+/**
+ * @brief Change the collision rule of a live simulation, for the rest of the
+ *        run: restitution, rotation, rotation policy, TC model (for example
+ *        to leave an inelastic collapse by switching on the rotation or the
+ *        TC model). Positions, velocities, clocks, counters and random
+ *        streams stay; gg_sim_get_config() and checkpoints report the new
+ *        model. When the TC model is switched on, no earlier collision
+ *        counts as recent. Ends a collapse: the collapse watch starts
+ *        afresh. Measurements keep the parameters they were created with.
+ * @param sim   A handle.
+ * @param model Read only; checked as gg_sim_create() checks these fields.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_NOT_FINITE
+ *         or GG_ERR_OUT_OF_RANGE naming the field; GG_ERR_INVALID_ARGUMENT
+ *         for a reserved field set; GG_ERR_IN_CALLBACK; GG_ERR_BUSY. On any
+ *         error the simulation is unchanged.
+ */
+GG_API gg_status gg_sim_set_collision_model(gg_sim* sim, const gg_collision_model* model);
 
 /**@}*/
 
@@ -445,32 +628,71 @@ GG_API gg_status gg_sim_save_buffer(const gg_sim* sim, void* buffer, int64_t cap
 
 /**
  * @brief Create a simulation from a checkpoint in memory.
+ *
+ * Every size the data announce (N, array lengths) is checked against the
+ * bytes present before anything is allocated, so a refusal costs no more
+ * than the data's own size. The writer's library version must have this
+ * library's major version.
  * @param buffer The checkpoint bytes; read only.
  * @param size   Their number.
  * @param out    Receives the new handle (owned by the caller), or NULL on
  *               failure: a simulation is never half loaded.
  * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_CHECKPOINT for truncated,
- *         damaged, foreign or inconsistent data; the configuration errors of
- *         gg_sim_create(); GG_ERR_OUT_OF_MEMORY.
+ *         damaged, foreign or inconsistent data (velocities beyond
+ *         ::GG_MAGNITUDE_LIMIT included); the configuration errors of
+ *         gg_sim_create(); GG_ERR_OUT_OF_MEMORY. Thread-safe. Since 0.2.
+ */
+GG_API gg_status gg_sim_create_from_buffer(const void* buffer, int64_t size, gg_sim** out);
+
+/**
+ * @brief Create a simulation from a checkpoint file.
+ *
+ * Only a regular file (or a link to one) is read, and no more bytes than
+ * its size: a device, pipe or directory is refused with GG_ERR_IO.
+ * @param path A file written by gg_sim_save_file() or holding the bytes of
+ *             gg_sim_save_buffer().
+ * @param out  Receives the new handle, or NULL on failure.
+ * @return As gg_sim_create_from_buffer(), and GG_ERR_IO if the file cannot
+ *         be read or is not a regular file. Thread-safe. Since 0.2.
+ */
+GG_API gg_status gg_sim_create_from_file(const char* path, gg_sim** out);
+
+/**
+ * @brief The 0.1 name of gg_sim_create_from_buffer(), kept as an alias with
+ *        the same behaviour.
+ * @param buffer As gg_sim_create_from_buffer().
+ * @param size   As gg_sim_create_from_buffer().
+ * @param out    As gg_sim_create_from_buffer().
+ * @return As gg_sim_create_from_buffer().
  */
 GG_API gg_status gg_sim_load_buffer(const void* buffer, int64_t size, gg_sim** out);
 
 /**
- * @brief Write a checkpoint to a file, atomically: the data go to
- *        `path` + ".tmp", which is then renamed to `path`, so a crash never
- *        leaves a half-written checkpoint under `path`.
+ * @brief Write a checkpoint to a file, atomically and durably.
+ *
+ * The data go to a new temporary file next to the destination
+ * (destination + ".tmp." and a unique suffix, created exclusively), which is
+ * flushed to the disk (fsync), renamed onto the destination, and the
+ * directory is flushed too: a crash leaves either the old file or the new
+ * one under `path`, never a half-written one.
+ * The destination is `path` itself, or, when `path` is a symbolic link, the
+ * file the link names: the link stays and its target is replaced. A
+ * destination that exists and is not a regular file (a device, pipe,
+ * directory), and a link whose target directory does not exist, are
+ * refused with GG_ERR_IO and left untouched.
  * @param sim  A handle.
  * @param path A file name (UTF-8 / the platform's encoding).
- * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_IO with the system's reason.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_IO with the system's reason;
+ *         GG_ERR_BUSY.
  */
 GG_API gg_status gg_sim_save_file(const gg_sim* sim, const char* path);
 
 /**
- * @brief Create a simulation from a checkpoint file.
- * @param path A file written by gg_sim_save_file() or holding the bytes of
- *             gg_sim_save_buffer().
- * @param out  Receives the new handle, or NULL on failure.
- * @return As gg_sim_load_buffer(), and GG_ERR_IO if the file cannot be read.
+ * @brief The 0.1 name of gg_sim_create_from_file(), kept as an alias with
+ *        the same behaviour.
+ * @param path As gg_sim_create_from_file().
+ * @param out  As gg_sim_create_from_file().
+ * @return As gg_sim_create_from_file().
  */
 GG_API gg_status gg_sim_load_file(const char* path, gg_sim** out);
 
@@ -490,7 +712,8 @@ enum gg_callback_result {
 /** Identifies a registered observer (> 0). */
 typedef int64_t gg_observer_id;
 
-/** One collision. */
+/** One collision. The layout is frozen (delivered as arrays): richer records
+ *  come as ::gg_collision_detail. */
 typedef struct gg_collision_event {
     double time;              /**< Time of contact. */
     int64_t i;                /**< First disk (index in 0..N-1). */
@@ -530,6 +753,60 @@ typedef int32_t (*gg_kick_callback)(void* user_data, const gg_sim* sim,
 typedef int32_t (*gg_sample_callback)(void* user_data, const gg_sim* sim,
                                       const gg_sample_event* sample);
 
+/** Bits of gg_collision_detail::flags. Append-only. Since 0.2. */
+enum gg_collision_flags {
+    /** An immediate repeat (docs/model.md): the previous collision of both
+     *  disks was with each other and left them touching and approaching, and
+     *  neither velocity changed since; this one follows at once, at the same
+     *  place. Only GG_ROTATION_ROTATE_ANYWAY produces repeats. Counted in
+     *  gg_stats::repeat_collisions. */
+    GG_COLLISION_REPEAT = 1,
+    /** This collision left the pair touching and approaching (the rotated
+     *  relative velocity points inward, kept under GG_ROTATION_ROTATE_ANYWAY):
+     *  the pair's next collision is a repeat unless a velocity changes first. */
+    GG_COLLISION_LEAVES_APPROACHING = 2,
+    /** The TC model made this collision elastic (restitution 1). */
+    GG_COLLISION_TC_ELASTIC = 4,
+    /** The first rotation angle drawn pointed inward and the policy replaced
+     *  it (GG_ROTATION_RESAMPLE: drawn again from the separating angles;
+     *  GG_ROTATION_SKIP: no rotation). */
+    GG_COLLISION_ANGLE_REDRAWN = 8
+};
+
+/**
+ * @brief One collision with what custom measurements need: the basic record
+ *        followed by the velocities, the geometry and the rule's choices.
+ *
+ * Delivered by gg_sim_observe_collision_details(); the layout is frozen
+ * (records come as arrays). Built only when such an observer is registered:
+ * other scenes pay nothing for it. Vectors are (x, y). Since 0.2.
+ */
+typedef struct gg_collision_detail {
+    gg_collision_event event; /**< Byte for byte the record gg_sim_observe_collisions() delivers. */
+    double vi_before[2];      /**< Velocity of disk `event.i` just before the collision. */
+    double vj_before[2];      /**< Velocity of disk `event.j` just before the collision. */
+    double vi_after[2];       /**< Velocity of disk `event.i` just after it. */
+    double vj_after[2];       /**< Velocity of disk `event.j` just after it. */
+    double normal[2];         /**< Unit vector n from disk i to disk j at contact (nearest periodic
+                                   image); n . (v_i - v_j) before is event.normal_speed. */
+    double tangential_speed;  /**< t . (v_i - v_j) before, t = (-n_y, n_x): the signed tangential
+                                   relative speed (unchanged by a collision without rotation). */
+    double rotation_angle;    /**< Angle, radians, by which the post-collision relative velocity was
+                                   rotated (Deltour-Barrat); 0 without rotation or when
+                                   GG_ROTATION_SKIP dropped it. */
+    double restitution;       /**< The restitution applied: gg_config::restitution, or 1 for a
+                                   collision the TC model made elastic. */
+    uint32_t flags;           /**< ::gg_collision_flags bits. */
+    uint32_t reserved0;       /**< 0. */
+} gg_collision_detail;
+
+/**
+ * Receives detailed collisions. `events` (count >= 1, in time order) is
+ * valid only during the call. Returns a ::gg_callback_result. Since 0.2.
+ */
+typedef int32_t (*gg_collision_detail_callback)(void* user_data, const gg_sim* sim,
+                                                const gg_collision_detail* events, int64_t count);
+
 /**
  * @brief How an observer is delivered. Fill with gg_observer_def_default().
  *
@@ -540,7 +817,7 @@ typedef int32_t (*gg_sample_callback)(void* user_data, const gg_sim* sim,
  */
 typedef struct gg_observer_def {
     uint32_t struct_size;  /**< sizeof(gg_observer_def); set by gg_observer_def_default(). */
-    uint32_t reserved0;    /**< Must be 0. */
+    uint32_t reserved0;    /**< Must be 0 (else GG_ERR_INVALID_ARGUMENT). */
     void* user_data;       /**< Passed back to the callback; not owned. Default NULL. */
     int64_t batch_size;    /**< Events per call, in [1, 2^30] (1 = each event). Default 1. */
     double sample_interval; /**< dt > 0 for sample observers (ignored otherwise). Default 0.1. */
@@ -563,10 +840,29 @@ GG_API gg_status gg_observer_def_default(gg_observer_def* def, uint32_t struct_s
  * @param callback The function to call; must stay valid while registered.
  * @param id       Receives the observer's id.
  * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_OUT_OF_RANGE
- *         for a bad batch_size; GG_ERR_IN_CALLBACK from a callback.
+ *         for a bad batch_size; GG_ERR_INVALID_ARGUMENT for reserved0 set;
+ *         GG_ERR_IN_CALLBACK from a callback; GG_ERR_BUSY.
  */
 GG_API gg_status gg_sim_observe_collisions(gg_sim* sim, const gg_observer_def* def,
                                            gg_collision_callback callback, gg_observer_id* id);
+
+/**
+ * @brief Register a collision observer that receives ::gg_collision_detail
+ *        records (the basic record plus velocities before and after, the
+ *        normal, the tangential speed, the rotation angle, the restitution
+ *        applied and ::gg_collision_flags). Delivered like
+ *        gg_sim_observe_collisions(), in registration order with the other
+ *        collision observers; the two kinds can be mixed.
+ * @param sim      A handle.
+ * @param def      Delivery options; copied.
+ * @param callback The function to call; must stay valid while registered.
+ * @param id       Receives the observer's id (removed with
+ *                 gg_sim_remove_observer()).
+ * @return As gg_sim_observe_collisions(). Since 0.2.
+ */
+GG_API gg_status gg_sim_observe_collision_details(gg_sim* sim, const gg_observer_def* def,
+                                                  gg_collision_detail_callback callback,
+                                                  gg_observer_id* id);
 
 /**
  * @brief Register a kick observer.
@@ -585,7 +881,8 @@ GG_API gg_status gg_sim_observe_kicks(gg_sim* sim, const gg_observer_def* def,
  *        buffered for batched observers are delivered to them before it.
  * @param sim      A handle.
  * @param def      Delivery options; batch_size must be 1; sample_interval
- *                 > 0 and large enough to advance the clock; sample_start
+ *                 at least ::GG_MIN_SAMPLE_FRACTION times the system's time
+ *                 scale and large enough to advance the clock; sample_start
  *                 >= the current time or NaN. Copied.
  * @param callback The function to call; must stay valid while registered.
  * @param id       Receives the observer's id.
@@ -601,7 +898,8 @@ GG_API gg_status gg_sim_observe_samples(gg_sim* sim, const gg_observer_def* def,
  *        and events buffered for it are discarded.
  * @param sim A handle.
  * @param id  An id returned by one of the gg_sim_observe_* calls.
- * @return GG_OK; GG_ERR_NOT_FOUND if no such observer is registered.
+ * @return GG_OK; GG_ERR_NOT_FOUND if no such observer is registered;
+ *         GG_ERR_BUSY.
  */
 GG_API gg_status gg_sim_remove_observer(gg_sim* sim, gg_observer_id id);
 

@@ -37,8 +37,10 @@
  * Thread-safety: a measurement belongs to its simulation's thread rules: use
  * it from the thread that advances the simulation, never concurrently with
  * it. Different simulations and their measurements may be used on different
- * threads at once. None of these functions may be called from an observer
- * callback of the measurement's own simulation except the getters.
+ * threads at once (a call on a measurement whose simulation another thread
+ * is using returns GG_ERR_BUSY). None of these functions may be called from
+ * an observer callback of the measurement's own simulation except the
+ * getters.
  */
 #ifndef GRANULARGAS_MEASURE_H
 #define GRANULARGAS_MEASURE_H
@@ -112,7 +114,9 @@ enum gg_window {
 typedef struct gg_measure_def {
     uint32_t struct_size;   /**< sizeof(gg_measure_def); set by gg_measure_def_default(). */
     int32_t kind;           /**< A ::gg_measure_kind; set by gg_measure_def_default(). */
-    double interval;        /**< Sampling interval (time) > 0. Default 0.1; tracers 0.01. */
+    double interval;        /**< Sampling interval (time) > 0, and for an attached measurement at
+                                 least ::GG_MIN_SAMPLE_FRACTION of the system's time scale.
+                                 Default 0.1; tracers 0.01. */
     double start;           /**< Record from this time on (>= now); NaN = now. Default NaN. */
     double stop;            /**< Record until this time; +inf = no end. Default +inf. */
     int32_t frame;          /**< A ::gg_frame for velocities. Default GG_FRAME_COM. */
@@ -189,13 +193,25 @@ GG_API gg_status gg_measure_reset(gg_measure* measure);
 GG_API gg_status gg_measure_result_count(const gg_measure* measure, int64_t* count);
 
 /**
- * @brief Name of result `index`.
+ * @brief Name of result `index`; gg_measure_get_result_name() says why when
+ *        it fails.
  * @param measure A handle.
  * @param index   In [0, count).
  * @return The name, owned by the handle and valid until it is destroyed;
  *         NULL for a bad argument.
  */
 GG_API const char* gg_measure_result_name(const gg_measure* measure, int64_t index);
+
+/**
+ * @brief Name of result `index`, with a status.
+ * @param measure A handle.
+ * @param index   In [0, count) (gg_measure_result_count()).
+ * @param name    Receives the name, owned by the handle and valid until it
+ *                is destroyed; NULL on failure.
+ * @return GG_OK; GG_ERR_NULL_POINTER (measure or name); GG_ERR_OUT_OF_RANGE
+ *         for a bad index; GG_ERR_BUSY. Since 0.2.
+ */
+GG_API gg_status gg_measure_get_result_name(const gg_measure* measure, int64_t index, const char** name);
 
 /**
  * @brief Copy one result array. Results are computed from the data so far
@@ -296,9 +312,10 @@ GG_API gg_status gg_measure_set_baseline(gg_measure* measure, const gg_measure* 
 /** @name Fits over sets of runs                                            */
 /**@{*/
 
-/** Result of a fit: parameters with standard errors. */
+/** Result of a fit: parameters with standard errors. Prepare with
+ *  gg_fit_init(). Sizes accepted: 88 (0.1). */
 typedef struct gg_fit {
-    uint32_t struct_size; /**< sizeof(gg_fit); set by the caller. */
+    uint32_t struct_size; /**< sizeof(gg_fit); set by gg_fit_init() or the caller. */
     int32_t n_params;     /**< Parameters used in `params`. */
     double params[4];     /**< Best-fit parameters (order given by the fitting function). */
     double errors[4];     /**< One-sigma standard errors (scaled by sqrt(chi2/dof) when no
@@ -306,6 +323,15 @@ typedef struct gg_fit {
     double chi2_dof;      /**< chi^2 per degree of freedom (weighted when errors were given). */
     int64_t dof;          /**< Degrees of freedom, n - n_params. */
 } gg_fit;
+
+/**
+ * @brief Prepare a ::gg_fit for the fitting functions: zeroes it and sets
+ *        struct_size.
+ * @param fit         Caller's struct, overwritten up to struct_size bytes.
+ * @param struct_size sizeof(gg_fit) as the caller sees it.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE. Thread-safe. Since 0.2.
+ */
+GG_API gg_status gg_fit_init(gg_fit* fit, uint32_t struct_size);
 
 /**
  * @brief Fit gamma(eps) = gamma0 + gamma1 / (1 - eps)^c, the paper's eq. (8)

@@ -1,7 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The C shims for checkpoints: buffers, files, and loading that either
 // yields a complete simulation or none.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -15,7 +21,6 @@
 namespace {
 
 using gg::fail;
-using gg::null_handle;
 using gg::Failure;
 using gg::ok;
 
@@ -32,12 +37,32 @@ std::vector<unsigned char> encode(const gg_sim* sim) {
 
 size_t encoded_size(const gg_sim* sim) { return gg::checkpoint_size(saved_config(sim), sim->engine); }
 
+// What the archive cannot see: values the interface would have refused.
+std::string loaded_values_problem(const gg::Engine& e) {
+    const gg::EngineParams& p = e.params();
+    const double vmax = gg::speed_limit(p.mass, p.n, p.box_length);
+    for (int32_t i = 0; i < e.size(); ++i) {
+        const gg::Vec& v = e.velocity(i);
+        if (!(std::fabs(v[0]) <= vmax && std::fabs(v[1]) <= vmax))
+            return "disk " + std::to_string(i) + " has a velocity beyond the limit of GG_MAGNITUDE_LIMIT";
+    }
+    if (!std::isfinite(e.kinetic_energy()) || !std::isfinite(e.energy_injected()) ||
+        !std::isfinite(e.energy_dissipated()) || !std::isfinite(e.initial_kinetic_energy()))
+        return "an energy is not finite";
+    return "";
+}
+
 Failure decode(const unsigned char* data, size_t size, gg_sim** out) {
     gg_config c;
     const unsigned char* rest = nullptr;
     size_t rest_size = 0;
-    Failure f = gg::read_checkpoint_header(data, size, c, rest, rest_size);
+    uint32_t version = 0;
+    Failure f = gg::read_checkpoint_header(data, size, c, rest, rest_size, version);
     if (f.status != GG_OK) return f;
+    if (c.struct_size != sizeof(gg_config))
+        return fail(GG_ERR_CHECKPOINT, "checkpoint holds a configuration of " + std::to_string(c.struct_size) +
+                                           " bytes; format " + std::to_string(version) + " stores " +
+                                           std::to_string(sizeof(gg_config)));
     gg::EngineParams p;
     gg::InitSpec init;
     f = gg::translate_config(c, p, init);
@@ -45,11 +70,157 @@ Failure decode(const unsigned char* data, size_t size, gg_sim** out) {
         f.message = "checkpoint holds an invalid configuration: " + f.message;
         return f;
     }
-    auto sim = std::make_unique<gg_sim>(p, init);
-    f = gg::read_engine_state(rest, rest_size, sim->engine);
+    // Before allocating N disks: are their bytes there at all?
+    f = gg::check_state_size(rest_size, p.n);
     if (f.status != GG_OK) return f;
+    auto sim = std::make_unique<gg_sim>(p, init);
+    f = gg::read_engine_state(rest, rest_size, version, sim->engine);
+    if (f.status != GG_OK) return f;
+    const std::string problem = loaded_values_problem(sim->engine);
+    if (!problem.empty()) return fail(GG_ERR_CHECKPOINT, "checkpoint state inconsistent: " + problem);
     *out = sim.release();
     return ok();
+}
+
+std::string why() { return std::strerror(errno); }
+
+// Reads a whole regular file: at most its size, and never from a device or
+// a pipe (which may not end, or block).
+Failure read_file(const char* fn, const char* path, std::vector<unsigned char>& bytes) {
+    const int fd = ::open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return fail(GG_ERR_IO, std::string(fn) + ": cannot open " + path + ": " + why());
+    struct stat st;
+    if (::fstat(fd, &st) != 0) {
+        const std::string reason = why();
+        ::close(fd);
+        return fail(GG_ERR_IO, std::string(fn) + ": cannot stat " + path + ": " + reason);
+    }
+    if (!S_ISREG(st.st_mode)) {
+        ::close(fd);
+        return fail(GG_ERR_IO, std::string(fn) + ": " + path + " is not a regular file");
+    }
+    try {
+        bytes.resize(static_cast<size_t>(st.st_size));
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    size_t got = 0;
+    while (got < bytes.size()) {
+        const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            const std::string reason = why();
+            ::close(fd);
+            return fail(GG_ERR_IO, std::string(fn) + ": reading " + path + " failed: " + reason);
+        }
+        if (n == 0) break;  // shrank while being read: what is there is judged
+        got += static_cast<size_t>(n);
+    }
+    bytes.resize(got);
+    ::close(fd);
+    return ok();
+}
+
+std::string directory_of(const std::string& path) {
+    const size_t slash = path.rfind('/');
+    if (slash == std::string::npos) return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// The file a save to `path` replaces: path itself, or the end of its chain
+// of symbolic links. Refused when it exists and is not a regular file.
+Failure destination(const char* fn, const std::string& path, std::string& dest) {
+    dest = path;
+    for (int hops = 0;; ++hops) {
+        struct stat st;
+        if (::lstat(dest.c_str(), &st) != 0) {
+            if (errno == ENOENT) return ok();  // a new file (its directory must exist)
+            return fail(GG_ERR_IO, std::string(fn) + ": cannot stat " + dest + ": " + why());
+        }
+        if (S_ISREG(st.st_mode)) return ok();
+        if (!S_ISLNK(st.st_mode))
+            return fail(GG_ERR_IO, std::string(fn) + ": " + dest +
+                                       " exists and is not a regular file; it is left untouched");
+        if (hops >= 40) return fail(GG_ERR_IO, std::string(fn) + ": too many symbolic links at " + path);
+        std::vector<char> target(static_cast<size_t>(st.st_size > 0 ? st.st_size : 255) + 1);
+        const ssize_t n = ::readlink(dest.c_str(), target.data(), target.size());
+        if (n < 0 || static_cast<size_t>(n) >= target.size())
+            return fail(GG_ERR_IO, std::string(fn) + ": cannot read the link " + dest);
+        const std::string to(target.data(), static_cast<size_t>(n));
+        dest = !to.empty() && to[0] == '/' ? to : directory_of(dest) + "/" + to;
+    }
+}
+
+bool write_all(int fd, const unsigned char* p, size_t n) {
+    while (n > 0) {
+        const ssize_t w = ::write(fd, p, n);
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) return false;
+        p += w;
+        n -= static_cast<size_t>(w);
+    }
+    return true;
+}
+
+Failure save_file(const gg_sim* sim, const char* path) {
+    const char* fn = "gg_sim_save_file";
+    std::string dest;
+    Failure f = destination(fn, path, dest);
+    if (f.status != GG_OK) return f;
+    const std::vector<unsigned char> bytes = encode(sim);
+    // A name of our own next to the destination, created exclusively (never
+    // through a link someone left there).
+    static std::atomic<unsigned> serial{0};
+    std::string tmp;
+    int fd = -1;
+    for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+        tmp = dest + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(serial++);
+        fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd < 0 && errno != EEXIST) break;
+    }
+    if (fd < 0) return fail(GG_ERR_IO, std::string(fn) + ": cannot create " + tmp + ": " + why());
+    const bool wrote = write_all(fd, bytes.data(), bytes.size()) && ::fsync(fd) == 0;
+    const std::string write_error = why();
+    const bool closed = ::close(fd) == 0;
+    if (!wrote || !closed) {
+        ::unlink(tmp.c_str());
+        return fail(GG_ERR_IO, std::string(fn) + ": writing " + tmp + " failed: " + write_error);
+    }
+    if (::rename(tmp.c_str(), dest.c_str()) != 0) {
+        const std::string reason = why();
+        ::unlink(tmp.c_str());
+        return fail(GG_ERR_IO, std::string(fn) + ": cannot rename " + tmp + " to " + dest + ": " + reason);
+    }
+    // The rename itself is durable once the directory is.
+    const int dir = ::open(directory_of(dest).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir < 0) return fail(GG_ERR_IO, std::string(fn) + ": cannot open the directory of " + dest + ": " + why());
+    const bool synced = ::fsync(dir) == 0;
+    const std::string sync_error = why();
+    ::close(dir);
+    if (!synced)
+        return fail(GG_ERR_IO, std::string(fn) + ": flushing the directory of " + dest + " failed: " + sync_error);
+    return ok();
+}
+
+gg_status create_from_buffer(const void* buffer, int64_t size, gg_sim** out, const char* fn) {
+    if (out) *out = nullptr;
+    return gg::guard(nullptr, [&]() -> Failure {
+        if (!out || !buffer) return fail(GG_ERR_NULL_POINTER, std::string(fn) + ": buffer or out is NULL");
+        if (size < 0) return fail(GG_ERR_ARRAY_LENGTH, std::string(fn) + ": size < 0");
+        return decode(static_cast<const unsigned char*>(buffer), static_cast<size_t>(size), out);
+    });
+}
+
+gg_status create_from_file(const char* path, gg_sim** out, const char* fn) {
+    if (out) *out = nullptr;
+    return gg::guard(nullptr, [&]() -> Failure {
+        if (!path || !out) return fail(GG_ERR_NULL_POINTER, std::string(fn) + ": path or out is NULL");
+        std::vector<unsigned char> bytes;
+        Failure f = read_file(fn, path, bytes);
+        if (f.status != GG_OK) return f;
+        return decode(bytes.data(), bytes.size(), out);
+    });
 }
 
 }  // namespace
@@ -57,8 +228,7 @@ Failure decode(const unsigned char* data, size_t size, gg_sim** out) {
 extern "C" {
 
 GG_API gg_status gg_sim_checkpoint_size(const gg_sim* sim, int64_t* size) {
-    if (!sim) return null_handle("gg_sim_checkpoint_size");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return gg::guard_sim(sim, "gg_sim_checkpoint_size", [&]() -> Failure {
         if (!size) return fail(GG_ERR_NULL_POINTER, "gg_sim_checkpoint_size: size is NULL");
         *size = static_cast<int64_t>(encoded_size(sim));
         return ok();
@@ -67,8 +237,7 @@ GG_API gg_status gg_sim_checkpoint_size(const gg_sim* sim, int64_t* size) {
 
 GG_API gg_status gg_sim_save_buffer(const gg_sim* sim, void* buffer, int64_t capacity,
                                     int64_t* written) {
-    if (!sim) return null_handle("gg_sim_save_buffer");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return gg::guard_sim(sim, "gg_sim_save_buffer", [&]() -> Failure {
         if (!buffer) return fail(GG_ERR_NULL_POINTER, "gg_sim_save_buffer: buffer is NULL");
         const size_t need = encoded_size(sim);
         if (capacity < static_cast<int64_t>(need))
@@ -81,55 +250,27 @@ GG_API gg_status gg_sim_save_buffer(const gg_sim* sim, void* buffer, int64_t cap
     });
 }
 
+GG_API gg_status gg_sim_create_from_buffer(const void* buffer, int64_t size, gg_sim** out) {
+    return create_from_buffer(buffer, size, out, "gg_sim_create_from_buffer");
+}
+
 GG_API gg_status gg_sim_load_buffer(const void* buffer, int64_t size, gg_sim** out) {
-    if (out) *out = nullptr;
-    return gg::guard(nullptr, [&]() -> Failure {
-        if (!out || !buffer) return fail(GG_ERR_NULL_POINTER, "gg_sim_load_buffer: buffer or out is NULL");
-        if (size < 0) return fail(GG_ERR_ARRAY_LENGTH, "gg_sim_load_buffer: size < 0");
-        return decode(static_cast<const unsigned char*>(buffer), static_cast<size_t>(size), out);
-    });
+    return create_from_buffer(buffer, size, out, "gg_sim_load_buffer");
 }
 
 GG_API gg_status gg_sim_save_file(const gg_sim* sim, const char* path) {
-    if (!sim) return null_handle("gg_sim_save_file");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return gg::guard_sim(sim, "gg_sim_save_file", [&]() -> Failure {
         if (!path) return fail(GG_ERR_NULL_POINTER, "gg_sim_save_file: path is NULL");
-        const std::vector<unsigned char> bytes = encode(sim);
-        const std::string tmp = std::string(path) + ".tmp";
-        std::FILE* f = std::fopen(tmp.c_str(), "wb");
-        if (!f) return fail(GG_ERR_IO, "gg_sim_save_file: cannot open " + tmp + ": " + std::strerror(errno));
-        const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-        const bool closed = std::fclose(f) == 0;
-        if (!wrote || !closed) {
-            const std::string why = std::strerror(errno);
-            std::remove(tmp.c_str());
-            return fail(GG_ERR_IO, "gg_sim_save_file: writing " + tmp + " failed: " + why);
-        }
-        if (std::rename(tmp.c_str(), path) != 0) {
-            const std::string why = std::strerror(errno);
-            std::remove(tmp.c_str());
-            return fail(GG_ERR_IO, std::string("gg_sim_save_file: cannot rename to ") + path + ": " + why);
-        }
-        return ok();
+        return save_file(sim, path);
     });
 }
 
+GG_API gg_status gg_sim_create_from_file(const char* path, gg_sim** out) {
+    return create_from_file(path, out, "gg_sim_create_from_file");
+}
+
 GG_API gg_status gg_sim_load_file(const char* path, gg_sim** out) {
-    if (out) *out = nullptr;
-    return gg::guard(nullptr, [&]() -> Failure {
-        if (!path || !out) return fail(GG_ERR_NULL_POINTER, "gg_sim_load_file: path or out is NULL");
-        std::FILE* f = std::fopen(path, "rb");
-        if (!f) return fail(GG_ERR_IO, std::string("gg_sim_load_file: cannot open ") + path + ": " +
-                                           std::strerror(errno));
-        std::vector<unsigned char> bytes;
-        unsigned char chunk[65536];
-        size_t got;
-        while ((got = std::fread(chunk, 1, sizeof chunk, f)) > 0) bytes.insert(bytes.end(), chunk, chunk + got);
-        const bool failed = std::ferror(f) != 0;
-        std::fclose(f);
-        if (failed) return fail(GG_ERR_IO, std::string("gg_sim_load_file: reading ") + path + " failed");
-        return decode(bytes.data(), bytes.size(), out);
-    });
+    return create_from_file(path, out, "gg_sim_load_file");
 }
 
 }  // extern "C"

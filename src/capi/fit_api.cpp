@@ -6,6 +6,7 @@
 
 #include "analysis/fit.hpp"
 #include "capi/error_state.hpp"
+#include "capi/struct_sizes.hpp"
 #include "granulargas/measure.h"
 
 namespace {
@@ -19,9 +20,8 @@ Failure read_points(const char* fn, const double* x, const double* y, const doub
                     std::vector<double>& es) {
     const std::string f = std::string(fn) + ": ";
     if (!x || !y || !out) return fail(GG_ERR_NULL_POINTER, f + "x, y and out must not be NULL");
-    if (out->struct_size != sizeof(gg_fit))
-        return fail(GG_ERR_STRUCT_SIZE, f + "out->struct_size = " + std::to_string(out->struct_size) +
-                                            ", expected sizeof(gg_fit) = " + std::to_string(sizeof(gg_fit)));
+    Failure fs = gg::check_size<gg_fit>(out->struct_size, f + "out->struct_size");
+    if (fs.status != GG_OK) return fs;
     if (n < min_n)
         return fail(GG_ERR_NOT_ENOUGH_DATA, f + std::to_string(n) + " points; need at least " + std::to_string(min_n));
     for (int64_t i = 0; i < n; ++i) {
@@ -39,22 +39,31 @@ Failure read_points(const char* fn, const double* x, const double* y, const doub
 Failure report(const char* fn, const gg::analysis::FitResult& r, gg_fit* out) {
     if (!r.ok)
         return fail(r.degenerate ? GG_ERR_NOT_ENOUGH_DATA : GG_ERR_FIT_FAILED, std::string(fn) + ": " + r.why);
-    const uint32_t size = out->struct_size;
-    *out = gg_fit{};
-    out->struct_size = size;
-    out->n_params = static_cast<int32_t>(r.params.size());
+    gg_fit fit{};
+    fit.n_params = static_cast<int32_t>(r.params.size());
     for (size_t k = 0; k < r.params.size(); ++k) {
-        out->params[k] = r.params[k];
-        out->errors[k] = r.errors[k];
+        fit.params[k] = r.params[k];
+        fit.errors[k] = r.errors[k];
     }
-    out->chi2_dof = r.chi2_dof;
-    out->dof = r.dof;
+    fit.chi2_dof = r.chi2_dof;
+    fit.dof = r.dof;
+    gg::narrow(out, out->struct_size, fit);
     return ok();
 }
 
 }  // namespace
 
 extern "C" {
+
+GG_API gg_status gg_fit_init(gg_fit* fit, uint32_t struct_size) {
+    return gg::guard(nullptr, [&]() -> Failure {
+        if (!fit) return fail(GG_ERR_NULL_POINTER, "gg_fit_init: fit is NULL");
+        Failure f = gg::check_size<gg_fit>(struct_size, "gg_fit_init: struct_size");
+        if (f.status != GG_OK) return f;
+        gg::narrow(fit, struct_size, gg_fit{});
+        return ok();
+    });
+}
 
 GG_API gg_status gg_fit_collision_rate(const double* eps, const double* gamma, const double* gamma_err,
                                        int64_t n, gg_fit* out) {

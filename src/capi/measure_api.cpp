@@ -10,6 +10,7 @@
 #include "capi/error_state.hpp"
 #include "capi/measure_handle.hpp"
 #include "capi/sim_handle.hpp"
+#include "capi/struct_sizes.hpp"
 #include "config/config.hpp"
 #include "measure/kinds.hpp"
 
@@ -19,7 +20,6 @@ using gg::fail;
 using gg::Failure;
 using gg::ok;
 
-
 Failure in_callback(const gg_measure* m, const char* fn) {
     if (m->sim && m->sim->observers.in_callback())
         return fail(GG_ERR_IN_CALLBACK, std::string(fn) + " may not be called from an observer callback");
@@ -28,6 +28,18 @@ Failure in_callback(const gg_measure* m, const char* fn) {
 
 gg_status null_measure(const char* fn) {
     return gg::set_thread_error(GG_ERR_NULL_POINTER, std::string(fn) + ": measure is NULL");
+}
+
+// The frame of every call on a gg_measure: NULL check, and the simulation
+// it observes (if any) taken for this thread, as for calls on the
+// simulation itself.
+template <class Body>
+gg_status guard_measure(const gg_measure* m, const char* fn, Body&& body) {
+    if (!m) return null_measure(fn);
+    if (!m->sim) return gg::guard(nullptr, std::forward<Body>(body));
+    gg::HandleUse use(m->sim);
+    if (!use.ok()) return gg::busy(fn);
+    return gg::guard(nullptr, std::forward<Body>(body));
 }
 
 // The fields every kind shares, checked before the kind sees them (a kind
@@ -51,18 +63,29 @@ Failure check_common(const gg_measure_def& d, double now) {
     return ok();
 }
 
-Failure check_interval(const gg_measure_def& d, const gg::measure::Streams& streams) {
+// dt_min: the smallest interval a sample observer of the simulation
+// accepts (0 for a detached measurement, which is fed its samples).
+Failure check_interval(const gg_measure_def& d, const gg::measure::Streams& streams, double dt_min) {
     if (!streams.samples) return ok();
     if (!std::isfinite(d.interval)) return fail(GG_ERR_NOT_FINITE, "interval is not finite");
     if (!(d.interval > 0))
         return fail(GG_ERR_OUT_OF_RANGE, "interval = " + std::to_string(d.interval) + " must be > 0");
+    if (!(d.interval >= dt_min))
+        return fail(GG_ERR_OUT_OF_RANGE, "interval = " + gg::describe_interval(d.interval, dt_min));
     return ok();
 }
 
-Failure check_def(const gg_measure_def& def, const gg::measure::KindEntry*& entry, const std::string& fn) {
-    if (def.struct_size != sizeof(gg_measure_def))
-        return fail(GG_ERR_STRUCT_SIZE, fn + "def->struct_size = " + std::to_string(def.struct_size) +
-                                            "; fill it with gg_measure_def_default()");
+// Checks the caller's size and widens the definition into `def`.
+Failure check_def(const gg_measure_def& in, gg_measure_def& def, const gg::measure::KindEntry*& entry,
+                  const std::string& fn) {
+    Failure f = gg::check_size<gg_measure_def>(in.struct_size, fn + "def->struct_size");
+    if (f.status != GG_OK) return f;
+    gg_measure_def defaults{};
+    if (const auto* kind = gg::measure::find_kind(in.kind)) {
+        gg::measure::common_defaults(defaults, in.kind);
+        kind->defaults(defaults);
+    }
+    def = gg::widen(in, defaults);
     entry = gg::measure::find_kind(def.kind);
     if (!entry)
         return fail(GG_ERR_OUT_OF_RANGE, fn + "kind = " + std::to_string(def.kind) + " is not a gg_measure_kind");
@@ -77,17 +100,26 @@ Failure check_fed(const gg_measure* m, const char* fn) {
     return ok();
 }
 
+bool finite_event(const gg_collision_event& e) {
+    return std::isfinite(e.time) && std::isfinite(e.x) && std::isfinite(e.y) && std::isfinite(e.normal_speed) &&
+           std::isfinite(e.energy_dissipated);
+}
+bool finite_event(const gg_kick_event& e) { return std::isfinite(e.time) && std::isfinite(e.energy_injected); }
+
 // gg_measure_feed_collisions and _kicks: the checks, then the delivery an
 // attached measurement would get the events through.
 template <class Event>
 gg_status feed(gg_measure* m, const Event* events, int64_t count, const char* fn,
                bool gg::measure::Streams::*wants, int32_t (*deliver)(gg_measure*, const Event*, int64_t)) {
-    if (!m) return null_measure(fn);
-    return gg::guard(nullptr, [&]() -> Failure {
+    return guard_measure(m, fn, [&]() -> Failure {
         Failure f = check_fed(m, fn);
         if (f.status != GG_OK) return f;
         if (count < 0 || (count > 0 && !events))
             return fail(GG_ERR_NULL_POINTER, std::string(fn) + ": events is NULL or count < 0");
+        for (int64_t k = 0; k < count; ++k)
+            if (!finite_event(events[k]))
+                return fail(GG_ERR_NOT_FINITE, std::string(fn) + ": events[" + std::to_string(k) +
+                                                   "] has a field that is not finite");
         if (!(m->impl->streams().*wants)) return ok();
         if (deliver(m, events, count) != GG_CONTINUE) throw std::bad_alloc();
         return ok();
@@ -112,12 +144,12 @@ gg::measure::SimInfo sim_info(const gg_config& cfg) {
 // Makes the measurement of `def` for the system `info` and checks the
 // shared fields; the handle is not attached.
 Failure build(gg_measure& m, const gg_measure_def& def, const gg::measure::SimInfo& info,
-              const gg::measure::KindEntry* entry, const std::string& fn) {
+              const gg::measure::KindEntry* entry, const std::string& fn, double dt_min) {
     Failure f = check_common(def, info.created_at);
     if (f.status != GG_OK) return fail(f.status, fn + entry->name + ": " + f.message);
     f = entry->make(def, info, m.impl);
     if (f.failed()) return fail(f.status, fn + entry->name + ": " + f.message);
-    f = check_interval(def, m.impl->streams());
+    f = check_interval(def, m.impl->streams(), dt_min);
     if (f.status != GG_OK) return fail(f.status, fn + entry->name + ": " + f.message);
     m.names = m.impl->names();
     m.names.push_back("callback_seconds");
@@ -158,29 +190,30 @@ extern "C" {
 GG_API gg_status gg_measure_def_default(gg_measure_def* def, int32_t kind, uint32_t struct_size) {
     return gg::guard(nullptr, [&]() -> Failure {
         if (!def) return fail(GG_ERR_NULL_POINTER, "gg_measure_def_default: def is NULL");
-        if (struct_size != sizeof(gg_measure_def))
-            return fail(GG_ERR_STRUCT_SIZE, "gg_measure_def_default: struct_size = " + std::to_string(struct_size) +
-                                                ", this library's gg_measure_def has " +
-                                                std::to_string(sizeof(gg_measure_def)));
+        Failure f = gg::check_size<gg_measure_def>(struct_size, "gg_measure_def_default: struct_size");
+        if (f.status != GG_OK) return f;
         const auto* entry = gg::measure::find_kind(kind);
         if (!entry)
             return fail(GG_ERR_OUT_OF_RANGE, "gg_measure_def_default: kind = " + std::to_string(kind) +
                                                  " is not a gg_measure_kind");
-        gg::measure::common_defaults(*def, kind);
-        entry->defaults(*def);
+        gg_measure_def d{};
+        gg::measure::common_defaults(d, kind);
+        entry->defaults(d);
+        gg::narrow(def, struct_size, d);
         return ok();
     });
 }
 
-GG_API gg_status gg_measure_create(gg_sim* sim, const gg_measure_def* def, gg_measure** out) {
-    if (!sim) return gg::null_handle("gg_measure_create");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+GG_API gg_status gg_measure_create(gg_sim* sim, const gg_measure_def* def_in, gg_measure** out) {
+    return gg::guard_sim(sim, "gg_measure_create", [&]() -> Failure {
         const std::string fn = "gg_measure_create: ";
-        if (!def || !out) return fail(GG_ERR_NULL_POINTER, fn + (def ? "out" : "def") + " is NULL");
+        if (!def_in || !out) return fail(GG_ERR_NULL_POINTER, fn + (def_in ? "out" : "def") + " is NULL");
         if (sim->observers.in_callback())
             return fail(GG_ERR_IN_CALLBACK, fn + "may not be called from an observer callback");
         const gg::measure::KindEntry* entry = nullptr;
-        Failure f = check_def(*def, entry, fn);
+        gg_measure_def wide;
+        const gg_measure_def* def = &wide;
+        Failure f = check_def(*def_in, wide, entry, fn);
         if (f.status != GG_OK) return f;
         gg_config cfg{};
         cfg.struct_size = sizeof(gg_config);
@@ -191,7 +224,7 @@ GG_API gg_status gg_measure_create(gg_sim* sim, const gg_measure_def* def, gg_me
         gg::measure::SimInfo info = sim_info(cfg);
         info.created_at = st.time;
         auto m = std::make_unique<gg_measure>();
-        f = build(*m, *def, info, entry, fn);
+        f = build(*m, *def, info, entry, fn, gg::min_sample_interval(sim));
         if (f.status != GG_OK) return f;
 
         f = gg::attach_measure(m.get(), sim, def->interval);
@@ -201,30 +234,36 @@ GG_API gg_status gg_measure_create(gg_sim* sim, const gg_measure_def* def, gg_me
     });
 }
 
-GG_API gg_status gg_measure_create_detached(const gg_config* config, const gg_measure_def* def,
+GG_API gg_status gg_measure_create_detached(const gg_config* config_in, const gg_measure_def* def_in,
                                             gg_measure** out) {
     return gg::guard(nullptr, [&]() -> Failure {
         const std::string fn = "gg_measure_create_detached: ";
-        if (!config || !def || !out) return fail(GG_ERR_NULL_POINTER, fn + "config, def and out must not be NULL");
-        if (config->struct_size != sizeof(gg_config))
-            return fail(GG_ERR_STRUCT_SIZE, fn + "config->struct_size = " + std::to_string(config->struct_size) +
-                                                "; fill it with gg_config_default()");
+        if (!config_in || !def_in || !out)
+            return fail(GG_ERR_NULL_POINTER, fn + "config, def and out must not be NULL");
+        Failure f = gg::check_size<gg_config>(config_in->struct_size, fn + "config->struct_size");
+        if (f.status != GG_OK) return f;
+        gg_config defaults;
+        gg::fill_default_config(defaults);
+        const gg_config config = gg::widen(*config_in, defaults);
         const gg::measure::KindEntry* entry = nullptr;
-        Failure f = check_def(*def, entry, fn);
+        gg_measure_def wide;
+        const gg_measure_def* def = &wide;
+        f = check_def(*def_in, wide, entry, fn);
         if (f.status != GG_OK) return f;
         // The same checks as gg_sim_create, without making a simulation.
         gg::EngineParams params;
         gg::InitSpec init;
-        f = gg::translate_config(*config, params, init);
+        f = gg::translate_config(config, params, init);
         if (f.status != GG_OK) return fail(f.status, fn + f.message);
         gg_config resolved{};
         gg::describe_config(params, init, resolved);
         gg::measure::SimInfo info = sim_info(resolved);
         info.created_at = std::isnan(def->start) ? 0.0 : std::min(0.0, def->start);
         auto m = std::make_unique<gg_measure>();
-        f = build(*m, *def, info, entry, fn);
+        f = build(*m, *def, info, entry, fn, 0.0);
         if (f.status != GG_OK) return f;
         m->fed = true;
+        m->params = params;
         *out = m.release();
         return ok();
     });
@@ -242,8 +281,7 @@ GG_API gg_status gg_measure_feed_kicks(gg_measure* measure, const gg_kick_event*
 
 GG_API gg_status gg_measure_feed_sample(gg_measure* measure, double time, const double* positions,
                                         const double* velocities, int64_t length) {
-    if (!measure) return null_measure("gg_measure_feed_sample");
-    return gg::guard(nullptr, [&]() -> Failure {
+    return guard_measure(measure, "gg_measure_feed_sample", [&]() -> Failure {
         const char* fn = "gg_measure_feed_sample";
         Failure f = check_fed(measure, fn);
         if (f.status != GG_OK) return f;
@@ -262,6 +300,8 @@ GG_API gg_status gg_measure_feed_sample(gg_measure* measure, double time, const 
                 return fail(GG_ERR_OUTSIDE_BOX, std::string(fn) + ": positions[" + std::to_string(k) +
                                                     "] is outside [0, L)");
         }
+        f = gg::check_speeds(measure->params, velocities, length, std::string(fn) + ": velocities: ");
+        if (f.status != GG_OK) return f;
         if (!measure->impl->streams().samples || time < measure->start || time > measure->stop) return ok();
         gg::deliver_sample(measure, time, positions, velocities);
         return ok();
@@ -270,7 +310,7 @@ GG_API gg_status gg_measure_feed_sample(gg_measure* measure, double time, const 
 
 GG_API gg_status gg_measure_destroy(gg_measure* measure) {
     if (!measure) return GG_OK;
-    return gg::guard(nullptr, [&]() -> Failure {
+    return guard_measure(measure, "gg_measure_destroy", [&]() -> Failure {
         Failure f = in_callback(measure, "gg_measure_destroy");
         if (f.status != GG_OK) return f;
         gg::detach_measure(measure);
@@ -280,8 +320,7 @@ GG_API gg_status gg_measure_destroy(gg_measure* measure) {
 }
 
 GG_API gg_status gg_measure_detach(gg_measure* measure) {
-    if (!measure) return null_measure("gg_measure_detach");
-    return gg::guard(nullptr, [&]() -> Failure {
+    return guard_measure(measure, "gg_measure_detach", [&]() -> Failure {
         Failure f = in_callback(measure, "gg_measure_detach");
         if (f.status != GG_OK) return f;
         gg::detach_measure(measure);
@@ -290,8 +329,7 @@ GG_API gg_status gg_measure_detach(gg_measure* measure) {
 }
 
 GG_API gg_status gg_measure_reset(gg_measure* measure) {
-    if (!measure) return null_measure("gg_measure_reset");
-    return gg::guard(nullptr, [&]() -> Failure {
+    return guard_measure(measure, "gg_measure_reset", [&]() -> Failure {
         Failure f = in_callback(measure, "gg_measure_reset");
         if (f.status != GG_OK) return f;
         measure->impl->reset();
@@ -302,8 +340,7 @@ GG_API gg_status gg_measure_reset(gg_measure* measure) {
 }
 
 GG_API gg_status gg_measure_result_count(const gg_measure* measure, int64_t* count) {
-    if (!measure) return null_measure("gg_measure_result_count");
-    return gg::guard(nullptr, [&]() -> Failure {
+    return guard_measure(measure, "gg_measure_result_count", [&]() -> Failure {
         if (!count) return fail(GG_ERR_NULL_POINTER, "gg_measure_result_count: count is NULL");
         *count = static_cast<int64_t>(measure->names.size());
         return ok();
@@ -315,10 +352,22 @@ GG_API const char* gg_measure_result_name(const gg_measure* measure, int64_t ind
     return measure->names[static_cast<size_t>(index)].c_str();
 }
 
+GG_API gg_status gg_measure_get_result_name(const gg_measure* measure, int64_t index, const char** name) {
+    if (name) *name = nullptr;
+    return guard_measure(measure, "gg_measure_get_result_name", [&]() -> Failure {
+        if (!name) return fail(GG_ERR_NULL_POINTER, "gg_measure_get_result_name: name is NULL");
+        const int64_t n = static_cast<int64_t>(measure->names.size());
+        if (index < 0 || index >= n)
+            return fail(GG_ERR_OUT_OF_RANGE, "gg_measure_get_result_name: index = " + std::to_string(index) +
+                                                 " is outside [0, " + std::to_string(n) + ")");
+        *name = measure->names[static_cast<size_t>(index)].c_str();
+        return ok();
+    });
+}
+
 GG_API gg_status gg_measure_get(const gg_measure* measure, const char* name, double* out,
                                 int64_t capacity, int64_t* length) {
-    if (!measure) return null_measure("gg_measure_get");
-    return gg::guard(nullptr, [&]() -> Failure {
+    return guard_measure(measure, "gg_measure_get", [&]() -> Failure {
         if (!name || !length)
             return fail(GG_ERR_NULL_POINTER, std::string("gg_measure_get: ") + (name ? "length" : "name") + " is NULL");
         Failure f;
@@ -337,8 +386,7 @@ GG_API gg_status gg_measure_get(const gg_measure* measure, const char* name, dou
 }
 
 GG_API gg_status gg_measure_get_scalar(const gg_measure* measure, const char* name, double* value) {
-    if (!measure) return null_measure("gg_measure_get_scalar");
-    return gg::guard(nullptr, [&]() -> Failure {
+    return guard_measure(measure, "gg_measure_get_scalar", [&]() -> Failure {
         if (!name || !value)
             return fail(GG_ERR_NULL_POINTER, std::string("gg_measure_get_scalar: ") + (name ? "value" : "name") + " is NULL");
         Failure f;
@@ -354,8 +402,7 @@ GG_API gg_status gg_measure_get_scalar(const gg_measure* measure, const char* na
 }
 
 GG_API gg_status gg_measure_set_baseline(gg_measure* measure, const gg_measure* baseline) {
-    if (!measure) return null_measure("gg_measure_set_baseline");
-    return gg::guard(nullptr, [&]() -> Failure {
+    return guard_measure(measure, "gg_measure_set_baseline", [&]() -> Failure {
         Failure f = in_callback(measure, "gg_measure_set_baseline");
         if (f.status != GG_OK) return f;
         f = measure->impl->set_baseline(baseline ? baseline->impl.get() : nullptr);

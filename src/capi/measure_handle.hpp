@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/failure.hpp"
+#include "engine/engine.hpp"
 #include "measure/measurement.hpp"
 
 struct gg_measure {
@@ -21,6 +22,7 @@ struct gg_measure {
     mutable bool cache_valid = false;
     std::vector<double> xy, v;    // scratch for one sample (2 N each)
     bool fed = false;             // created detached: takes gg_measure_feed_* input
+    gg::EngineParams params;      // detached: the system fed samples must fit (speed limit)
     // Wall time spent in this measurement's callbacks ("callback_seconds").
     std::chrono::steady_clock::duration callback_time{};
 };

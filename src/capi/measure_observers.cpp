@@ -133,10 +133,14 @@ Failure attach_measure(gg_measure* m, gg_sim* sim, double interval) {
     return ok();
 }
 
+// Removes the measurement's observers through the registry itself: an id
+// the host has already removed is no failure to report here.
 void detach_measure(gg_measure* m) {
     if (!m->sim) return;
+    bool removed = false;
     for (gg_observer_id id : {m->collisions_id, m->kicks_id, m->samples_id})
-        if (id > 0) gg_sim_remove_observer(m->sim, id);
+        if (id > 0) removed = m->sim->observers.remove(id) || removed;
+    if (removed && !m->sim->observers.in_callback()) m->sim->refresh_sink();
     auto& list = m->sim->measures;
     list.erase(std::remove(list.begin(), list.end(), m), list.end());
     m->sim = nullptr;

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The C shims for gg_sim: argument checks, exception fences, and the mapping
 // between C arrays and the engine's state. No logic of the model lives here.
-// Observers are registered in observer_api.cpp.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,11 +14,13 @@
 #include "init/initial_state.hpp"
 #include "capi/measure_handle.hpp"
 #include "capi/sim_handle.hpp"
+#include "capi/struct_sizes.hpp"
+#include "observers/observer_registry.hpp"
 
 namespace {
 
 using gg::fail;
-using gg::null_handle;
+using gg::guard_sim;
 using gg::Failure;
 using gg::ok;
 using gg::Vec;
@@ -77,10 +78,62 @@ Failure map_run(gg_sim* sim, gg::RunResult r) {
                             " without the clock advancing; use a rotation (rotation_max > 0) or R > 0");
         case gg::RunResult::NoEvents:
             return fail(GG_ERR_NO_EVENTS,
-                        "no collision and no kick can happen any more, so the requested count "
-                        "is never reached");
+                        "no collision can happen any more, or none came while the disks moved " +
+                            std::to_string(gg::kQuietSpan) +
+                            " L^2 / sigma at their rms speed (gave up at t = " +
+                            std::to_string(sim->engine.time()) + "), so the requested count is never reached");
+        case gg::RunResult::Stalled:
+            return fail(GG_ERR_COLLAPSE, "the clock does not advance at t = " + std::to_string(sim->engine.time()) +
+                                             ": " + std::to_string(gg::kQuietCheck) +
+                                             " or more cell crossings in a row at that time (a disk crosses "
+                                             "cells faster than the clock's resolution there); set slower "
+                                             "velocities");
+        case gg::RunResult::NotFinite:
+            return fail(GG_ERR_NOT_FINITE, "the state has become non-finite at t = " +
+                                               std::to_string(sim->engine.time()) + "; the run stopped");
     }
     return fail(GG_ERR_INTERNAL, "unknown run result");
+}
+
+Failure read_config(const gg_config* config, const std::string& what, gg_config& out) {
+    Failure f = gg::check_size<gg_config>(config->struct_size, what);
+    if (f.status != GG_OK) return f;
+    gg_config defaults;
+    gg::fill_default_config(defaults);
+    out = gg::widen(*config, defaults);
+    return ok();
+}
+
+// The collision model's fields checked as gg_sim_create checks them: the
+// current configuration with them replaced.
+Failure translate_model(const gg_sim* sim, const gg_collision_model& m, gg::EngineParams& p) {
+    if (m.reserved0 != 0 || m.reserved1 != 0)
+        return fail(GG_ERR_INVALID_ARGUMENT, "model->reserved0 and model->reserved1 must be 0");
+    gg_config c;
+    gg::describe_config(sim->engine.params(), sim->init, c);
+    c.restitution = m.restitution;
+    c.rotation_max = m.rotation_max;
+    c.rotation_policy = m.rotation_policy;
+    c.tc_time = m.tc_time;
+    gg::InitSpec init;
+    Failure f = gg::translate_config(c, p, init);
+    if (f.status != GG_OK) {
+        const std::string prefix = "config.";
+        if (f.message.compare(0, prefix.size(), prefix) == 0) f.message = "model->" + f.message.substr(prefix.size());
+    }
+    return f;
+}
+
+gg_collision_model default_collision_model() {
+    gg_config c;
+    gg::fill_default_config(c);
+    gg_collision_model m{};
+    m.struct_size = sizeof(gg_collision_model);
+    m.restitution = c.restitution;
+    m.rotation_max = c.rotation_max;
+    m.rotation_policy = c.rotation_policy;
+    m.tc_time = c.tc_time;
+    return m;
 }
 
 }  // namespace
@@ -90,11 +143,31 @@ extern "C" {
 GG_API gg_status gg_config_default(gg_config* config, uint32_t struct_size) {
     return gg::guard(nullptr, [&]() -> Failure {
         if (!config) return fail(GG_ERR_NULL_POINTER, "gg_config_default: config is NULL");
-        if (struct_size != sizeof(gg_config))
-            return fail(GG_ERR_STRUCT_SIZE, "gg_config_default: struct_size = " +
-                                                std::to_string(struct_size) + ", this library's gg_config has " +
-                                                std::to_string(sizeof(gg_config)) + " bytes");
-        gg::fill_default_config(*config);
+        Failure f = gg::check_size<gg_config>(struct_size, "gg_config_default: struct_size");
+        if (f.status != GG_OK) return f;
+        gg_config c;
+        gg::fill_default_config(c);
+        gg::narrow(config, struct_size, c);
+        return ok();
+    });
+}
+
+GG_API gg_status gg_stats_init(gg_stats* stats, uint32_t struct_size) {
+    return gg::guard(nullptr, [&]() -> Failure {
+        if (!stats) return fail(GG_ERR_NULL_POINTER, "gg_stats_init: stats is NULL");
+        Failure f = gg::check_size<gg_stats>(struct_size, "gg_stats_init: struct_size");
+        if (f.status != GG_OK) return f;
+        gg::narrow(stats, struct_size, gg_stats{});
+        return ok();
+    });
+}
+
+GG_API gg_status gg_collision_model_default(gg_collision_model* model, uint32_t struct_size) {
+    return gg::guard(nullptr, [&]() -> Failure {
+        if (!model) return fail(GG_ERR_NULL_POINTER, "gg_collision_model_default: model is NULL");
+        Failure f = gg::check_size<gg_collision_model>(struct_size, "gg_collision_model_default: struct_size");
+        if (f.status != GG_OK) return f;
+        gg::narrow(model, struct_size, default_collision_model());
         return ok();
     });
 }
@@ -104,9 +177,12 @@ GG_API gg_status gg_sim_create(const gg_config* config, gg_sim** out) {
     return gg::guard(nullptr, [&]() -> Failure {
         if (!out) return fail(GG_ERR_NULL_POINTER, "gg_sim_create: out is NULL");
         if (!config) return fail(GG_ERR_NULL_POINTER, "gg_sim_create: config is NULL");
+        gg_config c;
+        Failure f = read_config(config, "config.struct_size", c);
+        if (f.status != GG_OK) return f;
         gg::EngineParams p;
         gg::InitSpec init;
-        Failure f = gg::translate_config(*config, p, init);
+        f = gg::translate_config(c, p, init);
         if (f.status != GG_OK) return f;
         auto sim = std::make_unique<gg_sim>(p, init);
         std::vector<Vec> r;
@@ -141,8 +217,14 @@ GG_API gg_status gg_sim_create(const gg_config* config, gg_sim** out) {
 
 GG_API gg_status gg_sim_destroy(gg_sim* sim) {
     if (!sim) return GG_OK;
-    return gg::guard(&sim->last_error, [&]() -> Failure {
-        if (sim->observers.in_callback()) return gg::in_callback("gg_sim_destroy");
+    {
+        gg::HandleUse use(sim);
+        if (!use.ok()) return gg::busy("gg_sim_destroy");
+        if (sim->observers.in_callback())
+            return gg::guard(&sim->last_error, [&]() -> Failure { return gg::in_callback("gg_sim_destroy"); });
+    }
+    // Not held while the handle goes away: nothing may release it after.
+    return gg::guard(nullptr, [&]() -> Failure {
         for (gg_measure* m : sim->measures) gg::orphan_measure(m);
         delete sim;
         return ok();
@@ -154,21 +236,19 @@ GG_API const char* gg_sim_last_error(const gg_sim* sim) {
 }
 
 GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out) {
-    if (!sim) return null_handle("gg_sim_get_config");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return guard_sim(sim, "gg_sim_get_config", [&]() -> Failure {
         if (!out) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_config: out is NULL");
-        if (out->struct_size != sizeof(gg_config))
-            return fail(GG_ERR_STRUCT_SIZE, "gg_sim_get_config: out->struct_size = " +
-                                                std::to_string(out->struct_size) + ", expected " +
-                                                std::to_string(sizeof(gg_config)));
-        gg::describe_config(sim->engine.params(), sim->init, *out);
+        Failure f = gg::check_size<gg_config>(out->struct_size, "gg_sim_get_config: out->struct_size");
+        if (f.status != GG_OK) return f;
+        gg_config c;
+        gg::describe_config(sim->engine.params(), sim->init, c);
+        gg::narrow(out, out->struct_size, c);
         return ok();
     });
 }
 
 GG_API gg_status gg_sim_advance_until(gg_sim* sim, double t_end) {
-    if (!sim) return null_handle("gg_sim_advance_until");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return guard_sim(sim, "gg_sim_advance_until", [&]() -> Failure {
         if (sim->observers.in_callback()) return gg::in_callback("gg_sim_advance_until");
         if (!std::isfinite(t_end))
             return fail(GG_ERR_NOT_FINITE, "gg_sim_advance_until: t_end is not finite");
@@ -181,18 +261,18 @@ GG_API gg_status gg_sim_advance_until(gg_sim* sim, double t_end) {
 }
 
 GG_API gg_status gg_sim_advance_time(gg_sim* sim, double duration) {
-    if (!sim) return null_handle("gg_sim_advance_time");
-    if (!std::isfinite(duration) || duration < 0.0) {
-        const gg_status st = std::isfinite(duration) ? GG_ERR_OUT_OF_RANGE : GG_ERR_NOT_FINITE;
-        sim->last_error = "gg_sim_advance_time: duration must be finite and >= 0";
-        return gg::set_thread_error(st, sim->last_error);
-    }
-    return gg_sim_advance_until(sim, sim->engine.time() + duration);
+    return guard_sim(sim, "gg_sim_advance_time", [&]() -> Failure {
+        if (!std::isfinite(duration) || duration < 0.0)
+            return fail(std::isfinite(duration) ? GG_ERR_OUT_OF_RANGE : GG_ERR_NOT_FINITE,
+                        "gg_sim_advance_time: duration must be finite and >= 0");
+        const gg_status st = gg_sim_advance_until(sim, sim->engine.time() + duration);
+        // The inner call has reported any failure already; pass its status on.
+        return Failure{st, st == GG_OK || st == GG_STOPPED ? std::string() : sim->last_error};
+    });
 }
 
 static gg_status advance_count(gg_sim* sim, int64_t count, bool collisions_only, const char* fn) {
-    if (!sim) return null_handle(fn);
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return guard_sim(sim, fn, [&]() -> Failure {
         if (sim->observers.in_callback()) return gg::in_callback(fn);
         if (count < 0)
             return fail(GG_ERR_OUT_OF_RANGE, std::string(fn) + ": count = " + std::to_string(count) + " < 0");
@@ -214,13 +294,10 @@ GG_API gg_status gg_sim_advance_events(gg_sim* sim, int64_t count) {
 }
 
 GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
-    if (!sim) return null_handle("gg_sim_get_stats");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return guard_sim(sim, "gg_sim_get_stats", [&]() -> Failure {
         if (!out) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_stats: out is NULL");
-        if (out->struct_size != sizeof(gg_stats))
-            return fail(GG_ERR_STRUCT_SIZE, "gg_sim_get_stats: out->struct_size = " +
-                                                std::to_string(out->struct_size) + ", expected " +
-                                                std::to_string(sizeof(gg_stats)));
+        Failure f = gg::check_size<gg_stats>(out->struct_size, "gg_sim_get_stats: out->struct_size");
+        if (f.status != GG_OK) return f;
         const gg::Engine& e = sim->engine;
         const gg::Counters& c = e.counters();
         gg_stats s{};
@@ -239,14 +316,14 @@ GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
         s.energy_dissipated = e.energy_dissipated();
         s.initial_kinetic_energy = e.initial_kinetic_energy();
         s.roundoff_contacts = c.roundoff_contacts;
-        *out = s;
+        s.repeat_collisions = e.repeat_collisions();
+        gg::narrow(out, out->struct_size, s);
         return ok();
     });
 }
 
 GG_API gg_status gg_sim_get_positions(const gg_sim* sim, double* xy, int64_t length) {
-    if (!sim) return null_handle("gg_sim_get_positions");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return guard_sim(sim, "gg_sim_get_positions", [&]() -> Failure {
         if (!xy) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_positions: xy is NULL");
         Failure f = check_length(sim, length, "gg_sim_get_positions");
         if (f.status != GG_OK) return f;
@@ -261,8 +338,7 @@ GG_API gg_status gg_sim_get_positions(const gg_sim* sim, double* xy, int64_t len
 }
 
 GG_API gg_status gg_sim_get_velocities(const gg_sim* sim, int32_t frame, double* v, int64_t length) {
-    if (!sim) return null_handle("gg_sim_get_velocities");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return guard_sim(sim, "gg_sim_get_velocities", [&]() -> Failure {
         if (!v) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_velocities: v is NULL");
         if (frame != GG_FRAME_LAB && frame != GG_FRAME_COM)
             return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_get_velocities: frame = " + std::to_string(frame) +
@@ -279,9 +355,43 @@ GG_API gg_status gg_sim_get_velocities(const gg_sim* sim, int32_t frame, double*
     });
 }
 
+GG_API gg_status gg_sim_get_disks(const gg_sim* sim, int64_t first, int64_t count, int32_t frame,
+                                  double* xy, double* v, int64_t length) {
+    return guard_sim(sim, "gg_sim_get_disks", [&]() -> Failure {
+        const char* fn = "gg_sim_get_disks: ";
+        if (!xy && !v) return fail(GG_ERR_NULL_POINTER, std::string(fn) + "xy and v are both NULL");
+        const int64_t n = sim->engine.size();
+        if (first < 0 || count < 0 || first > n || count > n - first)
+            return fail(GG_ERR_OUT_OF_RANGE, std::string(fn) + "disks [" + std::to_string(first) + ", " +
+                                                 std::to_string(first) + " + " + std::to_string(count) +
+                                                 ") are not within [0, N = " + std::to_string(n) + ")");
+        if (frame != GG_FRAME_LAB && frame != GG_FRAME_COM)
+            return fail(GG_ERR_OUT_OF_RANGE, std::string(fn) + "frame = " + std::to_string(frame) +
+                                                 " is neither GG_FRAME_LAB nor GG_FRAME_COM");
+        if (length != 2 * count)
+            return fail(GG_ERR_ARRAY_LENGTH, std::string(fn) + "length = " + std::to_string(length) +
+                                                 " but 2 count = " + std::to_string(2 * count));
+        const double L = sim->engine.params().box_length;
+        const Vec shift = v && frame == GG_FRAME_COM ? sim->engine.mean_velocity() : Vec{};
+        for (int64_t k = 0; k < count; ++k) {
+            const int32_t i = static_cast<int32_t>(first + k);
+            if (xy) {
+                const Vec r = sim->engine.position_now(i);
+                xy[2 * k] = gg::wrap_coordinate(r[0], L);
+                xy[2 * k + 1] = gg::wrap_coordinate(r[1], L);
+            }
+            if (v) {
+                const Vec w = sim->engine.velocity(i) - shift;
+                v[2 * k] = w[0];
+                v[2 * k + 1] = w[1];
+            }
+        }
+        return ok();
+    });
+}
+
 GG_API gg_status gg_sim_set_positions(gg_sim* sim, const double* xy, int64_t length) {
-    if (!sim) return null_handle("gg_sim_set_positions");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return guard_sim(sim, "gg_sim_set_positions", [&]() -> Failure {
         const char* fn = "gg_sim_set_positions";
         if (sim->observers.in_callback()) return gg::in_callback(fn);
         if (!xy) return fail(GG_ERR_NULL_POINTER, "gg_sim_set_positions: xy is NULL");
@@ -298,8 +408,7 @@ GG_API gg_status gg_sim_set_positions(gg_sim* sim, const double* xy, int64_t len
 }
 
 GG_API gg_status gg_sim_set_velocities(gg_sim* sim, const double* v, int64_t length) {
-    if (!sim) return null_handle("gg_sim_set_velocities");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return guard_sim(sim, "gg_sim_set_velocities", [&]() -> Failure {
         const char* fn = "gg_sim_set_velocities";
         if (sim->observers.in_callback()) return gg::in_callback(fn);
         if (!v) return fail(GG_ERR_NULL_POINTER, "gg_sim_set_velocities: v is NULL");
@@ -308,17 +417,29 @@ GG_API gg_status gg_sim_set_velocities(gg_sim* sim, const double* v, int64_t len
         std::vector<Vec> w;
         f = read_vectors(v, length, w, fn, "v");
         if (f.status != GG_OK) return f;
+        f = gg::check_speeds(sim->engine.params(), v, length, std::string(fn) + ": ");
+        if (f.status != GG_OK) return f;
         sim->engine.set_velocities(w);
         return ok();
     });
 }
 
 GG_API gg_status gg_sim_validate(const gg_sim* sim, double* worst_overlap) {
-    if (!sim) return null_handle("gg_sim_validate");
-    return gg::guard(&sim->last_error, [&]() -> Failure {
+    return guard_sim(sim, "gg_sim_validate", [&]() -> Failure {
         const gg::Engine::Check c = sim->engine.check();
         if (worst_overlap) *worst_overlap = c.worst_overlap;
         if (!c.finite) return fail(GG_ERR_NOT_FINITE, "gg_sim_validate: " + c.message);
+        const gg::Engine& e = sim->engine;
+        const struct {
+            const char* name;
+            double value;
+        } energies[] = {{"kinetic energy", e.kinetic_energy()},
+                        {"injected energy", e.energy_injected()},
+                        {"dissipated energy", e.energy_dissipated()}};
+        for (const auto& en : energies)
+            if (!std::isfinite(en.value))
+                return fail(GG_ERR_NOT_FINITE, std::string("gg_sim_validate: the ") + en.name + " is " +
+                                                   std::to_string(en.value));
         if (!c.inside) return fail(GG_ERR_OUTSIDE_BOX, "gg_sim_validate: " + c.message);
         if (c.worst_overlap > GG_OVERLAP_TOLERANCE)
             return fail(GG_ERR_OVERLAP, "gg_sim_validate: worst relative overlap " +
@@ -328,4 +449,36 @@ GG_API gg_status gg_sim_validate(const gg_sim* sim, double* worst_overlap) {
     });
 }
 
+GG_API gg_status gg_sim_get_collision_model(const gg_sim* sim, gg_collision_model* out) {
+    return guard_sim(sim, "gg_sim_get_collision_model", [&]() -> Failure {
+        if (!out) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_collision_model: out is NULL");
+        Failure f = gg::check_size<gg_collision_model>(out->struct_size, "gg_sim_get_collision_model: out->struct_size");
+        if (f.status != GG_OK) return f;
+        const gg::EngineParams& p = sim->engine.params();
+        gg_collision_model m = default_collision_model();
+        m.restitution = p.rule.restitution;
+        m.rotation_max = p.rule.rotation_max;
+        m.rotation_policy = static_cast<int32_t>(p.rule.policy);
+        m.tc_time = p.tc_time;
+        gg::narrow(out, out->struct_size, m);
+        return ok();
+    });
+}
+
+GG_API gg_status gg_sim_set_collision_model(gg_sim* sim, const gg_collision_model* model) {
+    return guard_sim(sim, "gg_sim_set_collision_model", [&]() -> Failure {
+        const std::string fn = "gg_sim_set_collision_model: ";
+        if (sim->observers.in_callback()) return gg::in_callback("gg_sim_set_collision_model");
+        if (!model) return fail(GG_ERR_NULL_POINTER, fn + "model is NULL");
+        Failure f = gg::check_size<gg_collision_model>(model->struct_size, fn + "model->struct_size");
+        if (f.status != GG_OK) return f;
+        gg::EngineParams p;
+        f = translate_model(sim, gg::widen(*model, default_collision_model()), p);
+        if (f.status != GG_OK) return fail(f.status, fn + f.message);
+        sim->engine.set_collision_model(p.rule.restitution, p.rule.rotation_max, p.rule.policy, p.tc_time);
+        return ok();
+    });
+}
+
 }  // extern "C"
+

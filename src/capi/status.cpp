@@ -33,7 +33,7 @@ GG_API const char* gg_status_string(gg_status status) {
         case GG_ERR_PLACEMENT_FAILED: return "initial placement failed";
         case GG_ERR_OUT_OF_MEMORY: return "out of memory";
         case GG_ERR_IN_CALLBACK: return "not allowed inside an observer callback";
-        case GG_ERR_NOT_FOUND: return "no such observer";
+        case GG_ERR_NOT_FOUND: return "no such observer or result";
         case GG_ERR_CALLBACK_FAILED: return "an observer callback failed";
         case GG_ERR_INTERNAL: return "internal error";
         case GG_ERR_NO_EVENTS: return "no further event can happen";
@@ -42,6 +42,7 @@ GG_API const char* gg_status_string(gg_status status) {
         case GG_ERR_IO: return "input/output error";
         case GG_ERR_NOT_ENOUGH_DATA: return "not enough data for this result";
         case GG_ERR_FIT_FAILED: return "fit failed";
+        case GG_ERR_BUSY: return "handle in use by another thread";
         default: return "unknown status";
     }
 }

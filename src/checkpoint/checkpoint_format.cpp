@@ -34,6 +34,7 @@ std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engin
     w.bytes().resize(kCheckpointHeaderSize);
     w.field(config);
     StateArchive::engine(w, engine);
+    StateArchive::repeats(w, engine);
     std::vector<unsigned char>& out = w.bytes();
     const size_t payload = out.size() - kCheckpointHeaderSize;
     std::memcpy(out.data(), kMagic, sizeof kMagic);
@@ -50,17 +51,23 @@ size_t checkpoint_size(const gg_config& config, const Engine& engine) {
     ArchiveSizer z;
     z.field(config);
     StateArchive::engine(z, engine);
+    StateArchive::repeats(z, engine);
     return kCheckpointHeaderSize + z.size();
 }
 
+static std::string version_string(uint32_t v) {
+    return std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." + std::to_string(v % 100);
+}
+
 Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config& config,
-                               const unsigned char*& rest, size_t& rest_size) {
+                               const unsigned char*& rest, size_t& rest_size, uint32_t& version) {
     if (size < kCheckpointHeaderSize || std::memcmp(data, kMagic, sizeof kMagic) != 0)
         return fail(GG_ERR_CHECKPOINT, "not a granulargas checkpoint (no magic header)");
-    const uint32_t version = get<uint32_t>(data, 8);
-    if (version != kCheckpointVersion)
+    version = get<uint32_t>(data, 8);
+    if (version < kOldestCheckpointVersion || version > kCheckpointVersion)
         return fail(GG_ERR_CHECKPOINT, "checkpoint format version " + std::to_string(version) +
-                                           "; this library reads version " +
+                                           "; this library reads versions " +
+                                           std::to_string(kOldestCheckpointVersion) + " to " +
                                            std::to_string(kCheckpointVersion));
     if (get<uint32_t>(data, 12) != kByteOrder)
         return fail(GG_ERR_CHECKPOINT, "checkpoint written on a machine of the other byte order");
@@ -74,6 +81,12 @@ Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config
     if (checksum(data, payload) != get<uint64_t>(data, 32))
         return fail(GG_ERR_CHECKPOINT, "checkpoint damaged: checksum mismatch");
     if (get<uint32_t>(data, 20) != 0) return fail(GG_ERR_CHECKPOINT, "checkpoint header: reserved field set");
+    // A writer of another major version promises nothing about its payload.
+    const uint32_t writer = get<uint32_t>(data, 16);
+    if (writer / 10000 != GG_VERSION_MAJOR || writer < 100)
+        return fail(GG_ERR_CHECKPOINT, "checkpoint written by library version " + version_string(writer) +
+                                           ", not a " + std::to_string(GG_VERSION_MAJOR) +
+                                           ".x version (this library is " GG_VERSION_STRING ")");
     ArchiveReader r(body, payload);
     r.field(config);
     if (!r.ok()) return fail(GG_ERR_CHECKPOINT, "checkpoint too short for its configuration");
@@ -82,9 +95,19 @@ Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config
     return ok();
 }
 
-Failure read_engine_state(const unsigned char* rest, size_t rest_size, Engine& engine) {
+Failure check_state_size(size_t rest_size, int64_t n) {
+    const size_t per_disk = StateArchive::min_bytes_per_disk();
+    if (rest_size / per_disk < static_cast<size_t>(n))
+        return fail(GG_ERR_CHECKPOINT, "checkpoint state of " + std::to_string(rest_size) +
+                                           " bytes is too short for its N = " + std::to_string(n) +
+                                           " disks (at least " + std::to_string(per_disk) + " bytes each)");
+    return ok();
+}
+
+Failure read_engine_state(const unsigned char* rest, size_t rest_size, uint32_t version, Engine& engine) {
     ArchiveReader r(rest, rest_size);
     StateArchive::engine(r, engine);
+    if (version >= 3) StateArchive::repeats(r, engine);  // version 2: none, and no count
     if (!r.ok()) return fail(GG_ERR_CHECKPOINT, "checkpoint state is truncated or malformed");
     if (r.left() != 0)
         return fail(GG_ERR_CHECKPOINT, "checkpoint state has " + std::to_string(r.left()) + " bytes too many");

@@ -1,17 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The checkpoint format, version 2:
+// The checkpoint format, version 3 (version 2 is read too):
 //
 //   offset  size  field
 //        0     8  magic "GGCKPT\r\n" (the CR LF catches text-mode transfers)
-//        8     4  format version (2)
+//        8     4  format version (3)
 //       12     4  byte order marker 0x01020304 as written by the host
-//       16     4  library version that wrote it, MAJOR*10000+MINOR*100+PATCH
+//       16     4  library version that wrote it, MAJOR*10000+MINOR*100+PATCH;
+//                 its major version must be the reader's
 //       20     4  reserved, 0
 //       24     8  payload size in bytes
 //       32     8  FNV-1a 64 of bytes 0..31 followed by the payload
 //       40     -  payload: gg_config as returned by gg_sim_get_config, then
 //                 the engine's state as StateArchive::engine lists it
-//                 (checkpoint/state_archive.hpp)
+//                 (checkpoint/state_archive.hpp), then (version 3) the
+//                 immediate repeats as StateArchive::repeats lists them
 //
 // Observers are the host's and are not saved.
 #pragma once
@@ -26,7 +28,8 @@
 
 namespace gg {
 
-inline constexpr uint32_t kCheckpointVersion = 2;
+inline constexpr uint32_t kCheckpointVersion = 3;
+inline constexpr uint32_t kOldestCheckpointVersion = 2;
 inline constexpr size_t kCheckpointHeaderSize = 40;
 
 std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engine& engine);
@@ -34,13 +37,18 @@ std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engin
 size_t checkpoint_size(const gg_config& config, const Engine& engine);
 
 // Checks the header and the checksum and reads the configuration; on success
-// `rest` and `rest_size` describe the engine part of the payload.
+// `rest` and `rest_size` describe the engine part of the payload, and
+// `version` is the format version.
 Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config& config,
-                               const unsigned char*& rest, size_t& rest_size);
+                               const unsigned char*& rest, size_t& rest_size, uint32_t& version);
 
-// Reads the engine part into `engine` (made from the checkpoint's
-// configuration) and checks that the state is one the engine could have
-// produced; on failure the engine is unusable.
-Failure read_engine_state(const unsigned char* rest, size_t rest_size, Engine& engine);
+// Before an engine of n disks is allocated for it: refused when the engine
+// part of the payload is too short for n disks.
+Failure check_state_size(size_t rest_size, int64_t n);
+
+// Reads the engine part of a checkpoint of `version` into `engine` (made
+// from the checkpoint's configuration) and checks that the state is one the
+// engine could have produced; on failure the engine is unusable.
+Failure read_engine_state(const unsigned char* rest, size_t rest_size, uint32_t version, Engine& engine);
 
 }  // namespace gg

@@ -17,6 +17,11 @@ constexpr int64_t kMaxCount = int64_t{1} << 62;
 
 }  // namespace
 
+size_t StateArchive::min_bytes_per_disk() {
+    return sizeof(Engine::Motion) + sizeof(int32_t) /* id */ + sizeof(int32_t) /* separated partner */ +
+           sizeof(Engine::Pending) + sizeof(int32_t) /* cell link */ + sizeof(CellGrid::Coord);
+}
+
 std::string StateArchive::complete_load(Engine& e) {
     const size_t n = static_cast<size_t>(e.p_.n);
     if (e.m_.size() != n || e.id_of_.size() != n || e.separated_from_.size() != n || e.pending_.size() != n ||
@@ -41,6 +46,15 @@ std::string StateArchive::complete_load(Engine& e) {
             return "disk order arrays are not inverse permutations";
     }
     if (!e.grid_.consistent(e.p_.n)) return "cell lists inconsistent";
+    // Repeats: a format 2 checkpoint leaves the engine's own (none).
+    if (e.repeat_collisions_ < 0 || e.repeat_collisions_ > c.collisions) return "repeat count outside [0, collisions]";
+    if (e.again_with_.size() != (tracks_repeats(e.p_) ? n : 0)) return "repeat partners do not have N entries";
+    e.again_set_.clear();
+    for (size_t k = 0; k < e.again_with_.size(); ++k) {
+        const int32_t partner = e.again_with_[k];
+        if (partner < -1 || partner >= e.p_.n || static_cast<size_t>(partner) == k) return "repeat partner out of range";
+        if (partner >= 0 && e.p_.drive.kind != DriveKind::None) e.again_set_.push_back(static_cast<int32_t>(k));
+    }
     for (size_t i = 0; i < n; ++i) {
         if (!all_finite(e.m_[i].r) || !all_finite(e.m_[i].v))
             return "disk " + std::to_string(i) + " has an invalid position or velocity";

@@ -51,6 +51,22 @@ struct StateArchive {
         a.field(e.grid_.coord_);
     }
 
+    // Format 3 on: the immediate repeats (docs/model.md), after engine(): the
+    // count, and per slot the partner its last collision left approaching
+    // (none stored when the scene keeps none). A format 2 checkpoint has
+    // neither: the count starts at 0, and no pair is left approaching.
+    template <class A, class Self>
+    static void repeats(A& a, Self& e) {
+        a.field(e.repeat_collisions_);
+        a.field(e.again_with_);
+    }
+
+    // The fewest payload bytes the engine state of one disk takes (its
+    // records in engine(): motion, id, separated partner, pending event, cell
+    // link and cell; last-collision times and the cells' heads not
+    // counted). Checked before an engine of N disks is allocated.
+    static size_t min_bytes_per_disk();
+
     // After reading into an engine made from the checkpoint's configuration:
     // "" if the state is one the engine could have produced (sizes, index
     // ranges, list structure, clocks, finiteness, disks in their cells, no

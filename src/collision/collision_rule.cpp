@@ -40,14 +40,19 @@ CollisionRule::Outcome CollisionRule::apply(Vec& vi, Vec& vj, const Vec& n, Xosh
     const double gn = dot(n, g);
     Outcome out{gn, 0.25 * mass * (1.0 - R * R) * gn * gn, true};
     const Vec g_plain = g - (1.0 + R) * gn * n;  // separating: n . g_plain = -R gn
-    Vec g_new = rotate(g_plain, rotation_max * rng.symmetric());
+    out.angle = rotation_max * rng.symmetric();
+    Vec g_new = rotate(g_plain, out.angle);
     if (dot(n, g_new) > 0.0) {
         switch (policy) {
             case RotationPolicy::Skip:
                 g_new = g_plain;
+                out.angle = 0.0;
+                out.redrawn = true;
                 break;
             case RotationPolicy::Resample:
-                g_new = rotate(g_plain, separating_angle(g_plain, n, rotation_max, rng));
+                out.angle = separating_angle(g_plain, n, rotation_max, rng);
+                g_new = rotate(g_plain, out.angle);
+                out.redrawn = true;
                 break;
             case RotationPolicy::RotateAnyway:
                 out.separating = false;  // the pair collides again at once

@@ -23,6 +23,8 @@ struct CollisionRule {
         double normal_speed;       // n . (v_i - v_j) before, > 0 for an approaching pair
         double energy_dissipated;  // (m/4)(1 - R^2) normal_speed^2
         bool separating;           // the new relative velocity points apart (exactly, not as rounded)
+        double angle = 0.0;        // rotation applied to the post-collision relative velocity
+        bool redrawn = false;      // the first angle pointed inward and the policy replaced it
     };
 
     // n: unit vector from i to j. Updates vi and vj in place, with

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "config/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -63,12 +64,25 @@ bool bad_enum(const char* name, int32_t x, int32_t count, Failure& f) {
 
 }  // namespace
 
+double speed_limit(double mass, int64_t n, double box_length) {
+    return std::min(std::sqrt(GG_MAGNITUDE_LIMIT / (mass * static_cast<double>(n))),
+                    std::sqrt(GG_MAGNITUDE_LIMIT) / box_length);
+}
+
+Failure check_speeds(const EngineParams& p, const double* v, int64_t length, const std::string& fn) {
+    const double vmax = speed_limit(p.mass, p.n, p.box_length);
+    for (int64_t k = 0; k < length; ++k)
+        if (!(std::fabs(v[k]) <= vmax))
+            return fail(GG_ERR_OUT_OF_RANGE, fn + "v[" + std::to_string(k) + "] (disk " + std::to_string(k / 2) +
+                                                 ") = " + num(v[k]) + " exceeds " + num(vmax) +
+                                                 ", the largest speed for which m N v^2 and (v L)^2 stay below "
+                                                 "GG_MAGNITUDE_LIMIT (energies would overflow)");
+    return ok();
+}
+
 Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
     if (c.struct_size != sizeof(gg_config))
-        return fail(GG_ERR_STRUCT_SIZE, "config.struct_size = " + std::to_string(c.struct_size) +
-                                            " but this library's gg_config has " +
-                                            std::to_string(sizeof(gg_config)) +
-                                            " bytes; fill it with gg_config_default()");
+        return fail(GG_ERR_INTERNAL, "translate_config: the configuration was not widened to this library's layout");
     Failure f = ok();
     if (c.reserved0 != 0) return fail(GG_ERR_INVALID_ARGUMENT, "config.reserved0 must be 0");
     if (c.n_particles < 1 || c.n_particles > 100000000)
@@ -87,6 +101,11 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
 
     if (out_of_range("box_length", c.box_length, c.box_length > 0.0, "(0, inf)", f)) return f;
     if (out_of_range("mass", c.mass, c.mass > 0.0, "(0, inf)", f)) return f;
+    if (out_of_range("mass", c.mass,
+                     c.mass >= 1.0 / GG_MAGNITUDE_LIMIT &&
+                         c.mass * static_cast<double>(c.n_particles) <= GG_MAGNITUDE_LIMIT,
+                     "[1 / GG_MAGNITUDE_LIMIT, GG_MAGNITUDE_LIMIT / N] (energies would overflow)", f))
+        return f;
     if (out_of_range("restitution", c.restitution, c.restitution >= 0.0 && c.restitution <= 1.0,
                      "[0, 1]", f))
         return f;
@@ -139,8 +158,20 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
             return f;
         if (out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude >= 0.0, "[0, inf)", f))
             return f;
+        const double vmax = speed_limit(c.mass, c.n_particles, L);
+        if (out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude <= vmax,
+                         ("[0, " + num(vmax) + "], the largest speed for which m N v^2 and (v L)^2 stay below "
+                          "GG_MAGNITUDE_LIMIT").c_str(), f))
+            return f;
     }
     if (out_of_range("init_kT", c.init_kT, c.init_kT >= 0.0, "[0, inf)", f)) return f;
+    // The whole energy N kT in one disk must still be a speed within the limit.
+    const double vmax = speed_limit(c.mass, c.n_particles, L);
+    if (out_of_range("init_kT", c.init_kT,
+                     c.init_velocities != GG_INIT_MAXWELL || 2.0 * n * c.init_kT <= c.mass * vmax * vmax,
+                     ("[0, " + num(0.5 * c.mass * vmax * vmax / n) +
+                      "], for which no speed can exceed the limit of GG_MAGNITUDE_LIMIT").c_str(), f))
+        return f;
     if (out_of_range("tc_time", c.tc_time, c.tc_time >= 0.0, "[0, inf) (0 = off)", f)) return f;
 
     p.n = static_cast<int32_t>(c.n_particles);

@@ -2,6 +2,8 @@
 // Configuration: defaults, validation, and translation to engine parameters.
 #pragma once
 
+#include <string>
+
 #include "common/failure.hpp"
 #include "engine/engine.hpp"
 #include "granulargas/granulargas.h"
@@ -20,7 +22,16 @@ struct InitSpec {
 };
 
 // Checks every field; on success fills p and init (diameter derived).
+// `c` has this library's layout (widened from an older caller's first).
 Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init);
+
+// The largest velocity component GG_MAGNITUDE_LIMIT allows for disks of
+// mass m, n of them, in a box of side L: m n v^2 and (v L)^2 stay below it.
+double speed_limit(double mass, int64_t n, double box_length);
+
+// GG_ERR_OUT_OF_RANGE naming `what` if a component of v (2 n values,
+// interleaved) exceeds speed_limit(); `fn` prefixes the message.
+Failure check_speeds(const EngineParams& p, const double* v, int64_t length, const std::string& fn);
 
 // The configuration as the user would have written it, derived values filled.
 void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out);

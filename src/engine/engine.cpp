@@ -7,6 +7,7 @@
 #include "collision/contact_time.hpp"
 #include "common/inline.hpp"
 #include "common/prefetch.hpp"
+#include "granulargas/granulargas.h"
 
 namespace gg {
 
@@ -41,6 +42,7 @@ Engine::Engine(const EngineParams& p)
       last_collision_(uses_tc_model(p) ? static_cast<size_t>(p.n) : 0, -std::numeric_limits<double>::infinity()),
       pending_(static_cast<size_t>(p.n)),
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
+      again_with_(tracks_repeats(p) ? static_cast<size_t>(p.n) : 0, -1),
       rng_(p.seed) {
     next_kick_ = p_.drive.next_kick_time(0, 0.0, rng_.kick_times);
     id_of_.resize(static_cast<size_t>(p.n));
@@ -72,12 +74,15 @@ void Engine::set_positions(const std::vector<Vec>& r) {
     grid_.clear();
     for (int32_t i = 0; i < p_.n; ++i) grid_.insert(i, grid_.coord_of(m_[i].r));
     std::fill(separated_from_.begin(), separated_from_.end(), -1);
+    forget_repeat_partners();
+    reset_collapse_watch();
     renumber(false);
     predict_all();
 }
 
 void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
     for (size_t k = 0; k < m_.size(); ++k) m_[k].v = v[static_cast<size_t>(id_of_[k])];
+    non_finite_ = false;
     injected_.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy();
@@ -87,7 +92,10 @@ void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
 void Engine::set_velocities(const std::vector<Vec>& v) {
     resync_all();
     for (size_t k = 0; k < m_.size(); ++k) m_[k].v = v[static_cast<size_t>(id_of_[k])];
+    non_finite_ = false;
     std::fill(separated_from_.begin(), separated_from_.end(), -1);
+    forget_repeat_partners();
+    reset_collapse_watch();
     injected_.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy();
@@ -330,6 +338,10 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
         // that it is not predicted again until either disk changes.
         separated_from_[i] = j;
         separated_from_[j] = i;
+        if (!again_with_.empty()) {  // the pair rests now: its next collision is no repeat
+            if (again_with_[i] == j) again_with_[i] = -1;
+            if (again_with_[j] == i) again_with_[j] = -1;
+        }
         ++counters_.roundoff_contacts;
         predict(i, t);
         predict(j, t);
@@ -342,9 +354,35 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
         if (t - last_collision_[i] < p_.tc_time || t - last_collision_[j] < p_.tc_time) R = 1.0;
         last_collision_[i] = last_collision_[j] = t;
     }
+    // Repeat tracking and detailed records, when the run needs either
+    // (collision_extras_, one test per collision otherwise). An immediate
+    // repeat: the last collision of both disks was this pair's, and it left
+    // them approaching (docs/model.md). The detailed record needs the
+    // velocities before the collision.
+    const uint32_t extras = collision_extras_;
+    bool repeat = false;
+    double before[4] = {0.0, 0.0, 0.0, 0.0};
+    if (extras) {
+        if (extras & kTrackRepeats) repeat = again_with_[i] == j && again_with_[j] == i;
+        if (extras & kBuildDetails) {
+            before[0] = m_[i].v[0];
+            before[1] = m_[i].v[1];
+            before[2] = m_[j].v[0];
+            before[3] = m_[j].v[1];
+        }
+    }
     const CollisionRule::Outcome out = p_.rule.rotation_max > 0.0
                                            ? p_.rule.apply(m_[i].v, m_[j].v, n, rng_.rotation, R)
                                            : p_.rule.reflect(m_[i].v, m_[j].v, n, R);
+    if (extras & kTrackRepeats) {
+        again_with_[i] = out.separating ? -1 : j;
+        again_with_[j] = out.separating ? -1 : i;
+        if (!out.separating && p_.drive.kind != DriveKind::None) {
+            again_set_.push_back(i);
+            again_set_.push_back(j);
+        }
+        if (repeat) ++repeat_collisions_;
+    }
     // The new velocities' positions at the epoch, so that both disks are at
     // ri, rj at time t.
     m_[i].r = ri - m_[i].v * dt;
@@ -366,11 +404,37 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
                             wrap_coordinate(mid[1], p_.box_length),
                             out.normal_speed,
                             out.energy_dissipated};
+        CollisionDetail detail;
+        if (extras & kBuildDetails) {
+            Vec tangent;
+            tangent[0] = -n[1];
+            tangent[1] = n[0];
+            Vec vi_before, vj_before;
+            vi_before[0] = before[0];
+            vi_before[1] = before[1];
+            vj_before[0] = before[2];
+            vj_before[1] = before[3];
+            detail.vi_before = vi_before;
+            detail.vj_before = vj_before;
+            detail.vi_after = m_[i].v;
+            detail.vj_after = m_[j].v;
+            detail.normal = n;
+            detail.tangential_speed = dot(tangent, vi_before - vj_before);
+            detail.rotation_angle = out.angle;
+            detail.restitution = R;
+            uint32_t flags = 0;
+            if (repeat) flags |= GG_COLLISION_REPEAT;
+            if (!out.separating) flags |= GG_COLLISION_LEAVES_APPROACHING;
+            if (R != p_.rule.restitution) flags |= GG_COLLISION_TC_ELASTIC;
+            if (out.redrawn) flags |= GG_COLLISION_ANGLE_REDRAWN;
+            detail.flags = flags;
+            rec.detail = &detail;
+        }
         control = sink_->on_collision(rec);
     }
 }
 
-void Engine::process_kick(Control& control) {
+bool Engine::process_kick(Control& control) {
     now_ = next_kick_;
     const double m = p_.mass;
     CompensatedSum gain;
@@ -394,6 +458,8 @@ void Engine::process_kick(Control& control) {
     injected_.add(injected);
     ++counters_.kicks;
     std::fill(separated_from_.begin(), separated_from_.end(), -1);
+    for (const int32_t k : again_set_) again_with_[static_cast<size_t>(k)] = -1;
+    again_set_.clear();
     next_kick_ = p_.drive.next_kick_time(counters_.kicks, now_, rng_.kick_times);
     // Every disk is synchronised and the calendar is about to be rebuilt:
     // the cheapest moment to restore the storage order.
@@ -401,6 +467,9 @@ void Engine::process_kick(Control& control) {
     predict_all();
     if (sink_ && sink_->wants_kicks())
         control = sink_->on_kick(KickRecord{now_, counters_.kicks, injected});
+    // Speeds the interface accepts cannot overflow here (GG_MAGNITUDE_LIMIT);
+    // this is the guard of last resort against running on a non-finite state.
+    return std::isfinite(injected);
 }
 
 // True when the collision about to happen would be one too many at a time
@@ -415,7 +484,117 @@ bool Engine::collapsing(double t) {
     return ++same_time_collisions_ >= collapse_limit_;
 }
 
+// A new state or collision model ends a collapse: the count starts afresh.
+void Engine::reset_collapse_watch() {
+    last_collision_time_ = -1.0;
+    same_time_collisions_ = 0;
+}
+
+// After a stalled clock: the crossings at one instant have moved disks
+// through cells (and wrapped their records) without moving them; every disk
+// is filed where it is and predicted afresh, as after a new state.
+void Engine::refile_all() {
+    resync_all();
+    std::fill(separated_from_.begin(), separated_from_.end(), -1);
+    forget_repeat_partners();
+    predict_all();
+}
+
+void Engine::forget_repeat_partners() {
+    std::fill(again_with_.begin(), again_with_.end(), -1);
+    again_set_.clear();
+}
+
+// Every max(kQuietCheck, 8 N) events (kQuietSpan): Stalled when the clock
+// has not moved over kQuietCheck crossings; for a watched count,
+// NoEvents when no collision can come any more, exactly (every disk moves
+// alike) or by the bound; else Done (go on).
+RunResult Engine::check_progress() {
+    next_progress_check_ = counters_.collisions + counters_.cell_crossings +
+                           std::max<int64_t>(kQuietCheck, 8 * static_cast<int64_t>(p_.n));
+    if (now_ != progress_time_) {
+        progress_time_ = now_;
+        progress_crossings_ = counters_.cell_crossings;
+    } else if (counters_.cell_crossings - progress_crossings_ >= kQuietCheck) {
+        return RunResult::Stalled;
+    }
+    if (!quiet_watch_) return RunResult::Done;
+    if (counters_.collisions != quiet_collisions_) {
+        quiet_collisions_ = counters_.collisions;
+        quiet_since_ = now_;
+        return RunResult::Done;
+    }
+    bool alike = true;
+    for (const Motion& d : m_)
+        if (d.v[0] != m_[0].v[0] || d.v[1] != m_[0].v[1]) {
+            alike = false;
+            break;
+        }
+    if (alike) return RunResult::NoEvents;
+    const Vec mean = mean_velocity();
+    CompensatedSum s;
+    for (const Motion& d : m_) s.add(norm2(d.v - mean));
+    const double rms = std::sqrt(s.value() / p_.n);
+    if (!std::isfinite(rms)) return RunResult::NotFinite;
+    const bool quiet = (now_ - quiet_since_) * rms >= kQuietSpan * p_.box_length * p_.box_length / p_.diameter;
+    return quiet ? RunResult::NoEvents : RunResult::Done;
+}
+
+void Engine::set_collision_model(double restitution, double rotation_max, RotationPolicy policy,
+                                 double tc_time) {
+    p_.rule.restitution = restitution;
+    p_.rule.rotation_max = rotation_max;
+    p_.rule.policy = policy;
+    p_.tc_time = tc_time;
+    const size_t n = static_cast<size_t>(p_.n);
+    // Previous collision times are unknown for a model that just began to
+    // use them: no collision counts as recent.
+    if (!uses_tc_model(p_))
+        std::vector<double>().swap(last_collision_);
+    else if (last_collision_.size() != n)
+        last_collision_.assign(n, -std::numeric_limits<double>::infinity());
+    if (!tracks_repeats(p_)) {
+        std::vector<int32_t>().swap(again_with_);
+        again_set_.clear();
+    } else if (again_with_.size() != n) {
+        again_with_.assign(n, -1);
+        again_set_.clear();
+    }
+    reset_collapse_watch();
+}
+
+// The event-count bookkeeping of the loop: renumbering (free scenes) and the
+// progress check, whichever is due.
+RunResult Engine::bookkeeping() {
+    const int64_t events = counters_.collisions + counters_.cell_crossings;
+    if (events >= next_renumber_) renumber(true);
+    RunResult r = RunResult::Done;
+    if (events >= next_progress_check_) {
+        r = check_progress();
+        if (r == RunResult::Stalled) refile_all();
+    }
+    next_bookkeeping_ = std::min(next_renumber_, next_progress_check_);
+    return r;
+}
+
 RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_target) {
+    // A count that kicks will not bring closer is watched (kQuietSpan): no
+    // drive, or kicks that change no relative velocity and do not count.
+    constexpr int64_t kNone = std::numeric_limits<int64_t>::max();
+    const bool kicks_help = p_.drive.kind != DriveKind::None && (p_.drive.amplitude > 0.0 || event_target != kNone);
+    const bool counted = collision_target != kNone || event_target != kNone;
+    quiet_watch_ = counted && !kicks_help;
+    next_progress_check_ = counters_.collisions + counters_.cell_crossings + kQuietCheck;
+    next_bookkeeping_ = std::min(next_renumber_, next_progress_check_);
+    quiet_collisions_ = counters_.collisions;
+    quiet_since_ = now_;
+    progress_time_ = now_;
+    progress_crossings_ = counters_.cell_crossings;
+    // Observers cannot be added during a run, and the scene's tracking
+    // changes only between runs: decided once here.
+    collision_extras_ = (again_with_.empty() ? 0u : kTrackRepeats) |
+                        (sink_ && sink_->wants_collision_details() ? kBuildDetails : 0u);
+    if (non_finite_) return RunResult::NotFinite;
     Control control = Control::Continue;
     for (;;) {
         if (counters_.collisions >= collision_target) break;
@@ -454,9 +633,28 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
                 }
                 process_collision(i, t_internal, control);
             }
-            if (counters_.collisions + counters_.cell_crossings >= next_renumber_) renumber(true);
+            if (counters_.collisions + counters_.cell_crossings >= next_bookkeeping_) {
+                const RunResult r = bookkeeping();
+                if (r != RunResult::Done && control == Control::Continue) {
+                    if (sink_) sink_->flush();
+                    return r;
+                }
+            }
         } else {
-            process_kick(control);
+            if (!process_kick(control)) {
+                non_finite_ = true;
+                if (sink_) sink_->flush();
+                return RunResult::NotFinite;
+            }
+            // Kicks of dV = 0 and a collision count: the kicks themselves are
+            // what repeats for ever when nothing moves.
+            if (quiet_watch_ && control == Control::Continue) {
+                const RunResult r = check_progress();
+                if (r == RunResult::NoEvents || r == RunResult::NotFinite) {
+                    if (sink_) sink_->flush();
+                    return r;
+                }
+            }
         }
         if (control != Control::Continue) break;
     }

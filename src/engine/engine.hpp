@@ -81,6 +81,13 @@ struct EngineParams {
 // only then are per-disk last-collision times kept.
 inline bool uses_tc_model(const EngineParams& p) { return p.rule.restitution != 1.0 && p.tc_time > 0.0; }
 
+// Only "rotate anyway" leaves pairs approaching after a collision, so only
+// then are immediate repeats possible and the partner each disk left
+// approaching is kept (again_with_).
+inline bool tracks_repeats(const EngineParams& p) {
+    return p.rule.rotation_max > 0.0 && p.rule.policy == RotationPolicy::RotateAnyway;
+}
+
 // phi = pi N sigma^2 / (4 L^2).
 inline double area_fraction(const EngineParams& p) {
     return kPi * p.n * p.diameter * p.diameter / (4.0 * p.box_length * p.box_length);
@@ -95,7 +102,20 @@ struct Counters {
 };
 
 // Why a run returned.
-enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse };
+enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse, NotFinite, Stalled };
+
+// A count of collisions (or of events without kicks) that nothing can bring
+// any closer is given up (RunResult::NoEvents): exactly when every disk
+// moves alike, else after the disks have moved, at their rms speed relative
+// to the centre of mass, kQuietSpan L^2 / sigma without one collision (a
+// pair whose relative orbit on the torus closes without a contact has
+// covered it after about L^2 / sigma). Checked every kQuietCheck events
+// (collisions and crossings, at least 8 N), on the test that schedules the
+// renumbering (no cost per event). The same check finds a clock that has
+// not moved over kQuietCheck crossings (RunResult::Stalled): a disk so
+// fast that crossing a cell takes less than the clock's resolution.
+inline constexpr double kQuietSpan = 100.0;
+inline constexpr int64_t kQuietCheck = 65536;
 
 // Storage order (engine/renumber.cpp): systems from this size on keep their
 // disks in cell order, refreshed every kRenumberEvents x N collisions and
@@ -118,6 +138,9 @@ public:
     double energy_injected() const { return injected_.value(); }
     double energy_dissipated() const { return dissipated_.value(); }
     double initial_kinetic_energy() const { return initial_energy_; }
+    // Collisions that were immediate repeats (docs/model.md): also counted in
+    // counters().collisions.
+    int64_t repeat_collisions() const { return repeat_collisions_; }
     RandomStreams& streams() { return rng_; }
 
     // Replaces the state. Positions must lie in [0, L); the caller validates.
@@ -137,6 +160,11 @@ public:
     RunResult run(double t_end, int64_t collision_target, int64_t event_target);
 
     void set_sink(EventSink* sink) { sink_ = sink; }
+
+    // Replaces restitution, rotation and the TC model of a live simulation
+    // (the caller validates; mass and geometry stay). Predictions depend on
+    // none of them; the collapse watch restarts.
+    void set_collision_model(double restitution, double rotation_max, RotationPolicy policy, double tc_time);
 
     // Consistency check of the stored state; see gg_sim_validate.
     struct Check {
@@ -171,7 +199,12 @@ private:
     void prefetch_disk(int32_t k) const;
     void process_collision(int32_t i, double t, Control& control);
     bool collapsing(double t);
-    void process_kick(Control& control);
+    void reset_collapse_watch();
+    RunResult check_progress();
+    RunResult bookkeeping();
+    void refile_all();
+    void forget_repeat_partners();
+    bool process_kick(Control& control);  // false: the kick left a non-finite energy
     Vec min_image(Vec d) const;
 
     // A disk's next event: its earliest collision candidate and the time it
@@ -229,6 +262,32 @@ private:
     double last_collision_time_ = -1.0;
     int64_t same_time_collisions_ = 0;
     int64_t collapse_limit_;
+    // Partner slot each disk's last collision left approaching, or -1
+    // (tracks_repeats() scenes only, else empty); the repeat count.
+    std::vector<int32_t> again_with_;
+    int64_t repeat_collisions_ = 0;
+    // Bookkeeping by event count (collisions + crossings): the earlier of
+    // the next renumbering and the next progress check, so that the event
+    // loop tests one number. The progress check (kQuietSpan): whether the
+    // count is watched, the collision count and time when the quiet
+    // stretch began, the clock and crossing count when it last moved.
+    int64_t next_bookkeeping_ = std::numeric_limits<int64_t>::max();
+    int64_t next_progress_check_ = std::numeric_limits<int64_t>::max();
+    bool quiet_watch_ = false;
+    int64_t quiet_collisions_ = 0;
+    double quiet_since_ = 0.0;
+    double progress_time_ = 0.0;       // the clock when it last moved, seen at a check
+    int64_t progress_crossings_ = 0;   // the crossing count then
+    // Driven scenes: the slots whose again_with_ may be set, so that a kick
+    // clears those instead of all N (most kicks see a handful of collisions).
+    std::vector<int32_t> again_set_;
+    // A kick left a non-finite energy: every run stops at once until the
+    // velocities are set anew.
+    bool non_finite_ = false;
+    // What process_collision does beyond the rule in this run: track
+    // repeats (again_with_ kept) and build detailed records.
+    static constexpr uint32_t kTrackRepeats = 1, kBuildDetails = 2;
+    uint32_t collision_extras_ = 0;
     CompensatedSum injected_;
     CompensatedSum dissipated_;
     double initial_energy_ = 0.0;

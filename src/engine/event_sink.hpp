@@ -6,9 +6,23 @@
 
 #include <cstdint>
 
+#include "geometry/vec.hpp"
+
 namespace gg {
 
 enum class Control { Continue, Stop, Fail };
+
+// What only detailed observers receive; built only when one is registered.
+// Flags are gg_collision_flags values.
+struct CollisionDetail {
+    Vec vi_before, vj_before;
+    Vec vi_after, vj_after;
+    Vec normal;               // unit, from i to j
+    double tangential_speed;  // (-n_y, n_x) . (v_i - v_j) before
+    double rotation_angle;    // radians, applied to the post-collision relative velocity
+    double restitution;       // R applied (1 for an elastic TC-model collision)
+    uint32_t flags;
+};
 
 struct CollisionRecord {
     double time;
@@ -16,6 +30,7 @@ struct CollisionRecord {
     double x, y;  // midpoint, wrapped into the box
     double normal_speed;
     double energy_dissipated;
+    const CollisionDetail* detail = nullptr;  // set when wants_collision_details()
 };
 
 struct KickRecord {
@@ -28,6 +43,9 @@ class EventSink {
 public:
     virtual ~EventSink() = default;
     virtual bool wants_collisions() const = 0;
+    // A detailed collision observer is registered: the engine then fills
+    // CollisionRecord::detail.
+    virtual bool wants_collision_details() const = 0;
     virtual bool wants_kicks() const = 0;
     virtual Control on_collision(const CollisionRecord& c) = 0;
     virtual Control on_kick(const KickRecord& k) = 0;

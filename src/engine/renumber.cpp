@@ -65,11 +65,14 @@ void Engine::renumber(bool refile_calendar) {
     if (!last_collision_.empty()) permute(last_collision_);
     permute(pending_);
     permute(separated_from_);
+    if (!again_with_.empty()) permute(again_with_);
+    for (int32_t& k : again_set_) k = new_of[static_cast<size_t>(k)];
     permute(id_of_);
     derive_slots();
     for (int32_t k = 0; k < n; ++k) {
         int32_t& lp = separated_from_[k];
         if (lp >= 0) lp = new_of[static_cast<size_t>(lp)];
+        if (!again_with_.empty() && again_with_[k] >= 0) again_with_[k] = new_of[static_cast<size_t>(again_with_[k])];
         int32_t& partner = pending_[k].partner;
         if (partner >= 0) partner = new_of[static_cast<size_t>(partner)];
     }

@@ -8,8 +8,16 @@ namespace gg {
 
 gg_observer_id ObserverRegistry::add_collisions(const gg_observer_def& def,
                                                 gg_collision_callback cb) {
-    collisions_.push_back({next_id_, cb, def.user_data, def.batch_size, {}, false});
+    collisions_.push_back({next_id_, cb, nullptr, def.user_data, def.batch_size, {}, {}, false});
     collisions_.back().buffer.reserve(static_cast<size_t>(std::min<int64_t>(def.batch_size, 1 << 16)));
+    return next_id_++;
+}
+
+gg_observer_id ObserverRegistry::add_collisions(const gg_observer_def& def,
+                                                gg_collision_detail_callback cb) {
+    collisions_.push_back({next_id_, nullptr, cb, def.user_data, def.batch_size, {}, {}, false});
+    collisions_.back().details.reserve(static_cast<size_t>(std::min<int64_t>(def.batch_size, 1 << 14)));
+    ++detailed_;
     return next_id_++;
 }
 
@@ -46,6 +54,8 @@ bool ObserverRegistry::remove(gg_observer_id id) {
 
 void ObserverRegistry::compact() {
     auto gone = [](const auto& s) { return s.removed; };
+    for (const CollisionStream& s : collisions_)
+        if (s.removed && s.detailed) --detailed_;
     collisions_.erase(std::remove_if(collisions_.begin(), collisions_.end(), gone),
                       collisions_.end());
     kicks_.erase(std::remove_if(kicks_.begin(), kicks_.end(), gone), kicks_.end());
@@ -74,6 +84,21 @@ Control ObserverRegistry::deliver(S& s, const char* kind) {
     return judge(r, s.id, kind);
 }
 
+Control ObserverRegistry::deliver(CollisionStream& s, const char* kind) {
+    if (buffered(s) == 0 || s.removed) {
+        s.buffer.clear();
+        s.details.clear();
+        return Control::Continue;
+    }
+    ++depth_;
+    const int32_t r = s.detailed ? s.detailed(s.user, owner_, s.details.data(), static_cast<int64_t>(s.details.size()))
+                                 : s.basic(s.user, owner_, s.buffer.data(), static_cast<int64_t>(s.buffer.size()));
+    --depth_;
+    s.buffer.clear();
+    s.details.clear();
+    return judge(r, s.id, kind);
+}
+
 template <class S, class E>
 Control ObserverRegistry::push(std::vector<S>& streams, const E& ev, const char* kind) {
     Control worst = Control::Continue;
@@ -92,8 +117,39 @@ Control ObserverRegistry::push(std::vector<S>& streams, const E& ev, const char*
 }
 
 Control ObserverRegistry::on_collision(const CollisionRecord& c) {
-    gg_collision_event ev{c.time, c.i, c.j, c.x, c.y, c.normal_speed, c.energy_dissipated};
-    return push(collisions_, ev, "collision");
+    const gg_collision_event ev{c.time, c.i, c.j, c.x, c.y, c.normal_speed, c.energy_dissipated};
+    gg_collision_detail detail{};
+    if (c.detail) {
+        const CollisionDetail& d = *c.detail;
+        detail.event = ev;
+        for (int k = 0; k < 2; ++k) {
+            detail.vi_before[k] = d.vi_before[k];
+            detail.vj_before[k] = d.vj_before[k];
+            detail.vi_after[k] = d.vi_after[k];
+            detail.vj_after[k] = d.vj_after[k];
+            detail.normal[k] = d.normal[k];
+        }
+        detail.tangential_speed = d.tangential_speed;
+        detail.rotation_angle = d.rotation_angle;
+        detail.restitution = d.restitution;
+        detail.flags = d.flags;
+    }
+    Control worst = Control::Continue;
+    // Index loop: callbacks may mark entries removed but never add any.
+    for (size_t k = 0; k < collisions_.size(); ++k) {
+        CollisionStream& s = collisions_[k];
+        if (s.removed) continue;
+        if (s.detailed)
+            s.details.push_back(detail);
+        else
+            s.buffer.push_back(ev);
+        if (static_cast<int64_t>(buffered(s)) >= s.batch) {
+            const Control r = deliver(s, "collision");
+            if (r == Control::Fail || (r == Control::Stop && worst == Control::Continue)) worst = r;
+        }
+    }
+    if (dirty_ && depth_ == 0) compact();
+    return worst;
 }
 
 Control ObserverRegistry::on_kick(const KickRecord& k) {

@@ -17,6 +17,7 @@ public:
     explicit ObserverRegistry(const gg_sim* owner) : owner_(owner) {}
 
     gg_observer_id add_collisions(const gg_observer_def& def, gg_collision_callback cb);
+    gg_observer_id add_collisions(const gg_observer_def& def, gg_collision_detail_callback cb);
     gg_observer_id add_kicks(const gg_observer_def& def, gg_kick_callback cb);
     gg_observer_id add_samples(const gg_observer_def& def, double t0, gg_sample_callback cb);
     bool remove(gg_observer_id id);
@@ -27,6 +28,7 @@ public:
     const std::string& failure() const { return failure_; }
 
     bool wants_collisions() const override { return !collisions_.empty(); }
+    bool wants_collision_details() const override { return detailed_ > 0; }
     bool wants_kicks() const override { return !kicks_.empty(); }
     Control on_collision(const CollisionRecord& c) override;
     Control on_kick(const KickRecord& k) override;
@@ -54,10 +56,25 @@ private:
         double next_time() const { return t0 + static_cast<double>(next_index) * dt; }
     };
 
+    // Basic and detailed collision observers share one list, so that both
+    // kinds are called in registration order; each keeps its own buffer.
+    struct CollisionStream {
+        gg_observer_id id;
+        gg_collision_callback basic;
+        gg_collision_detail_callback detailed;  // exactly one of the two is set
+        void* user;
+        int64_t batch;
+        std::vector<gg_collision_event> buffer;
+        std::vector<gg_collision_detail> details;
+        bool removed = false;
+    };
+
     template <class S, class E>
     Control push(std::vector<S>& streams, const E& ev, const char* kind);
     template <class S>
     Control deliver(S& s, const char* kind);
+    Control deliver(CollisionStream& s, const char* kind);
+    size_t buffered(const CollisionStream& s) const { return s.detailed ? s.details.size() : s.buffer.size(); }
     Control judge(int32_t result, gg_observer_id id, const char* kind);
     void compact();
 
@@ -66,7 +83,8 @@ private:
     int depth_ = 0;
     bool dirty_ = false;
     std::string failure_;
-    std::vector<Stream<gg_collision_event, gg_collision_callback>> collisions_;
+    std::vector<CollisionStream> collisions_;
+    int64_t detailed_ = 0;  // detailed collision observers not yet compacted away
     std::vector<Stream<gg_kick_event, gg_kick_callback>> kicks_;
     std::vector<Sampler> samples_;
 };

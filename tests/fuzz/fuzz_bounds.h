@@ -38,11 +38,27 @@ static int32_t gg_fuzz_stop_after_budget(void* user, const gg_sim* sim,
     return *seen >= GG_FUZZ_COLLISION_BUDGET ? GG_STOP : GG_CONTINUE;
 }
 
+/* The same through detailed records, which must agree with themselves: the
+   embedded basic record's normal speed is n . (v_i - v_j) before. */
+static inline int32_t gg_fuzz_stop_after_budget_detailed(void* user, const gg_sim* sim,
+                                                  const gg_collision_detail* d, int64_t count) {
+    (void)sim;
+    for (int64_t k = 0; k < count; ++k) {
+        const double gn = d[k].normal[0] * (d[k].vi_before[0] - d[k].vj_before[0]) +
+                          d[k].normal[1] * (d[k].vi_before[1] - d[k].vj_before[1]);
+        if (!(fabs(gn - d[k].event.normal_speed) <= 1e-9 * fabs(gn) + 1e-300)) __builtin_trap();
+        if (d[k].event.i == d[k].event.j || d[k].reserved0 != 0) __builtin_trap();
+    }
+    int64_t* seen = (int64_t*)user;
+    *seen += count;
+    return *seen >= GG_FUZZ_COLLISION_BUDGET ? GG_STOP : GG_CONTINUE;
+}
+
 /* Advances the simulation over about 5% of the time a typical disk needs to
    cross the box, if that is a bounded amount of work, or until the
    collision budget is spent. Returns the status (GG_OK also when the budget
    stopped the run or the run was skipped). */
-static gg_status run_bounded(gg_sim* sim) {
+static gg_status run_bounded_observed(gg_sim* sim, int detailed) {
     gg_config c;
     gg_stats s;
     c.struct_size = sizeof c;
@@ -70,12 +86,15 @@ static gg_status run_bounded(gg_sim* sim) {
     if (gg_observer_def_default(&def, sizeof def) != GG_OK) __builtin_trap();
     def.user_data = &seen;
     def.batch_size = 1000;
-    if (gg_sim_observe_collisions(sim, &def, gg_fuzz_stop_after_budget, &budget) != GG_OK)
+    if ((detailed ? gg_sim_observe_collision_details(sim, &def, gg_fuzz_stop_after_budget_detailed, &budget)
+                  : gg_sim_observe_collisions(sim, &def, gg_fuzz_stop_after_budget, &budget)) != GG_OK)
         __builtin_trap();
     gg_status st = gg_sim_advance_time(sim, duration);
     if (st == GG_STOPPED && seen >= GG_FUZZ_COLLISION_BUDGET) st = GG_OK;
     if (gg_sim_remove_observer(sim, budget) != GG_OK) __builtin_trap();
     return st;
 }
+
+static inline gg_status run_bounded(gg_sim* sim) { return run_bounded_observed(sim, 0); }
 
 #endif

@@ -2,8 +2,9 @@
 /* libFuzzer target: any bytes as a checkpoint, loaded twice: as they are
    (the checksum refuses almost every mutation) and with the checksum
    recomputed, so that mutations reach the payload's own checks. Loading
-   must either fail with a status (and no handle) or give a simulation that
-   runs. */
+   must either fail with a status (and no handle), cheaply whatever N the
+   bytes claim, or give a simulation that validates and runs (observed
+   through detailed records on every other input). */
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -21,11 +22,12 @@ static uint64_t checksum(const uint8_t* p, size_t size) {
 
 static void load_and_run(const uint8_t* data, size_t size) {
     gg_sim* sim = NULL;
-    if (gg_sim_load_buffer(data, (int64_t)size, &sim) != GG_OK) {
-        if (sim) __builtin_trap();
+    if (gg_sim_create_from_buffer(data, (int64_t)size, &sim) != GG_OK) {
+        if (sim || gg_last_error()[0] == '\0') __builtin_trap();
         return;
     }
-    const gg_status st = run_bounded(sim);
+    if (gg_sim_validate(sim, NULL) != GG_OK) __builtin_trap();
+    const gg_status st = run_bounded_observed(sim, size % 2);
     if (st != GG_OK && st != GG_ERR_NO_EVENTS && st != GG_ERR_COLLAPSE) __builtin_trap();
     gg_sim_destroy(sim);
 }

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* libFuzzer target: any bytes as positions and velocities of 16 disks.
-   Setting them must either be refused with a status or leave a state that
-   runs and validates. */
+/* libFuzzer target: any bytes as positions and velocities of 16 disks,
+   then a collision model and a range of disks. Setting them must either be
+   refused with a status or leave a state that runs and validates; a range
+   is read or refused. */
 #include <stdint.h>
 #include <string.h>
 
@@ -32,7 +33,26 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const gg_status sv = gg_sim_set_velocities(copy, v, 32);
     (void)sp;
     (void)sv;
-    const gg_status st = run_bounded(copy);
+    /* The bytes after the state: a collision model and a range. */
+    const size_t used = 2 * sizeof xy < size ? 2 * sizeof xy : size;
+    gg_collision_model m;
+    m.struct_size = sizeof m;
+    if (gg_sim_get_collision_model(copy, &m) != GG_OK) __builtin_trap();
+    const size_t model_bytes = size - used < sizeof m - 8 ? size - used : sizeof m - 8;
+    memcpy((unsigned char*)&m + 8, data + used, model_bytes);
+    const gg_status sm = gg_sim_set_collision_model(copy, &m);
+    if (sm != GG_OK && sm != GG_ERR_NOT_FINITE && sm != GG_ERR_OUT_OF_RANGE && sm != GG_ERR_INVALID_ARGUMENT)
+        __builtin_trap();
+    int64_t range[2] = {0, 0};
+    const size_t rest = size - used - model_bytes;
+    memcpy(range, data + used + model_bytes, rest < sizeof range ? rest : sizeof range);
+    double rx[32], rv[32];
+    const int64_t first = range[0], count = range[1];
+    const gg_status sr = gg_sim_get_disks(copy, first, count, (int32_t)(first & 1), rx, rv,
+                                          count >= 0 && count <= 16 ? 2 * count : 0);
+    const int in_range = first >= 0 && count >= 0 && first <= 16 && count <= 16 - first;
+    if (in_range ? sr != GG_OK : sr == GG_OK) __builtin_trap();
+    const gg_status st = run_bounded_observed(copy, (int)(size % 2));
     if (st != GG_OK && st != GG_ERR_NO_EVENTS && st != GG_ERR_COLLAPSE) __builtin_trap();
     if (gg_sim_validate(copy, NULL) != GG_OK) __builtin_trap();
     gg_sim_destroy(copy);

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The struct_size of every versioned public struct in each release: a host
+// built against any released header passes its own size, and the library
+// reads and writes only that many bytes (docs/abi.md). Appending a field to
+// one of these structs means adding its new size here, last.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "capi/error_state.hpp"
+#include "granulargas/measure.h"
+
+namespace gg {
+
+template <class T>
+struct Released;
+
+// Sizes in release order (0.1, then each release that appended a field);
+// the last is this library's sizeof. `fill` names the call that sets it.
+template <>
+struct Released<gg_config> {
+    static constexpr uint32_t sizes[] = {128};
+    static constexpr const char* name = "gg_config";
+    static constexpr const char* fill = "gg_config_default()";
+};
+template <>
+struct Released<gg_stats> {
+    static constexpr uint32_t sizes[] = {112, 120};  // 0.2: repeat_collisions
+    static constexpr const char* name = "gg_stats";
+    static constexpr const char* fill = "gg_stats_init()";
+};
+template <>
+struct Released<gg_observer_def> {
+    static constexpr uint32_t sizes[] = {40};
+    static constexpr const char* name = "gg_observer_def";
+    static constexpr const char* fill = "gg_observer_def_default()";
+};
+template <>
+struct Released<gg_collision_model> {
+    static constexpr uint32_t sizes[] = {40};  // since 0.2
+    static constexpr const char* name = "gg_collision_model";
+    static constexpr const char* fill = "gg_collision_model_default()";
+};
+template <>
+struct Released<gg_measure_def> {
+    static constexpr uint32_t sizes[] = {144};
+    static constexpr const char* name = "gg_measure_def";
+    static constexpr const char* fill = "gg_measure_def_default()";
+};
+template <>
+struct Released<gg_fit> {
+    static constexpr uint32_t sizes[] = {88};
+    static constexpr const char* name = "gg_fit";
+    static constexpr const char* fill = "gg_fit_init()";
+};
+
+// Every released size ends at a field of today's layout.
+static_assert(offsetof(gg_stats, repeat_collisions) == 112, "gg_stats of 0.1 ends at roundoff_contacts");
+
+template <class T>
+constexpr bool size_is_current() {
+    constexpr size_t n = sizeof(Released<T>::sizes) / sizeof(uint32_t);
+    return Released<T>::sizes[n - 1] == sizeof(T);
+}
+static_assert(size_is_current<gg_config>() && size_is_current<gg_stats>() &&
+                  size_is_current<gg_observer_def>() && size_is_current<gg_collision_model>() &&
+                  size_is_current<gg_measure_def>() && size_is_current<gg_fit>(),
+              "a struct grew: append its new size to Released<>");
+
+template <class T>
+bool known_size(uint32_t size) {
+    for (uint32_t s : Released<T>::sizes)
+        if (s == size) return true;
+    return false;
+}
+
+// GG_ERR_STRUCT_SIZE naming `what` (for example "gg_sim_get_stats:
+// out->struct_size") unless `size` is a released size of T.
+template <class T>
+Failure check_size(uint32_t size, const std::string& what) {
+    if (known_size<T>(size)) return ok();
+    std::string known;
+    for (uint32_t s : Released<T>::sizes) known += (known.empty() ? "" : ", ") + std::to_string(s);
+    return fail(GG_ERR_STRUCT_SIZE, what + " = " + std::to_string(size) + " is not a size " +
+                                        Released<T>::name + " had in any release (known: " + known +
+                                        " bytes); fill it with " + Released<T>::fill);
+}
+
+// An input of a released size as this library's struct: the caller's bytes
+// over `defaults` (the fields an older caller does not have).
+template <class T>
+T widen(const T& in, T defaults) {
+    std::memcpy(&defaults, &in, in.struct_size);
+    defaults.struct_size = sizeof(T);
+    return defaults;
+}
+
+// Writes `full` into a caller's struct of a released `size`: only its bytes,
+// with struct_size = size.
+template <class T>
+void narrow(T* out, uint32_t size, T full) {
+    full.struct_size = size;
+    std::memcpy(out, &full, size);
+}
+
+}  // namespace gg

@@ -1,0 +1,614 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/**
+ * @file granulargas.h
+ * @brief The granulargas C interface: a randomly driven two-dimensional
+ *        granular gas of inelastic hard disks, simulated exactly by
+ *        event-driven dynamics.
+ *
+ * The model is that of G. Peng and T. Ohta, "Steady state properties of a
+ * driven granular medium" (section II): N equal disks in a periodic square
+ * box collide with restitution R, the post-collision relative velocity is
+ * rotated by a small random angle (Deltour and Barrat), and every disk
+ * receives a random velocity increment at every kick.
+ *
+ * Conventions that hold for the whole interface:
+ * - Every function returns a ::gg_status (GG_OK on success) unless stated.
+ *   On failure a readable message is available from gg_sim_last_error()
+ *   (per handle) and gg_last_error() (per thread). No C++ exception and no
+ *   abort() ever leaves the library.
+ * - Units are the caller's: lengths in units of the box side unless the
+ *   caller changes box_length, times in the caller's time unit, masses in
+ *   units of the disk mass. Energies are (1/2) m v^2.
+ * - Arrays of 2D vectors are interleaved: x0, y0, x1, y1, ...; their length
+ *   is always passed as a number of doubles and checked.
+ * - Threads: one ::gg_sim handle must not be used by two threads at once;
+ *   any number of handles may run in parallel in different threads.
+ * - Ownership: the library owns everything behind a handle; arrays passed
+ *   in are copied, arrays passed out are filled in the caller's memory.
+ * - ABI: option structs begin with `struct_size`; fill them with their
+ *   `*_default()` function. Fields are only ever appended; enum values and
+ *   status codes are append-only; released signatures never change.
+ */
+#ifndef GRANULARGAS_GRANULARGAS_H
+#define GRANULARGAS_GRANULARGAS_H
+
+#include <stdint.h>
+
+#include "granulargas/export.h"
+#include "granulargas/version.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------------ */
+/** @name Status codes                                                      */
+/* ------------------------------------------------------------------------ */
+/**@{*/
+
+/** Result of every call: one of the GG_OK / GG_STOPPED / GG_ERR_* values. */
+typedef int32_t gg_status;
+
+/** Status codes. Append-only: a released value never changes meaning. */
+enum gg_status_code {
+    GG_OK = 0,                 /**< Success. */
+    GG_STOPPED = 1,            /**< Not an error: an observer asked the run to stop. */
+    GG_ERR_NULL_POINTER = 2,   /**< A required pointer argument was NULL. */
+    GG_ERR_STRUCT_SIZE = 3,    /**< An option struct's struct_size is not one this library knows. */
+    GG_ERR_NOT_FINITE = 4,     /**< A parameter or array entry is NaN or infinite. */
+    GG_ERR_OUT_OF_RANGE = 5,   /**< A parameter lies outside its documented range. */
+    GG_ERR_INVALID_ARGUMENT = 6, /**< Parameters are inconsistent with each other. */
+    GG_ERR_ARRAY_LENGTH = 7,   /**< An array length does not match what the call needs. */
+    GG_ERR_OVERLAP = 8,        /**< Two disks overlap beyond ::GG_OVERLAP_TOLERANCE. */
+    GG_ERR_OUTSIDE_BOX = 9,    /**< A position lies outside [0, L). */
+    GG_ERR_PLACEMENT_FAILED = 10, /**< Random placement could not fit the disks; use a lattice. */
+    GG_ERR_OUT_OF_MEMORY = 11, /**< An allocation failed. */
+    GG_ERR_IN_CALLBACK = 12,   /**< The function may not be called from inside an observer callback. */
+    GG_ERR_NOT_FOUND = 13,     /**< No observer with that id is registered. */
+    GG_ERR_CALLBACK_FAILED = 14, /**< An observer callback returned an error value. */
+    GG_ERR_INTERNAL = 15,      /**< A bug in granulargas; the message says where. Please report it. */
+    GG_ERR_NO_EVENTS = 16,     /**< Nothing can happen any more (no collision, no kick), so the
+                                    requested count of collisions or events is never reached. */
+    GG_ERR_COLLAPSE = 17,      /**< Inelastic collapse: collisions pile up without the clock
+                                    advancing (see gg_sim_advance_until()); the state stays valid. */
+    GG_ERR_CHECKPOINT = 18,    /**< A checkpoint is truncated, damaged, of another format
+                                    version or byte order, or describes an impossible state. */
+    GG_ERR_IO = 19,            /**< A file could not be opened, read or written (message says why). */
+    GG_ERR_NOT_ENOUGH_DATA = 20, /**< A measurement result needs more data than recorded so far
+                                      (for example a fit with too few points). */
+    GG_ERR_FIT_FAILED = 21     /**< A fit did not converge or is degenerate (message says why). */
+};
+
+/**
+ * @brief Short English description of a status code.
+ * @param status Any value; unknown values give "unknown status".
+ * @return A static string; never NULL; never to be freed. Thread-safe.
+ */
+GG_API const char* gg_status_string(gg_status status);
+
+/**
+ * @brief Message of the last failing call made by this thread.
+ * @return A thread-local string, valid until the next failing call on this
+ *         thread; "" if nothing failed yet. Never NULL. Thread-safe.
+ */
+GG_API const char* gg_last_error(void);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------ */
+/** @name Version                                                           */
+/* ------------------------------------------------------------------------ */
+/**@{*/
+
+/**
+ * @brief Version of the loaded library.
+ *
+ * Compare with ::GG_VERSION_NUMBER from the headers the program was built
+ * with. Thread-safe; cannot fail.
+ * @return MAJOR * 10000 + MINOR * 100 + PATCH.
+ */
+GG_API uint32_t gg_version(void);
+
+/**
+ * @brief Version of the loaded library as "MAJOR.MINOR.PATCH".
+ * @return A static string. Thread-safe; cannot fail.
+ */
+GG_API const char* gg_version_string(void);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------ */
+/** @name Configuration                                                     */
+/* ------------------------------------------------------------------------ */
+/**@{*/
+
+/** How the Deltour-Barrat rotation treats a rotated relative velocity that
+ *  would make the pair approach again (see docs/model.md for the effect). */
+enum gg_rotation_policy {
+    /** Rotate anyway (the default, the paper's rule read literally): a pair
+     *  left touching and approaching collides again at once, and each repeat
+     *  is counted and observed as a collision. Reproduces the paper's
+     *  collision rates (docs/model.md). */
+    GG_ROTATION_ROTATE_ANYWAY = 0,
+    /** Draw the angle again until the pair separates: the accepted angle is
+     *  uniform on the separating part of (-theta_max, theta_max). */
+    GG_ROTATION_RESAMPLE = 1,
+    /** Keep the unrotated post-collision velocity for that collision. */
+    GG_ROTATION_SKIP = 2
+};
+
+/** When energy is injected. */
+enum gg_drive_kind {
+    GG_DRIVE_NONE = 0,     /**< No driving: a free (cooling or elastic) gas. */
+    GG_DRIVE_PERIODIC = 1, /**< A kick at every t = k T, k = 1, 2, ... (the paper's). */
+    GG_DRIVE_POISSON = 2   /**< Kicks at Poisson times with mean spacing T. */
+};
+
+/** The random velocity increment of one disk at one kick. */
+enum gg_kick_distribution {
+    /** Each component uniform in [-dV, dV] (the paper's eq. 3). */
+    GG_KICK_UNIFORM = 0,
+    /** Each component Gaussian with the same variance dV^2 / 3. */
+    GG_KICK_GAUSSIAN = 1
+};
+
+/** What happens to the centre-of-mass velocity, which kicks do not conserve. */
+enum gg_com_policy {
+    /** Subtract the mean velocity from every disk after each kick (the paper's). */
+    GG_COM_SUBTRACT = 0,
+    /** Leave the centre of mass free to diffuse. */
+    GG_COM_FREE = 1
+};
+
+/** Initial positions. */
+enum gg_init_positions {
+    /** Random sequential addition of non-overlapping disks (phi up to about 0.5). */
+    GG_INIT_RANDOM = 0,
+    /** A square lattice of ceil(sqrt(N))^2 sites, the first N filled (phi < pi/4). */
+    GG_INIT_SQUARE_LATTICE = 1,
+    /** A triangular lattice (rows offset by half a spacing), the densest
+     *  start: up to about phi = 0.85 for N = 10^3, closer to 0.9069 for large N. */
+    GG_INIT_HEX_LATTICE = 2
+};
+
+/** Initial velocities. */
+enum gg_init_velocities {
+    /** Gaussian components, total momentum removed, rescaled so that the
+     *  kinetic energy is exactly N kT (2D: kT = m <v^2> / 2). */
+    GG_INIT_MAXWELL = 0,
+    /** All disks at rest. */
+    GG_INIT_AT_REST = 1
+};
+
+/**
+ * @brief Everything that defines a simulation. Fill with gg_config_default().
+ *
+ * Exactly one of `diameter` and `area_fraction` must be positive; the other
+ * must be 0 and is derived from phi = pi N sigma^2 / (4 L^2).
+ */
+typedef struct gg_config {
+    uint32_t struct_size;   /**< sizeof(gg_config) of the caller; set by gg_config_default(). */
+    uint32_t reserved0;     /**< Must be 0 (padding kept explicit for other languages). */
+    int64_t n_particles;    /**< N >= 1. Default 1024. */
+    double box_length;      /**< L > 0, side of the periodic square box. Default 1. */
+    double diameter;        /**< sigma > 0, or 0 to derive it from area_fraction. Default 0. */
+    double area_fraction;   /**< phi in (0, pi/(2 sqrt 3)], or 0 to derive it from diameter. Default 0.16. */
+    double mass;            /**< m > 0, mass of every disk. Default 1. */
+    double restitution;     /**< R in [0, 1]. Default 0.8. */
+    double rotation_max;    /**< theta_max in radians, in [0, pi]; 0 turns the rotation off. Default 5 degrees. */
+    int32_t rotation_policy; /**< A ::gg_rotation_policy. Default GG_ROTATION_ROTATE_ANYWAY. */
+    int32_t drive;          /**< A ::gg_drive_kind. Default GG_DRIVE_PERIODIC. */
+    double kick_period;     /**< T > 0 (required when drive != NONE). Default 0.002. */
+    double kick_amplitude;  /**< dV >= 0, in velocity units. Default 0.001. */
+    int32_t kick_distribution; /**< A ::gg_kick_distribution. Default GG_KICK_UNIFORM. */
+    int32_t com_policy;     /**< A ::gg_com_policy. Default GG_COM_SUBTRACT. */
+    int32_t init_positions; /**< A ::gg_init_positions. Default GG_INIT_RANDOM. */
+    int32_t init_velocities; /**< A ::gg_init_velocities. Default GG_INIT_MAXWELL. */
+    double init_kT;         /**< kT >= 0 of the initial Maxwellian, energy units. Default 1e-3. */
+    uint64_t seed;          /**< Seed of all random streams; same seed, same run. Default 1. */
+    double tc_time;         /**< TC model (Luding and McNamara) against inelastic collapse: a
+                                 collision within tc_time of either disk's previous collision is
+                                 elastic (R = 1). 0 turns it off. Default 0. */
+} gg_config;
+
+/**
+ * @brief Fill a configuration with the defaults (the paper's Fig. 1 system
+ *        with m = 1).
+ * @param config      Caller's struct, overwritten.
+ * @param struct_size sizeof(gg_config) as the caller sees it.
+ * @return GG_ERR_NULL_POINTER, GG_ERR_STRUCT_SIZE for a size this library
+ *         does not know, GG_OK otherwise. Thread-safe.
+ */
+GG_API gg_status gg_config_default(gg_config* config, uint32_t struct_size);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------ */
+/** @name Simulation                                                        */
+/* ------------------------------------------------------------------------ */
+/**@{*/
+
+/** Opaque handle to one simulation. Create with gg_sim_create(). */
+typedef struct gg_sim gg_sim;
+
+/**
+ * @brief Validate a configuration and build a simulation with its initial state.
+ * @param config Read only; copied (the caller keeps ownership).
+ * @param out    Receives the new handle, owned by the caller until
+ *               gg_sim_destroy(); set to NULL on failure (nothing leaks).
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_NOT_FINITE,
+ *         GG_ERR_OUT_OF_RANGE or GG_ERR_INVALID_ARGUMENT for the first bad
+ *         field, with a message naming it (gg_last_error());
+ *         GG_ERR_PLACEMENT_FAILED when random placement cannot fit the
+ *         disks; GG_ERR_OUT_OF_MEMORY. Thread-safe (touches no shared state).
+ */
+GG_API gg_status gg_sim_create(const gg_config* config, gg_sim** out);
+
+/**
+ * @brief Destroy a simulation and everything it owns.
+ * @param sim A handle from gg_sim_create(), or NULL (then nothing happens).
+ * @return GG_OK, or GG_ERR_IN_CALLBACK (and nothing is destroyed) when
+ *         called from one of this simulation's observer callbacks.
+ */
+GG_API gg_status gg_sim_destroy(gg_sim* sim);
+
+/**
+ * @brief Message of the last failing call on this handle.
+ * @param sim A handle, or NULL.
+ * @return A string owned by the handle, valid until the next call on it;
+ *         "" if none failed; "invalid handle" for NULL. Never NULL.
+ */
+GG_API const char* gg_sim_last_error(const gg_sim* sim);
+
+/**
+ * @brief The effective configuration, with the derived diameter and area
+ *        fraction both filled in (they agree, so the result can be passed
+ *        to gg_sim_create() again).
+ * @param sim A handle.
+ * @param out Caller's struct; out->struct_size must be set by the caller.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE.
+ */
+GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out);
+
+/**
+ * @brief Run until simulated time `t_end`; every event with time <= t_end
+ *        is processed. Stopping does not touch the state, so a run split
+ *        over several calls is bitwise identical to one call.
+ * @param sim   A handle.
+ * @param t_end Finite, >= the current time, in simulation time units.
+ * @return GG_OK; GG_STOPPED when an observer asked to stop (the time is then
+ *         that of the event being delivered, or later for batched
+ *         observers); GG_ERR_CALLBACK_FAILED; GG_ERR_IN_CALLBACK;
+ *         GG_ERR_NOT_FINITE or GG_ERR_OUT_OF_RANGE for a bad t_end;
+ *         GG_ERR_COLLAPSE when max(10^5, 100 N) collisions in a row happen
+ *         at the same time value (inelastic collapse, typically R near 0
+ *         with the rotation off); the run stops there and the state can
+ *         be inspected.
+ */
+GG_API gg_status gg_sim_advance_until(gg_sim* sim, double t_end);
+
+/**
+ * @brief Run for a span of simulated time: gg_sim_advance_until(sim, now + duration).
+ * @param sim      A handle.
+ * @param duration Finite and >= 0.
+ * @return As gg_sim_advance_until().
+ */
+GG_API gg_status gg_sim_advance_time(gg_sim* sim, double duration);
+
+/**
+ * @brief Run until `count` more collisions have happened. The time is then
+ *        that of the last of them.
+ * @param sim   A handle.
+ * @param count >= 0.
+ * @return As gg_sim_advance_until(), and GG_ERR_NO_EVENTS when no further
+ *         collision or kick can ever happen (the state is then unchanged).
+ */
+GG_API gg_status gg_sim_advance_collisions(gg_sim* sim, int64_t count);
+
+/**
+ * @brief Run until `count` more events (collisions plus kicks, the paper's
+ *        definition of an event) have happened.
+ * @param sim   A handle.
+ * @param count >= 0.
+ * @return As gg_sim_advance_collisions().
+ */
+GG_API gg_status gg_sim_advance_events(gg_sim* sim, int64_t count);
+
+/** Counters and energies of a simulation. Set struct_size before reading. */
+typedef struct gg_stats {
+    uint32_t struct_size;      /**< sizeof(gg_stats) of the caller; set by the caller. */
+    uint32_t reserved0;        /**< Written as 0. */
+    double time;               /**< Current simulated time. */
+    int64_t n_particles;       /**< N. */
+    int64_t collisions;        /**< Collisions so far. */
+    int64_t kicks;             /**< Kicks so far. */
+    int64_t events;            /**< collisions + kicks. */
+    int64_t cell_crossings;    /**< Internal bookkeeping events (cell changes). */
+    int64_t stale_events;      /**< Predictions found invalid when they came due. */
+    double kinetic_energy;     /**< Sum of (1/2) m v^2, lab frame. */
+    double kinetic_energy_com; /**< The same in the centre-of-mass frame. */
+    double energy_injected;    /**< Total energy injected by kicks (after centre-of-mass removal). */
+    double energy_dissipated;  /**< Total energy lost in collisions. */
+    double initial_kinetic_energy; /**< Kinetic energy when the velocities were last set (create or gg_sim_set_velocities()). */
+    int64_t roundoff_contacts; /**< Predicted contacts that the collision found not approaching
+                                    (touching pairs whose normal speed is lost in round-off):
+                                    handled as resting contacts, no velocity change, not counted
+                                    as collisions. See docs/model.md. */
+} gg_stats;
+
+/**
+ * @brief Read counters and energies. O(N) for the energies.
+ * @param sim A handle.
+ * @param out Caller's struct; out->struct_size must be sizeof(gg_stats).
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE.
+ */
+GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out);
+
+/** Frame in which velocities are reported. */
+enum gg_frame {
+    GG_FRAME_LAB = 0, /**< As stored. */
+    GG_FRAME_COM = 1  /**< Minus the mean velocity of all disks. */
+};
+
+/**
+ * @brief Positions at the current time, wrapped into [0, L)^2.
+ * @param sim    A handle.
+ * @param xy     Caller's array of `length` doubles, filled x0, y0, x1, y1, ...
+ * @param length Must be 2 N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH.
+ */
+GG_API gg_status gg_sim_get_positions(const gg_sim* sim, double* xy, int64_t length);
+
+/**
+ * @brief Velocities, in the lab or the centre-of-mass frame.
+ * @param sim    A handle.
+ * @param frame  A ::gg_frame.
+ * @param v      Caller's array of `length` doubles, filled vx0, vy0, ...
+ * @param length Must be 2 N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_OUT_OF_RANGE for a bad frame;
+ *         GG_ERR_ARRAY_LENGTH.
+ */
+GG_API gg_status gg_sim_get_velocities(const gg_sim* sim, int32_t frame, double* v, int64_t length);
+
+/**
+ * @brief Replace all positions. The array is copied.
+ * @param sim    A handle.
+ * @param xy     2 N doubles, interleaved, each in [0, L).
+ * @param length Must be 2 N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH;
+ *         GG_ERR_NOT_FINITE; GG_ERR_OUTSIDE_BOX; GG_ERR_OVERLAP if two disks
+ *         are closer than sigma (1 - ::GG_OVERLAP_TOLERANCE);
+ *         GG_ERR_IN_CALLBACK. On any error the simulation is unchanged.
+ */
+GG_API gg_status gg_sim_set_positions(gg_sim* sim, const double* xy, int64_t length);
+
+/**
+ * @brief Replace all velocities, as given (no centre-of-mass removal). The
+ *        array is copied. Resets initial_kinetic_energy, and the cumulative
+ *        injected and dissipated energies to 0.
+ * @param sim    A handle.
+ * @param v      2 N finite doubles, interleaved.
+ * @param length Must be 2 N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH;
+ *         GG_ERR_NOT_FINITE; GG_ERR_IN_CALLBACK. On any error the
+ *         simulation is unchanged.
+ */
+GG_API gg_status gg_sim_set_velocities(gg_sim* sim, const double* v, int64_t length);
+
+/** Relative overlap, 1 - d / sigma, that validation accepts. */
+#define GG_OVERLAP_TOLERANCE 1e-9
+
+/**
+ * @brief Check the state: all positions and velocities finite, every disk
+ *        inside the box (in the cell it is filed in), no pair closer than
+ *        sigma (1 - ::GG_OVERLAP_TOLERANCE). O(N). Allowed from callbacks.
+ * @param sim           A handle.
+ * @param worst_overlap If not NULL, receives the largest 1 - d / sigma over
+ *                      pairs closer than sigma, else 0.
+ * @return GG_OK, GG_ERR_NOT_FINITE, GG_ERR_OUTSIDE_BOX or GG_ERR_OVERLAP.
+ */
+GG_API gg_status gg_sim_validate(const gg_sim* sim, double* worst_overlap);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------ */
+/** @name Checkpoints                                                       */
+/* ------------------------------------------------------------------------ */
+/**@{*/
+
+/**
+ * @brief Size in bytes of a checkpoint of the current state.
+ * @param sim  A handle.
+ * @param size Receives the number of bytes gg_sim_save_buffer() will write.
+ * @return GG_OK; GG_ERR_NULL_POINTER. Cheap: it adds up the sizes of the
+ *         state's arrays and copies nothing.
+ */
+GG_API gg_status gg_sim_checkpoint_size(const gg_sim* sim, int64_t* size);
+
+/**
+ * @brief Write a checkpoint into a caller's buffer.
+ *
+ * A checkpoint holds everything that determines the rest of the run: state,
+ * clocks, counters, energy totals, random streams, cell lists and the event
+ * calendar. A simulation loaded from it continues bitwise identically to one
+ * that never stopped. Observers are not saved (they are the host's).
+ * The format (versioned, with a checksum) is described in docs/abi.md.
+ * @param sim      A handle.
+ * @param buffer   Caller's memory of `capacity` bytes.
+ * @param capacity Must be at least gg_sim_checkpoint_size().
+ * @param written  Receives the number of bytes written; may be NULL.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH if the buffer is
+ *         too small (nothing is written).
+ */
+GG_API gg_status gg_sim_save_buffer(const gg_sim* sim, void* buffer, int64_t capacity,
+                                    int64_t* written);
+
+/**
+ * @brief Create a simulation from a checkpoint in memory.
+ * @param buffer The checkpoint bytes; read only.
+ * @param size   Their number.
+ * @param out    Receives the new handle (owned by the caller), or NULL on
+ *               failure: a simulation is never half loaded.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_CHECKPOINT for truncated,
+ *         damaged, foreign or inconsistent data; the configuration errors of
+ *         gg_sim_create(); GG_ERR_OUT_OF_MEMORY.
+ */
+GG_API gg_status gg_sim_load_buffer(const void* buffer, int64_t size, gg_sim** out);
+
+/**
+ * @brief Write a checkpoint to a file, atomically: the data go to
+ *        `path` + ".tmp", which is then renamed to `path`, so a crash never
+ *        leaves a half-written checkpoint under `path`.
+ * @param sim  A handle.
+ * @param path A file name (UTF-8 / the platform's encoding).
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_IO with the system's reason.
+ */
+GG_API gg_status gg_sim_save_file(const gg_sim* sim, const char* path);
+
+/**
+ * @brief Create a simulation from a checkpoint file.
+ * @param path A file written by gg_sim_save_file() or holding the bytes of
+ *             gg_sim_save_buffer().
+ * @param out  Receives the new handle, or NULL on failure.
+ * @return As gg_sim_load_buffer(), and GG_ERR_IO if the file cannot be read.
+ */
+GG_API gg_status gg_sim_load_file(const char* path, gg_sim** out);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------ */
+/** @name Observers                                                         */
+/* ------------------------------------------------------------------------ */
+/**@{*/
+
+/** Return value of a callback: continue, stop the run, or (any other value) fail. */
+enum gg_callback_result {
+    GG_CONTINUE = 0, /**< Keep running. */
+    GG_STOP = 1      /**< Stop the run: the advance call returns GG_STOPPED. */
+};
+
+/** Identifies a registered observer (> 0). */
+typedef int64_t gg_observer_id;
+
+/** One collision. */
+typedef struct gg_collision_event {
+    double time;              /**< Time of contact. */
+    int64_t i;                /**< First disk (index in 0..N-1). */
+    int64_t j;                /**< Second disk. */
+    double x;                 /**< Contact point (midpoint of the pair), x, in [0, L). */
+    double y;                 /**< Contact point, y, in [0, L). */
+    double normal_speed;      /**< n . (v_i - v_j) before the collision, > 0 (approach speed). */
+    double energy_dissipated; /**< (m/4)(1 - R^2) normal_speed^2. */
+} gg_collision_event;
+
+/** One kick. */
+typedef struct gg_kick_event {
+    double time;            /**< Time of the kick. */
+    int64_t index;          /**< 1 for the first kick. */
+    double energy_injected; /**< Kinetic energy gained, centre-of-mass removal included. */
+} gg_kick_event;
+
+/** One sample of the synchronised state; read it with the gg_sim_get_* calls. */
+typedef struct gg_sample_event {
+    double time;   /**< Sample time t0 + k dt. */
+    int64_t index; /**< k, starting at 0 for t0. */
+} gg_sample_event;
+
+/**
+ * Receives collisions. `events` (count >= 1, in time order) is valid only
+ * during the call. Returns a ::gg_callback_result.
+ */
+typedef int32_t (*gg_collision_callback)(void* user_data, const gg_sim* sim,
+                                         const gg_collision_event* events, int64_t count);
+/**
+ * Receives kicks. `events` (count >= 1, in time order) is valid only during
+ * the call. Returns a ::gg_callback_result.
+ */
+typedef int32_t (*gg_kick_callback)(void* user_data, const gg_sim* sim,
+                                    const gg_kick_event* events, int64_t count);
+/** Receives one sample; the state read through `sim` is that at sample->time. */
+typedef int32_t (*gg_sample_callback)(void* user_data, const gg_sim* sim,
+                                      const gg_sample_event* sample);
+
+/**
+ * @brief How an observer is delivered. Fill with gg_observer_def_default().
+ *
+ * Batched delivery (batch_size > 1) buffers events and delivers them as an
+ * array when the buffer is full and when each advance call returns: the same
+ * events, fewer calls (for hosts where a call is expensive). Samples are
+ * always delivered one at a time because the state is read during the call.
+ */
+typedef struct gg_observer_def {
+    uint32_t struct_size;  /**< sizeof(gg_observer_def); set by gg_observer_def_default(). */
+    uint32_t reserved0;    /**< Must be 0. */
+    void* user_data;       /**< Passed back to the callback; not owned. Default NULL. */
+    int64_t batch_size;    /**< Events per call, in [1, 2^30] (1 = each event). Default 1. */
+    double sample_interval; /**< dt > 0 for sample observers (ignored otherwise). Default 0.1. */
+    double sample_start;   /**< First sample time t0 (>= now); NaN means "now". Default NaN. */
+} gg_observer_def;
+
+/**
+ * @brief Fill an observer definition with the defaults.
+ * @param def         Caller's struct, overwritten.
+ * @param struct_size sizeof(gg_observer_def) as the caller sees it.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE. Thread-safe.
+ */
+GG_API gg_status gg_observer_def_default(gg_observer_def* def, uint32_t struct_size);
+
+/**
+ * @brief Register a collision observer. It is called after each collision
+ *        (or batch), in registration order with the other observers.
+ * @param sim      A handle.
+ * @param def      Delivery options; copied.
+ * @param callback The function to call; must stay valid while registered.
+ * @param id       Receives the observer's id.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_OUT_OF_RANGE
+ *         for a bad batch_size; GG_ERR_IN_CALLBACK from a callback.
+ */
+GG_API gg_status gg_sim_observe_collisions(gg_sim* sim, const gg_observer_def* def,
+                                           gg_collision_callback callback, gg_observer_id* id);
+
+/**
+ * @brief Register a kick observer.
+ * @param sim      A handle.
+ * @param def      Delivery options; copied.
+ * @param callback The function to call; must stay valid while registered.
+ * @param id       Receives the observer's id.
+ * @return As gg_sim_observe_collisions().
+ */
+GG_API gg_status gg_sim_observe_kicks(gg_sim* sim, const gg_observer_def* def,
+                                      gg_kick_callback callback, gg_observer_id* id);
+
+/**
+ * @brief Register a sample observer, called at t0, t0 + dt, ...; events at
+ *        the sample time are processed before the sample, and events
+ *        buffered for batched observers are delivered to them before it.
+ * @param sim      A handle.
+ * @param def      Delivery options; batch_size must be 1; sample_interval
+ *                 > 0 and large enough to advance the clock; sample_start
+ *                 >= the current time or NaN. Copied.
+ * @param callback The function to call; must stay valid while registered.
+ * @param id       Receives the observer's id.
+ * @return As gg_sim_observe_collisions(), and GG_ERR_NOT_FINITE or
+ *         GG_ERR_OUT_OF_RANGE for bad sample times.
+ */
+GG_API gg_status gg_sim_observe_samples(gg_sim* sim, const gg_observer_def* def,
+                                        gg_sample_callback callback, gg_observer_id* id);
+
+/**
+ * @brief Remove an observer. Allowed from callbacks, also to remove the
+ *        calling observer: nothing is delivered to it after this returns,
+ *        and events buffered for it are discarded.
+ * @param sim A handle.
+ * @param id  An id returned by one of the gg_sim_observe_* calls.
+ * @return GG_OK; GG_ERR_NOT_FOUND if no such observer is registered.
+ */
+GG_API gg_status gg_sim_remove_observer(gg_sim* sim, gg_observer_id id);
+
+/**@}*/
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* GRANULARGAS_GRANULARGAS_H */
