@@ -162,6 +162,7 @@ endif()
 if(GG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(bindings/rust)
 endif()
 
 if(GG_FUZZ)

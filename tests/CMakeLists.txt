@@ -74,21 +74,6 @@ if(NOT GG_SANITIZE)
   set_tests_properties(install_and_link PROPERTIES LABELS "packaging" TIMEOUT 300)
 endif()
 
-# The Rust bindings (bindings/rust, no third-party crates) build with cargo
-# offline against this build's shared library and run their tests.
-find_program(GG_CARGO cargo HINTS $ENV{HOME}/.cargo/bin)
-if(GG_CARGO AND NOT GG_SANITIZE)
-  add_test(NAME rust_bindings
-           COMMAND ${CMAKE_COMMAND} -E env GRANULARGAS_LIB_DIR=$<TARGET_FILE_DIR:granulargas>
-                   LD_LIBRARY_PATH=$<TARGET_FILE_DIR:granulargas> RUSTFLAGS=-Dwarnings
-                   ${GG_CARGO} test --offline --quiet
-                   --manifest-path ${PROJECT_SOURCE_DIR}/bindings/rust/Cargo.toml
-                   --target-dir ${PROJECT_BINARY_DIR}/rust)
-  set_tests_properties(rust_bindings PROPERTIES LABELS "packaging" TIMEOUT 600)
-elseif(NOT GG_CARGO)
-  message(STATUS "cargo not found: the Rust bindings are not tested")
-endif()
-
 # The ABI promise: a host compiled against the 0.1.0 headers alone (linked by
 # file, so that no newer header is on its include path), run against this
 # library.

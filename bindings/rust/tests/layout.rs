@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The #[repr(C)] mirrors must match the C layouts that tests/test_api.c pins.
-use granulargas::ffi::*;
+use granulargas::sys::*;
 use std::mem::{offset_of, size_of};
 
 #[test]
@@ -11,12 +11,22 @@ fn struct_layouts_match_the_c_header() {
     assert_eq!(offset_of!(gg_config, kick_distribution), 88);
     assert_eq!(offset_of!(gg_config, seed), 112);
     assert_eq!(offset_of!(gg_config, tc_time), 120);
-    assert_eq!(size_of::<gg_stats>(), 112);
+    assert_eq!(size_of::<gg_stats>(), 120);
     assert_eq!(offset_of!(gg_stats, kinetic_energy), 64);
+    assert_eq!(offset_of!(gg_stats, roundoff_contacts), 104);
+    assert_eq!(offset_of!(gg_stats, repeat_collisions), 112);
     assert_eq!(size_of::<gg_observer_def>(), 40);
     assert_eq!(size_of::<gg_collision_event>(), 56);
     assert_eq!(size_of::<gg_kick_event>(), 24);
     assert_eq!(size_of::<gg_sample_event>(), 16);
+    assert_eq!(size_of::<gg_collision_detail>(), 168);
+    assert_eq!(offset_of!(gg_collision_detail, vi_before), 56);
+    assert_eq!(offset_of!(gg_collision_detail, normal), 120);
+    assert_eq!(offset_of!(gg_collision_detail, tangential_speed), 136);
+    assert_eq!(offset_of!(gg_collision_detail, flags), 160);
+    assert_eq!(size_of::<gg_collision_model>(), 40);
+    assert_eq!(offset_of!(gg_collision_model, rotation_policy), 24);
+    assert_eq!(offset_of!(gg_collision_model, tc_time), 32);
     assert_eq!(size_of::<gg_measure_def>(), 144);
     assert_eq!(offset_of!(gg_measure_def, frame), 32);
     assert_eq!(offset_of!(gg_measure_def, particles), 96);

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-//! Raw declarations of the C interface (include/granulargas/granulargas.h
-//! and measure.h), field for field. `tests/layout.rs` checks the sizes and
-//! offsets that tests/test_api.c pins on the C side.
+//! The raw layer: every declaration of the C interface
+//! (include/granulargas/granulargas.h and measure.h), field for field and
+//! function for function, with nothing added. Everything here is `unsafe`
+//! to call and follows the C rules; the safe layer is the crate root.
+//! `tests/layout.rs` checks the sizes and offsets that tests/test_api.c pins
+//! on the C side.
 #![allow(non_camel_case_types, non_snake_case)]
 
 use std::os::raw::{c_char, c_void};
@@ -11,8 +14,67 @@ pub type gg_observer_id = i64;
 
 pub const GG_OK: gg_status = 0;
 pub const GG_STOPPED: gg_status = 1;
+pub const GG_ERR_NULL_POINTER: gg_status = 2;
+pub const GG_ERR_STRUCT_SIZE: gg_status = 3;
+pub const GG_ERR_NOT_FINITE: gg_status = 4;
+pub const GG_ERR_OUT_OF_RANGE: gg_status = 5;
+pub const GG_ERR_INVALID_ARGUMENT: gg_status = 6;
+pub const GG_ERR_ARRAY_LENGTH: gg_status = 7;
+pub const GG_ERR_OVERLAP: gg_status = 8;
+pub const GG_ERR_OUTSIDE_BOX: gg_status = 9;
+pub const GG_ERR_PLACEMENT_FAILED: gg_status = 10;
+pub const GG_ERR_OUT_OF_MEMORY: gg_status = 11;
+pub const GG_ERR_IN_CALLBACK: gg_status = 12;
+pub const GG_ERR_NOT_FOUND: gg_status = 13;
+pub const GG_ERR_CALLBACK_FAILED: gg_status = 14;
+pub const GG_ERR_INTERNAL: gg_status = 15;
+pub const GG_ERR_NO_EVENTS: gg_status = 16;
+pub const GG_ERR_COLLAPSE: gg_status = 17;
+pub const GG_ERR_CHECKPOINT: gg_status = 18;
+pub const GG_ERR_IO: gg_status = 19;
+pub const GG_ERR_NOT_ENOUGH_DATA: gg_status = 20;
+pub const GG_ERR_FIT_FAILED: gg_status = 21;
+pub const GG_ERR_BUSY: gg_status = 22;
+
 pub const GG_CONTINUE: i32 = 0;
 pub const GG_STOP: i32 = 1;
+
+pub const GG_MAGNITUDE_LIMIT: f64 = 1e280;
+pub const GG_MIN_SAMPLE_FRACTION: f64 = 1e-6;
+pub const GG_OVERLAP_TOLERANCE: f64 = 1e-9;
+
+pub const GG_ROTATION_ROTATE_ANYWAY: i32 = 0;
+pub const GG_ROTATION_RESAMPLE: i32 = 1;
+pub const GG_ROTATION_SKIP: i32 = 2;
+pub const GG_DRIVE_NONE: i32 = 0;
+pub const GG_DRIVE_PERIODIC: i32 = 1;
+pub const GG_DRIVE_POISSON: i32 = 2;
+pub const GG_KICK_UNIFORM: i32 = 0;
+pub const GG_KICK_GAUSSIAN: i32 = 1;
+pub const GG_COM_SUBTRACT: i32 = 0;
+pub const GG_COM_FREE: i32 = 1;
+pub const GG_INIT_RANDOM: i32 = 0;
+pub const GG_INIT_SQUARE_LATTICE: i32 = 1;
+pub const GG_INIT_HEX_LATTICE: i32 = 2;
+pub const GG_INIT_MAXWELL: i32 = 0;
+pub const GG_INIT_AT_REST: i32 = 1;
+pub const GG_FRAME_LAB: i32 = 0;
+pub const GG_FRAME_COM: i32 = 1;
+pub const GG_WINDOW_HANN: i32 = 0;
+pub const GG_WINDOW_RECTANGULAR: i32 = 1;
+pub const GG_COLLISION_REPEAT: u32 = 1;
+pub const GG_COLLISION_LEAVES_APPROACHING: u32 = 2;
+pub const GG_COLLISION_TC_ELASTIC: u32 = 4;
+pub const GG_COLLISION_ANGLE_REDRAWN: u32 = 8;
+pub const GG_MEASURE_ENERGY: i32 = 1;
+pub const GG_MEASURE_COLLISION_RATE: i32 = 2;
+pub const GG_MEASURE_SNAPSHOTS: i32 = 3;
+pub const GG_MEASURE_DISSIPATION_PLACES: i32 = 4;
+pub const GG_MEASURE_VELOCITY: i32 = 5;
+pub const GG_MEASURE_CORRELATIONS: i32 = 6;
+pub const GG_MEASURE_STRUCTURE: i32 = 7;
+pub const GG_MEASURE_DISSIPATED_ENERGY: i32 = 8;
+pub const GG_MEASURE_TRACERS: i32 = 9;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default)]
@@ -57,6 +119,7 @@ pub struct gg_stats {
     pub energy_dissipated: f64,
     pub initial_kinetic_energy: f64,
     pub roundoff_contacts: i64,
+    pub repeat_collisions: i64,
 }
 
 #[repr(C)]
@@ -133,13 +196,51 @@ pub struct gg_fit {
     pub dof: i64,
 }
 
-pub enum gg_sim {}
-pub enum gg_measure {}
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct gg_collision_detail {
+    pub event: gg_collision_event,
+    pub vi_before: [f64; 2],
+    pub vj_before: [f64; 2],
+    pub vi_after: [f64; 2],
+    pub vj_after: [f64; 2],
+    pub normal: [f64; 2],
+    pub tangential_speed: f64,
+    pub rotation_angle: f64,
+    pub restitution: f64,
+    pub flags: u32,
+    pub reserved0: u32,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct gg_collision_model {
+    pub struct_size: u32,
+    pub reserved0: u32,
+    pub restitution: f64,
+    pub rotation_max: f64,
+    pub rotation_policy: i32,
+    pub reserved1: i32,
+    pub tc_time: f64,
+}
+
+/// Opaque C handle (`gg_sim`).
+#[repr(C)]
+pub struct gg_sim {
+    _private: [u8; 0],
+}
+/// Opaque C handle (`gg_measure`).
+#[repr(C)]
+pub struct gg_measure {
+    _private: [u8; 0],
+}
 
 pub type gg_collision_callback =
     extern "C" fn(*mut c_void, *const gg_sim, *const gg_collision_event, i64) -> i32;
 pub type gg_kick_callback = extern "C" fn(*mut c_void, *const gg_sim, *const gg_kick_event, i64) -> i32;
 pub type gg_sample_callback = extern "C" fn(*mut c_void, *const gg_sim, *const gg_sample_event) -> i32;
+pub type gg_collision_detail_callback =
+    extern "C" fn(*mut c_void, *const gg_sim, *const gg_collision_detail, i64) -> i32;
 
 extern "C" {
     pub fn gg_status_string(status: gg_status) -> *const c_char;
@@ -156,12 +257,31 @@ extern "C" {
     pub fn gg_sim_advance_time(sim: *mut gg_sim, duration: f64) -> gg_status;
     pub fn gg_sim_advance_collisions(sim: *mut gg_sim, count: i64) -> gg_status;
     pub fn gg_sim_advance_events(sim: *mut gg_sim, count: i64) -> gg_status;
+    pub fn gg_stats_init(stats: *mut gg_stats, struct_size: u32) -> gg_status;
     pub fn gg_sim_get_stats(sim: *const gg_sim, out: *mut gg_stats) -> gg_status;
     pub fn gg_sim_get_positions(sim: *const gg_sim, xy: *mut f64, length: i64) -> gg_status;
     pub fn gg_sim_get_velocities(sim: *const gg_sim, frame: i32, v: *mut f64, length: i64) -> gg_status;
+    pub fn gg_sim_get_disks(
+        sim: *const gg_sim,
+        first: i64,
+        count: i64,
+        frame: i32,
+        xy: *mut f64,
+        v: *mut f64,
+        length: i64,
+    ) -> gg_status;
     pub fn gg_sim_set_positions(sim: *mut gg_sim, xy: *const f64, length: i64) -> gg_status;
     pub fn gg_sim_set_velocities(sim: *mut gg_sim, v: *const f64, length: i64) -> gg_status;
     pub fn gg_sim_validate(sim: *const gg_sim, worst_overlap: *mut f64) -> gg_status;
+    pub fn gg_collision_model_default(model: *mut gg_collision_model, struct_size: u32) -> gg_status;
+    pub fn gg_sim_get_collision_model(sim: *const gg_sim, out: *mut gg_collision_model) -> gg_status;
+    pub fn gg_sim_set_collision_model(sim: *mut gg_sim, model: *const gg_collision_model) -> gg_status;
+    pub fn gg_sim_checkpoint_size(sim: *const gg_sim, size: *mut i64) -> gg_status;
+    pub fn gg_sim_save_buffer(sim: *const gg_sim, buffer: *mut c_void, capacity: i64, written: *mut i64)
+        -> gg_status;
+    pub fn gg_sim_create_from_buffer(buffer: *const c_void, size: i64, out: *mut *mut gg_sim) -> gg_status;
+    pub fn gg_sim_create_from_file(path: *const c_char, out: *mut *mut gg_sim) -> gg_status;
+    pub fn gg_sim_load_buffer(buffer: *const c_void, size: i64, out: *mut *mut gg_sim) -> gg_status;
     pub fn gg_sim_save_file(sim: *const gg_sim, path: *const c_char) -> gg_status;
     pub fn gg_sim_load_file(path: *const c_char, out: *mut *mut gg_sim) -> gg_status;
 
@@ -170,6 +290,12 @@ extern "C" {
         sim: *mut gg_sim,
         def: *const gg_observer_def,
         callback: gg_collision_callback,
+        id: *mut gg_observer_id,
+    ) -> gg_status;
+    pub fn gg_sim_observe_collision_details(
+        sim: *mut gg_sim,
+        def: *const gg_observer_def,
+        callback: gg_collision_detail_callback,
         id: *mut gg_observer_id,
     ) -> gg_status;
     pub fn gg_sim_observe_kicks(
@@ -193,6 +319,8 @@ extern "C" {
     pub fn gg_measure_reset(measure: *mut gg_measure) -> gg_status;
     pub fn gg_measure_result_count(measure: *const gg_measure, count: *mut i64) -> gg_status;
     pub fn gg_measure_result_name(measure: *const gg_measure, index: i64) -> *const c_char;
+    pub fn gg_measure_get_result_name(measure: *const gg_measure, index: i64, name: *mut *const c_char)
+        -> gg_status;
     pub fn gg_measure_get(
         measure: *const gg_measure,
         name: *const c_char,
@@ -201,6 +329,23 @@ extern "C" {
         length: *mut i64,
     ) -> gg_status;
     pub fn gg_measure_get_scalar(measure: *const gg_measure, name: *const c_char, value: *mut f64) -> gg_status;
+    pub fn gg_measure_create_detached(
+        config: *const gg_config,
+        def: *const gg_measure_def,
+        out: *mut *mut gg_measure,
+    ) -> gg_status;
+    pub fn gg_measure_feed_collisions(measure: *mut gg_measure, events: *const gg_collision_event, count: i64)
+        -> gg_status;
+    pub fn gg_measure_feed_kicks(measure: *mut gg_measure, events: *const gg_kick_event, count: i64) -> gg_status;
+    pub fn gg_measure_feed_sample(
+        measure: *mut gg_measure,
+        time: f64,
+        positions: *const f64,
+        velocities: *const f64,
+        length: i64,
+    ) -> gg_status;
+    pub fn gg_measure_set_baseline(measure: *mut gg_measure, baseline: *const gg_measure) -> gg_status;
+    pub fn gg_fit_init(fit: *mut gg_fit, struct_size: u32) -> gg_status;
     pub fn gg_fit_collision_rate(
         eps: *const f64,
         gamma: *const f64,
