@@ -163,6 +163,7 @@ if(GG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(bindings/rust)
+  add_subdirectory(bindings/python)
 endif()
 
 if(GG_FUZZ)

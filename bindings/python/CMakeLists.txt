@@ -1,0 +1,42 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The Python bindings (bindings/python, ctypes + numpy), tested with
+# Debian's python3 against this build's shared library: pytest (the layouts
+# checked against the C compiler's, the API), the reference scenario
+# compared with the C program's output, and an offline pip install into a
+# temporary venv.
+# Not in sanitizer builds: Debian's python3 is not instrumented and cannot
+# load an ASan library (it would need LD_PRELOAD of the ASan runtime, and
+# leak reports from the interpreter itself).
+if(GG_SANITIZE)
+  return()
+endif()
+find_program(GG_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+execute_process(COMMAND ${GG_SYSTEM_PYTHON} -c "import numpy, pytest"
+                RESULT_VARIABLE GG_PY_MISSING OUTPUT_QUIET ERROR_QUIET)
+if(GG_PY_MISSING)
+  message(FATAL_ERROR "${GG_SYSTEM_PYTHON} lacks numpy or pytest: apt-get install python3-numpy python3-pytest")
+endif()
+
+add_executable(gg_layout_probe tests/layout_probe.c)
+target_link_libraries(gg_layout_probe PRIVATE granulargas)
+target_compile_options(gg_layout_probe PRIVATE ${GG_WARNINGS})
+
+set(GG_PY_ENV ${CMAKE_COMMAND} -E env
+    GRANULARGAS_LIB_DIR=$<TARGET_FILE_DIR:granulargas>
+    PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}
+    PYTHONDONTWRITEBYTECODE=1)
+add_test(NAME python_bindings
+         COMMAND ${GG_PY_ENV} GRANULARGAS_LAYOUT_PROBE=$<TARGET_FILE:gg_layout_probe>
+                 ${GG_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+add_test(NAME python_install
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:granulargas>)
+set(GG_PY_TESTS python_bindings python_install)
+if(TARGET gg_reference_scenario)
+  add_test(NAME python_reference
+           COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
+                   -- $<TARGET_FILE:gg_reference_scenario>
+                   -- ${GG_PY_ENV} ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/reference.py)
+  list(APPEND GG_PY_TESTS python_reference)
+endif()
+set_tests_properties(${GG_PY_TESTS} PROPERTIES LABELS "packaging;bindings" TIMEOUT 300)

@@ -1,0 +1,239 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The raw layer: the C interface (granulargas.h, measure.h) through ctypes.
+
+Every function has its argtypes and restype; every struct is a
+ctypes.Structure field for field, and the event records also have numpy
+structured dtypes with the same layout (tests/test_layout.py checks both
+against the C compiler's sizeof and offsetof).
+
+The library is found, in this order, at:
+  1. $GRANULARGAS_LIBRARY (a path to libgranulargas.so*),
+  2. $GRANULARGAS_LIB_DIR/libgranulargas.so.0 (a build tree),
+  3. next to this package (a copy installed with it),
+  4. pkg-config's libdir of granulargas (an installed library),
+  5. the system's search path (libgranulargas.so.0).
+"""
+import ctypes
+import os
+import subprocess
+from ctypes import (POINTER, Structure, c_char_p, c_double, c_int32, c_int64, c_uint32, c_uint64,
+                    c_void_p)
+
+import numpy as np
+
+SONAME = "libgranulargas.so.0"
+
+
+def _candidates():
+    path = os.environ.get("GRANULARGAS_LIBRARY")
+    if path:
+        yield path
+    libdir = os.environ.get("GRANULARGAS_LIB_DIR")
+    if libdir:
+        yield os.path.join(libdir, SONAME)
+    here = os.path.dirname(os.path.abspath(__file__))
+    yield os.path.join(here, SONAME)
+    try:
+        out = subprocess.run(["pkg-config", "--variable=libdir", "granulargas"],
+                             capture_output=True, text=True, check=False)
+        if out.returncode == 0 and out.stdout.strip():
+            yield os.path.join(out.stdout.strip(), SONAME)
+    except OSError:
+        pass
+    yield SONAME
+
+
+def _load():
+    tried = []
+    explicit = bool(os.environ.get("GRANULARGAS_LIBRARY") or os.environ.get("GRANULARGAS_LIB_DIR"))
+    for k, path in enumerate(_candidates()):
+        if os.sep in path and not os.path.exists(path):
+            tried.append(f"{path} (no such file)")
+            if explicit and k == 0:
+                break
+            continue
+        try:
+            return ctypes.CDLL(path), path
+        except OSError as e:
+            tried.append(f"{path} ({e})")
+            if explicit and k == 0:
+                break
+    raise ImportError("granulargas: cannot load the C library; set GRANULARGAS_LIBRARY to "
+                      "libgranulargas.so.0 or GRANULARGAS_LIB_DIR to its directory. Tried: "
+                      + "; ".join(tried))
+
+
+lib, library_path = _load()
+
+# ---- constants -------------------------------------------------------------
+GG_OK, GG_STOPPED = 0, 1
+GG_ERR_NULL_POINTER, GG_ERR_STRUCT_SIZE, GG_ERR_NOT_FINITE = 2, 3, 4
+GG_ERR_OUT_OF_RANGE, GG_ERR_INVALID_ARGUMENT, GG_ERR_ARRAY_LENGTH = 5, 6, 7
+GG_ERR_CALLBACK_FAILED = 14
+GG_CONTINUE, GG_STOP = 0, 1
+GG_MAGNITUDE_LIMIT = 1e280
+GG_MIN_SAMPLE_FRACTION = 1e-6
+GG_OVERLAP_TOLERANCE = 1e-9
+
+
+# ---- structs -----------------------------------------------------------------
+class gg_config(Structure):
+    _fields_ = [("struct_size", c_uint32), ("reserved0", c_uint32), ("n_particles", c_int64),
+                ("box_length", c_double), ("diameter", c_double), ("area_fraction", c_double),
+                ("mass", c_double), ("restitution", c_double), ("rotation_max", c_double),
+                ("rotation_policy", c_int32), ("drive", c_int32), ("kick_period", c_double),
+                ("kick_amplitude", c_double), ("kick_distribution", c_int32), ("com_policy", c_int32),
+                ("init_positions", c_int32), ("init_velocities", c_int32), ("init_kT", c_double),
+                ("seed", c_uint64), ("tc_time", c_double)]
+
+
+class gg_stats(Structure):
+    _fields_ = [("struct_size", c_uint32), ("reserved0", c_uint32), ("time", c_double),
+                ("n_particles", c_int64), ("collisions", c_int64), ("kicks", c_int64),
+                ("events", c_int64), ("cell_crossings", c_int64), ("stale_events", c_int64),
+                ("kinetic_energy", c_double), ("kinetic_energy_com", c_double),
+                ("energy_injected", c_double), ("energy_dissipated", c_double),
+                ("initial_kinetic_energy", c_double), ("roundoff_contacts", c_int64),
+                ("repeat_collisions", c_int64)]
+
+
+class gg_collision_model(Structure):
+    _fields_ = [("struct_size", c_uint32), ("reserved0", c_uint32), ("restitution", c_double),
+                ("rotation_max", c_double), ("rotation_policy", c_int32), ("reserved1", c_int32),
+                ("tc_time", c_double)]
+
+
+class gg_observer_def(Structure):
+    _fields_ = [("struct_size", c_uint32), ("reserved0", c_uint32), ("user_data", c_void_p),
+                ("batch_size", c_int64), ("sample_interval", c_double), ("sample_start", c_double)]
+
+
+class gg_collision_event(Structure):
+    _fields_ = [("time", c_double), ("i", c_int64), ("j", c_int64), ("x", c_double), ("y", c_double),
+                ("normal_speed", c_double), ("energy_dissipated", c_double)]
+
+
+class gg_kick_event(Structure):
+    _fields_ = [("time", c_double), ("index", c_int64), ("energy_injected", c_double)]
+
+
+class gg_sample_event(Structure):
+    _fields_ = [("time", c_double), ("index", c_int64)]
+
+
+class gg_collision_detail(Structure):
+    _fields_ = [("event", gg_collision_event), ("vi_before", c_double * 2), ("vj_before", c_double * 2),
+                ("vi_after", c_double * 2), ("vj_after", c_double * 2), ("normal", c_double * 2),
+                ("tangential_speed", c_double), ("rotation_angle", c_double), ("restitution", c_double),
+                ("flags", c_uint32), ("reserved0", c_uint32)]
+
+
+class gg_measure_def(Structure):
+    _fields_ = [("struct_size", c_uint32), ("kind", c_int32), ("interval", c_double),
+                ("start", c_double), ("stop", c_double), ("frame", c_int32), ("window", c_int32),
+                ("bins", c_int64), ("range_min", c_double), ("range_max", c_double),
+                ("cell_size", c_double), ("segment_length", c_int64), ("capacity", c_int64),
+                ("blocks", c_int64), ("particles", POINTER(c_int64)), ("particle_count", c_int64),
+                ("fit_min", c_double), ("fit_max", c_double), ("fit2_min", c_double),
+                ("fit2_max", c_double)]
+
+
+class gg_fit(Structure):
+    _fields_ = [("struct_size", c_uint32), ("n_params", c_int32), ("params", c_double * 4),
+                ("errors", c_double * 4), ("chi2_dof", c_double), ("dof", c_int64)]
+
+
+# numpy views of the event records (the same layouts, explicit offsets).
+collision_dtype = np.dtype({
+    "names": ["time", "i", "j", "x", "y", "normal_speed", "energy_dissipated"],
+    "formats": ["<f8", "<i8", "<i8", "<f8", "<f8", "<f8", "<f8"],
+    "offsets": [0, 8, 16, 24, 32, 40, 48], "itemsize": 56})
+kick_dtype = np.dtype({"names": ["time", "index", "energy_injected"], "formats": ["<f8", "<i8", "<f8"],
+                       "offsets": [0, 8, 16], "itemsize": 24})
+sample_dtype = np.dtype({"names": ["time", "index"], "formats": ["<f8", "<i8"], "offsets": [0, 8],
+                         "itemsize": 16})
+collision_detail_dtype = np.dtype({
+    "names": ["event", "vi_before", "vj_before", "vi_after", "vj_after", "normal", "tangential_speed",
+              "rotation_angle", "restitution", "flags", "reserved0"],
+    "formats": [collision_dtype, ("<f8", (2,)), ("<f8", (2,)), ("<f8", (2,)), ("<f8", (2,)),
+                ("<f8", (2,)), "<f8", "<f8", "<f8", "<u4", "<u4"],
+    "offsets": [0, 56, 72, 88, 104, 120, 136, 144, 152, 160, 164], "itemsize": 168})
+
+# ---- callbacks ------------------------------------------------------------------
+# The record pointers are declared void*: the same ABI, and ctypes then
+# hands the callback a plain address instead of building a pointer object
+# per call.
+gg_collision_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, c_void_p, c_void_p, c_int64)
+gg_kick_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, c_void_p, c_void_p, c_int64)
+gg_sample_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, c_void_p, POINTER(gg_sample_event))
+gg_collision_detail_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, c_void_p, c_void_p, c_int64)
+
+# ---- functions: (name, restype, argtypes), every function of the two headers --
+_sim = c_void_p
+_measure = c_void_p
+_D = POINTER(c_double)
+_I64 = POINTER(c_int64)
+PROTOTYPES = [
+    ("gg_status_string", c_char_p, [c_int32]),
+    ("gg_last_error", c_char_p, []),
+    ("gg_version", c_uint32, []),
+    ("gg_version_string", c_char_p, []),
+    ("gg_config_default", c_int32, [POINTER(gg_config), c_uint32]),
+    ("gg_sim_create", c_int32, [POINTER(gg_config), POINTER(_sim)]),
+    ("gg_sim_destroy", c_int32, [_sim]),
+    ("gg_sim_last_error", c_char_p, [_sim]),
+    ("gg_sim_get_config", c_int32, [_sim, POINTER(gg_config)]),
+    ("gg_sim_advance_until", c_int32, [_sim, c_double]),
+    ("gg_sim_advance_time", c_int32, [_sim, c_double]),
+    ("gg_sim_advance_collisions", c_int32, [_sim, c_int64]),
+    ("gg_sim_advance_events", c_int32, [_sim, c_int64]),
+    ("gg_stats_init", c_int32, [POINTER(gg_stats), c_uint32]),
+    ("gg_sim_get_stats", c_int32, [_sim, POINTER(gg_stats)]),
+    ("gg_sim_get_positions", c_int32, [_sim, _D, c_int64]),
+    ("gg_sim_get_velocities", c_int32, [_sim, c_int32, _D, c_int64]),
+    ("gg_sim_get_disks", c_int32, [_sim, c_int64, c_int64, c_int32, _D, _D, c_int64]),
+    ("gg_sim_set_positions", c_int32, [_sim, _D, c_int64]),
+    ("gg_sim_set_velocities", c_int32, [_sim, _D, c_int64]),
+    ("gg_sim_validate", c_int32, [_sim, _D]),
+    ("gg_collision_model_default", c_int32, [POINTER(gg_collision_model), c_uint32]),
+    ("gg_sim_get_collision_model", c_int32, [_sim, POINTER(gg_collision_model)]),
+    ("gg_sim_set_collision_model", c_int32, [_sim, POINTER(gg_collision_model)]),
+    ("gg_sim_checkpoint_size", c_int32, [_sim, _I64]),
+    ("gg_sim_save_buffer", c_int32, [_sim, c_void_p, c_int64, _I64]),
+    ("gg_sim_create_from_buffer", c_int32, [c_void_p, c_int64, POINTER(_sim)]),
+    ("gg_sim_create_from_file", c_int32, [c_char_p, POINTER(_sim)]),
+    ("gg_sim_load_buffer", c_int32, [c_void_p, c_int64, POINTER(_sim)]),
+    ("gg_sim_save_file", c_int32, [_sim, c_char_p]),
+    ("gg_sim_load_file", c_int32, [c_char_p, POINTER(_sim)]),
+    ("gg_observer_def_default", c_int32, [POINTER(gg_observer_def), c_uint32]),
+    ("gg_sim_observe_collisions", c_int32, [_sim, POINTER(gg_observer_def), gg_collision_callback, _I64]),
+    ("gg_sim_observe_collision_details", c_int32,
+     [_sim, POINTER(gg_observer_def), gg_collision_detail_callback, _I64]),
+    ("gg_sim_observe_kicks", c_int32, [_sim, POINTER(gg_observer_def), gg_kick_callback, _I64]),
+    ("gg_sim_observe_samples", c_int32, [_sim, POINTER(gg_observer_def), gg_sample_callback, _I64]),
+    ("gg_sim_remove_observer", c_int32, [_sim, c_int64]),
+    ("gg_measure_def_default", c_int32, [POINTER(gg_measure_def), c_int32, c_uint32]),
+    ("gg_measure_create", c_int32, [_sim, POINTER(gg_measure_def), POINTER(_measure)]),
+    ("gg_measure_destroy", c_int32, [_measure]),
+    ("gg_measure_detach", c_int32, [_measure]),
+    ("gg_measure_reset", c_int32, [_measure]),
+    ("gg_measure_result_count", c_int32, [_measure, _I64]),
+    ("gg_measure_result_name", c_char_p, [_measure, c_int64]),
+    ("gg_measure_get_result_name", c_int32, [_measure, c_int64, POINTER(c_char_p)]),
+    ("gg_measure_get", c_int32, [_measure, c_char_p, _D, c_int64, _I64]),
+    ("gg_measure_get_scalar", c_int32, [_measure, c_char_p, _D]),
+    ("gg_measure_create_detached", c_int32, [POINTER(gg_config), POINTER(gg_measure_def), POINTER(_measure)]),
+    ("gg_measure_feed_collisions", c_int32, [_measure, c_void_p, c_int64]),
+    ("gg_measure_feed_kicks", c_int32, [_measure, c_void_p, c_int64]),
+    ("gg_measure_feed_sample", c_int32, [_measure, c_double, _D, _D, c_int64]),
+    ("gg_measure_set_baseline", c_int32, [_measure, _measure]),
+    ("gg_fit_init", c_int32, [POINTER(gg_fit), c_uint32]),
+    ("gg_fit_collision_rate", c_int32, [_D, _D, _D, c_int64, POINTER(gg_fit)]),
+    ("gg_fit_power_law", c_int32, [_D, _D, _D, c_int64, POINTER(gg_fit)]),
+]
+
+for _name, _restype, _argtypes in PROTOTYPES:
+    _f = getattr(lib, _name)
+    _f.restype = _restype
+    _f.argtypes = _argtypes
+del _name, _restype, _argtypes, _f
