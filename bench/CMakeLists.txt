@@ -26,3 +26,6 @@ gg_add_bench(gg_bench_memory_latency memory_latency.c)
 # Counters and hashes of final states of a fixed set of scenes: two builds
 # that print the same simulate the same trajectories (bench/compare.sh).
 gg_add_bench(gg_checksum checksum.c)
+
+# The C column of the bindings' cost per event (bench/bindings_cost.py).
+gg_add_bench(gg_bench_binding_cost bench_binding_cost.c)
