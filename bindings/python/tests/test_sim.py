@@ -229,3 +229,14 @@ def test_power_law_fit_is_exact_on_exact_data():
 def test_version_and_library():
     assert gg.version() == gg.__version__
     assert gg.status_string(gg.Status.ERR_BUSY)
+
+
+def test_a_missing_library_is_a_clear_import_error(tmp_path):
+    import os
+    import subprocess
+    import sys
+    env = dict(os.environ, GRANULARGAS_LIBRARY=str(tmp_path / "libgranulargas.so.0"))
+    env.pop("GRANULARGAS_LIB_DIR", None)
+    r = subprocess.run([sys.executable, "-c", "import granulargas"], env=env, capture_output=True, text=True)
+    assert r.returncode != 0
+    assert "GRANULARGAS_LIBRARY" in r.stderr and "no such file" in r.stderr
