@@ -165,6 +165,7 @@ if(GG_BUILD_TESTS)
   add_subdirectory(bindings/rust)
   add_subdirectory(bindings/python)
 endif()
+add_subdirectory(bindings/fortran)
 
 if(GG_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -1,0 +1,70 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The Fortran 2008 binding: built, installed and tested when a Fortran
+# compiler exists (gfortran on Debian). Installs
+#   lib/libgranulargas_fortran.a                (the module's code)
+#   include/granulargas/fortran/granulargas.mod (compiler-specific, gfortran's)
+#   include/granulargas/fortran/granulargas.f90 (to rebuild it with another compiler)
+#   lib/pkgconfig/granulargas-fortran.pc, and granulargas::fortran for find_package.
+include(CheckLanguage)
+check_language(Fortran)
+if(NOT CMAKE_Fortran_COMPILER OR GG_FUZZ)
+  message(STATUS "No Fortran compiler (or a fuzz build): the Fortran binding is not built")
+  return()
+endif()
+enable_language(Fortran)
+
+set(GG_FORTRAN_FLAGS -std=f2008 -Wall -Wextra -Werror
+    # Observer callbacks have a fixed interface and rarely use every argument.
+    -Wno-unused-dummy-argument)
+set(GG_FORTRAN_MODDIR ${CMAKE_INSTALL_INCLUDEDIR}/granulargas/fortran)
+
+add_library(granulargas_fortran STATIC granulargas.f90)
+set_target_properties(granulargas_fortran PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME fortran
+  Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules)
+target_compile_options(granulargas_fortran PRIVATE ${GG_FORTRAN_FLAGS})
+target_include_directories(granulargas_fortran PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/modules>
+  $<INSTALL_INTERFACE:${GG_FORTRAN_MODDIR}>)
+target_link_libraries(granulargas_fortran PUBLIC granulargas)
+add_library(granulargas::fortran ALIAS granulargas_fortran)
+
+install(TARGETS granulargas_fortran EXPORT granulargasFortranTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas.mod granulargas.f90
+        DESTINATION ${GG_FORTRAN_MODDIR})
+install(EXPORT granulargasFortranTargets NAMESPACE granulargas:: DESTINATION ${GG_CMAKE_DIR})
+configure_file(granulargas-fortran.pc.in ${PROJECT_BINARY_DIR}/granulargas-fortran.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/granulargas-fortran.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+function(gg_fortran_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE granulargas_fortran)
+  target_compile_options(${name} PRIVATE
+    $<$<COMPILE_LANGUAGE:Fortran>:${GG_FORTRAN_FLAGS}> $<$<COMPILE_LANGUAGE:C>:${GG_WARNINGS}>)
+  set_target_properties(${name} PROPERTIES Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules_${name})
+endfunction()
+
+if(GG_BUILD_EXAMPLES)
+  gg_fortran_program(gg_fortran_reference examples/reference.f90)
+  # Cost per collision event of per-event and batched callbacks (not a test).
+  gg_fortran_program(gg_fortran_bench_observer bench/cost_per_event.f90)
+  add_executable(gg_c_bench_observer bench/cost_per_event.c)
+  target_link_libraries(gg_c_bench_observer PRIVATE granulargas)
+  target_compile_options(gg_c_bench_observer PRIVATE ${GG_WARNINGS})
+endif()
+
+if(GG_BUILD_TESTS)
+  gg_fortran_program(fortran_layout tests/layout.f90 tests/layout_c.c)
+  add_test(NAME fortran_layout COMMAND fortran_layout)
+  gg_fortran_program(fortran_api tests/api.f90)
+  add_test(NAME fortran_api COMMAND fortran_api WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(fortran_layout fortran_api PROPERTIES LABELS "api;fortran" TIMEOUT 120)
+  if(GG_BUILD_EXAMPLES)
+    add_test(NAME fortran_reference
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/compare_reference.py
+                     $<TARGET_FILE:gg_reference_scenario> $<TARGET_FILE:gg_fortran_reference>)
+    set_tests_properties(fortran_reference PROPERTIES LABELS "api;fortran" TIMEOUT 300)
+  endif()
+endif()
