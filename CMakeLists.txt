@@ -166,6 +166,7 @@ if(GG_BUILD_TESTS)
   add_subdirectory(bindings/python)
 endif()
 add_subdirectory(bindings/fortran)
+add_subdirectory(bindings/julia)
 
 if(GG_FUZZ)
   add_subdirectory(tests/fuzz)
