@@ -109,9 +109,11 @@ program api
   integer :: stat, failures = 0, k
 
   ! -- errors: stat and errmsg, the handle's and the thread's messages
-  call check(gg_status_message(GG_ERR_OVERLAP) /= "" .and. gg_status_message(12345) == "unknown status", &
-             "status strings")
-  call check(gg_version_text() /= "" .and. gg_version() >= 200, "version")
+  ! (Impure functions one per check: the compiler may skip the second operand of .and.)
+  call check(gg_status_message(GG_ERR_OVERLAP) /= "", "status string")
+  call check(gg_status_message(12345) == "unknown status", "unknown status string")
+  call check(gg_version_text() /= "", "version string")
+  call check(gg_version() >= 200, "version number")
   cfg = gg_default_config()
   cfg%restitution = 1.5_c_double
   msg = ""
@@ -124,8 +126,8 @@ program api
   cfg%mass = 2
   call sim%create(cfg)
   call sim%advance_until(-1.0_c_double, stat=stat, errmsg=msg)
-  call check(stat /= GG_OK .and. len_trim(msg) > 0 .and. sim%last_error() == trim(msg), &
-             "advance_until into the past: the handle's message")
+  call check(stat /= GG_OK .and. len_trim(msg) > 0, "advance_until into the past refused")
+  call check(sim%last_error() == trim(msg), "errmsg is the handle's message")
 
   ! -- observers of every kind, batched
   call sim%observe_collisions(on_collisions, idc, user_data=c_loc(cnt), batch_size=16_c_int64_t)
@@ -212,7 +214,8 @@ program api
   call energy%get("energy", series)
   call check(size(series) == 11, "energy sampled 11 times in 1.0 at interval 0.1")
   call check(energy%scalar("mean") > 0, "mean energy")
-  call check(energy%result_count() > 5 .and. energy%result_name(0_c_int64_t) /= "", "result names")
+  call check(energy%result_count() > 5, "result count")
+  call check(energy%result_name(0_c_int64_t) /= "", "result names")
   worst = energy%scalar("no such result", stat=stat, errmsg=msg)
   call check(stat == GG_ERR_NOT_FOUND .and. len_trim(msg) > 0, "unknown result name")
   call energy%reset()
