@@ -115,9 +115,13 @@ target_include_directories(granulargas_static PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 set_target_properties(granulargas_static PROPERTIES OUTPUT_NAME granulargas)
-# By plain names (found on the default library path of a Debian system) so
-# that the installed CMake package needs no pkg-config to use it.
-target_link_libraries(granulargas_static INTERFACE gsl gslcblas fftw3 stdc++ m)
+# A host linking the archive needs GSL (GSL::gsl brings GSL::gslcblas) and
+# FFTW by imported targets, so that they are found wherever they live; the
+# installed granulargasConfig.cmake finds the same two (FindGSL; FFTW has no
+# CMake package on Debian, so pkg-config's fftw3.pc). The C++ runtime and
+# libm come by name: a C or Fortran host's linker does not add them.
+find_package(GSL REQUIRED)
+target_link_libraries(granulargas_static INTERFACE GSL::gsl PkgConfig::FFTW stdc++ m)
 
 add_library(granulargas::granulargas ALIAS granulargas)
 add_library(granulargas::granulargas_static ALIAS granulargas_static)

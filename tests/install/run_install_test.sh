@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Installs granulargas into a temporary prefix and builds a host program
-# against it five ways: pkg-config shared, pkg-config static, find_package
-# shared, find_package static, and a static Fortran host. Each must link and
+# against it seven ways: pkg-config shared, pkg-config static, find_package
+# shared, find_package static (GSL and FFTW found as imported targets), a
+# static Fortran host compiling the module's source, a shared Fortran host
+# through granulargas-fortran.pc and the installed module, and a Fortran
+# host through find_package(granulargas COMPONENTS fortran). Each must link and
 # run; the shared ones must resolve against the installed SONAME.
 # (grep without -q in pipelines: -q closes the pipe early and pipefail
 # would report the writer's SIGPIPE.)
@@ -47,6 +50,11 @@ cc -std=c99 -o "$work/pc_static" "$src/tests/install/consumer.c" \
 expect_static "$work/pc_static"
 "$work/pc_static"
 
+# The archive's dependencies are imported targets (found by the package's
+# config wherever they live), not bare library names.
+grep -h "INTERFACE_LINK_LIBRARIES" "$libdir"/cmake/granulargas/granulargasTargets.cmake \
+  | grep "GSL::gsl;PkgConfig::FFTW" > /dev/null \
+  || { echo "granulargas_static does not name GSL::gsl and PkgConfig::FFTW"; exit 1; }
 for kind in shared static; do
   echo "== find_package, $kind"
   flag=OFF; [ $kind = static ] && flag=ON
@@ -63,6 +71,23 @@ echo "== Fortran host, static, pkg-config"
 gfortran -o "$work/fortran_static" "$work/granulargas.o" "$work/consumer.o" $(static_libs)
 expect_static "$work/fortran_static"
 "$work/fortran_static"
+echo "== Fortran host, shared, pkg-config granulargas-fortran (the installed module)"
+moddir=$(pkg-config --variable=moddir granulargas-fortran)
+[ -f "$moddir/granulargas.mod" ] && [ -f "$moddir/granulargas.f90" ] \
+  || { echo "granulargas.mod or granulargas.f90 not installed in $moddir"; exit 1; }
+( cd "$work" && gfortran -std=f2008 -o fortran_reference "$src/bindings/fortran/examples/reference.f90" \
+    $(pkg-config --cflags --libs granulargas-fortran) -Wl,-rpath,"$libdir" )
+expect_shared "$work/fortran_reference"
+"$work/fortran_reference" > "$work/fortran_reference.txt"
+grep "^observed_collisions 20000$" "$work/fortran_reference.txt" > /dev/null \
+  || { cat "$work/fortran_reference.txt"; echo "the installed Fortran reference scenario misbehaved"; exit 1; }
+
+echo "== Fortran host, find_package(granulargas COMPONENTS fortran)"
+cmake -S "$src/tests/install/fortran" -B "$work/fp_fortran" -DCMAKE_PREFIX_PATH="$prefix" > /dev/null
+cmake --build "$work/fp_fortran" > /dev/null
+expect_shared "$work/fp_fortran/consumer"
+"$work/fp_fortran/consumer"
+
 echo "== the granulargas program, its man page, plotter and examples"
 if [ -x "$prefix/bin/granulargas" ]; then
   found=$(ldd "$prefix/bin/granulargas" | awk -v so="$soname" '$1 == so {print $3}')
@@ -77,4 +102,4 @@ if [ -x "$prefix/bin/granulargas" ]; then
     && { echo "a sweep file passed as a scene"; exit 1; }
   "$prefix/bin/granulargas" run "$prefix/share/granulargas/examples/fig1.toml" --check > /dev/null
 fi
-echo "install test: 5 hosts linked and ran"
+echo "install test: 7 hosts linked and ran"
