@@ -2,7 +2,7 @@
 /*
  * cost_per_event.f90 in C, for comparison (not a test): the same runs, the
  * same summing observer, the same output columns.
- * Usage: gg_c_bench_observer [COLLISIONS [REPEATS]]   (200000 7)
+ * Usage: gg_c_bench_observer [COLLISIONS [REPEATS [BATCH]]]   (50000 5)
  */
 #define _POSIX_C_SOURCE 199309L
 #include <stdint.h>
@@ -60,9 +60,14 @@ static double median(double* x, int n) {
 int main(int argc, char** argv) {
     enum { CASES = 4, MAX_REPEATS = 101 };
     static const int64_t batch[CASES] = {0, 1, 64, 1024};
-    int64_t collisions = argc > 1 ? atoll(argv[1]) : 200000;
-    int repeats = argc > 2 ? atoi(argv[2]) : 7;
+    int64_t collisions = argc > 1 ? atoll(argv[1]) : 50000;
+    int repeats = argc > 2 ? atoi(argv[2]) : 5;
     if (collisions < 1 || repeats < 1 || repeats > MAX_REPEATS) return 2;
+    if (argc > 3) { /* one case only, for callgrind */
+        for (int r = 0; r < repeats; ++r)
+            printf("c batch %lld ns/collision %.2f\n", atoll(argv[3]), run(atoll(argv[3]), collisions));
+        return 0;
+    }
     static double ns[CASES][MAX_REPEATS];
     for (int r = 0; r < repeats; ++r)
         for (int k = 0; k < CASES; ++k) ns[k][r] = run(batch[k], collisions);

@@ -7,7 +7,10 @@
 ! seed, so every case sees the same events. cost_per_event.c is the same
 ! program in C. Prints, per case, the median and the minimum ns per
 ! collision and the median extra over the bare run.
-! Usage: gg_fortran_bench_observer [COLLISIONS [REPEATS]]   (200000 7)
+! With BATCH, only that case (0 = bare) is run, REPEATS times: for
+! valgrind --tool=callgrind, whose instruction counts are steadier than
+! time on a shared machine.
+! Usage: gg_fortran_bench_observer [COLLISIONS [REPEATS [BATCH]]]   (50000 5)
 module bench_observer
   use, intrinsic :: iso_c_binding
   use granulargas
@@ -36,8 +39,8 @@ program cost_per_event
   implicit none
   integer, parameter :: ncases = 4
   integer(c_int64_t), parameter :: batch(ncases) = [0_c_int64_t, 1_c_int64_t, 64_c_int64_t, 1024_c_int64_t]
-  integer(c_int64_t) :: collisions = 200000
-  integer :: repeats = 7, r, k
+  integer(c_int64_t) :: collisions = 50000, only = -1
+  integer :: repeats = 5, r, k
   real(c_double), allocatable :: ns(:, :)
   real(c_double) :: base
   character(len=32) :: arg
@@ -48,6 +51,14 @@ program cost_per_event
   if (command_argument_count() >= 2) then
     call get_command_argument(2, arg)
     read(arg, *) repeats
+  end if
+  if (command_argument_count() >= 3) then
+    call get_command_argument(3, arg)
+    read(arg, *) only
+    do r = 1, repeats
+      print '(a,i0,a,f12.2)', 'fortran batch ', only, ' ns/collision ', run(only)
+    end do
+    stop
   end if
   allocate(ns(repeats, ncases))
   do r = 1, repeats
