@@ -60,7 +60,17 @@ if(GG_BUILD_TESTS)
   add_test(NAME fortran_layout COMMAND fortran_layout)
   gg_fortran_program(fortran_api tests/api.f90)
   add_test(NAME fortran_api COMMAND fortran_api WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(fortran_layout fortran_api PROPERTIES LABELS "api;fortran" TIMEOUT 120)
+  gg_fortran_program(fortran_error_stop tests/error_stop.f90)
+  # ERROR STOP exits non-zero (WILL_FAIL) after printing the message (checked by a
+  # second test on the output, as CTest cannot require both of one run).
+  add_test(NAME fortran_error_stop COMMAND fortran_error_stop)
+  add_test(NAME fortran_error_stop_message COMMAND fortran_error_stop)
+  set_tests_properties(fortran_error_stop PROPERTIES WILL_FAIL TRUE)
+  set_tests_properties(fortran_error_stop_message PROPERTIES
+    PASS_REGULAR_EXPRESSION "granulargas: gg_sim_create: [^\n]*: [^\n]*restitution"
+    FAIL_REGULAR_EXPRESSION "not reached")
+  set_tests_properties(fortran_layout fortran_api fortran_error_stop fortran_error_stop_message
+                       PROPERTIES LABELS "api;fortran" TIMEOUT 120)
   if(GG_BUILD_EXAMPLES)
     add_test(NAME fortran_reference
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/compare_reference.py
