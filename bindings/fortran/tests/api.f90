@@ -256,6 +256,16 @@ program api
   call check(st%events == 100 .and. cnt2%collisions == st%collisions, "advance_events")
   call check(gg_sim_destroy(c_null_ptr) == GG_OK, "destroying NULL is a no-op")
 
+  ! Variables of a main program are not finalized at END PROGRAM (the
+  ! standard's rule), nor are its allocatables freed: do it here, so that
+  ! LeakSanitizer checks the binding and not that rule.
+  call energy%destroy()
+  call detached%destroy()
+  call copy%destroy()
+  call sim%destroy()
+  call check(.not. c_associated(sim%handle), "sim destroyed")
+  deallocate(bytes, xy, v, sub_xy, series)
+
   print '(a,i0)', 'fortran api test: failures ', failures
   if (failures /= 0) error stop 1
 contains
