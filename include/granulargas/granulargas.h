@@ -306,6 +306,12 @@ GG_API gg_status gg_sim_create(const gg_config* config, gg_sim** out);
  * @return GG_OK, or GG_ERR_IN_CALLBACK (and nothing is destroyed) when
  *         called from one of this simulation's observer callbacks;
  *         GG_ERR_BUSY while another thread uses the handle.
+ *
+ * The caller must know that no other thread is using the simulation or one of
+ * its measurements and that none will start to: the handle's memory is
+ * freed, and a call racing with that is a use after free. GG_ERR_BUSY
+ * reports only the other thread's call that is already inside the library;
+ * it cannot protect one that starts during the destruction.
  */
 GG_API gg_status gg_sim_destroy(gg_sim* sim);
 

@@ -38,7 +38,8 @@
  * it from the thread that advances the simulation, never concurrently with
  * it. Different simulations and their measurements may be used on different
  * threads at once (a call on a measurement whose simulation another thread
- * is using returns GG_ERR_BUSY). None of these functions may be called from
+ * is using returns GG_ERR_BUSY; this does not extend to gg_sim_destroy(),
+ * which must not race with any call on the simulation's measurements). None of these functions may be called from
  * an observer callback of the measurement's own simulation except the
  * getters.
  */
