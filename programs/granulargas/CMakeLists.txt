@@ -31,6 +31,7 @@ add_library(granulargas_program_lib STATIC
   lib/pool.cpp
   lib/run.cpp
   lib/runner.cpp
+  lib/paper.cpp
   lib/scene.cpp
   lib/sweep.cpp
   lib/trajectory.cpp)
@@ -39,7 +40,23 @@ target_link_libraries(granulargas_program_lib PUBLIC granulargas PkgConfig::TOML
                       nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(granulargas_program_lib PRIVATE ${GG_WARNINGS})
 target_compile_definitions(granulargas_program_lib PRIVATE
-  GG_PLOT_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/share/granulargas_plot.py")
+  GG_PLOT_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/share/granulargas_plot.py"
+  GG_PAPER_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/share/granulargas_paper.py")
+
+# The jobs of `granulargas paper` (paper/job_*.c): C99 hosts of the public
+# API, each a program of its own whose main is renamed, run as
+# `granulargas paper-job KIND ...` in a process of its own.
+set(GG_PAPER_JOBS policy tg relax structure tracers correl)
+set(GG_PAPER_JOB_SOURCES)
+foreach(job ${GG_PAPER_JOBS})
+  list(APPEND GG_PAPER_JOB_SOURCES paper/job_${job}.c)
+  set_source_files_properties(paper/job_${job}.c PROPERTIES COMPILE_DEFINITIONS "main=gg_job_${job}_main")
+endforeach()
+add_library(granulargas_paper_jobs STATIC ${GG_PAPER_JOB_SOURCES})
+set_target_properties(granulargas_paper_jobs PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(granulargas_paper_jobs PRIVATE granulargas m)
+target_compile_options(granulargas_paper_jobs PRIVATE ${GG_WARNINGS})
+target_link_libraries(granulargas_program_lib PRIVATE granulargas_paper_jobs)
 if(GG_PROGRAM_MPI)
   target_link_libraries(granulargas_program_lib PUBLIC MPI::MPI_CXX)
   target_compile_definitions(granulargas_program_lib PRIVATE GG_WITH_MPI)
@@ -52,7 +69,7 @@ target_link_libraries(granulargas_program PRIVATE granulargas_program_lib)
 target_compile_options(granulargas_program PRIVATE ${GG_WARNINGS})
 
 install(TARGETS granulargas_program RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(PROGRAMS share/granulargas_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas)
+install(PROGRAMS share/granulargas_plot.py share/granulargas_paper.py share/granulargas_paper_report.py share/granulargas_paper_theory.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas)
 install(FILES examples/fig1.toml examples/fig6_sweep.toml examples/fig2_sweep.toml examples/all_measurements.toml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/examples)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/granulargas.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

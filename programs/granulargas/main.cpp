@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/paper.hpp"
 #include "lib/run.hpp"
 #include "lib/scene.hpp"
 #include "lib/sweep.hpp"
@@ -22,6 +23,8 @@ Usage:
   granulargas run [SCENE.toml] [options]     simulate a scene (no file: the paper's Fig. 1 system)
   granulargas sweep SWEEP.toml [options]     a grid or list of scenes and seeds, on all cores
                                              (and across ranks under mpirun)
+  granulargas paper [--quick] [options]      every figure of the paper reproduced, with a report
+                                             (docs/reproduction.md) and the headline numbers checked
   granulargas defaults [--keys]              print the default scene: every key, its default, its unit
                                              (--keys: one line per key, tab-separated)
   granulargas --help | -h                    this text; `granulargas run --help` and
@@ -317,6 +320,8 @@ int dispatch(int argc, char** argv) {
     if (cmd == "run") return cmd_run(argc, argv);
     if (cmd == "sweep") return ggp::cmd_sweep(argc, argv, kSweepHelp);
     if (cmd == "defaults") return cmd_defaults(argc, argv);
+    if (cmd == "paper") return ggp::cmd_paper(argc, argv);
+    if (cmd == "paper-job") return ggp::cmd_paper_job(argc, argv);
     std::fprintf(stderr, "granulargas: unknown command \"%s\"\n\n%s", cmd.c_str(), kMainHelp);
     return ggp::kExitUsage;
 }

@@ -29,3 +29,12 @@ if(GG_PROGRAM_MPI)
   gg_program_test(program_sweep_mpi ${GG_PY} ${here}/check_sweep.py ${GG_EXE} ${here}/scenes/sweep.toml
                   --mpi ${MPIEXEC_EXECUTABLE})
 endif()
+
+# `granulargas paper`: the --quick reproduction with its bands (about a minute
+# of CPU), and the check that docs/reproduction.md is what the last full run
+# wrote (its recorded input hash against the inputs now).
+add_test(NAME paper_quick COMMAND ${GG_PY} ${here}/check_paper_quick.py ${GG_EXE} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(paper_quick PROPERTIES LABELS "paper" TIMEOUT 600)
+add_test(NAME paper_input_hash COMMAND ${GG_PY} ${PROJECT_SOURCE_DIR}/programs/granulargas/share/granulargas_paper.py
+         input-hash --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
+set_tests_properties(paper_input_hash PROPERTIES LABELS "paper" TIMEOUT 60)

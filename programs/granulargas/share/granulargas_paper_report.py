@@ -1,0 +1,838 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The analysis of `granulargas paper`: runs -> numbers, figures, bands, report.
+
+Every "+-" is the standard error of the mean over independent runs (seeds),
+the number of runs in parentheses, unless a line says otherwise. Power-law
+fits follow the library's rule (weighted least squares of log y on log x,
+the error scaled by sqrt(chi^2/dof) when that exceeds 1). Energies are per
+disk, E = (m/2) T_g with m = 2 (the paper's). The rules, bands and verdicts
+come from investigations/FINDINGS.md (quoted as FINDINGS §N).
+"""
+import glob
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+import granulargas_paper_theory as theory
+
+N0, PHI = 1024, 0.16
+MASS = 2.0
+PAPER = {"gamma_text": 2438.0, "fit": (505.045, 130.064, 0.635), "alpha": 0.49, "mu": 0.91, "E_inf": 1.21e-3,
+         "A": 4.42e-4, "b": 0.38, "lambda": 0.65, "c0": 4.97e-3, "beta1": 1.39, "beta2": 1.40, "s0": 0.55}
+MU_RULE = (1e-5, 1.0)  # FINDINGS §6: dE / <dE> in [1e-5, 1]
+MU_VARIANTS = [(lo, hi) for lo in (1e-6, 1e-5, 1e-4) for hi in (10 ** -0.5, 1.0) if (lo, hi) != MU_RULE]
+FINDINGS = "../investigations/FINDINGS.md"
+
+
+class Ctx:
+    def __init__(self, d, quick):
+        self.dir, self.quick = d, quick
+        self.rows, self.checks, self.sections, self.figures = [], [], [], {}
+
+    def load(self, pattern):
+        out = []
+        for f in sorted(glob.glob(os.path.join(self.dir, "runs", pattern + ".json"))):
+            with open(f) as fh:
+                d = json.load(fh)
+            d["_name"] = os.path.basename(f)[:-5]
+            out.append(d)
+        return out
+
+    def row(self, quantity, paper, ours, theory_, length, verdict):
+        self.rows.append((quantity, paper, ours, theory_, length, verdict))
+
+    def check(self, what, value, lo, hi, basis):
+        """A --quick band: value must lie in [lo, hi]."""
+        ok = bool(np.isfinite(value) and lo <= value <= hi)
+        self.checks.append((what, value, lo, hi, basis, ok))
+
+    def text(self, title, paragraphs, fig=None, caption=None):
+        self.sections.append((title, paragraphs, fig, caption))
+
+
+def mean_err(v):
+    v = np.asarray([x for x in v if x is not None and np.isfinite(x)], float)
+    if len(v) == 0:
+        return float("nan"), float("nan"), 0
+    if len(v) == 1:
+        return float(v[0]), float("nan"), 1
+    return float(v.mean()), float(v.std(ddof=1) / math.sqrt(len(v))), len(v)
+
+
+def pm(v, digits=3, scale=1.0):
+    m, e, n = mean_err(np.asarray(v, float) * scale) if not isinstance(v, tuple) else v
+    if not np.isfinite(e):
+        return f"{m:.{digits}g} (1 run, no error)"
+    return f"{m:.{digits}g} +- {e:.2g} ({n})"
+
+
+def wfit(x, y, e, lo=-np.inf, hi=np.inf):
+    """Weighted power-law fit y ~ x^-a on lo <= x <= hi: (a, error, chi2/dof, n)."""
+    x, y, e = (np.asarray(v, float) for v in (x, y, e))
+    m = (x >= lo) & (x <= hi) & (y > 0) & (e > 0) & np.isfinite(y)
+    if m.sum() < 3:
+        return float("nan"), float("nan"), float("nan"), int(m.sum())
+    lx, ly, w = np.log(x[m]), np.log(y[m]), (y[m] / e[m]) ** 2
+    A = np.vstack([np.ones_like(lx), lx]).T
+    cov = np.linalg.inv(A.T @ (A * w[:, None]))
+    p = cov @ (A.T @ (w * ly))
+    chi2 = float(((ly - A @ p) ** 2 * w).sum() / (m.sum() - 2))
+    return -p[1], math.sqrt(cov[1, 1] * max(1.0, chi2)), chi2, int(m.sum())
+
+
+def lin_fit(X, y, w):
+    X, y, w = np.asarray(X, float), np.asarray(y, float), np.asarray(w, float)
+    cov = np.linalg.inv(X.T @ (X * w[:, None]))
+    p = cov @ (X.T @ (w * y))
+    chi2 = float(((y - X @ p) ** 2 * w).sum() / max(1, len(y) - X.shape[1]))
+    return p, cov, chi2
+
+
+def paper_fit(R):
+    g0, g1, c = PAPER["fit"]
+    return g0 + g1 / (R * R) ** c
+
+
+def manifest(ctx):
+    rows = {}
+    path = os.path.join(ctx.dir, "manifest.tsv")
+    if os.path.exists(path):
+        for line in open(path):
+            f = line.rstrip("\n").split("\t")
+            rows[f[0]] = (float(f[1]), float(f[3]))
+    return rows
+
+
+def cpu_of(ctx, prefix):
+    return sum(c for n, (_, c) in manifest(ctx).items() if n.startswith(prefix))
+
+
+def plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as p
+    return p
+
+
+# ----------------------------------------------------------------------------
+def fig1(ctx):
+    st = ctx.load("fig1/steady_s*")
+    einf = [np.mean(np.array(r["energy"])[np.array(r["time"]) >= r["t_steady"]]) for r in st]
+    Em, Ee, n = mean_err(einf)
+    L = st[0]["t_total"] - st[0]["t_steady"] if st else 0
+    ctx.row("E_inf, steady energy per disk (R = 0.8, m = 2)", "1.21e-3", pm(einf, 5), "-", f"{L:g} time units after "
+            f"{st[0]['t_steady']:g}" if st else "-",
+            "agrees" if abs(Em / PAPER["E_inf"] - 1) < 0.01 else "disagrees")
+    if ctx.quick:
+        ctx.check("E_inf (m = 2)", Em, 1.204e-3 - 3.6e-5, 1.204e-3 + 3.6e-5, "FINDINGS §10: 4 sd of 200-unit means")
+    I = theory.input_rate_v2(0.001, 0.002, N0)
+    K_E = 0.5 * (1 - 0.8 ** 2) * N0 * theory.sigma_of(N0, PHI) * theory.g_henderson(PHI) * math.sqrt(2 * math.pi)
+    b_lin, b_ens = 1.5 * I / Em, 1.5 * K_E * math.sqrt(Em)
+    bs = {}
+    for tag in ["above", "below"]:
+        runs = ctx.load(f"fig1/{tag}_s*")
+        bs[tag] = [1 / r["fit_tau"][0] for r in runs if r.get("fit_tau") and r["fit_tau"][0]]
+    ba, bb = mean_err(bs["above"]), mean_err(bs["below"])
+    ctx.row("b', relaxation rate of E(t) (fit E_inf + A exp(-b' t) on [0, 20])", "0.38",
+            f"{pm(ba)} from E0 = E_inf + A = 1.652e-3; {pm(bb)} from E0 = 0.768e-3 = E_inf - A",
+            f"{b_lin:.3f} (linearised energy balance), {b_ens:.3f} (Enskog)", "40 time units",
+            "disagrees as the caption reads (start above E_inf), by "
+            f"{(ba[0] / PAPER['b'] - 1) * 100:+.0f} %; agrees from below")
+    if ctx.quick:
+        ctx.check("b' from E_inf + A", ba[0], 0.47 - 0.13, 0.47 + 0.13, "FINDINGS §10: per-run sd 0.124 / sqrt(8), 3 sd")
+        ctx.check("b' from E_inf - A", bb[0], 0.37 - 0.08, 0.37 + 0.08, "FINDINGS §10: per-run sd 0.072 / sqrt(8), 3 sd")
+    paras = [
+        f"Steady energy per disk E_inf = {pm(einf, 5)} (m = 2; E = (m/2) T_g = T_g for the paper's m) against the "
+        f"paper's 1.21e-3.",
+        f"b' disagrees with the paper's 0.38 by {(ba[0] / PAPER['b'] - 1) * 100:+.0f} % when E(t) starts at the "
+        f"caption's E_inf + A: {pm(ba)} (one library fit per seed, window [0, 20]). Kinetic theory puts b' at "
+        f"{b_lin:.3f} (the energy balance dE/dt = I - K E^(3/2) linearised about the measured E_inf, I = (2 dV^2/3T)"
+        f"(1 - 1/N) = {I:.4g} per unit time for m = 2) or {b_ens:.3f} (the same with Enskog's K). Starting the same "
+        f"distance below E_inf gives {pm(bb)}, which agrees with 0.38: the nonlinear E^(3/2) loss relaxes a hot "
+        f"start faster than a cold one, and the linearised value lies between the two. The paper's 0.38 is what "
+        f"a start below E_inf gives (FINDINGS §7 has the windows and starts)."]
+    fig = None
+    runs_a, runs_b = ctx.load("fig1/above_s*"), ctx.load("fig1/below_s*")
+    if not ctx.quick and runs_a and "energy" in runs_a[0]:
+        p = plt()
+        f, ax = p.subplots(figsize=(6, 4))
+        for runs, lab in [(runs_a, "E0 = 1.652e-3 (E_inf + A)"), (runs_b, "E0 = 0.768e-3 (E_inf - A)")]:
+            t = np.array(runs[0]["time"])
+            E = np.mean([r["energy"] for r in runs], 0)
+            ax.plot(t, E * 1e3, label=f"{lab}, {len(runs)} seeds")
+        ax.axhline(Em * 1e3, color="k", lw=0.8, ls="--", label=f"E_inf = {Em * 1e3:.4f}e-3")
+        t = np.linspace(0, 40, 200)
+        ax.plot(t, (1.21e-3 + 4.42e-4 * np.exp(-0.38 * t)) * 1e3, "k:", label="paper's fit")
+        ax.set_xlabel("t")
+        ax.set_ylabel("E per disk / 1e-3 (m = 2)")
+        ax.legend(fontsize=8)
+        ax.set_title("Fig. 1: relaxation, R = 0.8, N = 1024")
+        fig = save(ctx, f, "fig1")
+    ctx.text("Fig. 1: relaxation and the steady energy", paras, fig,
+             "Paper (Fig. 1): E(t) fitted by E_inf + A exp(-b't), E_inf = 1.21e-3, A = 4.42e-4, b' = 0.38.")
+
+
+def save(ctx, f, name):
+    os.makedirs(ctx.figdir, exist_ok=True)
+    path = os.path.join(ctx.figdir, name + ".png")
+    f.tight_layout()
+    f.savefig(path, dpi=90)
+    plt().close(f)
+    return name + ".png"
+
+
+def refit_fig2(Rs, g, e):
+    p = np.array(PAPER["fit"], float)
+    x = np.asarray(Rs, float) ** 2
+    g, e = np.asarray(g, float), np.asarray(e, float)
+    w = 1 / e ** 2
+    for _ in range(200):
+        f = p[0] + p[1] * x ** -p[2]
+        J = np.vstack([np.ones_like(x), x ** -p[2], -p[1] * x ** -p[2] * np.log(x)]).T
+        H = J.T @ (J * w[:, None])
+        step = np.linalg.solve(H, J.T @ (w * (g - f)))
+        p = p + step
+        if np.max(np.abs(step / p)) < 1e-12:
+            break
+    f = p[0] + p[1] * x ** -p[2]
+    return p, float((((g - f) / e) ** 2).sum() / (len(x) - 3))
+
+
+def fig2(ctx):
+    pol = ctx.load("policy/anyway_s*")
+    g = [r["rate_all"] for r in pol]
+    gn = [r["rate_norep"] for r in pol]
+    rep = [r["repeat_fraction"] for r in pol]
+    meas = pol[0]["measure"] if pol else 0
+    others = {p: ctx.load(f"policy/{p}_s*") for p in ["resample", "skip"]}
+    tr = ctx.load("transient/anyway_s*")
+    g7 = [np.mean(np.array(r["rate_v"])[np.array(r["rate_t"]) <= 7 + 1e-9]) for r in tr]
+    oth = "; ".join(f"{p} {pm([r['rate_all'] for r in rs], 4)}" for p, rs in others.items() if rs)
+    ctx.row("collision rate gamma at R = 0.1, steady (whole system, per unit time)", "2927 (its Fig. 2 fit)",
+            f"{pm(g, 4)} rotate anyway; {pm(gn, 4)} with the repeats left out" + (f"; {oth}" if oth else ""),
+            f"{theory.gamma_enskog(N0, PHI, np.mean([r['T_g'] for r in pol])):.0f} (Enskog-Henderson at the measured T_g)",
+            f"{meas:g} time units after 30", "agrees within 5 %, rotate anyway only, repeats included")
+    ctx.row("gamma at R = 0.1, the first 7 time units after a random start (E0 = 1.652e-3, m = 2)",
+            "2438 (text, Fig. 4)", pm(g7, 4) + " rotate anyway", "-", "7 time units",
+            "agrees" if abs(np.mean(g7) / 2438 - 1) < 0.03 else "disagrees")
+    ctx.row("immediate same-pair repeats / collisions, R = 0.1 rotate anyway", "- (not mentioned)", pm(rep, 3), "0",
+            f"{meas:g} time units", "an artefact of rotating inward; the paper's rate and alpha include them")
+    r8 = ctx.load("r08/anyway_s*")
+    g8 = [r["rate_all"] for r in r8]
+    ge8 = [theory.gamma_enskog(N0, PHI, r["T_g"]) for r in r8]
+    ratio8 = np.divide(g8, ge8)
+    ctx.row("gamma at R = 0.8 (the Fig. 1 system)", f"{paper_fit(0.8):.1f} (its fit, extrapolated)",
+            f"{pm(g8, 4)}; / Enskog {pm(ratio8, 3)}",
+            f"{theory.gamma_enskog(N0, PHI, PAPER['E_inf']):.1f} (Enskog at the paper's own T_g = E_inf = 1.21e-3)",
+            f"{r8[0]['measure']:g} time units" if r8 else "-",
+            "the paper's fit disagrees with Enskog and with us by 20 %; we agree with Enskog")
+    if ctx.quick:
+        ctx.check("gamma(R = 0.1), steady", np.mean(g), 2500, 3100, "FINDINGS §10: per-run sd 55 at 200 units, 4 sd")
+        ctx.check("gamma(R = 0.1), first 7 units", np.mean(g7), 2438 - 140, 2438 + 140, "FINDINGS §10: 4 sd")
+        ctx.check("gamma(R = 0.8) / Enskog", np.mean(ratio8), 0.994 - 0.015, 0.994 + 0.015, "FINDINGS §10")
+        ctx.check("repeat fraction, R = 0.1", np.mean(rep), 0.284, 0.304, "FINDINGS §10: seed sd 0.0015")
+    paras = [
+        f"The default rotation policy is decided on the paper's own numbers (docs/model.md): rotating anyway gives "
+        f"{pm(g, 4)} at R = 0.1 against its fit's 2927, and {pm(g7, 4)} over the first 7 time units after a random "
+        f"start against its text's 2438; " + (oth + " miss both by 20-35 %. " if oth else "") +
+        f"At R = 0.1, {np.mean(rep) * 100:.1f} % of the collisions rotating anyway are immediate same-pair repeats "
+        f"(same pair as both disks' previous collision, less than 1e-9 time units later); without them the rate is "
+        f"{pm(gn, 4)}, that of resample. At R = 0.8 the paper's fit gives {paper_fit(0.8):.1f}, 20 % below Enskog at "
+        f"the paper's own T_g and below us ({pm(g8, 4)}, {pm(ratio8, 3)} of Enskog)."]
+    fig = None
+    if not ctx.quick:
+        Rs = sorted({float(r["R"]) for r in ctx.load("fig2/anyway_R*_s*")})
+        rows = []
+        for key in ["rate_all", "rate_norep"]:
+            m_, e_ = zip(*[mean_err([r[key] for r in ctx.load(f"fig2/anyway_R{R:g}_s*")])[:2] for R in Rs])
+            rows.append((m_, e_))
+        par, chi2 = refit_fig2(Rs, *rows[0])
+        ctx.row("Fig. 2 fit gamma0 + gamma1 / R^(2c): c", "0.635", f"{par[2]:.3f} (refitted to our rotate-anyway "
+                f"rates, chi2/dof {chi2:.0f})", "-", "100 time units per R, 4 seeds",
+                "shape agrees within 7 %; the form does not describe the data within errors")
+        dev = max(abs(m / paper_fit(R) - 1) for m, R in zip(rows[0][0], Rs))
+        paras.append(f"Fig. 2 (R = {Rs[0]:g} .. {Rs[-1]:g}, 4 seeds, 100 time units each): rotating anyway lies "
+                     f"within {dev * 100:.0f} % of the paper's fit at every R; refitted, c = {par[2]:.3f} "
+                     f"(gamma0 = {par[0]:.0f}, gamma1 = {par[1]:.0f}; the paper's 505.0, 130.1, 0.635), with "
+                     f"chi2/dof = {chi2:.0f}: the form fits the shape only.")
+        p = plt()
+        f, ax = p.subplots(figsize=(6, 4))
+        ax.errorbar(Rs, rows[0][0], rows[0][1], fmt="o", label="rotate anyway")
+        ax.errorbar(Rs, rows[1][0], rows[1][1], fmt="s", label="rotate anyway, repeats left out")
+        Rr = sorted({float(r["R"]) for r in ctx.load("fig2/resample_R*_s*")})
+        if Rr:
+            mr = [mean_err([r["rate_all"] for r in ctx.load(f"fig2/resample_R{R:g}_s*")])[0] for R in Rr]
+            ax.plot(Rr, mr, "^", label="resample")
+        x = np.linspace(0.1, 0.8, 100)
+        ax.plot(x, paper_fit(x), "k:", label="paper's fit")
+        if r8:
+            ax.plot([0.8], [np.mean(g8)], "o", color="C0")
+            ax.plot([0.8], [theory.gamma_enskog(N0, PHI, PAPER["E_inf"])], "kx", label="Enskog at the paper's T_g")
+        ax.set_xlabel("R")
+        ax.set_ylabel("collisions per unit time")
+        ax.legend(fontsize=8)
+        ax.set_title("Fig. 2: collision rate, N = 1024")
+        fig = save(ctx, f, "fig2")
+    ctx.text("Fig. 2 and the default policy: collision rates", paras, fig,
+             "Paper (Fig. 2 and text): gamma = gamma0 + gamma1/(1 - eps)^c, gamma0 = 505.045, gamma1 = 130.064, "
+             "c = 0.635 on R <= 0.5; gamma = 2438 at R = 0.1.")
+
+
+def fig3_4(ctx):
+    paras = []
+    pol = {p: ctx.load(f"policy/{p}_s*") for p in ["anyway", "resample", "skip"]}
+    A = pol["anyway"]
+    aw = [np.mean(r["all_alpha_windows"]) for r in A if r["all_alpha_windows"]]
+    nw = [np.mean(r["norep_alpha_windows"]) for r in A if r["norep_alpha_windows"]]
+    low = [wfit(r["norep_long_logf"], r["norep_long_logP"], r["norep_long_logP_err"], 0, 0.05)[0] for r in A]
+    nwin = sum(len(r["all_alpha_windows"]) for r in A)
+    other = "; ".join(f"{p} {pm([np.mean(r['all_alpha_windows']) for r in rs if r['all_alpha_windows']], 3)}"
+                      for p, rs in pol.items() if p != "anyway" and rs)
+    ctx.row("alpha (Fig. 4, R = 0.1): spectrum of collision places, 20480-place windows, full range",
+            "0.49 +- 0.01", f"{pm(aw, 3)} rotate anyway ({nwin} windows)", "-",
+            f"{A[0]['measure']:g} time units" if A else "-", "agrees, carried by the repeats")
+    ctx.row("alpha without the repeats (same windows)", "-", f"{pm(nw, 3)}" + (f"; {other}" if other else ""), "-",
+            "same runs", "no single power law: white above 1/20 cycle per collision")
+    ctx.row("alpha without the repeats, low f (f <= 1/20 cycle per collision, whole record)", "-", pm(low, 3), "-",
+            "same runs", "the correlated part, present in every policy")
+    if ctx.quick:
+        ctx.check("alpha with repeats", np.mean(aw), 0.455, 0.495, "FINDINGS §10")
+        ctx.check("alpha without repeats", np.mean(nw), 0.125, 0.165, "FINDINGS §10")
+        ctx.check("alpha low f without repeats", np.mean(low), 0.38, 0.48, "FINDINGS §10")
+    d_all = np.array([r["all_disp"] for r in A])
+    d_nr = np.array([r["norep_disp"] for r in A])
+    dd = np.array([r["all_disk_disp"] for r in A])
+    ctx.row("Fig. 3 clustering: index of dispersion of the places' counts on 7 x 7 cells (20480-place windows)",
+            "clustered (qualitative)", f"{pm(d_all[:, 0], 3)} with repeats, {pm(d_nr[:, 0], 3)} without; "
+            f"the disks' own {pm(dd[:, 0], 2)}", "1 for independent uniform places; 5.5 for the elastic gas "
+            "(FINDINGS §1)", "same runs", "agrees in every policy; not an artefact of the repeats")
+    paras.append(
+        f"alpha = {pm(aw, 3)} rotating anyway reproduces the paper's 0.49, but only with the immediate repeats "
+        f"counted: without them it is {pm(nw, 3)}" + (f" (other policies: {other})" if other else "") +
+        f". Without repeats the spectrum is not one power law: slope {pm(low, 3)} below 1/20 cycle per collision, "
+        f"white above; the repeats put a place twice or more in a row, which rolls the high-frequency half off "
+        f"(FINDINGS §1 has the duplication model that reproduces the roll-off from the measured chain lengths). "
+        f"The clustering of Fig. 3 is real in every policy: the places' index of dispersion on 7 x 7 cells is "
+        f"{pm(d_all[:, 0], 3)} with and {pm(d_nr[:, 0], 3)} without repeats, against 1 for independent places.")
+    fig = None
+    if not ctx.quick and A:
+        p = plt()
+        f, (ax, bx) = p.subplots(1, 2, figsize=(10, 4))
+        r = A[0]
+        ff = 2048 * 10 ** np.array(r["all_long_logf"])
+        ax.loglog(ff, 10 ** np.array(r["all_long_logP"]), label="rotate anyway, all collisions")
+        ax.loglog(ff, 10 ** np.array(r["norep_long_logP"]), label="rotate anyway, repeats left out")
+        if pol["resample"]:
+            rr = pol["resample"][0]
+            ax.loglog(2048 * 10 ** np.array(rr["all_long_logf"]), 10 ** np.array(rr["all_long_logP"]), label="resample")
+        ax.set_xlabel("f (paper's units: 2048 x cycles per collision)")
+        ax.set_ylabel("P(f) (library's normalisation)")
+        ax.set_title("Fig. 4: spectrum of places, R = 0.1, seed 1")
+        ax.legend(fontsize=8)
+        Rs = sorted({float(x["R"]) for x in ctx.load("fig2/anyway_R*_s*")})
+        for key, lab in [("all_alpha_windows", "with repeats"), ("norep_alpha_windows", "without repeats")]:
+            m_, e_ = zip(*[mean_err([np.mean(x[key]) for x in ctx.load(f"fig2/anyway_R{R:g}_s*") if x[key]])[:2]
+                           for R in Rs])
+            bx.errorbar(Rs, m_, e_, fmt="o-", label=lab)
+        bx.axhline(0.49, color="k", ls=":", label="paper, R = 0.1")
+        bx.set_xlabel("R")
+        bx.set_ylabel("alpha")
+        bx.set_title("Fig. 4(b): alpha against R, rotate anyway")
+        bx.legend(fontsize=8)
+        fig = save(ctx, f, "fig4")
+    ctx.text("Figs. 3 and 4: places of dissipation and their spectrum", paras, fig,
+             "Paper (Fig. 4): P(f) ~ f^-alpha with alpha = 0.49 +- 0.01 at R = 0.1 (gamma = 2438), "
+             "20480 places; alpha falls to 0 as R -> 1.")
+
+
+def de_density(x, c, coll, bins=10):
+    x, c = np.asarray(x, float), np.asarray(c, float)
+    w = x * (10 ** (0.5 / bins) - 10 ** (-0.5 / bins))
+    return c / (coll * w), np.sqrt(np.maximum(c, 1)) / (coll * w)
+
+
+def mu_rule(r, st, lo, hi):
+    coll = r[st + "_collisions"]
+    mean = r[st + "_total_dissipated"] / coll
+    P, e = de_density(r[st + "_dE"], r[st + "_counts"], coll)
+    P = np.where(np.asarray(r[st + "_counts"]) > 0, P, 0)
+    return wfit(r[st + "_dE"], P, e, lo * mean, hi * mean)[0]
+
+
+def fig10(ctx):
+    rows = []
+    for lab, pat in [("R = 0.1, rotate anyway", "policy/anyway_s*"), ("R = 0.1, resample", "policy/resample_s*"),
+                     ("R = 0.3", "mu/R0.3_s*"), ("R = 0.6", "mu/R0.6_s*")]:
+        runs = ctx.load(pat)
+        if not runs:
+            continue
+        mu = [mu_rule(r, "deall", *MU_RULE) for r in runs]
+        munr = [mu_rule(r, "denorep", *MU_RULE) for r in runs]
+        rng = np.mean([0.5 * (max(v) - min(v)) for v in
+                       ([mu_rule(r, "deall", a, b) for a, b in MU_VARIANTS + [MU_RULE]] for r in runs)])
+        auto = [r["deall_mu"] for r in runs]
+        rows.append((lab, mu, munr, rng, auto, runs))
+    if not rows:
+        return
+    lab, mu, munr, rng, auto, runs = rows[0]
+    ctx.row("mu (Fig. 10, R = 0.1): P(dE) ~ dE^-mu, fitted on dE/<dE> in [1e-5, 1]", "0.91 +- 0.02",
+            f"{pm(mu, 3)} +- {rng:.2f} (range) rotate anyway; {pm(munr, 3)} repeats left out; the library's "
+            f"automatic range {pm(auto, 3)}", "-", f"{runs[0]['measure']:g} time units",
+            "agrees within the range error; the paper's error leaves out the choice of range")
+    if ctx.quick:
+        ctx.check("mu, rule [1e-5, 1] <dE>, R = 0.1", np.mean(mu), 0.96, 1.00, "FINDINGS §10")
+    paras = ["Rule (FINDINGS §6): fit P(dE) on dE/<dE> in [1e-5, 1], <dE> the run's mean dissipated energy per "
+             "collision; the range error is half the spread of mu when either end moves by a decade (the upper "
+             "end down by half a decade). Under this rule mu does not drift with the run length, unlike the "
+             "library's automatic range."]
+    paras.append("; ".join(f"{lab}: mu = {pm(mu, 3)} +- {rng:.2f} (range), without repeats {pm(munr, 3)}"
+                           for lab, mu, munr, rng, auto, runs in rows) + ".")
+    fig = None
+    if not ctx.quick:
+        p = plt()
+        f, ax = p.subplots(figsize=(6, 4))
+        for lab, mu, munr, rng, auto, runs in rows:
+            r = runs[0]
+            mean = r["deall_total_dissipated"] / r["deall_collisions"]
+            P, e = de_density(r["deall_dE"], r["deall_counts"], r["deall_collisions"])
+            ok = np.asarray(r["deall_counts"]) > 0
+            ax.loglog(np.asarray(r["deall_dE"])[ok] / mean, P[ok] * mean, ".", label=f"{lab}: mu {np.mean(mu):.3f}")
+        ax.axvspan(*MU_RULE, color="0.9")
+        ax.set_xlabel("dE / <dE> (energies with m = 2)")
+        ax.set_ylabel("P(dE) <dE>")
+        ax.set_title("Fig. 10: dissipated energy per collision (shaded: fit range)")
+        ax.legend(fontsize=7)
+        fig = save(ctx, f, "fig10")
+    ctx.text("Fig. 10: energy dissipated per collision", paras, fig,
+             "Paper (Fig. 10): P(dE) ~ dE^-mu with mu = 0.91 +- 0.02 at R = 0.1.")
+
+
+def fig5(ctx):
+    rows = []
+    for N in [4096, 1024, 256]:
+        runs = ctx.load(f"fig5/N{N}_s*")
+        if runs:
+            rows.append((N, runs))
+    vne = theory.sonine_a2_vne(0.6)
+    N, runs = rows[0]
+    a2 = [r["a2"] for r in runs]
+    ku = [r["kurtosis"] for r in runs]
+    ctx.row(f"a2 = <v^4>/(2<v^2>^2) - 1 and kurtosis of v_x, R = 0.6, N = {N}", "Gaussian (qualitative)",
+            f"a2 {pm(a2, 3)}, kurtosis {pm(ku, 4)}", f"{vne:.4f} (van Noije-Ernst first Sonine)",
+            "200 + 400 collisions per disk", "near-Gaussian as the paper says; a2 resolved, above first-Sonine, "
+            "grows with N")
+    if ctx.quick:
+        ctx.check("a2, R = 0.6, N = 1024", np.mean(a2), 0.029, 0.059, "FINDINGS §10: seed sd 0.0054")
+    paras = [f"a2 against N at R = 0.6: " + "; ".join(f"N = {N}: {pm([r['a2'] for r in rs], 3)}" for N, rs in rows)
+             + f"; van Noije-Ernst's first-Sonine value is {vne:.4f}. The kurtosis is 3.1-3.2, so the paper's "
+             "'Gaussian' holds to a few per cent, but a2 is resolved and above kinetic theory; its growth with N "
+             "is what the long-range velocity correlations do (FINDINGS §9)."]
+    fig = None
+    if not ctx.quick:
+        p = plt()
+        f, ax = p.subplots(figsize=(6, 4))
+        for N, rs in rows:
+            ed = np.array(rs[0]["v2_edges"])
+            c = np.sum([r["v2_counts"] for r in rs], 0)
+            x = 0.5 * (ed[1:] + ed[:-1])
+            tg = np.mean([r["T_g"] for r in rs])
+            dens = c / c.sum() / np.diff(ed)
+            ax.semilogy(x / tg, dens * tg, ".", label=f"N = {N}")
+        x = np.linspace(0, 12, 100)
+        ax.semilogy(x, np.exp(-x), "k-", label="Gaussian (exp(-v^2/T_g))")
+        ax.set_xlabel("v^2 / T_g")
+        ax.set_ylabel("P(v^2) T_g")
+        ax.set_title("Fig. 5: velocity distribution, R = 0.6")
+        ax.legend(fontsize=8)
+        fig = save(ctx, f, "fig5")
+    ctx.text("Fig. 5: velocity distribution", paras, fig,
+             "Paper (Fig. 5): the distribution of velocities at R = 0.6, N = 4096 is close to Gaussian.")
+
+
+def grid_points(ctx):
+    pts = {}
+    for r in ctx.load("grid/*"):
+        key = (float(r["dV"]), float(r["T"]), float(r["R"]))
+        pts.setdefault(key, []).append(r["T_g"])
+    out = []
+    for (dV, T, R), tg in sorted(pts.items()):
+        m, e, n = mean_err(tg)
+        out.append(dict(dV=dV, T=T, R=R, D=dV * dV / T, zeta=dV * dV / T / (1 - R * R), tg=m, err=e, n=n))
+    return out
+
+
+def fig6(ctx):
+    pts = grid_points(ctx)
+    if ctx.quick:
+        by = {(p["dV"], p["R"]): p for p in pts}
+        r01 = by[(0.002, 0.1)]["tg"] / by[(0.002, 0.1)]["zeta"] ** (2 / 3)
+        r89 = by[(0.002, 0.89)]["tg"] / by[(0.002, 0.89)]["zeta"] ** (2 / 3)
+        p89 = math.log(by[(0.008, 0.89)]["tg"] / by[(0.002, 0.89)]["tg"]) / math.log(16)
+        ctx.check("T_g/zeta^(2/3), R = 0.1 over R = 0.89", r01 / r89, 1.12, 1.20, "FINDINGS §10")
+        ctx.check("p (T_g against dV^2/T) at R = 0.89", p89, 0.647, 0.687, "FINDINGS §10")
+        ctx.row("T_g / zeta^(2/3), R = 0.1 over R = 0.89 (1 if T_g depended on zeta alone)", "1 (implied)",
+                f"{r01 / r89:.3f} (1 run each)", "1.00 (Enskog)", "150 + 150 collisions per disk",
+                "T_g is not a function of zeta alone")
+        ctx.row("p, T_g ~ (dV^2/T)^p at R = 0.89", "-", f"{p89:.3f} (2 systems)", "2/3 (dimensional analysis)",
+                "150 + 150 collisions per disk", "agrees")
+        ctx.text("Fig. 6: T_g against zeta", ["(--quick: 6 of the 75 systems.)"])
+        return
+    tg = np.array([p["tg"] for p in pts])
+    te = np.array([p["err"] for p in pts])
+    zeta = np.array([p["zeta"] for p in pts])
+    D = np.array([p["D"] for p in pts])
+    Rv = np.array([p["R"] for p in pts])
+    y, w = np.log(tg), (tg / te) ** 2
+    X = np.vstack([np.ones_like(y), np.log(zeta)]).T
+    pw, cw, chw = lin_fit(X, y, w)
+    pu, cu, chu = lin_fit(X, y, np.ones_like(y))
+    lam_e = math.sqrt(cu[1, 1] * chu)
+    per_R = {}
+    for R in sorted(set(Rv)):
+        m = Rv == R
+        pr, cr, chr_ = lin_fit(np.vstack([np.ones(m.sum()), np.log(D[m])]).T, y[m], w[m])
+        ratio = tg[m] / zeta[m] ** (2 / 3)
+        per_R[R] = (pr[1], math.sqrt(cr[1, 1] * max(1, chr_)), ratio.mean(), ratio.min(), ratio.max(),
+                    theory.tg_enskog(1, 1, R) / (1 / (1 - R * R)) ** (2 / 3))
+    Xz = np.vstack([np.ones_like(y), np.log(D), np.log(1 - Rv * Rv)]).T
+    pz, cz, chz = lin_fit(Xz, y, np.ones_like(y))
+    fall = per_R[0.1][2] / per_R[0.89][2]
+    ns = min(p["n"] for p in pts)
+    ctx.row("lambda, T_g = c0 zeta^lambda over the 75 systems (unweighted, as the paper)", "0.65 +- 0.01",
+            f"{pu[1]:.4f} +- {lam_e:.4f} (fit error; weighted by the seed errors {pw[1]:.4f}, chi2/dof {chw:.0f})",
+            "2/3 at fixed R (dimensional analysis)", f"150 + 150 collisions per disk, {ns} seeds per system",
+            "agrees; but the form is rejected (chi2/dof above)")
+    ctx.row("T_g / zeta^(2/3) at R = 0.1 over R = 0.89 (1 if T_g depended on zeta alone)", "1 (implied)",
+            f"{fall:.3f} (each the mean over 15 systems, spread +-2 %)", "1.00 (Enskog, a function of zeta alone)",
+            "same runs", "T_g is not a function of zeta alone")
+    ctx.row("c0", "4.97e-3", f"{math.exp(pu[0]):.4f}", "-", "same runs",
+            "disagrees: the paper's c0 contradicts its own Fig. 1 (x 17)")
+    paras = [
+        "At fixed R, T_g = c_R (dV^2/T)^p with p = " + ", ".join(f"{v[0]:.4f} +- {v[1]:.4f} (R = {R:g})"
+                                                               for R, v in per_R.items()) +
+        ": the 2/3 of dimensional analysis (in the white-noise limit T_g can depend on dV and T only through "
+        "dV^2/T, and the energy balance then fixes the power), so an exponent near 2/3 tests nothing.",
+        "The paper's claim that T_g depends on zeta = (dV^2/T)/(1 - R^2) alone fails: T_g / zeta^(2/3) is " +
+        ", ".join(f"{v[2]:.4f} ({v[3]:.4f}-{v[4]:.4f})" for R, v in per_R.items()) +
+        f" at R = {', '.join(f'{R:g}' for R in per_R)}, falling {(1 - 1 / fall) * 100:.0f} % from R = 0.1 to "
+        f"0.89, far outside the seed errors (median {np.median(te / tg) * 100:.2f} %); Enskog theory gives the "
+        f"constant {per_R[0.1][5]:.4f}.",
+        f"Separating the variables, T_g ~ (dV^2/T)^p (1 - R^2)^-q gives p = {pz[1]:.3f}, q = {-pz[2]:.3f}. "
+        f"lambda = {pu[1]:.3f} is then the compromise a straight line in ln zeta makes between them, weighted "
+        f"by the grid's spans: Var(ln dV^2/T) = {np.var(np.log(D)):.3f} against Var(ln(1 - R^2)) = "
+        f"{np.var(np.log(1 - Rv * Rv)):.3f}, so lambda = (p Var_D + q Var_R)/(Var_D + Var_R) = "
+        f"{(pz[1] * np.var(np.log(D)) - pz[2] * np.var(np.log(1 - Rv * Rv))) / (np.var(np.log(D)) + np.var(np.log(1 - Rv * Rv))):.3f}. "
+        "lambda = 0.65 says nothing about zeta being the right variable."]
+    kp = ctx.load("kickperiod/*")
+    if kp:
+        parts = []
+        for R in [0.1, 0.89]:
+            v = [r["T_g"] for r in kp if abs(float(r["R"]) - R) < 1e-9]
+            parts.append(f"R = {R:g}: {min(v):.4g} .. {max(v):.4g}")
+        paras.append("The kick period does not matter: at fixed dV^2/T = 0.01, T = 1e-4, 1e-2 and 0.1 give T_g "
+                     + "; ".join(parts) + ".")
+    p = plt()
+    f, (ax, bx) = p.subplots(1, 2, figsize=(10, 4))
+    for R in sorted(set(Rv)):
+        m = Rv == R
+        ax.errorbar(zeta[m], tg[m], te[m], fmt="o", ms=3, label=f"R = {R:g}")
+    z = np.logspace(np.log10(zeta.min()), np.log10(zeta.max()), 50)
+    ax.loglog(z, math.exp(pu[0]) * z ** pu[1], "k:", label=f"fit, lambda = {pu[1]:.3f}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("zeta = (dV^2/T)/(1 - R^2)")
+    ax.set_ylabel("T_g = <v^2> (energy per disk for m = 2)")
+    ax.legend(fontsize=7)
+    ax.set_title("Fig. 6: 75 systems, N = 1024")
+    for R in sorted(set(Rv)):
+        m = Rv == R
+        bx.plot(np.full(m.sum(), R), tg[m] / zeta[m] ** (2 / 3), "o", ms=3)
+    bx.axhline(per_R[0.1][5], color="k", ls="--", label="Enskog")
+    bx.set_xlabel("R")
+    bx.set_ylabel("T_g / zeta^(2/3)")
+    bx.legend(fontsize=8)
+    bx.set_title("a function of zeta alone would be flat")
+    fig = save(ctx, f, "fig6")
+    ctx.text("Fig. 6: T_g against zeta over the 75 systems", paras, fig,
+             "Paper (Fig. 6): T_g = c0 zeta^lambda, c0 = 4.97e-3, lambda = 0.65 +- 0.01, over dV = 0.001-0.008, "
+             "T = 1e-4-1e-3, R = 0.1-0.89.")
+
+
+def first_zero(r, c, rmin=0.5):
+    r, c = np.asarray(r), np.asarray(c)
+    for i in range(len(r) - 1):
+        if r[i] > rmin and c[i] > 0 and c[i + 1] <= 0:
+            return r[i] + (r[i + 1] - r[i]) * c[i] / (c[i] - c[i + 1])
+    return float("nan")
+
+
+def fig7(ctx):
+    rows = []
+    for N in [1024, 4096]:
+        runs = ctx.load(f"correl/N{N}_cell5_s*")
+        if runs:
+            rows.append((N, runs, [first_zero(r["r"], r["C_rhorho"]) for r in runs],
+                         [first_zero(r["r"], r["C_perp"]) for r in runs]))
+    N, runs, zr, zp = rows[0]
+    extra = ""
+    if len(rows) > 1:
+        extra = f"; N = 4096: {pm(rows[1][2], 3)} and {pm(rows[1][3], 3)} sigma"
+    ctx.row("zero crossings of C_rhorho and C_perp (R = 0.4, N = 1024, cells of 5 sigma)", "about 20 and 15 sigma",
+            f"{pm(zr, 3)} and {pm(zp, 3)} sigma" + extra, "-", f"{runs[0]['measure']:g} time units",
+            "agrees at N = 1024; set by the box (0.29 L), not a length of the gas")
+    if ctx.quick:
+        ctx.check("C_rhorho zero crossing (sigma)", np.mean(zr), 16, 24, "FINDINGS §10")
+        ctx.check("C_perp zero crossing (sigma)", np.mean(zp), 9, 17, "FINDINGS §10")
+    paras = ["Zero crossings: " + "; ".join(
+        f"N = {N} (L = {rs[0]['L_over_sigma']:.1f} sigma): C_rhorho {pm(a, 3)} sigma ({np.nanmean(a) / rs[0]['L_over_sigma']:.3f} L), "
+        f"C_perp {pm(b, 3)} sigma" for N, rs, a, b in rows) +
+        ". Every field has its sample mean removed, so the correlation sums to zero over the box and must turn "
+        "negative at a fixed fraction of L: the crossings double with L."]
+    fig = None
+    if not ctx.quick:
+        p = plt()
+        f, ax = p.subplots(figsize=(6, 4))
+        for N, rs, a, b in rows:
+            r = np.array(rs[0]["r"])
+            for q, ls in [("C_rhorho", "-"), ("C_perp", "--")]:
+                c = np.mean([x[q] for x in rs], 0)
+                ax.plot(r, c / c[0], ls, label=f"{q}, N = {N}")
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_xlabel("r / sigma")
+        ax.set_ylabel("C(r) / C(0)")
+        ax.set_ylim(-0.1, 0.3)
+        ax.legend(fontsize=8)
+        ax.set_title("Fig. 7: correlations, R = 0.4")
+        fig = save(ctx, f, "fig7")
+    ctx.text("Fig. 7: spatial correlations", paras, fig,
+             "Paper (Fig. 7): C_rhorho positive below about 20 sigma, C_perp below about 15 sigma; no energy "
+             "correlation.")
+
+
+def structure(ctx, N, R, drop):
+    runs = ctx.load(f"structure/N{N}_R{R}_s*")
+    if not runs:
+        return None
+    k = np.array(runs[0]["k"])
+    out = {"k": k, "sigma": runs[0]["sigma"], "n": len(runs), "measure": runs[0]["measure"]}
+    for q in ["S_rho", "S_v"]:
+        B = np.array([r[f"seg{s}_{q}_raw"] for r in runs for s in range(drop, int(r["segments"]))])
+        out[q] = B.mean(0)
+        out[q + "_err"] = B.std(0, ddof=1) / math.sqrt(len(B)) if len(B) > 1 else np.abs(B.mean(0)) * 0.05
+        out[q + "_seeds"] = [np.mean([r[f"seg{s}_{q}_raw"] for s in range(drop, int(r["segments"]))], 0)
+                             for r in runs]
+    return out
+
+
+def fig8_9(ctx):
+    paras = []
+    res = {}
+    for N, drop in [(1024, 1), (4096, 2)]:
+        inel, el = structure(ctx, N, "0.1", drop), structure(ctx, N, "1", 0)
+        if inel is None or el is None:
+            continue
+        k, sig = inel["k"], inel["sigma"]
+        Sr, Sre = inel["S_rho"] - el["S_rho"], np.hypot(inel["S_rho_err"], el["S_rho_err"])
+        Sv, Sve = inel["S_v"] - el["S_v"], np.hypot(inel["S_v_err"], el["S_v_err"])
+        lo, hi = 2 * math.pi - 1e-9, 100
+        # errors over seeds: each seed's own fit over the paper's range
+        b1s = [wfit(k, s - el["S_rho"], Sre * math.sqrt(inel["n"]), lo, hi)[0] for s in inel["S_rho_seeds"]]
+        b2s = [wfit(k, s - el["S_v"], Sve * math.sqrt(inel["n"]), lo, hi)[0] for s in inel["S_v_seeds"]]
+        m = (k >= lo) & (k <= 100)
+        X = np.vstack([-np.ones(m.sum()), k[m] ** 2]).T
+        ps, cs, chs = lin_fit(X, el["S_rho"][m], 1 / el["S_rho_err"][m] ** 2)
+        loc = []
+        for a, b in [(0.045, 0.18), (0.09, 0.35), (0.18, 0.7)]:
+            if a / sig >= k[0] * 0.99:
+                loc.append((a, b, wfit(k, Sr, Sre, a / sig, b / sig)[0], wfit(k, Sv, Sve, a / sig, b / sig)[0]))
+        res[N] = dict(b1=b1s, b2=b2s, s0=ps[0], s0e=math.sqrt(cs[0, 0] * max(1, chs)), k=k, sig=sig, Sr=Sr, Sv=Sv,
+                      loc=loc, n=inel["n"], measure=inel["measure"], kmin=k[0] * sig)
+    h = 1 - theory.s0_henderson(PHI)
+    if not res:
+        return
+    Nr = 4096 if 4096 in res else 1024
+    r = res[Nr]
+    others = "; ".join(f"N = {N}: {pm(v['b1'], 3)}, {pm(v['b2'], 3)}" for N, v in res.items() if N != Nr)
+    ctx.row(f"beta1, beta2: S_rho ~ k^-beta1, S_v ~ k^-beta2 (R = 0.1, N = {Nr}, k in [2 pi, 100]/L)",
+            "1.39 +- 0.02, 1.40 +- 0.04", f"{pm(r['b1'], 3)}, {pm(r['b2'], 3)}" + (f" ({others})" if others else ""),
+            "k^-2 asymptote (van Noije et al. 1999) at small k sigma", f"{r['measure']:g} time units",
+            "agrees at the paper's N and k range; the exponent depends on N and k sigma: not universal")
+    ctx.row(f"s0, elastic S_rho(k) = -s0 + s1 k^2 (N = {Nr})", "0.55", f"{r['s0']:.4f} +- {r['s0e']:.4f} (fit)",
+            f"{h:.4f} (1 - Henderson's S(0))", "200 time units x 2 seeds",
+            "disagrees with the paper, agrees with Henderson")
+    if ctx.quick:
+        ctx.check("beta1 (paper's k range), N = 1024", np.mean(res[1024]["b1"]), 1.49, 1.61, "FINDINGS §10")
+        ctx.check("s0, elastic, N = 1024", res[1024]["s0"], 0.47, 0.51, "FINDINGS §10")
+    for N, v in res.items():
+        paras.append(f"N = {N} (k sigma from {v['kmin']:.3f}): over the paper's k range beta1 = {pm(v['b1'], 3)}, "
+                     f"beta2 = {pm(v['b2'], 3)} (per-seed fits); at fixed k sigma: " +
+                     "; ".join(f"[{a}, {b}]: {x:.2f}, {y:.2f}" for a, b, x, y in v["loc"]) + ".")
+    paras.append("The paper's k range is fixed in units of 1/L, so it sits at different k sigma for different N; at "
+                 "fixed k sigma the local exponent runs from about 1.3 to 2 and rises towards the k^-2 (with a "
+                 "logarithm) that van Noije, Ernst, Trizac and Pagonabarraga (PRE 59, 4326, 1999) derive for the "
+                 "randomly driven gas at small k. There is no universal exponent. FINDINGS §5 has N = 16384, where "
+                 "the velocity exponent reaches 1.83 +- 0.07 at the smallest k sigma.")
+    fig = None
+    if not ctx.quick:
+        p = plt()
+        f, ax = p.subplots(figsize=(6, 4))
+        for N, v in res.items():
+            ax.loglog(v["k"] * v["sig"], v["Sr"], ".", label=f"S_rho - elastic, N = {N}")
+            ax.loglog(v["k"] * v["sig"], v["Sv"], "x", ms=3, label=f"S_v - elastic, N = {N}")
+        x = np.array([0.02, 0.5])
+        ax.loglog(x, 0.01 * x ** -2, "k:", label="k^-2")
+        ax.set_xlabel("k sigma")
+        ax.set_ylabel("S(k)")
+        ax.legend(fontsize=7)
+        ax.set_title("Figs. 8-9: structure factors, R = 0.1")
+        fig = save(ctx, f, "fig8")
+    ctx.text("Figs. 8 and 9: structure factors", paras, fig,
+             "Paper (Figs. 8-9): S_rho ~ k^-beta1, S_v ~ k^-beta2, beta1 = 1.39 +- 0.02, beta2 = 1.40 +- 0.04 at "
+             "R = 0.1, N = 4096; elastic S_rho = -s0 + s1 k^2 with s0 = 0.55.")
+
+
+def periodogram(x, dt):
+    x = np.asarray(x, float)
+    m = len(x)
+    w = 0.5 - 0.5 * np.cos(2 * math.pi * np.arange(m) / m)
+    F = np.fft.rfft((x - x.mean()) * w)
+    P = 2 * dt * np.abs(F[1:m // 2 + 1]) ** 2 / (w * w).sum()
+    return np.arange(1, m // 2 + 1) / (m * dt), P
+
+
+def slope(f, S, lo, hi):
+    m = (f >= lo) & (f <= hi) & (S > 0)
+    return np.polyfit(np.log(f[m]), np.log(S[m]), 1)[0] if m.sum() >= 3 else float("nan")
+
+
+def fig11(ctx):
+    runs = ctx.load("tracers/R0.1_free_s*")
+    if not runs:
+        return
+    dt = runs[0]["interval"]
+    hi = [slope(np.array(r["frequency"]), np.array(r["S_com"]), 1, 10) for r in runs]
+    lo = [slope(np.array(r["frequency"]), np.array(r["S_com"]), 0.01, 0.1) for r in runs]
+    f = np.array(runs[0]["frequency"])
+    Sc = np.mean([r["S_com"] for r in runs], 0)
+    X = [np.array(r["x_comdisp"]) for r in runs] + [np.array(r["y_comdisp"]) for r in runs]
+    fx, Px = zip(*[periodogram(x, dt) for x in X])
+    Px = np.mean(Px, 0)
+    ratio1 = Px[np.argmin(abs(fx[0] - 1))] / Sc[np.argmin(abs(f - 1))]
+    fc = 1 / (60 * 0.002)
+    rc = Px[np.argmin(abs(fx[0] - fc))] / Sc[np.argmin(abs(f - fc))]
+    D_V = 0.001 ** 2 / (3 * N0 * 0.002)
+    need = Sc[np.argmin(abs(f - fc))] / (2 * D_V / (2 * math.pi * fc) ** 4)
+    cpp = np.mean([r["collisions_per_particle_C_over_N"] for r in runs])
+    ctx.row("tracer spectrum S(f) slopes (R = 0.1): f in [1, 10] and [0.01, 0.1] per unit time",
+            "-1.97 (high f), -4.17 (low f), crossover at 60 T", f"{pm(hi, 3)} (high), {pm(lo, 3)} (low)",
+            "-4 ballistic (high f), -2 diffusive (low f)", f"{runs[0]['record']:g} time units = {cpp:.0f} "
+            "collisions per disk (C/N; paper 512)", "disagrees: the order is the reverse of the paper's")
+    ctx.row("centre-of-mass walk S_X / tracer S at the paper's crossover f = 1/(60 T) (COM free)", "- (proposed as "
+            "the origin of f^-4.17)", f"{rc:.2g}", f"D_V = dV^2/(3 N T) = {D_V:.3g}: the walk would need D_V "
+            f"{need:.2g} times larger", "same runs", "the walk cannot make the paper's f^-4.17")
+    if ctx.quick:
+        ctx.check("S(f) slope at high f, R = 0.1", np.mean(hi), -4.04, -3.94, "FINDINGS §10")
+        ctx.check("S_X / S_com at f = 1", ratio1, 0, 1e-2, "FINDINGS §4")
+    paras = [f"Within the paper's record length ({runs[0]['record']:g} time units, {cpp:.0f} collisions per disk "
+             f"as C/N) the tracer's spectrum is f^-4 at high frequency (slope {pm(hi, 3)}: ballistic flight) and "
+             f"flattens towards f^-2 at low frequency ({pm(lo, 3)}): the reverse of the paper's order.",
+             f"The centre-of-mass walk is the model's only t^3 source: every kick adds to the mean velocity the mean "
+             f"of N uniform increments, so V diffuses with D_V = dV^2/(3 N T) = {D_V:.3g} per unit time, and its "
+             f"displacement X has S_X = 2 D_V/(2 pi f)^4. Measured with the centre of mass free, S_X is {ratio1:.2g} "
+             f"of the tracer's spectrum at f = 1 and {rc:.2g} at the paper's crossover 1/(60 T); to reach it there "
+             f"D_V would have to be {need:.2g} times larger (N = {N0 / need:.2g} disks). So the walk cannot "
+             f"produce f^-4.17 within the paper's record length (FINDINGS §4 has R = 0.8 and the simulated walk)."]
+    fig = None
+    if not ctx.quick:
+        p = plt()
+        fg, ax = p.subplots(figsize=(6, 4))
+        ax.loglog(f, Sc, label="tracer S_com(f), COM free")
+        ax.loglog(fx[0], Px, label="COM displacement S_X(f)")
+        ax.loglog(fx[0], 2 * D_V / (2 * math.pi * fx[0]) ** 4, "k:", label="2 D_V / (2 pi f)^4")
+        ax.axvline(fc, color="0.5", ls="--", label="paper's crossover 1/(60 T)")
+        ax.set_xlabel("f (per unit time)")
+        ax.set_ylabel("S(f) (L^2 x time)")
+        ax.legend(fontsize=7)
+        ax.set_title("Fig. 11: tracer spectrum, R = 0.1")
+        fig = save(ctx, fg, "fig11")
+    ctx.text("Fig. 11: tracer diffusion", paras, fig,
+             "Paper (Fig. 11): S(f) ~ f^-4.17 below and f^-1.97 above a crossover near 60 T, over 512 collisions "
+             "per particle.")
+
+
+# ----------------------------------------------------------------------------
+def report(d, quick, doc, input_hash):
+    ctx = Ctx(d, quick)
+    ctx.figdir = os.path.splitext(doc)[0] if doc else os.path.join(d, "figures")
+    failed = []
+    for fn in [fig1, fig2, fig3_4, fig5, fig6, fig7, fig8_9, fig10, fig11]:
+        try:
+            fn(ctx)
+        except Exception as e:  # a missing run: say which figure, keep the others
+            failed.append(f"{fn.__name__}: {type(e).__name__}: {e}")
+    man = manifest(ctx)
+    cpu = sum(c for _, c in man.values())
+    timing = {}
+    tp = os.path.join(d, "timing.json")
+    if os.path.exists(tp):
+        timing = json.load(open(tp))
+    print("| quantity | paper | ours | kinetic theory | run length | verdict |")
+    print("|---|---|---|---|---|---|")
+    for r in ctx.rows:
+        print("| " + " | ".join(r) + " |")
+    print(f"\n{len(man)} jobs, {cpu:.0f} CPU s (user + system, each job's own)")
+    for f in failed:
+        print(f"analysis failed: {f}", file=sys.stderr)
+    bad = [c for c in ctx.checks if not c[5]]
+    if quick:
+        print("\n--quick bands:")
+        for what, v, lo, hi, basis, ok in ctx.checks:
+            print(f"  {'ok  ' if ok else 'FAIL'} {what}: {v:.5g} in [{lo:.5g}, {hi:.5g}] ({basis})")
+    if doc:
+        write_doc(ctx, doc, input_hash, cpu, len(man), timing, quick)
+    if failed:
+        return 1
+    if quick and bad:
+        print(f"{len(bad)} headline number(s) outside their bands", file=sys.stderr)
+        return 5
+    return 0
+
+
+def write_doc(ctx, doc, input_hash, cpu, njobs, timing, quick):
+    rel = os.path.basename(ctx.figdir)
+    L = ["# Peng & Ohta reproduced {#reproduction}", "",
+         "Generated by `granulargas paper --doc docs/reproduction.md` from its runs; do not edit by hand "
+         f"(the test `paper_input_hash` checks that this file is what the last full run wrote: input hash "
+         f"`{input_hash}`, over the plan's job arguments and seeds, the job programs, the analysis and the "
+         "program's and library's versions).", "",
+         f"- Runs: {njobs} independent jobs (`granulargas paper` runs them on all cores, each in its own process), "
+         f"{cpu:.0f} CPU seconds (user + system, each job's own, from wait4)"
+         + (f"; {timing['elapsed']:.0f} s elapsed with {timing['threads']} threads on a shared machine"
+            if timing.get("elapsed") else "") + ". The plan is `granulargas_paper.py plan`.",
+         "- Errors: +- is the standard error of the mean over independent runs (seeds), their number in "
+         "parentheses. Energies are per disk, E = (m/2) T_g, with m = 2 as in the paper (so E = T_g).",
+         "- System unless said: N = 1024, phi = 0.16, L = 1, dV = 0.001, T = 0.002, 5 degree Deltour-Barrat "
+         "rotation, the default rotate-anyway policy, centre of mass subtracted.",
+         f"- The evidence behind each rule and verdict, with longer runs, is [FINDINGS.md]({FINDINGS}).",
+         "- Kinetic theory: Enskog collision rate with Henderson's contact value g = (1 - 7 phi/16)/(1 - phi)^2 "
+         "(Mol. Phys. 30, 971, 1975); van Noije and Ernst's first-Sonine a2 (Granular Matter 1, 57, 1998); "
+         "Henderson's S(0).", "",
+         "## Summary", "",
+         "| quantity | paper | ours | kinetic theory | run length | verdict |", "|---|---|---|---|---|---|"]
+    for r in ctx.rows:
+        L.append("| " + " | ".join(x.replace("|", "/") for x in r) + " |")
+    L.append("")
+    for title, paras, fig, caption in ctx.sections:
+        L += [f"## {title}", ""]
+        if caption:
+            L += [caption, ""]
+        if fig:
+            L += [f"![{title}]({rel}/{fig})", ""]
+        for p in paras:
+            L += [p, ""]
+    os.makedirs(os.path.dirname(os.path.abspath(doc)), exist_ok=True)
+    with open(doc, "w") as f:
+        f.write("\n".join(L))
