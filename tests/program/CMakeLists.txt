@@ -38,3 +38,4 @@ set_tests_properties(paper_quick PROPERTIES LABELS "paper" TIMEOUT 600)
 add_test(NAME paper_input_hash COMMAND ${GG_PY} ${PROJECT_SOURCE_DIR}/programs/granulargas/share/granulargas_paper.py
          input-hash --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
 set_tests_properties(paper_input_hash PROPERTIES LABELS "paper" TIMEOUT 60)
+gg_program_test(program_paper_jobs ${GG_PY} ${here}/check_paper_jobs.py ${GG_EXE})
