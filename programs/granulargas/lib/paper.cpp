@@ -60,7 +60,7 @@ Options:
   -h, --help         this text
 
 The plan and the analysis are share/granulargas/granulargas_paper.py (Debian's
-/usr/bin/python3 with numpy, scipy and matplotlib). Energies are per disk with
+/usr/bin/python3 with numpy and matplotlib). Energies are per disk with
 the scene's mass; the paper's m is 2.
 
 Exit status: 0 success; 1 a job or the analysis failed; 2 bad command line;

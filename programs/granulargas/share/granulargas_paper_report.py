@@ -317,6 +317,24 @@ def fig3_4(ctx):
         f"(FINDINGS §1 has the duplication model that reproduces the roll-off from the measured chain lengths). "
         f"The clustering of Fig. 3 is real in every policy: the places' index of dispersion on 7 x 7 cells is "
         f"{pm(d_all[:, 0], 3)} with and {pm(d_nr[:, 0], 3)} without repeats, against 1 for independent places.")
+    # Per policy, with and without the repeats (issue 19): one line each.
+    tab = ["| R = 0.1 | rate | repeats / collisions | alpha (20480-place windows) | alpha, low f (f <= 1/20) | "
+           "places' dispersion, 7 x 7 | mu (rule) |", "|---|---|---|---|---|---|---|"]
+    for pname, rs in pol.items():
+        if not rs:
+            continue
+        for st, lab in [("all", pname), ("norep", pname + ", repeats left out")]:
+            if st == "norep" and pname != "anyway":
+                continue
+            rate = pm([r["rate_all" if st == "all" else "rate_norep"] for r in rs], 4)
+            frac = pm([r["repeat_fraction"] for r in rs], 3) if st == "all" else "0"
+            al = pm([np.mean(r[st + "_alpha_windows"]) for r in rs if r[st + "_alpha_windows"]], 3)
+            lf = pm([wfit(r[st + "_long_logf"], r[st + "_long_logP"], r[st + "_long_logP_err"], 0, 0.05)[0]
+                     for r in rs], 3)
+            dsp = pm([r[st + "_disp"][0] for r in rs], 3)
+            mu = pm([mu_rule(r, "deall" if st == "all" else "denorep", *MU_RULE) for r in rs], 3)
+            tab.append(f"| {lab} | {rate} | {frac} | {al} | {lf} | {dsp} | {mu} |")
+    paras.append("\n".join(tab))
     fig = None
     if not ctx.quick and A:
         p = plt()
@@ -376,7 +394,7 @@ def fig10(ctx):
         auto = [r["deall_mu"] for r in runs]
         rows.append((lab, mu, munr, rng, auto, runs))
     if not rows:
-        return
+        raise RuntimeError("no runs with P(dE)")
     lab, mu, munr, rng, auto, runs = rows[0]
     ctx.row("mu (Fig. 10, R = 0.1): P(dE) ~ dE^-mu, fitted on dE/<dE> in [1e-5, 1]", "0.91 +- 0.02",
             f"{pm(mu, 3)} +- {rng:.2f} (range) rotate anyway; {pm(munr, 3)} repeats left out; the library's "
@@ -652,7 +670,7 @@ def fig8_9(ctx):
                       loc=loc, n=inel["n"], measure=inel["measure"], kmin=k[0] * sig)
     h = 1 - theory.s0_henderson(PHI)
     if not res:
-        return
+        raise RuntimeError("no structure-factor runs")
     Nr = 4096 if 4096 in res else 1024
     r = res[Nr]
     others = "; ".join(f"N = {N}: {pm(v['b1'], 3)}, {pm(v['b2'], 3)}" for N, v in res.items() if N != Nr)
@@ -664,7 +682,10 @@ def fig8_9(ctx):
             f"{h:.4f} (1 - Henderson's S(0))", "200 time units x 2 seeds",
             "disagrees with the paper, agrees with Henderson")
     if ctx.quick:
-        ctx.check("beta1 (paper's k range), N = 1024", np.mean(res[1024]["b1"]), 1.49, 1.61, "FINDINGS §10")
+        # One run's own fit error over the paper's range is 0.06-0.07 (chi2-scaled); FINDINGS §10's band
+        # (seed sd 0.009, from 4 seeds that happened to agree) is narrower than that and is not used.
+        ctx.check("beta1 (paper's k range), N = 1024", np.mean(res[1024]["b1"]), 1.55 - 0.2, 1.55 + 0.2,
+                  "1.55 (FINDINGS §5, 4 seeds) +- 3 x the one-run fit error 0.065")
         ctx.check("s0, elastic, N = 1024", res[1024]["s0"], 0.47, 0.51, "FINDINGS §10")
     for N, v in res.items():
         paras.append(f"N = {N} (k sigma from {v['kmin']:.3f}): over the paper's k range beta1 = {pm(v['b1'], 3)}, "
@@ -711,7 +732,7 @@ def slope(f, S, lo, hi):
 def fig11(ctx):
     runs = ctx.load("tracers/R0.1_free_s*")
     if not runs:
-        return
+        raise RuntimeError("no tracer runs")
     dt = runs[0]["interval"]
     hi = [slope(np.array(r["frequency"]), np.array(r["S_com"]), 1, 10) for r in runs]
     lo = [slope(np.array(r["frequency"]), np.array(r["S_com"]), 0.01, 0.1) for r in runs]
@@ -776,9 +797,10 @@ def report(d, quick, doc, input_hash):
     man = manifest(ctx)
     cpu = sum(c for _, c in man.values())
     timing = {}
-    tp = os.path.join(d, "timing.json")
+    tp = os.path.join(d, "timing.tsv")  # per invocation: jobs run, elapsed s, CPU s, threads
     if os.path.exists(tp):
-        timing = json.load(open(tp))
+        t = [l.split("\t") for l in open(tp).read().splitlines() if l]
+        timing = {"elapsed": sum(float(x[1]) for x in t), "threads": int(t[-1][3]), "invocations": len(t)}
     print("| quantity | paper | ours | kinetic theory | run length | verdict |")
     print("|---|---|---|---|---|---|")
     for r in ctx.rows:
@@ -811,7 +833,9 @@ def write_doc(ctx, doc, input_hash, cpu, njobs, timing, quick):
          f"- Runs: {njobs} independent jobs (`granulargas paper` runs them on all cores, each in its own process), "
          f"{cpu:.0f} CPU seconds (user + system, each job's own, from wait4)"
          + (f"; {timing['elapsed']:.0f} s elapsed with {timing['threads']} threads on a shared machine"
-            if timing.get("elapsed") else "") + ". The plan is `granulargas_paper.py plan`.",
+            if timing.get("elapsed") else "") + ". On a quiet 2-core machine that CPU time is about "
+         f"{cpu / 2 / 60:.0f} minutes of wall time (CPU / 2); the machine here was shared with other "
+         "developers' builds, so its wall time is an upper bound. The plan is `granulargas_paper.py plan`.",
          "- Errors: +- is the standard error of the mean over independent runs (seeds), their number in "
          "parentheses. Energies are per disk, E = (m/2) T_g, with m = 2 as in the paper (so E = T_g).",
          "- System unless said: N = 1024, phi = 0.16, L = 1, dV = 0.001, T = 0.002, 5 degree Deltour-Barrat "
