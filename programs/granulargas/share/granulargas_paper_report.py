@@ -91,6 +91,16 @@ def lin_fit(X, y, w):
     return p, cov, chi2
 
 
+def cmp(m, e, ref, ref_err=0.0, rel=0.0):
+    """'agrees' or 'disagrees', from the numbers: |ours - ref| against 2 x the combined error
+    (ours over seeds, the paper's stated error, and a stated relative tolerance for the paper's
+    precision), with the deviation."""
+    e = e if np.isfinite(e) else 0.0
+    tol = 2 * math.sqrt(e * e + ref_err * ref_err + (rel * ref) ** 2)
+    word = "agrees" if abs(m - ref) <= tol else "disagrees"
+    return f"{word} ({(m / ref - 1) * 100:+.1f} %)"
+
+
 def paper_fit(R):
     g0, g1, c = PAPER["fit"]
     return g0 + g1 / (R * R) ** c
@@ -125,7 +135,7 @@ def fig1(ctx):
     L = st[0]["t_total"] - st[0]["t_steady"] if st else 0
     ctx.row("E_inf, steady energy per disk (R = 0.8, m = 2)", "1.21e-3", pm(einf, 5), "-", f"{L:g} time units after "
             f"{st[0]['t_steady']:g}" if st else "-",
-            "agrees" if abs(Em / PAPER["E_inf"] - 1) < 0.01 else "disagrees")
+            cmp(Em, Ee, PAPER["E_inf"], rel=0.005) + " (paper's precision 0.5 %)")
     if ctx.quick:
         ctx.check("E_inf (m = 2)", Em, 1.204e-3 - 3.6e-5, 1.204e-3 + 3.6e-5, "FINDINGS §10: 4 sd of 200-unit means")
     I = theory.input_rate_v2(0.001, 0.002, N0)
@@ -139,8 +149,8 @@ def fig1(ctx):
     ctx.row("b', relaxation rate of E(t) (fit E_inf + A exp(-b' t) on [0, 20])", "0.38",
             f"{pm(ba)} from E0 = E_inf + A = 1.652e-3; {pm(bb)} from E0 = 0.768e-3 = E_inf - A",
             f"{b_lin:.3f} (linearised energy balance), {b_ens:.3f} (Enskog)", "40 time units",
-            "disagrees as the caption reads (start above E_inf), by "
-            f"{(ba[0] / PAPER['b'] - 1) * 100:+.0f} %; agrees from below")
+            f"from above (the caption's start): {cmp(ba[0], ba[1], PAPER['b'])}; from below: "
+            f"{cmp(bb[0], bb[1], PAPER['b'])}")
     if ctx.quick:
         ctx.check("b' from E_inf + A", ba[0], 0.47 - 0.13, 0.47 + 0.13, "FINDINGS §10: per-run sd 0.124 / sqrt(8), 3 sd")
         ctx.check("b' from E_inf - A", bb[0], 0.37 - 0.08, 0.37 + 0.08, "FINDINGS §10: per-run sd 0.072 / sqrt(8), 3 sd")
@@ -214,10 +224,12 @@ def fig2(ctx):
     ctx.row("collision rate gamma at R = 0.1, steady (whole system, per unit time)", "2927 (its Fig. 2 fit)",
             f"{pm(g, 4)} rotate anyway; {pm(gn, 4)} with the repeats left out" + (f"; {oth}" if oth else ""),
             f"{theory.gamma_enskog(N0, PHI, np.mean([r['T_g'] for r in pol])):.0f} (Enskog-Henderson at the measured T_g)",
-            f"{meas:g} time units after 30", "agrees within 5 %, rotate anyway only, repeats included")
+            f"{meas:g} time units after 30", cmp(np.mean(g), mean_err(g)[1], 2927, rel=0.03) +
+            " rotating anyway (within the fit's 3 % scatter); " +
+            cmp(np.mean(gn), mean_err(gn)[1], 2927, rel=0.03) + " without the repeats")
     ctx.row("gamma at R = 0.1, the first 7 time units after a random start (E0 = 1.652e-3, m = 2)",
             "2438 (text, Fig. 4)", pm(g7, 4) + " rotate anyway", "-", "7 time units",
-            "agrees" if abs(np.mean(g7) / 2438 - 1) < 0.03 else "disagrees")
+            cmp(np.mean(g7), mean_err(g7)[1], 2438))
     ctx.row("immediate same-pair repeats / collisions, R = 0.1 rotate anyway", "- (not mentioned)", pm(rep, 3), "0",
             f"{meas:g} time units", "an artefact of rotating inward; the paper's rate and alpha include them")
     r8 = ctx.load("r08/anyway_s*")
@@ -228,7 +240,8 @@ def fig2(ctx):
             f"{pm(g8, 4)}; / Enskog {pm(ratio8, 3)}",
             f"{theory.gamma_enskog(N0, PHI, PAPER['E_inf']):.1f} (Enskog at the paper's own T_g = E_inf = 1.21e-3)",
             f"{r8[0]['measure']:g} time units" if r8 else "-",
-            "the paper's fit disagrees with Enskog and with us by 20 %; we agree with Enskog")
+            f"with the paper's fit: {cmp(np.mean(g8), mean_err(g8)[1], paper_fit(0.8))}; with Enskog: "
+            f"{cmp(np.mean(ratio8), mean_err(ratio8)[1], 1.0, rel=0.005)} (0.5 %: T_g's error)")
     if ctx.quick:
         ctx.check("gamma(R = 0.1), steady", np.mean(g), 2500, 3100, "FINDINGS §10: per-run sd 55 at 200 units, 4 sd")
         ctx.check("gamma(R = 0.1), first 7 units", np.mean(g7), 2438 - 140, 2438 + 140, "FINDINGS §10: 4 sd")
@@ -293,7 +306,9 @@ def fig3_4(ctx):
                       for p, rs in pol.items() if p != "anyway" and rs)
     ctx.row("alpha (Fig. 4, R = 0.1): spectrum of collision places, 20480-place windows, full range",
             "0.49 +- 0.01", f"{pm(aw, 3)} rotate anyway ({nwin} windows)", "-",
-            f"{A[0]['measure']:g} time units" if A else "-", "agrees, carried by the repeats")
+            f"{A[0]['measure']:g} time units" if A else "-",
+            f"{cmp(np.mean(aw), mean_err(aw)[1], PAPER['alpha'], 0.01)} with the repeats; without them "
+            f"{cmp(np.mean(nw), mean_err(nw)[1], PAPER['alpha'], 0.01)}")
     ctx.row("alpha without the repeats (same windows)", "-", f"{pm(nw, 3)}" + (f"; {other}" if other else ""), "-",
             "same runs", "no single power law: white above 1/20 cycle per collision")
     ctx.row("alpha without the repeats, low f (f <= 1/20 cycle per collision, whole record)", "-", pm(low, 3), "-",
@@ -399,7 +414,8 @@ def fig10(ctx):
     ctx.row("mu (Fig. 10, R = 0.1): P(dE) ~ dE^-mu, fitted on dE/<dE> in [1e-5, 1]", "0.91 +- 0.02",
             f"{pm(mu, 3)} +- {rng:.2f} (range) rotate anyway; {pm(munr, 3)} repeats left out; the library's "
             f"automatic range {pm(auto, 3)}", "-", f"{runs[0]['measure']:g} time units",
-            "agrees within the range error; the paper's error leaves out the choice of range")
+            f"{cmp(np.mean(mu), math.hypot(mean_err(mu)[1], rng), PAPER['mu'], 0.02)} within the range error; "
+            f"without it {cmp(np.mean(mu), mean_err(mu)[1], PAPER['mu'], 0.02)}")
     if ctx.quick:
         ctx.check("mu, rule [1e-5, 1] <dE>, R = 0.1", np.mean(mu), 0.96, 1.00, "FINDINGS §10")
     paras = ["Rule (FINDINGS §6): fit P(dE) on dE/<dE> in [1e-5, 1], <dE> the run's mean dissipated energy per "
@@ -440,8 +456,8 @@ def fig5(ctx):
     ku = [r["kurtosis"] for r in runs]
     ctx.row(f"a2 = <v^4>/(2<v^2>^2) - 1 and kurtosis of v_x, R = 0.6, N = {N}", "Gaussian (qualitative)",
             f"a2 {pm(a2, 3)}, kurtosis {pm(ku, 4)}", f"{vne:.4f} (van Noije-Ernst first Sonine)",
-            "200 + 400 collisions per disk", "near-Gaussian as the paper says; a2 resolved, above first-Sonine, "
-            "grows with N")
+            "200 + 400 collisions per disk", f"kurtosis within {abs(np.mean(ku) / 3 - 1) * 100:.0f} % of "
+            f"Gaussian, as the paper says; a2 against first-Sonine: {cmp(np.mean(a2), mean_err(a2)[1], vne)}")
     if ctx.quick:
         ctx.check("a2, R = 0.6, N = 1024", np.mean(a2), 0.029, 0.059, "FINDINGS §10: seed sd 0.0054")
     paras = [f"a2 against N at R = 0.6: " + "; ".join(f"N = {N}: {pm([r['a2'] for r in rs], 3)}" for N, rs in rows)
@@ -518,16 +534,23 @@ def fig6(ctx):
     Xz = np.vstack([np.ones_like(y), np.log(D), np.log(1 - Rv * Rv)]).T
     pz, cz, chz = lin_fit(Xz, y, np.ones_like(y))
     fall = per_R[0.1][2] / per_R[0.89][2]
+    # its error from the spread over each R's 15 systems (+-2 % within an R, FINDINGS §3)
+    sp = [np.std(tg[Rv == R] / zeta[Rv == R] ** (2 / 3), ddof=1) / per_R[R][2] / math.sqrt((Rv == R).sum())
+          for R in (0.1, 0.89)]
+    fall_e = fall * math.hypot(*sp)
     ns = min(p["n"] for p in pts)
     ctx.row("lambda, T_g = c0 zeta^lambda over the 75 systems (unweighted, as the paper)", "0.65 +- 0.01",
             f"{pu[1]:.4f} +- {lam_e:.4f} (fit error; weighted by the seed errors {pw[1]:.4f}, chi2/dof {chw:.0f})",
-            "2/3 at fixed R (dimensional analysis)", f"150 + 150 collisions per disk, {ns} seeds per system",
-            "agrees; but the form is rejected (chi2/dof above)")
+            "2/3 at fixed R (dimensional analysis)", f"100 + 100 collisions per disk, {ns} seeds per system",
+            f"{cmp(pu[1], lam_e, PAPER['lambda'], 0.01)}; the form itself is rejected (chi2/dof {chw:.0f})")
     ctx.row("T_g / zeta^(2/3) at R = 0.1 over R = 0.89 (1 if T_g depended on zeta alone)", "1 (implied)",
-            f"{fall:.3f} (each the mean over 15 systems, spread +-2 %)", "1.00 (Enskog, a function of zeta alone)",
-            "same runs", "T_g is not a function of zeta alone")
-    ctx.row("c0", "4.97e-3", f"{math.exp(pu[0]):.4f}", "-", "same runs",
-            "disagrees: the paper's c0 contradicts its own Fig. 1 (x 17)")
+            f"{fall:.3f} (each the mean over 15 systems)", "1.00 (Enskog, a function of zeta alone)",
+            "same runs", f"{cmp(fall, fall_e, 1.0)}: T_g is not a function of zeta alone")
+    tg_fig1 = math.exp(pu[0]) * 1.389e-3 ** pu[1]
+    ctx.row("c0", "4.97e-3", f"{math.exp(pu[0]):.4f}; at the Fig. 1 system (zeta = 1.389e-3) it gives T_g = "
+            f"{tg_fig1:.4g}", "-", "same runs",
+            f"{cmp(math.exp(pu[0]), 0, PAPER['c0'])}: the paper's c0 predicts T_g = "
+            f"{PAPER['c0'] * 1.389e-3 ** 0.65:.2g} for its own Fig. 1, whose E_inf (m = 2) is 1.21e-3")
     paras = [
         "At fixed R, T_g = c_R (dV^2/T)^p with p = " + ", ".join(f"{v[0]:.4f} +- {v[1]:.4f} (R = {R:g})"
                                                                for R, v in per_R.items()) +
@@ -600,7 +623,9 @@ def fig7(ctx):
         extra = f"; N = 4096: {pm(rows[1][2], 3)} and {pm(rows[1][3], 3)} sigma"
     ctx.row("zero crossings of C_rhorho and C_perp (R = 0.4, N = 1024, cells of 5 sigma)", "about 20 and 15 sigma",
             f"{pm(zr, 3)} and {pm(zp, 3)} sigma" + extra, "-", f"{runs[0]['measure']:g} time units",
-            "agrees at N = 1024; set by the box (0.29 L), not a length of the gas")
+            f"C_rhorho {cmp(np.mean(zr), mean_err(zr)[1], 20, rel=0.1)}, C_perp "
+            f"{cmp(np.mean(zp), mean_err(zp)[1], 15, rel=0.1)} (10 %: read off the paper's figure); "
+            "they scale with the box")
     if ctx.quick:
         ctx.check("C_rhorho zero crossing (sigma)", np.mean(zr), 16, 24, "FINDINGS §10")
         ctx.check("C_perp zero crossing (sigma)", np.mean(zp), 9, 17, "FINDINGS §10")
@@ -677,10 +702,12 @@ def fig8_9(ctx):
     ctx.row(f"beta1, beta2: S_rho ~ k^-beta1, S_v ~ k^-beta2 (R = 0.1, N = {Nr}, k in [2 pi, 100]/L)",
             "1.39 +- 0.02, 1.40 +- 0.04", f"{pm(r['b1'], 3)}, {pm(r['b2'], 3)}" + (f" ({others})" if others else ""),
             "k^-2 asymptote (van Noije et al. 1999) at small k sigma", f"{r['measure']:g} time units",
-            "agrees at the paper's N and k range; the exponent depends on N and k sigma: not universal")
+            f"beta1 {cmp(np.mean(r['b1']), mean_err(r['b1'])[1], PAPER['beta1'], 0.02)}, beta2 "
+            f"{cmp(np.mean(r['b2']), mean_err(r['b2'])[1], PAPER['beta2'], 0.04)}; the exponent depends on N "
+            "and on k sigma: not universal")
     ctx.row(f"s0, elastic S_rho(k) = -s0 + s1 k^2 (N = {Nr})", "0.55", f"{r['s0']:.4f} +- {r['s0e']:.4f} (fit)",
             f"{h:.4f} (1 - Henderson's S(0))", "200 time units x 2 seeds",
-            "disagrees with the paper, agrees with Henderson")
+            f"with the paper: {cmp(r['s0'], r['s0e'], PAPER['s0'])}; with Henderson: {cmp(r['s0'], r['s0e'], h)}")
     if ctx.quick:
         # One run's own fit error over the paper's range is 0.06-0.07 (chi2-scaled); FINDINGS §10's band
         # (seed sd 0.009, from 4 seeds that happened to agree) is narrower than that and is not used.
@@ -750,7 +777,8 @@ def fig11(ctx):
     ctx.row("tracer spectrum S(f) slopes (R = 0.1): f in [1, 10] and [0.01, 0.1] per unit time",
             "-1.97 (high f), -4.17 (low f), crossover at 60 T", f"{pm(hi, 3)} (high), {pm(lo, 3)} (low)",
             "-4 ballistic (high f), -2 diffusive (low f)", f"{runs[0]['record']:g} time units = {cpp:.0f} "
-            "collisions per disk (C/N; paper 512)", "disagrees: the order is the reverse of the paper's")
+            "collisions per disk (C/N; paper 512)", f"high f {cmp(np.mean(hi), mean_err(hi)[1], -1.97)}, low f "
+            f"{cmp(np.mean(lo), mean_err(lo)[1], -4.17)}: the order is the reverse of the paper's")
     ctx.row("centre-of-mass walk S_X / tracer S at the paper's crossover f = 1/(60 T) (COM free)", "- (proposed as "
             "the origin of f^-4.17)", f"{rc:.2g}", f"D_V = dV^2/(3 N T) = {D_V:.3g}: the walk would need D_V "
             f"{need:.2g} times larger", "same runs", "the walk cannot make the paper's f^-4.17")
