@@ -147,7 +147,7 @@ def fig1(ctx):
         bs[tag] = [1 / r["fit_tau"][0] for r in runs if r.get("fit_tau") and r["fit_tau"][0]]
     ba, bb = mean_err(bs["above"]), mean_err(bs["below"])
     ctx.row("b', relaxation rate of E(t) (fit E_inf + A exp(-b' t) on [0, 20])", "0.38",
-            f"{pm(ba)} from E0 = E_inf + A = 1.652e-3; {pm(bb)} from E0 = 0.768e-3 = E_inf - A",
+            f"{pm(ba)} from E0 = E_inf + A = 1.652e-3; {pm(bb)} from E0 = 0.768e-3 = E_inf - A (m = 2)",
             f"{b_lin:.3f} (linearised energy balance), {b_ens:.3f} (Enskog)", "40 time units",
             f"from above (the caption's start): {cmp(ba[0], ba[1], PAPER['b'])}; from below: "
             f"{cmp(bb[0], bb[1], PAPER['b'])}")
@@ -500,6 +500,8 @@ def grid_points(ctx):
 
 def fig6(ctx):
     pts = grid_points(ctx)
+    g0 = ctx.load("grid/*")[0]
+    glen = f"{g0['relax_cpp']:g} + {g0['measure_cpp']:g}"
     if ctx.quick:
         by = {(p["dV"], p["R"]): p for p in pts}
         r01 = by[(0.002, 0.1)]["tg"] / by[(0.002, 0.1)]["zeta"] ** (2 / 3)
@@ -508,10 +510,11 @@ def fig6(ctx):
         ctx.check("T_g/zeta^(2/3), R = 0.1 over R = 0.89", r01 / r89, 1.12, 1.20, "FINDINGS §10")
         ctx.check("p (T_g against dV^2/T) at R = 0.89", p89, 0.647, 0.687, "FINDINGS §10")
         ctx.row("T_g / zeta^(2/3), R = 0.1 over R = 0.89 (1 if T_g depended on zeta alone)", "1 (implied)",
-                f"{r01 / r89:.3f} (1 run each)", "1.00 (Enskog)", "150 + 150 collisions per disk",
-                "T_g is not a function of zeta alone")
+                f"{r01 / r89:.3f} (1 run each)", "1.00 (Enskog)", f"{glen} collisions per disk",
+                cmp(r01 / r89, r01 / r89 * 0.028, 1.0) + " (2 % per system, FINDINGS §3): T_g is not a function "
+                "of zeta alone")
         ctx.row("p, T_g ~ (dV^2/T)^p at R = 0.89", "-", f"{p89:.3f} (2 systems)", "2/3 (dimensional analysis)",
-                "150 + 150 collisions per disk", "agrees")
+                f"{glen} collisions per disk", cmp(p89, 0, 2 / 3, rel=0.015) + " (1.5 %: the spread of p over R)")
         ctx.text("Fig. 6: T_g against zeta", ["(--quick: 6 of the 75 systems.)"])
         return
     tg = np.array([p["tg"] for p in pts])
@@ -541,7 +544,7 @@ def fig6(ctx):
     ns = min(p["n"] for p in pts)
     ctx.row("lambda, T_g = c0 zeta^lambda over the 75 systems (unweighted, as the paper)", "0.65 +- 0.01",
             f"{pu[1]:.4f} +- {lam_e:.4f} (fit error; weighted by the seed errors {pw[1]:.4f}, chi2/dof {chw:.0f})",
-            "2/3 at fixed R (dimensional analysis)", f"100 + 100 collisions per disk, {ns} seeds per system",
+            "2/3 at fixed R (dimensional analysis)", f"{glen} collisions per disk, {ns} seeds per system",
             f"{cmp(pu[1], lam_e, PAPER['lambda'], 0.01)}; the form itself is rejected (chi2/dof {chw:.0f})")
     ctx.row("T_g / zeta^(2/3) at R = 0.1 over R = 0.89 (1 if T_g depended on zeta alone)", "1 (implied)",
             f"{fall:.3f} (each the mean over 15 systems)", "1.00 (Enskog, a function of zeta alone)",
