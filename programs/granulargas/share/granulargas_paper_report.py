@@ -225,7 +225,7 @@ def fig2(ctx):
             f"{pm(g, 4)} rotate anyway; {pm(gn, 4)} with the repeats left out" + (f"; {oth}" if oth else ""),
             f"{theory.gamma_enskog(N0, PHI, np.mean([r['T_g'] for r in pol])):.0f} (Enskog-Henderson at the measured T_g)",
             f"{meas:g} time units after 30", cmp(np.mean(g), mean_err(g)[1], 2927, rel=0.03) +
-            " rotating anyway (within the fit's 3 % scatter); " +
+            " rotating anyway (allowing 3 % for a value read off a fit); " +
             cmp(np.mean(gn), mean_err(gn)[1], 2927, rel=0.03) + " without the repeats")
     ctx.row("gamma at R = 0.1, the first 7 time units after a random start (E0 = 1.652e-3, m = 2)",
             "2438 (text, Fig. 4)", pm(g7, 4) + " rotate anyway", "-", "7 time units",
@@ -263,10 +263,12 @@ def fig2(ctx):
             m_, e_ = zip(*[mean_err([r[key] for r in ctx.load(f"fig2/anyway_R{R:g}_s*")])[:2] for R in Rs])
             rows.append((m_, e_))
         par, chi2 = refit_fig2(Rs, *rows[0])
-        ctx.row("Fig. 2 fit gamma0 + gamma1 / R^(2c): c", "0.635", f"{par[2]:.3f} (refitted to our rotate-anyway "
-                f"rates, chi2/dof {chi2:.0f})", "-", "100 time units per R, 4 seeds",
-                "shape agrees within 7 %; the form does not describe the data within errors")
         dev = max(abs(m / paper_fit(R) - 1) for m, R in zip(rows[0][0], Rs))
+        f2 = ctx.load(f"fig2/anyway_R{Rs[0]:g}_s*")
+        ctx.row("Fig. 2 fit gamma0 + gamma1 / R^(2c): c", "0.635", f"{par[2]:.3f} (refitted to our rotate-anyway "
+                f"rates, chi2/dof {chi2:.0f})", "-", f"{f2[0]['measure']:g} time units per R, {len(f2)} seeds",
+                f"rates within {dev * 100:.0f} % of the paper's fit at every R; the form "
+                + ("does not describe the data within errors" if chi2 > 3 else "describes the data"))
         paras.append(f"Fig. 2 (R = {Rs[0]:g} .. {Rs[-1]:g}, 4 seeds, 100 time units each): rotating anyway lies "
                      f"within {dev * 100:.0f} % of the paper's fit at every R; refitted, c = {par[2]:.3f} "
                      f"(gamma0 = {par[0]:.0f}, gamma1 = {par[1]:.0f}; the paper's 505.0, 130.1, 0.635), with "
@@ -355,12 +357,14 @@ def fig3_4(ctx):
         p = plt()
         f, (ax, bx) = p.subplots(1, 2, figsize=(10, 4))
         r = A[0]
-        ff = 2048 * 10 ** np.array(r["all_long_logf"])
-        ax.loglog(ff, 10 ** np.array(r["all_long_logP"]), label="rotate anyway, all collisions")
-        ax.loglog(ff, 10 ** np.array(r["norep_long_logP"]), label="rotate anyway, repeats left out")
+        # log_frequency / log_power are the log-binned spectrum (cycles per collision, power), not logarithms
+        ff = 2048 * np.array(r["all_long_logf"])
+        ax.loglog(ff, np.array(r["all_long_logP"]), label="rotate anyway, all collisions")
+        ax.loglog(2048 * np.array(r["norep_long_logf"]), np.array(r["norep_long_logP"]),
+                  label="rotate anyway, repeats left out")
         if pol["resample"]:
             rr = pol["resample"][0]
-            ax.loglog(2048 * 10 ** np.array(rr["all_long_logf"]), 10 ** np.array(rr["all_long_logP"]), label="resample")
+            ax.loglog(2048 * np.array(rr["all_long_logf"]), np.array(rr["all_long_logP"]), label="resample")
         ax.set_xlabel("f (paper's units: 2048 x cycles per collision)")
         ax.set_ylabel("P(f) (library's normalisation)")
         ax.set_title("Fig. 4: spectrum of places, R = 0.1, seed 1")
