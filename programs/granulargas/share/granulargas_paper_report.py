@@ -221,6 +221,7 @@ def fig2(ctx):
     tr = ctx.load("transient/anyway_s*")
     g7 = [np.mean(np.array(r["rate_v"])[np.array(r["rate_t"]) <= 7 + 1e-9]) for r in tr]
     oth = "; ".join(f"{p} {pm([r['rate_all'] for r in rs], 4)}" for p, rs in others.items() if rs)
+    miss = [abs(np.mean([r["rate_all"] for r in rs]) / 2927 - 1) * 100 for rs in others.values() if rs]
     ctx.row("collision rate gamma at R = 0.1, steady (whole system, per unit time)", "2927 (its Fig. 2 fit)",
             f"{pm(g, 4)} rotate anyway; {pm(gn, 4)} with the repeats left out" + (f"; {oth}" if oth else ""),
             f"{theory.gamma_enskog(N0, PHI, np.mean([r['T_g'] for r in pol])):.0f} (Enskog-Henderson at the measured T_g)",
@@ -250,7 +251,7 @@ def fig2(ctx):
     paras = [
         f"The default rotation policy is decided on the paper's own numbers (docs/model.md): rotating anyway gives "
         f"{pm(g, 4)} at R = 0.1 against its fit's 2927, and {pm(g7, 4)} over the first 7 time units after a random "
-        f"start against its text's 2438; " + (oth + " miss both by 20-35 %. " if oth else "") +
+        f"start against its text's 2438; " + (f"{oth} miss the fit by {min(miss):.0f}-{max(miss):.0f} %. " if oth else "") +
         f"At R = 0.1, {np.mean(rep) * 100:.1f} % of the collisions rotating anyway are immediate same-pair repeats "
         f"(same pair as both disks' previous collision, less than 1e-9 time units later); without them the rate is "
         f"{pm(gn, 4)}, that of resample. At R = 0.8 the paper's fit gives {paper_fit(0.8):.1f}, 20 % below Enskog at "
@@ -640,7 +641,8 @@ def fig7(ctx):
         f"N = {N} (L = {rs[0]['L_over_sigma']:.1f} sigma): C_rhorho {pm(a, 3)} sigma ({np.nanmean(a) / rs[0]['L_over_sigma']:.3f} L), "
         f"C_perp {pm(b, 3)} sigma" for N, rs, a, b in rows) +
         ". Every field has its sample mean removed, so the correlation sums to zero over the box and must turn "
-        "negative at a fixed fraction of L: the crossings double with L."]
+        "negative at a fixed fraction of L: the crossings scale with L (FINDINGS §9: 41 and 30 sigma at N = 4096, "
+        "the same 0.29 L)."]
     fig = None
     if not ctx.quick:
         p = plt()
@@ -725,8 +727,10 @@ def fig8_9(ctx):
         paras.append(f"N = {N} (k sigma from {v['kmin']:.3f}): over the paper's k range beta1 = {pm(v['b1'], 3)}, "
                      f"beta2 = {pm(v['b2'], 3)} (per-seed fits); at fixed k sigma: " +
                      "; ".join(f"[{a}, {b}]: {x:.2f}, {y:.2f}" for a, b, x, y in v["loc"]) + ".")
+    allloc = [x for v in res.values() for a, b, x, y in v["loc"]] + [y for v in res.values() for a, b, x, y in v["loc"]]
     paras.append("The paper's k range is fixed in units of 1/L, so it sits at different k sigma for different N; at "
-                 "fixed k sigma the local exponent runs from about 1.3 to 2 and rises towards the k^-2 (with a "
+                 f"fixed k sigma the local exponent runs from {min(allloc):.2f} to {max(allloc):.2f} here (to about "
+                 "2 at N = 16384, FINDINGS §5) and rises towards the k^-2 (with a "
                  "logarithm) that van Noije, Ernst, Trizac and Pagonabarraga (PRE 59, 4326, 1999) derive for the "
                  "randomly driven gas at small k. There is no universal exponent. FINDINGS §5 has N = 16384, where "
                  "the velocity exponent reaches 1.83 +- 0.07 at the smallest k sigma.")
