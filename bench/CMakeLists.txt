@@ -29,3 +29,7 @@ gg_add_bench(gg_checksum checksum.c)
 
 # The C column of the bindings' cost per event (bench/bindings_cost.py).
 gg_add_bench(gg_bench_binding_cost bench_binding_cost.c)
+
+# The steady state over independent seeds, for comparing two builds
+# statistically (bench/stats_check.sh).
+gg_add_bench(gg_stats_check stats_check.c)

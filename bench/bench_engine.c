@@ -16,7 +16,8 @@
  *                core, not the caches they share)
  *   --case NAME  run only this case and print its line without headers:
  *                elastic-N-PHI (e.g. elastic-100000-0.16) or
- *                driven-NAME-N-T (e.g. driven-fig6corner-1024-0.0001);
+ *                driven-NAME-N-T[-PHI] (e.g. driven-fig6corner-1024-0.0001,
+ *                driven-dense-10000-0.002-0.5; PHI defaults to 0.16);
  *                bench/compare.sh interleaves two builds case by case.
  */
 #define _POSIX_C_SOURCE 199309L
@@ -28,6 +29,7 @@
 #include "granulargas/granulargas.h"
 
 #include "bench_support.h"
+#include "kick_floor.h"
 
 /* Resident memory in bytes (Linux), to estimate bytes per disk. */
 static double resident_bytes(void) {
@@ -82,12 +84,15 @@ static void bench_elastic(int64_t n, double phi, double seconds) {
     gg_sim_destroy(sim);
 }
 
-/* The paper's driven regime: simulated time per wall second, ns per disk per kick. */
-static void bench_driven(const char* name, int64_t n, double period, double seconds) {
+/* The paper's driven regime: simulated time per wall second, ns per disk per
+   kick, and that cost over the floor of a kick (kick_floor.h) at the same N. */
+static void bench_driven(const char* name, int64_t n, double period, double phi, double seconds) {
     gg_config c;
     gg_config_default(&c, sizeof c);
     c.n_particles = n;
     c.kick_period = period;
+    c.area_fraction = phi;
+    if (phi > 0.45) c.init_positions = GG_INIT_SQUARE_LATTICE;
     c.mass = 2.0;
     c.init_kT = 1.2e-3;
     gg_sim* sim = make(&c);
@@ -112,11 +117,13 @@ static void bench_driven(const char* name, int64_t n, double period, double seco
             best_collisions = (double)(b.collisions - a.collisions);
         }
     }
-    printf("driven-%s\t%lld\t%.4g\t%.4g\t%.1f\t%.3g\t%.3g\n", name, (long long)n, period,
-           best_time / best_wall, 1e9 * best_wall / (best_kicks * (double)n),
-           best_collisions / best_kicks, best_collisions / best_wall);
-    fflush(stdout);
     gg_sim_destroy(sim);
+    const double ns = 1e9 * best_wall / (best_kicks * (double)n);
+    const double floor_ns = kick_floor_ns(n, period, fmax(0.3, seconds / 4));
+    printf("driven-%s\t%lld\t%.4g\t%.4g\t%.1f\t%.3g\t%.3g\t%.2f\t%.2f\t%.2f\n", name, (long long)n,
+           period, best_time / best_wall, ns, best_collisions / best_kicks, best_collisions / best_wall, phi,
+           floor_ns, ns / floor_ns);
+    fflush(stdout);
 }
 
 /* One case named as in the usage; 0 on success. */
@@ -128,8 +135,10 @@ static int run_case(const char* name, double seconds) {
         bench_elastic(n, x, seconds);
         return 0;
     }
-    if (sscanf(name, "driven-%31[a-z0-9]-%lld-%lf", label, &n, &x) == 3 && n > 0) {
-        bench_driven(label, n, x, seconds);
+    double phi = 0.16;
+    const int got = sscanf(name, "driven-%31[a-z0-9]-%lld-%lf-%lf", label, &n, &x, &phi);
+    if (got >= 3 && n > 0) {
+        bench_driven(label, n, x, phi, seconds);
         return 0;
     }
     fprintf(stderr, "gg_bench: unknown case %s\n", name);
@@ -157,10 +166,11 @@ int main(int argc, char** argv) {
     for (int p = 0; p < 2; ++p)
         for (int64_t n = 1000; n <= (large ? 1000000 : 100000); n *= 10)
             bench_elastic(n, phis[p], seconds);
-    printf("case\tN\tT\tsim_time_per_s\tns_per_disk_per_kick\tcollisions_per_kick\tcollisions_per_s\n");
-    bench_driven("fig1", 1024, 0.002, seconds);
-    bench_driven("fig6corner", 1024, 0.0001, seconds);
-    bench_driven("fig1", 10000, 0.002, seconds);
-    if (large) bench_driven("fig1", 100000, 0.002, seconds);
+    printf("case\tN\tT\tsim_time_per_s\tns_per_disk_per_kick\tcollisions_per_kick\tcollisions_per_s\tphi"
+           "\tfloor_ns_per_disk_per_kick\tengine_over_floor\n");
+    bench_driven("fig1", 1024, 0.002, 0.16, seconds);
+    bench_driven("fig6corner", 1024, 0.0001, 0.16, seconds);
+    bench_driven("fig1", 10000, 0.002, 0.16, seconds);
+    if (large) bench_driven("fig1", 100000, 0.002, 0.16, seconds);
     return 0;
 }

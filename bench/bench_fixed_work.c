@@ -8,8 +8,9 @@
  *   gg_bench_fixed elastic N PHI COLLISIONS
  *       free elastic gas (random start; square lattice for PHI > 0.45),
  *       2 N collisions of warm-up, then COLLISIONS timed ones
- *   gg_bench_fixed driven N T SPAN
+ *   gg_bench_fixed driven N T SPAN [PHI]
  *       the Fig. 1 system with N disks and kick period T, SPAN time units
+ *       (area fraction PHI, default 0.16; square lattice start for PHI > 0.45)
  * Prints one line: rates, counters, and the final time and kinetic energy
  * to 17 digits, so two builds can also be checked for identical results.
  */
@@ -23,8 +24,8 @@
 #include "bench_support.h"
 
 int main(int argc, char** argv) {
-    if (argc != 5 || (strcmp(argv[1], "elastic") && strcmp(argv[1], "driven"))) {
-        fprintf(stderr, "usage: %s elastic N PHI COLLISIONS | driven N T SPAN\n", argv[0]);
+    if ((argc != 5 && !(argc == 6 && !strcmp(argv[1], "driven"))) || (strcmp(argv[1], "elastic") && strcmp(argv[1], "driven"))) {
+        fprintf(stderr, "usage: %s elastic N PHI COLLISIONS | driven N T SPAN [PHI]\n", argv[0]);
         return 2;
     }
     const int elastic = !strcmp(argv[1], "elastic");
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
         gg_config_default(&c, sizeof c);
         c.n_particles = n;
         c.kick_period = atof(argv[3]);
+        if (argc == 6) c.area_fraction = atof(argv[5]);
+        if (c.area_fraction > 0.45) c.init_positions = GG_INIT_SQUARE_LATTICE;
     }
     gg_sim* sim = NULL;
     if (gg_sim_create(&c, &sim) != GG_OK) {
