@@ -37,13 +37,18 @@ struct Drive {
     // One velocity increment. Uniform components in [-dV, dV] have variance
     // dV^2 / 3; the Gaussian option uses the same variance.
     Vec increment(Xoshiro256pp& rng) const {
+        if (distribution == KickDistribution::Uniform) return uniform_increment(rng);
         Vec xi;
-        if (distribution == KickDistribution::Uniform) {
-            for (int d = 0; d < kDim; ++d) xi[d] = amplitude * rng.symmetric();
-        } else {
+        {
             const double s = amplitude / std::sqrt(3.0);
             for (int d = 0; d < kDim; ++d) xi[d] = s * rng.normal();
         }
+        return xi;
+    }
+    // increment() for the uniform distribution, for loops that decide once.
+    Vec uniform_increment(Xoshiro256pp& rng) const {
+        Vec xi;
+        for (int d = 0; d < kDim; ++d) xi[d] = amplitude * rng.symmetric();
         return xi;
     }
 };

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Neumaier's compensated sum, so that the cumulative injected and dissipated
+// A compensated sum (Neumaier's, with the error of each step by TwoSum), so that the cumulative injected and dissipated
 // energies stay exact to round-off over 10^9 terms.
 #pragma once
 
@@ -9,12 +9,14 @@ namespace gg {
 
 class CompensatedSum {
 public:
+    // The rounding error of each addition by Knuth's TwoSum, exact for
+    // either order of magnitudes, so the same as Neumaier's test of which
+    // term is larger, without the branch: in a kick's sum of gains of
+    // either sign that test is a coin flip.
     void add(double x) {
         const double t = sum_ + x;
-        if (std::fabs(sum_) >= std::fabs(x))
-            comp_ += (sum_ - t) + x;
-        else
-            comp_ += (x - t) + sum_;
+        const double z = t - sum_;
+        comp_ += (sum_ - (t - z)) + (x - z);
         sum_ = t;
     }
     double value() const { return sum_ + comp_; }

@@ -44,6 +44,10 @@ Engine::Engine(const EngineParams& p)
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
       again_with_(tracks_repeats(p) ? static_cast<size_t>(p.n) : 0, -1),
       rng_(p.seed) {
+    // The near list's 5 x 5 block of cells (build_near_list) covers
+    // sigma (1 + kNearSkin) <= 2 cells and holds each disk once.
+    near_usable_ = p.drive.kind != DriveKind::None && grid_.layers() == 1 && grid_.cells_per_side() >= 5;
+    near_skin_ = kNearSkin * p.diameter;
     next_kick_ = p_.drive.next_kick_time(0, 0.0, rng_.kick_times);
     id_of_.resize(static_cast<size_t>(p.n));
     for (int32_t k = 0; k < p.n; ++k) id_of_[k] = k;
@@ -71,9 +75,9 @@ double Engine::kinetic_energy() const {
 void Engine::set_positions(const std::vector<Vec>& r) {
     for (size_t k = 0; k < m_.size(); ++k) m_[k].r = r[static_cast<size_t>(id_of_[k])];
     epoch_ = now_;
+    near_valid_ = false;
     grid_.clear();
     for (int32_t i = 0; i < p_.n; ++i) grid_.insert(i, grid_.coord_of(m_[i].r));
-    std::fill(separated_from_.begin(), separated_from_.end(), -1);
     forget_repeat_partners();
     reset_collapse_watch();
     renumber(false);
@@ -93,7 +97,6 @@ void Engine::set_velocities(const std::vector<Vec>& v) {
     resync_all();
     for (size_t k = 0; k < m_.size(); ++k) m_[k].v = v[static_cast<size_t>(id_of_[k])];
     non_finite_ = false;
-    std::fill(separated_from_.begin(), separated_from_.end(), -1);
     forget_repeat_partners();
     reset_collapse_watch();
     injected_.reset();
@@ -112,7 +115,10 @@ inline void Engine::resync(int32_t i) {
     for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
     m_[i].r = r;
     const CellGrid::Coord c = grid_.coord_of(r);
-    if (c != grid_.coord(i)) grid_.move(i, c);
+    // Compared per component: one 8-byte load of the two 4-byte components
+    // just stored would wait for them (no store forwarding), at every disk.
+    const CellGrid::Coord& filed = grid_.coord(i);
+    if ((c[0] != filed[0]) | (c[1] != filed[1])) grid_.move(i, c);
 }
 
 void Engine::resync_all() {
@@ -131,25 +137,38 @@ void Engine::move_epoch() {
 }
 
 // Predicts every disk at once (after a kick or a new state, when every disk
-// is synchronised to now_): crossings per disk, then each candidate pair
-// once from the cell grid's half-shell sweep, updating both disks. Gives
-// the same predictions as predict() for each disk; it only shares the pair
-// work. Right after a kick no pair is "just separated" (separated_from_ was
-// reset), so the contact guard of predict() has nothing to exclude; after
-// set_state the same holds.
-void Engine::predict_all() {
+// is synchronised to now_ and wrapped into the box), after subtracting
+// `subtract` from every velocity (the kick's centre-of-mass removal, folded
+// into this pass): crossings per disk, then each candidate pair once,
+// updating both disks. Gives the same predictions as predict() for each
+// disk; it only shares the pair work. The pairs: in driven scenes those of
+// the near list while it covers the window (near_list_covers), else the
+// cell grid's half-shell sweep. Every separated partner is forgotten (all
+// callers change velocities or positions), so the contact guard of
+// predict() has nothing to exclude.
+void Engine::predict_all(const Vec& subtract) {
     move_epoch();  // a no-op where the callers have just synchronised every disk
     const double t = now_;
     const double horizon = next_kick_;
+    const double span = horizon - t;
+    const bool driven = p_.drive.kind != DriveKind::None;
+    double speed2 = 0.0;
+    due_.clear();
     for (int32_t i = 0; i < p_.n; ++i) {
-        const uint32_t counter = pending_[i].counter;
-        pending_[i] = Pending{};
-        pending_[i].counter = counter;
-        earliest_crossing(i, t, pending_[i]);
+        Motion& d = m_[i];
+        d.v -= subtract;
+        separated_from_[i] = -1;
+        Pending& ev = pending_[i];
+        const uint32_t counter = ev.counter;
+        ev = Pending{};
+        ev.counter = counter;
+        if (may_cross(i, span)) {
+            earliest_crossing(i, t, ev);
+            if (ev.crossing_time < horizon) due_.push_back(i);
+        }
+        speed2 = std::max(speed2, norm2(d.v));
     }
-    grid_.for_each_pair([&](int32_t i, int32_t j, const Vec& shift) {
-        // The epoch is now_, so positions are the stored ones.
-        const Vec dr = m_[j].r + shift - m_[i].r;
+    const auto consider = [&](int32_t i, int32_t j, const Vec& dr) {
         const double tau = contact_time(dr, m_[i].v, m_[j].v, sigma2_);
         const double tc = t + tau;
         if (!(tc < horizon)) return;
@@ -163,8 +182,108 @@ void Engine::predict_all() {
             pending_[j].partner = i;
             pending_[j].partner_counter = pending_[i].counter;
         }
-    });
-    file_all();
+        due_.push_back(i);
+        due_.push_back(j);
+    };
+    const double speed = std::sqrt(speed2);
+    bool listed = false;
+    if (near_usable_) {
+        // Since the last pass no disk moved faster than near_speed2_ allows.
+        near_reach_ += std::sqrt(near_speed2_) * (t - near_since_);
+        near_since_ = t;
+        near_speed2_ = speed2;
+        listed = near_valid_ && near_list_covers(near_reach_, speed, span);
+        if (!listed && near_list_covers(0.0, speed, span)) {
+            build_near_list();
+            listed = true;
+        }
+    }
+    if (listed) {
+        // The difference formed as the grid's sweep forms it, with the shift
+        // of the nearest image, so that both give the same contact times.
+        for (const NearPair& q : near_)
+            consider(q.i, q.j, m_[q.j].r + near_shift(m_[q.j].r - m_[q.i].r) - m_[q.i].r);
+    } else {
+        // The epoch is now_, so positions are the stored ones.
+        grid_.for_each_pair(
+            [&](int32_t i, int32_t j, const Vec& shift) { consider(i, j, m_[j].r + shift - m_[i].r); });
+    }
+    if (!driven) {
+        file_all();
+        return;
+    }
+    // Driven: only the disks with an event before the next kick are filed
+    // (a handful; the calendar breaks ties by disk, so the filing order does
+    // not matter).
+    calendar_.clear();
+    for (const int32_t i : due_) calendar_.set(i, pending_[i].time());
+}
+
+// False only when disk i surely stays in its cell for `span` from now
+// (positions at the epoch now_): along each axis its distance to the wall
+// it moves toward exceeds what it travels, with a margin for the round-off
+// of earliest_crossing's division and of the clock. Saves the division of
+// earliest_crossing for almost every disk at a kick.
+inline bool Engine::may_cross(int32_t i, double span) const {
+    const CellGrid::Coord& c = grid_.coord(i);
+    const double cs = grid_.cell_size();
+    const Motion& d = m_[i];
+    const double travel = span * (1.0 + 1e-9) + 1e-12 * std::fabs(now_);
+    bool may = false;
+    for (int k = 0; k < kDim; ++k) {
+        // Without branches: the sign of a velocity is a coin flip. A zero
+        // component (either sign) has no wall ahead and never skips.
+        const double wall = (c[k] + (d.v[k] > 0.0 ? 1 : 0)) * cs;
+        const double gap = std::copysign(1.0, d.v[k]) * (wall - d.r[k]);
+        may |= !(gap > std::fabs(d.v[k]) * travel);
+    }
+    return may;
+}
+
+// Whether the near list holds every pair that can meet within `span`: a
+// pair not listed was at least sigma + skin apart when the list was built;
+// each disk has since moved at most `reach` (near_reach_: the largest speed
+// between two prediction passes, collisions included, times their
+// interval, summed) and moves at most speed x span more on the straight
+// lines predicted now (a collision within the window re-predicts its disks
+// from the cell grid), so the pair cannot close the gap while
+// 2 (reach + speed span) < skin. The factor covers the round-off of the
+// distances.
+inline bool Engine::near_list_covers(double reach, double speed, double span) const {
+    return 2.0 * (reach + speed * span) < 0.999 * near_skin_;
+}
+
+// The periodic shift (0 or -+L per axis) that takes a difference of two
+// positions inside the box to its nearest image.
+inline Vec Engine::near_shift(const Vec& d) const {
+    const double L = p_.box_length, half = 0.5 * L;
+    Vec s;
+    for (int k = 0; k < kDim; ++k) s[k] = d[k] > half ? -L : (d[k] < -half ? L : 0.0);
+    return s;
+}
+
+// Lists every pair closer than sigma + skin (at most two cells, by the
+// minimum image) once: from each disk's own cell the disks of higher slot,
+// and the half of its 5 x 5 block ahead of it (the row's next two cells,
+// the two rows above).
+void Engine::build_near_list() {
+    const double cut = p_.diameter + near_skin_;
+    const double cut2 = cut * cut;
+    near_.clear();
+    for (int32_t i = 0; i < p_.n; ++i) {
+        const auto near = [&](int32_t j, const Vec&) {
+            const Vec dr = m_[j].r - m_[i].r;
+            if (norm2(dr + near_shift(dr)) < cut2) near_.push_back(NearPair{i, j});
+        };
+        const CellGrid::Coord& c = grid_.coord(i);
+        grid_.for_each_in_block(c, 0, 0, 0, 0, [&](int32_t j, const Vec& s) {
+            if (j > i) near(j, s);
+        });
+        grid_.for_each_in_block(c, 1, 2, 0, 0, near);
+        grid_.for_each_in_block(c, -2, 2, 1, 2, near);
+    }
+    near_valid_ = true;
+    near_reach_ = 0.0;
 }
 
 // Files every disk's pending event anew: the calendar holds exactly the
@@ -389,6 +508,7 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
     m_[j].r = rj - m_[j].v * dt;
     separated_from_[i] = out.separating ? j : -1;
     separated_from_[j] = out.separating ? i : -1;
+    near_speed2_ = std::max(near_speed2_, std::max(norm2(m_[i].v), norm2(m_[j].v)));
     ++pending_[i].counter;
     ++pending_[j].counter;
     ++counters_.collisions;
@@ -440,31 +560,42 @@ bool Engine::process_kick(Control& control) {
     CompensatedSum gain;
     Vec vsum;
     // One pass: each disk is synchronised and kicked in turn (the same
-    // order of cell moves and of random draws as two passes).
-    for (int32_t i = 0; i < p_.n; ++i) {
-        resync(i);
-        const Vec xi = p_.drive.increment(rng_.kicks);
-        gain.add(dot(m_[i].v, xi) + 0.5 * norm2(xi));
-        m_[i].v += xi;
-        vsum += m_[i].v;
-    }
+    // order of cell moves and of random draws as two passes). The
+    // distribution is decided once, outside the loop.
+    const auto kick_all = [&](auto&& draw) {
+        for (int32_t i = 0; i < p_.n; ++i) {
+            resync(i);
+            const Vec xi = draw();
+            gain.add(dot(m_[i].v, xi) + 0.5 * norm2(xi));
+            m_[i].v += xi;
+            vsum += m_[i].v;
+        }
+    };
+    if (p_.drive.distribution == KickDistribution::Uniform)
+        kick_all([&] { return p_.drive.uniform_increment(rng_.kicks); });
+    else
+        kick_all([&] { return p_.drive.increment(rng_.kicks); });
     epoch_ = now_;
     double injected = m * gain.value();
+    Vec mean;
     if (p_.com == ComPolicy::Subtract) {
-        const Vec mean = vsum * (1.0 / p_.n);
-        for (Motion& d : m_) d.v -= mean;
+        mean = vsum * (1.0 / p_.n);
         injected -= 0.5 * m * p_.n * norm2(mean);
     }
     injected_.add(injected);
     ++counters_.kicks;
-    std::fill(separated_from_.begin(), separated_from_.end(), -1);
     for (const int32_t k : again_set_) again_with_[static_cast<size_t>(k)] = -1;
     again_set_.clear();
     next_kick_ = p_.drive.next_kick_time(counters_.kicks, now_, rng_.kick_times);
     // Every disk is synchronised and the calendar is about to be rebuilt:
-    // the cheapest moment to restore the storage order.
-    if (renumbering() && counters_.kicks % kRenumberKicks == 0) renumber(false);
-    predict_all();
+    // the cheapest moment to restore the storage order. Else the mean
+    // velocity is subtracted in predict_all's pass.
+    if (renumbering() && counters_.kicks % kRenumberKicks == 0) {
+        for (Motion& d : m_) d.v -= mean;
+        mean = Vec{};
+        renumber(false);
+    }
+    predict_all(mean);
     if (sink_ && sink_->wants_kicks())
         control = sink_->on_kick(KickRecord{now_, counters_.kicks, injected});
     // Speeds the interface accepts cannot overflow here (GG_MAGNITUDE_LIMIT);
@@ -495,7 +626,6 @@ void Engine::reset_collapse_watch() {
 // is filed where it is and predicted afresh, as after a new state.
 void Engine::refile_all() {
     resync_all();
-    std::fill(separated_from_.begin(), separated_from_.end(), -1);
     forget_repeat_partners();
     predict_all();
 }

@@ -14,6 +14,11 @@
 //   not in the calendar; a kick synchronises all disks (O(N), unavoidable)
 //   and predicts afresh only within the new window. Cell crossings are
 //   scheduled only when they fall inside the window.
+// - In driven scenes a kick tests only the pairs of a near list (pairs
+//   closer than sigma (1 + kNearSkin) when it was built), rebuilt only when
+//   the disks may have moved far enough since for an unlisted pair to meet
+//   before the next kick; within the window a disk whose velocity changed
+//   is predicted from the cell grid, as in free scenes.
 // - One event per disk; a prediction records its partner's collision counter
 //   and is found stale when it comes due, instead of being deleted. The
 //   collision candidate is kept apart from the cell crossing, so a crossing
@@ -123,6 +128,11 @@ inline constexpr int64_t kQuietCheck = 65536;
 inline constexpr int32_t kRenumberMinDisks = 16384;
 inline constexpr int64_t kRenumberEvents = 8;
 inline constexpr int64_t kRenumberKicks = 64;
+// Driven scenes: the kick's predictions test only the pairs of a near list,
+// those closer than sigma (1 + kNearSkin) when it was built (Engine::
+// near_list_covers says when it still holds every pair that can meet before
+// the next kick).
+inline constexpr double kNearSkin = 0.5;
 // The epoch of the positions also moves when a disk has travelled this many
 // box lengths along an axis since the last move (Engine::process_crossing).
 inline constexpr double kEpochSpan = 16.0;
@@ -194,7 +204,11 @@ private:
     void earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const;
     void file(int32_t i);
     void file_all();
-    void predict_all();
+    void predict_all(const Vec& subtract = Vec{});
+    bool may_cross(int32_t i, double span) const;
+    bool near_list_covers(double reach, double speed, double span) const;
+    void build_near_list();
+    Vec near_shift(const Vec& d) const;
     void process_crossing(int32_t i, double t);
     void prefetch_disk(int32_t k) const;
     void process_collision(int32_t i, double t, Control& control);
@@ -257,6 +271,26 @@ private:
     std::vector<int32_t> separated_from_;
     std::vector<double> last_collision_;  // time of each disk's last collision; empty without the TC model
     std::vector<Pending> pending_;
+    // Driven scenes (near_usable_): the near list, each pair closer than
+    // sigma + near_skin_ at the pass it was built, once; a bound on
+    // how far any disk has moved since (near_reach_), the time of the last
+    // prediction pass and the largest squared speed any disk has had since.
+    // Derived, never saved: a checkpoint's next kick builds it anew, and as
+    // every list holds every pair that can meet, the predictions are the
+    // same.
+    struct NearPair {
+        int32_t i, j;
+    };
+    bool near_usable_ = false;
+    bool near_valid_ = false;
+    double near_skin_ = 0.0;
+    double near_reach_ = 0.0;
+    double near_since_ = 0.0;
+    double near_speed2_ = 0.0;
+    std::vector<NearPair> near_;
+    // The disks a kick's predictions gave an event before the horizon (some
+    // twice): what the calendar is filled with.
+    std::vector<int32_t> due_;
     Counters counters_;
     // Inelastic-collapse watch: collisions in a row at one time value.
     double last_collision_time_ = -1.0;
