@@ -561,7 +561,10 @@ bool Engine::process_kick(Control& control) {
     Vec vsum;
     // One pass: each disk is synchronised and kicked in turn (the same
     // order of cell moves and of random draws as two passes). The
-    // distribution is decided once, outside the loop.
+    // distribution is decided once, outside the loop, and the generator is
+    // a local copy, which the compiler can keep in registers (the member
+    // could alias the stores into the disks).
+    Xoshiro256pp g = rng_.kicks;
     const auto kick_all = [&](auto&& draw) {
         for (int32_t i = 0; i < p_.n; ++i) {
             resync(i);
@@ -572,9 +575,10 @@ bool Engine::process_kick(Control& control) {
         }
     };
     if (p_.drive.distribution == KickDistribution::Uniform)
-        kick_all([&] { return p_.drive.uniform_increment(rng_.kicks); });
+        kick_all([&] { return p_.drive.uniform_increment(g); });
     else
-        kick_all([&] { return p_.drive.increment(rng_.kicks); });
+        kick_all([&] { return p_.drive.increment(g); });
+    rng_.kicks = g;
     epoch_ = now_;
     double injected = m * gain.value();
     Vec mean;
