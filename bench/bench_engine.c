@@ -96,8 +96,10 @@ static void bench_driven(const char* name, int64_t n, double period, double phi,
     c.mass = 2.0;
     c.init_kT = 1.2e-3;
     gg_sim* sim = make(&c);
-    gg_sim_advance_time(sim, 2.0);
-    double span = 0.25;
+    /* Warm-up and first timed span: 2 and 0.25 time units, at most 2e8 and
+       2e6 disk-kicks (N = 10^5 at T = 1e-4 would otherwise take minutes). */
+    gg_sim_advance_time(sim, fmin(2.0, 2e8 / (double)n * period));
+    double span = fmin(0.25, 2e6 / (double)n * period);
     double best_wall = 0.0, best_time = 0.0, best_kicks = 0.0, best_collisions = 0.0;
     for (int round = 0; round < 3; ++round) {
         const gg_stats a = stats(sim);
