@@ -118,7 +118,7 @@ inline void Engine::resync(int32_t i) {
     // Compared per component: one 8-byte load of the two 4-byte components
     // just stored would wait for them (no store forwarding), at every disk.
     const CellGrid::Coord& filed = grid_.coord(i);
-    if ((c[0] != filed[0]) | (c[1] != filed[1])) grid_.move(i, c);
+    if (c[0] != filed[0] || c[1] != filed[1]) grid_.move(i, c);
 }
 
 void Engine::resync_all() {
