@@ -9,7 +9,8 @@
  * that two builds can be compared within their errors
  * (bench/stats_check.sh).
  *
- * Usage: gg_stats_check R SEEDS [WARM SPAN]   (defaults 20 40)
+ * Usage: gg_stats_check R SEEDS [WARM SPAN [FIRST]]
+ *   (defaults 20 40 1: seeds FIRST .. FIRST + SEEDS - 1)
  */
 #include <math.h>
 #include <stdio.h>
@@ -36,19 +37,20 @@ static double get(const gg_measure* m, const char* name) {
 }
 
 int main(int argc, char** argv) {
-    if (argc != 3 && argc != 5) {
-        fprintf(stderr, "usage: %s R SEEDS [WARM SPAN]\n", argv[0]);
+    if (argc != 3 && argc != 5 && argc != 6) {
+        fprintf(stderr, "usage: %s R SEEDS [WARM SPAN [FIRST]]\n", argv[0]);
         return 2;
     }
     const double R = atof(argv[1]);
     const int seeds = atoi(argv[2]);
-    const double warm = argc == 5 ? atof(argv[3]) : 20.0, span = argc == 5 ? atof(argv[4]) : 40.0;
+    const double warm = argc >= 5 ? atof(argv[3]) : 20.0, span = argc >= 5 ? atof(argv[4]) : 40.0;
+    const int first = argc == 6 ? atoi(argv[5]) : 1;
     const char* names[3] = {"E", "gamma", "a2"};
     double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
-    printf("# granulargas %s, Fig. 1 system, m = 2, R = %g, %d seeds, %g + %g time units\n",
-           gg_version_string(), R, seeds, warm, span);
+    printf("# granulargas %s, Fig. 1 system, m = 2, R = %g, seeds %d to %d, %g + %g time units\n",
+           gg_version_string(), R, first, first + seeds - 1, warm, span);
     printf("seed\tE\tgamma\ta2\n");
-    for (int s = 1; s <= seeds; ++s) {
+    for (int s = first; s < first + seeds; ++s) {
         gg_config c;
         gg_config_default(&c, sizeof c);
         c.mass = 2.0;
