@@ -508,7 +508,7 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
     m_[j].r = rj - m_[j].v * dt;
     separated_from_[i] = out.separating ? j : -1;
     separated_from_[j] = out.separating ? i : -1;
-    near_speed2_ = std::max(near_speed2_, std::max(norm2(m_[i].v), norm2(m_[j].v)));
+    if (near_usable_) near_speed2_ = std::max(near_speed2_, std::max(norm2(m_[i].v), norm2(m_[j].v)));
     ++pending_[i].counter;
     ++pending_[j].counter;
     ++counters_.collisions;
