@@ -273,7 +273,10 @@ void Engine::build_near_list() {
     for (int32_t i = 0; i < p_.n; ++i) {
         const auto near = [&](int32_t j, const Vec&) {
             const Vec dr = m_[j].r - m_[i].r;
-            if (norm2(dr + near_shift(dr)) < cut2) near_.push_back(NearPair{i, j});
+            // Lower slot first: the contact time of a pair across the box
+            // edge depends in its last bits on the order, and a list built
+            // at another kick (after a checkpoint) must give the same.
+            if (norm2(dr + near_shift(dr)) < cut2) near_.push_back(NearPair{std::min(i, j), std::max(i, j)});
         };
         const CellGrid::Coord& c = grid_.coord(i);
         grid_.for_each_in_block(c, 0, 0, 0, 0, [&](int32_t j, const Vec& s) {
