@@ -75,6 +75,16 @@ static void stream_init(PlaceStream* s, const gg_config* cfg, int64_t W, int64_t
     s->cell = malloc(sizeof(int64_t) * 28 * 28);
 }
 
+static void stream_free(PlaceStream* s) {
+    gg_measure_destroy(s->window);
+    gg_measure_destroy(s->longrec);
+    free(s->wx);
+    free(s->wy);
+    free(s->alpha);
+    free(s->alpha_err);
+    free(s->cell);
+}
+
 /* Index of dispersion var / mean of the counts of the window's places on an
    M x M grid of the unit box (1 for uniform independent places). */
 static double dispersion(const PlaceStream* s, int64_t n, int M, double L) {
@@ -447,5 +457,23 @@ int main(int argc, char** argv) {
     json_num("wall_relax", wall_relax);
     json_num("wall", wall);
     json_end();
+    for (int k = 0; k < isnap; ++k)
+        for (int q = 0; q < 2; ++q) {
+            free(snap_de[k][q]);
+            free(snap_counts[k][q]);
+        }
+    stream_free(&s.ps_all);
+    stream_free(&s.ps_norep);
+    gg_measure* ms[] = {s.de_all_m, s.de_norep_m, s.de_merged_m, s.de_rep_m, vel};
+    for (size_t q = 0; q < sizeof ms / sizeof ms[0]; ++q) gg_measure_destroy(ms[q]);
+    gg_sim_destroy(sim);
+    free(s.buf_norep);
+    free(s.buf_merged);
+    free(s.buf_rep);
+    free(s.last_partner);
+    free(s.last_time);
+    free(rate_t);
+    free(rate_v);
+    free(g_pos);
     return 0;
 }

@@ -114,5 +114,11 @@ int main(int argc, char** argv) {
     }
     json_num("wall", wall_seconds() - wall0);
     json_end();
+    for (int k = 0; k < nf; ++k) gg_measure_destroy(fit_m[k]);
+    for (int k = 0; k < nb; ++k) gg_measure_destroy(steady[k]);
+    gg_measure_destroy(series);
+    gg_measure_destroy(rate);
+    gg_measure_destroy(vel);
+    gg_sim_destroy(sim);
     return 0;
 }
