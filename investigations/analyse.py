@@ -19,7 +19,8 @@ import sys
 
 import numpy as np
 
-import theory
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "programs", "granulargas", "share"))
+import granulargas_paper_theory as theory  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PAPER = {"gamma_text_R0.1": 2438.0, "fit": (505.045, 130.064, 0.635), "alpha": 0.49, "mu": 0.91,

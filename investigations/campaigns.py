@@ -18,6 +18,8 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+GRANULARGAS = os.environ.get("GRANULARGAS_EXE",
+                             os.path.join(HERE, "..", "build", "programs", "granulargas", "granulargas"))
 
 POLICIES = ["anyway", "resample", "skip", "off"]
 
@@ -191,7 +193,9 @@ def run(campaign, name, argv):
     out = os.path.join(out_dir, name + ".json")
     if os.path.exists(out):
         return None
-    cmd = ["nice", "-n", "10", os.path.join(HERE, argv[0])] + argv[1:]
+    # The job programs are the paper command's (programs/granulargas/paper);
+    # the manifests name them as inv_KIND.
+    cmd = ["nice", "-n", "10", GRANULARGAS, "paper-job", argv[0].removeprefix("inv_")] + argv[1:]
     t0 = time.time()
     with open(out + ".tmp", "w") as f, open(out + ".err", "w") as e:
         p = subprocess.Popen(cmd, stdout=f, stderr=e)

@@ -4,7 +4,7 @@
  * (GG_MEASURE_CORRELATIONS, cells of `cell` sigma) of one steady run, for
  * the zero crossings of C_rhorho and C_perp against N and the cell size.
  *
- * Usage: inv_correl key=value ... (config_from_args; relax=30 measure=300
+ * Usage: granulargas paper-job correl key=value ... (config_from_args; relax=30 measure=300
  *        interval=0.5 cell=5)
  */
 #include "job_common.h"

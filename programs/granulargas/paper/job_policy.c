@@ -14,7 +14,7 @@
  * Fig. 10's P(dE) histograms and the library's automatic mu, T_g and a2,
  * and the collision-rate series of the whole run (for drift checks).
  *
- * Usage: inv_policy key=value ...  (see config_from_args in inv_common.h;
+ * Usage: granulargas paper-job policy key=value ...  (see config_from_args in job_common.h;
  *        relax=20 measure=100 W=20480 rate_dt=1 vel_dt=0.5 cap=2097152)
  */
 #include "job_common.h"

@@ -12,7 +12,7 @@
  * measurements with `blocks` in blocks=... give the steady mean and their
  * block errors.
  *
- * Usage: inv_relax key=value ... (config_from_args; defaults R=0.8 m=2
+ * Usage: granulargas paper-job relax key=value ... (config_from_args; defaults R=0.8 m=2
  *        init_kT=1.652e-3; t_total=40 dt=0.05 fits=5,10,15,20,30,40
  *        t_steady=40 blocks=4,8,16,32,64,128 series=1)
  */

@@ -7,7 +7,7 @@
  * and the transient left out. R = 1 gives the elastic, undriven gas (the
  * paper's baseline for S_rho).
  *
- * Usage: inv_structure key=value ... (config_from_args; relax=50
+ * Usage: granulargas paper-job structure key=value ... (config_from_args; relax=50
  *        measure=200 segments=4 interval=1 ksig_max=1.5: kmax =
  *        max(100, ksig_max / sigma) in units of 1/L)
  */

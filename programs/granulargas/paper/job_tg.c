@@ -7,7 +7,7 @@
  * that hot and cold systems of the (dV, T, R) grid are measured over the
  * same number of mean free times.
  *
- * Usage: inv_tg key=value ...  (config_from_args in inv_common.h, and
+ * Usage: granulargas paper-job tg key=value ...  (config_from_args in job_common.h, and
  *        relax_cpp=150 measure_cpp=300 sample_cpp=0.5 blocks=16)
  */
 #include "job_common.h"

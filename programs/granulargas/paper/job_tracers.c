@@ -8,7 +8,7 @@
  * tracer 0), the first `keep` tracers' x_com, y_com series for spectra over
  * sub-records, and the centre-of-mass velocity at the start of the record.
  *
- * Usage: inv_tracers key=value ... (config_from_args; relax=20 record=200
+ * Usage: granulargas paper-job tracers key=value ... (config_from_args; relax=20 record=200
  *        interval=0.01 keep=16 tracers=64)
  */
 #include "job_common.h"
