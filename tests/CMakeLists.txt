@@ -59,6 +59,13 @@ target_link_libraries(test_engine_guards PRIVATE granulargas_static PkgConfig::C
 target_compile_options(test_engine_guards PRIVATE ${GG_WARNINGS})
 add_test(NAME test_engine_guards COMMAND test_engine_guards)
 set_tests_properties(test_engine_guards PROPERTIES LABELS "unit" TIMEOUT 60)
+add_executable(test_near_list internal/test_near_list.cpp)
+target_include_directories(test_near_list PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include
+                           ${PROJECT_BINARY_DIR}/include)
+target_link_libraries(test_near_list PRIVATE granulargas_static PkgConfig::CMOCKA)
+target_compile_options(test_near_list PRIVATE ${GG_WARNINGS})
+add_test(NAME test_near_list COMMAND test_near_list)
+set_tests_properties(test_near_list PROPERTIES LABELS "unit;physics" TIMEOUT 120)
 
 add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
                   COMMENT "Long stress runs: N = 10^6 and 10^9 collisions (about an hour)")

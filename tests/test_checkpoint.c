@@ -145,8 +145,8 @@ static void test_damage_is_refused(void** state) {
 
     /* Another format version, with a consistent checksum: unknown ones, 1
        (written by 0.1.0 and the development builds after it, no longer
-       read), and 2, whose payload has no repeats after the engine state. */
-    const unsigned char versions[] = {4, 0, 1, 2};
+       read), and 2 and 3, whose payloads end earlier. */
+    const unsigned char versions[] = {5, 0, 1, 2, 3};
     for (size_t k = 0; k < sizeof versions; ++k) {
         memcpy(bad, buf, (size_t)size);
         bad[8] = versions[k];
@@ -154,7 +154,7 @@ static void test_damage_is_refused(void** state) {
         memcpy(bad + 32, &hv, sizeof hv);
         assert_int_equal(gg_sim_load_buffer(bad, size, &b), GG_ERR_CHECKPOINT);
         assert_null(b);
-        if (versions[k] != 2) assert_non_null(strstr(gg_last_error(), "version"));
+        if (versions[k] != 2 && versions[k] != 3) assert_non_null(strstr(gg_last_error(), "version"));
     }
 
     /* Crafted payloads (damage with a recomputed checksum): refused or, if
@@ -204,22 +204,41 @@ static void test_refuses_what_0_1_0_wrote(void** state) {
     assert_non_null(strstr(gg_last_error(), "format version 1"));
 }
 
-/* A checkpoint of format 2 (this library's before immediate repeats were
-   stored): the engine state alone. Made here by cutting the repeats off a
-   format-3 checkpoint; it loads with the repeat count at 0 and continues as
-   the run it was cut from. */
-static void test_reads_format_2(void** state) {
+/* Reads a whole file into test_malloc'ed memory. */
+static unsigned char* read_file(const char* path, int64_t* size) {
+    FILE* f = fopen(path, "rb");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    *size = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    unsigned char* buf = test_malloc((size_t)*size);
+    assert_int_equal(fread(buf, 1, (size_t)*size, f), (size_t)*size);
+    fclose(f);
+    return buf;
+}
+
+/* A checkpoint of format 3, written by 0.2.0 (tests/data/make_checkpoint_0_2_0.c),
+   and the same cut to format 2 (the engine state alone, without the
+   immediate repeats). Both load, at the state and counts they were saved
+   with, and continue as one run: the repeats are only counted, so the
+   format-2 copy collides exactly as the format-3 one and counts fewer
+   repeats. (They do not continue as 0.2.0 did: the kick lanes beyond the
+   first, which format 3 does not hold, start where the seed puts them.) */
+static void test_reads_formats_2_and_3(void** state) {
     (void)state;
-    gg_config c = test_config();
-    c.n_particles = 256;
-    c.restitution = 0.1; /* repeats, and partners stored */
-    gg_sim* a = create_sim(&c);
-    assert_gg_ok(gg_sim_advance_time(a, 1.0));
-    assert_true(read_stats(a).repeat_collisions > 0);
     int64_t size;
-    unsigned char* buf = save(a, &size);
+    unsigned char* buf = read_file(GG_TEST_DATA_DIR "/checkpoint_0_2_0.ggckpt", &size);
+    uint32_t version;
+    memcpy(&version, buf + 8, 4);
+    assert_int_equal(version, 3);
+    gg_sim* a = NULL;
+    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &a));
+    gg_stats sa = read_stats(a);
+    assert_int_equal(sa.collisions, 232);
+    assert_int_equal(sa.repeat_collisions, 61);
+    assert_int_equal(sa.kicks, 500);
     /* The repeats: an int64 count, then an array (uint64 length, int32 each). */
-    const size_t tail = 8 + 8 + 4 * (size_t)c.n_particles;
+    const size_t tail = 8 + 8 + 4 * 256;
     const uint64_t payload = (uint64_t)size - 40 - tail;
     buf[8] = 2;
     memcpy(buf + 24, &payload, sizeof payload);
@@ -228,12 +247,19 @@ static void test_reads_format_2(void** state) {
     gg_sim* b = NULL;
     assert_gg_ok(gg_sim_create_from_buffer(buf, size - (int64_t)tail, &b));
     assert_int_equal(read_stats(b).repeat_collisions, 0);
-    assert_gg_ok(gg_sim_advance_time(a, 1.0));
-    assert_gg_ok(gg_sim_advance_time(b, 1.0));
-    const gg_stats sa = read_stats(a), sb = read_stats(b);
+    assert_gg_ok(gg_sim_advance_until(a, 2.0));
+    assert_gg_ok(gg_sim_advance_until(b, 2.0));
+    sa = read_stats(a);
+    const gg_stats sb = read_stats(b);
+    assert_true(sa.collisions > 2 * 232);
     assert_int_equal(sa.collisions, sb.collisions);
     assert_true(sa.kinetic_energy == sb.kinetic_energy);
-    assert_true(sb.repeat_collisions > 0 && sb.repeat_collisions <= sa.repeat_collisions);
+    assert_true(sb.repeat_collisions > 0 && sb.repeat_collisions < sa.repeat_collisions);
+    const double miss = sa.initial_kinetic_energy + sa.energy_injected - sa.energy_dissipated - sa.kinetic_energy;
+    assert_true(fabs(miss) <= 1e-12 * (sa.initial_kinetic_energy + sa.energy_injected));
+    double overlap = 1.0;
+    assert_gg_ok(gg_sim_validate(a, &overlap));
+    assert_true(overlap < 1e-9);
     test_free(buf);
     assert_gg_ok(gg_sim_destroy(b));
     assert_gg_ok(gg_sim_destroy(a));
@@ -242,7 +268,7 @@ static void test_reads_format_2(void** state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_refuses_what_0_1_0_wrote),
-        cmocka_unit_test(test_reads_format_2),
+        cmocka_unit_test(test_reads_formats_2_and_3),
         cmocka_unit_test(test_resume_is_bitwise),
         cmocka_unit_test(test_file_round_trip),
         cmocka_unit_test(test_damage_is_refused),

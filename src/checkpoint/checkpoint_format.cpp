@@ -35,6 +35,7 @@ std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engin
     w.field(config);
     StateArchive::engine(w, engine);
     StateArchive::repeats(w, engine);
+    StateArchive::kick_state(w, engine);
     std::vector<unsigned char>& out = w.bytes();
     const size_t payload = out.size() - kCheckpointHeaderSize;
     std::memcpy(out.data(), kMagic, sizeof kMagic);
@@ -52,6 +53,7 @@ size_t checkpoint_size(const gg_config& config, const Engine& engine) {
     z.field(config);
     StateArchive::engine(z, engine);
     StateArchive::repeats(z, engine);
+    StateArchive::kick_state(z, engine);
     return kCheckpointHeaderSize + z.size();
 }
 
@@ -108,6 +110,7 @@ Failure read_engine_state(const unsigned char* rest, size_t rest_size, uint32_t 
     ArchiveReader r(rest, rest_size);
     StateArchive::engine(r, engine);
     if (version >= 3) StateArchive::repeats(r, engine);  // version 2: none, and no count
+    if (version >= 4) StateArchive::kick_state(r, engine);
     if (!r.ok()) return fail(GG_ERR_CHECKPOINT, "checkpoint state is truncated or malformed");
     if (r.left() != 0)
         return fail(GG_ERR_CHECKPOINT, "checkpoint state has " + std::to_string(r.left()) + " bytes too many");

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The checkpoint format, version 3 (version 2 is read too):
+// The checkpoint format, version 4 (versions 2 and 3 are read too):
 //
 //   offset  size  field
 //        0     8  magic "GGCKPT\r\n" (the CR LF catches text-mode transfers)
-//        8     4  format version (3)
+//        8     4  format version (4)
 //       12     4  byte order marker 0x01020304 as written by the host
 //       16     4  library version that wrote it, MAJOR*10000+MINOR*100+PATCH;
 //                 its major version must be the reader's
@@ -13,7 +13,9 @@
 //       40     -  payload: gg_config as returned by gg_sim_get_config, then
 //                 the engine's state as StateArchive::engine lists it
 //                 (checkpoint/state_archive.hpp), then (version 3) the
-//                 immediate repeats as StateArchive::repeats lists them
+//                 immediate repeats as StateArchive::repeats lists them,
+//                 then (version 4) the kick lanes and the near list as
+//                 StateArchive::kick_state lists them
 //
 // Observers are the host's and are not saved.
 #pragma once
@@ -28,7 +30,7 @@
 
 namespace gg {
 
-inline constexpr uint32_t kCheckpointVersion = 3;
+inline constexpr uint32_t kCheckpointVersion = 4;
 inline constexpr uint32_t kOldestCheckpointVersion = 2;
 inline constexpr size_t kCheckpointHeaderSize = 40;
 

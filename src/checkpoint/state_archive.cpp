@@ -70,6 +70,27 @@ std::string StateArchive::complete_load(Engine& e) {
             !valid_event_time(p.collision_time, e.now_, e.next_kick_) || !crossing_ok || !collision_ok)
             return "pending event of disk " + std::to_string(i) + " invalid";
     }
+    // The near list: listed only where the scene can be, the bounds finite,
+    // every pair two distinct slots, lower first.
+    if (e.listed_ && !e.near_usable_) return "listed, but the scene keeps no near list";
+    if (!std::isfinite(e.near_reach_) || e.near_reach_ < 0.0 || !std::isfinite(e.near_since_) ||
+        e.near_since_ > e.now_ || !(e.near_speed2_ >= 0.0) || std::isnan(e.near_cap2_) ||
+        e.renumbered_at_kick_ < 0 || e.renumbered_at_kick_ > c.kicks)
+        return "near list bounds invalid";
+    if (!e.listed_) e.near_.clear();
+    for (const Engine::NearPair& q : e.near_)
+        if (q.i < 0 || q.i >= q.j || q.j >= e.p_.n) return "near list pair out of range";
+    for (const Xoshiro256pp& g : e.rng_.kick_lanes)
+        if ((g.s_[0] | g.s_[1] | g.s_[2] | g.s_[3]) == 0) return "a random stream has the all-zero state";
+    if (e.listed_) {
+        e.derive_partners();
+        // Which disks had an event is not stored: the next kick resets all.
+        e.dirty_.resize(n);
+        for (size_t k = 0; k < n; ++k) e.dirty_[k] = static_cast<int32_t>(k);
+        // Listed windows schedule no crossings.
+        for (const Engine::Pending& p : e.pending_)
+            if (p.crossing_time != std::numeric_limits<double>::infinity()) return "crossing pending while listed";
+    }
     const Engine::Check check = e.check();
     if (!check.finite || !check.inside) return check.message;
     if (check.worst_overlap > 1e-9) return "disks overlap by " + std::to_string(check.worst_overlap);

@@ -61,6 +61,25 @@ struct StateArchive {
         a.field(e.again_with_);
     }
 
+    // Format 4 on, after repeats(): the kick lanes beyond the first
+    // (rng/xoshiro256pp.hpp), the storage-order schedule and the near list
+    // (engine/engine.hpp): whether the engine is listed, the motion bounds
+    // and the pairs (each disk's partners derive from them). A format 3
+    // checkpoint has none of them: its lanes start where the seed puts
+    // them, it is not listed (its cells are current), and its next kick
+    // builds a list.
+    template <class A, class Self>
+    static void kick_state(A& a, Self& e) {
+        for (auto& g : e.rng_.kick_lanes) generator(a, g);
+        a.field(e.renumbered_at_kick_);
+        a.field(e.listed_);
+        a.field(e.near_reach_);
+        a.field(e.near_since_);
+        a.field(e.near_speed2_);
+        a.field(e.near_cap2_);
+        a.field(e.near_);
+    }
+
     // The fewest payload bytes the engine state of one disk takes (its
     // records in engine(): motion, id, separated partner, pending event, cell
     // link and cell; last-collision times and the cells' heads not

@@ -46,7 +46,7 @@ Engine::Engine(const EngineParams& p)
       rng_(p.seed) {
     // The near list's 5 x 5 block of cells (build_near_list) covers
     // sigma (1 + kNearSkin) <= 2 cells and holds each disk once.
-    near_usable_ = p.drive.kind != DriveKind::None && grid_.layers() == 1 && grid_.cells_per_side() >= 5;
+    near_usable_ = p.near_list && p.drive.kind != DriveKind::None && grid_.layers() == 1 && grid_.cells_per_side() >= 5;
     near_skin_ = kNearSkin * p.diameter;
     next_kick_ = p_.drive.next_kick_time(0, 0.0, rng_.kick_times);
     id_of_.resize(static_cast<size_t>(p.n));
@@ -75,7 +75,7 @@ double Engine::kinetic_energy() const {
 void Engine::set_positions(const std::vector<Vec>& r) {
     for (size_t k = 0; k < m_.size(); ++k) m_[k].r = r[static_cast<size_t>(id_of_[k])];
     epoch_ = now_;
-    near_valid_ = false;
+    listed_ = false;
     grid_.clear();
     for (int32_t i = 0; i < p_.n; ++i) grid_.insert(i, grid_.coord_of(m_[i].r));
     forget_repeat_partners();
@@ -121,9 +121,11 @@ inline void Engine::resync(int32_t i) {
     if (c[0] != filed[0] || c[1] != filed[1]) grid_.move(i, c);
 }
 
+// Also ends the listed regime: the cells are current afterwards.
 void Engine::resync_all() {
     for (int32_t i = 0; i < p_.n; ++i) resync(i);
     epoch_ = now_;
+    listed_ = false;
 }
 
 // Moves the epoch to now_ without touching cells or pending events (free
@@ -136,27 +138,20 @@ void Engine::move_epoch() {
     epoch_ = now_;
 }
 
-// Predicts every disk at once (after a kick or a new state, when every disk
-// is synchronised to now_ and wrapped into the box), after subtracting
-// `subtract` from every velocity (the kick's centre-of-mass removal, folded
-// into this pass): crossings per disk, then each candidate pair once,
-// updating both disks. Gives the same predictions as predict() for each
-// disk; it only shares the pair work. The pairs: in driven scenes those of
-// the near list while it covers the window (near_list_covers), else the
-// cell grid's half-shell sweep. Every separated partner is forgotten (all
-// callers change velocities or positions), so the contact guard of
-// predict() has nothing to exclude.
-void Engine::predict_all(const Vec& subtract) {
+// Predicts every disk at once from the cell grid (after a gridded kick or a
+// new state, when every disk is synchronised to now_ and wrapped into the
+// box): crossings per disk, then each candidate pair of the grid's
+// half-shell sweep once, updating both disks. Gives the same predictions as
+// predict() for each disk; it only shares the pair work. Every separated
+// partner is forgotten (all callers change velocities or positions), so the
+// contact guard of predict() has nothing to exclude.
+void Engine::predict_all() {
     move_epoch();  // a no-op where the callers have just synchronised every disk
     const double t = now_;
     const double horizon = next_kick_;
     const double span = horizon - t;
-    const bool driven = p_.drive.kind != DriveKind::None;
-    double speed2 = 0.0;
     due_.clear();
     for (int32_t i = 0; i < p_.n; ++i) {
-        Motion& d = m_[i];
-        d.v -= subtract;
         separated_from_[i] = -1;
         Pending& ev = pending_[i];
         const uint32_t counter = ev.counter;
@@ -166,49 +161,12 @@ void Engine::predict_all(const Vec& subtract) {
             earliest_crossing(i, t, ev);
             if (ev.crossing_time < horizon) due_.push_back(i);
         }
-        speed2 = std::max(speed2, norm2(d.v));
     }
-    const auto consider = [&](int32_t i, int32_t j, const Vec& dr) {
-        const double tau = contact_time(dr, m_[i].v, m_[j].v, sigma2_);
-        const double tc = t + tau;
-        if (!(tc < horizon)) return;
-        if (tc < pending_[i].collision_time) {
-            pending_[i].collision_time = tc;
-            pending_[i].partner = j;
-            pending_[i].partner_counter = pending_[j].counter;
-        }
-        if (tc < pending_[j].collision_time) {
-            pending_[j].collision_time = tc;
-            pending_[j].partner = i;
-            pending_[j].partner_counter = pending_[i].counter;
-        }
-        due_.push_back(i);
-        due_.push_back(j);
-    };
-    const double speed = std::sqrt(speed2);
-    bool listed = false;
-    if (near_usable_) {
-        // Since the last pass no disk moved faster than near_speed2_ allows.
-        near_reach_ += std::sqrt(near_speed2_) * (t - near_since_);
-        near_since_ = t;
-        near_speed2_ = speed2;
-        listed = near_valid_ && near_list_covers(near_reach_, speed, span);
-        if (!listed && near_list_covers(0.0, speed, span)) {
-            build_near_list();
-            listed = true;
-        }
-    }
-    if (listed) {
-        // The difference formed as the grid's sweep forms it, with the shift
-        // of the nearest image, so that both give the same contact times.
-        for (const NearPair& q : near_)
-            consider(q.i, q.j, m_[q.j].r + near_shift(m_[q.j].r - m_[q.i].r) - m_[q.i].r);
-    } else {
-        // The epoch is now_, so positions are the stored ones.
-        grid_.for_each_pair(
-            [&](int32_t i, int32_t j, const Vec& shift) { consider(i, j, m_[j].r + shift - m_[i].r); });
-    }
-    if (!driven) {
+    // The epoch is now_, so positions are the stored ones.
+    grid_.for_each_pair([&](int32_t i, int32_t j, const Vec& shift) {
+        consider_pair(i, j, m_[j].r + shift - m_[i].r, t, horizon);
+    });
+    if (p_.drive.kind == DriveKind::None) {
         file_all();
         return;
     }
@@ -217,6 +175,50 @@ void Engine::predict_all(const Vec& subtract) {
     // not matter).
     calendar_.clear();
     for (const int32_t i : due_) calendar_.set(i, pending_[i].time());
+}
+
+// A candidate pair of a prediction pass (dr = r_j - r_i at the image that
+// can meet, at time t): lowers both disks' collision candidates, and notes
+// both as due, if they meet before the horizon.
+GG_ALWAYS_INLINE void Engine::consider_pair(int32_t i, int32_t j, const Vec& dr, double t, double horizon) {
+    const double tau = contact_time(dr, m_[i].v, m_[j].v, sigma2_);
+    const double tc = t + tau;
+    if (!(tc < horizon)) return;
+    if (tc < pending_[i].collision_time) {
+        pending_[i].collision_time = tc;
+        pending_[i].partner = j;
+        pending_[i].partner_counter = pending_[j].counter;
+    }
+    if (tc < pending_[j].collision_time) {
+        pending_[j].collision_time = tc;
+        pending_[j].partner = i;
+        pending_[j].partner_counter = pending_[i].counter;
+    }
+    due_.push_back(i);
+    due_.push_back(j);
+}
+
+// The listed kick's predictions (every disk synchronised at now_, the epoch):
+// the disks the last window gave an event or a separated partner are reset,
+// then every listed pair is tested. No crossings: the cells are not kept.
+void Engine::predict_window_listed() {
+    const double t = now_;
+    const double horizon = next_kick_;
+    for (const int32_t k : dirty_) {
+        separated_from_[k] = -1;
+        Pending& ev = pending_[k];
+        const uint32_t counter = ev.counter;
+        ev = Pending{};
+        ev.counter = counter;
+    }
+    due_.clear();
+    // The difference formed as the grid's sweep forms it, with the shift of
+    // the nearest image.
+    for (const NearPair& q : near_)
+        consider_pair(q.i, q.j, m_[q.j].r + near_shift(m_[q.j].r - m_[q.i].r) - m_[q.i].r, t, horizon);
+    calendar_.clear();
+    for (const int32_t i : due_) calendar_.set(i, pending_[i].time());
+    dirty_.swap(due_);
 }
 
 // False only when disk i surely stays in its cell for `span` from now
@@ -243,18 +245,18 @@ inline bool Engine::may_cross(int32_t i, double span) const {
 // Whether the near list holds every pair that can meet within `span`: a
 // pair not listed was at least sigma + skin apart when the list was built;
 // each disk has since moved at most `reach` (near_reach_: the largest speed
-// between two prediction passes, collisions included, times their
-// interval, summed) and moves at most speed x span more on the straight
-// lines predicted now (a collision within the window re-predicts its disks
-// from the cell grid), so the pair cannot close the gap while
-// 2 (reach + speed span) < skin. The factor covers the round-off of the
-// distances.
+// between two kicks, collisions included, times their interval, summed) and
+// moves at most speed x span more if no disk gets faster than `speed` before
+// the next kick (process_collision leaves the list when one does), so the
+// pair cannot close the gap while 2 (reach + speed span) < skin. The factor
+// covers the round-off of the distances.
 inline bool Engine::near_list_covers(double reach, double speed, double span) const {
     return 2.0 * (reach + speed * span) < 0.999 * near_skin_;
 }
 
 // The periodic shift (0 or -+L per axis) that takes a difference of two
-// positions inside the box to its nearest image.
+// positions to its nearest image: positions inside the box, or (listed)
+// within half a skin of where they were wrapped into it.
 inline Vec Engine::near_shift(const Vec& d) const {
     const double L = p_.box_length, half = 0.5 * L;
     Vec s;
@@ -265,7 +267,9 @@ inline Vec Engine::near_shift(const Vec& d) const {
 // Lists every pair closer than sigma + skin (at most two cells, by the
 // minimum image) once: from each disk's own cell the disks of higher slot,
 // and the half of its 5 x 5 block ahead of it (the row's next two cells,
-// the two rows above).
+// the two rows above); then each disk's partners, and every pending event
+// and separated partner reset (the listed kick resets only the dirty ones).
+// Every disk must be synchronised at now_, the epoch, and in its cell.
 void Engine::build_near_list() {
     const double cut = p_.diameter + near_skin_;
     const double cut2 = cut * cut;
@@ -285,8 +289,46 @@ void Engine::build_near_list() {
         grid_.for_each_in_block(c, 1, 2, 0, 0, near);
         grid_.for_each_in_block(c, -2, 2, 1, 2, near);
     }
-    near_valid_ = true;
+    const size_t n = static_cast<size_t>(p_.n);
+    derive_partners();
+    for (size_t k = 0; k < n; ++k) {
+        separated_from_[k] = -1;
+        const uint32_t counter = pending_[k].counter;
+        pending_[k] = Pending{};
+        pending_[k].counter = counter;
+    }
+    dirty_.clear();
+    listed_ = true;
     near_reach_ = 0.0;
+}
+
+// Each disk's partners in the near list (near_start_, near_adj_) from the
+// list, by a counting sort.
+void Engine::derive_partners() {
+    const size_t n = static_cast<size_t>(p_.n);
+    near_start_.assign(n + 1, 0);
+    for (const NearPair& q : near_) {
+        ++near_start_[static_cast<size_t>(q.i) + 1];
+        ++near_start_[static_cast<size_t>(q.j) + 1];
+    }
+    for (size_t k = 0; k < n; ++k) near_start_[k + 1] += near_start_[k];
+    near_adj_.resize(2 * near_.size());
+    std::vector<int32_t> fill(near_start_.begin(), near_start_.end() - 1);
+    for (const NearPair& q : near_) {
+        near_adj_[static_cast<size_t>(fill[static_cast<size_t>(q.i)]++)] = q.j;
+        near_adj_[static_cast<size_t>(fill[static_cast<size_t>(q.j)]++)] = q.i;
+    }
+}
+
+// A collision within a listed window made a disk faster than the list
+// allows (near_cap2_): every disk is synchronised, wrapped and filed in its
+// cell, and predicted from the grid for the rest of the window. The next
+// kick builds a new list. Separated partners are kept: the pair that just
+// collided must not be found at contact again.
+void Engine::leave_list(double t) {
+    now_ = t;
+    resync_all();
+    for (int32_t k = 0; k < p_.n; ++k) predict(k, t);
 }
 
 // Files every disk's pending event anew: the calendar holds exactly the
@@ -384,12 +426,34 @@ void Engine::file(int32_t i) {
 
 // Finds disk i's earliest event after time t, searching its whole block.
 void Engine::predict(int32_t i, double t) {
+    if (listed_) {
+        predict_listed(i, t);
+        return;
+    }
     Pending& ev = pending_[i];
     ev.collision_time = std::numeric_limits<double>::infinity();
     ev.partner = -1;
     earliest_crossing(i, t, ev);
     const CellGrid::Coord& c = grid_.coord(i);
     earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_neighbour(c, f); });
+    file(i);
+}
+
+// Listed: disk i's earliest collision after time t with its listed
+// partners (no crossings while listed), each at the image nearest at the
+// epoch, which is the one nearest now (both disks are within half a skin of
+// where they were at the build).
+void Engine::predict_listed(int32_t i, double t) {
+    Pending& ev = pending_[i];
+    ev.collision_time = std::numeric_limits<double>::infinity();
+    ev.partner = -1;
+    const int32_t* first = near_adj_.data() + near_start_[static_cast<size_t>(i)];
+    const int32_t* last = near_adj_.data() + near_start_[static_cast<size_t>(i) + 1];
+    const Vec ri = m_[i].r;
+    earliest_collision(i, t, ev, [&](auto&& f) {
+        for (const int32_t* p = first; p != last; ++p) f(*p, near_shift(m_[*p].r - ri));
+    });
+    dirty_.push_back(i);
     file(i);
 }
 
@@ -511,13 +575,21 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
     m_[j].r = rj - m_[j].v * dt;
     separated_from_[i] = out.separating ? j : -1;
     separated_from_[j] = out.separating ? i : -1;
-    if (near_usable_) near_speed2_ = std::max(near_speed2_, std::max(norm2(m_[i].v), norm2(m_[j].v)));
+    double fastest2 = 0.0;
+    if (near_usable_) {
+        fastest2 = std::max(norm2(m_[i].v), norm2(m_[j].v));
+        near_speed2_ = std::max(near_speed2_, fastest2);
+    }
     ++pending_[i].counter;
     ++pending_[j].counter;
     ++counters_.collisions;
     if (out.energy_dissipated != 0.0) dissipated_.add(out.energy_dissipated);  // none when elastic
-    predict(i, t);
-    predict(j, t);
+    if (listed_ && fastest2 > near_cap2_) {
+        leave_list(t);
+    } else {
+        predict(i, t);
+        predict(j, t);
+    }
     if (sink_ && sink_->wants_collisions()) {
         const Vec mid = ri + 0.5 * dr;
         CollisionRecord rec{t,
@@ -557,52 +629,102 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
     }
 }
 
+// Moves every disk to now_ (the epoch follows) and adds its increment:
+// disk slot k draws from lane k mod kKickLanes, so that the lanes'
+// generators, gains and sums form independent chains. Returns the energy
+// gained over the mass (the sum of v . xi + xi^2 / 2); `vsum` gets the sum
+// of the new velocities and `fastest2` the largest squared new speed.
+double Engine::kick_all(Vec& vsum, double& fastest2) {
+    const double dt = now_ - epoch_;
+    const int32_t n = p_.n;
+    // Local copies, which the compiler can keep in registers (the members
+    // could alias the stores into the disks).
+    Xoshiro256pp g[kKickLanes];
+    g[0] = rng_.kicks;
+    for (int l = 1; l < kKickLanes; ++l) g[l] = rng_.kick_lanes[l - 1];
+    CompensatedSum gain[kKickLanes];
+    Vec sum[kKickLanes];
+    double f2[kKickLanes] = {};
+    const auto lanes = [&](auto&& draw) {
+        const auto one = [&](int32_t i, int l) {
+            Motion& d = m_[i];
+            d.r += d.v * dt;
+            const Vec xi = draw(g[l]);
+            gain[l].add(dot(d.v, xi) + 0.5 * norm2(xi));
+            d.v += xi;
+            sum[l] += d.v;
+            f2[l] = std::max(f2[l], norm2(d.v));
+        };
+        int32_t i = 0;
+        for (; i + kKickLanes <= n; i += kKickLanes)
+            for (int l = 0; l < kKickLanes; ++l) one(i + l, l);
+        for (int l = 0; i < n; ++i, ++l) one(i, l);
+    };
+    // The distribution is decided once, outside the loop.
+    if (p_.drive.distribution == KickDistribution::Uniform)
+        lanes([&](Xoshiro256pp& r) { return p_.drive.uniform_increment(r); });
+    else
+        lanes([&](Xoshiro256pp& r) { return p_.drive.increment(r); });
+    rng_.kicks = g[0];
+    for (int l = 1; l < kKickLanes; ++l) rng_.kick_lanes[l - 1] = g[l];
+    epoch_ = now_;
+    CompensatedSum total;
+    vsum = Vec{};
+    fastest2 = 0.0;
+    for (int l = 0; l < kKickLanes; ++l) {
+        total.add(gain[l].value());
+        vsum += sum[l];
+        fastest2 = std::max(fastest2, f2[l]);
+    }
+    return total.value();
+}
+
 bool Engine::process_kick(Control& control) {
     now_ = next_kick_;
     const double m = p_.mass;
-    CompensatedSum gain;
     Vec vsum;
-    // One pass: each disk is synchronised and kicked in turn (the same
-    // order of cell moves and of random draws as two passes). The
-    // distribution is decided once, outside the loop, and the generator is
-    // a local copy, which the compiler can keep in registers (the member
-    // could alias the stores into the disks).
-    Xoshiro256pp g = rng_.kicks;
-    const auto kick_all = [&](auto&& draw) {
-        for (int32_t i = 0; i < p_.n; ++i) {
-            resync(i);
-            const Vec xi = draw();
-            gain.add(dot(m_[i].v, xi) + 0.5 * norm2(xi));
-            m_[i].v += xi;
-            vsum += m_[i].v;
-        }
-    };
-    if (p_.drive.distribution == KickDistribution::Uniform)
-        kick_all([&] { return p_.drive.uniform_increment(g); });
-    else
-        kick_all([&] { return p_.drive.increment(g); });
-    rng_.kicks = g;
-    epoch_ = now_;
-    double injected = m * gain.value();
-    Vec mean;
+    double fastest2 = 0.0;
+    double injected = m * kick_all(vsum, fastest2);
+    double speed = std::sqrt(fastest2);  // a bound on every speed after the kick
     if (p_.com == ComPolicy::Subtract) {
-        mean = vsum * (1.0 / p_.n);
+        const Vec mean = vsum * (1.0 / p_.n);
         injected -= 0.5 * m * p_.n * norm2(mean);
+        // The epoch is now_: the disks stay where they are.
+        for (Motion& d : m_) d.v -= mean;
+        speed += std::sqrt(norm2(mean));
     }
     injected_.add(injected);
     ++counters_.kicks;
     for (const int32_t k : again_set_) again_with_[static_cast<size_t>(k)] = -1;
     again_set_.clear();
     next_kick_ = p_.drive.next_kick_time(counters_.kicks, now_, rng_.kick_times);
-    // Every disk is synchronised and the calendar is about to be rebuilt:
-    // the cheapest moment to restore the storage order. Else the mean
-    // velocity is subtracted in predict_all's pass.
-    if (renumbering() && counters_.kicks % kRenumberKicks == 0) {
-        for (Motion& d : m_) d.v -= mean;
-        mean = Vec{};
-        renumber(false);
+    const double span = next_kick_ - now_;
+    if (near_usable_) {
+        near_reach_ += std::sqrt(near_speed2_) * (now_ - near_since_);
+        near_since_ = now_;
+        near_speed2_ = speed * speed;
     }
-    predict_all(mean);
+    // Listed while the list covers the window for disks up to twice as fast
+    // as any is now: the one-in-a-window collision that makes a disk faster
+    // than that leaves the list (process_collision).
+    if (listed_ && !near_list_covers(near_reach_, 2.0 * speed, span)) listed_ = false;
+    if (!listed_) {
+        // Every disk is at now_; wrapped and filed in its cell here. Also the
+        // cheapest moment to restore the storage order.
+        resync_all();
+        if (renumbering() && counters_.kicks - renumbered_at_kick_ >= kRenumberKicks) {
+            renumber(false);
+            renumbered_at_kick_ = counters_.kicks;
+        }
+        if (near_usable_ && near_list_covers(0.0, 2.0 * speed, span)) build_near_list();
+    }
+    if (listed_) {
+        const double cap = p_.near_cap_scale * (0.5 * 0.999 * near_skin_ - near_reach_) / span;
+        near_cap2_ = cap * cap;
+        predict_window_listed();
+    } else {
+        predict_all();
+    }
     if (sink_ && sink_->wants_kicks())
         control = sink_->on_kick(KickRecord{now_, counters_.kicks, injected});
     // Speeds the interface accepts cannot overflow here (GG_MAGNITUDE_LIMIT);
@@ -807,9 +929,11 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
 Engine::Check Engine::check() const {
     // Invariant: every event due at or before now_ has been processed, so a
     // disk's synchronised position lies in the cell it is filed in (up to
-    // round-off), and that cell lies in the box.
+    // round-off), and that cell lies in the box. Listed, the cells are those
+    // of the list's build, and each disk is within half a skin of its cell
+    // (near_list_covers); every pair closer than sigma is listed.
     Check out;
-    const double tol = 1e-9 * p_.box_length;
+    const double tol = 1e-9 * p_.box_length + (listed_ ? 0.5 * near_skin_ : 0.0);
     const double cs = grid_.cell_size();
     for (int32_t i = 0; i < p_.n; ++i) {
         const Vec r = position_at_slot(i);
@@ -828,15 +952,27 @@ Engine::Check Engine::check() const {
             }
         }
     }
+    const auto overlap = [&](int32_t i, int32_t j, const Vec& dr) {
+        const double d2 = norm2(dr);
+        if (d2 < sigma2_) {
+            const double ov = 1.0 - std::sqrt(d2) / p_.diameter;
+            if (ov > out.worst_overlap) out.worst_overlap = ov;
+        }
+        (void)i;
+        (void)j;
+    };
+    if (listed_) {
+        for (const NearPair& q : near_) {
+            const Vec d = position_at_slot(q.j) - position_at_slot(q.i);
+            overlap(q.i, q.j, d + near_shift(d));
+        }
+        return out;
+    }
     for (int32_t i = 0; i < p_.n; ++i) {
         const Vec ri = position_at_slot(i);
         grid_.for_each_neighbour(grid_.coord(i), [&](int32_t j, const Vec& shift) {
             if (j <= i) return;
-            const double d2 = norm2(position_at_slot(j) + shift - ri);
-            if (d2 < sigma2_) {
-                const double ov = 1.0 - std::sqrt(d2) / p_.diameter;
-                if (ov > out.worst_overlap) out.worst_overlap = ov;
-            }
+            overlap(i, j, position_at_slot(j) + shift - ri);
         });
     }
     return out;

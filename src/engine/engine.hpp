@@ -14,11 +14,19 @@
 //   not in the calendar; a kick synchronises all disks (O(N), unavoidable)
 //   and predicts afresh only within the new window. Cell crossings are
 //   scheduled only when they fall inside the window.
-// - In driven scenes a kick tests only the pairs of a near list (pairs
-//   closer than sigma (1 + kNearSkin) when it was built), rebuilt only when
-//   the disks may have moved far enough since for an unlisted pair to meet
-//   before the next kick; within the window a disk whose velocity changed
-//   is predicted from the cell grid, as in free scenes.
+// - In driven scenes, while a near list (pairs closer than
+//   sigma (1 + kNearSkin) when it was built) holds every pair that can meet
+//   before the next kick, the engine is "listed": a kick moves every disk,
+//   kicks it and tests only the listed pairs, and a disk whose velocity
+//   changes within the window is predicted against its listed partners
+//   only. Cells are not kept then (no crossings are scheduled; the grid
+//   stays as it was at the list's build) and pending events are reset only
+//   for the disks that had one. The list, and the cells, are rebuilt when
+//   the disks may have moved far enough for an unlisted pair to meet before
+//   the next kick, or at once when a collision makes a disk faster than the
+//   list allows (Engine::leave_list). Otherwise ("gridded", and always in
+//   free scenes) predictions search the cell grid and crossings move disks
+//   between cells.
 // - One event per disk; a prediction records its partner's collision counter
 //   and is found stale when it comes due, instead of being deleted. The
 //   collision candidate is kept apart from the cell crossing, so a crossing
@@ -80,6 +88,11 @@ struct EngineParams {
     ComPolicy com = ComPolicy::Subtract;
     uint64_t seed = 1;
     double tc_time = 0.0;  // TC model: collisions this soon after a disk's last one are elastic
+    // Internal tests only: predict from the grid alone (no near list), and
+    // scale the speed a listed window allows (below 1, collisions leave the
+    // list where they need not; the dynamics are the same either way).
+    bool near_list = true;
+    double near_cap_scale = 1.0;
 };
 
 // The TC model changes a collision only if some collisions are inelastic;
@@ -199,15 +212,21 @@ private:
     void resync_all();
     void move_epoch();
     void predict(int32_t i, double t);
+    void predict_listed(int32_t i, double t);
     void earliest_crossing(int32_t i, double t, Pending& ev) const;
     template <class Block>
     void earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const;
     void file(int32_t i);
     void file_all();
-    void predict_all(const Vec& subtract = Vec{});
+    void predict_all();
+    void predict_window_listed();
+    double kick_all(Vec& vsum, double& fastest2);
+    void consider_pair(int32_t i, int32_t j, const Vec& dr, double t, double horizon);
     bool may_cross(int32_t i, double span) const;
     bool near_list_covers(double reach, double speed, double span) const;
     void build_near_list();
+    void derive_partners();
+    void leave_list(double t);
     Vec near_shift(const Vec& d) const;
     void process_crossing(int32_t i, double t);
     void prefetch_disk(int32_t k) const;
@@ -272,22 +291,32 @@ private:
     std::vector<double> last_collision_;  // time of each disk's last collision; empty without the TC model
     std::vector<Pending> pending_;
     // Driven scenes (near_usable_): the near list, each pair closer than
-    // sigma + near_skin_ at the pass it was built, once; a bound on
-    // how far any disk has moved since (near_reach_), the time of the last
-    // prediction pass and the largest squared speed any disk has had since.
-    // Derived, never saved: a checkpoint's next kick builds it anew, and as
-    // every list holds every pair that can meet, the predictions are the
-    // same.
+    // sigma + near_skin_ when it was built, once (lower slot first), and
+    // the same as each disk's partners (near_start_, near_adj_); whether
+    // the engine is listed (see the top); a bound on how far any disk has
+    // moved since the build (near_reach_), the time of the last kick, the
+    // largest squared speed any disk has had since, and the largest
+    // squared speed a collision may give a disk before the next kick
+    // while the list still holds (near_cap2_). Saved in checkpoints
+    // (format 4), so that a loaded simulation continues on the same list.
     struct NearPair {
         int32_t i, j;
     };
     bool near_usable_ = false;
-    bool near_valid_ = false;
+    bool listed_ = false;
     double near_skin_ = 0.0;
     double near_reach_ = 0.0;
     double near_since_ = 0.0;
     double near_speed2_ = 0.0;
+    double near_cap2_ = 0.0;
     std::vector<NearPair> near_;
+    std::vector<int32_t> near_start_;
+    std::vector<int32_t> near_adj_;
+    // Listed: the slots whose pending event or separated partner may differ
+    // from none since the last kick (the next kick resets just those).
+    std::vector<int32_t> dirty_;
+    // Driven scenes: the kick count at the last renumbering.
+    int64_t renumbered_at_kick_ = 0;
     // The disks a kick's predictions gave an event before the horizon (some
     // twice): what the calendar is filled with.
     std::vector<int32_t> due_;

@@ -69,7 +69,7 @@ void Engine::renumber(bool refile_calendar) {
     for (int32_t& k : again_set_) k = new_of[static_cast<size_t>(k)];
     permute(id_of_);
     derive_slots();
-    near_valid_ = false;  // the near list names slots
+    listed_ = false;  // the near list names slots
     for (int32_t k = 0; k < n; ++k) {
         int32_t& lp = separated_from_[k];
         if (lp >= 0) lp = new_of[static_cast<size_t>(lp)];

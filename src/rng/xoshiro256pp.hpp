@@ -106,18 +106,31 @@ private:
 // The named, independent streams of one simulation. Each purpose has its own
 // stream so that, for example, switching the rotation policy leaves the kick
 // noise unchanged.
+//
+// The kicks draw from kKickLanes streams at once: disk slot k takes its
+// increment from lane k mod kKickLanes (lane 0 is `kicks`, the others
+// `kick_lanes`), so that the kick loop runs that many generators side by
+// side instead of waiting on one generator's chain of state updates.
+inline constexpr int kKickLanes = 4;
+
 struct RandomStreams {
     Xoshiro256pp placement;  // initial positions
     Xoshiro256pp velocities; // initial velocities
-    Xoshiro256pp kicks;      // velocity increments
+    Xoshiro256pp kicks;      // velocity increments, lane 0
     Xoshiro256pp kick_times; // Poisson kick spacing
     Xoshiro256pp rotation;   // Deltour-Barrat angles
+    Xoshiro256pp kick_lanes[kKickLanes - 1];  // velocity increments, lanes 1 ..
 
     explicit RandomStreams(uint64_t seed) {
         Xoshiro256pp base(seed);
         Xoshiro256pp* all[] = {&placement, &velocities, &kicks, &kick_times, &rotation};
         for (Xoshiro256pp* s : all) {
             *s = base;
+            base.jump();
+        }
+        // After the named streams, so that those stay what they were.
+        for (Xoshiro256pp& s : kick_lanes) {
+            s = base;
             base.jump();
         }
     }

@@ -63,8 +63,8 @@ else:
             failures.append(f"fit {fit} not made: {[x.get('skipped') for x in fits if x['fit'] == fit]}")
     with open(os.path.join(work, "two", "results.csv")) as f:
         rows = f.read().splitlines()
-    if len(rows) != 17:
-        failures.append(f"results.csv has {len(rows) - 1} runs, expected 16")
+    if len(rows) != 25:
+        failures.append(f"results.csv has {len(rows) - 1} runs, expected 24")
 
     # SIGINT once the first run has finished; one thread, so the next is running.
     p = subprocess.Popen([program, "sweep", sweep, "-o", os.path.join(work, "cut"), "-q", "--no-figures", "-j", "1"])

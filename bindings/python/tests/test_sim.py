@@ -139,11 +139,19 @@ def test_samples_at_their_times_with_the_state(sim):
     assert e.value.status == gg.Status.ERR_OUT_OF_RANGE
 
 
-def test_measurements_as_arrays(sim):
+def test_measurements_as_arrays():
+    # Started 50 times hotter than its steady state, so that the energy
+    # relaxes over the record and its time is a number the fit must find
+    # (about 0.7 over seeds; from the default start it is noise).
+    with gg.Sim(n_particles=256, seed=3, init_kT=0.05) as sim:
+        _measurements_as_arrays(sim)
+
+
+def _measurements_as_arrays(sim):
     energy = sim.measure(gg.Kind.ENERGY, interval=0.02)
     sim.advance_time(2.0)
     assert energy.get("energy").shape == (101,)
-    assert energy["tau"] > 0
+    assert 0.3 < energy["tau"] < 1.5
     assert "callback_seconds" in energy.names()
     with pytest.raises(gg.GranularGasError) as e:
         energy.scalar("nonsense")

@@ -220,12 +220,16 @@ fn lengths_are_checked() {
 
 #[test]
 fn measurements_belong_to_the_simulation_and_detach_with_their_results() {
-    let mut sim = Sim::new(&small()).unwrap();
+    // Started 50 times hotter than its steady state, so that the energy
+    // relaxes over the record and its time is a number the fit must find
+    // (about 0.7 over seeds; from the default start it is noise).
+    let mut sim = Sim::new(&small().init_kt(0.05)).unwrap();
     let energy = sim.attach(&MeasureDef::new(Kind::Energy).interval(0.02)).unwrap();
     sim.advance_time(2.0).unwrap();
     let m = sim.measure(energy).unwrap();
     assert_eq!(m.get("energy").unwrap().len(), 101);
-    assert!(m.scalar("tau").unwrap() > 0.0);
+    let tau = m.scalar("tau").unwrap();
+    assert!(tau > 0.3 && tau < 1.5, "tau = {}", tau);
     assert!(m.names().unwrap().iter().any(|n| n == "callback_seconds"));
     assert_eq!(m.name(0).unwrap(), m.names().unwrap()[0]);
     assert_eq!(m.scalar("nonsense").unwrap_err().status, Status::NotFound);

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The near list changes how the engine finds collisions, never which: a
+// driven gas run listed (the kicks test only the near list's pairs, windows
+// predict from it) and the same gas predicted from the cell grid alone
+// collide alike, to round-off, over some 10^3 collisions per system. Also
+// with every collision leaving the list (near_cap_scale = 0), the path taken
+// when a collision makes a disk faster than the list allows. Internal unit
+// test: the list is not visible through the C interface.
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+extern "C" {  // Debian's cmocka.h has no C++ guard
+#include <cmocka.h>
+}
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <vector>
+
+#include "engine/engine.hpp"
+
+namespace {
+
+struct Scene {
+    double restitution, period, phi;
+};
+
+gg::EngineParams params(const Scene& s, bool listed, double cap_scale) {
+    gg::EngineParams p;
+    p.n = 1024;
+    p.box_length = 1.0;
+    p.diameter = std::sqrt(4.0 * s.phi / (gg::kPi * p.n));
+    p.mass = 2.0;
+    p.rule.restitution = s.restitution;
+    p.rule.rotation_max = 5.0 * gg::kPi / 180.0;
+    p.rule.mass = 2.0;
+    p.drive.kind = gg::DriveKind::Periodic;
+    p.drive.period = s.period;
+    p.drive.amplitude = 0.001;
+    p.seed = 17;
+    p.near_list = listed;
+    p.near_cap_scale = cap_scale;
+    return p;
+}
+
+// A 32 x 32 lattice (spacing 1/32 > sigma up to phi = 0.6) and velocities
+// of rms about 0.025 per axis, the Fig. 1 system's.
+void start(gg::Engine& e) {
+    std::vector<gg::Vec> r(1024), v(1024);
+    gg::Xoshiro256pp g(99);
+    for (int32_t i = 0; i < 1024; ++i) {
+        r[static_cast<size_t>(i)][0] = (0.5 + i % 32) / 32.0;
+        r[static_cast<size_t>(i)][1] = (0.5 + i / 32) / 32.0;
+        for (int d = 0; d < gg::kDim; ++d) v[static_cast<size_t>(i)][d] = 0.04 * g.symmetric();
+    }
+    e.set_state(r, v);
+}
+
+void compare(const Scene& s, double cap_scale) {
+    gg::Engine listed(params(s, true, cap_scale)), gridded(params(s, false, 1.0));
+    start(listed);
+    start(gridded);
+    constexpr int64_t none = std::numeric_limits<int64_t>::max();
+    // Stopped between kicks too, where the listed engine's cells are stale.
+    for (double t : {0.25 + 0.3 * s.period, 0.5, 1.0}) {
+        assert_true(listed.run(t, none, none) == gg::RunResult::Done);
+        assert_true(gridded.run(t, none, none) == gg::RunResult::Done);
+        const gg::Engine::Check c = listed.check();
+        assert_true(c.finite && c.inside);
+        assert_true(c.worst_overlap < 1e-9);
+    }
+    const gg::Counters& a = listed.counters();
+    const gg::Counters& b = gridded.counters();
+    std::printf("R %g T %g phi %g cap x%g: collisions %lld / %lld, crossings %lld / %lld\n", s.restitution,
+                s.period, s.phi, cap_scale, static_cast<long long>(a.collisions),
+                static_cast<long long>(b.collisions), static_cast<long long>(a.cell_crossings),
+                static_cast<long long>(b.cell_crossings));
+    assert_true(a.collisions > 500);
+    assert_true(a.collisions == b.collisions);
+    assert_true(a.kicks == b.kicks);
+    // Listed windows schedule no crossings: the list was used.
+    if (cap_scale > 0.0) assert_true(a.cell_crossings * 10 < b.cell_crossings);
+    const double ea = listed.kinetic_energy(), eb = gridded.kinetic_energy();
+    assert_true(std::fabs(ea - eb) <= 1e-10 * eb);
+    assert_true(std::fabs(listed.energy_dissipated() - gridded.energy_dissipated()) <=
+                1e-10 * gridded.energy_dissipated());
+    double worst = 0.0;
+    for (int32_t i = 0; i < 1024; ++i) {
+        const gg::Vec d = listed.position_now(i) - gridded.position_now(i);
+        for (int k = 0; k < gg::kDim; ++k) {
+            const double x = std::fabs(d[k] - std::nearbyint(d[k]));  // the box length is 1
+            if (x > worst) worst = x;
+        }
+    }
+    assert_true(worst < 1e-9);
+}
+
+const Scene kScenes[] = {{0.8, 0.002, 0.16}, {0.1, 0.002, 0.16}, {0.8, 0.0001, 0.16}, {0.8, 0.002, 0.5}};
+
+void listed_and_gridded_collide_alike(void**) {
+    for (const Scene& s : kScenes) compare(s, 1.0);
+}
+
+void leaving_the_list_changes_nothing(void**) {
+    for (const Scene& s : kScenes) compare(s, 0.0);
+}
+
+}  // namespace
+
+int main() {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(listed_and_gridded_collide_alike),
+        cmocka_unit_test(leaving_the_list_changes_nothing),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
