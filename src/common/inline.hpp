@@ -6,8 +6,11 @@
 
 #if defined(__GNUC__) || defined(__clang__)
 #define GG_ALWAYS_INLINE inline __attribute__((always_inline))
+#define GG_ALWAYS_INLINE_LAMBDA __attribute__((always_inline))
 #elif defined(_MSC_VER)
 #define GG_ALWAYS_INLINE __forceinline
+#define GG_ALWAYS_INLINE_LAMBDA
 #else
 #define GG_ALWAYS_INLINE inline
+#define GG_ALWAYS_INLINE_LAMBDA
 #endif

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "collision/contact_time.hpp"
 #include "common/inline.hpp"
@@ -212,10 +213,26 @@ void Engine::predict_window_listed() {
         ev.counter = counter;
     }
     due_.clear();
-    // The difference formed as the grid's sweep forms it, with the shift of
-    // the nearest image.
-    for (const NearPair& q : near_)
-        consider_pair(q.i, q.j, m_[q.j].r + near_shift(m_[q.j].r - m_[q.i].r) - m_[q.i].r, t, horizon);
+    // Most listed pairs cannot meet within the window: with dr = r_j - r_i,
+    // dv = v_j - v_i, b = dr . dv and c = |dr|^2 - sigma^2, contact at some
+    // tau <= span needs c + 2 b tau <= 0 (as |dr + dv tau|^2 >= c + sigma^2 +
+    // 2 b tau), so c <= -2 b span. That test (doubled, for round-off and the
+    // clock's rounding of now + tau) turns them away without a branch that
+    // depends on the sign of b; the rest go to contact_time. The difference
+    // is formed as the grid's sweep forms it, with the shift of the nearest
+    // image.
+    const double reach2 = 4.0 * (horizon - t);
+    const Motion* m = m_.data();
+    const Vec* image = near_image_.data();
+    for (const NearPair& q : near_) {
+        const Motion& a = m[q.i];
+        const Motion& b = m[q.j];
+        const Vec dr = b.r + *image++ - a.r;
+        const double c = norm2(dr) - sigma2_;
+        const double closing = -dot(dr, b.v - a.v);
+        if (c > closing * reach2) continue;
+        consider_pair(q.i, q.j, dr, t, horizon);
+    }
     calendar_.clear();
     for (const int32_t i : due_) calendar_.set(i, pending_[i].time());
     dirty_.swap(due_);
@@ -302,10 +319,14 @@ void Engine::build_near_list() {
     near_reach_ = 0.0;
 }
 
-// Each disk's partners in the near list (near_start_, near_adj_) from the
-// list, by a counting sort.
+// What derives from the near list: each pair's periodic image (the shift
+// to add to r_j, which stays the nearest while the list holds) and each
+// disk's partners (near_start_, near_adj_, by a counting sort).
 void Engine::derive_partners() {
     const size_t n = static_cast<size_t>(p_.n);
+    near_image_.resize(near_.size());
+    for (size_t k = 0; k < near_.size(); ++k)
+        near_image_[k] = near_shift(m_[static_cast<size_t>(near_[k].j)].r - m_[static_cast<size_t>(near_[k].i)].r);
     near_start_.assign(n + 1, 0);
     for (const NearPair& q : near_) {
         ++near_start_[static_cast<size_t>(q.i) + 1];
@@ -631,52 +652,92 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
 
 // Moves every disk to now_ (the epoch follows) and adds its increment:
 // disk slot k draws from lane k mod kKickLanes, so that the lanes'
-// generators, gains and sums form independent chains. Returns the energy
-// gained over the mass (the sum of v . xi + xi^2 / 2); `vsum` gets the sum
-// of the new velocities and `fastest2` the largest squared new speed.
+// generators run side by side. Returns the energy gained over the mass
+// (the sum of v . xi + xi^2 / 2); `vsum` gets the sum of the new velocities
+// and `fastest2` the largest squared new speed. The gains of one kick are
+// summed plainly, per axis (their round-off is some N eps of one gain, far
+// below the energy balance's tolerance); the kicks' sum is compensated
+// (injected_).
 double Engine::kick_all(Vec& vsum, double& fastest2) {
+    static_assert(kDim == 2, "written for 2D");
+    static_assert(sizeof(Motion) == 4 * sizeof(double), "r then v, nothing between");
     const double dt = now_ - epoch_;
     const int32_t n = p_.n;
-    // Local copies, which the compiler can keep in registers (the members
-    // could alias the stores into the disks).
-    Xoshiro256pp g[kKickLanes];
-    g[0] = rng_.kicks;
-    for (int l = 1; l < kKickLanes; ++l) g[l] = rng_.kick_lanes[l - 1];
-    CompensatedSum gain[kKickLanes];
-    Vec sum[kKickLanes];
-    double f2[kKickLanes] = {};
-    const auto lanes = [&](auto&& draw) {
-        const auto one = [&](int32_t i, int l) {
-            Motion& d = m_[i];
-            d.r += d.v * dt;
-            const Vec xi = draw(g[l]);
-            gain[l].add(dot(d.v, xi) + 0.5 * norm2(xi));
-            d.v += xi;
-            sum[l] += d.v;
-            f2[l] = std::max(f2[l], norm2(d.v));
-        };
-        int32_t i = 0;
-        for (; i + kKickLanes <= n; i += kKickLanes)
-            for (int l = 0; l < kKickLanes; ++l) one(i + l, l);
-        for (int l = 0; i < n; ++i, ++l) one(i, l);
+    Motion* m = m_.data();
+    Xoshiro256pp* const gens[kKickLanes] = {&rng_.kicks, &rng_.kick_lanes[0], &rng_.kick_lanes[1],
+                                            &rng_.kick_lanes[2]};
+    static_assert(kKickLanes == 4, "the lanes listed above");
+    // Per axis: the gains (v xi + xi xi / 2) and the new velocities summed,
+    // and the largest squared new speed.
+    double gain[2] = {0.0, 0.0}, sum[2] = {0.0, 0.0}, f2 = 0.0;
+#if defined(__GNUC__)
+    // A disk's two axes as one SSE2 vector (every x86-64 has it; elsewhere
+    // the compiler splits it): the same operations, in the same order, as
+    // the plain loop below.
+    typedef double D __attribute__((vector_size(16)));
+    D g = {0.0, 0.0}, vs = {0.0, 0.0};
+    const D dtv = {dt, dt}, half = {0.5, 0.5};
+    const auto update = [&](Motion& d, double ax, double ay) GG_ALWAYS_INLINE_LAMBDA {
+        D r, v;
+        std::memcpy(&r, d.r.c.data(), sizeof r);
+        std::memcpy(&v, d.v.c.data(), sizeof v);
+        const D xi = {ax, ay};
+        r += v * dtv;
+        g += v * xi + half * xi * xi;
+        v += xi;
+        vs += v;
+        const D vv = v * v;
+        f2 = std::max(f2, vv[0] + vv[1]);
+        std::memcpy(d.r.c.data(), &r, sizeof r);
+        std::memcpy(d.v.c.data(), &v, sizeof v);
     };
-    // The distribution is decided once, outside the loop.
-    if (p_.drive.distribution == KickDistribution::Uniform)
-        lanes([&](Xoshiro256pp& r) { return p_.drive.uniform_increment(r); });
-    else
-        lanes([&](Xoshiro256pp& r) { return p_.drive.increment(r); });
-    rng_.kicks = g[0];
-    for (int l = 1; l < kKickLanes; ++l) rng_.kick_lanes[l - 1] = g[l];
-    epoch_ = now_;
-    CompensatedSum total;
-    vsum = Vec{};
-    fastest2 = 0.0;
-    for (int l = 0; l < kKickLanes; ++l) {
-        total.add(gain[l].value());
-        vsum += sum[l];
-        fastest2 = std::max(fastest2, f2[l]);
+#else
+    const auto update = [&](Motion& d, double ax, double ay) {
+        const double xi[2] = {ax, ay};
+        for (int k = 0; k < 2; ++k) {
+            d.r[k] += d.v[k] * dt;
+            gain[k] += d.v[k] * xi[k] + 0.5 * xi[k] * xi[k];
+            d.v[k] += xi[k];
+            sum[k] += d.v[k];
+        }
+        f2 = std::max(f2, d.v[0] * d.v[0] + d.v[1] * d.v[1]);
+    };
+#endif
+    int32_t i = 0;
+    if (p_.drive.distribution == KickDistribution::Uniform) {
+        // The generators stepped side by side, in local storage that the
+        // stores into the disks cannot alias.
+        XoshiroLanes lanes(gens);
+        const double a = p_.drive.amplitude;
+        for (; i + kKickLanes <= n; i += kKickLanes) {
+            double x[kKickLanes], y[kKickLanes];
+            lanes.symmetric(x);
+            lanes.symmetric(y);
+            for (int l = 0; l < kKickLanes; ++l) update(m[i + l], a * x[l], a * y[l]);
+        }
+        for (int l = 0; i < n; ++i, ++l) {
+            const double x = lanes.symmetric(l);
+            const double y = lanes.symmetric(l);
+            update(m[i], a * x, a * y);
+        }
+        lanes.store(gens);
+    } else {
+        for (int l = 0; i < n; ++i, l = (l + 1) % kKickLanes) {
+            const Vec xi = p_.drive.increment(*gens[l]);
+            update(m[i], xi[0], xi[1]);
+        }
     }
-    return total.value();
+#if defined(__GNUC__)
+    gain[0] = g[0];
+    gain[1] = g[1];
+    sum[0] = vs[0];
+    sum[1] = vs[1];
+#endif
+    epoch_ = now_;
+    vsum[0] = sum[0];
+    vsum[1] = sum[1];
+    fastest2 = f2;
+    return gain[0] + gain[1];
 }
 
 bool Engine::process_kick(Control& control) {

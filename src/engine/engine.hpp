@@ -292,7 +292,8 @@ private:
     std::vector<Pending> pending_;
     // Driven scenes (near_usable_): the near list, each pair closer than
     // sigma + near_skin_ when it was built, once (lower slot first), and
-    // the same as each disk's partners (near_start_, near_adj_); whether
+    // each pair's periodic image (near_image_) and the same as each disk's
+    // partners (near_start_, near_adj_); whether
     // the engine is listed (see the top); a bound on how far any disk has
     // moved since the build (near_reach_), the time of the last kick, the
     // largest squared speed any disk has had since, and the largest
@@ -310,6 +311,7 @@ private:
     double near_speed2_ = 0.0;
     double near_cap2_ = 0.0;
     std::vector<NearPair> near_;
+    std::vector<Vec> near_image_;
     std::vector<int32_t> near_start_;
     std::vector<int32_t> near_adj_;
     // Listed: the slots whose pending event or separated partner may differ
