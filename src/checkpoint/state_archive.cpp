@@ -83,7 +83,7 @@ std::string StateArchive::complete_load(Engine& e) {
     for (const Xoshiro256pp& g : e.rng_.kick_lanes)
         if ((g.s_[0] | g.s_[1] | g.s_[2] | g.s_[3]) == 0) return "a random stream has the all-zero state";
     if (e.listed_) {
-        e.derive_partners();
+        e.derive_partners(true);
         // Which disks had an event is not stored: the next kick resets all.
         e.dirty_.resize(n);
         for (size_t k = 0; k < n; ++k) e.dirty_[k] = static_cast<int32_t>(k);

@@ -281,33 +281,73 @@ inline Vec Engine::near_shift(const Vec& d) const {
     return s;
 }
 
-// Lists every pair closer than sigma + skin (at most two cells, by the
-// minimum image) once: from each disk's own cell the disks of higher slot,
-// and the half of its 5 x 5 block ahead of it (the row's next two cells,
-// the two rows above); then each disk's partners, and every pending event
-// and separated partner reset (the listed kick resets only the dirty ones).
-// Every disk must be synchronised at now_, the epoch, and in its cell.
+// Lists every pair closer than sigma + skin once, from a binning of its own
+// (cells of at least sigma + skin, counting-sorted, so that a pair is in one
+// cell or in neighbouring ones): from each disk, the disks after it in its
+// cell and those of the half of its 3 x 3 block ahead of it. The engine's
+// cell grid is not touched: listed, it is not kept (resync_all refiles it
+// when the engine leaves the list). Every disk is wrapped into the box
+// first; then each disk's partners, and every pending event and separated
+// partner reset (the listed kick resets only the dirty ones). Every disk
+// must be synchronised at now_, the epoch.
 void Engine::build_near_list() {
+    const double L = p_.box_length;
     const double cut = p_.diameter + near_skin_;
     const double cut2 = cut * cut;
-    near_.clear();
-    for (int32_t i = 0; i < p_.n; ++i) {
-        const auto near = [&](int32_t j, const Vec&) {
-            const Vec dr = m_[j].r - m_[i].r;
-            // Lower slot first: the contact time of a pair across the box
-            // edge depends in its last bits on the order, and a list built
-            // at another kick (after a checkpoint) must give the same.
-            if (norm2(dr + near_shift(dr)) < cut2) near_.push_back(NearPair{std::min(i, j), std::max(i, j)});
-        };
-        const CellGrid::Coord& c = grid_.coord(i);
-        grid_.for_each_in_block(c, 0, 0, 0, 0, [&](int32_t j, const Vec& s) {
-            if (j > i) near(j, s);
-        });
-        grid_.for_each_in_block(c, 1, 2, 0, 0, near);
-        grid_.for_each_in_block(c, -2, 2, 1, 2, near);
-    }
+    // near_usable_ (L >= 5 sigma) keeps at least 3 bins a side, so the half
+    // block never meets a bin twice.
+    const int32_t bins = std::max<int32_t>(3, static_cast<int32_t>(L / cut));
+    const double per = bins / L;
     const size_t n = static_cast<size_t>(p_.n);
-    derive_partners();
+    bin_start_.assign(static_cast<size_t>(bins) * bins + 1, 0);
+    bin_of_.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+        Vec& r = m_[k].r;
+        int32_t c[kDim];
+        for (int d = 0; d < kDim; ++d) {
+            r[d] = wrap_coordinate(r[d], L);
+            c[d] = std::min(bins - 1, static_cast<int32_t>(r[d] * per));
+        }
+        bin_of_[k] = c[1] * bins + c[0];
+        ++bin_start_[static_cast<size_t>(bin_of_[k]) + 1];
+    }
+    for (size_t b = 0; b + 1 < bin_start_.size(); ++b) bin_start_[b + 1] += bin_start_[b];
+    binned_.resize(n);
+    {
+        std::vector<int32_t> fill(bin_start_.begin(), bin_start_.end() - 1);
+        for (size_t k = 0; k < n; ++k) binned_[static_cast<size_t>(fill[static_cast<size_t>(bin_of_[k])]++)] = static_cast<int32_t>(k);
+    }
+    near_.clear();
+    near_image_.clear();
+    // Lower slot first (and the image from it): the contact time of a pair
+    // across the box edge depends in its last bits on the order.
+    const auto test = [&](int32_t i, int32_t j) {
+        const Vec d = m_[j].r - m_[i].r;
+        const Vec s = near_shift(d);
+        if (!(norm2(d + s) < cut2)) return;
+        if (i < j) {
+            near_.push_back(NearPair{i, j});
+            near_image_.push_back(s);
+        } else {
+            near_.push_back(NearPair{j, i});
+            near_image_.push_back(Vec{} - s);
+        }
+    };
+    const int32_t ahead[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+    for (size_t at = 0; at < n; ++at) {
+        const int32_t i = binned_[at];
+        const int32_t b = bin_of_[static_cast<size_t>(i)];
+        const int32_t bx = b % bins, by = b / bins;
+        for (int32_t k = static_cast<int32_t>(at) + 1; k < bin_start_[static_cast<size_t>(b) + 1]; ++k) test(i, binned_[static_cast<size_t>(k)]);
+        for (const auto& o : ahead) {
+            int32_t x = bx + o[0], y = by + o[1];
+            x = x < 0 ? x + bins : (x >= bins ? x - bins : x);
+            y = y >= bins ? y - bins : y;
+            const size_t nb = static_cast<size_t>(y) * bins + x;
+            for (int32_t k = bin_start_[nb]; k < bin_start_[nb + 1]; ++k) test(i, binned_[static_cast<size_t>(k)]);
+        }
+    }
+    derive_partners(false);
     for (size_t k = 0; k < n; ++k) {
         separated_from_[k] = -1;
         const uint32_t counter = pending_[k].counter;
@@ -320,13 +360,16 @@ void Engine::build_near_list() {
 }
 
 // What derives from the near list: each pair's periodic image (the shift
-// to add to r_j, which stays the nearest while the list holds) and each
-// disk's partners (near_start_, near_adj_, by a counting sort).
-void Engine::derive_partners() {
+// to add to r_j, which stays the nearest while the list holds; if `images`)
+// and each disk's partners (near_start_, near_adj_, by a counting sort).
+void Engine::derive_partners(bool images) {
     const size_t n = static_cast<size_t>(p_.n);
-    near_image_.resize(near_.size());
-    for (size_t k = 0; k < near_.size(); ++k)
-        near_image_[k] = near_shift(m_[static_cast<size_t>(near_[k].j)].r - m_[static_cast<size_t>(near_[k].i)].r);
+    if (images) {
+        near_image_.resize(near_.size());
+        for (size_t k = 0; k < near_.size(); ++k)
+            near_image_[k] =
+                near_shift(m_[static_cast<size_t>(near_[k].j)].r - m_[static_cast<size_t>(near_[k].i)].r);
+    }
     near_start_.assign(n + 1, 0);
     for (const NearPair& q : near_) {
         ++near_start_[static_cast<size_t>(q.i) + 1];
@@ -768,16 +811,18 @@ bool Engine::process_kick(Control& control) {
     // Listed while the list covers the window for disks up to twice as fast
     // as any is now: the one-in-a-window collision that makes a disk faster
     // than that leaves the list (process_collision).
-    if (listed_ && !near_list_covers(near_reach_, 2.0 * speed, span)) listed_ = false;
-    if (!listed_) {
-        // Every disk is at now_; wrapped and filed in its cell here. Also the
-        // cheapest moment to restore the storage order.
-        resync_all();
-        if (renumbering() && counters_.kicks - renumbered_at_kick_ >= kRenumberKicks) {
+    if (!listed_ || !near_list_covers(near_reach_, 2.0 * speed, span)) {
+        // A new list, or the grid. Every disk is at now_. The storage order
+        // is restored on the grid's cells, so they are made current first.
+        const bool renumber_due = renumbering() && counters_.kicks - renumbered_at_kick_ >= kRenumberKicks;
+        const bool list = near_usable_ && near_list_covers(0.0, 2.0 * speed, span);
+        if (!list || renumber_due || !listed_) resync_all();
+        if (renumber_due) {
             renumber(false);
             renumbered_at_kick_ = counters_.kicks;
         }
-        if (near_usable_ && near_list_covers(0.0, 2.0 * speed, span)) build_near_list();
+        if (list) build_near_list();
+        else listed_ = false;
     }
     if (listed_) {
         const double cap = p_.near_cap_scale * (0.5 * 0.999 * near_skin_ - near_reach_) / span;
@@ -990,11 +1035,10 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
 Engine::Check Engine::check() const {
     // Invariant: every event due at or before now_ has been processed, so a
     // disk's synchronised position lies in the cell it is filed in (up to
-    // round-off), and that cell lies in the box. Listed, the cells are those
-    // of the list's build, and each disk is within half a skin of its cell
-    // (near_list_covers); every pair closer than sigma is listed.
+    // round-off), and that cell lies in the box. Listed, the cells are not
+    // kept (so not checked), and every pair closer than sigma is listed.
     Check out;
-    const double tol = 1e-9 * p_.box_length + (listed_ ? 0.5 * near_skin_ : 0.0);
+    const double tol = 1e-9 * p_.box_length;
     const double cs = grid_.cell_size();
     for (int32_t i = 0; i < p_.n; ++i) {
         const Vec r = position_at_slot(i);
@@ -1003,7 +1047,7 @@ Engine::Check Engine::check() const {
             out.message = "disk " + std::to_string(id_of_[i]) + " has a non-finite position or velocity";
             return out;
         }
-        for (int d = 0; d < kDim; ++d) {
+        for (int d = 0; d < kDim && !listed_; ++d) {
             const double lo = grid_.coord(i)[d] * cs;
             if (r[d] < lo - tol || r[d] > lo + cs + tol) {
                 out.inside = false;

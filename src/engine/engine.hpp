@@ -225,7 +225,7 @@ private:
     bool may_cross(int32_t i, double span) const;
     bool near_list_covers(double reach, double speed, double span) const;
     void build_near_list();
-    void derive_partners();
+    void derive_partners(bool images);
     void leave_list(double t);
     Vec near_shift(const Vec& d) const;
     void process_crossing(int32_t i, double t);
@@ -314,6 +314,11 @@ private:
     std::vector<Vec> near_image_;
     std::vector<int32_t> near_start_;
     std::vector<int32_t> near_adj_;
+    // build_near_list's binning (kept for their storage): each bin's first
+    // entry in binned_, each disk's bin, the disks by bin.
+    std::vector<int32_t> bin_start_;
+    std::vector<int32_t> bin_of_;
+    std::vector<int32_t> binned_;
     // Listed: the slots whose pending event or separated partner may differ
     // from none since the last kick (the next kick resets just those).
     std::vector<int32_t> dirty_;
