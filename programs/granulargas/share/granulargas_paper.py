@@ -29,6 +29,21 @@ GRID_DV = [0.001, 0.002, 0.003, 0.005, 0.008]
 GRID_T = [0.0001, 0.0005, 0.001]
 GRID_R = [0.10, 0.45, 0.63, 0.77, 0.89]
 FIG2_R = [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
+FIG9C_R = [0.1, 0.3, 0.5, 0.7, 0.9]
+COST_S4096 = 50
+
+
+# Fig. 6's grid: the simulated time of a run of 200 collisions per disk, t = c_R (dV^2/T)^(-1/3), and the
+# CPU cost per disk-kick and per collision, both fitted to the 150 grid runs of 100 + 100 collisions per
+# disk (2.5 % rms in t; 23 % rms in the cost, most of it the machine's drift between seeds; the total
+# within 1 %).
+GRID_T200 = {0.10: 3.144, 0.45: 10.30, 0.63: 10.97, 0.77: 10.16, 0.89: 8.375}
+GRID_S_PER_KICK, GRID_S_PER_COLLISION = 2.48e-8, 4.9e-6
+
+
+def grid_cost(dV, T, R, cpp, N=1024):
+    t = GRID_T200[R] * (dV * dV / T) ** (-1 / 3) * cpp / 200
+    return GRID_S_PER_KICK * N * t / T + GRID_S_PER_COLLISION * cpp * N / 2
 
 
 def _job(name, cost, kind, *args):
@@ -36,10 +51,15 @@ def _job(name, cost, kind, *args):
 
 
 def plan(quick):
-    """The jobs, from the run plan of FINDINGS §10 (full) and its --quick table. The full plan is that
-    run plan trimmed to about 1000 CPU seconds: Fig. 6's grid at 100 + 100 collisions per disk (2
-    seeds), Fig. 5's N = 4096 with 2 seeds, Fig. 7 and Fig. 11 at N = 1024 and R = 0.1 only, no
-    N = 16384 structure factors; the report cites FINDINGS for those."""
+    """The jobs, from the run plan of FINDINGS §10 (full) and its --quick table. Each job's cost is
+    its measured CPU seconds (user + system) on this machine, or for the Fig. 6 grid a fit to the
+    measured ones; the full plan is about 2040 CPU seconds. It runs Fig. 1's steady state over 500
+    time units (4 seeds), Fig. 5 at N = 4096 with 4 seeds, Fig. 6's 75 systems at
+    150 + 150 collisions per disk (2 seeds), Fig. 7 at N = 1024 (4 seeds) and N = 4096 (2 seeds),
+    Fig. 9(c) at R = 0.1, 0.3, 0.5, 0.7, 0.9 with N = 1024 (4 seeds) and N = 4096 (2 seeds), and
+    Fig. 11 at R = 0.1 with the centre of mass free and subtracted (4 seeds each). Still cut from
+    FINDINGS §10's run plan: Fig. 11 has no R = 0.8 (Fig. 11(c)), and there are no N = 16384
+    structure factors (345 CPU s for one run); the report cites FINDINGS for those."""
     j = []
     m = f"m={MASS:g}"
     S = range(1, 1000)
@@ -82,7 +102,7 @@ def plan(quick):
             j.append(_job(f"fig1/{tag}_s{s}", 0.8, "relax", "R=0.8", m, f"seed={s}", f"init_kT={e0}",
                           "t_total=40", "fits=20", "t_steady=20", "blocks=16", "series=1"))
     for s in S[:4]:
-        j.append(_job(f"fig1/steady_s{s}", 5, "relax", "R=0.8", m, f"seed={s}", "t_total=340", "fits=",
+        j.append(_job(f"fig1/steady_s{s}", 9, "relax", "R=0.8", m, f"seed={s}", "t_total=540", "fits=",
                       "t_steady=40", "blocks=16"))
     # Fig. 2: the rate against R per policy (and Fig. 4(b) from the same runs).
     for R in FIG2_R:
@@ -111,7 +131,7 @@ def plan(quick):
         j.append(_job(f"r08/anyway_s{s}", 5, "policy", "R=0.8", m, "policy=anyway", f"seed={s}", "relax=30",
                       "measure=200", "rate_dt=1", "cap=1"))
     # Fig. 5.
-    for N, n, cost in [(4096, 2, 19.7), (1024, 2, 6.3), (256, 2, 1.6)]:
+    for N, n, cost in [(4096, 4, 19.7), (1024, 2, 6.3), (256, 2, 1.6)]:
         for s in S[:n]:
             j.append(_job(f"fig5/N{N}_s{s}", cost, "tg", "R=0.6", f"N={N}", m, f"seed={s}", "relax_cpp=200",
                           "measure_cpp=400", "sample_cpp=0.5"))
@@ -119,10 +139,10 @@ def plan(quick):
     for dV in GRID_DV:
         for T in GRID_T:
             for R in GRID_R:
-                cost = 0.6 * (2.7e-8 * 1024 * 300 / T * 0.002 / max(dV, 1e-9) ** 0.67 + 1.0)
+                cost = grid_cost(dV, T, R, 300)
                 for s in S[:2]:
                     j.append(_job(f"grid/dV{dV}_T{T}_R{R}_s{s}", round(cost, 2), "tg", f"dV={dV}", f"T={T}",
-                                  f"R={R}", m, f"seed={s}", "relax_cpp=100", "measure_cpp=100",
+                                  f"R={R}", m, f"seed={s}", "relax_cpp=150", "measure_cpp=150",
                                   "sample_cpp=0.5"))
     for R in [0.1, 0.89]:
         for T in [0.0001, 0.01, 0.1]:
@@ -130,7 +150,7 @@ def plan(quick):
             j.append(_job(f"kickperiod/R{R}_T{T}_s1", 3, "tg", f"dV={dV:.10g}", f"T={T}", f"R={R}", m, "seed=1",
                           "relax_cpp=150", "measure_cpp=150", "sample_cpp=0.5"))
     # Fig. 7.
-    for N, n, relax, cost in [(1024, 4, 30, 5.7)]:
+    for N, n, relax, cost in [(1024, 4, 30, 5.7), (4096, 2, 60, 33.7)]:
         for s in S[:n]:
             j.append(_job(f"correl/N{N}_cell5_s{s}", cost, "correl", f"N={N}", "R=0.4", m, f"seed={s}",
                           f"relax={relax}", "measure=300", "cell=5"))
@@ -142,9 +162,15 @@ def plan(quick):
         for s in S[:2]:
             j.append(_job(f"structure/N{N}_R1_s{100 + s}", ecost, "structure", f"N={N}", "R=1", m,
                           f"seed={100 + s}", "relax=20", "measure=200", "segments=2", "interval=1"))
+    # Fig. 9(c): the exponents against R (R = 0.1 is above), the same run lengths and baselines.
+    for N, relax, n, cost in [(1024, 50, 4, 8), (4096, 100, 2, COST_S4096)]:
+        for R in FIG9C_R[1:]:
+            for s in S[:n]:
+                j.append(_job(f"structure/N{N}_R{R}_s{s}", cost, "structure", f"N={N}", f"R={R}", m, f"seed={s}",
+                              f"relax={relax}", "measure=400", "segments=8", "interval=1"))
     # Fig. 11.
     for R, record, interval, cost in [(0.1, 200, 0.01, 5.5)]:
-        for com in ["free"]:
+        for com in ["free", "subtract"]:
             for s in S[:4]:
                 j.append(_job(f"tracers/R{R}_{com}_s{s}", cost, "tracers", f"R={R}", f"com={com}", m,
                               f"seed={s}", "relax=20", f"record={record}", f"interval={interval}", "keep=16"))
