@@ -53,13 +53,13 @@ def _job(name, cost, kind, *args):
 def plan(quick):
     """The jobs, from the run plan of FINDINGS §10 (full) and its --quick table. Each job's cost is
     its measured CPU seconds (user + system) on this machine, or for the Fig. 6 grid a fit to the
-    measured ones; the full plan is about 2040 CPU seconds. It runs Fig. 1's steady state over 500
+    measured ones; the full plan is about 2160 CPU seconds. It runs Fig. 1's steady state over 500
     time units (4 seeds), Fig. 5 at N = 4096 with 4 seeds, Fig. 6's 75 systems at
     150 + 150 collisions per disk (2 seeds), Fig. 7 at N = 1024 (4 seeds) and N = 4096 (2 seeds),
     Fig. 9(c) at R = 0.1, 0.3, 0.5, 0.7, 0.9 with N = 1024 (4 seeds) and N = 4096 (2 seeds), and
-    Fig. 11 at R = 0.1 with the centre of mass free and subtracted (4 seeds each). Still cut from
-    FINDINGS §10's run plan: Fig. 11 has no R = 0.8 (Fig. 11(c)), and there are no N = 16384
-    structure factors (345 CPU s for one run); the report cites FINDINGS for those."""
+    Fig. 11 at R = 0.1 (200 time units) and R = 0.8 (640, Fig. 11(c)) with the centre of mass free
+    and subtracted (4 seeds each). Still cut from FINDINGS §10's run plan: the N = 16384 structure
+    factors (345 CPU s for one run); the report cites FINDINGS §5 for them."""
     j = []
     m = f"m={MASS:g}"
     S = range(1, 1000)
@@ -102,7 +102,7 @@ def plan(quick):
             j.append(_job(f"fig1/{tag}_s{s}", 0.8, "relax", "R=0.8", m, f"seed={s}", f"init_kT={e0}",
                           "t_total=40", "fits=20", "t_steady=20", "blocks=16", "series=1"))
     for s in S[:4]:
-        j.append(_job(f"fig1/steady_s{s}", 9, "relax", "R=0.8", m, f"seed={s}", "t_total=540", "fits=",
+        j.append(_job(f"fig1/steady_s{s}", 10, "relax", "R=0.8", m, f"seed={s}", "t_total=540", "fits=",
                       "t_steady=40", "blocks=16"))
     # Fig. 2: the rate against R per policy (and Fig. 4(b) from the same runs).
     for R in FIG2_R:
@@ -169,7 +169,7 @@ def plan(quick):
                 j.append(_job(f"structure/N{N}_R{R}_s{s}", cost, "structure", f"N={N}", f"R={R}", m, f"seed={s}",
                               f"relax={relax}", "measure=400", "segments=8", "interval=1"))
     # Fig. 11.
-    for R, record, interval, cost in [(0.1, 200, 0.01, 5.5)]:
+    for R, record, interval, cost in [(0.1, 200, 0.01, 5.5), (0.8, 640, 0.032, 14)]:
         for com in ["free", "subtract"]:
             for s in S[:4]:
                 j.append(_job(f"tracers/R{R}_{com}_s{s}", cost, "tracers", f"R={R}", f"com={com}", m,

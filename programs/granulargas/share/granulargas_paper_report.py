@@ -894,8 +894,8 @@ def fig9c(ctx):
         f"paper's 1.42 +- 0.06 at {inband} of {nR} values of R; beta2 {trend(s2, s2e, c2)}. At the fixed k sigma "
         f"range: beta1 {trend(k1, k1e, kc1)}, beta2 {trend(k2, k2e, kc2)}. The trends and chi2 use the per-run "
         "scatter pooled over R (2 seeds alone give an error uncertain by about 70 %); with 2-4 seeds per R a "
-        "chi2 of a few per degree of freedom is a hint, not a measurement. The baseline matters where the signal is small: at R = 0.1 "
-        "the elastic runs subtracted point by point (as in Figs. 8-9) give beta1 = " +
+        "chi2 of a few per degree of freedom is a hint, not a measurement. The baseline matters where the "
+        "signal is small: at R = 0.1 the elastic runs subtracted point by point (as in Figs. 8-9) give beta1 = " +
         ", ".join(f"{pm(v, 3)} (N = {N})" for N, v in pw.items()) + " against the smooth baseline's " +
         ", ".join(f"{pm(rr[0.1]['b1_paper'], 3)} (N = {N})" for N, (rr, _) in res.items() if 0.1 in rr) + ".")
     fig = None
@@ -976,6 +976,20 @@ def fig11(ctx):
                 f"{pm(ls, 3)} and {pm(hs, 3)}", "-2 diffusive (low f), -4 ballistic (high f)", "same length",
                 f"the free walk moves the low-f slope by {d:+.3f} +- {de:.2g}; low f with COM subtracted "
                 f"{cmp(np.mean(ls), mean_err(ls)[1], -4.17)}, COM free {cmp(np.mean(lf), mean_err(lf)[1], -4.17)}")
+    # Fig. 11(c): R = 0.8, where the paper's low-frequency region is shorter (it gives no exponent).
+    bands = [(0.01, 0.1), (0.1, 1), (1, 10)]
+    r8 = {c: [[slope(np.array(r["frequency"]), np.array(r["S"]), a, b) for r in rs] for a, b in bands]
+          for c in ["free", "subtract"] if (rs := ctx.load(f"tracers/R0.8_{c}_s*"))}
+    if r8:
+        ours8 = "; ".join(f"{c}: " + ", ".join(pm(v, 3) for v in sl) for c, sl in r8.items())
+        first = next(iter(r8.values()))
+        r8len = ctx.load("tracers/R0.8_*_s*")[0]
+        ctx.row("tracer S(f) slopes at R = 0.8 (Fig. 11(c)), lab frame: f in [0.01, 0.1], [0.1, 1], [1, 10]",
+                "a shorter low-f region than at R = 0.1 (no exponent given)", ours8,
+                "-2 diffusive (low f), -4 ballistic (high f)", f"{r8len['record']:g} time units = "
+                f"{r8len['collisions_per_particle_C_over_N']:.0f} collisions per disk (C/N)",
+                "the same order as at R = 0.1 (f^-4 at high f, flatter below)" if np.mean(first[2]) < np.mean(first[0])
+                else "not the order seen at R = 0.1")
     if ctx.quick:
         ctx.check("S(f) slope at high f, R = 0.1", np.mean(hi), -4.04, -3.94, "FINDINGS §10")
         ctx.check("S_X / S_com at f = 1", ratio1, 0, 1e-2, "FINDINGS §4")
@@ -999,6 +1013,14 @@ def fig11(ctx):
     else:
         paras.append("Only the run with the centre of mass free is in this output; the plan also runs it "
                      "subtracted.")
+    if r8:
+        paras.append("Fig. 11(c), R = 0.8: lab-frame slopes on f in [0.01, 0.1], [0.1, 1], [1, 10]: " +
+                     "; ".join(f"centre of mass {'free' if c == 'free' else 'subtracted'}: " +
+                               ", ".join(pm(v, 3) for v in sl) for c, sl in r8.items()) +
+                     "; at R = 0.1 (centre of mass free) the same bands give " +
+                     ", ".join(pm([slope(np.array(r["frequency"]), np.array(r["S"]), a, b) for r in runs], 3)
+                               for a, b in bands) + ". Neither R has a steep low-frequency region below a flatter "
+                     "one, the paper's Fig. 11 shape.")
     fig = None
     if not ctx.quick:
         p = plt()
