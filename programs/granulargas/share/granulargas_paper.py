@@ -52,10 +52,11 @@ def _job(name, cost, kind, *args):
 
 def plan(quick):
     """The jobs, from the run plan of FINDINGS §10 (full) and its --quick table. Each job's cost is
-    its measured CPU seconds (user + system) on this machine, or for the Fig. 6 grid a fit to the
-    measured ones; the full plan is about 2160 CPU seconds. It runs Fig. 1's steady state over 500
-    time units (4 seeds), Fig. 5 at N = 4096 with 4 seeds, Fig. 6's 75 systems at
-    150 + 150 collisions per disk (2 seeds), Fig. 7 at N = 1024 (4 seeds) and N = 4096 (2 seeds),
+    its measured CPU seconds (user + system) on this machine while it was shared (the last full
+    run's, or the same job measured since; alone on the machine a job needs 0.5-0.8 of that), or for
+    the Fig. 6 grid a fit to the measured ones; the full plan is about 2160 CPU seconds. It runs
+    Fig. 1's steady state over 500 time units (4 seeds), Fig. 5 at N = 4096 with 4 seeds, Fig. 6's
+    75 systems at 150 + 150 collisions per disk (2 seeds), Fig. 7 at N = 1024 (4 seeds) and N = 4096 (2 seeds),
     Fig. 9(c) at R = 0.1, 0.3, 0.5, 0.7, 0.9 with N = 1024 (4 seeds) and N = 4096 (2 seeds), and
     Fig. 11 at R = 0.1 (200 time units) and R = 0.8 (640, Fig. 11(c)) with the centre of mass free
     and subtracted (4 seeds each). Still cut from FINDINGS §10's run plan: the N = 16384 structure
