@@ -74,6 +74,8 @@ def plan(quick):
         for s in S[:2]:
             j.append(_job(f"policy/anyway_s{s}", 2.2, "policy", "R=0.1", m, "policy=anyway", f"seed={s}",
                           "relax=30", "measure=50", "rate_dt=1", "cap=1048576"))
+        # 8 seeds, as the full run: one 7-unit transient's rate scatters by about 107 between seeds.
+        for s in S[:8]:
             j.append(_job(f"transient/anyway_s{s}", 0.3, "policy", "R=0.1", m, f"init_kT={E0_PAPER}",
                           "policy=anyway", f"seed={s}", "relax=0", "measure=7", "rate_dt=1", "cap=1048576"))
         j.append(_job("r08/anyway_s1", 2.3, "policy", "R=0.8", m, "policy=anyway", "seed=1", "relax=30",

@@ -245,7 +245,8 @@ def fig2(ctx):
             f"{cmp(np.mean(ratio8), mean_err(ratio8)[1], 1.0, rel=0.005)} (0.5 %: T_g's error)")
     if ctx.quick:
         ctx.check("gamma(R = 0.1), steady", np.mean(g), 2500, 3100, "FINDINGS §10: per-run sd 55 at 200 units, 4 sd")
-        ctx.check("gamma(R = 0.1), first 7 units", np.mean(g7), 2438 - 140, 2438 + 140, "FINDINGS §10: 4 sd")
+        ctx.check("gamma(R = 0.1), first 7 units", np.mean(g7), 2438 - 150, 2438 + 150,
+                  "per-seed sd 107 (60 seeds of 7 units, two kick stream designs), mean of 8: 4 sd")
         ctx.check("gamma(R = 0.8) / Enskog", np.mean(ratio8), 0.994 - 0.015, 0.994 + 0.015, "FINDINGS §10")
         ctx.check("repeat fraction, R = 0.1", np.mean(rep), 0.284, 0.304, "FINDINGS §10: seed sd 0.0015")
     paras = [
