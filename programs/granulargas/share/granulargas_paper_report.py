@@ -1088,10 +1088,10 @@ def write_doc(ctx, doc, input_hash, cpu, njobs, timing, quick):
          "program's and library's versions).", "",
          f"- Runs: {njobs} independent jobs (`granulargas paper` runs them on all cores, each in its own process), "
          f"{cpu:.0f} CPU seconds (user + system, each job's own, from wait4)"
-         + (f"; {timing['elapsed']:.0f} s elapsed with {timing['threads']} threads on a shared machine"
-            if timing.get("elapsed") else "") + ". On a quiet 2-core machine that CPU time is about "
-         f"{cpu / 2 / 60:.0f} minutes of wall time (CPU / 2); the machine here was shared with other "
-         "developers' builds, so its wall time is an upper bound. The plan is `granulargas_paper.py plan`.",
+         + (f"; {timing['elapsed']:.0f} s elapsed with {timing['threads']} threads (wall time, which any "
+            "other work on the machine lengthens)" if timing.get("elapsed") else "")
+         + f". On an otherwise idle 2-core machine that CPU time is about {cpu / 2 / 60:.0f} minutes of wall "
+         "time (CPU / 2). The plan is `granulargas_paper.py plan`.",
          "- Errors: +- is the standard error of the mean over independent runs (seeds), their number in "
          "parentheses. Energies are per disk, E = (m/2) T_g, with m = 2 as in the paper (so E = T_g).",
          "- System unless said: N = 1024, phi = 0.16, L = 1, dV = 0.001, T = 0.002, 5 degree Deltour-Barrat "
