@@ -73,7 +73,8 @@ std::string StateArchive::complete_load(Engine& e) {
     // The near list: listed only where the scene can be, the bounds finite,
     // every pair two distinct slots, lower first.
     if (e.listed_ && !e.near_usable_) return "listed, but the scene keeps no near list";
-    if (!std::isfinite(e.near_reach_) || e.near_reach_ < 0.0 || !std::isfinite(e.near_since_) ||
+    if ((e.listed_ && !(e.near_skin_ > 0.0 && e.p_.diameter + e.near_skin_ <= e.p_.box_length / 3.0)) ||
+        !std::isfinite(e.near_reach_) || e.near_reach_ < 0.0 || !std::isfinite(e.near_since_) ||
         e.near_since_ > e.now_ || !(e.near_speed2_ >= 0.0) || std::isnan(e.near_cap2_) ||
         e.renumbered_at_kick_ < 0 || e.renumbered_at_kick_ > c.kicks)
         return "near list bounds invalid";

@@ -63,8 +63,8 @@ struct StateArchive {
 
     // Format 4 on, after repeats(): the kick lanes beyond the first
     // (rng/xoshiro256pp.hpp), the storage-order schedule and the near list
-    // (engine/engine.hpp): whether the engine is listed, the motion bounds
-    // and the pairs (each disk's partners derive from them). A format 3
+    // (engine/engine.hpp): whether the engine is listed, its skin, the motion
+    // bounds and the pairs (each disk's partners derive from them). A format 3
     // checkpoint has none of them: its lanes start where the seed puts
     // them, it is not listed (its cells are current), and its next kick
     // builds a list.
@@ -73,6 +73,7 @@ struct StateArchive {
         for (auto& g : e.rng_.kick_lanes) generator(a, g);
         a.field(e.renumbered_at_kick_);
         a.field(e.listed_);
+        a.field(e.near_skin_);
         a.field(e.near_reach_);
         a.field(e.near_since_);
         a.field(e.near_speed2_);

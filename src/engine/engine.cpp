@@ -45,10 +45,9 @@ Engine::Engine(const EngineParams& p)
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
       again_with_(tracks_repeats(p) ? static_cast<size_t>(p.n) : 0, -1),
       rng_(p.seed) {
-    // The near list's 5 x 5 block of cells (build_near_list) covers
-    // sigma (1 + kNearSkin) <= 2 cells and holds each disk once.
-    near_usable_ = p.near_list && p.drive.kind != DriveKind::None && grid_.layers() == 1 && grid_.cells_per_side() >= 5;
-    near_skin_ = kNearSkin * p.diameter;
+    // Boxes too small for a list's bins are left to the grid by choose_skin.
+    near_usable_ = p.near_list && p.drive.kind != DriveKind::None;
+    near_skin_ = 0.5 * p.diameter;  // replaced at each build (choose_skin)
     next_kick_ = p_.drive.next_kick_time(0, 0.0, rng_.kick_times);
     id_of_.resize(static_cast<size_t>(p.n));
     for (int32_t k = 0; k < p.n; ++k) id_of_[k] = k;
@@ -281,6 +280,32 @@ inline Vec Engine::near_shift(const Vec& d) const {
     return s;
 }
 
+// The skin of the next near list (a length), for disks that travel at most
+// `travel` diameters over one window (the fastest disk's speed times the
+// period): of kNearSkins, the one of least cost per disk and kick by the
+// model of kNearSkins (pairs per disk 2 phi ((1 + s)^2 - 1), pair tests,
+// plus kNearBuildCost and a test of each pair once per build, over the
+// kicks a list of skin s lasts, (0.4995 s - 2 travel) / travel), among those
+// that hold for the coming window with room to spare (near_list_covers for
+// disks twice as fast) and leave at least 3 bins a side (build_near_list).
+// 0 if none does: the grid then predicts.
+double Engine::choose_skin(double travel) const {
+    const double phi = area_fraction(p_);
+    const double room = p_.box_length / p_.diameter;
+    double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
+    for (const double s : kNearSkins) {
+        if (!(0.4995 * s > 2.0 * travel) || room < 3.0 * (1.0 + s)) continue;
+        const double pairs = 2.0 * phi * ((1.0 + s) * (1.0 + s) - 1.0);
+        const double kicks = travel > 0.0 ? (0.4995 * s - 2.0 * travel) / travel : std::numeric_limits<double>::infinity();
+        const double cost = pairs + (kNearBuildCost + pairs) / std::max(1.0, kicks);
+        if (cost < best_cost) {
+            best_cost = cost;
+            best = s;
+        }
+    }
+    return best * p_.diameter;
+}
+
 // Lists every pair closer than sigma + skin once, from a binning of its own
 // (cells of at least sigma + skin, counting-sorted, so that a pair is in one
 // cell or in neighbouring ones): from each disk, the disks after it in its
@@ -294,8 +319,8 @@ void Engine::build_near_list() {
     const double L = p_.box_length;
     const double cut = p_.diameter + near_skin_;
     const double cut2 = cut * cut;
-    // near_usable_ (L >= 5 sigma) keeps at least 3 bins a side, so the half
-    // block never meets a bin twice.
+    // choose_skin keeps at least 3 bins a side, so the half block never
+    // meets a bin twice.
     const int32_t bins = std::max<int32_t>(3, static_cast<int32_t>(L / cut));
     const double per = bins / L;
     const size_t n = static_cast<size_t>(p_.n);
@@ -815,14 +840,19 @@ bool Engine::process_kick(Control& control) {
         // A new list, or the grid. Every disk is at now_. The storage order
         // is restored on the grid's cells, so they are made current first.
         const bool renumber_due = renumbering() && counters_.kicks - renumbered_at_kick_ >= kRenumberKicks;
-        const bool list = near_usable_ && near_list_covers(0.0, 2.0 * speed, span);
+        const double skin = near_usable_ ? choose_skin(speed * span / p_.diameter) : 0.0;
+        const bool list = skin > 0.0 && 2.0 * (2.0 * speed * span) < 0.999 * skin;
         if (!list || renumber_due || !listed_) resync_all();
         if (renumber_due) {
             renumber(false);
             renumbered_at_kick_ = counters_.kicks;
         }
-        if (list) build_near_list();
-        else listed_ = false;
+        if (list) {
+            near_skin_ = skin;
+            build_near_list();
+        } else {
+            listed_ = false;
+        }
     }
     if (listed_) {
         const double cap = p_.near_cap_scale * (0.5 * 0.999 * near_skin_ - near_reach_) / span;

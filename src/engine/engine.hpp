@@ -15,7 +15,7 @@
 //   and predicts afresh only within the new window. Cell crossings are
 //   scheduled only when they fall inside the window.
 // - In driven scenes, while a near list (pairs closer than
-//   sigma (1 + kNearSkin) when it was built) holds every pair that can meet
+//   sigma (1 + skin) when it was built) holds every pair that can meet
 //   before the next kick, the engine is "listed": a kick moves every disk,
 //   kicks it and tests only the listed pairs, and a disk whose velocity
 //   changes within the window is predicted against its listed partners
@@ -142,10 +142,15 @@ inline constexpr int32_t kRenumberMinDisks = 16384;
 inline constexpr int64_t kRenumberEvents = 8;
 inline constexpr int64_t kRenumberKicks = 64;
 // Driven scenes: the kick's predictions test only the pairs of a near list,
-// those closer than sigma (1 + kNearSkin) when it was built (Engine::
+// those closer than sigma (1 + skin) when it was built (Engine::
 // near_list_covers says when it still holds every pair that can meet before
-// the next kick).
-inline constexpr double kNearSkin = 0.5;
+// the next kick). The skin is chosen at each build (Engine::choose_skin)
+// from these, by a cost model: a wider skin lists more pairs, whose test
+// every kick pays, and lasts more kicks before the next build, which costs
+// about kNearBuildCost pair tests per disk (measured: 325 instructions per
+// disk against 47 per listed pair, N = 1024, phi = 0.16).
+inline constexpr double kNearSkins[] = {0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.85, 1.0, 1.2, 1.5, 2.0, 2.5, 3.0};
+inline constexpr double kNearBuildCost = 8.0;
 // The epoch of the positions also moves when a disk has travelled this many
 // box lengths along an axis since the last move (Engine::process_crossing).
 inline constexpr double kEpochSpan = 16.0;
@@ -224,6 +229,7 @@ private:
     void consider_pair(int32_t i, int32_t j, const Vec& dr, double t, double horizon);
     bool may_cross(int32_t i, double span) const;
     bool near_list_covers(double reach, double speed, double span) const;
+    double choose_skin(double travel) const;
     void build_near_list();
     void derive_partners(bool images);
     void leave_list(double t);

@@ -14,6 +14,7 @@ extern "C" {  // Debian's cmocka.h has no C++ guard
 #include <cmocka.h>
 }
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -25,11 +26,12 @@ namespace {
 
 struct Scene {
     double restitution, period, phi;
+    int32_t side = 32;  // a side x side lattice start: N = side^2
 };
 
 gg::EngineParams params(const Scene& s, bool listed, double cap_scale) {
     gg::EngineParams p;
-    p.n = 1024;
+    p.n = s.side * s.side;
     p.box_length = 1.0;
     p.diameter = std::sqrt(4.0 * s.phi / (gg::kPi * p.n));
     p.mass = 2.0;
@@ -45,14 +47,15 @@ gg::EngineParams params(const Scene& s, bool listed, double cap_scale) {
     return p;
 }
 
-// A 32 x 32 lattice (spacing 1/32 > sigma up to phi = 0.6) and velocities
-// of rms about 0.025 per axis, the Fig. 1 system's.
-void start(gg::Engine& e) {
-    std::vector<gg::Vec> r(1024), v(1024);
+// A lattice (spacing 1 / side > sigma up to phi = 0.6) and velocities of
+// rms about 0.025 per axis, the Fig. 1 system's.
+void start(gg::Engine& e, int32_t side) {
+    const int32_t n = side * side;
+    std::vector<gg::Vec> r(static_cast<size_t>(n)), v(static_cast<size_t>(n));
     gg::Xoshiro256pp g(99);
-    for (int32_t i = 0; i < 1024; ++i) {
-        r[static_cast<size_t>(i)][0] = (0.5 + i % 32) / 32.0;
-        r[static_cast<size_t>(i)][1] = (0.5 + i / 32) / 32.0;
+    for (int32_t i = 0; i < n; ++i) {
+        r[static_cast<size_t>(i)][0] = (0.5 + i % side) / side;
+        r[static_cast<size_t>(i)][1] = (0.5 + i / side) / side;
         for (int d = 0; d < gg::kDim; ++d) v[static_cast<size_t>(i)][d] = 0.04 * g.symmetric();
     }
     e.set_state(r, v);
@@ -60,11 +63,15 @@ void start(gg::Engine& e) {
 
 void compare(const Scene& s, double cap_scale) {
     gg::Engine listed(params(s, true, cap_scale)), gridded(params(s, false, 1.0));
-    start(listed);
-    start(gridded);
+    start(listed, s.side);
+    start(gridded, s.side);
     constexpr int64_t none = std::numeric_limits<int64_t>::max();
     // Stopped between kicks too, where the listed engine's cells are stale.
-    for (double t : {0.25 + 0.3 * s.period, 0.5, 1.0}) {
+    // Small systems run longer, for more collisions per disk, but not so
+    // long that the round-off's growth (a factor of about 10 per 3 time
+    // units for 16 disks) reaches the tolerances below.
+    const double f = std::min(16.0, 1024.0 / listed.size());
+    for (double t : {f * 0.25 + 0.3 * s.period, f * 0.5, f * 1.0}) {
         assert_true(listed.run(t, none, none) == gg::RunResult::Done);
         assert_true(gridded.run(t, none, none) == gg::RunResult::Done);
         const gg::Engine::Check c = listed.check();
@@ -73,11 +80,11 @@ void compare(const Scene& s, double cap_scale) {
     }
     const gg::Counters& a = listed.counters();
     const gg::Counters& b = gridded.counters();
-    std::printf("R %g T %g phi %g cap x%g: collisions %lld / %lld, crossings %lld / %lld\n", s.restitution,
+    std::printf("N %d R %g T %g phi %g cap x%g: collisions %lld / %lld, crossings %lld / %lld\n", s.side * s.side, s.restitution,
                 s.period, s.phi, cap_scale, static_cast<long long>(a.collisions),
                 static_cast<long long>(b.collisions), static_cast<long long>(a.cell_crossings),
                 static_cast<long long>(b.cell_crossings));
-    assert_true(a.collisions > 500);
+    assert_true(a.collisions > listed.size() / 2);
     assert_true(a.collisions == b.collisions);
     assert_true(a.kicks == b.kicks);
     // Listed windows schedule no crossings: the list was used.
@@ -87,7 +94,7 @@ void compare(const Scene& s, double cap_scale) {
     assert_true(std::fabs(listed.energy_dissipated() - gridded.energy_dissipated()) <=
                 1e-10 * gridded.energy_dissipated());
     double worst = 0.0;
-    for (int32_t i = 0; i < 1024; ++i) {
+    for (int32_t i = 0; i < listed.size(); ++i) {
         const gg::Vec d = listed.position_now(i) - gridded.position_now(i);
         for (int k = 0; k < gg::kDim; ++k) {
             const double x = std::fabs(d[k] - std::nearbyint(d[k]));  // the box length is 1
@@ -97,7 +104,10 @@ void compare(const Scene& s, double cap_scale) {
     assert_true(worst < 1e-9);
 }
 
-const Scene kScenes[] = {{0.8, 0.002, 0.16}, {0.1, 0.002, 0.16}, {0.8, 0.0001, 0.16}, {0.8, 0.002, 0.5}};
+// The Fig. 1 system and its variants, and two small boxes: 64 disks
+// (L = 13 sigma) and 16 (L = 5.6 sigma, where a list's bins are 3 a side).
+const Scene kScenes[] = {{0.8, 0.002, 0.16},     {0.1, 0.002, 0.16},    {0.8, 0.0001, 0.16},
+                         {0.8, 0.002, 0.5},      {0.5, 0.002, 0.3, 8}, {0.5, 0.002, 0.4, 4}};
 
 void listed_and_gridded_collide_alike(void**) {
     for (const Scene& s : kScenes) compare(s, 1.0);
