@@ -31,6 +31,10 @@ GRID_R = [0.10, 0.45, 0.63, 0.77, 0.89]
 FIG2_R = [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5]
 FIG9C_R = [0.1, 0.3, 0.5, 0.7, 0.9]
 COST_S4096 = 50
+# CPU s of one N = 16384 structure run (200 + 400 time units, samples every 1) and of one elastic baseline
+# (20 + 200), measured on this engine. FINDINGS §5 sampled N = 16384 every 2 time units to save CPU; every 1,
+# as at the smaller N, fits the budget now.
+COST_S16384, COST_E16384 = 220, 47
 
 
 # Fig. 6's grid: the simulated time of a run of 200 collisions per disk, t = c_R (dV^2/T)^(-1/3), and the
@@ -51,16 +55,19 @@ def _job(name, cost, kind, *args):
 
 
 def plan(quick):
-    """The jobs, from the run plan of FINDINGS §10 (full) and its --quick table. Each job's cost is
-    its measured CPU seconds (user + system) on this machine while it was shared (the last full
-    run's, or the same job measured since; alone on the machine a job needs 0.5-0.8 of that), or for
-    the Fig. 6 grid a fit to the measured ones; the full plan is about 2160 CPU seconds. It runs
+    """The jobs, from the run plan of FINDINGS §10 (full) and its --quick table. Each job's cost, which
+    orders the jobs (longest first), is CPU seconds (user + system) measured on this machine while it
+    was shared (alone on the machine a job needs 0.5-0.8 of that), or for the Fig. 6 grid a fit to
+    measured ones. Most were measured on an earlier, slower engine and sum to about 2160 s, where the
+    last full run of those jobs took 677 CPU s; the N = 16384 structure runs (COST_S16384, COST_E16384)
+    were measured on the present engine and bring the full plan to about 1210 CPU s. It runs
     Fig. 1's steady state over 500 time units (4 seeds), Fig. 5 at N = 4096 with 4 seeds, Fig. 6's
     75 systems at 150 + 150 collisions per disk (2 seeds), Fig. 7 at N = 1024 (4 seeds) and N = 4096 (2 seeds),
-    Fig. 9(c) at R = 0.1, 0.3, 0.5, 0.7, 0.9 with N = 1024 (4 seeds) and N = 4096 (2 seeds), and
-    Fig. 11 at R = 0.1 (200 time units) and R = 0.8 (640, Fig. 11(c)) with the centre of mass free
-    and subtracted (4 seeds each). Still cut from FINDINGS §10's run plan: the N = 16384 structure
-    factors (345 CPU s for one run); the report cites FINDINGS §5 for them."""
+    Figs. 8-9 at R = 0.1 with N = 1024 (4 seeds), 4096 (3) and 16384 (2, 200 + 400 time units), each N
+    with 2 elastic baselines, Fig. 9(c) at R = 0.1, 0.3, 0.5, 0.7, 0.9 with N = 1024 (4 seeds) and
+    N = 4096 (2 seeds), and Fig. 11 at R = 0.1 (200 time units) and R = 0.8 (640, Fig. 11(c)) with the
+    centre of mass free and subtracted (4 seeds each): FINDINGS §10's whole run plan, with 2 seeds at
+    N = 16384 where it planned 1."""
     j = []
     m = f"m={MASS:g}"
     S = range(1, 1000)
@@ -157,8 +164,10 @@ def plan(quick):
         for s in S[:n]:
             j.append(_job(f"correl/N{N}_cell5_s{s}", cost, "correl", f"N={N}", "R=0.4", m, f"seed={s}",
                           f"relax={relax}", "measure=300", "cell=5"))
-    # Figs. 8, 9.
-    for N, relax, n, cost, ecost in [(1024, 50, 4, 10, 0.4), (4096, 100, 3, 60, 4.3)]:
+    # Figs. 8, 9. N = 16384 relaxes for 200 time units (its slowest modes, k = 2 pi / L, take longest to
+    # grow; FINDINGS §5), and its cost is the one measured on this engine.
+    for N, relax, n, cost, ecost in [(1024, 50, 4, 10, 0.4), (4096, 100, 3, 60, 4.3),
+                                     (16384, 200, 2, COST_S16384, COST_E16384)]:
         for s in S[:n]:
             j.append(_job(f"structure/N{N}_R0.1_s{s}", cost, "structure", f"N={N}", "R=0.1", m, f"seed={s}",
                           f"relax={relax}", "measure=400", "segments=8", "interval=1"))

@@ -683,7 +683,9 @@ def structure(ctx, N, R, drop):
 def fig8_9(ctx):
     paras = []
     res = {}
-    for N, drop in [(1024, 1), (4096, 2)]:
+    # Segments dropped after the relaxation: S_rho at the smallest k still grows there, longest at the
+    # largest N (FINDINGS §5).
+    for N, drop in FIG89_DROP:
         inel, el = structure(ctx, N, "0.1", drop), structure(ctx, N, "1", 0)
         if inel is None or el is None:
             continue
@@ -694,15 +696,23 @@ def fig8_9(ctx):
         # errors over seeds: each seed's own fit over the paper's range
         b1s = [wfit(k, s - el["S_rho"], Sre * math.sqrt(inel["n"]), lo, hi)[0] for s in inel["S_rho_seeds"]]
         b2s = [wfit(k, s - el["S_v"], Sve * math.sqrt(inel["n"]), lo, hi)[0] for s in inel["S_v_seeds"]]
+        # the same per-seed fits at one k sigma range for every N (the one Fig. 9(c) uses)
+        klo, khi = KSIG_FIXED[0] / sig, KSIG_FIXED[1] / sig
+        f1s = [wfit(k, s - el["S_rho"], Sre * math.sqrt(inel["n"]), klo, khi)[0] for s in inel["S_rho_seeds"]]
+        f2s = [wfit(k, s - el["S_v"], Sve * math.sqrt(inel["n"]), klo, khi)[0] for s in inel["S_v_seeds"]]
         m = (k >= lo) & (k <= 100)
         X = np.vstack([-np.ones(m.sum()), k[m] ** 2]).T
         ps, cs, chs = lin_fit(X, el["S_rho"][m], 1 / el["S_rho_err"][m] ** 2)
-        loc = []
-        for a, b in [(0.045, 0.18), (0.09, 0.35), (0.18, 0.7)]:
+        loc, loc_seeds = [], []
+        for a, b in [(0.022, 0.09), (0.045, 0.18), (0.09, 0.35), (0.18, 0.7)]:
             if a / sig >= k[0] * 0.99:
                 loc.append((a, b, wfit(k, Sr, Sre, a / sig, b / sig)[0], wfit(k, Sv, Sve, a / sig, b / sig)[0]))
-        res[N] = dict(b1=b1s, b2=b2s, s0=ps[0], s0e=math.sqrt(cs[0, 0] * max(1, chs)), k=k, sig=sig, Sr=Sr, Sv=Sv,
-                      loc=loc, n=inel["n"], measure=inel["measure"], kmin=k[0] * sig)
+                loc_seeds.append(([wfit(k, s - el["S_rho"], Sre * math.sqrt(inel["n"]), a / sig, b / sig)[0]
+                                   for s in inel["S_rho_seeds"]],
+                                  [wfit(k, s - el["S_v"], Sve * math.sqrt(inel["n"]), a / sig, b / sig)[0]
+                                   for s in inel["S_v_seeds"]]))
+        res[N] = dict(b1=b1s, b2=b2s, f1=f1s, f2=f2s, s0=ps[0], s0e=math.sqrt(cs[0, 0] * max(1, chs)), k=k, sig=sig, Sr=Sr, Sv=Sv,
+                      loc=loc, loc_seeds=loc_seeds, n=inel["n"], measure=inel["measure"], kmin=k[0] * sig)
     h = 1 - theory.s0_henderson(PHI)
     if not res:
         raise RuntimeError("no structure-factor runs")
@@ -727,14 +737,27 @@ def fig8_9(ctx):
     for N, v in res.items():
         paras.append(f"N = {N} (k sigma from {v['kmin']:.3f}): over the paper's k range beta1 = {pm(v['b1'], 3)}, "
                      f"beta2 = {pm(v['b2'], 3)} (per-seed fits); at fixed k sigma: " +
-                     "; ".join(f"[{a}, {b}]: {x:.2f}, {y:.2f}" for a, b, x, y in v["loc"]) + ".")
+                     "; ".join(f"[{a}, {b}]: {x:.2f}, {y:.2f}" for a, b, x, y in v["loc"]) +
+                     f"; the elastic baseline's s0 = {v['s0']:.4f} +- {v['s0e']:.4f} (fit).")
     allloc = [x for v in res.values() for a, b, x, y in v["loc"]] + [y for v in res.values() for a, b, x, y in v["loc"]]
+    Ns = sorted(res)
+    paras.append(f"At one k sigma range for every N, [{KSIG_FIXED[0]}, {KSIG_FIXED[1]}] (per-seed fits): beta1 = " +
+                 ", ".join(f"{pm(res[N]['f1'], 3)}" for N in Ns) + " and beta2 = " +
+                 ", ".join(f"{pm(res[N]['f2'], 3)}" for N in Ns) + f" at N = {', '.join(str(N) for N in Ns)}; "
+                 "over the paper's range, fixed in units of 1/L, beta1 = " +
+                 ", ".join(f"{np.mean(res[N]['b1']):.2f}" for N in Ns) + " and beta2 = " +
+                 ", ".join(f"{np.mean(res[N]['b2']):.2f}" for N in Ns) + ".")
+    Nmax = Ns[-1]
+    a, b, x, y = res[Nmax]["loc"][0]
+    x, y = res[Nmax]["loc_seeds"][0]
     paras.append("The paper's k range is fixed in units of 1/L, so it sits at different k sigma for different N; at "
-                 f"fixed k sigma the local exponent runs from {min(allloc):.2f} to {max(allloc):.2f} here (to about "
-                 "2 at N = 16384, FINDINGS §5) and rises towards the k^-2 (with a "
-                 "logarithm) that van Noije, Ernst, Trizac and Pagonabarraga (PRE 59, 4326, 1999) derive for the "
-                 "randomly driven gas at small k. There is no universal exponent. FINDINGS §5 has N = 16384, where "
-                 "the velocity exponent reaches 1.83 +- 0.07 at the smallest k sigma.")
+                 f"fixed k sigma the local exponent runs from {min(allloc):.2f} to {max(allloc):.2f} here, and at the "
+                 f"smallest k sigma, [{a}, {b}] at N = {Nmax}, it is {pm(x, 3)} (S_rho) and {pm(y, 3)} (S_v) (per-seed "
+                 "fits). Where it "
+                 "rises, it rises towards the k^-2 (with a logarithm) that van Noije, Ernst, Trizac and "
+                 "Pagonabarraga (PRE 59, 4326, 1999) derive for the randomly driven gas at small k. There is no "
+                 "universal exponent. FINDINGS §5 has its own runs of the same lengths, with local exponents in more "
+                 "windows and errors from seed x segment blocks.")
     fig = None
     if not ctx.quick:
         p = plt()
@@ -762,6 +785,7 @@ def fig8_9(ctx):
 # runs' own noise, and a smooth baseline keeps that noise out of the exponent. S_v is not subtracted
 # (the paper does not; the elastic gas's S_v is that of another temperature and near zero).
 FIG9C_R = [0.1, 0.3, 0.5, 0.7, 0.9]
+FIG89_DROP = [(1024, 1), (4096, 2), (16384, 3)]  # N, segments of 50 time units dropped
 KSIG_FIXED = (0.088, 0.71)  # k sigma inside the paper's [2 pi, 100]/L at both N = 1024 and N = 4096
 BETA1_PAPER_R = (1.42, 0.06)  # the paper's beta1 "irrespective of R"
 
@@ -1056,7 +1080,8 @@ def report(d, quick, doc, input_hash):
     tp = os.path.join(d, "timing.tsv")  # per invocation: jobs run, elapsed s, CPU s, threads
     if os.path.exists(tp):
         t = [l.split("\t") for l in open(tp).read().splitlines() if l]
-        timing = {"elapsed": sum(float(x[1]) for x in t), "threads": int(t[-1][3]), "invocations": len(t)}
+        timing = {"elapsed": sum(float(x[1]) for x in t), "threads": int(t[-1][3]), "invocations": len(t),
+                  "each": [(int(x[0]), float(x[1]), int(x[3])) for x in t]}
     print("| quantity | paper | ours | kinetic theory | run length | verdict |")
     print("|---|---|---|---|---|---|")
     for r in ctx.rows:
@@ -1089,7 +1114,12 @@ def write_doc(ctx, doc, input_hash, cpu, njobs, timing, quick):
          f"- Runs: {njobs} independent jobs (`granulargas paper` runs them on all cores, each in its own process), "
          f"{cpu:.0f} CPU seconds (user + system, each job's own, from wait4)"
          + (f"; {timing['elapsed']:.0f} s elapsed with {timing['threads']} threads (wall time, which any "
-            "other work on the machine lengthens)" if timing.get("elapsed") else "")
+            "other work on the machine lengthens)" if timing.get("invocations") == 1 else "")
+         # a resumed run: each invocation ran its own jobs, with its own number of threads
+         + (f"; elapsed (wall time, which any other work on the machine lengthens), over "
+            f"{timing['invocations']} invocations: " + ", ".join(
+                f"{n} job{'s' if n != 1 else ''} in {el:.0f} s with {th} thread{'s' if th != 1 else ''}" for n, el, th in timing["each"])
+            if timing.get("invocations", 0) > 1 else "")
          + f". On an otherwise idle 2-core machine that CPU time is about {cpu / 2 / 60:.0f} minutes of wall "
          "time (CPU / 2). The plan is `granulargas_paper.py plan`.",
          "- Errors: +- is the standard error of the mean over independent runs (seeds), their number in "
