@@ -320,8 +320,11 @@ void Engine::build_near_list() {
     const double cut = p_.diameter + near_skin_;
     const double cut2 = cut * cut;
     // choose_skin keeps at least 3 bins a side, so the half block never
-    // meets a bin twice.
-    const int32_t bins = std::max<int32_t>(3, static_cast<int32_t>(L / cut));
+    // meets a bin twice; and no more than about 2 N bins in all, wider than
+    // the cut where the box is large for its disks (else a few disks in a
+    // wide box would sweep millions of empty bins).
+    const int32_t most = static_cast<int32_t>(std::min(L / cut, 1e6));
+    const int32_t bins = std::min(most, std::max<int32_t>(3, static_cast<int32_t>(std::sqrt(2.0 * p_.n))));
     const double per = bins / L;
     const size_t n = static_cast<size_t>(p_.n);
     bin_start_.assign(static_cast<size_t>(bins) * bins + 1, 0);
