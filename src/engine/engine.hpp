@@ -20,13 +20,15 @@
 //   kicks it and tests only the listed pairs, and a disk whose velocity
 //   changes within the window is predicted against its listed partners
 //   only. Cells are not kept then (no crossings are scheduled; the grid
-//   stays as it was at the list's build) and pending events are reset only
-//   for the disks that had one. The list, and the cells, are rebuilt when
-//   the disks may have moved far enough for an unlisted pair to meet before
-//   the next kick, or at once when a collision makes a disk faster than the
-//   list allows (Engine::leave_list). Otherwise ("gridded", and always in
-//   free scenes) predictions search the cell grid and crossings move disks
-//   between cells.
+//   stays as it was when the engine last left it) and pending events are
+//   reset only for the disks that had one. The list is rebuilt, with a skin
+//   chosen for the disks' speed, when the disks may have moved far enough
+//   for an unlisted pair to meet before the next kick. The engine leaves
+//   the list, every disk refiled in its cell, when no list can hold for the
+//   coming window, and at once when a collision makes a disk faster than
+//   the list allows (Engine::leave_list). Otherwise ("gridded", and always
+//   in free scenes) predictions search the cell grid and crossings move
+//   disks between cells.
 // - One event per disk; a prediction records its partner's collision counter
 //   and is found stale when it comes due, instead of being deleted. The
 //   collision candidate is kept apart from the cell crossing, so a crossing
@@ -297,15 +299,16 @@ private:
     std::vector<double> last_collision_;  // time of each disk's last collision; empty without the TC model
     std::vector<Pending> pending_;
     // Driven scenes (near_usable_): the near list, each pair closer than
-    // sigma + near_skin_ when it was built, once (lower slot first), and
-    // each pair's periodic image (near_image_) and the same as each disk's
-    // partners (near_start_, near_adj_); whether
-    // the engine is listed (see the top); a bound on how far any disk has
-    // moved since the build (near_reach_), the time of the last kick, the
-    // largest squared speed any disk has had since, and the largest
-    // squared speed a collision may give a disk before the next kick
-    // while the list still holds (near_cap2_). Saved in checkpoints
-    // (format 4), so that a loaded simulation continues on the same list.
+    // sigma + near_skin_ when it was built, once (lower slot first), each
+    // pair's periodic image (near_image_), and the same pairs as each disk's
+    // partners (near_start_, near_adj_); the skin of the list (a length,
+    // chosen at its build); whether the engine is listed (see the top); a
+    // bound on how far any disk has moved since the build (near_reach_),
+    // the time of the last kick, the largest squared speed any disk has had
+    // since, and the largest squared speed a collision may give a disk
+    // before the next kick while the list still holds (near_cap2_). Saved
+    // in checkpoints (format 4), so that a loaded simulation continues on
+    // the same list.
     struct NearPair {
         int32_t i, j;
     };
