@@ -51,21 +51,19 @@ gg_add_unit_test(test_indexed_heap ${PROJECT_SOURCE_DIR}/src/calendar/indexed_he
 gg_add_unit_test(test_calendar_queue ${PROJECT_SOURCE_DIR}/src/calendar/calendar_queue.cpp
                  ${PROJECT_SOURCE_DIR}/src/calendar/indexed_heap.cpp)
 gg_add_unit_test(test_cell_grid ${PROJECT_SOURCE_DIR}/src/geometry/cell_grid.cpp)
-# The engine with the whole library's objects (static), for its guards.
-add_executable(test_engine_guards internal/test_engine_guards.cpp)
-target_include_directories(test_engine_guards PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include
-                           ${PROJECT_BINARY_DIR}/include)
-target_link_libraries(test_engine_guards PRIVATE granulargas_static PkgConfig::CMOCKA)
-target_compile_options(test_engine_guards PRIVATE ${GG_WARNINGS})
-add_test(NAME test_engine_guards COMMAND test_engine_guards)
-set_tests_properties(test_engine_guards PROPERTIES LABELS "unit" TIMEOUT 60)
-add_executable(test_near_list internal/test_near_list.cpp)
-target_include_directories(test_near_list PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include
-                           ${PROJECT_BINARY_DIR}/include)
-target_link_libraries(test_near_list PRIVATE granulargas_static PkgConfig::CMOCKA)
-target_compile_options(test_near_list PRIVATE ${GG_WARNINGS})
-add_test(NAME test_near_list COMMAND test_near_list)
-set_tests_properties(test_near_list PROPERTIES LABELS "unit;physics" TIMEOUT 120)
+# The engine with the whole library's objects (static): its guards, and its
+# near list against the grid.
+function(gg_add_engine_test name labels timeout)
+  add_executable(${name} internal/${name}.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include
+                             ${PROJECT_BINARY_DIR}/include)
+  target_link_libraries(${name} PRIVATE granulargas_static PkgConfig::CMOCKA)
+  target_compile_options(${name} PRIVATE ${GG_WARNINGS})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+endfunction()
+gg_add_engine_test(test_engine_guards "unit" 60)
+gg_add_engine_test(test_near_list "unit;physics" 120)
 
 add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
                   COMMENT "Long stress runs: N = 10^6 and 10^9 collisions (about an hour)")

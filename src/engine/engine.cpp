@@ -266,8 +266,8 @@ inline bool Engine::may_cross(int32_t i, double span) const {
 // the next kick (process_collision leaves the list when one does), so the
 // pair cannot close the gap while 2 (reach + speed span) < skin. The factor
 // covers the round-off of the distances.
-inline bool Engine::near_list_covers(double reach, double speed, double span) const {
-    return 2.0 * (reach + speed * span) < 0.999 * near_skin_;
+inline bool Engine::near_list_covers(double reach, double speed, double span, double skin) const {
+    return 2.0 * (reach + speed * span) < 0.999 * skin;
 }
 
 // The periodic shift (0 or -+L per axis) that takes a difference of two
@@ -839,12 +839,12 @@ bool Engine::process_kick(Control& control) {
     // Listed while the list covers the window for disks up to twice as fast
     // as any is now: the one-in-a-window collision that makes a disk faster
     // than that leaves the list (process_collision).
-    if (!listed_ || !near_list_covers(near_reach_, 2.0 * speed, span)) {
+    if (!listed_ || !near_list_covers(near_reach_, 2.0 * speed, span, near_skin_)) {
         // A new list, or the grid. Every disk is at now_. The storage order
         // is restored on the grid's cells, so they are made current first.
         const bool renumber_due = renumbering() && counters_.kicks - renumbered_at_kick_ >= kRenumberKicks;
         const double skin = near_usable_ ? choose_skin(speed * span / p_.diameter) : 0.0;
-        const bool list = skin > 0.0 && 2.0 * (2.0 * speed * span) < 0.999 * skin;
+        const bool list = skin > 0.0 && near_list_covers(0.0, 2.0 * speed, span, skin);
         if (!list || renumber_due || !listed_) resync_all();
         if (renumber_due) {
             renumber(false);
@@ -1090,19 +1090,17 @@ Engine::Check Engine::check() const {
             }
         }
     }
-    const auto overlap = [&](int32_t i, int32_t j, const Vec& dr) {
+    const auto overlap = [&](const Vec& dr) {
         const double d2 = norm2(dr);
         if (d2 < sigma2_) {
             const double ov = 1.0 - std::sqrt(d2) / p_.diameter;
             if (ov > out.worst_overlap) out.worst_overlap = ov;
         }
-        (void)i;
-        (void)j;
     };
     if (listed_) {
         for (const NearPair& q : near_) {
             const Vec d = position_at_slot(q.j) - position_at_slot(q.i);
-            overlap(q.i, q.j, d + near_shift(d));
+            overlap(d + near_shift(d));
         }
         return out;
     }
@@ -1110,7 +1108,7 @@ Engine::Check Engine::check() const {
         const Vec ri = position_at_slot(i);
         grid_.for_each_neighbour(grid_.coord(i), [&](int32_t j, const Vec& shift) {
             if (j <= i) return;
-            overlap(i, j, position_at_slot(j) + shift - ri);
+            overlap(position_at_slot(j) + shift - ri);
         });
     }
     return out;

@@ -230,7 +230,7 @@ private:
     double kick_all(Vec& vsum, double& fastest2);
     void consider_pair(int32_t i, int32_t j, const Vec& dr, double t, double horizon);
     bool may_cross(int32_t i, double span) const;
-    bool near_list_covers(double reach, double speed, double span) const;
+    bool near_list_covers(double reach, double speed, double span, double skin) const;
     double choose_skin(double travel) const;
     void build_near_list();
     void derive_partners(bool images);
