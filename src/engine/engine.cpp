@@ -341,40 +341,81 @@ void Engine::build_near_list() {
     }
     for (size_t b = 0; b + 1 < bin_start_.size(); ++b) bin_start_[b + 1] += bin_start_[b];
     binned_.resize(n);
+    binned_r_.resize(n);
     {
         std::vector<int32_t> fill(bin_start_.begin(), bin_start_.end() - 1);
-        for (size_t k = 0; k < n; ++k) binned_[static_cast<size_t>(fill[static_cast<size_t>(bin_of_[k])]++)] = static_cast<int32_t>(k);
-    }
-    near_.clear();
-    near_image_.clear();
-    // Lower slot first (and the image from it): the contact time of a pair
-    // across the box edge depends in its last bits on the order.
-    const auto test = [&](int32_t i, int32_t j) {
-        const Vec d = m_[j].r - m_[i].r;
-        const Vec s = near_shift(d);
-        if (!(norm2(d + s) < cut2)) return;
-        if (i < j) {
-            near_.push_back(NearPair{i, j});
-            near_image_.push_back(s);
-        } else {
-            near_.push_back(NearPair{j, i});
-            near_image_.push_back(Vec{} - s);
+        for (size_t k = 0; k < n; ++k) {
+            const size_t at = static_cast<size_t>(fill[static_cast<size_t>(bin_of_[k])]++);
+            binned_[at] = static_cast<int32_t>(k);
+            binned_r_[at] = m_[k].r;
         }
-    };
+    }
+    // Bin by bin, from each disk (in bin order, positions from binned_r_,
+    // contiguous): the disks after it in its bin, then those of the half of
+    // its 3 x 3 block ahead of it, each with the periodic shift of its bin
+    // (nonzero only where the block wraps around the box). For pairs closer
+    // than the cut that shift is the nearest image's (at least 3 bins a
+    // side, each at least the cut wide). Every candidate is written and the
+    // count advanced by the test's outcome: no branch on it. Lower slot
+    // first (and the image from it): the contact time of a pair across the
+    // box edge depends in its last bits on the order.
     const int32_t ahead[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-    for (size_t at = 0; at < n; ++at) {
-        const int32_t i = binned_[at];
-        const int32_t b = bin_of_[static_cast<size_t>(i)];
-        const int32_t bx = b % bins, by = b / bins;
-        for (int32_t k = static_cast<int32_t>(at) + 1; k < bin_start_[static_cast<size_t>(b) + 1]; ++k) test(i, binned_[static_cast<size_t>(k)]);
-        for (const auto& o : ahead) {
-            int32_t x = bx + o[0], y = by + o[1];
-            x = x < 0 ? x + bins : (x >= bins ? x - bins : x);
-            y = y >= bins ? y - bins : y;
-            const size_t nb = static_cast<size_t>(y) * bins + x;
-            for (int32_t k = bin_start_[nb]; k < bin_start_[nb + 1]; ++k) test(i, binned_[static_cast<size_t>(k)]);
+    const Vec* const rb = binned_r_.data();
+    const int32_t* const id = binned_.data();
+    const int32_t* const start = bin_start_.data();
+    size_t count = 0;
+    for (int32_t by = 0; by < bins; ++by) {
+        for (int32_t bx = 0; bx < bins; ++bx) {
+            const int32_t b = by * bins + bx;
+            const int32_t s0 = start[b], s1 = start[b + 1];
+            if (s0 == s1) continue;
+            int32_t from[4], to[4];
+            Vec shift[4];
+            size_t need = static_cast<size_t>(s1 - s0) * static_cast<size_t>(s1 - s0 - 1) / 2;
+            for (int o = 0; o < 4; ++o) {
+                int32_t x = bx + ahead[o][0], y = by + ahead[o][1];
+                shift[o] = Vec{};
+                if (x < 0) {
+                    x += bins;
+                    shift[o][0] = -L;
+                } else if (x >= bins) {
+                    x -= bins;
+                    shift[o][0] = L;
+                }
+                if (y >= bins) {
+                    y -= bins;
+                    shift[o][1] = L;
+                }
+                from[o] = start[y * bins + x];
+                to[o] = start[y * bins + x + 1];
+                need += static_cast<size_t>(s1 - s0) * static_cast<size_t>(to[o] - from[o]);
+            }
+            if (near_scratch_.size() < count + need) {
+                near_scratch_.resize(2 * (count + need));
+                image_scratch_.resize(2 * (count + need));
+            }
+            NearPair* const pairs = near_scratch_.data();
+            Vec* const images = image_scratch_.data();
+            for (int32_t at = s0; at < s1; ++at) {
+                const int32_t i = id[at];
+                const Vec ri = rb[at];
+                const auto test = [&](int32_t k, const Vec& s) GG_ALWAYS_INLINE_LAMBDA {
+                    const int32_t j = id[k];
+                    const Vec d = rb[k] - ri;
+                    const bool in = norm2(d + s) < cut2;
+                    const bool lower = i < j;
+                    pairs[count] = lower ? NearPair{i, j} : NearPair{j, i};
+                    images[count] = lower ? s : Vec{} - s;
+                    count += in ? 1 : 0;
+                };
+                for (int32_t k = at + 1; k < s1; ++k) test(k, Vec{});
+                for (int o = 0; o < 4; ++o)
+                    for (int32_t k = from[o]; k < to[o]; ++k) test(k, shift[o]);
+            }
         }
     }
+    near_.assign(near_scratch_.begin(), near_scratch_.begin() + static_cast<std::ptrdiff_t>(count));
+    near_image_.assign(image_scratch_.begin(), image_scratch_.begin() + static_cast<std::ptrdiff_t>(count));
     derive_partners(false);
     for (size_t k = 0; k < n; ++k) {
         separated_from_[k] = -1;
