@@ -396,6 +396,11 @@ void Engine::build_near_list() {
             }
             NearPair* const pairs = near_scratch_.data();
             Vec* const images = image_scratch_.data();
+            // Away from the box's left and right edges, the rest of the bin
+            // and the next bin are one run of binned_, and so are the three
+            // bins of the row above: two loops, not five (their exits are
+            // what mispredicts).
+            const bool inner = bx > 0 && bx + 1 < bins;
             for (int32_t at = s0; at < s1; ++at) {
                 const int32_t i = id[at];
                 const Vec ri = rb[at];
@@ -408,9 +413,14 @@ void Engine::build_near_list() {
                     images[count] = lower ? s : Vec{} - s;
                     count += in ? 1 : 0;
                 };
-                for (int32_t k = at + 1; k < s1; ++k) test(k, Vec{});
-                for (int o = 0; o < 4; ++o)
-                    for (int32_t k = from[o]; k < to[o]; ++k) test(k, shift[o]);
+                if (inner) {
+                    for (int32_t k = at + 1; k < to[0]; ++k) test(k, Vec{});
+                    for (int32_t k = from[1]; k < to[3]; ++k) test(k, shift[2]);
+                } else {
+                    for (int32_t k = at + 1; k < s1; ++k) test(k, Vec{});
+                    for (int o = 0; o < 4; ++o)
+                        for (int32_t k = from[o]; k < to[o]; ++k) test(k, shift[o]);
+                }
             }
         }
     }
