@@ -57,6 +57,7 @@ set(GG_SOURCES
   src/collision/collision_rule.cpp
   src/config/config.cpp
   src/engine/engine.cpp
+  src/engine/kick_pass.cpp
   src/engine/renumber.cpp
   src/geometry/cell_grid.cpp
   src/init/initial_state.cpp
@@ -88,6 +89,9 @@ target_include_directories(granulargas_objects
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(granulargas_objects PRIVATE GG_BUILDING_LIBRARY)
 target_compile_options(granulargas_objects PRIVATE ${GG_WARNINGS})
+# The kick pass has a version per instruction set (engine/kick_pass.hpp):
+# no operation may be fused in any of them, so that all give the same bits.
+set_source_files_properties(src/engine/kick_pass.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(granulargas_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/engine.hpp"
+#include "engine/kick_pass.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -774,92 +775,33 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
 
 // Moves every disk to now_ (the epoch follows) and adds its increment:
 // disk slot k draws from lane k mod kKickLanes, so that the lanes'
-// generators run side by side. Returns the energy gained over the mass
-// (the sum of v . xi + xi^2 / 2); `vsum` gets the sum of the new velocities
-// and `fastest2` the largest squared new speed. The gains of one kick are
-// summed plainly, per axis (their round-off is some N eps of one gain, far
-// below the energy balance's tolerance); the kicks' sum is compensated
-// (injected_).
+// generators run side by side (engine/kick_pass.hpp). Returns the energy
+// gained over the mass (the sum of v . xi + xi^2 / 2); `vsum` gets the sum
+// of the new velocities and `fastest2` the largest squared new speed. The
+// gains of one kick are summed plainly, per axis, in two partial sums
+// (their round-off is some N eps of one gain, far below the energy
+// balance's tolerance); the kicks' sum is compensated (injected_).
 double Engine::kick_all(Vec& vsum, double& fastest2) {
     static_assert(kDim == 2, "written for 2D");
     static_assert(sizeof(Motion) == 4 * sizeof(double), "r then v, nothing between");
     const double dt = now_ - epoch_;
-    const int32_t n = p_.n;
-    Motion* m = m_.data();
     Xoshiro256pp* const gens[kKickLanes] = {&rng_.kicks, &rng_.kick_lanes[0], &rng_.kick_lanes[1],
                                             &rng_.kick_lanes[2]};
     static_assert(kKickLanes == 4, "the lanes listed above");
-    // Per axis: the gains (v xi + xi xi / 2) and the new velocities summed,
-    // and the largest squared new speed.
-    double gain[2] = {0.0, 0.0}, sum[2] = {0.0, 0.0}, f2 = 0.0;
-#if defined(__GNUC__)
-    // A disk's two axes as one SSE2 vector (every x86-64 has it; elsewhere
-    // the compiler splits it): the same operations, in the same order, as
-    // the plain loop below.
-    typedef double D __attribute__((vector_size(16)));
-    D g = {0.0, 0.0}, vs = {0.0, 0.0};
-    const D dtv = {dt, dt}, half = {0.5, 0.5};
-    const auto update = [&](Motion& d, double ax, double ay) GG_ALWAYS_INLINE_LAMBDA {
-        D r, v;
-        std::memcpy(&r, d.r.c.data(), sizeof r);
-        std::memcpy(&v, d.v.c.data(), sizeof v);
-        const D xi = {ax, ay};
-        r += v * dtv;
-        g += v * xi + half * xi * xi;
-        v += xi;
-        vs += v;
-        const D vv = v * v;
-        f2 = std::max(f2, vv[0] + vv[1]);
-        std::memcpy(d.r.c.data(), &r, sizeof r);
-        std::memcpy(d.v.c.data(), &v, sizeof v);
-    };
-#else
-    const auto update = [&](Motion& d, double ax, double ay) {
-        const double xi[2] = {ax, ay};
-        for (int k = 0; k < 2; ++k) {
-            d.r[k] += d.v[k] * dt;
-            gain[k] += d.v[k] * xi[k] + 0.5 * xi[k] * xi[k];
-            d.v[k] += xi[k];
-            sum[k] += d.v[k];
-        }
-        f2 = std::max(f2, d.v[0] * d.v[0] + d.v[1] * d.v[1]);
-    };
-#endif
-    int32_t i = 0;
+    double* const disks = m_.data()->r.c.data();
+    KickSums sums;
     if (p_.drive.distribution == KickDistribution::Uniform) {
-        // The generators stepped side by side, in local storage that the
-        // stores into the disks cannot alias.
         XoshiroLanes lanes(gens);
-        const double a = p_.drive.amplitude;
-        for (; i + kKickLanes <= n; i += kKickLanes) {
-            double x[kKickLanes], y[kKickLanes];
-            lanes.symmetric(x);
-            lanes.symmetric(y);
-            for (int l = 0; l < kKickLanes; ++l) update(m[i + l], a * x[l], a * y[l]);
-        }
-        for (int l = 0; i < n; ++i, ++l) {
-            const double x = lanes.symmetric(l);
-            const double y = lanes.symmetric(l);
-            update(m[i], a * x, a * y);
-        }
+        kick_pass_uniform(disks, p_.n, dt, p_.drive.amplitude, lanes, sums);
         lanes.store(gens);
     } else {
-        for (int l = 0; i < n; ++i, l = (l + 1) % kKickLanes) {
-            const Vec xi = p_.drive.increment(*gens[l]);
-            update(m[i], xi[0], xi[1]);
-        }
+        kick_pass_each(disks, p_.n, dt, [&](int l) { return p_.drive.increment(*gens[l]); }, sums);
     }
-#if defined(__GNUC__)
-    gain[0] = g[0];
-    gain[1] = g[1];
-    sum[0] = vs[0];
-    sum[1] = vs[1];
-#endif
     epoch_ = now_;
-    vsum[0] = sum[0];
-    vsum[1] = sum[1];
-    fastest2 = f2;
-    return gain[0] + gain[1];
+    vsum[0] = sums.vsum[0];
+    vsum[1] = sums.vsum[1];
+    fastest2 = sums.fastest2;
+    return sums.gain[0] + sums.gain[1];
 }
 
 bool Engine::process_kick(Control& control) {

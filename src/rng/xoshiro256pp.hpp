@@ -112,53 +112,26 @@ private:
 inline constexpr int kKickLanes = 4;
 
 // kKickLanes generators stepped together, for the kicks: the same states,
-// in each lane, as that lane's Xoshiro256pp stepped on its own, held where
-// the compiler can vectorise them (GCC and Clang vector types; a plain loop
-// elsewhere, with the same results). Their doubles are made with 52 bits,
-// by the exponent: (r >> 12) as the mantissa of a number in [2, 4), minus 3,
-// which is exact and needs no integer-to-double conversion (which SSE2 has
-// only for one lane at a time).
+// in each lane, as that lane's Xoshiro256pp stepped on its own, word w of
+// every lane side by side (words()[w]), where a vector loop steps them at
+// once (engine/kick_pass.cpp). Their doubles are made with 52 bits, by the
+// exponent: (r >> 12) as the mantissa of a number in [2, 4), minus 3, which
+// is exact and needs no integer-to-double conversion (which SSE2 has only
+// for one lane at a time).
 class XoshiroLanes {
 public:
-    static_assert(kKickLanes == 4, "four lanes of 64 bits: two 128-bit vectors");
+    static constexpr uint64_t kTwo = 0x4000000000000000;  // 2.0: exponent 1, mantissa 0
     explicit XoshiroLanes(Xoshiro256pp* const (&g)[kKickLanes]) {
         for (int l = 0; l < kKickLanes; ++l)
-            for (int w = 0; w < 4; ++w) word(w, l) = g[l]->s_[w];
+            for (int w = 0; w < 4; ++w) s_[w][l] = g[l]->s_[w];
     }
     void store(Xoshiro256pp* const (&g)[kKickLanes]) const {
         for (int l = 0; l < kKickLanes; ++l)
-            for (int w = 0; w < 4; ++w) g[l]->s_[w] = word(w, l);
+            for (int w = 0; w < 4; ++w) g[l]->s_[w] = s_[w][l];
     }
-    // Uniform in [-1, 1) from every lane, one step each.
-    void symmetric(double (&out)[kKickLanes]) {
-#if defined(__GNUC__)
-        for (int h = 0; h < 2; ++h) {
-            U& s0 = s_[0][h];
-            U& s1 = s_[1][h];
-            U& s2 = s_[2][h];
-            U& s3 = s_[3][h];
-            const U sum = s0 + s3;
-            const U r = ((sum << 23) | (sum >> 41)) + s0;
-            const U t = s1 << 17;
-            s2 ^= s0;
-            s3 ^= s1;
-            s1 ^= s2;
-            s0 ^= s3;
-            s2 ^= t;
-            s3 = (s3 << 45) | (s3 >> 19);
-            const U bits = (r >> 12) | kTwo;
-            D x;
-            std::memcpy(&x, &bits, sizeof x);
-            x -= 3.0;
-            std::memcpy(out + 2 * h, &x, sizeof x);
-        }
-#else
-        for (int l = 0; l < kKickLanes; ++l) out[l] = symmetric(l);
-#endif
-    }
-    // The same from lane l alone.
+    // Uniform in [-1, 1) from lane l, one step.
     double symmetric(int l) {
-        uint64_t &s0 = word(0, l), &s1 = word(1, l), &s2 = word(2, l), &s3 = word(3, l);
+        uint64_t &s0 = s_[0][l], &s1 = s_[1][l], &s2 = s_[2][l], &s3 = s_[3][l];
         const uint64_t r = rotl(s0 + s3, 23) + s0;
         const uint64_t t = s1 << 17;
         s2 ^= s0;
@@ -172,24 +145,11 @@ public:
         std::memcpy(&x, &bits, sizeof x);
         return x - 3.0;
     }
+    uint64_t (&words())[4][kKickLanes] { return s_; }
 
 private:
-    static constexpr uint64_t kTwo = 0x4000000000000000;  // 2.0: exponent 1, mantissa 0
     static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-#if defined(__GNUC__)
-    // Word w of lanes 2h, 2h + 1 in s_[w][h]: SSE2's width, which every
-    // x86-64 has (a wider vector would change the calling convention with
-    // the target's vector extensions).
-    typedef uint64_t U __attribute__((vector_size(16)));
-    typedef double D __attribute__((vector_size(16)));
-    U s_[4][2];
-    uint64_t& word(int w, int l) { return reinterpret_cast<uint64_t*>(&s_[w][l / 2])[l % 2]; }
-    uint64_t word(int w, int l) const { return reinterpret_cast<const uint64_t*>(&s_[w][l / 2])[l % 2]; }
-#else
-    uint64_t s_[4][kKickLanes];
-    uint64_t& word(int w, int l) { return s_[w][l]; }
-    uint64_t word(int w, int l) const { return s_[w][l]; }
-#endif
+    alignas(32) uint64_t s_[4][kKickLanes];
 };
 
 // The named, independent streams of one simulation. Each purpose has its own

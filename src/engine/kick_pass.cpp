@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/kick_pass.hpp"
+
+#include <cstring>
+
+#include "common/inline.hpp"
+
+namespace gg {
+
+namespace {
+
+// The pass, inlined into each version below.
+GG_ALWAYS_INLINE void uniform_pass(double* disks, int32_t n, double dt, double amplitude, XoshiroLanes& lanes,
+                                   KickSums& out) {
+    static_assert(kKickLanes == 4, "four lanes: one vector of four words");
+    double gain[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, vsum[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, f2 = 0.0;
+    int32_t i = 0;
+#if defined(__GNUC__)
+    // Lane l of each vector: lane l's generator. Two disks share a vector
+    // of doubles, disks k and k + 2 of a group of four, whose increments are
+    // then one unpack away: (r_k, r_k+2), (v_k, v_k+2), (xi_k, xi_k+2), two
+    // doubles each. Partial sum 0 is the low half, 1 the high.
+    typedef uint64_t U __attribute__((vector_size(32)));
+    typedef double D __attribute__((vector_size(32)));
+    uint64_t (&w)[4][kKickLanes] = lanes.words();
+    U s0, s1, s2, s3;
+    std::memcpy(&s0, w[0], sizeof s0);
+    std::memcpy(&s1, w[1], sizeof s1);
+    std::memcpy(&s2, w[2], sizeof s2);
+    std::memcpy(&s3, w[3], sizeof s3);
+    const U two = {XoshiroLanes::kTwo, XoshiroLanes::kTwo, XoshiroLanes::kTwo, XoshiroLanes::kTwo};
+    const D three = {3.0, 3.0, 3.0, 3.0}, a = {amplitude, amplitude, amplitude, amplitude};
+    const D dtv = {dt, dt, dt, dt}, half = {0.5, 0.5, 0.5, 0.5};
+    D g = {0.0, 0.0, 0.0, 0.0}, vs = {0.0, 0.0, 0.0, 0.0}, top = {0.0, 0.0, 0.0, 0.0};
+    // xoshiro256++ in every lane, as Xoshiro256pp::next; the double as
+    // XoshiroLanes::symmetric makes it.
+    const auto next = [&](D& x) GG_ALWAYS_INLINE_LAMBDA {
+        const U sum = s0 + s3;
+        const U r = ((sum << 23) | (sum >> 41)) + s0;
+        const U t = s1 << 17;
+        s2 ^= s0;
+        s3 ^= s1;
+        s1 ^= s2;
+        s0 ^= s3;
+        s2 ^= t;
+        s3 = (s3 << 45) | (s3 >> 19);
+        const U bits = (r >> 12) | two;
+        std::memcpy(&x, &bits, sizeof x);
+        x -= three;
+    };
+    const auto pair = [&](double* p, double* q, const D& xi) GG_ALWAYS_INLINE_LAMBDA {
+        D dp, dq;
+        std::memcpy(&dp, p, sizeof dp);
+        std::memcpy(&dq, q, sizeof dq);
+        D r = __builtin_shufflevector(dp, dq, 0, 1, 4, 5);
+        D v = __builtin_shufflevector(dp, dq, 2, 3, 6, 7);
+        r += v * dtv;
+        g += v * xi + half * xi * xi;
+        v += xi;
+        vs += v;
+        const D vv = v * v;
+        const D s = vv + __builtin_shufflevector(vv, vv, 1, 0, 3, 2);
+        top = top < s ? s : top;
+        dp = __builtin_shufflevector(r, v, 0, 1, 4, 5);
+        dq = __builtin_shufflevector(r, v, 2, 3, 6, 7);
+        std::memcpy(p, &dp, sizeof dp);
+        std::memcpy(q, &dq, sizeof dq);
+    };
+    for (; i + kKickLanes <= n; i += kKickLanes) {
+        D x, y;
+        next(x);
+        next(y);
+        x *= a;
+        y *= a;
+        double* d = disks + 4 * static_cast<int64_t>(i);
+        const D xi02 = __builtin_shufflevector(x, y, 0, 4, 2, 6);
+        const D xi13 = __builtin_shufflevector(x, y, 1, 5, 3, 7);
+        pair(d, d + 8, xi02);
+        pair(d + 4, d + 12, xi13);
+    }
+    std::memcpy(w[0], &s0, sizeof s0);
+    std::memcpy(w[1], &s1, sizeof s1);
+    std::memcpy(w[2], &s2, sizeof s2);
+    std::memcpy(w[3], &s3, sizeof s3);
+    gain[0][0] = g[0];
+    gain[0][1] = g[1];
+    gain[1][0] = g[2];
+    gain[1][1] = g[3];
+    vsum[0][0] = vs[0];
+    vsum[0][1] = vs[1];
+    vsum[1][0] = vs[2];
+    vsum[1][1] = vs[3];
+    for (int l = 0; l < 4; ++l) f2 = f2 < top[l] ? top[l] : f2;
+#endif
+    // The disks past the last group of four (or, without vector types,
+    // every disk), one at a time from their lanes.
+    for (int l = 0; i < n; ++i, l = (l + 1) % kKickLanes) {
+        const double x = lanes.symmetric(l);
+        const double y = lanes.symmetric(l);
+        kick_one(disks + 4 * static_cast<int64_t>(i), dt, amplitude * x, amplitude * y, gain, vsum, f2, l / 2);
+    }
+    for (int k = 0; k < 2; ++k) {
+        out.gain[k] = gain[0][k] + gain[1][k];
+        out.vsum[k] = vsum[0][k] + vsum[1][k];
+    }
+    out.fastest2 = f2;
+}
+
+}  // namespace
+
+void kick_pass_uniform_baseline(double* disks, int32_t n, double dt, double amplitude, XoshiroLanes& lanes,
+                                KickSums& out) {
+    uniform_pass(disks, n, dt, amplitude, lanes, out);
+}
+
+#if GG_KICK_AVX2
+__attribute__((target("avx2"))) void kick_pass_uniform_avx2(double* disks, int32_t n, double dt, double amplitude,
+                                                            XoshiroLanes& lanes, KickSums& out) {
+    uniform_pass(disks, n, dt, amplitude, lanes, out);
+}
+#endif
+
+void kick_pass_uniform(double* disks, int32_t n, double dt, double amplitude, XoshiroLanes& lanes, KickSums& out) {
+#if GG_KICK_AVX2
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    if (avx2) {
+        kick_pass_uniform_avx2(disks, n, dt, amplitude, lanes, out);
+        return;
+    }
+#endif
+    kick_pass_uniform_baseline(disks, n, dt, amplitude, lanes, out);
+}
+
+}  // namespace gg
