@@ -17,7 +17,9 @@
  *   --case NAME  run only this case and print its line without headers:
  *                elastic-N-PHI (e.g. elastic-100000-0.16) or
  *                driven-NAME-N-T[-PHI] (e.g. driven-fig6corner-1024-0.0001,
- *                driven-dense-10000-0.002-0.5; PHI defaults to 0.16);
+ *                driven-dense-10000-0.002-0.5; PHI defaults to 0.16; NAME
+ *                wide grows the box with N, L^2 = N / 1024, keeping the
+ *                Fig. 1 system's diameter);
  *                bench/compare.sh interleaves two builds case by case.
  */
 #define _POSIX_C_SOURCE 199309L
@@ -92,6 +94,11 @@ static void bench_driven(const char* name, int64_t n, double period, double phi,
     c.n_particles = n;
     c.kick_period = period;
     c.area_fraction = phi;
+    /* "wide": the box grown with N (L^2 = N / 1024), so that the disks keep
+       the Fig. 1 system's diameter and, at the same drive, its temperature,
+       collisions per disk per kick and travel per kick in diameters. In the
+       unit box these grow as N^(1/3) (T_g as N^(-1/3), sigma as N^(-1/2)). */
+    if (strcmp(name, "wide") == 0) c.box_length = sqrt((double)n / 1024.0);
     if (phi > 0.45) c.init_positions = GG_INIT_SQUARE_LATTICE;
     c.mass = 2.0;
     c.init_kT = 1.2e-3;

@@ -116,8 +116,8 @@ inline constexpr int kKickLanes = 4;
 // every lane side by side (words()[w]), where a vector loop steps them at
 // once (engine/kick_pass.cpp). Their doubles are made with 52 bits, by the
 // exponent: (r >> 12) as the mantissa of a number in [2, 4), minus 3, which
-// is exact and needs no integer-to-double conversion (which SSE2 has only
-// for one lane at a time).
+// is exact and needs no integer-to-double conversion (which SSE2 and AVX2
+// have only for one lane at a time).
 class XoshiroLanes {
 public:
     static constexpr uint64_t kTwo = 0x4000000000000000;  // 2.0: exponent 1, mantissa 0
