@@ -391,12 +391,18 @@ void Engine::build_near_list() {
                 to[o] = start[y * bins + x + 1];
                 need += static_cast<size_t>(s1 - s0) * static_cast<size_t>(to[o] - from[o]);
             }
-            if (near_scratch_.size() < count + need) {
-                near_scratch_.resize(2 * (count + need));
-                image_scratch_.resize(2 * (count + need));
+            // Room for every candidate past the pairs so far (grown within
+            // a capacity kept from list to list: only what grows is filled).
+            if (near_.size() < count + need) {
+                if (near_.capacity() < count + need) {
+                    near_.reserve(2 * (count + need));
+                    near_image_.reserve(2 * (count + need));
+                }
+                near_.resize(count + need);
+                near_image_.resize(count + need);
             }
-            NearPair* const pairs = near_scratch_.data();
-            Vec* const images = image_scratch_.data();
+            NearPair* const pairs = near_.data();
+            Vec* const images = near_image_.data();
             // Away from the box's left and right edges, the rest of the bin
             // and the next bin are one run of binned_, and so are the three
             // bins of the row above: two loops, not five (their exits are
@@ -425,8 +431,8 @@ void Engine::build_near_list() {
             }
         }
     }
-    near_.assign(near_scratch_.begin(), near_scratch_.begin() + static_cast<std::ptrdiff_t>(count));
-    near_image_.assign(image_scratch_.begin(), image_scratch_.begin() + static_cast<std::ptrdiff_t>(count));
+    near_.resize(count);
+    near_image_.resize(count);
     derive_partners(false);
     for (size_t k = 0; k < n; ++k) {
         separated_from_[k] = -1;

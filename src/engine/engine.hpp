@@ -325,14 +325,11 @@ private:
     std::vector<int32_t> near_adj_;
     // build_near_list's binning (kept for their storage): each bin's first
     // entry in binned_, each disk's bin, the disks by bin and their
-    // positions in that order; the candidate pairs and their images (never
-    // shrunk: every candidate is written before it is tested).
+    // positions in that order.
     std::vector<int32_t> bin_start_;
     std::vector<int32_t> bin_of_;
     std::vector<int32_t> binned_;
     std::vector<Vec> binned_r_;
-    std::vector<NearPair> near_scratch_;
-    std::vector<Vec> image_scratch_;
     // Listed: the slots whose pending event or separated partner may differ
     // from none since the last kick (the next kick resets just those).
     std::vector<int32_t> dirty_;
