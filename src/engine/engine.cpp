@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "collision/contact_time.hpp"
 #include "common/inline.hpp"

@@ -99,11 +99,7 @@ GG_ALWAYS_INLINE void uniform_pass(double* disks, int32_t n, double dt, double a
         const double y = lanes.symmetric(l);
         kick_one(disks + 4 * static_cast<int64_t>(i), dt, amplitude * x, amplitude * y, gain, vsum, f2, l / 2);
     }
-    for (int k = 0; k < 2; ++k) {
-        out.gain[k] = gain[0][k] + gain[1][k];
-        out.vsum[k] = vsum[0][k] + vsum[1][k];
-    }
-    out.fastest2 = f2;
+    kick_sums(gain, vsum, f2, out);
 }
 
 }  // namespace

@@ -58,6 +58,15 @@ inline void kick_one(double* d, double dt, double ax, double ay, double (&gain)[
     f2 = f2 < s ? s : f2;
 }
 
+// The two partial sums added, last.
+inline void kick_sums(const double (&gain)[2][2], const double (&vsum)[2][2], double f2, KickSums& out) {
+    for (int k = 0; k < 2; ++k) {
+        out.gain[k] = gain[0][k] + gain[1][k];
+        out.vsum[k] = vsum[0][k] + vsum[1][k];
+    }
+    out.fastest2 = f2;
+}
+
 // The same pass, one disk at a time, with increments draw(l) (a Vec) from
 // lane l = k mod kKickLanes: for the other kick distributions.
 template <class Draw>
@@ -67,11 +76,7 @@ void kick_pass_each(double* disks, int32_t n, double dt, Draw&& draw, KickSums& 
         const auto xi = draw(l);
         kick_one(disks + 4 * static_cast<int64_t>(i), dt, xi[0], xi[1], gain, vsum, f2, l / 2);
     }
-    for (int k = 0; k < 2; ++k) {
-        out.gain[k] = gain[0][k] + gain[1][k];
-        out.vsum[k] = vsum[0][k] + vsum[1][k];
-    }
-    out.fastest2 = f2;
+    kick_sums(gain, vsum, f2, out);
 }
 
 }  // namespace gg
