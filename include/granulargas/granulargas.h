@@ -64,7 +64,8 @@ typedef int32_t gg_status;
 /** Status codes. Append-only: a released value never changes meaning. */
 enum gg_status_code {
     GG_OK = 0,                 /**< Success. */
-    GG_STOPPED = 1,            /**< Not an error: an observer asked the run to stop. */
+    GG_STOPPED = 1,            /**< Not an error: an observer or gg_sim_request_stop() asked the
+                                    run to stop. */
     GG_ERR_NULL_POINTER = 2,   /**< A required pointer argument was NULL. */
     GG_ERR_STRUCT_SIZE = 3,    /**< An option struct's struct_size is not one this library knows. */
     GG_ERR_NOT_FINITE = 4,     /**< A parameter or array entry is NaN or infinite. */
@@ -342,7 +343,7 @@ GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out);
  * @param t_end Finite, >= the current time, in simulation time units.
  * @return GG_OK; GG_STOPPED when an observer asked to stop (the time is then
  *         that of the event being delivered, or later for batched
- *         observers); GG_ERR_CALLBACK_FAILED; GG_ERR_IN_CALLBACK;
+ *         observers) or gg_sim_request_stop() did (before the next event); GG_ERR_CALLBACK_FAILED; GG_ERR_IN_CALLBACK;
  *         GG_ERR_NOT_FINITE or GG_ERR_OUT_OF_RANGE for a bad t_end;
  *         GG_ERR_COLLAPSE when max(10^5, 100 N) collisions in a row happen
  *         at the same time value (inelastic collapse, typically R near 0
@@ -401,6 +402,38 @@ GG_API gg_status gg_sim_advance_collisions(gg_sim* sim, int64_t count);
  * @return As gg_sim_advance_collisions().
  */
 GG_API gg_status gg_sim_advance_events(gg_sim* sim, int64_t count);
+
+/**
+ * @brief Ask a running advance to stop at its next event, from any thread
+ *        or from a signal handler (Ctrl-C, a cancel button, a deadline).
+ *
+ * The advance running on `sim` (gg_sim_advance_until(), _time(),
+ * _collisions(), _events()) returns GG_STOPPED before it processes its next
+ * event, sample or kick, with the state consistent and usable, exactly as if
+ * an observer had returned GG_STOP there: a run continued afterwards is
+ * bitwise the one that never stopped. Batched observers receive what was
+ * buffered before the call returns. A request made while no advance runs is
+ * kept, and the next advance returns GG_STOPPED before its first event; the
+ * advance that returns GG_STOPPED because of it withdraws it. Several
+ * requests before that count as one. An advance that ends for another reason
+ * first (its end time, an observer's GG_STOP, an error) leaves the request
+ * pending for the next one.
+ *
+ * The request is polled once per event with one relaxed atomic load (the
+ * cost is within the timing noise, docs/performance.md); between two
+ * events the longest wait is one kick, O(N).
+ *
+ * Thread-safety: callable from any thread while another thread runs the
+ * handle, and async-signal-safe (a lock-free atomic store; no allocation,
+ * no lock, no message is written, not even for NULL). The caller must know
+ * that the handle is alive: a request racing with gg_sim_destroy() is a use
+ * after free, as for every call. Allowed from observer callbacks (the
+ * advance then stops before its next event). Not saved in checkpoints.
+ * @param sim A handle.
+ * @return GG_OK; GG_ERR_NULL_POINTER for NULL (gg_last_error() is not
+ *         changed). Since 0.3.
+ */
+GG_API gg_status gg_sim_request_stop(gg_sim* sim);
 
 /**
  * @brief Counters and energies of a simulation. Fill struct_size with

@@ -293,6 +293,14 @@ GG_API gg_status gg_sim_advance_events(gg_sim* sim, int64_t count) {
     return advance_count(sim, count, false, "gg_sim_advance_events");
 }
 
+// No guard_sim: the handle is used by another thread while this runs, and
+// a signal handler may call it, so it touches nothing but one atomic flag.
+GG_API gg_status gg_sim_request_stop(gg_sim* sim) {
+    if (!sim) return GG_ERR_NULL_POINTER;
+    sim->engine.request_stop();
+    return GG_OK;
+}
+
 GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
     return guard_sim(sim, "gg_sim_get_stats", [&]() -> Failure {
         if (!out) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_stats: out is NULL");

@@ -995,6 +995,10 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
     for (;;) {
         if (counters_.collisions >= collision_target) break;
         if (counters_.collisions + counters_.kicks >= event_target) break;
+        if (stop_requested_.load(std::memory_order_relaxed) && stop_requested_.exchange(false)) {
+            control = Control::Stop;
+            break;
+        }
         const EventCalendar::Upcoming next = calendar_.upcoming();
         const double t_internal = next.time;
         const double t_next = std::min(t_internal, next_kick_);

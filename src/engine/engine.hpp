@@ -62,6 +62,7 @@
 // are taken in slot order, and kicks draw their increments in slot order.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -187,7 +188,14 @@ public:
     // Runs until the first of: time t_end reached (events with time <= t_end
     // are processed), the collision counter reaching collision_target, the
     // event counter (collisions + kicks) reaching event_target.
+    // A pending stop request (request_stop) ends it before the next event
+    // with RunResult::Stopped, and is then withdrawn.
     RunResult run(double t_end, int64_t collision_target, int64_t event_target);
+
+    // Asks the current run, or the next one if none is running, to stop
+    // before its next event. Any thread, and signal handlers: one lock-free
+    // atomic store.
+    void request_stop() { stop_requested_.store(true, std::memory_order_relaxed); }
 
     void set_sink(EventSink* sink) { sink_ = sink; }
 
@@ -374,6 +382,9 @@ private:
     double initial_energy_ = 0.0;
     RandomStreams rng_;
     EventSink* sink_ = nullptr;
+    // Set by request_stop() from any thread, read once per event by run().
+    std::atomic<bool> stop_requested_{false};
+    static_assert(std::atomic<bool>::is_always_lock_free, "request_stop must be async-signal-safe");
 };
 
 }  // namespace gg
