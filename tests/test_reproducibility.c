@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Same configuration and seed, same run, bit for bit, however the run is cut
-   into calls and whoever watches it; another seed, another run. */
+   into calls and whoever watches it; another seed, another run; and no
+   order of the engine's data structures decides a tie. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -92,11 +93,45 @@ static void test_other_seed_other_run(void** state) {
     assert_gg_ok(gg_sim_destroy(b));
 }
 
+/* A disk whose earliest contact is with two partners at exactly the same
+   time collides first with the one of lower index, whichever the cells
+   list first: disk 0 at rest between two disks coming at it head on, at
+   mirrored distances and speeds (exact in binary), each arrangement, the
+   one on the right in the next cell. The collision is elastic and central,
+   so the partner it was stops. */
+static void test_a_tie_goes_to_the_lower_index(void** state) {
+    (void)state;
+    for (int left = 1; left <= 2; ++left) {
+        gg_config c = test_config();
+        c.n_particles = 3;
+        c.area_fraction = 0.0;
+        c.diameter = 0.05;
+        c.drive = GG_DRIVE_NONE;
+        c.restitution = 1.0;
+        c.rotation_max = 0.0;
+        gg_sim* sim = create_sim(&c);
+        const int right = 3 - left;
+        double xy[6] = {0.625, 0.5, 0.0, 0.5, 0.0, 0.5}, v[6] = {0.0};
+        xy[2 * left] = 0.5625;
+        xy[2 * right] = 0.6875;
+        v[2 * left] = 0.125;
+        v[2 * right] = -0.125;
+        assert_gg_ok(gg_sim_set_positions(sim, xy, 6));
+        assert_gg_ok(gg_sim_set_velocities(sim, v, 6));
+        assert_gg_ok(gg_sim_advance_collisions(sim, 1));
+        assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 6));
+        assert_true(v[2] == 0.0 && v[3] == 0.0); /* disk 1 stopped */
+        assert_true(v[4] != 0.0);                /* disk 2 still comes */
+        assert_gg_ok(gg_sim_destroy(sim));
+    }
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_same_seed_same_run),
         cmocka_unit_test(test_cutting_and_watching_change_nothing),
         cmocka_unit_test(test_other_seed_other_run),
+        cmocka_unit_test(test_a_tie_goes_to_the_lower_index),
     };
     return cmocka_run_group_tests_name("reproducibility", tests, NULL, NULL);
 }

@@ -178,18 +178,19 @@ void Engine::predict_all() {
 }
 
 // A candidate pair of a prediction pass (dr = r_j - r_i at the image that
-// can meet, at time t): lowers both disks' collision candidates, and notes
-// both as due, if they meet before the horizon.
+// can meet, at time t): lowers both disks' collision candidates (at equal
+// times, to the partner of lower slot), and notes both as due, if they meet
+// before the horizon.
 GG_ALWAYS_INLINE void Engine::consider_pair(int32_t i, int32_t j, const Vec& dr, double t, double horizon) {
     const double tau = contact_time(dr, m_[i].v, m_[j].v, sigma2_);
     const double tc = t + tau;
     if (!(tc < horizon)) return;
-    if (tc < pending_[i].collision_time) {
+    if (tc < pending_[i].collision_time || (tc == pending_[i].collision_time && j < pending_[i].partner)) {
         pending_[i].collision_time = tc;
         pending_[i].partner = j;
         pending_[i].partner_counter = pending_[j].counter;
     }
-    if (tc < pending_[j].collision_time) {
+    if (tc < pending_[j].collision_time || (tc == pending_[j].collision_time && i < pending_[j].partner)) {
         pending_[j].collision_time = tc;
         pending_[j].partner = i;
         pending_[j].partner_counter = pending_[i].counter;
@@ -536,10 +537,14 @@ void Engine::earliest_crossing(int32_t i, double t, Pending& ev) const {
 // Lowers ev's collision candidate to disk i's earliest contact after time t
 // (and before the horizon) with the disks that `block` visits: block(f)
 // calls f(j, shift) for each disk j (and periodic image) of some cells
-// around i's own.
+// around i's own. Of contacts at exactly the same time the lower slot wins,
+// so that the result does not depend on the order of the visit.
 template <class Block>
 void Engine::earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const {
-    double best = std::min(ev.collision_time, next_kick_);
+    // The earliest time taken so far, or the horizon; at most the largest
+    // double, so that the neighbours that cannot meet (+inf) fail the first
+    // test below also in free scenes, before any candidate is found.
+    double best = std::min(std::min(ev.collision_time, next_kick_), std::numeric_limits<double>::max());
     const Vec& vi = m_[i].v;
     const double dt = t - epoch_;
     const Vec ri = m_[i].r + vi * dt;
@@ -548,15 +553,16 @@ void Engine::earliest_collision(int32_t i, double t, Pending& ev, Block&& block)
     block([&](int32_t j, const Vec& shift) {
         if (j == i) return;
         const Vec dr = m_[j].r + m_[j].v * dt + shift - ri;
-        const double tau = contact_time(dr, vi, m_[j].v, sigma2_);
-        if (!(t + tau < best)) return;
+        const double tc = t + contact_time(dr, vi, m_[j].v, sigma2_);
+        if (!(tc <= best)) return;
+        if (tc == best && !(j < ev.partner)) return;
         // A pair whose last event was with each other and left it separating
         // (as measured by the collision itself) cannot meet again while at
         // contact: round-off in n . g' ~ 0 (R = 0, grazing) must not make it
         // collide again at once.
         if (j == separated && separated_from_[j] == i && norm2(dr) < contact_guard2_)
             return;
-        best = t + tau;
+        best = tc;
         ev.collision_time = best;
         ev.partner = j;
         ev.partner_counter = pending_[j].counter;

@@ -59,7 +59,11 @@
 // prediction visits sit in nearby memory; smaller ones keep slot = id.
 // id_of_ and slot_of_ translate; every public function speaks ids. Slots
 // are part of the dynamics in one respect: events at exactly equal times
-// are taken in slot order, and kicks draw their increments in slot order.
+// are taken in slot order, a disk's earliest contact with two partners at
+// exactly the same time is the one with the lower slot, and kicks draw
+// their increments in slot order. Nothing else orders the dynamics: not the
+// order of the cell lists, of the near list or of the calendar, so that
+// those can be rebuilt in any order (a checkpoint does not store them).
 #pragma once
 
 #include <atomic>

@@ -14,7 +14,8 @@
 //
 // Renumbering changes which slot a disk occupies, never its state; the
 // caller sees ids throughout. It is part of the dynamics' bookkeeping in one
-// respect: events at exactly equal times are ordered by slot, and kicks draw
+// respect: events at exactly equal times are ordered by slot, so are a
+// disk's contacts at exactly equal times, and kicks draw
 // their increments in slot order, so runs are reproducible for a given
 // configuration and seed (the schedule depends only on event counts, and is
 // checkpointed), but not equal to a run with a different schedule.
