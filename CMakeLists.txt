@@ -57,6 +57,9 @@ set(GG_SOURCES
   src/collision/collision_rule.cpp
   src/config/config.cpp
   src/engine/engine.cpp
+  src/engine/engine_kick.cpp
+  src/engine/engine_state.cpp
+  src/engine/near_list.cpp
   src/engine/kick_pass.cpp
   src/engine/renumber.cpp
   src/geometry/cell_grid.cpp

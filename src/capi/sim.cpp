@@ -464,10 +464,10 @@ GG_API gg_status gg_sim_get_collision_model(const gg_sim* sim, gg_collision_mode
         if (f.status != GG_OK) return f;
         const gg::EngineParams& p = sim->engine.params();
         gg_collision_model m = default_collision_model();
-        m.restitution = p.rule.restitution;
-        m.rotation_max = p.rule.rotation_max;
-        m.rotation_policy = static_cast<int32_t>(p.rule.policy);
-        m.tc_time = p.tc_time;
+        m.restitution = p.model.restitution;
+        m.rotation_max = p.model.rotation_max;
+        m.rotation_policy = static_cast<int32_t>(p.model.policy);
+        m.tc_time = p.model.tc_time;
         gg::narrow(out, out->struct_size, m);
         return ok();
     });
@@ -483,7 +483,7 @@ GG_API gg_status gg_sim_set_collision_model(gg_sim* sim, const gg_collision_mode
         gg::EngineParams p;
         f = translate_model(sim, gg::widen(*model, default_collision_model()), p);
         if (f.status != GG_OK) return fail(f.status, fn + f.message);
-        sim->engine.set_collision_model(p.rule.restitution, p.rule.rotation_max, p.rule.policy, p.tc_time);
+        sim->engine.set_collision_model(p.model);
         return ok();
     });
 }

@@ -29,7 +29,7 @@ struct StateArchive {
         a.field(e.now_);
         a.field(e.next_kick_);
         a.field(e.epoch_);
-        a.field(e.m_);
+        a.field(e.motion_);
         a.field(e.id_of_);
         a.field(e.separated_from_);
         a.field(e.last_collision_);
@@ -58,7 +58,7 @@ struct StateArchive {
     template <class A, class Self>
     static void repeats(A& a, Self& e) {
         a.field(e.repeat_collisions_);
-        a.field(e.again_with_);
+        a.field(e.approaching_partner_);
     }
 
     // Format 4 on, after repeats(): the kick lanes beyond the first
@@ -72,13 +72,13 @@ struct StateArchive {
     static void kick_state(A& a, Self& e) {
         for (auto& g : e.rng_.kick_lanes) generator(a, g);
         a.field(e.renumbered_at_kick_);
-        a.field(e.listed_);
-        a.field(e.near_skin_);
-        a.field(e.near_reach_);
-        a.field(e.near_since_);
-        a.field(e.near_speed2_);
-        a.field(e.near_cap2_);
-        a.field(e.near_);
+        a.field(e.near_.in_use_);
+        a.field(e.near_.bounds_.skin);
+        a.field(e.near_.bounds_.reach);
+        a.field(e.near_.since_);
+        a.field(e.near_.bounds_.speed2);
+        a.field(e.near_.cap2_);
+        a.field(e.near_.pairs_);
     }
 
     // The fewest payload bytes the engine state of one disk takes (its

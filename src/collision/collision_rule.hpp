@@ -13,11 +13,26 @@ namespace gg {
 // Values match gg_rotation_policy.
 enum class RotationPolicy : int32_t { RotateAnyway = 0, Resample = 1, Skip = 2 };
 
+// The collision model of a simulation (gg_collision_model, docs/model.md):
+// the rule's restitution and rotation, and the TC model's time (collisions
+// this soon after a disk's last one are elastic; 0 = off).
+struct CollisionModel {
+    double restitution = 1.0;   // R
+    double rotation_max = 0.0;  // theta_max, radians; 0 = off
+    RotationPolicy policy = RotationPolicy::RotateAnyway;
+    double tc_time = 0.0;
+};
+
 struct CollisionRule {
     double restitution = 1.0;   // R
     double rotation_max = 0.0;  // theta_max, radians; 0 = off
     RotationPolicy policy = RotationPolicy::RotateAnyway;
     double mass = 1.0;
+
+    // The rule of `model` for disks of mass m.
+    static CollisionRule of(const CollisionModel& model, double m) {
+        return CollisionRule{model.restitution, model.rotation_max, model.policy, m};
+    }
 
     struct Outcome {
         double normal_speed;       // n . (v_i - v_j) before, > 0 for an approaching pair

@@ -178,17 +178,16 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
     p.box_length = L;
     p.diameter = sigma;
     p.mass = c.mass;
-    p.rule.restitution = c.restitution;
-    p.rule.rotation_max = c.rotation_max;
-    p.rule.policy = static_cast<RotationPolicy>(c.rotation_policy);
-    p.rule.mass = c.mass;
+    p.model.restitution = c.restitution;
+    p.model.rotation_max = c.rotation_max;
+    p.model.policy = static_cast<RotationPolicy>(c.rotation_policy);
     p.drive.kind = static_cast<DriveKind>(c.drive);
     p.drive.distribution = static_cast<KickDistribution>(c.kick_distribution);
     p.drive.period = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_period;
     p.drive.amplitude = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_amplitude;
     p.com = static_cast<ComPolicy>(c.com_policy);
     p.seed = c.seed;
-    p.tc_time = c.tc_time;
+    p.model.tc_time = c.tc_time;
     init.positions = c.init_positions;
     init.velocities = c.init_velocities;
     init.kT = c.init_kT;
@@ -202,9 +201,9 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.diameter = p.diameter;
     out.area_fraction = area_fraction(p);
     out.mass = p.mass;
-    out.restitution = p.rule.restitution;
-    out.rotation_max = p.rule.rotation_max;
-    out.rotation_policy = static_cast<int32_t>(p.rule.policy);
+    out.restitution = p.model.restitution;
+    out.rotation_max = p.model.rotation_max;
+    out.rotation_policy = static_cast<int32_t>(p.model.policy);
     out.drive = static_cast<int32_t>(p.drive.kind);
     out.kick_period = p.drive.period;
     out.kick_amplitude = p.drive.amplitude;
@@ -214,7 +213,7 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.init_velocities = init.velocities;
     out.init_kT = init.kT;
     out.seed = p.seed;
-    out.tc_time = p.tc_time;
+    out.tc_time = p.model.tc_time;
 }
 
 }  // namespace gg

@@ -34,21 +34,19 @@ struct Drive {
         return std::numeric_limits<double>::infinity();
     }
 
-    // One velocity increment. Uniform components in [-dV, dV] have variance
-    // dV^2 / 3; the Gaussian option uses the same variance.
-    Vec increment(Xoshiro256pp& rng) const {
-        if (distribution == KickDistribution::Uniform) return uniform_increment(rng);
+    // The increments (docs/model.md, "Driving"); components independent,
+    // of variance dV^2 / 3 in both distributions.
+    // - Uniform (the paper's): each component dV u, u uniform in [-1, 1) in
+    //   steps of 2^-51, made from a 64-bit output r of xoshiro256++ as
+    //   (2 + (r >> 12) 2^-51) - 3, which is exact (XoshiroLanes::symmetric;
+    //   the kick pass of engine/kick_pass.hpp draws x then y for each disk,
+    //   disk slot k from lane k mod kKickLanes).
+    // - Gaussian: each component dV / sqrt(3) times a standard normal
+    //   (Xoshiro256pp::normal, the Marsaglia polar method), drawn here.
+    Vec gaussian_increment(Xoshiro256pp& rng) const {
         Vec xi;
-        {
-            const double s = amplitude / std::sqrt(3.0);
-            for (int d = 0; d < kDim; ++d) xi[d] = s * rng.normal();
-        }
-        return xi;
-    }
-    // increment() for the uniform distribution, for loops that decide once.
-    Vec uniform_increment(Xoshiro256pp& rng) const {
-        Vec xi;
-        for (int d = 0; d < kDim; ++d) xi[d] = amplitude * rng.symmetric();
+        const double s = amplitude / std::sqrt(3.0);
+        for (int d = 0; d < kDim; ++d) xi[d] = s * rng.normal();
         return xi;
     }
 };

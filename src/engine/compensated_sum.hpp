@@ -21,7 +21,15 @@ public:
     }
     double value() const { return sum_ + comp_; }
     void reset() { sum_ = comp_ = 0.0; }
-    // The checkpoint (checkpoint/state_archive.hpp) writes and reads both parts.
+    // Both parts, as a checkpoint keeps them (engine/saved_state.hpp).
+    struct Parts {
+        double sum, compensation;
+    };
+    Parts parts() const { return Parts{sum_, comp_}; }
+    void set_parts(const Parts& p) {
+        sum_ = p.sum;
+        comp_ = p.compensation;
+    }
     friend struct StateArchive;
 
 private:

@@ -13,15 +13,23 @@ namespace gg {
 enum class Control { Continue, Stop, Fail };
 
 // What only detailed observers receive; built only when one is registered.
-// Flags are gg_collision_flags values.
 struct CollisionDetail {
     Vec vi_before, vj_before;
     Vec vi_after, vj_after;
     Vec normal;               // unit, from i to j
-    double tangential_speed;  // (-n_y, n_x) . (v_i - v_j) before
     double rotation_angle;    // radians, applied to the post-collision relative velocity
     double restitution;       // R applied (1 for an elastic TC-model collision)
-    uint32_t flags;
+    bool repeat;              // an immediate repeat (docs/model.md)
+    bool leaves_approaching;  // the pair still approaches after it (rotate anyway)
+    bool tc_elastic;          // made elastic by the TC model
+    bool angle_redrawn;       // the first angle pointed inward and the policy replaced it
+    // (-n_y, n_x) . (v_i - v_j) before the collision.
+    double tangential_speed() const {
+        Vec tangent;
+        tangent[0] = -normal[1];
+        tangent[1] = normal[0];
+        return dot(tangent, vi_before - vj_before);
+    }
 };
 
 struct CollisionRecord {

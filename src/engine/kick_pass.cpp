@@ -9,57 +9,61 @@ namespace gg {
 
 namespace {
 
-// The pass, inlined into each version below.
-GG_ALWAYS_INLINE void uniform_pass(double* disks, int32_t n, double dt, double amplitude, XoshiroLanes& lanes,
-                                   KickSums& out) {
-    static_assert(kKickLanes == 4, "four lanes: one vector of four words");
-    double gain[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, vsum[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, f2 = 0.0;
-    int32_t i = 0;
+// The disks past the last group of four (or, without vector types, every
+// disk), one at a time from their lanes.
+GG_ALWAYS_INLINE void scalar_tail(double* disks, int32_t i, int32_t n, double dt, double amplitude,
+                                  XoshiroLanes& lanes, double (&gain)[2][2], double (&vsum)[2][2], double& fastest2) {
+    for (int l = 0; i < n; ++i, l = (l + 1) % kKickLanes) {
+        const double x = lanes.symmetric(l);
+        const double y = lanes.symmetric(l);
+        kick_one(disks + 4 * static_cast<int64_t>(i), dt, amplitude * x, amplitude * y, gain, vsum, fastest2, l / 2);
+    }
+}
+
 #if defined(__GNUC__)
-    // Lane l of each vector: lane l's generator. Two disks share a vector
-    // of doubles, disks k and k + 2 of a group of four, whose increments are
-    // then one unpack away: (r_k, r_k+2), (v_k, v_k+2), (xi_k, xi_k+2), two
-    // doubles each. Partial sum 0 is the low half, 1 the high.
-    typedef uint64_t U __attribute__((vector_size(32)));
-    typedef double D __attribute__((vector_size(32)));
+// Four words or four doubles, one in each lane.
+typedef uint64_t Words __attribute__((vector_size(32)));
+typedef double Doubles __attribute__((vector_size(32)));
+
+// The groups of four disks, lane l of each vector of words lane l's
+// generator, into the partial sums; returns the first disk past them.
+GG_ALWAYS_INLINE int32_t vector_groups(double* disks, int32_t n, double dt, double amplitude, XoshiroLanes& lanes,
+                                       double (&gain)[2][2], double (&vsum)[2][2], double& fastest2) {
+    static_assert(kKickLanes == 4, "four lanes: one vector of four words");
+    int32_t i = 0;
     uint64_t (&w)[4][kKickLanes] = lanes.words();
-    U s0, s1, s2, s3;
+    Words s0, s1, s2, s3;
     std::memcpy(&s0, w[0], sizeof s0);
     std::memcpy(&s1, w[1], sizeof s1);
     std::memcpy(&s2, w[2], sizeof s2);
     std::memcpy(&s3, w[3], sizeof s3);
-    const U two = {XoshiroLanes::kTwo, XoshiroLanes::kTwo, XoshiroLanes::kTwo, XoshiroLanes::kTwo};
-    const D three = {3.0, 3.0, 3.0, 3.0}, a = {amplitude, amplitude, amplitude, amplitude};
-    const D dtv = {dt, dt, dt, dt}, half = {0.5, 0.5, 0.5, 0.5};
-    D g = {0.0, 0.0, 0.0, 0.0}, vs = {0.0, 0.0, 0.0, 0.0}, top = {0.0, 0.0, 0.0, 0.0};
-    // xoshiro256++ in every lane, as Xoshiro256pp::next; the double as
-    // XoshiroLanes::symmetric makes it.
-    const auto next = [&](D& x) GG_ALWAYS_INLINE_LAMBDA {
-        const U sum = s0 + s3;
-        const U r = ((sum << 23) | (sum >> 41)) + s0;
-        const U t = s1 << 17;
-        s2 ^= s0;
-        s3 ^= s1;
-        s1 ^= s2;
-        s0 ^= s3;
-        s2 ^= t;
-        s3 = (s3 << 45) | (s3 >> 19);
-        const U bits = (r >> 12) | two;
-        std::memcpy(&x, &bits, sizeof x);
-        x -= three;
+    const Words two = {kTwoBits, kTwoBits, kTwoBits, kTwoBits};
+    const Doubles three = {3.0, 3.0, 3.0, 3.0}, a = {amplitude, amplitude, amplitude, amplitude};
+    const Doubles dtv = {dt, dt, dt, dt}, half = {0.5, 0.5, 0.5, 0.5};
+    Doubles g = {0.0, 0.0, 0.0, 0.0}, vs = {0.0, 0.0, 0.0, 0.0}, top = {0.0, 0.0, 0.0, 0.0};
+    // One step of every lane's generator and its doubles, as
+    // XoshiroLanes::symmetric steps and makes them (rng/xoshiro256pp.hpp).
+    const auto next = [&](Doubles& x) GG_ALWAYS_INLINE_LAMBDA {
+        Words r;
+        xoshiro256pp_step(s0, s1, s2, s3, r);
+        symmetric_by_exponent(r, two, three, x);
     };
-    const auto pair = [&](double* p, double* q, const D& xi) GG_ALWAYS_INLINE_LAMBDA {
-        D dp, dq;
+    // Two disks share a vector of doubles, disks k and k + 2 of a group of
+    // four, whose increments are then one unpack away: (r_k, r_k+2),
+    // (v_k, v_k+2), (xi_k, xi_k+2), two doubles each. Partial sum 0 is the
+    // low half, 1 the high.
+    const auto pair = [&](double* p, double* q, const Doubles& xi) GG_ALWAYS_INLINE_LAMBDA {
+        Doubles dp, dq;
         std::memcpy(&dp, p, sizeof dp);
         std::memcpy(&dq, q, sizeof dq);
-        D r = __builtin_shufflevector(dp, dq, 0, 1, 4, 5);
-        D v = __builtin_shufflevector(dp, dq, 2, 3, 6, 7);
+        Doubles r = __builtin_shufflevector(dp, dq, 0, 1, 4, 5);
+        Doubles v = __builtin_shufflevector(dp, dq, 2, 3, 6, 7);
         r += v * dtv;
         g += v * xi + half * xi * xi;
         v += xi;
         vs += v;
-        const D vv = v * v;
-        const D s = vv + __builtin_shufflevector(vv, vv, 1, 0, 3, 2);
+        const Doubles vv = v * v;
+        const Doubles s = vv + __builtin_shufflevector(vv, vv, 1, 0, 3, 2);
         top = top < s ? s : top;
         dp = __builtin_shufflevector(r, v, 0, 1, 4, 5);
         dq = __builtin_shufflevector(r, v, 2, 3, 6, 7);
@@ -67,14 +71,15 @@ GG_ALWAYS_INLINE void uniform_pass(double* disks, int32_t n, double dt, double a
         std::memcpy(q, &dq, sizeof dq);
     };
     for (; i + kKickLanes <= n; i += kKickLanes) {
-        D x, y;
+        Doubles x, y;
         next(x);
         next(y);
         x *= a;
         y *= a;
         double* d = disks + 4 * static_cast<int64_t>(i);
-        const D xi02 = __builtin_shufflevector(x, y, 0, 4, 2, 6);
-        const D xi13 = __builtin_shufflevector(x, y, 1, 5, 3, 7);
+        // Both pairs' increments are formed before either pair is stored.
+        const Doubles xi02 = __builtin_shufflevector(x, y, 0, 4, 2, 6);
+        const Doubles xi13 = __builtin_shufflevector(x, y, 1, 5, 3, 7);
         pair(d, d + 8, xi02);
         pair(d + 4, d + 12, xi13);
     }
@@ -90,16 +95,21 @@ GG_ALWAYS_INLINE void uniform_pass(double* disks, int32_t n, double dt, double a
     vsum[0][1] = vs[1];
     vsum[1][0] = vs[2];
     vsum[1][1] = vs[3];
-    for (int l = 0; l < 4; ++l) f2 = f2 < top[l] ? top[l] : f2;
+    for (int l = 0; l < 4; ++l) fastest2 = fastest2 < top[l] ? top[l] : fastest2;
+    return i;
+}
 #endif
-    // The disks past the last group of four (or, without vector types,
-    // every disk), one at a time from their lanes.
-    for (int l = 0; i < n; ++i, l = (l + 1) % kKickLanes) {
-        const double x = lanes.symmetric(l);
-        const double y = lanes.symmetric(l);
-        kick_one(disks + 4 * static_cast<int64_t>(i), dt, amplitude * x, amplitude * y, gain, vsum, f2, l / 2);
-    }
-    kick_sums(gain, vsum, f2, out);
+
+// The pass, inlined into each version below.
+GG_ALWAYS_INLINE void uniform_pass(double* disks, int32_t n, double dt, double amplitude, XoshiroLanes& lanes,
+                                   KickSums& out) {
+    double gain[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, vsum[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, fastest2 = 0.0;
+    int32_t i = 0;
+#if defined(__GNUC__)
+    i = vector_groups(disks, n, dt, amplitude, lanes, gain, vsum, fastest2);
+#endif
+    scalar_tail(disks, i, n, dt, amplitude, lanes, gain, vsum, fastest2);
+    kick_sums(gain, vsum, fastest2, out);
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ void kick_pass_uniform_avx2(double* disks, int32_t n, double dt, double amplitud
 
 // Disk k's record `d` by dt and increment (ax, ay), into partial sums h.
 inline void kick_one(double* d, double dt, double ax, double ay, double (&gain)[2][2], double (&vsum)[2][2],
-                     double& f2, int h) {
+                     double& fastest2, int h) {
     const double xi[2] = {ax, ay};
     for (int k = 0; k < 2; ++k) {
         d[k] += d[2 + k] * dt;
@@ -55,28 +55,28 @@ inline void kick_one(double* d, double dt, double ax, double ay, double (&gain)[
         vsum[h][k] += d[2 + k];
     }
     const double s = d[2] * d[2] + d[3] * d[3];
-    f2 = f2 < s ? s : f2;
+    fastest2 = fastest2 < s ? s : fastest2;
 }
 
 // The two partial sums added, last.
-inline void kick_sums(const double (&gain)[2][2], const double (&vsum)[2][2], double f2, KickSums& out) {
+inline void kick_sums(const double (&gain)[2][2], const double (&vsum)[2][2], double fastest2, KickSums& out) {
     for (int k = 0; k < 2; ++k) {
         out.gain[k] = gain[0][k] + gain[1][k];
         out.vsum[k] = vsum[0][k] + vsum[1][k];
     }
-    out.fastest2 = f2;
+    out.fastest2 = fastest2;
 }
 
 // The same pass, one disk at a time, with increments draw(l) (a Vec) from
 // lane l = k mod kKickLanes: for the other kick distributions.
 template <class Draw>
 void kick_pass_each(double* disks, int32_t n, double dt, Draw&& draw, KickSums& out) {
-    double gain[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, vsum[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, f2 = 0.0;
+    double gain[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, vsum[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, fastest2 = 0.0;
     for (int32_t i = 0, l = 0; i < n; ++i, l = (l + 1) % kKickLanes) {
         const auto xi = draw(l);
-        kick_one(disks + 4 * static_cast<int64_t>(i), dt, xi[0], xi[1], gain, vsum, f2, l / 2);
+        kick_one(disks + 4 * static_cast<int64_t>(i), dt, xi[0], xi[1], gain, vsum, fastest2, l / 2);
     }
-    kick_sums(gain, vsum, f2, out);
+    kick_sums(gain, vsum, fastest2, out);
 }
 
 }  // namespace gg

@@ -27,7 +27,7 @@
 
 namespace gg {
 
-bool Engine::renumbering() const { return p_.n >= kRenumberMinDisks; }
+bool Engine::renumbering() const { return params_.n >= kRenumberMinDisks; }
 
 // Restores row-major cell order: a stable counting sort of the slots by cell,
 // then every per-disk array, the cross references between disks (partners),
@@ -35,8 +35,8 @@ bool Engine::renumbering() const { return p_.n >= kRenumberMinDisks; }
 // filed in their current cells (true between events). The calendar holds
 // the pending events before the horizon, so it is refiled from them.
 void Engine::renumber(bool refile_calendar) {
-    const int64_t n = p_.n;
-    const bool free_scene = p_.drive.kind == DriveKind::None;
+    const int64_t n = params_.n;
+    const bool free_scene = params_.drive.kind == DriveKind::None;
     // Free scenes of any size come here on this schedule: the epoch of the
     // positions moves to the present (every disk is synchronised at a kick
     // already), so that t - epoch stays a few free flights.
@@ -62,19 +62,19 @@ void Engine::renumber(bool refile_calendar) {
         auto copy = v;
         for (int64_t to = 0; to < n; ++to) v[static_cast<size_t>(to)] = copy[static_cast<size_t>(old_of[to])];
     };
-    permute(m_);
+    permute(motion_);
     if (!last_collision_.empty()) permute(last_collision_);
     permute(pending_);
     permute(separated_from_);
-    if (!again_with_.empty()) permute(again_with_);
-    for (int32_t& k : again_set_) k = new_of[static_cast<size_t>(k)];
+    if (!approaching_partner_.empty()) permute(approaching_partner_);
+    for (int32_t& k : approaching_set_) k = new_of[static_cast<size_t>(k)];
     permute(id_of_);
     derive_slots();
-    listed_ = false;  // the near list names slots
+    near_.leave();  // the near list names slots
     for (int32_t k = 0; k < n; ++k) {
         int32_t& lp = separated_from_[k];
         if (lp >= 0) lp = new_of[static_cast<size_t>(lp)];
-        if (!again_with_.empty() && again_with_[k] >= 0) again_with_[k] = new_of[static_cast<size_t>(again_with_[k])];
+        if (!approaching_partner_.empty() && approaching_partner_[k] >= 0) approaching_partner_[k] = new_of[static_cast<size_t>(approaching_partner_[k])];
         int32_t& partner = pending_[k].partner;
         if (partner >= 0) partner = new_of[static_cast<size_t>(partner)];
     }
@@ -92,7 +92,7 @@ void Engine::renumber(bool refile_calendar) {
 // slot_of_ from id_of_. Ids out of range or repeated (a damaged checkpoint)
 // leave slots that the checkpoint's load finds not inverse.
 void Engine::derive_slots() {
-    const size_t n = static_cast<size_t>(p_.n);
+    const size_t n = static_cast<size_t>(params_.n);
     slot_of_.assign(n, -1);
     for (size_t k = 0; k < id_of_.size(); ++k) {
         const int32_t id = id_of_[k];

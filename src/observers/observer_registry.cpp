@@ -129,10 +129,12 @@ Control ObserverRegistry::on_collision(const CollisionRecord& c) {
             detail.vj_after[k] = d.vj_after[k];
             detail.normal[k] = d.normal[k];
         }
-        detail.tangential_speed = d.tangential_speed;
+        detail.tangential_speed = d.tangential_speed();
         detail.rotation_angle = d.rotation_angle;
         detail.restitution = d.restitution;
-        detail.flags = d.flags;
+        const auto flag = [](bool set, gg_collision_flags f) { return set ? static_cast<uint32_t>(f) : 0u; };
+        detail.flags = flag(d.repeat, GG_COLLISION_REPEAT) | flag(d.leaves_approaching, GG_COLLISION_LEAVES_APPROACHING) |
+                       flag(d.tc_elastic, GG_COLLISION_TC_ELASTIC) | flag(d.angle_redrawn, GG_COLLISION_ANGLE_REDRAWN);
     }
     Control worst = Control::Continue;
     // Index loop: callbacks may mark entries removed but never add any.

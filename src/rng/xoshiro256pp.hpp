@@ -15,7 +15,43 @@
 #include <cstdint>
 #include <cstring>
 
+#include "common/inline.hpp"
+
 namespace gg {
+
+// One step of xoshiro256++ on the state words s0 .. s3, its output into
+// `result`: the reference algorithm, written once for one generator (W =
+// uint64_t, Xoshiro256pp and XoshiroLanes) and for several side by side (W
+// a vector of words: the kick pass, engine/kick_pass.cpp), so that every
+// lane of every version gives the bits of the reference. (Results are
+// written through references: a vector returned by value would change the
+// calling convention between the kick pass's versions.)
+template <class W>
+GG_ALWAYS_INLINE void xoshiro256pp_step(W& s0, W& s1, W& s2, W& s3, W& result) {
+    const W sum = s0 + s3;
+    result = ((sum << 23) | (sum >> 41)) + s0;
+    const W t = s1 << 17;
+    s2 ^= s0;
+    s3 ^= s1;
+    s1 ^= s2;
+    s0 ^= s3;
+    s2 ^= t;
+    s3 = (s3 << 45) | (s3 >> 19);
+}
+
+// The kicks' uniform number in [-1, 1) from an output r (of words W, into
+// doubles D): 52 random bits, by the exponent: (r >> 12) as the mantissa of
+// a number in [2, 4), minus 3, which is exact and needs no integer-to-double
+// conversion (which SSE2 and AVX2 have only for one lane at a time). `two`
+// is kTwoBits and `three` 3.0 in every lane (given, so that a loop holds
+// them in registers).
+inline constexpr uint64_t kTwoBits = 0x4000000000000000;  // 2.0: exponent 1, mantissa 0
+template <class D, class W>
+GG_ALWAYS_INLINE void symmetric_by_exponent(const W& r, const W& two, const D& three, D& x) {
+    const W bits = (r >> 12) | two;
+    std::memcpy(&x, &bits, sizeof x);
+    x -= three;
+}
 
 class Xoshiro256pp {
 public:
@@ -29,15 +65,9 @@ public:
     }
 
     uint64_t next() {
-        const uint64_t result = rotl(s_[0] + s_[3], 23) + s_[0];
-        const uint64_t t = s_[1] << 17;
-        s_[2] ^= s_[0];
-        s_[3] ^= s_[1];
-        s_[1] ^= s_[2];
-        s_[0] ^= s_[3];
-        s_[2] ^= t;
-        s_[3] = rotl(s_[3], 45);
-        return result;
+        uint64_t r;
+        xoshiro256pp_step(s_[0], s_[1], s_[2], s_[3], r);
+        return r;
     }
 
     // Uniform in [0, 1) with 53 random bits.
@@ -87,12 +117,37 @@ public:
         has_spare_ = false;
     }
 
-    // The checkpoint (checkpoint/state_archive.hpp) writes and reads the state.
-    friend struct StateArchive;
-    friend class XoshiroLanes;
+    // The whole state, as a checkpoint keeps it (engine/saved_state.hpp):
+    // the four words and a normal number drawn but not yet returned (0 when
+    // there is none: a spare already returned is no part of the state).
+    struct State {
+        uint64_t s[4];
+        double spare;
+        uint8_t has_spare;  // 0 or 1
+        uint8_t padding[7];
+    };
+    State state() const {
+        State st{{s_[0], s_[1], s_[2], s_[3]}, has_spare_ ? spare_ : 0.0, static_cast<uint8_t>(has_spare_ ? 1 : 0), {}};
+        return st;
+    }
+    // The caller checks the state first (valid_state).
+    void set_state(const State& st) {
+        for (int k = 0; k < 4; ++k) s_[k] = st.s[k];
+        spare_ = st.spare;
+        has_spare_ = st.has_spare == 1;
+    }
+    // A state the generator can be in: not all four words zero (a fixed
+    // point), a spare only when flagged and then finite, padding zero.
+    static bool valid_state(const State& st) {
+        bool padding = true;
+        for (const uint8_t b : st.padding) padding = padding && b == 0;
+        return (st.s[0] | st.s[1] | st.s[2] | st.s[3]) != 0 && st.has_spare <= 1 && padding &&
+               (st.has_spare ? std::isfinite(st.spare) : st.spare == 0.0);
+    }
 
+    friend class XoshiroLanes;
+    friend struct StateArchive;
 private:
-    static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     static uint64_t splitmix64(uint64_t& x) {
         uint64_t z = (x += 0x9e3779b97f4a7c15);
         z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9;
@@ -114,13 +169,10 @@ inline constexpr int kKickLanes = 4;
 // kKickLanes generators stepped together, for the kicks: the same states,
 // in each lane, as that lane's Xoshiro256pp stepped on its own, word w of
 // every lane side by side (words()[w]), where a vector loop steps them at
-// once (engine/kick_pass.cpp). Their doubles are made with 52 bits, by the
-// exponent: (r >> 12) as the mantissa of a number in [2, 4), minus 3, which
-// is exact and needs no integer-to-double conversion (which SSE2 and AVX2
-// have only for one lane at a time).
+// once (engine/kick_pass.cpp). Their doubles are made with 52 bits
+// (symmetric_by_exponent).
 class XoshiroLanes {
 public:
-    static constexpr uint64_t kTwo = 0x4000000000000000;  // 2.0: exponent 1, mantissa 0
     explicit XoshiroLanes(Xoshiro256pp* const (&g)[kKickLanes]) {
         for (int l = 0; l < kKickLanes; ++l)
             for (int w = 0; w < 4; ++w) s_[w][l] = g[l]->s_[w];
@@ -131,24 +183,15 @@ public:
     }
     // Uniform in [-1, 1) from lane l, one step.
     double symmetric(int l) {
-        uint64_t &s0 = s_[0][l], &s1 = s_[1][l], &s2 = s_[2][l], &s3 = s_[3][l];
-        const uint64_t r = rotl(s0 + s3, 23) + s0;
-        const uint64_t t = s1 << 17;
-        s2 ^= s0;
-        s3 ^= s1;
-        s1 ^= s2;
-        s0 ^= s3;
-        s2 ^= t;
-        s3 = rotl(s3, 45);
-        const uint64_t bits = (r >> 12) | kTwo;
+        uint64_t r;
+        xoshiro256pp_step(s_[0][l], s_[1][l], s_[2][l], s_[3][l], r);
         double x;
-        std::memcpy(&x, &bits, sizeof x);
-        return x - 3.0;
+        symmetric_by_exponent(r, kTwoBits, 3.0, x);
+        return x;
     }
     uint64_t (&words())[4][kKickLanes] { return s_; }
 
 private:
-    static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     alignas(32) uint64_t s_[4][kKickLanes];
 };
 

@@ -24,8 +24,8 @@ gg::EngineParams driven(int32_t n) {
     p.n = n;
     p.box_length = 1.0;
     p.diameter = 0.02;
-    p.rule.restitution = 0.8;
-    p.rule.rotation_max = 0.08;
+    p.model.restitution = 0.8;
+    p.model.rotation_max = 0.08;
     p.drive.kind = gg::DriveKind::Periodic;
     p.drive.period = 0.002;
     p.drive.amplitude = 1e300;  // refused by gg_sim_create

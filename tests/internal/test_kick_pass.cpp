@@ -134,6 +134,25 @@ void sums_are_the_kicks(void**) {
     assert_true(s.gain[0] > 0.0 && s.gain[1] > 0.0);
 }
 
+// The lanes step as the reference generator does (the step is written once,
+// rng/xoshiro256pp.hpp; this checks the lanes' use of it): each lane's
+// numbers are the reference's outputs r converted as 2 + (r >> 12) 2^-51 - 3.
+void lanes_step_as_the_reference(void**) {
+    gg::Xoshiro256pp gens[gg::kKickLanes] = {gg::Xoshiro256pp(11), gg::Xoshiro256pp(12), gg::Xoshiro256pp(13),
+                                             gg::Xoshiro256pp(14)};
+    gg::Xoshiro256pp reference[gg::kKickLanes] = {gens[0], gens[1], gens[2], gens[3]};
+    gg::Xoshiro256pp* const g[gg::kKickLanes] = {&gens[0], &gens[1], &gens[2], &gens[3]};
+    gg::XoshiroLanes lanes(g);
+    for (int k = 0; k < 1000; ++k)
+        for (int l = 0; l < gg::kKickLanes; ++l) {
+            const uint64_t r = reference[l].next();
+            const double expected = (2.0 + static_cast<double>(r >> 12) * 0x1.0p-51) - 3.0;
+            assert_true(lanes.symmetric(l) == expected);
+        }
+    lanes.store(g);
+    for (int l = 0; l < gg::kKickLanes; ++l) assert_true(gens[l].next() == reference[l].next());
+}
+
 }  // namespace
 
 int main() {
@@ -142,6 +161,7 @@ int main() {
         cmocka_unit_test(chosen_version_matches_one_disk_at_a_time),
         cmocka_unit_test(avx2_matches_one_disk_at_a_time),
         cmocka_unit_test(sums_are_the_kicks),
+        cmocka_unit_test(lanes_step_as_the_reference),
     };
     return cmocka_run_group_tests_name("kick pass", tests, nullptr, nullptr);
 }

@@ -35,15 +35,14 @@ gg::EngineParams params(const Scene& s, bool listed, double cap_scale) {
     p.box_length = 1.0;
     p.diameter = std::sqrt(4.0 * s.phi / (gg::kPi * p.n));
     p.mass = 2.0;
-    p.rule.restitution = s.restitution;
-    p.rule.rotation_max = 5.0 * gg::kPi / 180.0;
-    p.rule.mass = 2.0;
+    p.model.restitution = s.restitution;
+    p.model.rotation_max = 5.0 * gg::kPi / 180.0;
     p.drive.kind = gg::DriveKind::Periodic;
     p.drive.period = s.period;
     p.drive.amplitude = 0.001;
     p.seed = 17;
-    p.near_list = listed;
-    p.near_cap_scale = cap_scale;
+    p.tuning.near_list = listed;
+    p.tuning.near_cap_scale = cap_scale;
     return p;
 }
 

@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The engine's state between events: new states and collision models, the
+// synchronisation of every disk to the present, the guards of the event
+// loop (progress, collapse) and the consistency check.
+#include <algorithm>
+#include <cmath>
+
+#include "engine/engine.hpp"
+
+namespace gg {
+
+Vec Engine::mean_velocity() const {
+    Vec s;
+    for (const Motion& d : motion_) s += d.v;
+    return s * (1.0 / params_.n);
+}
+
+double Engine::kinetic_energy() const {
+    CompensatedSum s;
+    for (const Motion& d : motion_) s.add(norm2(d.v));
+    return 0.5 * params_.mass * s.value();
+}
+
+void Engine::set_positions(const std::vector<Vec>& r) {
+    for (size_t k = 0; k < motion_.size(); ++k) motion_[k].r = r[static_cast<size_t>(id_of_[k])];
+    epoch_ = now_;
+    near_.leave();
+    grid_.clear();
+    for (int32_t i = 0; i < params_.n; ++i) grid_.insert(i, grid_.coord_of(motion_[i].r));
+    forget_repeat_partners();
+    reset_collapse_watch();
+    renumber(false);
+    predict_all();
+}
+
+void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
+    for (size_t k = 0; k < motion_.size(); ++k) motion_[k].v = v[static_cast<size_t>(id_of_[k])];
+    non_finite_ = false;
+    injected_.reset();
+    dissipated_.reset();
+    initial_energy_ = kinetic_energy();
+    set_positions(r);
+}
+
+void Engine::set_velocities(const std::vector<Vec>& v) {
+    resync_all();
+    for (size_t k = 0; k < motion_.size(); ++k) motion_[k].v = v[static_cast<size_t>(id_of_[k])];
+    non_finite_ = false;
+    forget_repeat_partners();
+    reset_collapse_watch();
+    injected_.reset();
+    dissipated_.reset();
+    initial_energy_ = kinetic_energy();
+    predict_all();
+}
+
+void Engine::set_collision_model(const CollisionModel& model) {
+    params_.model = model;
+    rule_ = CollisionRule::of(model, params_.mass);
+    const size_t n = static_cast<size_t>(params_.n);
+    // Previous collision times are unknown for a model that just began to
+    // use them: no collision counts as recent.
+    if (!uses_tc_model(params_))
+        std::vector<double>().swap(last_collision_);
+    else if (last_collision_.size() != n)
+        last_collision_.assign(n, -std::numeric_limits<double>::infinity());
+    if (!tracks_repeats(params_)) {
+        std::vector<int32_t>().swap(approaching_partner_);
+        approaching_set_.clear();
+    } else if (approaching_partner_.size() != n) {
+        approaching_partner_.assign(n, -1);
+        approaching_set_.clear();
+    }
+    reset_collapse_watch();
+}
+
+// Stores disk i's position at now_, wrapped into the box, and re-files it
+// if its cell changed (round-off at a cell wall; only where every disk is
+// about to be predicted afresh). Afterwards i's record is valid at now_:
+// the caller moves the epoch there once every disk is.
+inline void Engine::resync(int32_t i) {
+    const double L = params_.box_length;
+    Vec r = motion_[i].r + motion_[i].v * (now_ - epoch_);
+    for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
+    motion_[i].r = r;
+    const CellGrid::Coord c = grid_.coord_of(r);
+    // Compared per component: one 8-byte load of the two 4-byte components
+    // just stored would wait for them (no store forwarding), at every disk.
+    const CellGrid::Coord& filed = grid_.coord(i);
+    if (c[0] != filed[0] || c[1] != filed[1]) grid_.move(i, c);
+}
+
+// Also ends the listed regime: the cells are current afterwards.
+void Engine::resync_all() {
+    for (int32_t i = 0; i < params_.n; ++i) resync(i);
+    epoch_ = now_;
+    near_.leave();
+}
+
+// Moves the epoch to now_ without touching cells or pending events (free
+// scenes, between events): every position is extrapolated, none wrapped, so
+// each disk stays exactly where its cell and its predicted crossing say.
+void Engine::move_epoch() {
+    const double dt = now_ - epoch_;
+    if (dt == 0.0) return;
+    for (Motion& d : motion_) d.r += d.v * dt;
+    epoch_ = now_;
+}
+
+// After a stalled clock: the crossings at one instant have moved disks
+// through cells (and wrapped their records) without moving them; every disk
+// is filed where it is and predicted afresh, as after a new state.
+void Engine::refile_all() {
+    resync_all();
+    forget_repeat_partners();
+    predict_all();
+}
+
+void Engine::forget_repeat_partners() {
+    std::fill(approaching_partner_.begin(), approaching_partner_.end(), -1);
+    approaching_set_.clear();
+}
+
+// A new state or collision model ends a collapse: the count starts afresh.
+void Engine::reset_collapse_watch() {
+    last_collision_time_ = -1.0;
+    same_time_collisions_ = 0;
+}
+
+// Every max(kQuietCheck, 8 N) events (kQuietSpan): Stalled when the clock
+// has not moved over kQuietCheck crossings; for a watched count,
+// NoEvents when no collision can come any more, exactly (every disk moves
+// alike) or by the bound; else Done (go on).
+RunResult Engine::check_progress() {
+    next_progress_check_ = counters_.collisions + counters_.cell_crossings +
+                           std::max<int64_t>(kQuietCheck, 8 * static_cast<int64_t>(params_.n));
+    if (now_ != progress_time_) {
+        progress_time_ = now_;
+        progress_crossings_ = counters_.cell_crossings;
+    } else if (counters_.cell_crossings - progress_crossings_ >= kQuietCheck) {
+        return RunResult::Stalled;
+    }
+    if (!quiet_watch_) return RunResult::Done;
+    if (counters_.collisions != quiet_collisions_) {
+        quiet_collisions_ = counters_.collisions;
+        quiet_since_ = now_;
+        return RunResult::Done;
+    }
+    const Vec& first = motion_[0].v;
+    const bool alike = std::all_of(motion_.begin(), motion_.end(),
+                                   [&](const Motion& d) { return d.v[0] == first[0] && d.v[1] == first[1]; });
+    if (alike) return RunResult::NoEvents;
+    const Vec mean = mean_velocity();
+    CompensatedSum s;
+    for (const Motion& d : motion_) s.add(norm2(d.v - mean));
+    const double rms = std::sqrt(s.value() / params_.n);
+    if (!std::isfinite(rms)) return RunResult::NotFinite;
+    const double L = params_.box_length;
+    const bool quiet = (now_ - quiet_since_) * rms >= kQuietSpan * L * L / params_.diameter;
+    return quiet ? RunResult::NoEvents : RunResult::Done;
+}
+
+// The event-count bookkeeping of the loop: renumbering (free scenes) and the
+// progress check, whichever is due.
+RunResult Engine::bookkeeping() {
+    const int64_t events = counters_.collisions + counters_.cell_crossings;
+    if (events >= next_renumber_) renumber(true);
+    RunResult r = RunResult::Done;
+    if (events >= next_progress_check_) {
+        r = check_progress();
+        if (r == RunResult::Stalled) refile_all();
+    }
+    next_bookkeeping_ = std::min(next_renumber_, next_progress_check_);
+    return r;
+}
+
+Engine::Check Engine::check() const {
+    // Invariant: every event due at or before now_ has been processed, so a
+    // disk's synchronised position lies in the cell it is filed in (up to
+    // round-off), and that cell lies in the box. Listed, the cells are not
+    // kept (so not checked), and every pair closer than sigma is listed.
+    Check out;
+    const bool listed = near_.in_use();
+    const double tol = 1e-9 * params_.box_length;
+    const double cs = grid_.cell_size();
+    for (int32_t i = 0; i < params_.n; ++i) {
+        const Vec r = position_at_slot(i);
+        if (!all_finite(r) || !all_finite(motion_[i].v)) {
+            out.finite = false;
+            out.message = "disk " + std::to_string(id_of_[i]) + " has a non-finite position or velocity";
+            return out;
+        }
+        for (int d = 0; d < kDim && !listed; ++d) {
+            const double lo = grid_.coord(i)[d] * cs;
+            if (r[d] < lo - tol || r[d] > lo + cs + tol) {
+                out.inside = false;
+                out.message = "disk " + std::to_string(id_of_[i]) + " has left its cell (coordinate " +
+                              std::to_string(d) + " = " + std::to_string(r[d]) + ")";
+                return out;
+            }
+        }
+    }
+    const auto overlap = [&](const Vec& dr) {
+        const double d2 = norm2(dr);
+        if (d2 < sigma2_) out.worst_overlap = std::max(out.worst_overlap, 1.0 - std::sqrt(d2) / params_.diameter);
+    };
+    if (listed) {
+        for (const NearList::Pair& q : near_.pairs()) {
+            const Vec d = position_at_slot(q.j) - position_at_slot(q.i);
+            overlap(d + near_.nearest_shift(d));
+        }
+        return out;
+    }
+    for (int32_t i = 0; i < params_.n; ++i) {
+        const Vec ri = position_at_slot(i);
+        grid_.for_each_neighbour(grid_.coord(i), [&](int32_t j, const Vec& shift) {
+            if (j > i) overlap(position_at_slot(j) + shift - ri);
+        });
+    }
+    return out;
+}
+
+}  // namespace gg

@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/near_list.hpp"
+
+#include <cmath>
+
+#include "common/inline.hpp"
+
+namespace gg {
+
+namespace {
+
+// The four bins of the half of a 3 x 3 block ahead of a bin, in the order
+// the scan visits them: (+1, 0), (-1, +1), (0, +1), (+1, +1).
+constexpr int32_t kAhead[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+
+// The bins ahead of bin (bx, by) of a grid of bins x bins over a box of side
+// L: each one's range [from, to) in the binned order and the periodic shift
+// of its disks (nonzero only where the block wraps around the box).
+struct Ahead {
+    int32_t from[4], to[4];
+    Vec shift[4];
+};
+
+GG_ALWAYS_INLINE Ahead ahead_of(int32_t bx, int32_t by, int32_t bins, double L, const int32_t* start) {
+    Ahead a;
+    for (int o = 0; o < 4; ++o) {
+        int32_t x = bx + kAhead[o][0], y = by + kAhead[o][1];
+        a.shift[o] = Vec{};
+        if (x < 0) {
+            x += bins;
+            a.shift[o][0] = -L;
+        } else if (x >= bins) {
+            x -= bins;
+            a.shift[o][0] = L;
+        }
+        if (y >= bins) {
+            y -= bins;
+            a.shift[o][1] = L;
+        }
+        a.from[o] = start[y * bins + x];
+        a.to[o] = start[y * bins + x + 1];
+    }
+    return a;
+}
+
+}  // namespace
+
+NearList::NearList(int32_t n, double box_length, double diameter, bool enabled, double cap_scale,
+                   double bin_scale)
+    : n_(n),
+      length_(box_length),
+      diameter_(diameter),
+      area_fraction_(kPi * n * diameter * diameter / (4.0 * box_length * box_length)),
+      enabled_(enabled),
+      cap_scale_(cap_scale),
+      bin_scale_(bin_scale) {}
+
+// Of kNearSkins, the one of least cost per disk and kick: pairs per disk
+// 2 phi ((1 + s)^2 - 1), each tested at every kick, plus kNearBuildCost and
+// a test of each pair once per build, spread over the kicks a list of skin s
+// lasts, (0.4995 s - 2 travel) / travel; among the skins that hold for the
+// coming window with room to spare (covers() for disks twice as fast) and
+// leave at least 3 bins a side (bins_per_side).
+double NearList::choose_skin(double travel) const {
+    const double room = length_ / diameter_;
+    double best = 0.0, best_cost = std::numeric_limits<double>::infinity();
+    for (const double s : kNearSkins) {
+        if (!(0.4995 * s > 2.0 * travel) || room < 3.0 * (1.0 + s)) continue;
+        const double pairs = 2.0 * area_fraction_ * ((1.0 + s) * (1.0 + s) - 1.0);
+        const double kicks = travel > 0.0 ? (0.4995 * s - 2.0 * travel) / travel : std::numeric_limits<double>::infinity();
+        const double cost = pairs + (kNearBuildCost + pairs) / std::max(1.0, kicks);
+        if (cost < best_cost) {
+            best_cost = cost;
+            best = s;
+        }
+    }
+    return best * diameter_;
+}
+
+// Bins at least the cut wide, at least 3 a side (choose_skin keeps room for
+// them), so that the half block never meets a bin twice; and no more than
+// about 2 N bins in all, wider than the cut where the box is large for its
+// disks (else a few disks in a wide box would sweep millions of empty bins).
+int32_t NearList::bins_per_side(double cut) const {
+    const int32_t most = static_cast<int32_t>(std::min(length_ / cut, 1e6));
+    return std::min(most, std::max<int32_t>(3, static_cast<int32_t>(std::sqrt(2.0 * n_) * bin_scale_)));
+}
+
+void NearList::build(Motion* m, double skin) {
+    bounds_.skin = skin;
+    const double cut = diameter_ + skin;
+    const int32_t bins = bins_per_side(cut);
+    sort_into_bins(m, bins);
+    list_pairs(bins, cut * cut);
+    derive_partners();
+    in_use_ = true;
+    bounds_.reach = 0.0;
+}
+
+// Wraps every position, and counting-sorts the disks by bin: bin_start_,
+// bin_of_, binned_ and binned_r_.
+void NearList::sort_into_bins(Motion* m, int32_t bins) {
+    const double per = bins / length_;
+    const size_t n = static_cast<size_t>(n_);
+    bin_start_.assign(static_cast<size_t>(bins) * bins + 1, 0);
+    bin_of_.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+        Vec& r = m[k].r;
+        int32_t c[kDim];
+        for (int d = 0; d < kDim; ++d) {
+            r[d] = wrap_coordinate(r[d], length_);
+            c[d] = std::min(bins - 1, static_cast<int32_t>(r[d] * per));
+        }
+        bin_of_[k] = c[1] * bins + c[0];
+        ++bin_start_[static_cast<size_t>(bin_of_[k]) + 1];
+    }
+    for (size_t b = 0; b + 1 < bin_start_.size(); ++b) bin_start_[b + 1] += bin_start_[b];
+    binned_.resize(n);
+    binned_r_.resize(n);
+    std::vector<int32_t> fill(bin_start_.begin(), bin_start_.end() - 1);
+    for (size_t k = 0; k < n; ++k) {
+        const size_t at = static_cast<size_t>(fill[static_cast<size_t>(bin_of_[k])]++);
+        binned_[at] = static_cast<int32_t>(k);
+        binned_r_[at] = m[k].r;
+    }
+}
+
+// Bin by bin, from each disk (in bin order, positions from binned_r_,
+// contiguous): the disks after it in its bin, then those of the half of its
+// 3 x 3 block ahead of it, each with the periodic shift of its bin. For
+// pairs closer than the cut that shift is the nearest image's. Every
+// candidate is written and the count advanced by the test's outcome: no
+// branch on it. Lower slot first (and the image from it): the contact time
+// of a pair across the box edge depends in its last bits on the order.
+void NearList::list_pairs(int32_t bins, double cut2) {
+    const Vec* const rb = binned_r_.data();
+    const int32_t* const id = binned_.data();
+    const int32_t* const start = bin_start_.data();
+    size_t count = 0;
+    for (int32_t by = 0; by < bins; ++by) {
+        for (int32_t bx = 0; bx < bins; ++bx) {
+            const int32_t b = by * bins + bx;
+            const int32_t s0 = start[b], s1 = start[b + 1];
+            if (s0 == s1) continue;
+            const Ahead a = ahead_of(bx, by, bins, length_, start);
+            size_t need = static_cast<size_t>(s1 - s0) * static_cast<size_t>(s1 - s0 - 1) / 2;
+            for (int o = 0; o < 4; ++o) need += static_cast<size_t>(s1 - s0) * static_cast<size_t>(a.to[o] - a.from[o]);
+            // Room for every candidate past the pairs so far (grown within
+            // a capacity kept from list to list: only what grows is filled).
+            if (pairs_.size() < count + need) {
+                if (pairs_.capacity() < count + need) {
+                    pairs_.reserve(2 * (count + need));
+                    images_.reserve(2 * (count + need));
+                }
+                pairs_.resize(count + need);
+                images_.resize(count + need);
+            }
+            Pair* const pairs = pairs_.data();
+            Vec* const images = images_.data();
+            // Away from the box's left and right edges, the rest of the bin
+            // and the next bin are one run of binned_, and so are the three
+            // bins of the row above: two loops, not five (their exits are
+            // what mispredicts).
+            const bool inner = bx > 0 && bx + 1 < bins;
+            for (int32_t at = s0; at < s1; ++at) {
+                const int32_t i = id[at];
+                const Vec ri = rb[at];
+                const auto test = [&](int32_t k, const Vec& s) GG_ALWAYS_INLINE_LAMBDA {
+                    const int32_t j = id[k];
+                    const Vec d = rb[k] - ri;
+                    const bool in = norm2(d + s) < cut2;
+                    const bool lower = i < j;
+                    pairs[count] = lower ? Pair{i, j} : Pair{j, i};
+                    images[count] = lower ? s : Vec{} - s;
+                    count += in ? 1 : 0;
+                };
+                if (inner) {
+                    for (int32_t k = at + 1; k < a.to[0]; ++k) test(k, Vec{});
+                    for (int32_t k = a.from[1]; k < a.to[3]; ++k) test(k, a.shift[2]);
+                } else {
+                    for (int32_t k = at + 1; k < s1; ++k) test(k, Vec{});
+                    for (int o = 0; o < 4; ++o)
+                        for (int32_t k = a.from[o]; k < a.to[o]; ++k) test(k, a.shift[o]);
+                }
+            }
+        }
+    }
+    pairs_.resize(count);
+    images_.resize(count);
+}
+
+// Each disk's partners (start_, adj_), by a counting sort of the pairs.
+void NearList::derive_partners() {
+    const size_t n = static_cast<size_t>(n_);
+    start_.assign(n + 1, 0);
+    for (const Pair& q : pairs_) {
+        ++start_[static_cast<size_t>(q.i) + 1];
+        ++start_[static_cast<size_t>(q.j) + 1];
+    }
+    for (size_t k = 0; k < n; ++k) start_[k + 1] += start_[k];
+    adj_.resize(2 * pairs_.size());
+    std::vector<int32_t> fill(start_.begin(), start_.end() - 1);
+    for (const Pair& q : pairs_) {
+        adj_[static_cast<size_t>(fill[static_cast<size_t>(q.i)]++)] = q.j;
+        adj_[static_cast<size_t>(fill[static_cast<size_t>(q.j)]++)] = q.i;
+    }
+}
+
+// A build on a wrapped copy lists the pairs closer than the cut now (the
+// records at the last kick), a superset of what can meet while the list
+// holds by the saved bounds, which count the travel since the original
+// build. The images are then those of the records as they are (nearest
+// for a pair within the cut).
+void NearList::restore(const Motion* m, const Bounds& bounds, double since) {
+    std::vector<Motion> wrapped(m, m + n_);
+    build(wrapped.data(), bounds.skin);
+    bounds_ = bounds;
+    since_ = since;
+    for (size_t k = 0; k < pairs_.size(); ++k)
+        images_[k] = nearest_shift(m[static_cast<size_t>(pairs_[k].j)].r - m[static_cast<size_t>(pairs_[k].i)].r);
+}
+
+}  // namespace gg

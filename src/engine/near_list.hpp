@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The near list of driven scenes (engine/engine.hpp, "The algorithm"): every
+// pair of disks closer than sigma + skin when it was built, each with the
+// periodic image at which it can meet, and each disk's partners. While it
+// holds every pair that can meet before the next kick (covers), a kick
+// tests only its pairs and a disk whose velocity changes is predicted
+// against its partners only; the engine is then "listed". It changes how
+// the engine finds collisions, never which.
+//
+// Why it holds: a pair not listed was at least sigma + skin apart at the
+// build; every disk has since moved at most `reach` (the largest speed of
+// each window between kicks times its length, summed), and moves at most
+// speed x span more in the coming window if no disk gets faster than
+// `speed` (the engine leaves the list when a collision makes one faster
+// than too_fast allows); so the pair cannot close the gap while
+// 2 (reach + speed span) < skin.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "engine/motion.hpp"
+#include "geometry/vec.hpp"
+
+namespace gg {
+
+// The skins a list may have (in diameters), and what a build costs per disk
+// in units of one pair test (docs/performance.md, "The near list"): the cost
+// model of NearList::choose_skin.
+inline constexpr double kNearSkins[] = {0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.85, 1.0, 1.2, 1.5, 2.0, 2.5, 3.0};
+inline constexpr double kNearBuildCost = 8.0;
+
+class NearList {
+public:
+    // Two disks by slot, the lower first.
+    struct Pair {
+        int32_t i, j;
+    };
+    // What a checkpoint keeps of a list in use (engine/engine_state.hpp): the
+    // list itself is rebuilt, these decide when it is next rebuilt.
+    struct Bounds {
+        double skin = 0.0;    // a length
+        double reach = 0.0;   // how far any disk may have moved since the build, up to the last kick
+        double speed2 = 0.0;  // the largest squared speed of any disk since the last kick
+    };
+
+    // For n disks of diameter sigma in a box of side L. A list is used only
+    // where `enabled` (driven scenes). cap_scale scales the speed a window
+    // allows (too_fast); bin_scale the number of bins a build sorts the disks
+    // into (the order of the pairs, never which). Both are 1 but in tests.
+    NearList(int32_t n, double box_length, double diameter, bool enabled, double cap_scale = 1.0,
+             double bin_scale = 1.0);
+
+    bool enabled() const { return enabled_; }
+    bool in_use() const { return in_use_; }
+    double skin() const { return bounds_.skin; }
+    const Bounds& bounds() const { return bounds_; }
+
+    // The skin of a new list for disks that travel at most `travel`
+    // diameters over the coming window, by the cost model; 0 if none holds.
+    double choose_skin(double travel) const;
+    static bool covers(double reach, double speed, double span, double skin) {
+        return 2.0 * (reach + speed * span) < 0.999 * skin;
+    }
+    // In use and holding for a window of `span` while no disk is faster than `speed`.
+    bool holds(double speed, double span) const { return in_use_ && covers(bounds_.reach, speed, span, bounds_.skin); }
+
+    // Lists every pair of the n disks m[0 .. n) closer than sigma + skin,
+    // after wrapping each position into the box (the disks stay where they
+    // are; their records change by whole box lengths). Puts the list in use.
+    void build(Motion* m, double skin);
+    // The list the engine had, rebuilt from positions m (not wrapped, as the
+    // records were at the last kick): in use with `bounds`, last kick at
+    // `since`. Every pair that can meet before the next rebuild is listed.
+    void restore(const Motion* m, const Bounds& bounds, double since);
+    void leave() { in_use_ = false; }
+
+    // The motion bounds. At a kick at time `now`, after which no disk is
+    // faster than `speed`: the last window's travel joins the reach.
+    void start_window(double now, double speed) {
+        bounds_.reach += std::sqrt(bounds_.speed2) * (now - since_);
+        since_ = now;
+        bounds_.speed2 = speed * speed;
+    }
+    // A collision gave a disk the squared speed v2.
+    void note_speed2(double v2) { bounds_.speed2 = std::max(bounds_.speed2, v2); }
+    // In use, for a window of `span` from the last kick: the largest speed a
+    // collision may give a disk while the list still holds.
+    void set_window(double span) {
+        const double cap = cap_scale_ * (0.5 * 0.999 * bounds_.skin - bounds_.reach) / span;
+        cap2_ = cap * cap;
+    }
+    bool too_fast(double v2) const { return v2 > cap2_; }
+
+    // The pairs (lower slot first) and the shift to add to r_j for the
+    // image at which each can meet.
+    const std::vector<Pair>& pairs() const { return pairs_; }
+    const std::vector<Vec>& images() const { return images_; }
+    // Disk i's partners: [partners_begin(i), partners_end(i)).
+    const int32_t* partners_begin(int32_t i) const { return adj_.data() + start_[static_cast<size_t>(i)]; }
+    const int32_t* partners_end(int32_t i) const { return adj_.data() + start_[static_cast<size_t>(i) + 1]; }
+    // The periodic shift (0 or -+L per axis) that takes a difference of two
+    // positions to its nearest image: positions inside the box, or (in use)
+    // within half a skin of where they were wrapped into it.
+    Vec nearest_shift(const Vec& d) const {
+        const double half = 0.5 * length_;
+        Vec s;
+        for (int k = 0; k < kDim; ++k) s[k] = d[k] > half ? -length_ : (d[k] < -half ? length_ : 0.0);
+        return s;
+    }
+
+    friend struct StateArchive;
+
+private:
+    int32_t bins_per_side(double cut) const;
+    void sort_into_bins(Motion* m, int32_t bins);
+    void list_pairs(int32_t bins, double cut2);
+    void derive_partners();
+
+    int32_t n_;
+    double length_;
+    double diameter_;
+    double area_fraction_;
+    bool enabled_;
+    double cap_scale_;
+    double bin_scale_;
+    bool in_use_ = false;
+    Bounds bounds_;
+    double since_ = 0.0;  // the time of the last kick
+    double cap2_ = 0.0;
+    std::vector<Pair> pairs_;
+    std::vector<Vec> images_;
+    std::vector<int32_t> start_;  // disk i's partners: adj_[start_[i] .. start_[i + 1])
+    std::vector<int32_t> adj_;
+    // The build's bins (kept for their storage): each bin's first entry in
+    // binned_, each disk's bin, the disks by bin and their positions in
+    // that order.
+    std::vector<int32_t> bin_start_;
+    std::vector<int32_t> bin_of_;
+    std::vector<int32_t> binned_;
+    std::vector<Vec> binned_r_;
+};
+
+}  // namespace gg
