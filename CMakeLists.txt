@@ -46,7 +46,7 @@ set(GG_SOURCES
   src/calendar/calendar_queue.cpp
   src/calendar/indexed_heap.cpp
   src/checkpoint/checkpoint_format.cpp
-  src/checkpoint/state_archive.cpp
+  src/checkpoint/legacy_formats.cpp
   src/capi/checkpoint_api.cpp
   src/capi/fit_api.cpp
   src/capi/measure_api.cpp
@@ -60,6 +60,7 @@ set(GG_SOURCES
   src/engine/engine_kick.cpp
   src/engine/engine_state.cpp
   src/engine/near_list.cpp
+  src/engine/saved_state.cpp
   src/engine/kick_pass.cpp
   src/engine/renumber.cpp
   src/geometry/cell_grid.cpp

@@ -67,6 +67,7 @@ endfunction()
 gg_add_engine_test(test_engine_guards "unit" 60)
 gg_add_engine_test(test_near_list "unit;physics" 120)
 gg_add_engine_test(test_kick_pass "unit" 60)
+gg_add_engine_test(test_saved_state "unit;api" 120)
 
 add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
                   COMMENT "Long stress runs: N = 10^6 and 10^9 collisions (about an hour)")

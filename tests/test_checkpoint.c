@@ -145,8 +145,8 @@ static void test_damage_is_refused(void** state) {
 
     /* Another format version, with a consistent checksum: unknown ones, 1
        (written by 0.1.0 and the development builds after it, no longer
-       read), and 2 and 3, whose payloads end earlier. */
-    const unsigned char versions[] = {5, 0, 1, 2, 3};
+       read), and 2 to 4, whose payloads are laid out otherwise. */
+    const unsigned char versions[] = {6, 0, 1, 2, 3, 4};
     for (size_t k = 0; k < sizeof versions; ++k) {
         memcpy(bad, buf, (size_t)size);
         bad[8] = versions[k];
@@ -154,7 +154,7 @@ static void test_damage_is_refused(void** state) {
         memcpy(bad + 32, &hv, sizeof hv);
         assert_int_equal(gg_sim_load_buffer(bad, size, &b), GG_ERR_CHECKPOINT);
         assert_null(b);
-        if (versions[k] != 2 && versions[k] != 3) assert_non_null(strstr(gg_last_error(), "version"));
+        if (versions[k] < 2 || versions[k] > 4) assert_non_null(strstr(gg_last_error(), "version"));
     }
 
     /* Crafted payloads (damage with a recomputed checksum): refused or, if
@@ -265,10 +265,81 @@ static void test_reads_formats_2_and_3(void** state) {
     assert_gg_ok(gg_sim_destroy(a));
 }
 
+/* Checkpoints of format 4, written by the library before format 5 (commit
+   a528146, tests/data/make_checkpoints_format_4.c), and what that library
+   did next with each: the counters and a hash of the state after it. Each
+   loads, continues exactly so, and is saved again in format 5, which
+   loads as the same state. */
+static const struct {
+    const char* name;
+    long long collisions, kicks, crossings, stale, roundoff, repeats;
+    double kinetic_energy;
+    uint64_t state;
+} kFormat4[] = {
+    {"driven", 1318, 2000, 0, 2, 0, 365, 0x1.091e9f5ed96ffp-2, 0x806ac1caefdd806dULL},
+    {"free", 50001, 0, 65224, 6514, 0, 0, 0x1.000000000000cp+6, 0xf94fd72c873bf28cULL},
+    {"poisson", 1402, 178, 114, 115, 0, 0, 0x1.44ea13c5dd94cp-1, 0x59f3f9e6e59492f1ULL},
+};
+
+static uint64_t state_hash(const gg_sim* sim) {
+    const int64_t len = 2 * read_stats(sim).n_particles;
+    double* a = test_malloc(sizeof(double) * (size_t)len);
+    uint64_t h = 0xcbf29ce484222325ULL;
+    assert_gg_ok(gg_sim_get_positions(sim, a, len));
+    for (size_t k = 0; k < sizeof(double) * (size_t)len; ++k) h = (h ^ ((unsigned char*)a)[k]) * 0x100000001b3ULL;
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, a, len));
+    for (size_t k = 0; k < sizeof(double) * (size_t)len; ++k) h = (h ^ ((unsigned char*)a)[k]) * 0x100000001b3ULL;
+    test_free(a);
+    return h;
+}
+
+static void test_reads_format_4_and_continues_as_its_writer(void** state) {
+    (void)state;
+    for (size_t k = 0; k < sizeof kFormat4 / sizeof kFormat4[0]; ++k) {
+        char path[512];
+        snprintf(path, sizeof path, GG_TEST_DATA_DIR "/checkpoint_format_4_%s.ggckpt", kFormat4[k].name);
+        int64_t size;
+        unsigned char* buf = read_file(path, &size);
+        uint32_t version;
+        memcpy(&version, buf + 8, 4);
+        assert_int_equal(version, 4);
+        gg_sim* sim = NULL;
+        assert_gg_ok(gg_sim_create_from_buffer(buf, size, &sim));
+        /* Saved again: format 5, the same state. */
+        int64_t size5;
+        unsigned char* buf5 = save(sim, &size5);
+        memcpy(&version, buf5 + 8, 4);
+        assert_int_equal(version, 5);
+        gg_sim* again = NULL;
+        assert_gg_ok(gg_sim_create_from_buffer(buf5, size5, &again));
+        assert_true(same_state(sim, again));
+        if (kFormat4[k].kicks > 0)
+            assert_gg_ok(gg_sim_advance_until(sim, strcmp(kFormat4[k].name, "driven") == 0 ? 4.0 : 8.0));
+        else
+            assert_gg_ok(gg_sim_advance_collisions(sim, 30000));
+        const gg_stats s = read_stats(sim);
+        print_message("%s: %lld collisions, %lld kicks after the format-4 checkpoint's continuation\n",
+                      kFormat4[k].name, (long long)s.collisions, (long long)s.kicks);
+        assert_int_equal(s.collisions, kFormat4[k].collisions);
+        assert_int_equal(s.kicks, kFormat4[k].kicks);
+        assert_int_equal(s.cell_crossings, kFormat4[k].crossings);
+        assert_int_equal(s.stale_events, kFormat4[k].stale);
+        assert_int_equal(s.roundoff_contacts, kFormat4[k].roundoff);
+        assert_int_equal(s.repeat_collisions, kFormat4[k].repeats);
+        assert_true(s.kinetic_energy == kFormat4[k].kinetic_energy);
+        assert_true(state_hash(sim) == kFormat4[k].state);
+        test_free(buf);
+        test_free(buf5);
+        assert_gg_ok(gg_sim_destroy(sim));
+        assert_gg_ok(gg_sim_destroy(again));
+    }
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_refuses_what_0_1_0_wrote),
         cmocka_unit_test(test_reads_formats_2_and_3),
+        cmocka_unit_test(test_reads_format_4_and_continues_as_its_writer),
         cmocka_unit_test(test_resume_is_bitwise),
         cmocka_unit_test(test_file_round_trip),
         cmocka_unit_test(test_damage_is_refused),

@@ -412,6 +412,55 @@ static void test_checkpoint_of_another_major_version(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+/* Times a run cannot reach, written into a checkpoint of each drive with
+   its checksum recomputed: the next kick far away (1e10, DBL_MAX), beyond
+   the bound of a Poisson drive, or off the periodic drive's grid of kicks;
+   the clock and the next kick together, at a time no number of kicks
+   reaches. Each is refused naming what is wrong, and the checkpoint as it
+   was still loads. (Issue 26: 1e10 and DBL_MAX as the next kick were
+   accepted; a Poisson run then returned GG_OK at t = 1.8e308.) */
+enum { kClock = kPayload + 128, kNextKick = kClock + 8 };
+
+static void forge_time(const unsigned char* buf, int64_t size, int at, double t, double t2, int both) {
+    unsigned char* bad = test_malloc((size_t)size);
+    memcpy(bad, buf, (size_t)size);
+    memcpy(bad + at, &t, sizeof t);
+    if (both) memcpy(bad + kNextKick, &t2, sizeof t2);
+    reseal(bad, (size_t)size);
+    gg_sim* loaded = (gg_sim*)bad;
+    assert_int_equal(gg_sim_load_buffer(bad, size, &loaded), GG_ERR_CHECKPOINT);
+    assert_null(loaded);
+    print_message("forged time %g: %s\n", t, gg_last_error());
+    test_free(bad);
+}
+
+static void test_checkpoint_with_forged_times(void** state) {
+    (void)state;
+    for (int poisson = 0; poisson <= 1; ++poisson) {
+        gg_config c = test_config();
+        c.n_particles = 64;
+        c.drive = poisson ? GG_DRIVE_POISSON : GG_DRIVE_PERIODIC;
+        gg_sim* sim = create_sim(&c);
+        assert_gg_ok(gg_sim_advance_time(sim, 0.5 + 0.37 * c.kick_period));
+        int64_t size;
+        unsigned char* buf = checkpoint_of(sim, &size);
+        double now, next;
+        memcpy(&now, buf + kClock, sizeof now);
+        memcpy(&next, buf + kNextKick, sizeof next);
+        assert_true(now == read_stats(sim).time && next > now);
+        forge_time(buf, size, kNextKick, 1e10, 0.0, 0);
+        forge_time(buf, size, kNextKick, DBL_MAX, 0.0, 0);
+        forge_time(buf, size, kNextKick, poisson ? now + 100.0 * c.kick_period : next - 0.25 * c.kick_period, 0.0, 0);
+        forge_time(buf, size, kClock, 1e300, 1e300, 1);
+        gg_sim* loaded = NULL;
+        assert_gg_ok(gg_sim_load_buffer(buf, size, &loaded));
+        assert_gg_ok(gg_sim_advance_time(loaded, 0.1));
+        assert_gg_ok(gg_sim_destroy(loaded));
+        test_free(buf);
+        assert_gg_ok(gg_sim_destroy(sim));
+    }
+}
+
 static char g_dir[64];
 
 static int setup_dir(void** state) {
@@ -697,6 +746,7 @@ int main(void) {
         cmocka_unit_test(test_checkpoint_claiming_many_disks),
         cmocka_unit_test(test_checkpoint_with_overflowing_velocity),
         cmocka_unit_test(test_checkpoint_of_another_major_version),
+        cmocka_unit_test(test_checkpoint_with_forged_times),
         cmocka_unit_test_setup_teardown(test_loading_what_is_not_a_file, setup_dir, teardown_dir),
         cmocka_unit_test_setup_teardown(test_saving_through_a_link, setup_dir, teardown_dir),
         cmocka_unit_test_setup_teardown(test_saving_onto_a_special_file, setup_dir, teardown_dir),

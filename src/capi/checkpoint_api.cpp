@@ -71,7 +71,7 @@ Failure decode(const unsigned char* data, size_t size, gg_sim** out) {
         return f;
     }
     // Before allocating N disks: are their bytes there at all?
-    f = gg::check_state_size(rest_size, p.n);
+    f = gg::check_state_size(rest_size, version, p.n);
     if (f.status != GG_OK) return f;
     auto sim = std::make_unique<gg_sim>(p, init);
     f = gg::read_engine_state(rest, rest_size, version, sim->engine);

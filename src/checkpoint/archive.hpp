@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Byte archives for checkpoints. StateArchive (state_archive.hpp) lists the
+// Byte archives for checkpoints. checkpoint/state_fields.hpp lists the
 // fields once, as calls of field(); ArchiveWriter appends them, ArchiveSizer
 // counts them, ArchiveReader reads them back and turns any shortfall into a
 // failed read instead of an overrun. A vector is its length (uint64) and its

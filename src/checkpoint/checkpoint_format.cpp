@@ -5,7 +5,8 @@
 #include <string>
 
 #include "checkpoint/archive.hpp"
-#include "checkpoint/state_archive.hpp"
+#include "checkpoint/legacy_formats.hpp"
+#include "checkpoint/state_fields.hpp"
 
 namespace gg {
 
@@ -33,9 +34,8 @@ std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engin
     ArchiveWriter w;
     w.bytes().resize(kCheckpointHeaderSize);
     w.field(config);
-    StateArchive::engine(w, engine);
-    StateArchive::repeats(w, engine);
-    StateArchive::kick_state(w, engine);
+    const SavedState state = engine.save();
+    saved_state_fields(w, state);
     std::vector<unsigned char>& out = w.bytes();
     const size_t payload = out.size() - kCheckpointHeaderSize;
     std::memcpy(out.data(), kMagic, sizeof kMagic);
@@ -51,9 +51,8 @@ std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engin
 size_t checkpoint_size(const gg_config& config, const Engine& engine) {
     ArchiveSizer z;
     z.field(config);
-    StateArchive::engine(z, engine);
-    StateArchive::repeats(z, engine);
-    StateArchive::kick_state(z, engine);
+    const SavedState state = engine.save();
+    saved_state_fields(z, state);
     return kCheckpointHeaderSize + z.size();
 }
 
@@ -97,8 +96,8 @@ Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config
     return ok();
 }
 
-Failure check_state_size(size_t rest_size, int64_t n) {
-    const size_t per_disk = StateArchive::min_bytes_per_disk();
+Failure check_state_size(size_t rest_size, uint32_t version, int64_t n) {
+    const size_t per_disk = version >= 5 ? kSavedBytesPerDisk : kLegacyBytesPerDisk;
     if (rest_size / per_disk < static_cast<size_t>(n))
         return fail(GG_ERR_CHECKPOINT, "checkpoint state of " + std::to_string(rest_size) +
                                            " bytes is too short for its N = " + std::to_string(n) +
@@ -107,14 +106,18 @@ Failure check_state_size(size_t rest_size, int64_t n) {
 }
 
 Failure read_engine_state(const unsigned char* rest, size_t rest_size, uint32_t version, Engine& engine) {
-    ArchiveReader r(rest, rest_size);
-    StateArchive::engine(r, engine);
-    if (version >= 3) StateArchive::repeats(r, engine);  // version 2: none, and no count
-    if (version >= 4) StateArchive::kick_state(r, engine);
-    if (!r.ok()) return fail(GG_ERR_CHECKPOINT, "checkpoint state is truncated or malformed");
-    if (r.left() != 0)
-        return fail(GG_ERR_CHECKPOINT, "checkpoint state has " + std::to_string(r.left()) + " bytes too many");
-    const std::string problem = StateArchive::complete_load(engine);
+    SavedState state;
+    if (version >= 5) {
+        ArchiveReader r(rest, rest_size);
+        saved_state_fields(r, state);
+        if (!r.ok()) return fail(GG_ERR_CHECKPOINT, "checkpoint state is truncated or malformed");
+        if (r.left() != 0)
+            return fail(GG_ERR_CHECKPOINT, "checkpoint state has " + std::to_string(r.left()) + " bytes too many");
+    } else {
+        const Failure f = read_legacy_state(rest, rest_size, version, engine.params(), state);
+        if (f.failed()) return f;
+    }
+    const std::string problem = engine.restore(state);
     if (!problem.empty()) return fail(GG_ERR_CHECKPOINT, "checkpoint state inconsistent: " + problem);
     return ok();
 }

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The checkpoint format, version 4 (versions 2 and 3 are read too):
+// The checkpoint format, version 5 (versions 2 to 4 are read too):
 //
 //   offset  size  field
 //        0     8  magic "GGCKPT\r\n" (the CR LF catches text-mode transfers)
-//        8     4  format version (4)
+//        8     4  format version (5)
 //       12     4  byte order marker 0x01020304 as written by the host
 //       16     4  library version that wrote it, MAJOR*10000+MINOR*100+PATCH;
 //                 its major version must be the reader's
@@ -11,11 +11,9 @@
 //       24     8  payload size in bytes
 //       32     8  FNV-1a 64 of bytes 0..31 followed by the payload
 //       40     -  payload: gg_config as returned by gg_sim_get_config, then
-//                 the engine's state as StateArchive::engine lists it
-//                 (checkpoint/state_archive.hpp), then (version 3) the
-//                 immediate repeats as StateArchive::repeats lists them,
-//                 then (version 4) the kick lanes and the near list as
-//                 StateArchive::kick_state lists them
+//                 the engine's saved state (engine/saved_state.hpp) as
+//                 saved_state_fields lists it (checkpoint/state_fields.hpp);
+//                 versions 2 to 4 as checkpoint/legacy_formats.hpp reads them
 //
 // Observers are the host's and are not saved.
 #pragma once
@@ -30,7 +28,7 @@
 
 namespace gg {
 
-inline constexpr uint32_t kCheckpointVersion = 4;
+inline constexpr uint32_t kCheckpointVersion = 5;
 inline constexpr uint32_t kOldestCheckpointVersion = 2;
 inline constexpr size_t kCheckpointHeaderSize = 40;
 
@@ -45,8 +43,8 @@ Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config
                                const unsigned char*& rest, size_t& rest_size, uint32_t& version);
 
 // Before an engine of n disks is allocated for it: refused when the engine
-// part of the payload is too short for n disks.
-Failure check_state_size(size_t rest_size, int64_t n);
+// part of a payload of `version` is too short for n disks.
+Failure check_state_size(size_t rest_size, uint32_t version, int64_t n);
 
 // Reads the engine part of a checkpoint of `version` into `engine` (made
 // from the checkpoint's configuration) and checks that the state is one the

@@ -30,8 +30,6 @@ public:
         sum_ = p.sum;
         comp_ = p.compensation;
     }
-    friend struct StateArchive;
-
 private:
     double sum_ = 0.0;
     double comp_ = 0.0;

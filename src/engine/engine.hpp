@@ -79,6 +79,8 @@
 
 namespace gg {
 
+struct SavedState;
+
 enum class ComPolicy : int32_t { Subtract = 0, Free = 1 };
 
 // Choices of the algorithm that the internal tests vary; the C interface
@@ -215,9 +217,12 @@ public:
     };
     Check check() const;
 
-    // The checkpoint (checkpoint/state_archive.hpp) writes and reads the
-    // fields below and rebuilds what derives from them.
-    friend struct StateArchive;
+    // What a checkpoint keeps (engine/saved_state.hpp), and the engine
+    // rebuilt from it: "" if the state is one this engine could have
+    // produced (the engine is then that one), else what is wrong with it
+    // (the engine is then unusable).
+    SavedState save() const;
+    std::string restore(const SavedState& s);
 
 private:
     struct Pending;
@@ -263,6 +268,8 @@ private:
     void reset_collapse_watch();
     RunResult check_progress();
     RunResult bookkeeping();
+    // saved_state.cpp: what a restored state does not keep.
+    void rebuild_derived(const SavedState& s);
     // renumber.cpp: the storage order.
     bool renumbering() const;
     void renumber(bool refile_calendar);

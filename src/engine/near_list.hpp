@@ -111,8 +111,6 @@ public:
         return s;
     }
 
-    friend struct StateArchive;
-
 private:
     int32_t bins_per_side(double cut) const;
     void sort_into_bins(Motion* m, int32_t bins);

@@ -46,23 +46,4 @@ void CellGrid::clear() {
     std::fill(next_.begin(), next_.end(), -1);
 }
 
-bool CellGrid::consistent(int64_t n) const {
-    const size_t cells = static_cast<size_t>(m_) * static_cast<size_t>(m_);
-    if (head_.size() != cells || next_.size() != static_cast<size_t>(n) || coord_.size() != static_cast<size_t>(n))
-        return false;
-    std::vector<char> seen(static_cast<size_t>(n), 0);
-    int64_t filed = 0;
-    for (size_t cell = 0; cell < cells; ++cell) {
-        for (int32_t i = head_[cell]; i != -1; i = next_[i]) {
-            if (i < 0 || i >= n || seen[i]) return false;
-            for (int d = 0; d < kDim; ++d)
-                if (coord_[i][d] < 0 || coord_[i][d] >= m_) return false;
-            if (static_cast<size_t>(flat(coord_[i])) != cell) return false;
-            seen[i] = 1;
-            ++filed;
-        }
-    }
-    return filed == n;
-}
-
 }  // namespace gg

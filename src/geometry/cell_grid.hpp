@@ -145,11 +145,6 @@ public:
                 for (int32_t j = row[ox]; j >= 0; j = next_[j]) f(j, none);
     }
 
-    // Lists well formed (after loading a checkpoint): every one of n disks
-    // filed exactly once, in the cell its coordinates name.
-    bool consistent(int64_t n) const;
-    // The checkpoint (checkpoint/state_archive.hpp) writes and reads the lists.
-    friend struct StateArchive;
 
     // Calls f(i, j, shift) once for every pair of disks (and periodic image)
     // that can touch: the same cell with j after i, and half of the

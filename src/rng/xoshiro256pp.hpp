@@ -146,7 +146,6 @@ public:
     }
 
     friend class XoshiroLanes;
-    friend struct StateArchive;
 private:
     static uint64_t splitmix64(uint64_t& x) {
         uint64_t z = (x += 0x9e3779b97f4a7c15);
