@@ -127,6 +127,7 @@ typedef struct {
     void (*mutate)(gg_config*);
     gg_status expected;
     const char* message_part;
+    const char* field; /* gg_last_error_field() */
 } bad_case;
 
 static double nan_value(void) { return strtod("nan", NULL); }
@@ -177,40 +178,40 @@ static void too_dense_for_lattice(gg_config* c) {
 }
 
 static const bad_case kBadCases[] = {
-    {"N = 0", n_zero, GG_ERR_OUT_OF_RANGE, "n_particles"},
-    {"N < 0", n_negative, GG_ERR_OUT_OF_RANGE, "n_particles"},
-    {"phi < 0", phi_negative, GG_ERR_OUT_OF_RANGE, "area_fraction"},
-    {"phi beyond close packing", phi_beyond_packing, GG_ERR_OUT_OF_RANGE, "close packing"},
-    {"phi NaN", phi_nan, GG_ERR_NOT_FINITE, "area_fraction"},
-    {"neither diameter nor phi", neither_size, GG_ERR_INVALID_ARGUMENT, "diameter"},
-    {"diameter and phi disagree", sizes_disagree, GG_ERR_INVALID_ARGUMENT, "disagree"},
-    {"diameter above L/2", diameter_too_big, GG_ERR_OUT_OF_RANGE, "half the box"},
-    {"R < 0", r_negative, GG_ERR_OUT_OF_RANGE, "restitution"},
-    {"R > 1", r_above_one, GG_ERR_OUT_OF_RANGE, "restitution"},
-    {"R NaN", r_nan, GG_ERR_NOT_FINITE, "restitution"},
-    {"T = 0 with periodic kicks", period_zero, GG_ERR_OUT_OF_RANGE, "kick_period"},
-    {"T < 0 with periodic kicks", period_negative, GG_ERR_OUT_OF_RANGE, "kick_period"},
-    {"T = 0 with Poisson kicks", period_poisson_zero, GG_ERR_OUT_OF_RANGE, "kick_period"},
-    {"dV < 0", amplitude_negative, GG_ERR_OUT_OF_RANGE, "kick_amplitude"},
-    {"dV infinite", amplitude_inf, GG_ERR_NOT_FINITE, "kick_amplitude"},
-    {"L infinite", length_inf, GG_ERR_NOT_FINITE, "box_length"},
-    {"L = 0", length_zero, GG_ERR_OUT_OF_RANGE, "box_length"},
-    {"m = 0", mass_zero, GG_ERR_OUT_OF_RANGE, "mass"},
-    {"m NaN", mass_nan, GG_ERR_NOT_FINITE, "mass"},
-    {"theta_max > pi", rotation_too_big, GG_ERR_OUT_OF_RANGE, "rotation_max"},
-    {"theta_max NaN", rotation_nan, GG_ERR_NOT_FINITE, "rotation_max"},
-    {"kT < 0", kt_negative, GG_ERR_OUT_OF_RANGE, "init_kT"},
-    {"kT NaN", kt_nan, GG_ERR_NOT_FINITE, "init_kT"},
-    {"tc < 0", tc_negative, GG_ERR_OUT_OF_RANGE, "tc_time"},
-    {"tc NaN", tc_nan, GG_ERR_NOT_FINITE, "tc_time"},
-    {"unknown initial positions", bad_init, GG_ERR_OUT_OF_RANGE, "init_positions"},
-    {"unknown drive", bad_drive, GG_ERR_OUT_OF_RANGE, "drive"},
-    {"unknown rotation policy", bad_policy, GG_ERR_OUT_OF_RANGE, "rotation_policy"},
-    {"unknown centre-of-mass policy", bad_com, GG_ERR_OUT_OF_RANGE, "com_policy"},
-    {"wrong struct_size", bad_struct_size, GG_ERR_STRUCT_SIZE, "struct_size"},
-    {"reserved field set", reserved_set, GG_ERR_INVALID_ARGUMENT, "reserved0"},
-    {"random placement beyond jamming", too_dense_for_random, GG_ERR_PLACEMENT_FAILED, "LATTICE"},
-    {"lattice too dense", too_dense_for_lattice, GG_ERR_PLACEMENT_FAILED, "lattice"},
+    {"N = 0", n_zero, GG_ERR_OUT_OF_RANGE, "n_particles", "n_particles"},
+    {"N < 0", n_negative, GG_ERR_OUT_OF_RANGE, "n_particles", "n_particles"},
+    {"phi < 0", phi_negative, GG_ERR_OUT_OF_RANGE, "area_fraction", "area_fraction"},
+    {"phi beyond close packing", phi_beyond_packing, GG_ERR_OUT_OF_RANGE, "close packing", "area_fraction"},
+    {"phi NaN", phi_nan, GG_ERR_NOT_FINITE, "area_fraction", "area_fraction"},
+    {"neither diameter nor phi", neither_size, GG_ERR_INVALID_ARGUMENT, "diameter", "area_fraction"},
+    {"diameter and phi disagree", sizes_disagree, GG_ERR_INVALID_ARGUMENT, "disagree", "area_fraction"},
+    {"diameter above L/2", diameter_too_big, GG_ERR_OUT_OF_RANGE, "half the box", "diameter"},
+    {"R < 0", r_negative, GG_ERR_OUT_OF_RANGE, "restitution", "restitution"},
+    {"R > 1", r_above_one, GG_ERR_OUT_OF_RANGE, "restitution", "restitution"},
+    {"R NaN", r_nan, GG_ERR_NOT_FINITE, "restitution", "restitution"},
+    {"T = 0 with periodic kicks", period_zero, GG_ERR_OUT_OF_RANGE, "kick_period", "kick_period"},
+    {"T < 0 with periodic kicks", period_negative, GG_ERR_OUT_OF_RANGE, "kick_period", "kick_period"},
+    {"T = 0 with Poisson kicks", period_poisson_zero, GG_ERR_OUT_OF_RANGE, "kick_period", "kick_period"},
+    {"dV < 0", amplitude_negative, GG_ERR_OUT_OF_RANGE, "kick_amplitude", "kick_amplitude"},
+    {"dV infinite", amplitude_inf, GG_ERR_NOT_FINITE, "kick_amplitude", "kick_amplitude"},
+    {"L infinite", length_inf, GG_ERR_NOT_FINITE, "box_length", "box_length"},
+    {"L = 0", length_zero, GG_ERR_OUT_OF_RANGE, "box_length", "box_length"},
+    {"m = 0", mass_zero, GG_ERR_OUT_OF_RANGE, "mass", "mass"},
+    {"m NaN", mass_nan, GG_ERR_NOT_FINITE, "mass", "mass"},
+    {"theta_max > pi", rotation_too_big, GG_ERR_OUT_OF_RANGE, "rotation_max", "rotation_max"},
+    {"theta_max NaN", rotation_nan, GG_ERR_NOT_FINITE, "rotation_max", "rotation_max"},
+    {"kT < 0", kt_negative, GG_ERR_OUT_OF_RANGE, "init_kT", "init_kT"},
+    {"kT NaN", kt_nan, GG_ERR_NOT_FINITE, "init_kT", "init_kT"},
+    {"tc < 0", tc_negative, GG_ERR_OUT_OF_RANGE, "tc_time", "tc_time"},
+    {"tc NaN", tc_nan, GG_ERR_NOT_FINITE, "tc_time", "tc_time"},
+    {"unknown initial positions", bad_init, GG_ERR_OUT_OF_RANGE, "init_positions", "init_positions"},
+    {"unknown drive", bad_drive, GG_ERR_OUT_OF_RANGE, "drive", "drive"},
+    {"unknown rotation policy", bad_policy, GG_ERR_OUT_OF_RANGE, "rotation_policy", "rotation_policy"},
+    {"unknown centre-of-mass policy", bad_com, GG_ERR_OUT_OF_RANGE, "com_policy", "com_policy"},
+    {"wrong struct_size", bad_struct_size, GG_ERR_STRUCT_SIZE, "struct_size", "struct_size"},
+    {"reserved field set", reserved_set, GG_ERR_INVALID_ARGUMENT, "reserved0", "reserved0"},
+    {"random placement beyond jamming", too_dense_for_random, GG_ERR_PLACEMENT_FAILED, "LATTICE", ""},
+    {"lattice too dense", too_dense_for_lattice, GG_ERR_PLACEMENT_FAILED, "lattice", ""},
 };
 
 static void test_bad_configs_are_refused(void** state) {
@@ -227,7 +228,52 @@ static void test_bad_configs_are_refused(void** state) {
         if (!strstr(gg_last_error(), kBadCases[k].message_part))
             fail_msg("%s: message \"%s\" does not mention \"%s\"", kBadCases[k].what,
                      gg_last_error(), kBadCases[k].message_part);
+        if (strcmp(gg_last_error_field(), kBadCases[k].field) != 0)
+            fail_msg("%s: field \"%s\", expected \"%s\"", kBadCases[k].what, gg_last_error_field(),
+                     kBadCases[k].field);
     }
+}
+
+/* gg_last_error_field() names the member of the caller's struct for every
+   call that checks one (a collision model, a measurement's shared fields, a
+   configuration given to a detached measurement), "" for a failure about
+   none; a success leaves it as it was. */
+static void test_last_error_field(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 64;
+    gg_sim* sim = create_sim(&c);
+    gg_collision_model m;
+    assert_gg_ok(gg_collision_model_default(&m, sizeof m));
+    m.tc_time = -1.0;
+    assert_int_equal(gg_sim_set_collision_model(sim, &m), GG_ERR_OUT_OF_RANGE);
+    assert_string_equal(gg_last_error_field(), "tc_time");
+    assert_non_null(strstr(gg_last_error(), "model->tc_time"));
+    assert_gg_ok(gg_sim_advance_time(sim, 0.01)); /* a success changes nothing */
+    assert_string_equal(gg_last_error_field(), "tc_time");
+    assert_gg_ok(gg_collision_model_default(&m, sizeof m));
+    m.reserved1 = 1;
+    assert_int_equal(gg_sim_set_collision_model(sim, &m), GG_ERR_INVALID_ARGUMENT);
+    assert_string_equal(gg_last_error_field(), "reserved1");
+    assert_int_equal(gg_sim_set_collision_model(sim, NULL), GG_ERR_NULL_POINTER);
+    assert_string_equal(gg_last_error_field(), "");
+    m.struct_size = 3;
+    assert_int_equal(gg_sim_set_collision_model(sim, &m), GG_ERR_STRUCT_SIZE);
+    assert_string_equal(gg_last_error_field(), "struct_size");
+
+    gg_measure_def d;
+    assert_gg_ok(gg_measure_def_default(&d, GG_MEASURE_ENERGY, sizeof d));
+    d.blocks = 1;
+    gg_measure* meas = NULL;
+    assert_int_equal(gg_measure_create(sim, &d, &meas), GG_ERR_OUT_OF_RANGE);
+    assert_string_equal(gg_last_error_field(), "blocks");
+    assert_gg_ok(gg_measure_def_default(&d, GG_MEASURE_ENERGY, sizeof d));
+    gg_config bad = c;
+    bad.kick_amplitude = -1.0;
+    assert_int_equal(gg_measure_create_detached(&bad, &d, &meas), GG_ERR_OUT_OF_RANGE);
+    assert_string_equal(gg_last_error_field(), "kick_amplitude");
+    assert_null(meas);
+    assert_gg_ok(gg_sim_destroy(sim));
 }
 
 static void test_acceptable_edge_configs(void** state) {
@@ -392,6 +438,7 @@ int main(void) {
         cmocka_unit_test(test_status_strings_are_distinct),
         cmocka_unit_test(test_config_default),
         cmocka_unit_test(test_bad_configs_are_refused),
+        cmocka_unit_test(test_last_error_field),
         cmocka_unit_test(test_acceptable_edge_configs),
         cmocka_unit_test(test_null_arguments),
         cmocka_unit_test(test_bad_arrays),

@@ -188,7 +188,8 @@ module granulargas
   public :: gg_collision_callback, gg_collision_detail_callback, gg_kick_callback, gg_sample_callback
 
   ! ---- the C functions, under their C names -----------------------------------
-  public :: gg_status_string, gg_last_error, gg_version, gg_version_string, gg_config_default
+  public :: gg_status_string, gg_last_error, gg_last_error_field, gg_version, gg_version_string
+  public :: gg_config_default
   public :: gg_sim_create, gg_sim_destroy, gg_sim_last_error, gg_sim_get_config
   public :: gg_sim_advance_until, gg_sim_advance_time, gg_sim_advance_collisions
   public :: gg_sim_advance_events, gg_sim_request_stop, gg_stats_init, gg_sim_get_stats, gg_sim_get_positions
@@ -213,6 +214,10 @@ module granulargas
       type(c_ptr) :: r
     end function
     function gg_last_error() bind(c, name="gg_last_error") result(r)
+      import :: c_ptr
+      type(c_ptr) :: r
+    end function
+    function gg_last_error_field() bind(c, name="gg_last_error_field") result(r)
       import :: c_ptr
       type(c_ptr) :: r
     end function

@@ -113,6 +113,30 @@ GG_API const char* gg_status_string(gg_status status);
  */
 GG_API const char* gg_last_error(void);
 
+/**
+ * @brief The field of the caller's struct that the last failing call made
+ *        by this thread was about, by name; "" if it was about none.
+ *
+ * Names the member of the struct the call was given whose value it
+ * refused, as the C header spells it: a member of ::gg_config for
+ * gg_sim_create() and gg_measure_create_detached() (for example
+ * "kick_period"; for a diameter that cannot be, "diameter" or
+ * "area_fraction", whichever of the two the caller set, "area_fraction"
+ * when both or neither), of ::gg_collision_model for gg_sim_set_collision_model()
+ * ("restitution", ...), of ::gg_measure_def for the fields every kind of
+ * measurement shares ("start", "stop", "frame", "window", "blocks",
+ * "interval", "kind"), and "struct_size" for any struct's size. The same
+ * failure as gg_last_error() describes, in words: both are set by one
+ * failing call, and neither changes on success. Failures about no one
+ * field (a NULL pointer, a damaged checkpoint, a collapse, a field
+ * particular to one kind of measurement) give "". So that a host that maps
+ * its own settings to these fields (a configuration file's keys) can point
+ * at the one to change without reading the English message.
+ * @return A static string; never NULL; never to be freed. Thread-safe
+ *         (thread-local, like gg_last_error()). Since 0.3.
+ */
+GG_API const char* gg_last_error_field(void);
+
 /**@}*/
 
 /* ------------------------------------------------------------------------ */

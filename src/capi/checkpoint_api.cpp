@@ -68,6 +68,7 @@ Failure decode(const unsigned char* data, size_t size, gg_sim** out) {
     f = gg::translate_config(c, p, init);
     if (f.status != GG_OK) {
         f.message = "checkpoint holds an invalid configuration: " + f.message;
+        f.field = "";  // not a field of the caller's
         return f;
     }
     // Before allocating N disks: are their bytes there at all?

@@ -14,8 +14,9 @@
 
 namespace gg {
 
-// Records msg as this thread's last error and returns status.
-gg_status set_thread_error(gg_status status, std::string msg);
+// Records msg, and the field it is about (a static string, or ""), as this
+// thread's last error and returns status.
+gg_status set_thread_error(gg_status status, std::string msg, const char* field = "");
 
 // The failure of any call given a NULL handle (no handle to hold the message).
 inline gg_status null_handle(const char* fn) {
@@ -28,10 +29,12 @@ template <class Body>
 gg_status guard(std::string* sink, Body&& body) {
     gg_status st;
     std::string msg;
+    const char* field = "";
     try {
         Failure f = body();
         st = f.status;
         msg = std::move(f.message);
+        field = f.field;
     } catch (const std::bad_alloc&) {
         st = GG_ERR_OUT_OF_MEMORY;
         msg = "out of memory";
@@ -49,7 +52,7 @@ gg_status guard(std::string* sink, Body&& body) {
             } catch (...) {
             }
         }
-        return set_thread_error(st, std::move(msg));
+        return set_thread_error(st, std::move(msg), field);
     }
     return st;
 }

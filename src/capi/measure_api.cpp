@@ -46,20 +46,22 @@ gg_status guard_measure(const gg_measure* m, const char* fn, Body&& body) {
 // may size its buffers by `blocks`).
 Failure check_common(const gg_measure_def& d, double now) {
     if (!(std::isnan(d.start) || (std::isfinite(d.start) && d.start >= now)))
-        return fail(GG_ERR_OUT_OF_RANGE, "start = " + std::to_string(d.start) +
-                                             " must be NaN (now) or a finite time >= now = " +
-                                             std::to_string(now));
-    if (std::isnan(d.stop)) return fail(GG_ERR_NOT_FINITE, "stop is NaN (use +inf for no end)");
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "start = " + std::to_string(d.start) + " must be NaN (now) or a finite time >= now = " +
+                        std::to_string(now),
+                    "start");
+    if (std::isnan(d.stop)) return fail(GG_ERR_NOT_FINITE, "stop is NaN (use +inf for no end)", "stop");
     const double start = std::isnan(d.start) ? now : d.start;
     if (!(d.stop >= start))
-        return fail(GG_ERR_OUT_OF_RANGE, "stop = " + std::to_string(d.stop) + " is before start " +
-                                             std::to_string(start));
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "stop = " + std::to_string(d.stop) + " is before start " + std::to_string(start), "stop");
     if (d.frame != GG_FRAME_LAB && d.frame != GG_FRAME_COM)
-        return fail(GG_ERR_OUT_OF_RANGE, "frame = " + std::to_string(d.frame) + " is not a gg_frame");
+        return fail(GG_ERR_OUT_OF_RANGE, "frame = " + std::to_string(d.frame) + " is not a gg_frame", "frame");
     if (d.window != GG_WINDOW_HANN && d.window != GG_WINDOW_RECTANGULAR)
-        return fail(GG_ERR_OUT_OF_RANGE, "window = " + std::to_string(d.window) + " is not a gg_window");
+        return fail(GG_ERR_OUT_OF_RANGE, "window = " + std::to_string(d.window) + " is not a gg_window", "window");
     if (d.blocks < 2 || d.blocks > 1000)
-        return fail(GG_ERR_OUT_OF_RANGE, "blocks = " + std::to_string(d.blocks) + " must be in [2, 1000]");
+        return fail(GG_ERR_OUT_OF_RANGE, "blocks = " + std::to_string(d.blocks) + " must be in [2, 1000]",
+                    "blocks");
     return ok();
 }
 
@@ -67,11 +69,11 @@ Failure check_common(const gg_measure_def& d, double now) {
 // accepts (0 for a detached measurement, which is fed its samples).
 Failure check_interval(const gg_measure_def& d, const gg::measure::Streams& streams, double dt_min) {
     if (!streams.samples) return ok();
-    if (!std::isfinite(d.interval)) return fail(GG_ERR_NOT_FINITE, "interval is not finite");
+    if (!std::isfinite(d.interval)) return fail(GG_ERR_NOT_FINITE, "interval is not finite", "interval");
     if (!(d.interval > 0))
-        return fail(GG_ERR_OUT_OF_RANGE, "interval = " + std::to_string(d.interval) + " must be > 0");
+        return fail(GG_ERR_OUT_OF_RANGE, "interval = " + std::to_string(d.interval) + " must be > 0", "interval");
     if (!(d.interval >= dt_min))
-        return fail(GG_ERR_OUT_OF_RANGE, "interval = " + gg::describe_interval(d.interval, dt_min));
+        return fail(GG_ERR_OUT_OF_RANGE, "interval = " + gg::describe_interval(d.interval, dt_min), "interval");
     return ok();
 }
 
@@ -88,7 +90,8 @@ Failure check_def(const gg_measure_def& in, gg_measure_def& def, const gg::measu
     def = gg::widen(in, defaults);
     entry = gg::measure::find_kind(def.kind);
     if (!entry)
-        return fail(GG_ERR_OUT_OF_RANGE, fn + "kind = " + std::to_string(def.kind) + " is not a gg_measure_kind");
+        return fail(GG_ERR_OUT_OF_RANGE, fn + "kind = " + std::to_string(def.kind) + " is not a gg_measure_kind",
+                    "kind");
     return ok();
 }
 
@@ -146,11 +149,11 @@ gg::measure::SimInfo sim_info(const gg_config& cfg) {
 Failure build(gg_measure& m, const gg_measure_def& def, const gg::measure::SimInfo& info,
               const gg::measure::KindEntry* entry, const std::string& fn, double dt_min) {
     Failure f = check_common(def, info.created_at);
-    if (f.status != GG_OK) return fail(f.status, fn + entry->name + ": " + f.message);
+    if (f.status != GG_OK) return gg::prefixed(f, fn + entry->name + ": ");
     f = entry->make(def, info, m.impl);
-    if (f.failed()) return fail(f.status, fn + entry->name + ": " + f.message);
+    if (f.failed()) return gg::prefixed(f, fn + entry->name + ": ");
     f = check_interval(def, m.impl->streams(), dt_min);
-    if (f.status != GG_OK) return fail(f.status, fn + entry->name + ": " + f.message);
+    if (f.status != GG_OK) return gg::prefixed(f, fn + entry->name + ": ");
     m.names = m.impl->names();
     m.names.push_back("callback_seconds");
     m.start = std::isnan(def.start) ? info.created_at : def.start;
@@ -254,7 +257,7 @@ GG_API gg_status gg_measure_create_detached(const gg_config* config_in, const gg
         gg::EngineParams params;
         gg::InitSpec init;
         f = gg::translate_config(config, params, init);
-        if (f.status != GG_OK) return fail(f.status, fn + f.message);
+        if (f.status != GG_OK) return gg::prefixed(f, fn);
         gg_config resolved{};
         gg::describe_config(params, init, resolved);
         gg::measure::SimInfo info = sim_info(resolved);

@@ -104,36 +104,27 @@ Failure read_config(const gg_config* config, const std::string& what, gg_config&
     return ok();
 }
 
-// The collision model's fields checked as gg_sim_create checks them: the
-// current configuration with them replaced.
-Failure translate_model(const gg_sim* sim, const gg_collision_model& m, gg::EngineParams& p) {
+// The model a caller passes, checked as gg_sim_create checks its fields.
+Failure translate_model(const gg_collision_model& m, gg::CollisionModel& model) {
     if (m.reserved0 != 0 || m.reserved1 != 0)
-        return fail(GG_ERR_INVALID_ARGUMENT, "model->reserved0 and model->reserved1 must be 0");
-    gg_config c;
-    gg::describe_config(sim->engine.params(), sim->init, c);
-    c.restitution = m.restitution;
-    c.rotation_max = m.rotation_max;
-    c.rotation_policy = m.rotation_policy;
-    c.tc_time = m.tc_time;
-    gg::InitSpec init;
-    Failure f = gg::translate_config(c, p, init);
-    if (f.status != GG_OK) {
-        const std::string prefix = "config.";
-        if (f.message.compare(0, prefix.size(), prefix) == 0) f.message = "model->" + f.message.substr(prefix.size());
-    }
-    return f;
+        return fail(GG_ERR_INVALID_ARGUMENT, "model->reserved0 and model->reserved1 must be 0",
+                    m.reserved0 != 0 ? "reserved0" : "reserved1");
+    model = gg::collision_model_of(m);
+    return gg::check_collision_model(model, "model->");
 }
 
+gg_collision_model collision_model_struct(const gg::CollisionModel& model) {
+    gg_collision_model m{};
+    m.struct_size = sizeof(gg_collision_model);
+    gg::put_collision_model(model, m);
+    return m;
+}
+
+// The model of gg_config_default().
 gg_collision_model default_collision_model() {
     gg_config c;
     gg::fill_default_config(c);
-    gg_collision_model m{};
-    m.struct_size = sizeof(gg_collision_model);
-    m.restitution = c.restitution;
-    m.rotation_max = c.rotation_max;
-    m.rotation_policy = c.rotation_policy;
-    m.tc_time = c.tc_time;
-    return m;
+    return collision_model_struct(gg::collision_model_of(c));
 }
 
 }  // namespace
@@ -462,13 +453,7 @@ GG_API gg_status gg_sim_get_collision_model(const gg_sim* sim, gg_collision_mode
         if (!out) return fail(GG_ERR_NULL_POINTER, "gg_sim_get_collision_model: out is NULL");
         Failure f = gg::check_size<gg_collision_model>(out->struct_size, "gg_sim_get_collision_model: out->struct_size");
         if (f.status != GG_OK) return f;
-        const gg::EngineParams& p = sim->engine.params();
-        gg_collision_model m = default_collision_model();
-        m.restitution = p.model.restitution;
-        m.rotation_max = p.model.rotation_max;
-        m.rotation_policy = static_cast<int32_t>(p.model.policy);
-        m.tc_time = p.model.tc_time;
-        gg::narrow(out, out->struct_size, m);
+        gg::narrow(out, out->struct_size, collision_model_struct(sim->engine.params().model));
         return ok();
     });
 }
@@ -480,10 +465,10 @@ GG_API gg_status gg_sim_set_collision_model(gg_sim* sim, const gg_collision_mode
         if (!model) return fail(GG_ERR_NULL_POINTER, fn + "model is NULL");
         Failure f = gg::check_size<gg_collision_model>(model->struct_size, fn + "model->struct_size");
         if (f.status != GG_OK) return f;
-        gg::EngineParams p;
-        f = translate_model(sim, gg::widen(*model, default_collision_model()), p);
-        if (f.status != GG_OK) return fail(f.status, fn + f.message);
-        sim->engine.set_collision_model(p.model);
+        gg::CollisionModel m;
+        f = translate_model(gg::widen(*model, default_collision_model()), m);
+        if (f.status != GG_OK) return gg::prefixed(f, fn);
+        sim->engine.set_collision_model(m);
         return ok();
     });
 }

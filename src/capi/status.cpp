@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// gg_status_string, gg_last_error, gg_version.
+// gg_status_string, gg_last_error, gg_last_error_field, gg_version.
 #include "capi/error_state.hpp"
 
 namespace {
 thread_local std::string t_last_error;
-}
+thread_local const char* t_last_field = "";
+}  // namespace
 
 namespace gg {
-gg_status set_thread_error(gg_status status, std::string msg) {
+gg_status set_thread_error(gg_status status, std::string msg, const char* field) {
+    t_last_field = field ? field : "";
     try {
         t_last_error = std::move(msg);
     } catch (...) {
@@ -48,6 +50,8 @@ GG_API const char* gg_status_string(gg_status status) {
 }
 
 GG_API const char* gg_last_error(void) { return t_last_error.c_str(); }
+
+GG_API const char* gg_last_error_field(void) { return t_last_field; }
 
 GG_API uint32_t gg_version(void) { return GG_VERSION_NUMBER; }
 

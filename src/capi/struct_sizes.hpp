@@ -84,9 +84,10 @@ Failure check_size(uint32_t size, const std::string& what) {
     if (known_size<T>(size)) return ok();
     std::string known;
     for (uint32_t s : Released<T>::sizes) known += (known.empty() ? "" : ", ") + std::to_string(s);
-    return fail(GG_ERR_STRUCT_SIZE, what + " = " + std::to_string(size) + " is not a size " +
-                                        Released<T>::name + " had in any release (known: " + known +
-                                        " bytes); fill it with " + Released<T>::fill);
+    return fail(GG_ERR_STRUCT_SIZE,
+                what + " = " + std::to_string(size) + " is not a size " + Released<T>::name +
+                    " had in any release (known: " + known + " bytes); fill it with " + Released<T>::fill,
+                "struct_size");
 }
 
 // An input of a released size as this library's struct: the caller's bytes

@@ -17,11 +17,21 @@ namespace gg {
 struct Failure {
     gg_status status;
     std::string message;
+    // The member of the caller's struct the failure is about (a static
+    // string, gg_last_error_field()), or "".
+    const char* field = "";
     bool failed() const { return status != GG_OK; }
 };
 
 inline Failure ok() { return Failure{GG_OK, {}}; }
 inline Failure fail(gg_status s, std::string m) { return Failure{s, std::move(m)}; }
+// A failure about the field `field` of the caller's struct.
+inline Failure fail(gg_status s, std::string m, const char* field) { return Failure{s, std::move(m), field}; }
+// f with `prefix` before its message, naming the same field.
+inline Failure prefixed(Failure f, const std::string& prefix) {
+    f.message = prefix + f.message;
+    return f;
+}
 
 // The first failed one of independent checks (all are evaluated), or ok().
 inline Failure first_failure(std::initializer_list<Failure> checks) {

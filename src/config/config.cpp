@@ -16,9 +16,12 @@ void fill_default_config(gg_config& c) {
     c.diameter = 0.0;
     c.area_fraction = 0.16;
     c.mass = 1.0;
-    c.restitution = 0.8;
-    c.rotation_max = 5.0 * kPi / 180.0;
-    c.rotation_policy = GG_ROTATION_ROTATE_ANYWAY;
+    CollisionModel model;
+    model.restitution = 0.8;
+    model.rotation_max = 5.0 * kPi / 180.0;
+    model.policy = RotationPolicy::RotateAnyway;
+    model.tc_time = 0.0;
+    put_collision_model(model, c);
     c.drive = GG_DRIVE_PERIODIC;
     c.kick_period = 0.002;
     c.kick_amplitude = 0.001;
@@ -32,6 +35,11 @@ void fill_default_config(gg_config& c) {
 
 namespace {
 
+template <class To, class From>
+void assign(To& to, const From& from) {
+    to = static_cast<To>(from);
+}
+
 std::string num(double x) {
     std::ostringstream s;
     s.precision(17);
@@ -39,30 +47,175 @@ std::string num(double x) {
     return s.str();
 }
 
-// Returns true and sets f when value is not finite.
-bool not_finite(const char* name, double x, Failure& f) {
-    if (std::isfinite(x)) return false;
-    f = fail(GG_ERR_NOT_FINITE, std::string("config.") + name + " is " + num(x) +
-                                    "; it must be a finite number");
-    return true;
+// The checks of one field, each naming it in the message (after `prefix`,
+// "config." or "model->") and as the failure's field; each returns true and
+// sets f when the value fails.
+struct FieldCheck {
+    const char* prefix;
+    Failure& f;
+
+    bool not_finite(const char* name, double x) const {
+        if (std::isfinite(x)) return false;
+        f = fail(GG_ERR_NOT_FINITE, std::string(prefix) + name + " is " + num(x) + "; it must be a finite number", name);
+        return true;
+    }
+    bool out_of_range(const char* name, double x, bool ok, const std::string& range) const {
+        if (ok) return false;
+        f = fail(GG_ERR_OUT_OF_RANGE, std::string(prefix) + name + " = " + num(x) + " is outside " + range, name);
+        return true;
+    }
+    bool bad_enum(const char* name, int32_t x, int32_t count) const {
+        if (x >= 0 && x < count) return false;
+        f = fail(GG_ERR_OUT_OF_RANGE,
+                 std::string(prefix) + name + " = " + std::to_string(x) + " is not one of the " + std::to_string(count) +
+                     " defined values",
+                 name);
+        return true;
+    }
+};
+
+// Numbers and finiteness: the count, and every double but the collision
+// model's (check_collision_model).
+Failure check_numbers(const gg_config& c) {
+    Failure f = ok();
+    const FieldCheck check{"config.", f};
+    if (c.reserved0 != 0) return fail(GG_ERR_INVALID_ARGUMENT, "config.reserved0 must be 0", "reserved0");
+    if (c.n_particles < 1 || c.n_particles > 100000000)
+        return fail(GG_ERR_OUT_OF_RANGE, "config.n_particles = " + std::to_string(c.n_particles) + " is outside [1, 10^8]",
+                    "n_particles");
+    const struct {
+        const char* name;
+        double value;
+    } doubles[] = {{"box_length", c.box_length},         {"diameter", c.diameter},
+                   {"area_fraction", c.area_fraction},   {"mass", c.mass},
+                   {"kick_period", c.kick_period},       {"kick_amplitude", c.kick_amplitude},
+                   {"init_kT", c.init_kT}};
+    for (const auto& d : doubles)
+        if (check.not_finite(d.name, d.value)) return f;
+    if (check.out_of_range("box_length", c.box_length, c.box_length > 0.0, "(0, inf)")) return f;
+    if (check.out_of_range("mass", c.mass, c.mass > 0.0, "(0, inf)")) return f;
+    if (check.out_of_range("mass", c.mass,
+                           c.mass >= 1.0 / GG_MAGNITUDE_LIMIT &&
+                               c.mass * static_cast<double>(c.n_particles) <= GG_MAGNITUDE_LIMIT,
+                           "[1 / GG_MAGNITUDE_LIMIT, GG_MAGNITUDE_LIMIT / N] (energies would overflow)"))
+        return f;
+    return ok();
 }
 
-bool out_of_range(const char* name, double x, bool ok, const char* range, Failure& f) {
-    if (ok) return false;
-    f = fail(GG_ERR_OUT_OF_RANGE,
-             std::string("config.") + name + " = " + num(x) + " is outside " + range);
-    return true;
+// The enumerations (the collision model's policy aside).
+Failure check_enums(const gg_config& c) {
+    Failure f = ok();
+    const FieldCheck check{"config.", f};
+    if (check.bad_enum("drive", c.drive, 3) || check.bad_enum("kick_distribution", c.kick_distribution, 2) ||
+        check.bad_enum("com_policy", c.com_policy, 2) || check.bad_enum("init_positions", c.init_positions, 3) ||
+        check.bad_enum("init_velocities", c.init_velocities, 2))
+        return f;
+    return ok();
 }
 
-bool bad_enum(const char* name, int32_t x, int32_t count, Failure& f) {
-    if (x >= 0 && x < count) return false;
-    f = fail(GG_ERR_OUT_OF_RANGE, std::string("config.") + name + " = " + std::to_string(x) +
-                                      " is not one of the " + std::to_string(count) +
-                                      " defined values");
-    return true;
+// The diameter, given or derived from the area fraction, and what it must
+// satisfy. A failure names the one of the two fields the caller set
+// (area_fraction when both or neither).
+Failure derive_diameter(const gg_config& c, double& sigma) {
+    Failure f = ok();
+    const FieldCheck check{"config.", f};
+    if (check.out_of_range("diameter", c.diameter, c.diameter >= 0.0, "[0, inf) (0 = derive it)")) return f;
+    if (check.out_of_range("area_fraction", c.area_fraction, c.area_fraction >= 0.0,
+                           "[0, pi/(2 sqrt 3)] (0 = derive it)"))
+        return f;
+    const char* given = c.diameter > 0.0 && c.area_fraction <= 0.0 ? "diameter" : "area_fraction";
+    const double n = static_cast<double>(c.n_particles);
+    const double L = c.box_length;
+    sigma = c.diameter;
+    if (c.diameter <= 0.0 && c.area_fraction <= 0.0)
+        return fail(GG_ERR_INVALID_ARGUMENT,
+                    "set config.diameter or config.area_fraction to a positive value (both are 0)", given);
+    if (c.area_fraction > 0.0) sigma = std::sqrt(4.0 * c.area_fraction * L * L / (kPi * n));
+    // Both given (as gg_sim_get_config returns them): they must agree.
+    if (c.diameter > 0.0 && c.area_fraction > 0.0 && std::fabs(sigma - c.diameter) > 1e-9 * c.diameter)
+        return fail(GG_ERR_INVALID_ARGUMENT,
+                    "config.diameter = " + num(c.diameter) + " and config.area_fraction = " + num(c.area_fraction) +
+                        " disagree (phi = pi N sigma^2 / (4 L^2) gives sigma = " + num(sigma) +
+                        "); set one of them to 0",
+                    given);
+    if (c.diameter > 0.0) sigma = c.diameter;
+    const double phi = kPi * n * sigma * sigma / (4.0 * L * L);
+    if (phi > kCloseFraction)
+        return fail(GG_ERR_OUT_OF_RANGE, "area fraction " + num(phi) + " exceeds close packing pi/(2 sqrt 3) = 0.9069",
+                    given);
+    if (!(sigma * sigma > 0.0) || !std::isfinite(sigma * sigma))
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "diameter " + num(sigma) +
+                        " cannot be squared in double precision; scale the box or the area fraction",
+                    given);
+    if (!(sigma < 0.5 * L))
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "diameter " + num(sigma) + " must be smaller than half the box length " + num(L), given);
+    return ok();
+}
+
+// The drive's period and amplitude, where there is a drive, and the
+// initial temperature.
+Failure check_drive_and_start(const gg_config& c) {
+    Failure f = ok();
+    const FieldCheck check{"config.", f};
+    const double vmax = speed_limit(c.mass, c.n_particles, c.box_length);
+    if (c.drive != GG_DRIVE_NONE) {
+        if (check.out_of_range("kick_period", c.kick_period, c.kick_period > 0.0, "(0, inf) while kicks are on"))
+            return f;
+        if (check.out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude >= 0.0, "[0, inf)")) return f;
+        if (check.out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude <= vmax,
+                               "[0, " + num(vmax) +
+                                   "], the largest speed for which m N v^2 and (v L)^2 stay below GG_MAGNITUDE_LIMIT"))
+            return f;
+    }
+    if (check.out_of_range("init_kT", c.init_kT, c.init_kT >= 0.0, "[0, inf)")) return f;
+    // The whole energy N kT in one disk must still be a speed within the limit.
+    const double n = static_cast<double>(c.n_particles);
+    if (check.out_of_range("init_kT", c.init_kT,
+                           c.init_velocities != GG_INIT_MAXWELL || 2.0 * n * c.init_kT <= c.mass * vmax * vmax,
+                           "[0, " + num(0.5 * c.mass * vmax * vmax / n) +
+                               "], for which no speed can exceed the limit of GG_MAGNITUDE_LIMIT"))
+        return f;
+    return ok();
 }
 
 }  // namespace
+
+CollisionModel collision_model_of(const gg_config& c) {
+    CollisionModel m;
+    for_each_model_field([&](const char*, auto in_config, auto, auto in_model) { assign(m.*in_model, c.*in_config); });
+    return m;
+}
+
+CollisionModel collision_model_of(const gg_collision_model& c) {
+    CollisionModel m;
+    for_each_model_field([&](const char*, auto, auto in_c, auto in_model) { assign(m.*in_model, c.*in_c); });
+    return m;
+}
+
+void put_collision_model(const CollisionModel& m, gg_config& c) {
+    for_each_model_field([&](const char*, auto in_config, auto, auto in_model) { assign(c.*in_config, m.*in_model); });
+}
+
+void put_collision_model(const CollisionModel& m, gg_collision_model& c) {
+    for_each_model_field([&](const char*, auto, auto in_c, auto in_model) { assign(c.*in_c, m.*in_model); });
+}
+
+Failure check_collision_model(const CollisionModel& m, const char* prefix) {
+    Failure f = ok();
+    const FieldCheck check{prefix, f};
+    if (check.not_finite("restitution", m.restitution) || check.not_finite("rotation_max", m.rotation_max) ||
+        check.not_finite("tc_time", m.tc_time))
+        return f;
+    if (check.out_of_range("restitution", m.restitution, m.restitution >= 0.0 && m.restitution <= 1.0, "[0, 1]") ||
+        check.out_of_range("rotation_max", m.rotation_max, m.rotation_max >= 0.0 && m.rotation_max <= kPi,
+                           "[0, pi] radians") ||
+        check.bad_enum("rotation_policy", static_cast<int32_t>(m.policy), 3) ||
+        check.out_of_range("tc_time", m.tc_time, m.tc_time >= 0.0, "[0, inf) (0 = off)"))
+        return f;
+    return ok();
+}
 
 double speed_limit(double mass, int64_t n, double box_length) {
     return std::min(std::sqrt(GG_MAGNITUDE_LIMIT / (mass * static_cast<double>(n))),
@@ -83,111 +236,25 @@ Failure check_speeds(const EngineParams& p, const double* v, int64_t length, con
 Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
     if (c.struct_size != sizeof(gg_config))
         return fail(GG_ERR_INTERNAL, "translate_config: the configuration was not widened to this library's layout");
-    Failure f = ok();
-    if (c.reserved0 != 0) return fail(GG_ERR_INVALID_ARGUMENT, "config.reserved0 must be 0");
-    if (c.n_particles < 1 || c.n_particles > 100000000)
-        return fail(GG_ERR_OUT_OF_RANGE, "config.n_particles = " + std::to_string(c.n_particles) +
-                                             " is outside [1, 10^8]");
-    const struct {
-        const char* name;
-        double value;
-    } doubles[] = {{"box_length", c.box_length},         {"diameter", c.diameter},
-                   {"area_fraction", c.area_fraction},   {"mass", c.mass},
-                   {"restitution", c.restitution},       {"rotation_max", c.rotation_max},
-                   {"kick_period", c.kick_period},       {"kick_amplitude", c.kick_amplitude},
-                   {"init_kT", c.init_kT},               {"tc_time", c.tc_time}};
-    for (const auto& d : doubles)
-        if (not_finite(d.name, d.value, f)) return f;
-
-    if (out_of_range("box_length", c.box_length, c.box_length > 0.0, "(0, inf)", f)) return f;
-    if (out_of_range("mass", c.mass, c.mass > 0.0, "(0, inf)", f)) return f;
-    if (out_of_range("mass", c.mass,
-                     c.mass >= 1.0 / GG_MAGNITUDE_LIMIT &&
-                         c.mass * static_cast<double>(c.n_particles) <= GG_MAGNITUDE_LIMIT,
-                     "[1 / GG_MAGNITUDE_LIMIT, GG_MAGNITUDE_LIMIT / N] (energies would overflow)", f))
-        return f;
-    if (out_of_range("restitution", c.restitution, c.restitution >= 0.0 && c.restitution <= 1.0,
-                     "[0, 1]", f))
-        return f;
-    if (out_of_range("rotation_max", c.rotation_max, c.rotation_max >= 0.0 && c.rotation_max <= kPi,
-                     "[0, pi] radians", f))
-        return f;
-    if (out_of_range("diameter", c.diameter, c.diameter >= 0.0, "[0, inf) (0 = derive it)", f))
-        return f;
-    if (out_of_range("area_fraction", c.area_fraction, c.area_fraction >= 0.0,
-                     "[0, pi/(2 sqrt 3)] (0 = derive it)", f))
-        return f;
-    if (bad_enum("rotation_policy", c.rotation_policy, 3, f)) return f;
-    if (bad_enum("drive", c.drive, 3, f)) return f;
-    if (bad_enum("kick_distribution", c.kick_distribution, 2, f)) return f;
-    if (bad_enum("com_policy", c.com_policy, 2, f)) return f;
-    if (bad_enum("init_positions", c.init_positions, 3, f)) return f;
-    if (bad_enum("init_velocities", c.init_velocities, 2, f)) return f;
-
-    const double n = static_cast<double>(c.n_particles);
-    const double L = c.box_length;
-    double sigma = c.diameter;
-    if (c.diameter <= 0.0 && c.area_fraction <= 0.0)
-        return fail(GG_ERR_INVALID_ARGUMENT,
-                    "set config.diameter or config.area_fraction to a positive value "
-                    "(both are 0)");
-    if (c.area_fraction > 0.0) sigma = std::sqrt(4.0 * c.area_fraction * L * L / (kPi * n));
-    // Both given (as gg_sim_get_config returns them): they must agree.
-    if (c.diameter > 0.0 && c.area_fraction > 0.0 &&
-        std::fabs(sigma - c.diameter) > 1e-9 * c.diameter)
-        return fail(GG_ERR_INVALID_ARGUMENT,
-                    "config.diameter = " + num(c.diameter) + " and config.area_fraction = " +
-                        num(c.area_fraction) + " disagree (phi = pi N sigma^2 / (4 L^2) gives sigma = " +
-                        num(sigma) + "); set one of them to 0");
-    if (c.diameter > 0.0) sigma = c.diameter;
-    const double phi = kPi * n * sigma * sigma / (4.0 * L * L);
-    if (phi > kCloseFraction)
-        return fail(GG_ERR_OUT_OF_RANGE, "area fraction " + num(phi) +
-                                             " exceeds close packing pi/(2 sqrt 3) = 0.9069");
-    if (!(sigma * sigma > 0.0) || !std::isfinite(sigma * sigma))
-        return fail(GG_ERR_OUT_OF_RANGE, "diameter " + num(sigma) +
-                                             " cannot be squared in double precision; scale the "
-                                             "box or the area fraction");
-    if (!(sigma < 0.5 * L))
-        return fail(GG_ERR_OUT_OF_RANGE, "diameter " + num(sigma) +
-                                             " must be smaller than half the box length " + num(L));
-
-    if (c.drive != GG_DRIVE_NONE) {
-        if (out_of_range("kick_period", c.kick_period, c.kick_period > 0.0,
-                         "(0, inf) while kicks are on", f))
-            return f;
-        if (out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude >= 0.0, "[0, inf)", f))
-            return f;
-        const double vmax = speed_limit(c.mass, c.n_particles, L);
-        if (out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude <= vmax,
-                         ("[0, " + num(vmax) + "], the largest speed for which m N v^2 and (v L)^2 stay below "
-                          "GG_MAGNITUDE_LIMIT").c_str(), f))
-            return f;
-    }
-    if (out_of_range("init_kT", c.init_kT, c.init_kT >= 0.0, "[0, inf)", f)) return f;
-    // The whole energy N kT in one disk must still be a speed within the limit.
-    const double vmax = speed_limit(c.mass, c.n_particles, L);
-    if (out_of_range("init_kT", c.init_kT,
-                     c.init_velocities != GG_INIT_MAXWELL || 2.0 * n * c.init_kT <= c.mass * vmax * vmax,
-                     ("[0, " + num(0.5 * c.mass * vmax * vmax / n) +
-                      "], for which no speed can exceed the limit of GG_MAGNITUDE_LIMIT").c_str(), f))
-        return f;
-    if (out_of_range("tc_time", c.tc_time, c.tc_time >= 0.0, "[0, inf) (0 = off)", f)) return f;
-
+    const CollisionModel model = collision_model_of(c);
+    double sigma = 0.0;
+    Failure f = check_numbers(c);
+    if (!f.failed()) f = check_collision_model(model, "config.");
+    if (!f.failed()) f = check_enums(c);
+    if (!f.failed()) f = derive_diameter(c, sigma);
+    if (!f.failed()) f = check_drive_and_start(c);
+    if (f.failed()) return f;
     p.n = static_cast<int32_t>(c.n_particles);
-    p.box_length = L;
+    p.box_length = c.box_length;
     p.diameter = sigma;
     p.mass = c.mass;
-    p.model.restitution = c.restitution;
-    p.model.rotation_max = c.rotation_max;
-    p.model.policy = static_cast<RotationPolicy>(c.rotation_policy);
+    p.model = model;
     p.drive.kind = static_cast<DriveKind>(c.drive);
     p.drive.distribution = static_cast<KickDistribution>(c.kick_distribution);
     p.drive.period = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_period;
     p.drive.amplitude = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_amplitude;
     p.com = static_cast<ComPolicy>(c.com_policy);
     p.seed = c.seed;
-    p.model.tc_time = c.tc_time;
     init.positions = c.init_positions;
     init.velocities = c.init_velocities;
     init.kT = c.init_kT;
@@ -201,9 +268,7 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.diameter = p.diameter;
     out.area_fraction = area_fraction(p);
     out.mass = p.mass;
-    out.restitution = p.model.restitution;
-    out.rotation_max = p.model.rotation_max;
-    out.rotation_policy = static_cast<int32_t>(p.model.policy);
+    put_collision_model(p.model, out);
     out.drive = static_cast<int32_t>(p.drive.kind);
     out.kick_period = p.drive.period;
     out.kick_amplitude = p.drive.amplitude;
@@ -213,7 +278,6 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.init_velocities = init.velocities;
     out.init_kT = init.kT;
     out.seed = p.seed;
-    out.tc_time = p.model.tc_time;
 }
 
 }  // namespace gg

@@ -22,8 +22,29 @@ struct InitSpec {
 };
 
 // Checks every field; on success fills p and init (diameter derived).
-// `c` has this library's layout (widened from an older caller's first).
+// `c` has this library's layout (widened from an older caller's first). A
+// failure names its field (Failure::field, the gg_config member).
 Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init);
+
+// The collision model's fields, each once: its name and where it lives in
+// gg_config, in gg_collision_model and in CollisionModel. Every conversion
+// between the three goes through this list: f(name, member of gg_config,
+// member of gg_collision_model, member of CollisionModel).
+template <class F>
+void for_each_model_field(F&& f) {
+    f("restitution", &gg_config::restitution, &gg_collision_model::restitution, &CollisionModel::restitution);
+    f("rotation_max", &gg_config::rotation_max, &gg_collision_model::rotation_max, &CollisionModel::rotation_max);
+    f("rotation_policy", &gg_config::rotation_policy, &gg_collision_model::rotation_policy, &CollisionModel::policy);
+    f("tc_time", &gg_config::tc_time, &gg_collision_model::tc_time, &CollisionModel::tc_time);
+}
+CollisionModel collision_model_of(const gg_config& c);
+CollisionModel collision_model_of(const gg_collision_model& c);
+void put_collision_model(const CollisionModel& m, gg_config& c);
+void put_collision_model(const CollisionModel& m, gg_collision_model& c);
+// The model's values, as gg_sim_create and gg_sim_set_collision_model
+// accept them; a failure names its field, after `prefix` in the message
+// ("config." or "model->").
+Failure check_collision_model(const CollisionModel& m, const char* prefix);
 
 // The largest velocity component GG_MAGNITUDE_LIMIT allows for disks of
 // mass m, n of them, in a box of side L: m n v^2 and (v L)^2 stay below it.

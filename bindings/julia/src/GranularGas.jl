@@ -289,6 +289,7 @@ zeroed(::Type{T}) where {T} = T((zerovalue(fieldtype(T, k)) for k in 1:fieldcoun
 
 gg_status_string(status) = ccall(fn(:gg_status_string), Cstring, (Int32,), status)
 gg_last_error() = ccall(fn(:gg_last_error), Cstring, ())
+gg_last_error_field() = ccall(fn(:gg_last_error_field), Cstring, ())
 gg_version() = ccall(fn(:gg_version), UInt32, ())
 gg_version_string() = ccall(fn(:gg_version_string), Cstring, ())
 gg_config_default(config, struct_size) =

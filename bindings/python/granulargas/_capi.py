@@ -176,6 +176,7 @@ _I64 = POINTER(c_int64)
 PROTOTYPES = [
     ("gg_status_string", c_char_p, [c_int32]),
     ("gg_last_error", c_char_p, []),
+    ("gg_last_error_field", c_char_p, []),
     ("gg_version", c_uint32, []),
     ("gg_version_string", c_char_p, []),
     ("gg_config_default", c_int32, [POINTER(gg_config), c_uint32]),

@@ -245,6 +245,7 @@ pub type gg_collision_detail_callback =
 extern "C" {
     pub fn gg_status_string(status: gg_status) -> *const c_char;
     pub fn gg_last_error() -> *const c_char;
+    pub fn gg_last_error_field() -> *const c_char;
     pub fn gg_version() -> u32;
     pub fn gg_version_string() -> *const c_char;
 
