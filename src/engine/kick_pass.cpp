@@ -31,16 +31,16 @@ GG_ALWAYS_INLINE int32_t vector_groups(double* disks, int32_t n, double dt, doub
                                        double (&gain)[2][2], double (&vsum)[2][2], double& fastest2) {
     static_assert(kKickLanes == 4, "four lanes: one vector of four words");
     int32_t i = 0;
-    uint64_t (&w)[4][kKickLanes] = lanes.words();
+    uint64_t (&words)[4][kKickLanes] = lanes.words();
     Words s0, s1, s2, s3;
-    std::memcpy(&s0, w[0], sizeof s0);
-    std::memcpy(&s1, w[1], sizeof s1);
-    std::memcpy(&s2, w[2], sizeof s2);
-    std::memcpy(&s3, w[3], sizeof s3);
+    std::memcpy(&s0, words[0], sizeof s0);
+    std::memcpy(&s1, words[1], sizeof s1);
+    std::memcpy(&s2, words[2], sizeof s2);
+    std::memcpy(&s3, words[3], sizeof s3);
     const Words two = {kTwoBits, kTwoBits, kTwoBits, kTwoBits};
     const Doubles three = {3.0, 3.0, 3.0, 3.0}, a = {amplitude, amplitude, amplitude, amplitude};
     const Doubles dtv = {dt, dt, dt, dt}, half = {0.5, 0.5, 0.5, 0.5};
-    Doubles g = {0.0, 0.0, 0.0, 0.0}, vs = {0.0, 0.0, 0.0, 0.0}, top = {0.0, 0.0, 0.0, 0.0};
+    Doubles gains = {0.0, 0.0, 0.0, 0.0}, vsums = {0.0, 0.0, 0.0, 0.0}, fastest = {0.0, 0.0, 0.0, 0.0};
     // One step of every lane's generator and its doubles, as
     // XoshiroLanes::symmetric steps and makes them (rng/xoshiro256pp.hpp).
     const auto next = [&](Doubles& x) GG_ALWAYS_INLINE_LAMBDA {
@@ -59,12 +59,12 @@ GG_ALWAYS_INLINE int32_t vector_groups(double* disks, int32_t n, double dt, doub
         Doubles r = __builtin_shufflevector(dp, dq, 0, 1, 4, 5);
         Doubles v = __builtin_shufflevector(dp, dq, 2, 3, 6, 7);
         r += v * dtv;
-        g += v * xi + half * xi * xi;
+        gains += v * xi + half * xi * xi;
         v += xi;
-        vs += v;
+        vsums += v;
         const Doubles vv = v * v;
         const Doubles s = vv + __builtin_shufflevector(vv, vv, 1, 0, 3, 2);
-        top = top < s ? s : top;
+        fastest = fastest < s ? s : fastest;
         dp = __builtin_shufflevector(r, v, 0, 1, 4, 5);
         dq = __builtin_shufflevector(r, v, 2, 3, 6, 7);
         std::memcpy(p, &dp, sizeof dp);
@@ -83,19 +83,19 @@ GG_ALWAYS_INLINE int32_t vector_groups(double* disks, int32_t n, double dt, doub
         pair(d, d + 8, xi02);
         pair(d + 4, d + 12, xi13);
     }
-    std::memcpy(w[0], &s0, sizeof s0);
-    std::memcpy(w[1], &s1, sizeof s1);
-    std::memcpy(w[2], &s2, sizeof s2);
-    std::memcpy(w[3], &s3, sizeof s3);
-    gain[0][0] = g[0];
-    gain[0][1] = g[1];
-    gain[1][0] = g[2];
-    gain[1][1] = g[3];
-    vsum[0][0] = vs[0];
-    vsum[0][1] = vs[1];
-    vsum[1][0] = vs[2];
-    vsum[1][1] = vs[3];
-    for (int l = 0; l < 4; ++l) fastest2 = fastest2 < top[l] ? top[l] : fastest2;
+    std::memcpy(words[0], &s0, sizeof s0);
+    std::memcpy(words[1], &s1, sizeof s1);
+    std::memcpy(words[2], &s2, sizeof s2);
+    std::memcpy(words[3], &s3, sizeof s3);
+    gain[0][0] = gains[0];
+    gain[0][1] = gains[1];
+    gain[1][0] = gains[2];
+    gain[1][1] = gains[3];
+    vsum[0][0] = vsums[0];
+    vsum[0][1] = vsums[1];
+    vsum[1][0] = vsums[2];
+    vsum[1][1] = vsums[3];
+    for (int l = 0; l < 4; ++l) fastest2 = fastest2 < fastest[l] ? fastest[l] : fastest2;
     return i;
 }
 #endif
