@@ -21,7 +21,7 @@ namespace {
 // candidates. Per collision, crossings cost about A / (n sigma s) (mean free
 // path over cell side s) and the disks of a block B n s^2, least in total
 // at q = n s^2 disks per cell proportional to n^(-1/3), i.e. to phi^(-1/3);
-// the prefactor is measured (docs/performance.md, "Cell size"). From
+// the prefactor is measured (docs/performance.md, "Memory"). From
 // phi = 0.15 up the grid's floor of one diameter decides.
 double engine_cell_size(const EngineParams& p) {
     if (p.drive.kind != DriveKind::None) return p.diameter;

@@ -27,8 +27,8 @@
 namespace gg {
 
 // The skins a list may have (in diameters), and what a build costs per disk
-// in units of one pair test (docs/performance.md, "The near list"): the cost
-// model of NearList::choose_skin.
+// in units of one pair test: the cost model of NearList::choose_skin
+// (docs/performance.md, "The kick and the near list").
 inline constexpr double kNearSkins[] = {0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.85, 1.0, 1.2, 1.5, 2.0, 2.5, 3.0};
 inline constexpr double kNearBuildCost = 8.0;
 
