@@ -68,10 +68,11 @@ Failure decode(const unsigned char* data, size_t size, gg_sim** out) {
     f = gg::translate_config(c, p, init);
     if (f.status != GG_OK) {
         f.message = "checkpoint holds an invalid configuration: " + f.message;
+        f.field = "";  // not a field of the caller's
         return f;
     }
     // Before allocating N disks: are their bytes there at all?
-    f = gg::check_state_size(rest_size, p.n);
+    f = gg::check_state_size(rest_size, version, p.n);
     if (f.status != GG_OK) return f;
     auto sim = std::make_unique<gg_sim>(p, init);
     f = gg::read_engine_state(rest, rest_size, version, sim->engine);

@@ -21,9 +21,15 @@ public:
     }
     double value() const { return sum_ + comp_; }
     void reset() { sum_ = comp_ = 0.0; }
-    // The checkpoint (checkpoint/state_archive.hpp) writes and reads both parts.
-    friend struct StateArchive;
-
+    // Both parts, as a checkpoint keeps them (engine/saved_state.hpp).
+    struct Parts {
+        double sum, compensation;
+    };
+    Parts parts() const { return Parts{sum_, comp_}; }
+    void set_parts(const Parts& p) {
+        sum_ = p.sum;
+        comp_ = p.compensation;
+    }
 private:
     double sum_ = 0.0;
     double comp_ = 0.0;
