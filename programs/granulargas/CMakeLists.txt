@@ -28,6 +28,7 @@ message(STATUS "granulargas program: MPI sweeps ${GG_PROGRAM_MPI} (GG_WITH_MPI=$
 add_library(granulargas_program_lib STATIC
   lib/distribute.cpp
   lib/files.cpp
+  lib/interrupt.cpp
   lib/pool.cpp
   lib/run.cpp
   lib/runner.cpp

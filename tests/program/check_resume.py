@@ -5,8 +5,9 @@ one: every CSV and the XYZ trajectory byte for byte, the H5MD trajectory
 equal by h5diff, run.json equal but for its "execution" record (wall time,
 host, resume details) and the output folder. Interruptions: the testing
 option --interrupt-at (in the burn-in, in the run, twice in a row), a real
-SIGTERM at whatever moment it lands, and SIGINT after a replica finished (it
-must not be run again). Also a scene whose interrupted phase records nothing,
+SIGTERM while every phase records and one that stops an advance inside its
+chunk (nothing recording), and SIGINT after a replica finished (it must not
+be run again). Also a scene whose interrupted phase records nothing,
 which resumes from the checkpoint without re-running anything.
 Usage: check_resume.py GRANULARGAS SCENE"""
 import json
@@ -104,22 +105,58 @@ n = same_outputs("whole", "twice", "interrupted twice")
 if not any(r["replayed_time"] > 0 for r in execution("twice")["replicas"]):
     failures.append("interrupted twice: the resume re-ran nothing, but measurements were recording")
 
-# 2. A real SIGTERM, at whatever moment it lands, on a longer run.
-longer = ["--set", "run.duration=60.0", "--set", "checkpoint.interval=0.0"]
+# 2. A real SIGTERM, at whatever moment it lands, on a run long enough (a
+#    few seconds) that it lands while the run is simulating: the signal is
+#    sent once the run has written its start checkpoint and is still running.
+#    a) measurements and trajectories record throughout: the resume re-runs
+#       them from the start (no periodic checkpoint) and arrives at the same
+#       files; b) nothing records in the burn-in: the signal stops an advance
+#       inside its chunk and that state is the checkpoint (its time is past
+#       the chunk's last target), from which the resume goes on.
+
+
+def sigterm_during(out, extra, label, attempts=1, inside=False):
+    """Interrupts `out` with SIGTERM; True when the run was interrupted
+    (and, with inside, its checkpoint lies inside an advance)."""
+    for attempt in range(attempts):
+        d = os.path.join(work, out)
+        subprocess.run(["rm", "-rf", d])
+        p = subprocess.Popen([program, "run", scene, "-o", d, "-q", "--no-figures", *extra],
+                             stderr=subprocess.PIPE, text=True)
+        started = os.path.join(d, "checkpoints", "replica-1.start.ggck")
+        deadline = time.time() + 120
+        while not os.path.exists(started) and p.poll() is None and time.time() < deadline:
+            time.sleep(0.005)
+        time.sleep(0.2)
+        if p.poll() is not None:
+            failures.append(f"{label}: the run ended before the signal (exit {p.returncode}); it must last longer")
+            return False
+        p.send_signal(signal.SIGTERM)
+        rc = p.wait(timeout=300)
+        if rc != 3:
+            failures.append(f"{label}: exit {rc}, expected 3 (interrupted): {p.stderr.read().strip()}")
+            return False
+        if not inside:
+            return True
+        with open(os.path.join(d, "checkpoints", "replica-0.json")) as f:
+            pos = json.load(f)["position"]
+        if pos["time"] > pos["target_time"]:
+            return True
+    failures.append(f"{label}: in {attempts} attempts the signal never stopped an advance inside its chunk")
+    return False
+
+
+longer = ["--set", "run.duration=3000.0", "--set", "checkpoint.interval=0.0", "--set", "trajectory.interval=25.0"]
 run("long_whole", *longer)
-p = subprocess.Popen([program, "run", scene, "-o", os.path.join(work, "long"), "-q", "--no-figures", *longer])
-started = os.path.join(work, "long", "checkpoints", "replica-0.start.ggck")
-deadline = time.time() + 120
-while not os.path.exists(started) and p.poll() is None and time.time() < deadline:
-    time.sleep(0.005)
-time.sleep(0.05)
-p.send_signal(signal.SIGTERM)
-rc = p.wait(timeout=300)
-if rc == 3:
+if sigterm_during("long", longer, "SIGTERM while recording"):
     run("long", "--resume", *longer)
-    same_outputs("long_whole", "long", "SIGTERM")
-else:
-    failures.append(f"SIGTERM: exit {rc}, expected 3 (interrupted)")
+    same_outputs("long_whole", "long", "SIGTERM while recording")
+inside = ["--set", "trajectory.during=\"run\"", "--set", "measure=[{kind=\"energy\"}]",
+          "--set", "run.burn_in=1500.0", "--set", "checkpoint.interval=0.0"]
+run("inside_whole", *inside)
+if sigterm_during("inside", inside, "SIGTERM inside an advance", attempts=3, inside=True):
+    run("inside", "--resume", *inside)
+    same_outputs("inside_whole", "inside", "SIGTERM inside an advance")
 
 # 3. SIGINT once replica 0 has finished (one thread, so replica 1 is running):
 #    the resume keeps replica 0's results and runs only replica 1.

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -13,23 +12,13 @@
 #include <sstream>
 
 #include "files.hpp"
+#include "interrupt.hpp"
 #include "trajectory.hpp"
 
 namespace ggp {
 namespace fs = std::filesystem;
 
-std::atomic<bool> g_interrupt{false};
-
 namespace {
-
-extern "C" void on_signal(int sig) {
-    // The first signal asks every replica to checkpoint and stop; a second
-    // one ends the program at once (the last checkpoint stays usable).
-    if (g_interrupt.exchange(true)) {
-        std::signal(sig, SIG_DFL);
-        std::raise(sig);
-    }
-}
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -45,7 +34,11 @@ void check(gg_status st, const std::string& what, const gg_sim* sim = nullptr) {
 
 struct SimPtr {
     gg_sim* p = nullptr;
-    ~SimPtr() { gg_sim_destroy(p); }
+    StopOnSignal signals;  // registered while the driver advances p
+    ~SimPtr() {
+        signals.release();
+        gg_sim_destroy(p);
+    }
 };
 
 Counters read_counters(const gg_sim* sim, double t0) {
@@ -173,7 +166,8 @@ gg_sim* create_initial(const Scene& sc, uint64_t seed) {
                                                         : GG_INIT_HEX_LATTICE;  // hex also under a file's positions
     c.init_velocities = sc.velocities == "maxwell" ? GG_INIT_MAXWELL : GG_INIT_AT_REST;
     check(gg_sim_create(&c, &sim), "creating the simulation");
-    SimPtr guard{sim};
+    SimPtr guard;
+    guard.p = sim;
     if (sc.positions == "file" || sc.velocities == "file") {
         std::vector<double> xy, v;
         read_state_file(sc.resolve(sc.state_file), c.n_particles, sc.velocities == "file", xy, v);
@@ -355,8 +349,7 @@ private:
         // Measurements are not in checkpoints (the library has no way to save
         // one), so a phase that records is re-run from where its recorders
         // began, up to the checkpoint, and checked against it byte for byte.
-        const bool recording = recorders_in(at.phase) || (at.phase == Phase::run && any_all_recorder());
-        if (!recording) {
+        if (!resume_replays(at.phase)) {
             check(gg_sim_load_file(ckpt.c_str(), &sim_.p), "loading " + ckpt);
             out_.config.struct_size = sizeof out_.config;
             check(gg_sim_get_config(sim_.p, &out_.config), "gg_sim_get_config", sim_.p);
@@ -521,25 +514,27 @@ private:
 
     // Advances through one phase in chunks of about a tenth of a second of
     // wall time (a split run is bitwise the same as one call), writing
-    // checkpoints and watching for interrupts between chunks.
+    // checkpoints and watching for interrupts between chunks; a signal
+    // during a chunk stops it at its next event (interrupt_in_chunk()).
     void advance_phase(Phase phase, const Span& span, double t_begin, int64_t n_begin) {
         phase_ = phase;
-        const double t_end = t_begin + span.value;
-        const int64_t n_end = n_begin + static_cast<int64_t>(span.value);
         if (span.value <= 0) return;
-        double dt = span.collisions ? 0 : std::max(span.value * 1e-4, 1e-9);
-        int64_t dn = 1000;
-        double next_ckpt = INFINITY;
+        sim_.signals.watch(sim_.p);
+        Chunking ch;
+        ch.t_begin = t_begin;
+        ch.t_end = t_begin + span.value;
+        ch.n_end = n_begin + static_cast<int64_t>(span.value);
+        ch.dt = span.collisions ? 0 : std::max(span.value * 1e-4, 1e-9);
         if (sc_.checkpoint_interval > 0) {
             const double k = std::floor((current_time() - t0_) / sc_.checkpoint_interval + 1e-9) + 1;
-            next_ckpt = t0_ + k * sc_.checkpoint_interval;
+            ch.next_ckpt = t0_ + k * sc_.checkpoint_interval;
         }
         for (;;) {
             const Counters c = read_counters(sim_.p, t0_);
             publish(phase, span, t_begin, n_begin, c);
-            const bool done = span.collisions ? c.collisions >= n_end : target_time_ >= t_end;
+            const bool done = span.collisions ? c.collisions >= ch.n_end : target_time_ >= ch.t_end;
             if (done) return;
-            if (job_.interrupt_at >= 0 && c.time >= t0_ + job_.interrupt_at) g_interrupt = true;
+            if (job_.interrupt_at >= 0 && c.time >= t0_ + job_.interrupt_at) request_interrupt();
             if (g_interrupt.load()) {
                 if (replay_ && !replay_reached_) {
                     // The checkpoint on disk is later than this state: keep it.
@@ -550,32 +545,13 @@ private:
                 interrupt();
                 return;
             }
-            const auto w0 = Clock::now();
-            gg_status st;
-            if (span.collisions) {
-                int64_t target = std::min(n_end, c.collisions + dn);
-                if (replay_ && !replay_reached_ && replay_to_.phase == phase)
-                    target = std::min(target, replay_to_.collisions);
-                st = gg_sim_advance_collisions(sim_.p, target - c.collisions);
-                last_collisions_ = target;
-            } else {
-                double target = std::min(t_end, target_time_ + dt);
-                if (target_time_ < t_begin) target = std::min(t_end, t_begin + dt);
-                target = std::min(target, next_ckpt);
-                if (replay_ && !replay_reached_ && replay_to_.phase == phase)
-                    target = std::min(target, replay_to_.target_time);
-                st = gg_sim_advance_until(sim_.p, target);
-                target_time_ = target;
-            }
+            const gg_status st = advance_chunk(phase, span, c, ch);
             if (traj_ && !traj_->error.empty()) throw Failure(traj_->error);
+            if (st == GG_STOPPED && g_interrupt.load()) {
+                interrupt_in_chunk();
+                return;
+            }
             check(st, std::string("advancing the ") + (phase == Phase::burn_in ? "burn-in" : "run"), sim_.p);
-            const double w = seconds_since(w0);
-            // Aim at about 0.1 s per chunk.
-            const double f = std::clamp(0.1 / std::max(w, 1e-4), 0.25, 4.0);
-            if (span.collisions)
-                dn = std::max<int64_t>(1, static_cast<int64_t>(static_cast<double>(dn) * f));
-            else
-                dt *= f;
             if (replay_ && !replay_reached_ && replay_to_.phase == phase) {
                 const Counters r = read_counters(sim_.p, t0_);
                 const bool at = span.collisions ? r.collisions == replay_to_.collisions
@@ -585,13 +561,80 @@ private:
             // Periodic checkpoints (none while a replay has not reached the
             // checkpoint it resumes: that one is later).
             const double now = current_time();
-            const bool periodic = now >= next_ckpt;
+            const bool periodic = now >= ch.next_ckpt;
             const bool wall = sc_.checkpoint_wall_interval > 0 &&
                               seconds_since(last_ckpt_wall_) >= sc_.checkpoint_wall_interval;
             if ((periodic || wall) && (!replay_ || replay_reached_)) save_checkpoint();
-            while (now >= next_ckpt) next_ckpt += sc_.checkpoint_interval;
+            while (now >= ch.next_ckpt) ch.next_ckpt += sc_.checkpoint_interval;
         }
     }
+
+    // The targets of one phase and the chunk size that adapts to the wall time.
+    struct Chunking {
+        double t_begin = 0, t_end = 0;
+        int64_t n_end = 0;
+        double dt = 0;       // time mode: simulated time per chunk
+        int64_t dn = 1000;   // collision mode: collisions per chunk
+        double next_ckpt = INFINITY;
+    };
+
+    // One advance call towards the phase's end, the next periodic
+    // checkpoint or the checkpoint a replay must reach; target_time_ moves
+    // only when the target is reached (not when a signal stopped the call).
+    gg_status advance_chunk(Phase phase, const Span& span, const Counters& c, Chunking& ch) {
+        const bool replaying = replay_ && !replay_reached_ && replay_to_.phase == phase;
+        const auto w0 = Clock::now();
+        gg_status st;
+        if (span.collisions) {
+            int64_t target = std::min(ch.n_end, c.collisions + ch.dn);
+            if (replaying) target = std::min(target, replay_to_.collisions);
+            st = gg_sim_advance_collisions(sim_.p, target - c.collisions);
+        } else {
+            double target = std::min(ch.t_end, target_time_ + ch.dt);
+            if (target_time_ < ch.t_begin) target = std::min(ch.t_end, ch.t_begin + ch.dt);
+            target = std::min(target, ch.next_ckpt);
+            if (replaying) target = std::min(target, replay_to_.target_time);
+            // After a resume from a checkpoint that a signal left inside a
+            // chunk, the clock is past the last target reached.
+            target = std::max(target, c.time);
+            st = gg_sim_advance_until(sim_.p, target);
+            if (st == GG_OK) target_time_ = target;
+        }
+        const double w = seconds_since(w0);
+        // Aim at about 0.1 s per chunk.
+        const double f = std::clamp(0.1 / std::max(w, 1e-4), 0.25, 4.0);
+        if (span.collisions)
+            ch.dn = std::max<int64_t>(1, static_cast<int64_t>(static_cast<double>(ch.dn) * f));
+        else
+            ch.dt *= f;
+        return st;
+    }
+
+    // A signal stopped an advance at its next event, short of its target.
+    // Where a resume loads the checkpoint and goes on (no recorders in this
+    // phase), this state is the checkpoint: continuing from it is bitwise
+    // the uninterrupted run. Where a resume re-runs the recorders from an
+    // earlier state and checks that it arrives at the checkpoint byte for
+    // byte, only states at chunk targets can be arrived at again: the last
+    // checkpoint is kept (and the work since it is done again).
+    void interrupt_in_chunk() {
+        if (replay_ && !replay_reached_) {
+            stopped_ = true;
+            out_.status = Status::interrupted;
+            return;
+        }
+        if (!resume_replays(phase_)) {
+            interrupt();
+            return;
+        }
+        stopped_ = true;
+        out_.status = Status::interrupted;
+        out_.counters = read_counters(sim_.p, t0_);
+    }
+
+    // Whether a resume from a checkpoint in phase p re-runs that phase's
+    // recorders (measurements are not in checkpoints).
+    bool resume_replays(Phase p) const { return recorders_in(p) || (p == Phase::run && any_all_recorder()); }
 
     double current_time() { return read_counters(sim_.p, t0_).time; }
 
@@ -727,7 +770,6 @@ private:
     int64_t n0_ = 0;
     double total_ = 0;
     double target_time_ = 0;  // the last advance_until() target (time mode)
-    int64_t last_collisions_ = 0;
     double burn_end_time_ = 0;
     int64_t burn_end_collisions_ = 0;
     Phase phase_ = Phase::burn_in;
@@ -742,11 +784,6 @@ private:
 
 const char* status_name(Status s) {
     return s == Status::finished ? "finished" : s == Status::interrupted ? "interrupted" : "failed";
-}
-
-void install_signal_handlers() {
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
 }
 
 std::string checkpoint_dir(const std::string& dir) { return dir + "/checkpoints"; }

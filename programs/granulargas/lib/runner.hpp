@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "interrupt.hpp"
 #include "scene.hpp"
 
 namespace ggp {
@@ -71,10 +72,6 @@ struct Progress {
     std::atomic<bool> running{false};
     std::atomic<bool> done{false};
 };
-
-// Set by SIGINT/SIGTERM: every running replica checkpoints and returns.
-extern std::atomic<bool> g_interrupt;
-void install_signal_handlers();
 
 struct ReplicaJob {
     const Scene* scene = nullptr;
