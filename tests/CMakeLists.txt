@@ -15,10 +15,14 @@ function(gg_add_test name labels)
 endfunction()
 
 gg_add_test(test_api "api")
-# Hostile and careless use of the 0.1.0 interface (one test uses two threads).
+# Hostile and careless use of the 0.1.0 interface, one concept a program
+# (tests/support/hostile.h).
 find_package(Threads REQUIRED)
 gg_add_test(test_hostile "api")
-target_link_libraries(test_hostile PRIVATE Threads::Threads)
+gg_add_test(test_hostile_values "api")
+gg_add_test(test_hostile_files "api")
+gg_add_test(test_hostile_threads "api")
+target_link_libraries(test_hostile_threads PRIVATE Threads::Threads)
 gg_add_test(test_collision_rule "physics")
 gg_add_test(test_elastic "physics")
 gg_add_test(test_driven "physics")

@@ -1,0 +1,176 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+#define _POSIX_C_SOURCE 200809L
+/* Values at and beyond every bound: configurations and velocities that
+   would overflow, reserved fields, sample intervals too small to end, and
+   the messages of refused calls.
+   Part of the hostile suite (support/hostile.h): 0.1.0 functions only, so
+   that it also runs against the 0.1.0 library, where each test failed. */
+#include <float.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "support/hostile.h"
+
+#include "granulargas/measure.h"
+
+/* ---- values that would overflow are refused ---- */
+
+static void test_overflowing_configs(void** state) {
+    (void)state;
+    watchdog("test_overflowing_configs", 10);
+    const double huge[] = {1e300, DBL_MAX, 1e160};
+    for (size_t k = 0; k < sizeof huge / sizeof huge[0]; ++k) {
+        gg_config c = test_config();
+        c.n_particles = 64;
+        c.kick_amplitude = huge[k];
+        gg_sim* sim = (gg_sim*)&c;
+        assert_int_equal(gg_sim_create(&c, &sim), GG_ERR_OUT_OF_RANGE);
+        assert_null(sim);
+        assert_non_null(strstr(gg_last_error(), "kick_amplitude"));
+    }
+    gg_config c = test_config();
+    c.n_particles = 64;
+    c.mass = DBL_MAX;
+    gg_sim* sim = NULL;
+    assert_int_equal(gg_sim_create(&c, &sim), GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_last_error(), "mass"));
+    c = test_config();
+    c.n_particles = 64;
+    c.init_kT = 1e300;
+    assert_int_equal(gg_sim_create(&c, &sim), GG_ERR_OUT_OF_RANGE);
+    assert_null(sim);
+    watchdog_off();
+}
+
+static void test_overflowing_velocities(void** state) {
+    (void)state;
+    watchdog("test_overflowing_velocities", 10);
+    gg_config c = test_config();
+    c.n_particles = 64;
+    gg_sim* sim = create_sim(&c);
+    double v[128], before[128], after[128];
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, before, 128));
+    memcpy(v, before, sizeof v);
+    v[3] = 1e300;
+    assert_int_equal(gg_sim_set_velocities(sim, v, 128), GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_sim_last_error(sim), "disk 1"));
+    v[3] = -1e200;
+    assert_int_equal(gg_sim_set_velocities(sim, v, 128), GG_ERR_OUT_OF_RANGE);
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, after, 128));
+    assert_memory_equal(before, after, sizeof before);
+    assert_gg_ok(gg_sim_advance_events(sim, 3));
+    const gg_stats s = read_stats(sim);
+    assert_true(isfinite(s.kinetic_energy) && isfinite(s.energy_injected));
+    assert_gg_ok(gg_sim_validate(sim, NULL));
+    assert_gg_ok(gg_sim_destroy(sim));
+    watchdog_off();
+}
+
+/* ---- smaller ones ---- */
+
+static int32_t ignore_kicks(void* user, const gg_sim* sim, const gg_kick_event* ev, int64_t n) {
+    (void)user;
+    (void)sim;
+    (void)ev;
+    (void)n;
+    return GG_CONTINUE;
+}
+
+static int32_t ignore_sample(void* user, const gg_sim* sim, const gg_sample_event* s) {
+    (void)user;
+    (void)sim;
+    (void)s;
+    return GG_CONTINUE;
+}
+
+static void test_reserved_field_must_be_zero(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 64;
+    gg_sim* sim = create_sim(&c);
+    gg_observer_def def;
+    assert_gg_ok(gg_observer_def_default(&def, sizeof def));
+    def.reserved0 = 5;
+    gg_observer_id id = 0;
+    assert_int_equal(gg_sim_observe_kicks(sim, &def, ignore_kicks, &id), GG_ERR_INVALID_ARGUMENT);
+    assert_non_null(strstr(gg_sim_last_error(sim), "reserved0"));
+    assert_int_equal(id, 0);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+static void test_tiny_sample_intervals(void** state) {
+    (void)state;
+    watchdog("test_tiny_sample_intervals", 10);
+    gg_config c = test_config();
+    c.n_particles = 64;
+    gg_sim* sim = create_sim(&c);
+    gg_observer_def def;
+    assert_gg_ok(gg_observer_def_default(&def, sizeof def));
+    def.sample_interval = 1e-300;
+    gg_observer_id id = 0;
+    assert_int_equal(gg_sim_observe_samples(sim, &def, ignore_sample, &id), GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_sim_last_error(sim), "sample_interval"));
+    gg_measure_def md;
+    assert_gg_ok(gg_measure_def_default(&md, GG_MEASURE_ENERGY, sizeof md));
+    md.interval = 1e-300;
+    gg_measure* m = NULL;
+    assert_int_equal(gg_measure_create(sim, &md, &m), GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_last_error(), "interval"));
+    assert_null(m);
+    /* The run is unaffected. */
+    assert_gg_ok(gg_sim_advance_time(sim, 0.01));
+    assert_gg_ok(gg_sim_destroy(sim));
+    watchdog_off();
+}
+
+static void test_measure_destroy_keeps_last_error(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 64;
+    gg_sim* sim = create_sim(&c);
+    gg_measure_def md;
+    assert_gg_ok(gg_measure_def_default(&md, GG_MEASURE_DISSIPATED_ENERGY, sizeof md));
+    gg_measure* m = NULL;
+    assert_gg_ok(gg_measure_create(sim, &md, &m));
+    /* A careless host removes an observer id it does not own. */
+    for (gg_observer_id id = 1; id <= 3; ++id) gg_sim_remove_observer(sim, id);
+    assert_int_equal(gg_sim_advance_time(sim, -1.0), GG_ERR_OUT_OF_RANGE);
+    char before[256];
+    snprintf(before, sizeof before, "%s", gg_last_error());
+    assert_gg_ok(gg_measure_destroy(m));
+    assert_string_equal(gg_last_error(), before);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+static void test_not_found_names_what(void** state) {
+    (void)state;
+    const char* s = gg_status_string(GG_ERR_NOT_FOUND);
+    assert_non_null(strstr(s, "observer"));
+    assert_non_null(strstr(s, "result"));
+}
+
+/* Documented: a single disk with its momentum removed is at rest. */
+static void test_single_disk_maxwell_is_at_rest(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 1;
+    c.init_kT = 0.5;
+    gg_sim* sim = create_sim(&c);
+    const gg_stats s = read_stats(sim);
+    assert_true(s.initial_kinetic_energy == 0.0 && s.kinetic_energy == 0.0);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_overflowing_configs),
+        cmocka_unit_test(test_overflowing_velocities),
+        cmocka_unit_test(test_reserved_field_must_be_zero),
+        cmocka_unit_test(test_tiny_sample_intervals),
+        cmocka_unit_test(test_measure_destroy_keeps_last_error),
+        cmocka_unit_test(test_not_found_names_what),
+        cmocka_unit_test(test_single_disk_maxwell_is_at_rest),
+    };
+    return run_hostile_group("hostile_values", tests);
+}
