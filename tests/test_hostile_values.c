@@ -66,6 +66,64 @@ static void test_overflowing_velocities(void** state) {
     watchdog_off();
 }
 
+/* ---- a kick period too small to ever finish an advance ---- */
+
+/* T = 5e-324 or 1e-12 was accepted, and gg_sim_advance_time(sim, 1) then
+   never returned (10^12 kicks of O(N) each). The bound is relative to the
+   system's time scale sigma / u, u = max(dV, sqrt(2 kT / m)):
+   GG_MIN_KICK_PERIOD_FRACTION (1e-7, spelled out: 0.1.0's header has no
+   such name) of it. */
+static void test_kick_period_too_small(void** state) {
+    (void)state;
+    watchdog("test_kick_period_too_small", 30);
+    const double fraction = 1e-7;
+    const int32_t drives[] = {GG_DRIVE_PERIODIC, GG_DRIVE_POISSON};
+    for (size_t d = 0; d < 2; ++d) {
+        gg_config c = test_config();
+        c.n_particles = 64;
+        c.drive = drives[d];
+        const double tiny[] = {5e-324, 1e-300, 1e-12};
+        for (size_t k = 0; k < sizeof tiny / sizeof tiny[0]; ++k) {
+            c.kick_period = tiny[k];
+            gg_sim* sim = (gg_sim*)&c;
+            assert_int_equal(gg_sim_create(&c, &sim), GG_ERR_OUT_OF_RANGE);
+            assert_null(sim);
+            assert_non_null(strstr(gg_last_error(), "kick_period"));
+        }
+        /* At the bound the call is long but ends: sigma / u with u the
+           thermal speed sqrt(2 kT / m) (kT = 0.5, m = 1: u = 1). */
+        c.kick_period = 1.0;
+        gg_sim* sim = create_sim(&c);
+        gg_config got;
+        got.struct_size = sizeof got;
+        assert_gg_ok(gg_sim_get_config(sim, &got));
+        assert_gg_ok(gg_sim_destroy(sim));
+        const double tau = got.diameter / sqrt(2.0 * c.init_kT / c.mass);
+        c.kick_period = fraction * tau * (1.0 + 1e-9);
+        sim = create_sim(&c);
+        assert_gg_ok(gg_sim_advance_events(sim, 3 * 64));
+        assert_gg_ok(gg_sim_destroy(sim));
+        c.kick_period = fraction * tau * (1.0 - 1e-9);
+        assert_int_equal(gg_sim_create(&c, &sim), GG_ERR_OUT_OF_RANGE);
+        /* Disks at rest: the speed scale is the kick amplitude alone. */
+        c.init_velocities = GG_INIT_AT_REST;
+        c.kick_amplitude = 1e-3;
+        c.kick_period = fraction * got.diameter / 1e-3 * (1.0 - 1e-9);
+        assert_int_equal(gg_sim_create(&c, &sim), GG_ERR_OUT_OF_RANGE);
+        c.kick_period = fraction * got.diameter / 1e-3 * (1.0 + 1e-9);
+        sim = create_sim(&c);
+        assert_gg_ok(gg_sim_destroy(sim));
+    }
+    /* Without drive the period is not read. */
+    gg_config c = test_config();
+    c.n_particles = 64;
+    c.drive = GG_DRIVE_NONE;
+    c.kick_period = 5e-324;
+    gg_sim* sim = create_sim(&c);
+    assert_gg_ok(gg_sim_destroy(sim));
+    watchdog_off();
+}
+
 /* ---- smaller ones ---- */
 
 static int32_t ignore_kicks(void* user, const gg_sim* sim, const gg_kick_event* ev, int64_t n) {
@@ -166,6 +224,7 @@ int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_overflowing_configs),
         cmocka_unit_test(test_overflowing_velocities),
+        cmocka_unit_test(test_kick_period_too_small),
         cmocka_unit_test(test_reserved_field_must_be_zero),
         cmocka_unit_test(test_tiny_sample_intervals),
         cmocka_unit_test(test_measure_destroy_keeps_last_error),

@@ -168,6 +168,20 @@ GG_API const char* gg_version_string(void);
  */
 #define GG_MIN_SAMPLE_FRACTION 1e-6
 
+/**
+ * @brief Smallest kick period, as a fraction of the driven system's time
+ *        scale tau = sigma / u, that gg_sim_create() accepts (since 0.3).
+ *
+ * u = max(dV, sqrt(2 kT / m)), the larger of the kick amplitude and the
+ * initial thermal speed (kT counts only for GG_INIT_MAXWELL); tau = 1 time
+ * unit when u = 0. Each kick costs O(N), so a smaller period would give
+ * more than 10^7 kicks while a disk crosses its own diameter, and an
+ * advance of one time unit would practically never end. The paper's Fig. 1
+ * system accepts T >= 3.5e-8 (it uses 2e-3). A long advance can always be
+ * stopped with gg_sim_request_stop().
+ */
+#define GG_MIN_KICK_PERIOD_FRACTION 1e-7
+
 /**@}*/
 
 /* ------------------------------------------------------------------------ */
@@ -253,7 +267,9 @@ typedef struct gg_config {
     double rotation_max;    /**< theta_max in radians, in [0, pi]; 0 turns the rotation off. Default 5 degrees. */
     int32_t rotation_policy; /**< A ::gg_rotation_policy. Default GG_ROTATION_ROTATE_ANYWAY. */
     int32_t drive;          /**< A ::gg_drive_kind. Default GG_DRIVE_PERIODIC. */
-    double kick_period;     /**< T > 0 (required when drive != NONE). Default 0.002. */
+    double kick_period;     /**< T > 0 (required when drive != NONE), and at least
+                                 ::GG_MIN_KICK_PERIOD_FRACTION of the system's time scale.
+                                 Default 0.002. */
     double kick_amplitude;  /**< dV >= 0, in velocity units, within ::GG_MAGNITUDE_LIMIT. Default 0.001. */
     int32_t kick_distribution; /**< A ::gg_kick_distribution. Default GG_KICK_UNIFORM. */
     int32_t com_policy;     /**< A ::gg_com_policy. Default GG_COM_SUBTRACT. */

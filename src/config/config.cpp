@@ -173,6 +173,20 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
                       "], for which no speed can exceed the limit of GG_MAGNITUDE_LIMIT").c_str(), f))
         return f;
     if (out_of_range("tc_time", c.tc_time, c.tc_time >= 0.0, "[0, inf) (0 = off)", f)) return f;
+    if (c.drive != GG_DRIVE_NONE) {
+        // Each kick costs O(N): more than 1 / GG_MIN_KICK_PERIOD_FRACTION kicks
+        // while a disk crosses its own diameter at the configuration's speed
+        // scale u would make advancing one time unit practically endless.
+        const double thermal = c.init_velocities == GG_INIT_MAXWELL ? std::sqrt(2.0 * c.init_kT / c.mass) : 0.0;
+        const double u = std::max(c.kick_amplitude, thermal);
+        const double tau = u > 0.0 ? sigma / u : 1.0;
+        const double t_min = GG_MIN_KICK_PERIOD_FRACTION * tau;
+        if (out_of_range("kick_period", c.kick_period, c.kick_period >= t_min,
+                         ("[" + num(t_min) + ", inf): GG_MIN_KICK_PERIOD_FRACTION of the time scale sigma / u = " +
+                          num(tau) + ", u = max(dV, sqrt(2 kT / m)) (kT only for Maxwell initial velocities; "
+                          "1 time unit when u = 0)").c_str(), f))
+            return f;
+    }
 
     p.n = static_cast<int32_t>(c.n_particles);
     p.box_length = L;

@@ -25,6 +25,9 @@ SCENES = [
     ("[drive]\nperiod = nan\n", 2, ["bad.toml:2:10: drive.period: nan is not allowed here"]),
     ("[drive]\nperiod = -1.0\n", 2, ["drive.period: -1 is outside (0, inf)"]),
     ("[drive]\namplitude = inf\n", 2, ["drive.amplitude: inf is outside [0, inf)"]),
+    # A period so small that no advance would end (it passed --check and ran for ever).
+    ("[drive]\nperiod = 5e-324\n", 2, ["bad.toml:2:10: drive.period:", "GG_MIN_KICK_PERIOD_FRACTION"]),
+    ("[drive]\nperiod = 1e-12\n", 2, ["bad.toml:2:10: drive.period:", "is outside [3.47"]),
     ("[system]\nrestitution =\n", 2, ["bad.toml:2:"]),  # TOML syntax, reported by toml++
     ("[system]\ndiameter = 0.01\narea_fraction = 0.2\n", 2,
      ["bad.toml:2:12: system.diameter: give either system.diameter or system.area_fraction, not both"]),
