@@ -359,7 +359,9 @@ GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out);
  * @param t_end Finite, >= the current time, in simulation time units.
  * @return GG_OK; GG_STOPPED when an observer asked to stop (the time is then
  *         that of the event being delivered, or later for batched
- *         observers) or gg_sim_request_stop() did (before the next event); GG_ERR_CALLBACK_FAILED; GG_ERR_IN_CALLBACK;
+ *         observers) or gg_sim_request_stop() did (before the next event); GG_ERR_CALLBACK_FAILED;
+ *         GG_ERR_OUT_OF_MEMORY when a measurement (measure.h) ran out of memory
+ *         (the message names it); GG_ERR_IN_CALLBACK;
  *         GG_ERR_NOT_FINITE or GG_ERR_OUT_OF_RANGE for a bad t_end;
  *         GG_ERR_COLLAPSE when max(10^5, 100 N) collisions in a row happen
  *         at the same time value (inelastic collapse, typically R near 0

@@ -22,6 +22,13 @@
  * measurements; their results stay readable. Measurements are not part of
  * checkpoints: a loaded simulation starts with none.
  *
+ * Memory: each kind keeps at most `capacity` samples, events or points
+ * (::gg_measure_def), however long the run. If memory runs out even so,
+ * the advance call returns GG_ERR_OUT_OF_MEMORY with a message naming the
+ * measurement; it keeps what it recorded before (a sample or an event is
+ * taken whole or not at all), its results stay readable, and it records
+ * nothing more.
+ *
  * Results are looked up by name (gg_measure_result_count() and
  * gg_measure_result_name() list them); a scalar is an array of length 1.
  * Names are part of the API: they are only ever added. Every kind also has
@@ -63,11 +70,13 @@ extern "C" {
  * kinds". Lengths: n_s = samples taken, N = disks.
  */
 enum gg_measure_kind {
-    /** Fig. 1, energy per particle: "time", "energy" (n_s); "mean", "mean_error";
+    /** Fig. 1, energy per particle: "time", "energy" (n_s, at most `capacity`
+     *  points: beyond, neighbours are averaged in pairs); "mean", "mean_error";
      *  fit E_inf + A exp(-(t - t_first)/tau): "E_inf", "A", "tau" (each with
      *  "_error"), "fit_residual_rms". */
     GG_MEASURE_ENERGY = 1,
-    /** Fig. 2, collision count and rate: "time", "count" (n_s); "rate",
+    /** Fig. 2, collision count and rate: "time", "count" (n_s, at most
+     *  `capacity` points as for GG_MEASURE_ENERGY); "rate",
      *  "rate_error", "rate_per_particle", "rate_per_particle_error". */
     GG_MEASURE_COLLISION_RATE = 2,
     /** Fig. 3(a), configuration snapshots: "time" (n_s); "positions",
@@ -127,7 +136,10 @@ typedef struct gg_measure_def {
     double range_max;       /**< Upper end of a histogram or k range (0 = automatic). */
     double cell_size;       /**< Coarse-graining cell, in sigma. Default 5 (the paper's). */
     int64_t segment_length; /**< Welch segment length (points). */
-    int64_t capacity;       /**< Most items stored (places, snapshots, series). */
+    int64_t capacity;       /**< Most items stored (places, snapshots, collisions of a series,
+                                 sample sums, points of the energy and collision-count series:
+                                 each kind's entry in docs/measurements.md says what happens
+                                 at the capacity). Bounds the measurement's memory. */
     int64_t blocks;         /**< Blocks for error bars, in [2, 1000]. Default 16. */
     const int64_t* particles; /**< Marked disks (tracers), copied at creation; NULL = evenly spaced. */
     int64_t particle_count; /**< Number of marked disks. Default 16. */

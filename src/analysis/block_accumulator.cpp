@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "analysis/growth.hpp"
+
 namespace gg::analysis {
 
 BlockAccumulator::BlockAccumulator(size_t width, int64_t blocks)
@@ -20,6 +22,8 @@ void BlockAccumulator::clear() {
 }
 
 void BlockAccumulator::add(const double* sample) {
+    // Room first: a sample is taken whole or not at all.
+    if (in_current_ + 1 >= chunk_len_) make_room(chunks_, width_);
     for (size_t k = 0; k < width_; ++k) {
         current_[k] += sample[k];
         total_[k] += sample[k];

@@ -22,6 +22,9 @@ struct gg_measure {
     mutable bool cache_valid = false;
     std::vector<double> xy, v;    // scratch for one sample (2 N each)
     bool fed = false;             // created detached: takes gg_measure_feed_* input
+    // Attached: ran out of memory at some event; records nothing more (its
+    // data so far stay readable), the advance failed with GG_ERR_OUT_OF_MEMORY.
+    bool full = false;
     gg::EngineParams params;      // detached: the system fed samples must fit (speed limit)
     // Wall time spent in this measurement's callbacks ("callback_seconds").
     std::chrono::steady_clock::duration callback_time{};

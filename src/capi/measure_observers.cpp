@@ -8,6 +8,8 @@
 // gg_measure_feed_*.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <new>
 #include <string>
 
 #include "capi/measure_handle.hpp"
@@ -17,7 +19,7 @@ namespace {
 
 // What a trampoline returns when the measurement could not take the events
 // (only on memory exhaustion): not GG_CONTINUE or GG_STOP, so the advance
-// call fails with GG_ERR_CALLBACK_FAILED.
+// call fails, with the status and message out_of_memory() reported.
 constexpr int32_t kMeasureFailed = -1;
 // Batches: a collision observer is called once per this many collisions.
 constexpr int64_t kCollisionBatch = 1024;
@@ -43,18 +45,44 @@ void window(const gg_measure* m, const Event*& ev, int64_t& n) {
     n = b - a;
 }
 
+// An attached measurement that cannot store what it was given: it keeps
+// what it has (each kind takes a sample or event whole or not at all) and
+// records nothing more, and the advance fails naming it.
+int32_t out_of_memory(gg_measure* m, double time) {
+    m->full = true;
+    m->cache_valid = false;
+    if (m->sim) {
+        const gg_measure_def& d = m->impl->def();
+        const gg::measure::KindEntry* kind = gg::measure::find_kind(d.kind);
+        char what[256];
+        std::snprintf(what, sizeof what, "the %s measurement (kind %d, interval %.6g, capacity %lld)",
+                      kind ? kind->name : "?", static_cast<int>(d.kind), d.interval,
+                      static_cast<long long>(d.capacity));
+        char when[64];
+        std::snprintf(when, sizeof when, "%.17g", time);
+        m->sim->observers.report_failure(
+            GG_ERR_OUT_OF_MEMORY, std::string(what) + " ran out of memory storing its data at t = " + when +
+                                      "; it keeps what it recorded before (gg_measure_get reads it) and "
+                                      "records nothing more");
+    }
+    return kMeasureFailed;
+}
+
 // Window, deliver, mark the cache stale.
 template <class Event>
 int32_t take(gg_measure* m, const Event* ev, int64_t n,
              void (gg::measure::Measurement::*deliver)(const Event*, int64_t)) {
     CallbackTimer timer(m);
+    if (m->full && !m->fed) return GG_CONTINUE;
     try {
         window(m, ev, n);
         if (n > 0) {
-            (m->impl.get()->*deliver)(ev, n);
             m->cache_valid = false;
+            (m->impl.get()->*deliver)(ev, n);
         }
         return GG_CONTINUE;
+    } catch (const std::bad_alloc&) {
+        return m->fed ? kMeasureFailed : out_of_memory(m, n > 0 ? ev[0].time : 0.0);
     } catch (...) {
         return kMeasureFailed;
     }
@@ -71,7 +99,7 @@ int32_t take_kicks(void* user, const gg_sim*, const gg_kick_event* ev, int64_t n
 // A sample reads the state through the public getters, in the kind's frame.
 int32_t take_sample(void* user, const gg_sim* sim, const gg_sample_event* s) {
     auto* m = static_cast<gg_measure*>(user);
-    if (s->time > m->stop) return GG_CONTINUE;
+    if (s->time > m->stop || m->full) return GG_CONTINUE;
     try {
         const int64_t len = static_cast<int64_t>(m->xy.size());
         if (gg_sim_get_positions(sim, m->xy.data(), len) != GG_OK ||
@@ -79,6 +107,8 @@ int32_t take_sample(void* user, const gg_sim* sim, const gg_sample_event* s) {
             return kMeasureFailed;
         gg::deliver_sample(m, s->time, m->xy.data(), m->v.data());
         return GG_CONTINUE;
+    } catch (const std::bad_alloc&) {
+        return out_of_memory(m, s->time);
     } catch (...) {
         return kMeasureFailed;
     }
@@ -98,8 +128,8 @@ int32_t deliver_kicks(gg_measure* m, const gg_kick_event* ev, int64_t n) {
 
 void deliver_sample(gg_measure* m, double time, const double* xy, const double* v) {
     CallbackTimer timer(m);
-    m->impl->on_sample(time, xy, v);
     m->cache_valid = false;
+    m->impl->on_sample(time, xy, v);
 }
 
 Failure attach_measure(gg_measure* m, gg_sim* sim, double interval) {

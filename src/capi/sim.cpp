@@ -70,7 +70,7 @@ Failure map_run(gg_sim* sim, gg::RunResult r) {
         case gg::RunResult::Done: return ok();
         case gg::RunResult::Stopped: return Failure{GG_STOPPED, {}};
         case gg::RunResult::CallbackFailed:
-            return fail(GG_ERR_CALLBACK_FAILED, sim->observers.failure());
+            return fail(sim->observers.failure_status(), sim->observers.failure());
         case gg::RunResult::Collapse:
             return fail(GG_ERR_COLLAPSE,
                         "inelastic collapse: " + std::to_string(std::max<int64_t>(100000, 100 * int64_t{sim->engine.size()})) +

@@ -43,20 +43,27 @@ public:
     void on_collisions(const gg_collision_event* ev, int64_t count) override {
         for (int64_t q = 0; q < count; ++q) {
             const double de = ev[q].energy_dissipated;
-            if (static_cast<int64_t>(series_time_.size()) < def_.capacity) {
+            // Each collision is taken whole or not at all: what can run out
+            // of memory comes first (add() changes the counts last).
+            const bool keep = static_cast<int64_t>(series_time_.size()) < def_.capacity;
+            if (keep) {
+                analysis::make_room(series_time_, 1);
+                analysis::make_room(series_de_, 1);
+            }
+            // dE = 0 (R = 1, or an elastic TC-model collision) has no log
+            // bin; a simulation never gives a negative or non-finite dE,
+            // fed data might, and those are counted with the zeros.
+            const bool binned = de > 0 && std::isfinite(de);
+            if (binned) add(static_cast<int64_t>(std::floor(std::log10(de) * static_cast<double>(def_.bins))));
+            if (keep) {
                 series_time_.push_back(ev[q].time);
                 series_de_.push_back(de);
             }
             ++collisions_;
-            // dE = 0 (R = 1, or an elastic TC-model collision) has no log
-            // bin; a simulation never gives a negative or non-finite dE,
-            // fed data might, and those are counted with the zeros.
-            if (de > 0 && std::isfinite(de)) {
+            if (binned)
                 total_dissipated_ += de;
-                add(static_cast<int64_t>(std::floor(std::log10(de) * static_cast<double>(def_.bins))));
-            } else {
+            else
                 ++zero_count_;
-            }
         }
         if (count > 0) last_ = std::max(last_, ev[count - 1].time);
     }

@@ -40,6 +40,8 @@ public:
     void on_collisions(const gg_collision_event* ev, int64_t count) override {
         const int64_t room = def_.capacity - static_cast<int64_t>(time_.size());
         const int64_t n = std::min(count, room);
+        if (n <= 0) return;
+        for (std::vector<double>* a : {&time_, &x_, &y_}) analysis::make_room(*a, static_cast<size_t>(n));
         for (int64_t k = 0; k < n; ++k) {
             time_.push_back(ev[k].time);
             x_.push_back(ev[k].x);

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fig. 1: the energy per particle as a time series, and its relaxation fit
-// E(t) = E_inf + A exp(-(t - t_first) / tau).
+// E(t) = E_inf + A exp(-(t - t_first) / tau). At most `capacity` points are
+// kept: beyond, neighbours are averaged in pairs (analysis/merging_store.hpp).
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include "analysis/merging_store.hpp"
 #include "measure/kinds.hpp"
 
 namespace gg::measure {
@@ -12,7 +15,7 @@ namespace {
 
 class Energy final : public Measurement {
 public:
-    using Measurement::Measurement;
+    Energy(const gg_measure_def& def, const SimInfo& sim) : Measurement(def, sim), series_(def.capacity, {0.0, 0.0}) {}
 
     Streams streams() const override { return Streams{false, false, true}; }
     std::vector<std::string> names() const override {
@@ -23,31 +26,29 @@ public:
     void on_sample(double time, const double*, const double* v) override {
         double sum = 0;
         for (int64_t k = 0; k < 2 * sim_.n; ++k) sum += v[k] * v[k];
-        time_.push_back(time);
-        energy_.push_back(0.5 * sim_.mass * sum / static_cast<double>(sim_.n));
+        series_.add({time, 0.5 * sim_.mass * sum / static_cast<double>(sim_.n)});
     }
 
-    void reset() override {
-        time_.clear();
-        energy_.clear();
-    }
+    void reset() override { series_.clear(); }
 
     void compute(ResultSet& out) const override {
-        out.set("time", time_);
-        out.set("energy", energy_);
+        std::vector<double> times, energies;
+        unpack(series_, times, energies);
+        out.set("time", times);
+        out.set("energy", energies);
         std::vector<double> steady;
-        for (size_t i = 0; i < time_.size(); ++i)
-            if (std::isnan(def_.fit_min) || time_[i] >= def_.fit_min) steady.push_back(energy_[i]);
+        for (size_t i = 0; i < times.size(); ++i)
+            if (std::isnan(def_.fit_min) || times[i] >= def_.fit_min) steady.push_back(energies[i]);
         report_estimate(out, "mean", analysis::block_mean(steady, def_.blocks),
                         std::to_string(steady.size()) + " samples at t >= fit_min, fewer than blocks = " +
                             std::to_string(def_.blocks));
-        fit(out);
+        fit(out, times, energies);
     }
 
 private:
-    void fit(ResultSet& out) const {
+    void fit(ResultSet& out, const std::vector<double>& times, const std::vector<double>& energies) const {
         std::vector<double> t, e, none;
-        analysis::select_range(time_, energy_, none, def_.fit_min, def_.fit_max, t, e, none);
+        analysis::select_range(times, energies, none, def_.fit_min, def_.fit_max, t, e, none);
         analysis::FitResult r;
         if (t.size() > 3) {
             const double t0 = t.front();
@@ -80,13 +81,14 @@ private:
             out.unavailable("fit_residual_rms", r.degenerate ? GG_ERR_NOT_ENOUGH_DATA : GG_ERR_FIT_FAILED, r.why);
     }
 
-    std::vector<double> time_, energy_;
+    SeriesStore series_;  // (time, energy per disk)
 };
 
 void defaults(gg_measure_def&) {}
 
 Failure make(const gg_measure_def& d, const SimInfo& s, std::unique_ptr<Measurement>& out) {
     if (Failure f = require_fit_range(d.fit_min, d.fit_max, "fit_min", "fit_max"); f.failed()) return f;
+    if (Failure f = require_series_capacity(d); f.failed()) return f;
     out = std::make_unique<Energy>(d, s);
     return ok();
 }

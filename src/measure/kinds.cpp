@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The table of built-in measurement kinds and the checks they share.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -63,6 +64,23 @@ void report_estimate(ResultSet& out, const std::string& name, const analysis::Es
         out.unavailable(name + "_error", GG_ERR_NOT_ENOUGH_DATA, why);
     else
         out.scalar(name + "_error", e.error);
+}
+
+void unpack(const SeriesStore& s, std::vector<double>& time, std::vector<double>& value) {
+    const auto& e = s.entries();
+    const double stride = static_cast<double>(s.stride());
+    time.resize(e.size());
+    value.resize(e.size());
+    for (size_t i = 0; i < e.size(); ++i) {
+        time[i] = e[i][0] / stride;
+        value[i] = e[i][1] / stride;
+    }
+}
+
+Failure require_series_capacity(const gg_measure_def& d) {
+    // blocks itself is checked after make(), hence the clamp.
+    const int64_t blocks = std::min<int64_t>(std::max<int64_t>(d.blocks, 2), 1000000);
+    return require_range_count(d.capacity, 2 * blocks, int64_t{1} << 30, "capacity");
 }
 
 Failure require_positive(double v, const char* field) {

@@ -2,10 +2,12 @@
 // The built-in kinds, one file each in src/measure/, gathered by kinds.cpp.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "analysis/fit.hpp"
+#include "analysis/merging_store.hpp"
 #include "analysis/statistics.hpp"
 #include "measure/measurement.hpp"
 
@@ -22,6 +24,14 @@ void report_fit(ResultSet& out, const analysis::FitResult& r, const std::vector<
 // estimated (NaN) is unavailable with `why`.
 void report_estimate(ResultSet& out, const std::string& name, const analysis::Estimate& e,
                      const std::string& why);
+
+// A time series of (time, value) in `capacity` points at most: the energy
+// and the collision count. unpack() gives each point as the mean of the
+// samples it holds (the samples themselves while fewer than capacity).
+using SeriesStore = analysis::MergingStore<std::array<double, 2>>;
+void unpack(const SeriesStore& s, std::vector<double>& time, std::vector<double>& value);
+// capacity in [2 blocks, 2^30] (a merge halves the points: blocks remain).
+Failure require_series_capacity(const gg_measure_def& d);
 
 extern const KindEntry kEnergyKind;             // energy.cpp
 extern const KindEntry kCollisionRateKind;      // collision_rate.cpp

@@ -19,6 +19,9 @@ public:
     void on_sample(double time, const double* xy, const double* v) override {
         if (static_cast<int64_t>(time_.size()) >= def_.capacity) return;
         const size_t len = static_cast<size_t>(2 * sim_.n);
+        analysis::make_room(time_, 1);
+        analysis::make_room(positions_, len);
+        analysis::make_room(velocities_, len);
         time_.push_back(time);
         positions_.insert(positions_.end(), xy, xy + len);
         velocities_.insert(velocities_.end(), v, v + len);

@@ -45,6 +45,10 @@ public:
     // Positions only (always the lab frame: def.frame concerns velocities).
     void on_sample(double time, const double* xy, const double*) override {
         if (static_cast<int64_t>(time_.size()) >= def_.capacity) return;  // full: stop recording
+        // Room first: a sample is taken whole or not at all.
+        analysis::make_room(time_, 1);
+        analysis::make_room(com_, 2);
+        analysis::make_room(track_, 2 * tracers_.size());
         const int64_t n2 = 2 * sim_.n;
         const double box = sim_.box, half = 0.5 * box, quarter = 0.25 * box;
         if (time_.empty()) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/gsl_guard.hpp"
+#include "analysis/merging_store.hpp"
 #include "measure/kinds.hpp"
 
 namespace gg::measure {
@@ -48,7 +49,8 @@ std::vector<double> counts(const gsl_histogram* h) { return std::vector<double>(
 
 class Velocity final : public Measurement {
 public:
-    Velocity(const gg_measure_def& def, const SimInfo& sim) : Measurement(def, sim) {
+    Velocity(const gg_measure_def& def, const SimInfo& sim)
+        : Measurement(def, sim), entries_(def.capacity, Sums(kQuantities, 0.0)) {
         analysis::disable_gsl_abort();
         reset();
     }
@@ -71,21 +73,22 @@ public:
             s[kSumComponent4] += vx * vx * vx * vx + vy * vy * vy * vy;
         }
         s[kCount] = static_cast<double>(n);
+        // What can run out of memory first, so that a sample is taken whole
+        // or not at all.
+        const double mean_v2 = s[kSumV2] / static_cast<double>(n);
+        make_histograms(mean_v2);
+        entries_.add(s);
         ++samples_;
         // The documented sum order (users can reproduce T_g bit for bit):
         // disks in index order within a sample, then samples in time order.
         for (int q = 0; q < kQuantities; ++q) total_[q] += s[q];
-        store(s);
-        histogram(v, s[kSumV2] / static_cast<double>(n));
+        histogram(v);
     }
 
     void reset() override {
         samples_ = 0;
         total_.assign(kQuantities, 0.0);
         entries_.clear();
-        pending_.assign(kQuantities, 0.0);
-        pending_samples_ = 0;
-        stride_ = 1;
         v2_.reset();
         vx_.reset();
         vy_.reset();
@@ -114,51 +117,32 @@ public:
     }
 
 private:
-    // Per-sample sums, at most `capacity` entries: when full, neighbours are
-    // merged in pairs so every entry always holds `stride_` consecutive
-    // samples and blocks of entries stay equally weighted.
-    void store(const Sums& s) {
-        for (int q = 0; q < kQuantities; ++q) pending_[q] += s[q];
-        if (++pending_samples_ < stride_) return;
-        entries_.push_back(pending_);
-        pending_.assign(kQuantities, 0.0);
-        pending_samples_ = 0;
-        if (static_cast<int64_t>(entries_.size()) < def_.capacity) return;
-        const size_t half = entries_.size() / 2;
-        for (size_t i = 0; i < half; ++i) {
-            Sums merged = entries_[2 * i];
-            for (int q = 0; q < kQuantities; ++q) merged[q] += entries_[2 * i + 1][q];
-            entries_[i] = std::move(merged);
-        }
-        // An odd last entry becomes the start of the next, doubled, one.
-        if (entries_.size() % 2 == 1) {
-            pending_ = entries_.back();
-            pending_samples_ = stride_;
-        }
-        entries_.resize(half);
-        stride_ *= 2;
+    // The histograms, once the range is known (all three or none).
+    void make_histograms(double mean_v2) {
+        if (v2_ || (!(mean_v2 > 0) && def_.range_max == 0)) return;
+        const double hi = def_.range_max > 0 ? def_.range_max : 10.0 * mean_v2;
+        const double c = std::sqrt(hi);
+        const size_t bins = static_cast<size_t>(def_.bins);
+        Histogram v2 = uniform_histogram(bins, 0.0, hi);
+        Histogram vx = uniform_histogram(bins, -c, c);
+        Histogram vy = uniform_histogram(bins, -c, c);
+        v2_ = std::move(v2);
+        vx_ = std::move(vx);
+        vy_ = std::move(vy);
     }
 
-    void histogram(const double* v, double mean_v2) {
+    void histogram(const double* v) {
         const int64_t n = sim_.n;
         if (!v2_) {
-            if (!(mean_v2 > 0) && def_.range_max == 0) {
-                ++resting_samples_;  // binned once the range is known
-                return;
-            }
-            const double hi = def_.range_max > 0 ? def_.range_max : 10.0 * mean_v2;
-            const double c = std::sqrt(hi);
-            const size_t bins = static_cast<size_t>(def_.bins);
-            v2_ = uniform_histogram(bins, 0.0, hi);
-            vx_ = uniform_histogram(bins, -c, c);
-            vy_ = uniform_histogram(bins, -c, c);
-            if (resting_samples_ > 0) {
-                const double rest = static_cast<double>(resting_samples_ * n);
-                gsl_histogram_accumulate(v2_.get(), 0.0, rest);
-                gsl_histogram_accumulate(vx_.get(), 0.0, rest);
-                gsl_histogram_accumulate(vy_.get(), 0.0, rest);
-                resting_samples_ = 0;
-            }
+            ++resting_samples_;  // binned once the range is known
+            return;
+        }
+        if (resting_samples_ > 0) {
+            const double rest = static_cast<double>(resting_samples_ * n);
+            gsl_histogram_accumulate(v2_.get(), 0.0, rest);
+            gsl_histogram_accumulate(vx_.get(), 0.0, rest);
+            gsl_histogram_accumulate(vy_.get(), 0.0, rest);
+            resting_samples_ = 0;
         }
         for (int64_t k = 0; k < n; ++k) {
             const double vx = v[2 * k], vy = v[2 * k + 1];
@@ -175,8 +159,8 @@ private:
             double (*f)(const Sums&);
         };
         const Moment list[] = {{"T_g", temperature}, {"kurtosis", kurtosis}, {"a2", sonine_a2}};
-        const auto blocks = analysis::group_blocks(entries_, def_.blocks);
-        const std::string why = std::to_string(entries_.size()) + " stored sample sums (" +
+        const auto blocks = analysis::group_blocks(entries_.entries(), def_.blocks);
+        const std::string why = std::to_string(entries_.entries().size()) + " stored sample sums (" +
                                 std::to_string(samples_) + " samples), fewer than blocks = " +
                                 std::to_string(def_.blocks);
         const bool moving = total_[kSumV2] > 0;
@@ -203,9 +187,9 @@ private:
 
     int64_t samples_ = 0;
     Sums total_;
-    std::vector<Sums> entries_;
-    Sums pending_;
-    int64_t pending_samples_ = 0, stride_ = 1;
+    // Per-sample sums in `capacity` entries at most (blocks stay equally
+    // weighted as they merge).
+    analysis::MergingStore<Sums> entries_;
     Histogram v2_, vx_, vy_;
     int64_t v2_overflow_ = 0, v_overflow_ = 0;
     int64_t resting_samples_ = 0;

@@ -64,8 +64,16 @@ void ObserverRegistry::compact() {
 }
 
 Control ObserverRegistry::judge(int32_t result, gg_observer_id id, const char* kind) {
+    const gg_status reported = reported_status_;
+    reported_status_ = GG_OK;
     if (result == GG_CONTINUE) return Control::Continue;
     if (result == GG_STOP) return Control::Stop;
+    if (reported != GG_OK) {
+        failure_status_ = reported;
+        failure_ = std::move(reported_);
+        return Control::Fail;
+    }
+    failure_status_ = GG_ERR_CALLBACK_FAILED;
     failure_ = std::string(kind) + " observer " + std::to_string(id) + " returned " +
                std::to_string(result) + " (neither GG_CONTINUE nor GG_STOP)";
     return Control::Fail;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/event_sink.hpp"
@@ -24,8 +25,17 @@ public:
     bool empty() const { return collisions_.empty() && kicks_.empty() && samples_.empty(); }
 
     bool in_callback() const { return depth_ > 0; }
-    // Message of the last callback failure.
+    // Message and status of the last callback failure: GG_ERR_CALLBACK_FAILED,
+    // or what the failing callback reported with report_failure().
     const std::string& failure() const { return failure_; }
+    gg_status failure_status() const { return failure_status_; }
+    // For the library's own observers (measurements): called by a callback
+    // just before it returns neither GG_CONTINUE nor GG_STOP, so that the
+    // advance fails with this status and message instead.
+    void report_failure(gg_status status, std::string message) {
+        reported_status_ = status;
+        reported_ = std::move(message);
+    }
 
     bool wants_collisions() const override { return !collisions_.empty(); }
     bool wants_collision_details() const override { return detailed_ > 0; }
@@ -83,6 +93,9 @@ private:
     int depth_ = 0;
     bool dirty_ = false;
     std::string failure_;
+    gg_status failure_status_ = GG_ERR_CALLBACK_FAILED;
+    gg_status reported_status_ = GG_OK;  // by the callback being judged
+    std::string reported_;
     std::vector<CollisionStream> collisions_;
     int64_t detailed_ = 0;  // detailed collision observers not yet compacted away
     std::vector<Stream<gg_kick_event, gg_kick_callback>> kicks_;

@@ -500,9 +500,9 @@ const char* during_name(During d) { return d == During::burn_in ? "burn_in" : d 
 
 const std::vector<KindInfo>& measure_kinds() {
     static const std::vector<KindInfo> k{
-        {"energy", GG_MEASURE_ENERGY, "interval start stop frame blocks fit_min fit_max",
+        {"energy", GG_MEASURE_ENERGY, "interval start stop frame blocks capacity fit_min fit_max",
          "Fig. 1: energy per particle E(t) = (1/N) sum (1/2) m v^2, its mean and the fit E_inf + A exp(-t/tau)"},
-        {"collision_rate", GG_MEASURE_COLLISION_RATE, "interval start stop blocks",
+        {"collision_rate", GG_MEASURE_COLLISION_RATE, "interval start stop blocks capacity",
          "Fig. 2: collision count C(t) and the rate gamma"},
         {"snapshots", GG_MEASURE_SNAPSHOTS, "interval start stop frame capacity",
          "Fig. 3(a): configurations (positions, velocities)"},
