@@ -55,6 +55,7 @@ set(GG_SOURCES
   src/capi/sim.cpp
   src/capi/status.cpp
   src/collision/collision_rule.cpp
+  src/common/regular_file.cpp
   src/config/config.cpp
   src/engine/engine.cpp
   src/engine/kick_pass.cpp

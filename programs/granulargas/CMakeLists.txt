@@ -1,5 +1,7 @@
 # The granulargas program: a host of the public C API like any other (it
-# links libgranulargas and sees only include/granulargas/*.h). Debian:
+# links libgranulargas and sees only include/granulargas/*.h), which also
+# compiles the library's reader of regular files (src/common/regular_file.cpp)
+# for every file it reads. Debian:
 # libtomlplusplus-dev, nlohmann-json3-dev, libhdf5-dev; MPI optional
 # (libopenmpi-dev, openmpi-bin).
 find_package(PkgConfig REQUIRED)
@@ -34,9 +36,16 @@ add_library(granulargas_program_lib STATIC
   lib/runner.cpp
   lib/paper.cpp
   lib/scene.cpp
+  lib/state_file.cpp
   lib/sweep.cpp
-  lib/trajectory.cpp)
+  lib/toml_input.cpp
+  lib/trajectory.cpp
+  ${PROJECT_SOURCE_DIR}/src/common/regular_file.cpp)
 target_include_directories(granulargas_program_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# That one header of the library's inside, alone on an include path.
+configure_file(${PROJECT_SOURCE_DIR}/src/common/regular_file.hpp
+               ${CMAKE_CURRENT_BINARY_DIR}/library_inside/common/regular_file.hpp COPYONLY)
+target_include_directories(granulargas_program_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/library_inside)
 target_link_libraries(granulargas_program_lib PUBLIC granulargas PkgConfig::TOMLPP PkgConfig::HDF5
                       nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(granulargas_program_lib PRIVATE ${GG_WARNINGS})

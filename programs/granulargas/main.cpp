@@ -14,6 +14,7 @@
 #include "lib/run.hpp"
 #include "lib/scene.hpp"
 #include "lib/sweep.hpp"
+#include "lib/toml_input.hpp"
 
 namespace {
 
@@ -175,22 +176,10 @@ toml::table scene_table(const Args& a, std::string& source, ggp::SourceMap& sour
     if (!a.file.empty()) {
         source = a.file;
         if (!std::filesystem::exists(a.file)) throw ggp::SceneError(a.file + ": no such file");
-        try {
-            t = toml::parse_file(a.file);
-        } catch (const toml::parse_error& e) {
-            throw ggp::SceneError(a.file + ":" + std::to_string(e.source().begin.line) + ":" +
-                                  std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-        }
+        t = ggp::parse_toml_file(a.file);
     }
     for (const std::string& s : a.sets) {
-        const size_t eq = s.find('=');
-        if (eq == std::string::npos) throw ggp::SceneError("--set " + s + ": expected KEY=VALUE");
-        toml::table one;
-        try {
-            one = toml::parse(s, std::string_view("--set"));
-        } catch (const toml::parse_error& e) {
-            throw ggp::SceneError("--set " + s + ": " + std::string(e.description()));
-        }
+        const toml::table one = ggp::parse_set(s);
         ggp::record_sources(one, "", sources);
         // Merge: tables into tables, values replace.
         std::function<void(toml::table&, const toml::table&)> merge = [&](toml::table& dst, const toml::table& src) {

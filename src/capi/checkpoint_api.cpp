@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "capi/error_state.hpp"
 #include "capi/sim_handle.hpp"
 #include "checkpoint/checkpoint_format.hpp"
+#include "common/regular_file.hpp"
 
 namespace {
 
@@ -87,38 +89,8 @@ std::string why() { return std::strerror(errno); }
 // Reads a whole regular file: at most its size, and never from a device or
 // a pipe (which may not end, or block).
 Failure read_file(const char* fn, const char* path, std::vector<unsigned char>& bytes) {
-    const int fd = ::open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-    if (fd < 0) return fail(GG_ERR_IO, std::string(fn) + ": cannot open " + path + ": " + why());
-    struct stat st;
-    if (::fstat(fd, &st) != 0) {
-        const std::string reason = why();
-        ::close(fd);
-        return fail(GG_ERR_IO, std::string(fn) + ": cannot stat " + path + ": " + reason);
-    }
-    if (!S_ISREG(st.st_mode)) {
-        ::close(fd);
-        return fail(GG_ERR_IO, std::string(fn) + ": " + path + " is not a regular file");
-    }
-    try {
-        bytes.resize(static_cast<size_t>(st.st_size));
-    } catch (...) {
-        ::close(fd);
-        throw;
-    }
-    size_t got = 0;
-    while (got < bytes.size()) {
-        const ssize_t n = ::read(fd, bytes.data() + got, bytes.size() - got);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            const std::string reason = why();
-            ::close(fd);
-            return fail(GG_ERR_IO, std::string(fn) + ": reading " + path + " failed: " + reason);
-        }
-        if (n == 0) break;  // shrank while being read: what is there is judged
-        got += static_cast<size_t>(n);
-    }
-    bytes.resize(got);
-    ::close(fd);
+    const std::string problem = gg::read_regular_file(path, UINT64_MAX, bytes);
+    if (!problem.empty()) return fail(GG_ERR_IO, std::string(fn) + ": " + problem);
     return ok();
 }
 

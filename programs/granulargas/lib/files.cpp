@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "common/regular_file.hpp"
+
 namespace ggp {
 
 std::string shortest(double x) {
@@ -47,16 +49,24 @@ void write_file_atomic(const std::string& path, const std::string& text) {
 void write_json_atomic(const std::string& path, const nlohmann::ordered_json& j) { write_file_atomic(path, j.dump(1) + "\n"); }
 
 bool read_json(const std::string& path, nlohmann::ordered_json& out) {
-    std::ifstream f(path);
-    if (!f) return false;
-    out = nlohmann::ordered_json::parse(f, nullptr, false);
+    std::string text;
+    if (!read_text(path, text)) return false;
+    out = nlohmann::ordered_json::parse(text, nullptr, false);
     return !out.is_discarded();
 }
 
+bool read_text(const std::string& path, std::string& out) {
+    std::vector<unsigned char> bytes;
+    if (!gg::read_regular_file(path, UINT64_MAX, bytes).empty()) return false;
+    out.assign(bytes.begin(), bytes.end());
+    return true;
+}
+
 std::vector<unsigned char> read_file(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw std::runtime_error(path + ": cannot open");
-    return std::vector<unsigned char>(std::istreambuf_iterator<char>(f), {});
+    std::vector<unsigned char> bytes;
+    const std::string problem = gg::read_regular_file(path, UINT64_MAX, bytes);
+    if (!problem.empty()) throw std::runtime_error(problem);
+    return bytes;
 }
 
 nlohmann::ordered_json number(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr); }

@@ -19,8 +19,13 @@ std::string shortest(double x);
 // Writes to path + ".tmp", fsyncs and renames over path. Throws std::runtime_error.
 void write_file_atomic(const std::string& path, const std::string& text);
 void write_json_atomic(const std::string& path, const nlohmann::ordered_json& j);
-// False when the file is missing or does not parse.
+// Files of the program's own folders, read only when they are regular
+// files (a pipe or device planted there is refused, not waited on).
+// False when the file is missing, not a regular file, or does not parse.
 bool read_json(const std::string& path, nlohmann::ordered_json& out);
+// False when missing or not a regular file.
+bool read_text(const std::string& path, std::string& out);
+// Throws std::runtime_error with the reason.
 std::vector<unsigned char> read_file(const std::string& path);
 
 // NaN and infinities are null in JSON; read back as NaN.

@@ -336,15 +336,13 @@ RunOutcome execute_run(const Scene& scene, const RunOptions& opt) {
     std::error_code ec;
     if (opt.resume) {
         // The same scene, or nothing to resume.
-        std::ifstream f(dir + "/scene.toml");
-        std::stringstream old;
-        old << f.rdbuf();
-        if (!f) {
+        std::string old;
+        if (!read_text(dir + "/scene.toml", old)) {
             std::fprintf(stderr, "granulargas: --resume: %s/scene.toml not found: nothing to resume\n", dir.c_str());
             out.exit_code = kExitUsage;
             return out;
         }
-        if (old.str() != scene_to_toml(scene)) {
+        if (old != scene_to_toml(scene)) {
             std::fprintf(stderr,
                          "granulargas: --resume: the scene differs from the one %s was started with (%s/scene.toml); "
                          "run it without --resume, or resume with that scene\n",

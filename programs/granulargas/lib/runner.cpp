@@ -13,6 +13,7 @@
 
 #include "files.hpp"
 #include "interrupt.hpp"
+#include "state_file.hpp"
 #include "trajectory.hpp"
 
 namespace ggp {
@@ -94,62 +95,6 @@ MeasureResult read_results(const gg_measure* m, const MeasureSpec& spec) {
         r.order.push_back(n);
     }
     return r;
-}
-
-// Reads initial.file: a CSV header naming columns (x, y, vx, vy; a " [unit]"
-// suffix is allowed) and one row per disk.
-void read_state_file(const std::string& path, int64_t n, bool want_v, std::vector<double>& xy, std::vector<double>& v) {
-    std::ifstream f(path);
-    if (!f) throw Failure(path + ": cannot open (initial.file)");
-    std::string line;
-    if (!std::getline(f, line)) throw Failure(path + ": empty (initial.file)");
-    std::vector<std::string> cols;
-    {
-        std::stringstream s(line);
-        std::string c;
-        while (std::getline(s, c, ',')) {
-            const size_t b = c.find('[');
-            if (b != std::string::npos) c = c.substr(0, b);
-            c.erase(std::remove_if(c.begin(), c.end(), [](unsigned char ch) { return std::isspace(ch); }), c.end());
-            cols.push_back(c);
-        }
-    }
-    auto col = [&](const char* name) -> long {
-        auto it = std::find(cols.begin(), cols.end(), name);
-        if (it == cols.end()) throw Failure(path + ": no column \"" + name + "\" in the header (initial.file)");
-        return it - cols.begin();
-    };
-    const long cx = col("x"), cy = col("y");
-    const long cvx = want_v ? col("vx") : -1, cvy = want_v ? col("vy") : -1;
-    xy.clear();
-    v.clear();
-    int64_t row = 0;
-    while (std::getline(f, line)) {
-        if (line.empty()) continue;
-        ++row;
-        std::vector<std::string> cells;
-        std::stringstream s(line);
-        std::string c;
-        while (std::getline(s, c, ',')) cells.push_back(c);
-        auto get = [&](long i) {
-            if (i >= static_cast<long>(cells.size()))
-                throw Failure(path + ": row " + std::to_string(row) + " has too few columns");
-            char* end = nullptr;
-            const double x = std::strtod(cells[static_cast<size_t>(i)].c_str(), &end);
-            if (end == cells[static_cast<size_t>(i)].c_str() || !std::isfinite(x))
-                throw Failure(path + ": row " + std::to_string(row) + ": \"" + cells[static_cast<size_t>(i)] +
-                              "\" is not a finite number");
-            return x;
-        };
-        xy.push_back(get(cx));
-        xy.push_back(get(cy));
-        if (want_v) {
-            v.push_back(get(cvx));
-            v.push_back(get(cvy));
-        }
-    }
-    if (row != n)
-        throw Failure(path + ": " + std::to_string(row) + " disks, but system.n_particles = " + std::to_string(n));
 }
 
 gg_sim* create_initial(const Scene& sc, uint64_t seed) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "scene.hpp"
+#include "toml_input.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -701,14 +702,7 @@ Scene parse_scene(const toml::table& table, const std::string& source, const std
 }
 
 Scene load_scene_file(const std::string& path) {
-    toml::table t;
-    try {
-        t = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        const auto& r = e.source();
-        throw SceneError(path + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column) + ": " +
-                         std::string(e.description()));
-    }
+    const toml::table t = parse_toml_file(path);
     const fs::path p(path);
     return parse_scene(t, path, p.parent_path().string(), p.stem().string());
 }

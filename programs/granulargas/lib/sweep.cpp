@@ -16,6 +16,7 @@
 #include "files.hpp"
 #include "pool.hpp"
 #include "run.hpp"
+#include "toml_input.hpp"
 
 namespace ggp {
 namespace fs = std::filesystem;
@@ -140,12 +141,7 @@ Sweep load_sweep(const std::string& path) {
     s.base_dir = p.parent_path().string();
     s.name = p.stem().string();
     if (!fs::exists(path)) throw SceneError(path + ": no such file");
-    try {
-        s.table = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        throw SceneError(path + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column) +
-                         ": " + std::string(e.description()));
-    }
+    s.table = parse_toml_file(path);
     for (const auto& [k, v] : s.table) {
         const std::string key(k.str());
         if (key != "sweep" && key != "scene" && key != "grid" && key != "point")
@@ -190,12 +186,13 @@ Sweep load_sweep(const std::string& path) {
     if (!s.base_source.empty()) {
         const std::string f = fs::path(s.base_source).is_absolute() ? s.base_source
                                                                     : (fs::path(s.base_dir) / s.base_source).string();
+        if (!fs::exists(f)) fail_at(s.table.at_path("sweep.scene").node()->source(), "sweep.scene", f + ": no such file");
         try {
-            s.base = toml::parse_file(f);
-        } catch (const toml::parse_error& e) {
-            throw SceneError(f + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-        } catch (const std::exception& e) {
-            fail_at(s.table.at_path("sweep.scene").node()->source(), "sweep.scene", std::string("cannot read ") + f);
+            s.base = parse_toml_file(f);
+        } catch (const SceneError& e) {
+            // The file's own position when it has one, else where sweep.scene names it.
+            if (std::string(e.what()).rfind(f + ":", 0) == 0) throw;
+            fail_at(s.table.at_path("sweep.scene").node()->source(), "sweep.scene", e.what());
         }
         s.base_source = f;
         record_sources(s.base, "", s.sources);
@@ -325,10 +322,8 @@ RunRecord run_point(const SweepRun& run, const std::string& sweep_dir, bool resu
         std::error_code ec;
         bool resuming = false;
         if (resume) {
-            std::ifstream f(dir + "/scene.toml");
-            std::stringstream old;
-            old << f.rdbuf();
-            resuming = f && old.str() == scene_to_toml(run.scene);
+            std::string old;
+            resuming = read_text(dir + "/scene.toml", old) && old == scene_to_toml(run.scene);
         }
         if (!resuming) {
             fs::remove_all(dir, ec);
@@ -720,10 +715,10 @@ int cmd_sweep(int argc, char** argv, const char* help) {
             if (a.resume && read_json(runs[i].scene.output_directory() + "/record.json", j)) {
                 try {
                     RunRecord r = record_from_json(j);
-                    std::ifstream f(runs[i].scene.output_directory() + "/scene.toml");
-                    std::stringstream old;
-                    old << f.rdbuf();
-                    if (r.status == Status::finished && old.str() == scene_to_toml(runs[i].scene)) {
+                    std::string old;
+                    if (r.status == Status::finished &&
+                        read_text(runs[i].scene.output_directory() + "/scene.toml", old) &&
+                        old == scene_to_toml(runs[i].scene)) {
                         records[i] = r;
                         have[i] = true;
                         continue;
