@@ -31,6 +31,7 @@ add_library(granulargas_program_lib STATIC
   lib/distribute.cpp
   lib/files.cpp
   lib/interrupt.cpp
+  lib/output_folder.cpp
   lib/pool.cpp
   lib/run.cpp
   lib/runner.cpp

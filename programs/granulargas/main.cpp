@@ -98,7 +98,7 @@ struct Args {
     std::string file;
     std::string output;
     int threads = 0;
-    bool resume = false, quiet = false, no_figures = false, check = false;
+    bool resume = false, force = false, quiet = false, no_figures = false, check = false;
     double interrupt_at = -1;
     std::vector<std::string> sets;
 };
@@ -129,6 +129,8 @@ Args parse_args(int argc, char** argv, int first, const char* command, const cha
             std::exit(ggp::kExitOk);
         } else if (s == "--resume") {
             a.resume = true;
+        } else if (s == "--force") {
+            a.force = true;
         } else if (s == "-q" || s == "--quiet") {
             a.quiet = true;
         } else if (s == "--no-figures") {
@@ -221,6 +223,7 @@ int cmd_run(int argc, char** argv) {
     ggp::RunOptions opt;
     opt.threads = a.threads;
     opt.resume = a.resume;
+    opt.force = a.force;
     opt.quiet = a.quiet;
     opt.figures = !a.no_figures;
     opt.interrupt_at = a.interrupt_at;

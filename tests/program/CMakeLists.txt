@@ -19,6 +19,7 @@ gg_program_test(program_library_numbers ${GG_PY} ${here}/check_library_numbers.p
                 $<TARGET_FILE:library_numbers> ${here}/scenes/library.toml)
 gg_program_test(program_bad_scenes ${GG_PY} ${here}/check_bad_scenes.py ${GG_EXE})
 gg_program_test(program_hostile_input ${GG_PY} ${here}/check_hostile_input.py ${GG_EXE})
+gg_program_test(program_output_folder ${GG_PY} ${here}/check_output_folder.py ${GG_EXE})
 gg_program_test(program_resume ${GG_PY} ${here}/check_resume.py ${GG_EXE} ${here}/scenes/resume.toml)
 gg_program_test(program_signals ${GG_PY} ${here}/check_signals.py ${GG_EXE})
 gg_program_test(program_trajectory ${GG_PY} ${here}/check_trajectory.py ${GG_EXE} ${here}/scenes/trajectory.toml)

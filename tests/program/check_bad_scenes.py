@@ -106,8 +106,8 @@ for n, (text, status, pieces) in enumerate(SCENES):
     with open(os.path.join(work, "bad.toml"), "w") as f:
         f.write(text)
     args = ["run", "bad.toml", "-q", "--no-figures", "-o", "out"]
-    if status == 2:
-        args.append("--check")
+    # Runs that fail share one folder, which --force lets each take over.
+    args.append("--check" if status == 2 else "--force")
     check(args, status, pieces, f"scene {n}: {text!r}")
 for n, (text, pieces) in enumerate(SWEEPS):
     with open(os.path.join(work, "bad.toml"), "w") as f:

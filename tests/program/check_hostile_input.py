@@ -37,7 +37,9 @@ def write(name, text):
 
 
 DEEP = "nested deeper than 64 levels"
-QUICK = ["--set", "run.replicas=1", "--set", "run.burn_in=0.0", "--set", "run.duration=0.1", "-q", "--no-figures"]
+# Runs that fail share one folder, which --force lets each take over.
+QUICK = ["--set", "run.replicas=1", "--set", "run.burn_in=0.0", "--set", "run.duration=0.1", "-q", "--no-figures",
+         "--force"]
 
 # 1. Deep TOML: refused before toml++ parses it (before: SIGSEGV).
 write("dotted.toml", "a" + ".a" * 50000 + " = 1\n")

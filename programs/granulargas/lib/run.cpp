@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "files.hpp"
+#include "output_folder.hpp"
 #include "pool.hpp"
 
 extern char** environ;
@@ -40,15 +41,20 @@ std::string host_name() {
     return buf;
 }
 
-// Files of an earlier run in this folder that this one would not overwrite.
+// Files of an earlier run in this folder that this one would not overwrite
+// (--force): those its run.json lists, if they lie inside the folder.
 void clear_previous(const std::string& dir) {
     nlohmann::ordered_json old;
     std::error_code ec;
-    if (read_json(dir + "/run.json", old) && old.contains("files")) {
+    if (read_json(dir + "/run.json", old) && old.contains("files") && old["files"].is_object()) {
         for (const auto& [group, list] : old["files"].items())
             if (list.is_array())
-                for (const auto& f : list)
-                    if (f.is_string()) fs::remove(dir + "/" + f.get<std::string>(), ec);
+                for (const auto& f : list) {
+                    if (!f.is_string()) continue;
+                    const fs::path p = fs::path(f.get<std::string>()).lexically_normal();
+                    if (p.empty() || p.is_absolute() || *p.begin() == "..") continue;  // not ours to remove
+                    fs::remove(fs::path(dir) / p, ec);
+                }
     }
     fs::remove_all(checkpoint_dir(dir), ec);
     fs::remove_all(dir + "/figures", ec);
@@ -70,6 +76,40 @@ std::string plot_script() {
     if (fs::exists(GG_PLOT_SCRIPT_SOURCE)) return GG_PLOT_SCRIPT_SOURCE;
 #endif
     return "";
+}
+
+// Takes the run's output folder (OutputFolder: one writer, no other run's
+// results replaced unasked): for --resume, a folder of the same scene; else
+// a new or empty one, or with --force any, whose earlier run's files go.
+// Null, with the message printed and out.exit_code set, when refused.
+std::unique_ptr<OutputFolder> claim_run_folder(const Scene& scene, const RunOptions& opt, RunOutcome& out) {
+    const std::string& dir = out.dir;
+    auto refuse = [&](const std::string& why) -> std::unique_ptr<OutputFolder> {
+        std::fprintf(stderr, "granulargas: %s\n", why.c_str());
+        out.exit_code = kExitUsage;
+        return nullptr;
+    };
+    std::error_code ec;
+    if (opt.resume && !fs::is_directory(dir, ec)) return refuse("--resume: " + dir + " does not exist: nothing to resume");
+    std::unique_ptr<OutputFolder> folder;
+    try {
+        folder = std::make_unique<OutputFolder>(dir, opt.resume ? Claim::resume : opt.force ? Claim::force : Claim::fresh,
+                                                opt.command);
+    } catch (const FolderError& e) {
+        return refuse(e.what());
+    }
+    if (opt.resume) {
+        // The same scene, or nothing to resume.
+        std::string old;
+        if (!read_text(dir + "/scene.toml", old)) return refuse("--resume: " + dir + "/scene.toml not found: nothing to resume");
+        if (old != scene_to_toml(scene))
+            return refuse("--resume: the scene differs from the one " + dir + " was started with (" + dir +
+                          "/scene.toml); run it without --resume, or resume with that scene");
+        return folder;
+    }
+    clear_previous(dir);
+    write_file_atomic(dir + "/scene.toml", scene_to_toml(scene));
+    return folder;
 }
 
 }  // namespace
@@ -333,33 +373,9 @@ RunOutcome execute_run(const Scene& scene, const RunOptions& opt) {
     const std::string started = now_iso();
     out.dir = scene.output_directory();
     const std::string dir = out.dir;
+    std::unique_ptr<OutputFolder> folder = claim_run_folder(scene, opt, out);
+    if (!folder) return out;
     std::error_code ec;
-    if (opt.resume) {
-        // The same scene, or nothing to resume.
-        std::string old;
-        if (!read_text(dir + "/scene.toml", old)) {
-            std::fprintf(stderr, "granulargas: --resume: %s/scene.toml not found: nothing to resume\n", dir.c_str());
-            out.exit_code = kExitUsage;
-            return out;
-        }
-        if (old != scene_to_toml(scene)) {
-            std::fprintf(stderr,
-                         "granulargas: --resume: the scene differs from the one %s was started with (%s/scene.toml); "
-                         "run it without --resume, or resume with that scene\n",
-                         dir.c_str(), dir.c_str());
-            out.exit_code = kExitUsage;
-            return out;
-        }
-    } else {
-        fs::create_directories(dir, ec);
-        if (ec) {
-            std::fprintf(stderr, "granulargas: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
-            out.exit_code = kExitFailed;
-            return out;
-        }
-        clear_previous(dir);
-        write_file_atomic(dir + "/scene.toml", scene_to_toml(scene));
-    }
     fs::create_directories(checkpoint_dir(dir), ec);
 
     const int64_t n = scene.replicas;

@@ -25,6 +25,7 @@ enum ExitCode {
 struct RunOptions {
     int threads = 0;          // 0 = all cores
     bool resume = false;
+    bool force = false;       // replace what a run writes in a folder that holds other files
     bool quiet = false;
     bool figures = true;      // also needs scene.figures
     double interrupt_at = -1; // tests: behave as if interrupted at this simulated time after the start

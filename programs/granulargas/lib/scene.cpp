@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "scene.hpp"
+#include "output_folder.hpp"
 #include "toml_input.hpp"
 
 #include <algorithm>
@@ -148,8 +149,8 @@ const std::vector<Key>& keys() {
         add("name", "string", "", "Name of the scene; the output folder is named after it.",
             [](Scene& s, const toml::node& n, const std::string& key) {
                 s.name = read_string(n, key);
-                if (s.name.empty() || s.name.find('/') != std::string::npos)
-                    fail_at(n.source(), key, "must be a non-empty name without '/'");
+                const std::string problem = folder_name_problem(s.name);
+                if (!problem.empty()) fail_at(n.source(), key, "\"" + s.name + "\" " + problem);
             },
             [](const Scene& s) { return nlohmann::ordered_json(s.name); });
         add("seed", "integer", "", "Seed of every random stream (placement, velocities, kicks, rotations); replica k uses seed + k.",
@@ -273,7 +274,11 @@ const std::vector<Key>& keys() {
             [](const Scene& s) { return nlohmann::ordered_json(s.replicas); });
 
         add("output.directory", "string", "", "Output folder (relative to the working directory); \"\" = the scene's name.",
-            [](Scene& s, const toml::node& n, const std::string& key) { s.directory = read_string(n, key); },
+            [](Scene& s, const toml::node& n, const std::string& key) {
+                s.directory = read_string(n, key);
+                const std::string problem = output_path_problem(s.directory);
+                if (!problem.empty()) fail_at(n.source(), key, "\"" + s.directory + "\" " + problem);
+            },
             [](const Scene& s) { return nlohmann::ordered_json(s.directory); });
         add("output.figures", "bool", "", "Draw a PNG per measurement with matplotlib (/usr/bin/python3); a missing plotter never fails the run.",
             [](Scene& s, const toml::node& n, const std::string& key) { s.figures = read_bool(n, key); },

@@ -14,6 +14,7 @@
 
 #include "distribute.hpp"
 #include "files.hpp"
+#include "output_folder.hpp"
 #include "pool.hpp"
 #include "run.hpp"
 #include "toml_input.hpp"
@@ -154,11 +155,15 @@ Sweep load_sweep(const std::string& path) {
             const std::string key(k.str());
             const std::string path_ = "sweep." + key;
             if (key == "name") {
-                if (!v.is_string() || v.as_string()->get().empty()) fail_at(v.source(), path_, "expected a non-empty string");
+                if (!v.is_string()) fail_at(v.source(), path_, "expected a non-empty string");
                 s.name = v.as_string()->get();
+                const std::string problem = folder_name_problem(s.name);
+                if (!problem.empty()) fail_at(v.source(), path_, "\"" + s.name + "\" " + problem);
             } else if (key == "directory") {
                 if (!v.is_string()) fail_at(v.source(), path_, "expected a string");
                 s.directory = v.as_string()->get();
+                const std::string problem = output_path_problem(s.directory);
+                if (!problem.empty()) fail_at(v.source(), path_, "\"" + s.directory + "\" " + problem);
             } else if (key == "scene") {
                 if (!v.is_string()) fail_at(v.source(), path_, "expected the path of a scene file");
                 s.base_source = v.as_string()->get();
@@ -628,9 +633,9 @@ void write_sweep_outputs(const Sweep& sweep, const std::vector<SweepRun>& runs, 
 namespace {
 
 struct CliArgs {
-    std::string file, output;
+    std::string file, output, command;
     int threads = 0;
-    bool resume = false, quiet = false, no_figures = false;
+    bool resume = false, force = false, quiet = false, no_figures = false;
     double interrupt_at = -1;
 };
 
@@ -660,6 +665,7 @@ int cmd_sweep(int argc, char** argv, const char* help) {
             std::fputs(help, stdout);
             return kExitOk;
         } else if (s == "--resume") a.resume = true;
+        else if (s == "--force") a.force = true;
         else if (s == "-q" || s == "--quiet") a.quiet = true;
         else if (s == "--no-figures") a.no_figures = true;
         else if (opt == "-o" || opt == "--output") {
@@ -684,6 +690,7 @@ int cmd_sweep(int argc, char** argv, const char* help) {
         std::fprintf(stderr, "granulargas sweep: needs a sweep file\nTry 'granulargas sweep --help'.\n");
         return kExitUsage;
     }
+    for (int i = 0; i < argc; ++i) a.command += (i ? " " : "") + std::string(argv[i]);
     MpiSession mpi(&argc, &argv);
     const bool lead = mpi.coordinator();
     if (!mpi.problem().empty()) {
@@ -705,7 +712,19 @@ int cmd_sweep(int argc, char** argv, const char* help) {
     std::vector<RunRecord> records(runs.size());
     std::vector<bool> have(runs.size(), false);
     std::vector<size_t> todo;
+    // The lead rank owns the folder; refused, it hands out no runs, so that
+    // the other ranks end too, and then says why.
+    std::unique_ptr<OutputFolder> folder;
+    std::string refused;
     if (lead) {
+        try {
+            folder = std::make_unique<OutputFolder>(dir, a.resume ? Claim::resume : a.force ? Claim::force : Claim::fresh,
+                                                    a.command);
+        } catch (const FolderError& e) {
+            refused = e.what();
+        }
+    }
+    if (lead && refused.empty()) {
         fs::create_directories(dir + "/runs", ec);
         if (!a.resume) {
             for (const char* f : {"results.csv", "results.json", "fits.json", "sweep.json", "timing.csv"}) fs::remove(dir + "/" + f, ec);
@@ -771,6 +790,10 @@ int cmd_sweep(int argc, char** argv, const char* help) {
     run_tasks(mpi, todo, threads, work, on_result, tick);
     line.clear();
     if (!lead) return kExitOk;
+    if (!refused.empty()) {
+        std::fprintf(stderr, "granulargas sweep: %s\n", refused.c_str());
+        return kExitUsage;
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
     size_t finished = 0, interrupted = 0, bad = 0;
