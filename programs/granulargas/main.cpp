@@ -15,6 +15,7 @@
 #include "lib/scene.hpp"
 #include "lib/sweep.hpp"
 #include "lib/toml_input.hpp"
+#include "lib/trajectory.hpp"
 
 namespace {
 
@@ -284,12 +285,14 @@ int dispatch(int argc, char** argv);
 int main(int argc, char** argv) {
     // Anything not handled where it happened (a folder that cannot be
     // written, memory): a message and status 1, never an abort.
+    int status = ggp::kExitFailed;
     try {
-        return dispatch(argc, argv);
+        status = dispatch(argc, argv);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "granulargas: %s\n", e.what());
-        return ggp::kExitFailed;
     }
+    ggp::finish_hdf5();
+    return status;
 }
 
 namespace {

@@ -20,6 +20,10 @@ gg_program_test(program_library_numbers ${GG_PY} ${here}/check_library_numbers.p
 gg_program_test(program_bad_scenes ${GG_PY} ${here}/check_bad_scenes.py ${GG_EXE})
 gg_program_test(program_hostile_input ${GG_PY} ${here}/check_hostile_input.py ${GG_EXE})
 gg_program_test(program_output_folder ${GG_PY} ${here}/check_output_folder.py ${GG_EXE})
+# A full disk: a 2 MB tmpfs, which needs root to mount (CI runs as root);
+# skipped elsewhere.
+gg_program_test(program_full_disk ${GG_PY} ${here}/check_full_disk.py ${GG_EXE})
+set_tests_properties(program_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 gg_program_test(program_resume ${GG_PY} ${here}/check_resume.py ${GG_EXE} ${here}/scenes/resume.toml)
 gg_program_test(program_signals ${GG_PY} ${here}/check_signals.py ${GG_EXE})
 gg_program_test(program_trajectory ${GG_PY} ${here}/check_trajectory.py ${GG_EXE} ${here}/scenes/trajectory.toml)

@@ -2,6 +2,7 @@
 #include "files.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -28,22 +29,37 @@ std::string shortest(double x) {
 }
 
 void write_file_atomic(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".tmp";
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // A name of this process's own, created exclusively (never through a
+    // link left there), removed again whatever fails: the file at `path`
+    // is the old one or the new one, whole.
+    static std::atomic<unsigned> serial{0};
+    const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(serial++);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd < 0) throw std::runtime_error(tmp + ": " + std::strerror(errno));
+    auto fail = [&](const std::string& what) {
+        const std::string why = std::strerror(errno);
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        throw std::runtime_error(what + ": " + why);
+    };
     size_t done = 0;
     while (done < text.size()) {
         const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
-        if (w < 0) {
-            if (errno == EINTR) continue;
-            const std::string why = std::strerror(errno);
-            ::close(fd);
-            throw std::runtime_error(tmp + ": " + why);
-        }
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) fail(path);
         done += static_cast<size_t>(w);
     }
-    if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error(tmp + ": " + std::strerror(errno));
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": " + std::strerror(errno));
+    if (::fsync(fd) != 0) fail(path);
+    if (::close(fd) != 0) {
+        const std::string why = std::strerror(errno);
+        ::unlink(tmp.c_str());
+        throw std::runtime_error(path + ": " + why);
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        ::unlink(tmp.c_str());
+        throw std::runtime_error(path + ": " + why);
+    }
 }
 
 void write_json_atomic(const std::string& path, const nlohmann::ordered_json& j) { write_file_atomic(path, j.dump(1) + "\n"); }

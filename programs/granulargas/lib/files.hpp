@@ -16,7 +16,10 @@ namespace ggp {
 // ---- plain I/O ---------------------------------------------------------------
 // Shortest decimal text that reads back to the same double; "nan", "inf".
 std::string shortest(double x);
-// Writes to path + ".tmp", fsyncs and renames over path. Throws std::runtime_error.
+// Writes to a temporary file next to path, fsyncs and renames it over path
+// (replacing a link there, never writing through it); on failure the
+// temporary file is removed and path is left as it was. Throws
+// std::runtime_error.
 void write_file_atomic(const std::string& path, const std::string& text);
 void write_json_atomic(const std::string& path, const nlohmann::ordered_json& j);
 // Files of the program's own folders, read only when they are regular

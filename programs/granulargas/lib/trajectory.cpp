@@ -3,6 +3,7 @@
 
 #include <hdf5.h>
 
+#include <atomic>
 #include <cerrno>
 #include <mutex>
 #include <charconv>
@@ -11,11 +12,20 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
 namespace ggp {
 namespace {
+
+// A link where a trajectory goes is refused, never written through.
+void refuse_link(const std::string& path) {
+    struct stat st;
+    if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
+        throw std::runtime_error(path + " is a symbolic link; granulargas does not write through it");
+}
 
 std::string shortest(double x) {
     char buf[32];
@@ -38,14 +48,21 @@ class XyzWriter final : public TrajectoryWriter {
 public:
     XyzWriter(const std::string& path, const gg_config& c, bool velocities, int64_t keep)
         : path_(path), n_(c.n_particles), velocities_(velocities) {
-        if (keep >= 0) {
-            if (truncate(path.c_str(), static_cast<off_t>(keep)) != 0)
-                throw std::runtime_error(path + ": cannot cut back to the checkpoint: " + std::strerror(errno));
-            f_ = std::fopen(path.c_str(), "ab");
-        } else {
-            f_ = std::fopen(path.c_str(), "wb");
+        // Never through a link (O_NOFOLLOW): one left in the folder is refused.
+        const int flags = O_WRONLY | O_CLOEXEC | O_NOFOLLOW | (keep >= 0 ? O_APPEND : O_CREAT | O_TRUNC);
+        const int fd = ::open(path.c_str(), flags, 0644);
+        if (fd < 0) throw std::runtime_error(path + ": " + std::strerror(errno));
+        if (keep >= 0 && ::ftruncate(fd, static_cast<off_t>(keep)) != 0) {
+            const std::string why = std::strerror(errno);
+            ::close(fd);
+            throw std::runtime_error(path + ": cannot cut back to the checkpoint: " + why);
         }
-        if (!f_) throw std::runtime_error(path + ": " + std::strerror(errno));
+        f_ = ::fdopen(fd, keep >= 0 ? "ab" : "wb");
+        if (!f_) {
+            const std::string why = std::strerror(errno);
+            ::close(fd);
+            throw std::runtime_error(path + ": " + why);
+        }
         const std::string L = shortest(c.box_length);
         const std::string r = shortest(0.5 * diameter_of(c));
         header_ = "Lattice=\"" + L + " 0 0 0 " + L + " 0 0 0 1\" Properties=species:S:1:pos:R:3" +
@@ -204,8 +221,9 @@ void append(hid_t file, const std::string& path, hid_t type, hsize_t at, const v
     H5 d(check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open " + path), H5Dclose);
     H5 space(check(H5Dget_space(d), "H5Dget_space"), H5Sclose);
     const int rank = H5Sget_simple_extent_ndims(space);
+    if (rank < 1) throw std::runtime_error("HDF5: the rank of " + path + " is unknown");
     std::vector<hsize_t> dims(static_cast<size_t>(rank));
-    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    check(H5Sget_simple_extent_dims(space, dims.data(), nullptr), "the extent of " + path, 0);
     dims[0] = at + 1;
     check(H5Dset_extent(d, dims.data()), "extend " + path, 0);
     H5 fspace(check(H5Dget_space(d), "H5Dget_space"), H5Sclose);
@@ -221,8 +239,9 @@ void shrink(hid_t file, const std::string& path, hsize_t frames) {
     H5 d(check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open " + path), H5Dclose);
     H5 space(check(H5Dget_space(d), "H5Dget_space"), H5Sclose);
     const int rank = H5Sget_simple_extent_ndims(space);
+    if (rank < 1) throw std::runtime_error("HDF5: the rank of " + path + " is unknown");
     std::vector<hsize_t> dims(static_cast<size_t>(rank));
-    H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+    check(H5Sget_simple_extent_dims(space, dims.data(), nullptr), "the extent of " + path, 0);
     if (dims[0] < frames) throw std::runtime_error(path + " holds " + std::to_string(dims[0]) +
                                                    " frames, fewer than the checkpoint's " + std::to_string(frames));
     dims[0] = frames;
@@ -236,20 +255,65 @@ std::mutex& h5_lock() {
     return m;
 }
 
+// HDF5 1.10 cannot close a file whose last flush fails (a full disk): the
+// identifier stays, half torn down, and closing it again, as the library's
+// own exit handler does, crashes (SIGSEGV in H5F__close_cb). So that
+// handler is never installed (H5dont_atexit(), before any other HDF5
+// call), a failed close is remembered, and finish_hdf5() shuts the library
+// down only when every file closed.
+std::atomic<bool> g_unclosed_file{false};
+
+void start_hdf5() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        H5dont_atexit();
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by status, not printed
+    });
+}
+
+herr_t close_file(hid_t id) {
+    const herr_t e = H5Fclose(id);
+    if (e < 0) g_unclosed_file = true;
+    return e;
+}
+
 class H5mdWriter final : public TrajectoryWriter {
 public:
     H5mdWriter(const std::string& path, const gg_config& c, bool velocities, int64_t keep)
         : path_(path), n_(c.n_particles), velocities_(velocities) {
         std::lock_guard<std::mutex> lock(h5_lock());
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by status, not printed
-        if (keep >= 0) {
-            file_ = H5(check(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open " + path), H5Fclose);
-            for (const std::string& p : paths()) shrink(file_, p, static_cast<hsize_t>(keep));
-            frames_ = keep;
-            return;
+        start_hdf5();
+        // A half-made file is closed here, under the lock (members would be
+        // destroyed after it is released).
+        try {
+            if (keep >= 0) {
+                reopen(keep);
+            } else {
+                refuse_link(path);
+                create(c);
+            }
+        } catch (...) {
+            file_.reset();
+            throw;
         }
+    }
+
+    ~H5mdWriter() override {
+        std::lock_guard<std::mutex> lock(h5_lock());
+        file_.reset();
+    }
+
+private:
+    void reopen(int64_t keep) {
+        refuse_link(path_);
+        file_ = H5(check(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open " + path_), close_file);
+        for (const std::string& p : paths()) shrink(file_, p, static_cast<hsize_t>(keep));
+        frames_ = keep;
+    }
+
+    void create(const gg_config& c) {
         H5 fcpl(check(H5Pcreate(H5P_FILE_CREATE), "H5Pcreate"), H5Pclose);
-        file_ = H5(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), "create " + path), H5Fclose);
+        file_ = H5(check(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), "create " + path_), close_file);
         {
             H5 h5md = group(file_, "h5md");
             const int version[2] = {1, 1};
@@ -299,11 +363,7 @@ public:
         attr_scalar<uint64_t>(par, "seed", H5T_NATIVE_UINT64, c.seed);
     }
 
-    ~H5mdWriter() override {
-        std::lock_guard<std::mutex> lock(h5_lock());
-        file_.reset();
-    }
-
+public:
     void frame(int64_t index, double time, int64_t collisions, const double* xy, const double* v) override {
         std::lock_guard<std::mutex> lock(h5_lock());
         const hsize_t at = static_cast<hsize_t>(frames_);
@@ -342,6 +402,11 @@ private:
 };
 
 }  // namespace
+
+void finish_hdf5() {
+    std::lock_guard<std::mutex> lock(h5_lock());
+    if (!g_unclosed_file) H5close();
+}
 
 std::unique_ptr<TrajectoryWriter> open_xyz(const std::string& path, const gg_config& config, bool velocities,
                                            int64_t keep) {

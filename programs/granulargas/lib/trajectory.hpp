@@ -32,4 +32,10 @@ std::unique_ptr<TrajectoryWriter> open_xyz(const std::string& path, const gg_con
 std::unique_ptr<TrajectoryWriter> open_h5md(const std::string& path, const gg_config& config, bool velocities,
                                             int64_t keep);
 
+// Shuts HDF5 down at the end of the program, once every writer is gone,
+// unless a file could not be closed (a full disk): HDF5 1.10 crashes
+// closing such a file again, so it is then left to the operating system.
+// HDF5's own exit handler is never installed.
+void finish_hdf5();
+
 }  // namespace ggp
