@@ -288,6 +288,9 @@ int main(int argc, char** argv) {
     int status = ggp::kExitFailed;
     try {
         status = dispatch(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "granulargas: out of memory: an allocation was refused (by the machine's memory, or by "
+                             "a limit such as ulimit -v)\n");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "granulargas: %s\n", e.what());
     }

@@ -18,7 +18,7 @@ endfunction()
 gg_program_test(program_library_numbers ${GG_PY} ${here}/check_library_numbers.py ${GG_EXE}
                 $<TARGET_FILE:library_numbers> ${here}/scenes/library.toml)
 gg_program_test(program_bad_scenes ${GG_PY} ${here}/check_bad_scenes.py ${GG_EXE})
-gg_program_test(program_hostile_input ${GG_PY} ${here}/check_hostile_input.py ${GG_EXE})
+gg_program_test(program_hostile_input ${GG_PY} ${here}/check_hostile_input.py ${GG_EXE} ${GG_SANITIZE})
 gg_program_test(program_output_folder ${GG_PY} ${here}/check_output_folder.py ${GG_EXE})
 # A full disk: a 2 MB tmpfs, which needs root to mount (CI runs as root);
 # skipped elsewhere.

@@ -5,21 +5,24 @@ a message and an exit status (never a crash, a hang, or a run of something
 else): TOML nested 50,000 levels deep (toml++ overflowed its stack), devices,
 pipes and folders where a file is read (a pipe blocked for ever, /dev/zero
 was read into memory, a folder ran the default scene), a --set value that
-sets other keys, initial.file rows with trailing junk or duplicated columns.
-Usage: check_hostile_input.py GRANULARGAS"""
+sets other keys, initial.file rows with trailing junk or duplicated columns, a sweep of 10^6
+points that does not fit in memory (it said "std::bad_alloc" alone).
+Usage: check_hostile_input.py GRANULARGAS [SANITIZED] (SANITIZED = ON in
+sanitizer builds, whose shadow memory an address-space limit does not fit)"""
 import os
 import subprocess
 import sys
 import tempfile
 
 program = sys.argv[1]
+sanitized = len(sys.argv) > 2 and sys.argv[2].upper() in ("ON", "1", "TRUE")
 work = tempfile.mkdtemp()
 failures = []
 
 
-def check(label, args, status, pieces, timeout=60):
+def check(label, args, status, pieces, timeout=60, **kw):
     try:
-        p = subprocess.run([program] + args, cwd=work, capture_output=True, text=True, timeout=timeout)
+        p = subprocess.run([program] + args, cwd=work, capture_output=True, text=True, timeout=timeout, **kw)
     except subprocess.TimeoutExpired:
         failures.append(f"{label}: no answer within {timeout} s")
         return
@@ -104,6 +107,19 @@ for label, text, pieces in (
 write("state.csv", "x [length], y [length]\n" + rows)
 check("initial.file: good, with units", ["run", "--set", 'initial.positions="file"', '--set=initial.file="state.csv"',
                                          "-o", "good", *QUICK], 0, [])
+
+# 5. A sweep too large for the memory it may use says what ran out and why.
+if not sanitized:
+    import resource
+
+    values = ", ".join(f"{0.1 + 0.0008 * i:.4f}" for i in range(1000))
+    amps = ", ".join(f"{0.001 + 1e-6 * i:.6f}" for i in range(1000))
+    write("huge_sweep.toml", f"[sweep]\nname = \"huge\"\n[grid]\nsystem.restitution = [{values}]\n"
+                             f"drive.amplitude = [{amps}]\n")
+    limit = 400 << 20
+    check("a sweep of 10^6 points in 400 MB", ["sweep", "huge_sweep.toml", "-q", "--no-figures"], 1,
+          ["out of memory expanding huge_sweep.toml into 1000000 runs", "split the sweep"], timeout=120,
+          preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS, (limit, limit)))
 
 for f in failures:
     print("FAIL " + f)

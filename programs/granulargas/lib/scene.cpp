@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <new>
 #include <set>
 #include <sstream>
 
@@ -719,7 +720,12 @@ void validate_with_library(const Scene& s, const toml::table* table) {
     gg_measure_def probe;
     gg_measure_def_default(&probe, GG_MEASURE_COLLISION_RATE, sizeof probe);
     gg_measure* m = nullptr;
-    if (gg_measure_create_detached(&s.config, &probe, &m) != GG_OK) {
+    // Memory running out is not the scene's fault.
+    auto refused = [](gg_status st) {
+        if (st == GG_ERR_OUT_OF_MEMORY) throw std::bad_alloc();
+        return st != GG_OK;
+    };
+    if (refused(gg_measure_create_detached(&s.config, &probe, &m))) {
         const std::string msg = gg_last_error();
         // The library names the gg_config field; point at the scene key.
         static const std::pair<const char*, const char*> fields[] = {
@@ -751,7 +757,7 @@ void validate_with_library(const Scene& s, const toml::table* table) {
         d.stop = kInf;
         d.particles = spec.particles.empty() ? nullptr : spec.particles.data();
         if (!spec.particles.empty()) d.particle_count = static_cast<int64_t>(spec.particles.size());
-        if (gg_measure_create_detached(&s.config, &d, &m) != GG_OK) {
+        if (refused(gg_measure_create_detached(&s.config, &d, &m))) {
             const std::string msg = gg_last_error();
             const toml::table* mt = marr && i < marr->size() ? (*marr)[i].as_table() : nullptr;
             std::string key = "measure[" + std::to_string(i) + "]";

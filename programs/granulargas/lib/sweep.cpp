@@ -255,6 +255,13 @@ Sweep load_sweep(const std::string& path) {
     return s;
 }
 
+double count_runs(const Sweep& s) {
+    double grid = s.grid.empty() ? 0.0 : 1.0;
+    for (const Axis& a : s.grid) grid *= static_cast<double>(a.values.size());
+    const double points = grid + static_cast<double>(s.points.size());
+    return std::max(points, 1.0) * static_cast<double>(s.seeds.size());
+}
+
 std::vector<SweepRun> expand(const Sweep& s) {
     // Points: the grid's product (last axis fastest), then the list.
     std::vector<std::vector<std::pair<std::string, const toml::node*>>> points;
@@ -706,6 +713,14 @@ int cmd_sweep(int argc, char** argv, const char* help) {
     } catch (const SceneError& e) {
         if (lead) std::fprintf(stderr, "granulargas sweep: %s\n", e.what());
         return kExitUsage;
+    } catch (const std::bad_alloc&) {
+        if (lead)
+            std::fprintf(stderr,
+                         "granulargas sweep: out of memory expanding %s into %.0f runs: every run's resolved scene "
+                         "is held in memory at once (about %zu bytes each); split the sweep into smaller ones, or "
+                         "give it more memory\n",
+                         a.file.c_str(), count_runs(sweep), kSweepRunBytes);
+        return kExitFailed;
     }
     const std::string dir = sweep.output_directory();
     std::error_code ec;

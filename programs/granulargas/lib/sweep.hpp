@@ -70,6 +70,12 @@ RunRecord record_from_json(const nlohmann::ordered_json& j);
 
 Sweep load_sweep(const std::string& path);  // throws SceneError
 std::vector<SweepRun> expand(const Sweep& sweep);  // throws SceneError (with the value's line)
+// The runs expand() makes (points x seeds), counted without making them.
+double count_runs(const Sweep& sweep);
+// Memory a run of an expanded sweep takes, for messages: the resident size
+// of expanding 10^4 runs with the default measurements, less that of one,
+// divided by 10^4 (this program, 0.2.x, x86-64).
+constexpr size_t kSweepRunBytes = 2600;
 
 struct SweepOptions {
     int threads = 0;
