@@ -38,10 +38,17 @@ and units), results.csv and summary.csv, run.json (the resolved scene, seeds,
 versions, counters, energy balance, wall time), PNG figures (matplotlib,
 optional), trajectories (extended XYZ, H5MD) and checkpoints.
 
+An output folder has one writer (a second granulargas writing there is
+refused), and a folder that holds files is refused unless --resume or
+--force; a full disk is exit status 1 with the files written so far whole
+(--resume continues once there is space); one SIGINT or SIGTERM stops every
+replica at its next event. docs/program.md, "Guarantees", says all of it.
+
 Exit status:
   0  success
-  1  a simulation or an output failed (the message says why)
-  2  bad command line, scene or sweep file (the message names the key and its line)
+  1  a simulation or an output failed (the message says why; a full disk too)
+  2  bad command line, scene or sweep file (the message names the key and its line),
+     or an output folder in use by another granulargas or holding other files
   3  interrupted by SIGINT or SIGTERM: checkpoints written; the same command with --resume continues
   4  a sweep finished, but some of its runs failed
 
@@ -55,18 +62,23 @@ N = 1024, phi = 0.16, R = 0.8, dV = 0.001, T = 0.002, m = 2, 8 replicas).
 `granulargas defaults` prints every key with its default and unit.
 
 Options:
-  -o, --output DIR     output folder (default: output.directory, else the scene's name)
+  -o, --output DIR     output folder (default: output.directory, else the scene's name);
+                       new or empty, one writer at a time
   -j, --threads N      worker threads, one replica each (default: all cores)
   -s, --set KEY=VALUE  override a scene key, VALUE in TOML syntax (repeatable),
                        e.g. --set run.replicas=1 --set 'trajectory.formats=["xyz"]'
       --resume         continue an interrupted run in its folder: finished replicas
                        are kept, the others continue from their checkpoints
+      --force          write into a folder that holds other files: what a run writes
+                       there is replaced (without it such a folder is refused)
       --no-figures     do not draw the PNG figures
       --check          only read and check the scene, print it resolved (every key) and exit
   -q, --quiet          no progress line and no summary (errors still go to stderr)
       --interrupt-at T (testing) act as if SIGINT arrived at simulated time T after the start
   -h, --help           this text
 
+SIGINT or SIGTERM stops every replica at its next event and writes checkpoints
+(exit status 3); the same command with --resume continues.
 Progress goes to stderr, on a terminal only: one line with the simulated time,
 collisions per second, the current energy per disk and the time left. The summary
 (steady energy with its error and mass convention, relaxation time, collision rate,
@@ -89,6 +101,7 @@ Options:
   -o, --output DIR     output folder (default: sweep.directory, else the sweep's name)
   -j, --threads N      worker threads per rank (default: the cores of the node / ranks on it)
       --resume         continue an interrupted sweep
+      --force          write into a folder that holds other files (else refused)
       --no-figures     do not draw figures
   -q, --quiet          no progress line and no summary
       --interrupt-at T (testing) each run acts as if SIGINT arrived at simulated time T

@@ -147,7 +147,7 @@ const std::vector<Key>& keys() {
         auto add = [&](std::string path, std::string type, std::string unit, std::string doc, auto read, auto write) {
             v.push_back(Key{std::move(path), std::move(type), std::move(unit), std::move(doc), read, write});
         };
-        add("name", "string", "", "Name of the scene; the output folder is named after it.",
+        add("name", "string", "", "Name of the scene; the output folder is named after it (no '/', not \".\" or \"..\").",
             [](Scene& s, const toml::node& n, const std::string& key) {
                 s.name = read_string(n, key);
                 const std::string problem = folder_name_problem(s.name);
@@ -217,7 +217,7 @@ const std::vector<Key>& keys() {
                 s.config.drive = static_cast<int32_t>(std::find(kDrive.begin(), kDrive.end(), c) - kDrive.begin());
             },
             [](const Scene& s) { return nlohmann::ordered_json(kDrive.at(static_cast<size_t>(s.config.drive))); });
-        add("drive.period", "float", "time", "Kick period T > 0.",
+        add("drive.period", "float", "time", "Kick period T > 0, at least GG_MIN_KICK_PERIOD_FRACTION = 1e-7 of sigma / max(dV, sqrt(2 kT / m)).",
             [](Scene& s, const toml::node& n, const std::string& key) { s.config.kick_period = real_in(n, key, 0, kInf, true, true); },
             [](const Scene& s) { return nlohmann::ordered_json(s.config.kick_period); });
         add("drive.amplitude", "float", "length/time", "Kick amplitude dV >= 0: each velocity component gains a random number in [-dV, dV].",
@@ -274,7 +274,7 @@ const std::vector<Key>& keys() {
             [](Scene& s, const toml::node& n, const std::string& key) { s.replicas = integer_in(n, key, 1, 10000); },
             [](const Scene& s) { return nlohmann::ordered_json(s.replicas); });
 
-        add("output.directory", "string", "", "Output folder (relative to the working directory); \"\" = the scene's name.",
+        add("output.directory", "string", "", "Output folder, below the working directory (no \"..\", not absolute: -o names any other); \"\" = the scene's name.",
             [](Scene& s, const toml::node& n, const std::string& key) {
                 s.directory = read_string(n, key);
                 const std::string problem = output_path_problem(s.directory);
