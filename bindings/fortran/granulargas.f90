@@ -34,6 +34,7 @@ module granulargas
   ! ---- limits ---------------------------------------------------------------
   real(c_double), parameter, public :: GG_MAGNITUDE_LIMIT = 1e280_c_double
   real(c_double), parameter, public :: GG_MIN_SAMPLE_FRACTION = 1e-6_c_double
+  real(c_double), parameter, public :: GG_MIN_KICK_PERIOD_FRACTION = 1e-7_c_double
   real(c_double), parameter, public :: GG_OVERLAP_TOLERANCE = 1e-9_c_double
   ! ---- configuration enums --------------------------------------------------
   integer(c_int32_t), parameter, public :: GG_ROTATION_ROTATE_ANYWAY = 0, GG_ROTATION_RESAMPLE = 1, &

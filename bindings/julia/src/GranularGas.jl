@@ -135,6 +135,7 @@ const GG_WINDOW_RECTANGULAR = Int32(1)
 
 const GG_MAGNITUDE_LIMIT = 1e280
 const GG_MIN_SAMPLE_FRACTION = 1e-6
+const GG_MIN_KICK_PERIOD_FRACTION = 1e-7
 const GG_OVERLAP_TOLERANCE = 1e-9
 
 # ---- the C structs, field for field ---------------------------------------------------

@@ -41,6 +41,7 @@ pub const GG_STOP: i32 = 1;
 
 pub const GG_MAGNITUDE_LIMIT: f64 = 1e280;
 pub const GG_MIN_SAMPLE_FRACTION: f64 = 1e-6;
+pub const GG_MIN_KICK_PERIOD_FRACTION: f64 = 1e-7;
 pub const GG_OVERLAP_TOLERANCE: f64 = 1e-9;
 
 pub const GG_ROTATION_ROTATE_ANYWAY: i32 = 0;
