@@ -28,8 +28,17 @@ SCENE = ["--set", "system.n_particles=2048", "--set", 'trajectory.formats=["xyz"
          "trajectory.interval=0.5", "--set", "run.replicas=2", "--set", "run.duration=10.0", "-q", "--no-figures"]
 
 
+# An H5MD file that could not be closed is left, with HDF5's memory for
+# it, to the operating system (HDF5 1.10 crashes closing it again): the
+# leak checker of sanitizer builds is told so, for HDF5's allocations only.
+suppressions = os.path.join(work, "lsan.supp")
+with open(suppressions, "w") as f:
+    f.write("leak:libhdf5\n")
+env = dict(os.environ, LSAN_OPTIONS=f"suppressions={suppressions}")
+
+
 def run(args, cwd):
-    return subprocess.run([program] + args, cwd=cwd, capture_output=True, text=True, timeout=300)
+    return subprocess.run([program] + args, cwd=cwd, capture_output=True, text=True, timeout=300, env=env)
 
 
 def leftovers(d):

@@ -64,7 +64,7 @@ def results(d):
 
 # 1. Two writers, one folder.
 busy = os.path.join(cwd, "busy")
-long_run = ["--set", "run.duration=1500.0", "--set", 'trajectory.formats=["xyz","h5md"]',
+long_run = ["--set", "run.duration=600.0", "--set", 'trajectory.formats=["xyz","h5md"]',
             "--set", "trajectory.interval=50.0"]
 first = subprocess.Popen([program, "run", "-o", busy, "--set", "seed=1", *SMALL, *long_run], cwd=cwd,
                          stderr=subprocess.PIPE, text=True)

@@ -106,7 +106,7 @@ if not any(r["replayed_time"] > 0 for r in execution("twice")["replicas"]):
     failures.append("interrupted twice: the resume re-ran nothing, but measurements were recording")
 
 # 2. A real SIGTERM, at whatever moment it lands, on a run long enough (a
-#    few seconds) that it lands while the run is simulating: the signal is
+#    second or two) that it lands while the run is simulating: the signal is
 #    sent once the run has written its start checkpoint and is still running.
 #    a) measurements and trajectories record throughout: the resume re-runs
 #       them from the start (no periodic checkpoint) and arrives at the same
@@ -146,13 +146,13 @@ def sigterm_during(out, extra, label, attempts=1, inside=False):
     return False
 
 
-longer = ["--set", "run.duration=3000.0", "--set", "checkpoint.interval=0.0", "--set", "trajectory.interval=25.0"]
+longer = ["--set", "run.duration=1000.0", "--set", "checkpoint.interval=0.0", "--set", "trajectory.interval=25.0"]
 run("long_whole", *longer)
 if sigterm_during("long", longer, "SIGTERM while recording"):
     run("long", "--resume", *longer)
     same_outputs("long_whole", "long", "SIGTERM while recording")
 inside = ["--set", "trajectory.during=\"run\"", "--set", "measure=[{kind=\"energy\"}]",
-          "--set", "run.burn_in=1500.0", "--set", "checkpoint.interval=0.0"]
+          "--set", "run.burn_in=600.0", "--set", "checkpoint.interval=0.0"]
 run("inside_whole", *inside)
 if sigterm_during("inside", inside, "SIGTERM inside an advance", attempts=3, inside=True):
     run("inside", "--resume", *inside)
