@@ -21,7 +21,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP_FUZZ REQUIRED tomlplusplus)
 find_package(nlohmann_json 3.10 REQUIRED)
 set(GG_PROGRAM_LIB ${PROJECT_SOURCE_DIR}/programs/granulargas/lib)
-add_executable(fuzz_scene fuzz_scene.cpp ${GG_PROGRAM_LIB}/scene.cpp ${GG_PROGRAM_LIB}/toml_input.cpp)
+add_executable(fuzz_scene fuzz_scene.cpp ${GG_PROGRAM_LIB}/scene.cpp ${GG_PROGRAM_LIB}/toml_input.cpp
+               ${GG_PROGRAM_LIB}/output_folder.cpp)
 target_include_directories(fuzz_scene PRIVATE ${PROJECT_SOURCE_DIR}/programs/granulargas ${PROJECT_SOURCE_DIR}/src
                            ${TOMLPP_FUZZ_INCLUDE_DIRS})
 target_compile_definitions(fuzz_scene PRIVATE TOML_HEADER_ONLY=1)
