@@ -192,6 +192,20 @@ GG_API const char* gg_version_string(void);
  */
 #define GG_MIN_SAMPLE_FRACTION 1e-6
 
+/**
+ * @brief Smallest kick period, as a fraction of the driven system's time
+ *        scale tau = sigma / u, that gg_sim_create() accepts (since 0.3).
+ *
+ * u = max(dV, sqrt(2 kT / m)), the larger of the kick amplitude and the
+ * initial thermal speed (kT counts only for GG_INIT_MAXWELL); tau = 1 time
+ * unit when u = 0. Each kick costs O(N), so a smaller period would give
+ * more than 10^7 kicks while a disk crosses its own diameter, and an
+ * advance of one time unit would practically never end. The paper's Fig. 1
+ * system accepts T >= 3.5e-8 (it uses 2e-3). A long advance can always be
+ * stopped with gg_sim_request_stop().
+ */
+#define GG_MIN_KICK_PERIOD_FRACTION 1e-7
+
 /**@}*/
 
 /* ------------------------------------------------------------------------ */
@@ -277,7 +291,9 @@ typedef struct gg_config {
     double rotation_max;    /**< theta_max in radians, in [0, pi]; 0 turns the rotation off. Default 5 degrees. */
     int32_t rotation_policy; /**< A ::gg_rotation_policy. Default GG_ROTATION_ROTATE_ANYWAY. */
     int32_t drive;          /**< A ::gg_drive_kind. Default GG_DRIVE_PERIODIC. */
-    double kick_period;     /**< T > 0 (required when drive != NONE). Default 0.002. */
+    double kick_period;     /**< T > 0 (required when drive != NONE), and at least
+                                 ::GG_MIN_KICK_PERIOD_FRACTION of the system's time scale.
+                                 Default 0.002. */
     double kick_amplitude;  /**< dV >= 0, in velocity units, within ::GG_MAGNITUDE_LIMIT. Default 0.001. */
     int32_t kick_distribution; /**< A ::gg_kick_distribution. Default GG_KICK_UNIFORM. */
     int32_t com_policy;     /**< A ::gg_com_policy. Default GG_COM_SUBTRACT. */
@@ -367,7 +383,9 @@ GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out);
  * @param t_end Finite, >= the current time, in simulation time units.
  * @return GG_OK; GG_STOPPED when an observer asked to stop (the time is then
  *         that of the event being delivered, or later for batched
- *         observers) or gg_sim_request_stop() did (before the next event); GG_ERR_CALLBACK_FAILED; GG_ERR_IN_CALLBACK;
+ *         observers) or gg_sim_request_stop() did (before the next event); GG_ERR_CALLBACK_FAILED;
+ *         GG_ERR_OUT_OF_MEMORY when a measurement (measure.h) ran out of memory
+ *         (the message names it); GG_ERR_IN_CALLBACK;
  *         GG_ERR_NOT_FINITE or GG_ERR_OUT_OF_RANGE for a bad t_end;
  *         GG_ERR_COLLAPSE when max(10^5, 100 N) collisions in a row happen
  *         at the same time value (inelastic collapse, typically R near 0

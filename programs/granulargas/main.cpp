@@ -14,6 +14,8 @@
 #include "lib/run.hpp"
 #include "lib/scene.hpp"
 #include "lib/sweep.hpp"
+#include "lib/toml_input.hpp"
+#include "lib/trajectory.hpp"
 
 namespace {
 
@@ -36,10 +38,17 @@ and units), results.csv and summary.csv, run.json (the resolved scene, seeds,
 versions, counters, energy balance, wall time), PNG figures (matplotlib,
 optional), trajectories (extended XYZ, H5MD) and checkpoints.
 
+An output folder has one writer (a second granulargas writing there is
+refused), and a folder that holds files is refused unless --resume or
+--force; a full disk is exit status 1 with the files written so far whole
+(--resume continues once there is space); one SIGINT or SIGTERM stops every
+replica at its next event. docs/program.md, "Guarantees", says all of it.
+
 Exit status:
   0  success
-  1  a simulation or an output failed (the message says why)
-  2  bad command line, scene or sweep file (the message names the key and its line)
+  1  a simulation or an output failed (the message says why; a full disk too)
+  2  bad command line, scene or sweep file (the message names the key and its line),
+     or an output folder in use by another granulargas or holding other files
   3  interrupted by SIGINT or SIGTERM: checkpoints written; the same command with --resume continues
   4  a sweep finished, but some of its runs failed
 
@@ -53,18 +62,23 @@ N = 1024, phi = 0.16, R = 0.8, dV = 0.001, T = 0.002, m = 2, 8 replicas).
 `granulargas defaults` prints every key with its default and unit.
 
 Options:
-  -o, --output DIR     output folder (default: output.directory, else the scene's name)
+  -o, --output DIR     output folder (default: output.directory, else the scene's name);
+                       new or empty, one writer at a time
   -j, --threads N      worker threads, one replica each (default: all cores)
   -s, --set KEY=VALUE  override a scene key, VALUE in TOML syntax (repeatable),
                        e.g. --set run.replicas=1 --set 'trajectory.formats=["xyz"]'
       --resume         continue an interrupted run in its folder: finished replicas
                        are kept, the others continue from their checkpoints
+      --force          write into a folder that holds other files: what a run writes
+                       there is replaced (without it such a folder is refused)
       --no-figures     do not draw the PNG figures
       --check          only read and check the scene, print it resolved (every key) and exit
   -q, --quiet          no progress line and no summary (errors still go to stderr)
       --interrupt-at T (testing) act as if SIGINT arrived at simulated time T after the start
   -h, --help           this text
 
+SIGINT or SIGTERM stops every replica at its next event and writes checkpoints
+(exit status 3); the same command with --resume continues.
 Progress goes to stderr, on a terminal only: one line with the simulated time,
 collisions per second, the current energy per disk and the time left. The summary
 (steady energy with its error and mass convention, relaxation time, collision rate,
@@ -87,6 +101,7 @@ Options:
   -o, --output DIR     output folder (default: sweep.directory, else the sweep's name)
   -j, --threads N      worker threads per rank (default: the cores of the node / ranks on it)
       --resume         continue an interrupted sweep
+      --force          write into a folder that holds other files (else refused)
       --no-figures     do not draw figures
   -q, --quiet          no progress line and no summary
       --interrupt-at T (testing) each run acts as if SIGINT arrived at simulated time T
@@ -97,7 +112,7 @@ struct Args {
     std::string file;
     std::string output;
     int threads = 0;
-    bool resume = false, quiet = false, no_figures = false, check = false;
+    bool resume = false, force = false, quiet = false, no_figures = false, check = false;
     double interrupt_at = -1;
     std::vector<std::string> sets;
 };
@@ -128,6 +143,8 @@ Args parse_args(int argc, char** argv, int first, const char* command, const cha
             std::exit(ggp::kExitOk);
         } else if (s == "--resume") {
             a.resume = true;
+        } else if (s == "--force") {
+            a.force = true;
         } else if (s == "-q" || s == "--quiet") {
             a.quiet = true;
         } else if (s == "--no-figures") {
@@ -175,22 +192,10 @@ toml::table scene_table(const Args& a, std::string& source, ggp::SourceMap& sour
     if (!a.file.empty()) {
         source = a.file;
         if (!std::filesystem::exists(a.file)) throw ggp::SceneError(a.file + ": no such file");
-        try {
-            t = toml::parse_file(a.file);
-        } catch (const toml::parse_error& e) {
-            throw ggp::SceneError(a.file + ":" + std::to_string(e.source().begin.line) + ":" +
-                                  std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-        }
+        t = ggp::parse_toml_file(a.file);
     }
     for (const std::string& s : a.sets) {
-        const size_t eq = s.find('=');
-        if (eq == std::string::npos) throw ggp::SceneError("--set " + s + ": expected KEY=VALUE");
-        toml::table one;
-        try {
-            one = toml::parse(s, std::string_view("--set"));
-        } catch (const toml::parse_error& e) {
-            throw ggp::SceneError("--set " + s + ": " + std::string(e.description()));
-        }
+        const toml::table one = ggp::parse_set(s);
         ggp::record_sources(one, "", sources);
         // Merge: tables into tables, values replace.
         std::function<void(toml::table&, const toml::table&)> merge = [&](toml::table& dst, const toml::table& src) {
@@ -232,6 +237,7 @@ int cmd_run(int argc, char** argv) {
     ggp::RunOptions opt;
     opt.threads = a.threads;
     opt.resume = a.resume;
+    opt.force = a.force;
     opt.quiet = a.quiet;
     opt.figures = !a.no_figures;
     opt.interrupt_at = a.interrupt_at;
@@ -292,12 +298,17 @@ int dispatch(int argc, char** argv);
 int main(int argc, char** argv) {
     // Anything not handled where it happened (a folder that cannot be
     // written, memory): a message and status 1, never an abort.
+    int status = ggp::kExitFailed;
     try {
-        return dispatch(argc, argv);
+        status = dispatch(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "granulargas: out of memory: an allocation was refused (by the machine's memory, or by "
+                             "a limit such as ulimit -v)\n");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "granulargas: %s\n", e.what());
-        return ggp::kExitFailed;
     }
+    ggp::finish_hdf5();
+    return status;
 }
 
 namespace {

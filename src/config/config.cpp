@@ -156,7 +156,7 @@ Failure derive_diameter(const gg_config& c, double& sigma) {
 
 // The drive's period and amplitude, where there is a drive, and the
 // initial temperature.
-Failure check_drive_and_start(const gg_config& c) {
+Failure check_drive_and_start(const gg_config& c, double sigma) {
     Failure f = ok();
     const FieldCheck check{"config.", f};
     const double vmax = speed_limit(c.mass, c.n_particles, c.box_length);
@@ -167,6 +167,18 @@ Failure check_drive_and_start(const gg_config& c) {
         if (check.out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude <= vmax,
                                "[0, " + num(vmax) +
                                    "], the largest speed for which m N v^2 and (v L)^2 stay below GG_MAGNITUDE_LIMIT"))
+            return f;
+        // Each kick costs O(N): more than 1 / GG_MIN_KICK_PERIOD_FRACTION kicks
+        // while a disk crosses its own diameter at the configuration's speed
+        // scale u would make advancing one time unit practically endless.
+        const double thermal = c.init_velocities == GG_INIT_MAXWELL ? std::sqrt(2.0 * c.init_kT / c.mass) : 0.0;
+        const double u = std::max(c.kick_amplitude, thermal);
+        const double tau = u > 0.0 ? sigma / u : 1.0;
+        const double t_min = GG_MIN_KICK_PERIOD_FRACTION * tau;
+        if (check.out_of_range("kick_period", c.kick_period, c.kick_period >= t_min,
+                               "[" + num(t_min) + ", inf): GG_MIN_KICK_PERIOD_FRACTION of the time scale sigma / u = " +
+                                   num(tau) + ", u = max(dV, sqrt(2 kT / m)) (kT only for Maxwell initial velocities; "
+                                   "1 time unit when u = 0)"))
             return f;
     }
     if (check.out_of_range("init_kT", c.init_kT, c.init_kT >= 0.0, "[0, inf)")) return f;
@@ -242,7 +254,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
     if (!f.failed()) f = check_collision_model(model, "config.");
     if (!f.failed()) f = check_enums(c);
     if (!f.failed()) f = derive_diameter(c, sigma);
-    if (!f.failed()) f = check_drive_and_start(c);
+    if (!f.failed()) f = check_drive_and_start(c, sigma);
     if (f.failed()) return f;
     p.n = static_cast<int32_t>(c.n_particles);
     p.box_length = c.box_length;

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "scene.hpp"
+#include "output_folder.hpp"
+#include "toml_input.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -8,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <new>
 #include <set>
 #include <sstream>
 
@@ -144,11 +147,11 @@ const std::vector<Key>& keys() {
         auto add = [&](std::string path, std::string type, std::string unit, std::string doc, auto read, auto write) {
             v.push_back(Key{std::move(path), std::move(type), std::move(unit), std::move(doc), read, write});
         };
-        add("name", "string", "", "Name of the scene; the output folder is named after it.",
+        add("name", "string", "", "Name of the scene; the output folder is named after it (no '/', not \".\" or \"..\").",
             [](Scene& s, const toml::node& n, const std::string& key) {
                 s.name = read_string(n, key);
-                if (s.name.empty() || s.name.find('/') != std::string::npos)
-                    fail_at(n.source(), key, "must be a non-empty name without '/'");
+                const std::string problem = folder_name_problem(s.name);
+                if (!problem.empty()) fail_at(n.source(), key, "\"" + s.name + "\" " + problem);
             },
             [](const Scene& s) { return nlohmann::ordered_json(s.name); });
         add("seed", "integer", "", "Seed of every random stream (placement, velocities, kicks, rotations); replica k uses seed + k.",
@@ -214,7 +217,7 @@ const std::vector<Key>& keys() {
                 s.config.drive = static_cast<int32_t>(std::find(kDrive.begin(), kDrive.end(), c) - kDrive.begin());
             },
             [](const Scene& s) { return nlohmann::ordered_json(kDrive.at(static_cast<size_t>(s.config.drive))); });
-        add("drive.period", "float", "time", "Kick period T > 0.",
+        add("drive.period", "float", "time", "Kick period T > 0, at least GG_MIN_KICK_PERIOD_FRACTION = 1e-7 of sigma / max(dV, sqrt(2 kT / m)).",
             [](Scene& s, const toml::node& n, const std::string& key) { s.config.kick_period = real_in(n, key, 0, kInf, true, true); },
             [](const Scene& s) { return nlohmann::ordered_json(s.config.kick_period); });
         add("drive.amplitude", "float", "length/time", "Kick amplitude dV >= 0: each velocity component gains a random number in [-dV, dV].",
@@ -271,8 +274,12 @@ const std::vector<Key>& keys() {
             [](Scene& s, const toml::node& n, const std::string& key) { s.replicas = integer_in(n, key, 1, 10000); },
             [](const Scene& s) { return nlohmann::ordered_json(s.replicas); });
 
-        add("output.directory", "string", "", "Output folder (relative to the working directory); \"\" = the scene's name.",
-            [](Scene& s, const toml::node& n, const std::string& key) { s.directory = read_string(n, key); },
+        add("output.directory", "string", "", "Output folder, below the working directory (no \"..\", not absolute: -o names any other); \"\" = the scene's name.",
+            [](Scene& s, const toml::node& n, const std::string& key) {
+                s.directory = read_string(n, key);
+                const std::string problem = output_path_problem(s.directory);
+                if (!problem.empty()) fail_at(n.source(), key, "\"" + s.directory + "\" " + problem);
+            },
             [](const Scene& s) { return nlohmann::ordered_json(s.directory); });
         add("output.figures", "bool", "", "Draw a PNG per measurement with matplotlib (/usr/bin/python3); a missing plotter never fails the run.",
             [](Scene& s, const toml::node& n, const std::string& key) { s.figures = read_bool(n, key); },
@@ -500,9 +507,9 @@ const char* during_name(During d) { return d == During::burn_in ? "burn_in" : d 
 
 const std::vector<KindInfo>& measure_kinds() {
     static const std::vector<KindInfo> k{
-        {"energy", GG_MEASURE_ENERGY, "interval start stop frame blocks fit_min fit_max",
+        {"energy", GG_MEASURE_ENERGY, "interval start stop frame blocks capacity fit_min fit_max",
          "Fig. 1: energy per particle E(t) = (1/N) sum (1/2) m v^2, its mean and the fit E_inf + A exp(-t/tau)"},
-        {"collision_rate", GG_MEASURE_COLLISION_RATE, "interval start stop blocks",
+        {"collision_rate", GG_MEASURE_COLLISION_RATE, "interval start stop blocks capacity",
          "Fig. 2: collision count C(t) and the rate gamma"},
         {"snapshots", GG_MEASURE_SNAPSHOTS, "interval start stop frame capacity",
          "Fig. 3(a): configurations (positions, velocities)"},
@@ -701,14 +708,7 @@ Scene parse_scene(const toml::table& table, const std::string& source, const std
 }
 
 Scene load_scene_file(const std::string& path) {
-    toml::table t;
-    try {
-        t = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        const auto& r = e.source();
-        throw SceneError(path + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column) + ": " +
-                         std::string(e.description()));
-    }
+    const toml::table t = parse_toml_file(path);
     const fs::path p(path);
     return parse_scene(t, path, p.parent_path().string(), p.stem().string());
 }
@@ -720,7 +720,12 @@ void validate_with_library(const Scene& s, const toml::table* table) {
     gg_measure_def probe;
     gg_measure_def_default(&probe, GG_MEASURE_COLLISION_RATE, sizeof probe);
     gg_measure* m = nullptr;
-    if (gg_measure_create_detached(&s.config, &probe, &m) != GG_OK) {
+    // Memory running out is not the scene's fault.
+    auto refused = [](gg_status st) {
+        if (st == GG_ERR_OUT_OF_MEMORY) throw std::bad_alloc();
+        return st != GG_OK;
+    };
+    if (refused(gg_measure_create_detached(&s.config, &probe, &m))) {
         const std::string msg = gg_last_error();
         // The library names the gg_config field; point at the scene key.
         static const std::pair<const char*, const char*> fields[] = {
@@ -752,7 +757,7 @@ void validate_with_library(const Scene& s, const toml::table* table) {
         d.stop = kInf;
         d.particles = spec.particles.empty() ? nullptr : spec.particles.data();
         if (!spec.particles.empty()) d.particle_count = static_cast<int64_t>(spec.particles.size());
-        if (gg_measure_create_detached(&s.config, &d, &m) != GG_OK) {
+        if (refused(gg_measure_create_detached(&s.config, &d, &m))) {
             const std::string msg = gg_last_error();
             const toml::table* mt = marr && i < marr->size() ? (*marr)[i].as_table() : nullptr;
             std::string key = "measure[" + std::to_string(i) + "]";

@@ -14,8 +14,10 @@
 
 #include "distribute.hpp"
 #include "files.hpp"
+#include "output_folder.hpp"
 #include "pool.hpp"
 #include "run.hpp"
+#include "toml_input.hpp"
 
 namespace ggp {
 namespace fs = std::filesystem;
@@ -140,12 +142,7 @@ Sweep load_sweep(const std::string& path) {
     s.base_dir = p.parent_path().string();
     s.name = p.stem().string();
     if (!fs::exists(path)) throw SceneError(path + ": no such file");
-    try {
-        s.table = toml::parse_file(path);
-    } catch (const toml::parse_error& e) {
-        throw SceneError(path + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column) +
-                         ": " + std::string(e.description()));
-    }
+    s.table = parse_toml_file(path);
     for (const auto& [k, v] : s.table) {
         const std::string key(k.str());
         if (key != "sweep" && key != "scene" && key != "grid" && key != "point")
@@ -158,11 +155,15 @@ Sweep load_sweep(const std::string& path) {
             const std::string key(k.str());
             const std::string path_ = "sweep." + key;
             if (key == "name") {
-                if (!v.is_string() || v.as_string()->get().empty()) fail_at(v.source(), path_, "expected a non-empty string");
+                if (!v.is_string()) fail_at(v.source(), path_, "expected a non-empty string");
                 s.name = v.as_string()->get();
+                const std::string problem = folder_name_problem(s.name);
+                if (!problem.empty()) fail_at(v.source(), path_, "\"" + s.name + "\" " + problem);
             } else if (key == "directory") {
                 if (!v.is_string()) fail_at(v.source(), path_, "expected a string");
                 s.directory = v.as_string()->get();
+                const std::string problem = output_path_problem(s.directory);
+                if (!problem.empty()) fail_at(v.source(), path_, "\"" + s.directory + "\" " + problem);
             } else if (key == "scene") {
                 if (!v.is_string()) fail_at(v.source(), path_, "expected the path of a scene file");
                 s.base_source = v.as_string()->get();
@@ -190,12 +191,13 @@ Sweep load_sweep(const std::string& path) {
     if (!s.base_source.empty()) {
         const std::string f = fs::path(s.base_source).is_absolute() ? s.base_source
                                                                     : (fs::path(s.base_dir) / s.base_source).string();
+        if (!fs::exists(f)) fail_at(s.table.at_path("sweep.scene").node()->source(), "sweep.scene", f + ": no such file");
         try {
-            s.base = toml::parse_file(f);
-        } catch (const toml::parse_error& e) {
-            throw SceneError(f + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-        } catch (const std::exception& e) {
-            fail_at(s.table.at_path("sweep.scene").node()->source(), "sweep.scene", std::string("cannot read ") + f);
+            s.base = parse_toml_file(f);
+        } catch (const SceneError& e) {
+            // The file's own position when it has one, else where sweep.scene names it.
+            if (std::string(e.what()).rfind(f + ":", 0) == 0) throw;
+            fail_at(s.table.at_path("sweep.scene").node()->source(), "sweep.scene", e.what());
         }
         s.base_source = f;
         record_sources(s.base, "", s.sources);
@@ -251,6 +253,13 @@ Sweep load_sweep(const std::string& path) {
         }
     }
     return s;
+}
+
+double count_runs(const Sweep& s) {
+    double grid = s.grid.empty() ? 0.0 : 1.0;
+    for (const Axis& a : s.grid) grid *= static_cast<double>(a.values.size());
+    const double points = grid + static_cast<double>(s.points.size());
+    return std::max(points, 1.0) * static_cast<double>(s.seeds.size());
 }
 
 std::vector<SweepRun> expand(const Sweep& s) {
@@ -325,10 +334,8 @@ RunRecord run_point(const SweepRun& run, const std::string& sweep_dir, bool resu
         std::error_code ec;
         bool resuming = false;
         if (resume) {
-            std::ifstream f(dir + "/scene.toml");
-            std::stringstream old;
-            old << f.rdbuf();
-            resuming = f && old.str() == scene_to_toml(run.scene);
+            std::string old;
+            resuming = read_text(dir + "/scene.toml", old) && old == scene_to_toml(run.scene);
         }
         if (!resuming) {
             fs::remove_all(dir, ec);
@@ -633,9 +640,9 @@ void write_sweep_outputs(const Sweep& sweep, const std::vector<SweepRun>& runs, 
 namespace {
 
 struct CliArgs {
-    std::string file, output;
+    std::string file, output, command;
     int threads = 0;
-    bool resume = false, quiet = false, no_figures = false;
+    bool resume = false, force = false, quiet = false, no_figures = false;
     double interrupt_at = -1;
 };
 
@@ -665,6 +672,7 @@ int cmd_sweep(int argc, char** argv, const char* help) {
             std::fputs(help, stdout);
             return kExitOk;
         } else if (s == "--resume") a.resume = true;
+        else if (s == "--force") a.force = true;
         else if (s == "-q" || s == "--quiet") a.quiet = true;
         else if (s == "--no-figures") a.no_figures = true;
         else if (opt == "-o" || opt == "--output") {
@@ -689,6 +697,7 @@ int cmd_sweep(int argc, char** argv, const char* help) {
         std::fprintf(stderr, "granulargas sweep: needs a sweep file\nTry 'granulargas sweep --help'.\n");
         return kExitUsage;
     }
+    for (int i = 0; i < argc; ++i) a.command += (i ? " " : "") + std::string(argv[i]);
     MpiSession mpi(&argc, &argv);
     const bool lead = mpi.coordinator();
     if (!mpi.problem().empty()) {
@@ -704,13 +713,33 @@ int cmd_sweep(int argc, char** argv, const char* help) {
     } catch (const SceneError& e) {
         if (lead) std::fprintf(stderr, "granulargas sweep: %s\n", e.what());
         return kExitUsage;
+    } catch (const std::bad_alloc&) {
+        if (lead)
+            std::fprintf(stderr,
+                         "granulargas sweep: out of memory expanding %s into %.0f runs: every run's resolved scene "
+                         "is held in memory at once (about %zu bytes each); split the sweep into smaller ones, or "
+                         "give it more memory\n",
+                         a.file.c_str(), count_runs(sweep), kSweepRunBytes);
+        return kExitFailed;
     }
     const std::string dir = sweep.output_directory();
     std::error_code ec;
     std::vector<RunRecord> records(runs.size());
     std::vector<bool> have(runs.size(), false);
     std::vector<size_t> todo;
+    // The lead rank owns the folder; refused, it hands out no runs, so that
+    // the other ranks end too, and then says why.
+    std::unique_ptr<OutputFolder> folder;
+    std::string refused;
     if (lead) {
+        try {
+            folder = std::make_unique<OutputFolder>(dir, a.resume ? Claim::resume : a.force ? Claim::force : Claim::fresh,
+                                                    a.command);
+        } catch (const FolderError& e) {
+            refused = e.what();
+        }
+    }
+    if (lead && refused.empty()) {
         fs::create_directories(dir + "/runs", ec);
         if (!a.resume) {
             for (const char* f : {"results.csv", "results.json", "fits.json", "sweep.json", "timing.csv"}) fs::remove(dir + "/" + f, ec);
@@ -720,10 +749,10 @@ int cmd_sweep(int argc, char** argv, const char* help) {
             if (a.resume && read_json(runs[i].scene.output_directory() + "/record.json", j)) {
                 try {
                     RunRecord r = record_from_json(j);
-                    std::ifstream f(runs[i].scene.output_directory() + "/scene.toml");
-                    std::stringstream old;
-                    old << f.rdbuf();
-                    if (r.status == Status::finished && old.str() == scene_to_toml(runs[i].scene)) {
+                    std::string old;
+                    if (r.status == Status::finished &&
+                        read_text(runs[i].scene.output_directory() + "/scene.toml", old) &&
+                        old == scene_to_toml(runs[i].scene)) {
                         records[i] = r;
                         have[i] = true;
                         continue;
@@ -776,6 +805,10 @@ int cmd_sweep(int argc, char** argv, const char* help) {
     run_tasks(mpi, todo, threads, work, on_result, tick);
     line.clear();
     if (!lead) return kExitOk;
+    if (!refused.empty()) {
+        std::fprintf(stderr, "granulargas sweep: %s\n", refused.c_str());
+        return kExitUsage;
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
     size_t finished = 0, interrupted = 0, bad = 0;
