@@ -55,10 +55,14 @@ set(GG_SOURCES
   src/capi/sim.cpp
   src/capi/status.cpp
   src/collision/collision_rule.cpp
+  src/collision/general_rule.cpp
   src/common/regular_file.cpp
   src/config/config.cpp
   src/engine/engine.cpp
+  src/engine/disk_kinds.cpp
+  src/engine/engine_general.cpp
   src/engine/engine_kick.cpp
+  src/engine/engine_predict.cpp
   src/engine/engine_state.cpp
   src/engine/near_list.cpp
   src/engine/saved_state.cpp

@@ -88,6 +88,7 @@ Failure map_run(gg_sim* sim, gg::RunResult r) {
                                              " or more cell crossings in a row at that time (a disk crosses "
                                              "cells faster than the clock's resolution there); set slower "
                                              "velocities");
+        case gg::RunResult::LawFailed: return fail(GG_ERR_CALLBACK_FAILED, sim->engine.law_failure());
         case gg::RunResult::NotFinite:
             return fail(GG_ERR_NOT_FINITE, "the state has become non-finite at t = " +
                                                std::to_string(sim->engine.time()) + "; the run stopped");

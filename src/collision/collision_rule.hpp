@@ -13,15 +13,26 @@ namespace gg {
 // Values match gg_rotation_policy.
 enum class RotationPolicy : int32_t { RotateAnyway = 0, Resample = 1, Skip = 2 };
 
+// Values match gg_restitution_law: where a collision's normal restitution
+// comes from (collision/restitution_law.hpp).
+enum class RestitutionLaw : int32_t { Constant = 0, Viscoelastic = 1, Callback = 2 };
+
 // The collision model of a simulation (gg_collision_model, docs/model.md):
 // the rule's restitution and rotation, and the TC model's time (collisions
-// this soon after a disk's last one are elastic; 0 = off).
+// this soon after a disk's last one are elastic; 0 = off); the tangential
+// restitution of rough disks (-1: smooth) and the restitution law.
 struct CollisionModel {
-    double restitution = 1.0;   // R
+    double restitution = 1.0;   // R (the constant law's, and every pair's without its own)
     double rotation_max = 0.0;  // theta_max, radians; 0 = off
     RotationPolicy policy = RotationPolicy::RotateAnyway;
     double tc_time = 0.0;
+    double tangential_restitution = -1.0;  // beta in [-1, 1]; -1 = smooth
+    RestitutionLaw law = RestitutionLaw::Constant;
+    double viscoelastic_delta = 0.0;  // the viscoelastic law's delta, (velocity)^(-1/5)
 };
+
+// Rough disks: a tangential restitution other than -1.
+inline bool is_rough(const CollisionModel& m) { return m.tangential_restitution != -1.0; }
 
 struct CollisionRule {
     double restitution = 1.0;   // R

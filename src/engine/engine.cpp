@@ -34,7 +34,9 @@ double engine_cell_size(const EngineParams& p) {
 
 Engine::Engine(const EngineParams& p)
     : params_(p),
+      physics_(physics_of(p)),
       rule_(CollisionRule::of(p.model, p.mass)),
+      general_rule_{p.model.rotation_max, p.model.policy},
       sigma2_(p.diameter * p.diameter),
       contact_guard2_(p.diameter * p.diameter * (1.0 + 1e-8)),
       grid_(p.box_length, p.diameter, p.n, engine_cell_size(p)),
@@ -52,6 +54,7 @@ Engine::Engine(const EngineParams& p)
     id_of_.resize(static_cast<size_t>(p.n));
     for (int32_t k = 0; k < p.n; ++k) id_of_[k] = k;
     derive_slots();
+    kinds_.build(p.n, p.mixture, p.mass, p.diameter, p.inertia, p.drive.amplitude, p.model, slot_of_);
 }
 
 Vec Engine::min_image(Vec d) const {
@@ -92,6 +95,20 @@ RunResult Engine::finish(RunResult r) {
 
 RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_target) {
     if (start_run(collision_target, event_target) != RunResult::Done) return RunResult::NotFinite;
+    if (physics_ == Physics::Plain) return run_loop<PlainPhysics>(t_end, collision_target, event_target);
+    if (params_.model.law == RestitutionLaw::Callback && !restitution_hook_) {
+        law_failure_ = "the restitution law is GG_RESTITUTION_CALLBACK but no restitution callback is set "
+                       "(gg_sim_set_restitution_callback)";
+        return RunResult::LawFailed;
+    }
+    if (physics_ == Physics::General) return run_loop<GeneralPhysics>(t_end, collision_target, event_target);
+    return run_loop<SizedPhysics>(t_end, collision_target, event_target);
+}
+
+// The event loop of one Physics (engine.hpp): P::kSized, contact distances
+// per pair; P::kGeneral, the general collision rule.
+template <class P>
+RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event_target) {
     Control control = Control::Continue;
     for (;;) {
         if (counters_.collisions >= collision_target) break;
@@ -124,10 +141,18 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
             prefetch_disk(next.after);
             now_ = t_internal;
             if (pending_[i].is_crossing()) {
-                process_crossing(i, t_internal);
+                process_crossing<P::kSized>(i, t_internal);
             } else {
+                // A collision the host's law refuses does not happen: the
+                // collapse watch is left as it was before it.
+                const double watch_time = last_collision_time_;
+                const int64_t watch_count = same_time_collisions_;
                 if (collapsing(t_internal)) return finish(RunResult::Collapse);
-                process_collision(i, t_internal, control);
+                if (!process_collision<P>(i, t_internal, control)) {
+                    last_collision_time_ = watch_time;
+                    same_time_collisions_ = watch_count;
+                    return finish(RunResult::LawFailed);
+                }
             }
             r = after_event(control);
         } else if (process_kick(control)) {
@@ -193,6 +218,7 @@ void Engine::prefetch_disk(int32_t k) const {
 // Moves disk i into the next cell. Its collision candidate stays valid (no
 // velocity changed) and was the earliest over the old block; only the layer
 // of cells the disk now borders can offer an earlier one.
+template <bool Sized>
 void Engine::process_crossing(int32_t i, double t) {
     Pending& ev = pending_[i];
     const int axis = ev.axis;
@@ -217,7 +243,7 @@ void Engine::process_crossing(int32_t i, double t) {
     grid_.move(i, c);
     ++counters_.cell_crossings;
     earliest_crossing(i, t, ev);
-    earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_in_layer(c, axis, step, f); });
+    earliest_collision<Sized>(i, t, ev, [&](auto&& f) { grid_.for_each_in_layer(c, axis, step, f); });
     file(i);
 }
 
@@ -225,6 +251,7 @@ void Engine::process_crossing(int32_t i, double t) {
 // collision's own measure: a resting contact. No velocity changes, no
 // collision is counted; the pair is marked separating so that it is not
 // predicted again until either disk changes.
+template <bool Sized>
 void Engine::resting_contact(int32_t i, int32_t j, double t) {
     separated_from_[i] = j;
     separated_from_[j] = i;
@@ -233,8 +260,8 @@ void Engine::resting_contact(int32_t i, int32_t j, double t) {
         if (approaching_partner_[j] == i) approaching_partner_[j] = -1;
     }
     ++counters_.roundoff_contacts;
-    predict(i, t);
-    predict(j, t);
+    predict<Sized>(i, t);
+    predict<Sized>(j, t);
 }
 
 // The restitution of a collision of i and j at time t. TC model: a disk
@@ -260,12 +287,13 @@ inline void Engine::note_repeat(int32_t i, int32_t j, bool separating, bool repe
     if (repeat) ++repeat_collisions_;
 }
 
-GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& control) {
+template <class P>
+GG_ALWAYS_INLINE bool Engine::process_collision(int32_t i, double t, Control& control) {
     const int32_t j = pending_[i].partner;
     if (pending_[j].counter != pending_[i].partner_counter) {
         ++counters_.stale_events;
-        predict(i, t);
-        return;
+        predict<P::kSized>(i, t);
+        return true;
     }
     // The partner's prediction comes after i's: start loading what it will
     // touch (its cell and its calendar entry; its pending event has just
@@ -280,10 +308,11 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
     const Vec dr = min_image(rj - ri);
     const Vec n = dr * (1.0 / std::sqrt(norm2(dr)));
     if (!(dot(n, a.v - b.v) > 0.0)) {
-        resting_contact(i, j, t);
-        return;
+        resting_contact<P::kSized>(i, j, t);
+        return true;
     }
-    const double R = restitution_now(i, j, t);
+    double R = 0.0;
+    if constexpr (!P::kGeneral) R = restitution_now(i, j, t);
     // Repeat tracking and detailed records, when the run needs either
     // (collision_extras_, one test per collision otherwise). An immediate
     // repeat: the last collision of both disks was this pair's, and it left
@@ -299,8 +328,16 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
             before[1] = b.v;
         }
     }
-    const CollisionRule::Outcome out =
-        rule_.rotation_max > 0.0 ? rule_.apply(a.v, b.v, n, rng_.rotation, R) : rule_.reflect(a.v, b.v, n, R);
+    CollisionRule::Outcome out;
+    // General scenes: the rule's part of the detailed record (restitutions,
+    // spins, species), filled whether or not a record is built.
+    CollisionDetail general{};
+    if constexpr (P::kGeneral) {
+        if (!collide_general(i, j, t, n, out, general)) return false;
+        R = general.restitution;
+    } else {
+        out = rule_.rotation_max > 0.0 ? rule_.apply(a.v, b.v, n, rng_.rotation, R) : rule_.reflect(a.v, b.v, n, R);
+    }
     if (extras & kTrackRepeats) note_repeat(i, j, out.separating, repeat);
     // The new velocities' positions at the epoch, so that both disks are at
     // ri, rj at time t.
@@ -320,16 +357,31 @@ GG_ALWAYS_INLINE void Engine::process_collision(int32_t i, double t, Control& co
     if (near_.in_use() && near_.too_fast(fastest2)) {
         leave_list(t);
     } else {
-        predict(i, t);
-        predict(j, t);
+        predict<P::kSized>(i, t);
+        predict<P::kSized>(j, t);
     }
     if (sink_ && sink_->wants_collisions()) {
         CollisionDetail detail{};
-        if (extras & kBuildDetails)
-            detail = CollisionDetail{before[0], before[1], a.v, b.v, n, out.angle, R, repeat, !out.separating,
-                                     R != rule_.restitution, out.redrawn};
+        if (extras & kBuildDetails) {
+            if constexpr (P::kGeneral) {
+                detail = general;
+                detail.vi_before = before[0];
+                detail.vj_before = before[1];
+                detail.vi_after = a.v;
+                detail.vj_after = b.v;
+                detail.normal = n;
+                detail.rotation_angle = out.angle;
+                detail.repeat = repeat;
+                detail.leaves_approaching = !out.separating;
+                detail.angle_redrawn = out.redrawn;
+            } else {
+                detail = CollisionDetail{before[0], before[1], a.v, b.v, n, out.angle, R, repeat, !out.separating,
+                                         R != rule_.restitution, out.redrawn};
+            }
+        }
         control = report_collision(i, j, t, ri + 0.5 * dr, out, extras & kBuildDetails ? &detail : nullptr);
     }
+    return true;
 }
 
 // The record of a collision of i and j at time t, midpoint `mid`, for the
@@ -351,9 +403,10 @@ Control Engine::report_collision(int32_t i, int32_t j, double t, const Vec& mid,
 // ---- predictions ----
 
 // Finds disk i's earliest event after time t, searching its whole block.
+template <bool Sized>
 void Engine::predict(int32_t i, double t) {
     if (near_.in_use()) {
-        predict_listed(i, t);
+        predict_listed<Sized>(i, t);
         return;
     }
     Pending& ev = pending_[i];
@@ -361,14 +414,22 @@ void Engine::predict(int32_t i, double t) {
     ev.partner = -1;
     earliest_crossing(i, t, ev);
     const CellGrid::Coord& c = grid_.coord(i);
-    earliest_collision(i, t, ev, [&](auto&& f) { grid_.for_each_neighbour(c, f); });
+    earliest_collision<Sized>(i, t, ev, [&](auto&& f) { grid_.for_each_neighbour(c, f); });
     file(i);
+}
+
+void Engine::predict_one(int32_t i, double t) {
+    if (physics_ == Physics::Sized)
+        predict<true>(i, t);
+    else
+        predict<false>(i, t);
 }
 
 // Listed: disk i's earliest collision after time t with its listed
 // partners (no crossings while listed), each at the image nearest at the
 // epoch, which is the one nearest now (both disks are within half a skin of
 // where they were at the build).
+template <bool Sized>
 void Engine::predict_listed(int32_t i, double t) {
     Pending& ev = pending_[i];
     ev.collision_time = std::numeric_limits<double>::infinity();
@@ -376,129 +437,11 @@ void Engine::predict_listed(int32_t i, double t) {
     const int32_t* first = near_.partners_begin(i);
     const int32_t* last = near_.partners_end(i);
     const Vec ri = motion_[i].r;
-    earliest_collision(i, t, ev, [&](auto&& f) {
+    earliest_collision<Sized>(i, t, ev, [&](auto&& f) {
         for (const int32_t* p = first; p != last; ++p) f(*p, near_.nearest_shift(motion_[*p].r - ri));
     });
     touched_in_window_.push_back(i);
     file(i);
-}
-
-// Predicts every disk at once from the cell grid (after a gridded kick or a
-// new state, when every disk is synchronised to now_ and wrapped into the
-// box): crossings per disk, then each candidate pair of the grid's
-// half-shell sweep once, updating both disks. Gives the same predictions as
-// predict() for each disk; it only shares the pair work. Every separated
-// partner is forgotten (all callers change velocities or positions), so the
-// contact guard of predict() has nothing to exclude.
-void Engine::predict_all() {
-    move_epoch();  // a no-op where the callers have just synchronised every disk
-    const double t = now_;
-    const double horizon = next_kick_;
-    const double span = horizon - t;
-    with_event_.clear();
-    for (int32_t i = 0; i < params_.n; ++i) {
-        separated_from_[i] = -1;
-        Pending& ev = pending_[i];
-        clear_prediction(ev);
-        if (may_cross(i, span)) {
-            earliest_crossing(i, t, ev);
-            if (ev.crossing_time < horizon) with_event_.push_back(i);
-        }
-    }
-    // The epoch is now_, so positions are the stored ones.
-    grid_.for_each_pair([&](int32_t i, int32_t j, const Vec& shift) {
-        consider_pair(i, j, motion_[j].r + shift - motion_[i].r, t, horizon);
-    });
-    if (params_.drive.kind == DriveKind::None) {
-        file_all();
-        return;
-    }
-    // Driven: only the disks with an event before the next kick are filed
-    // (a handful; the calendar breaks ties by disk, so the filing order does
-    // not matter).
-    calendar_.clear();
-    for (const int32_t i : with_event_) calendar_.set(i, pending_[i].time());
-}
-
-// A candidate pair of a prediction pass (dr = r_j - r_i at the image that
-// can meet, at time t): lowers both disks' collision candidates (at equal
-// times, to the partner of lower slot), and notes both as having an event,
-// if they meet before the horizon.
-GG_ALWAYS_INLINE void Engine::consider_pair(int32_t i, int32_t j, const Vec& dr, double t, double horizon) {
-    const double tau = contact_time(dr, motion_[i].v, motion_[j].v, sigma2_);
-    const double tc = t + tau;
-    if (!(tc < horizon)) return;
-    Pending& a = pending_[i];
-    Pending& b = pending_[j];
-    if (tc < a.collision_time || (tc == a.collision_time && j < a.partner)) {
-        a.collision_time = tc;
-        a.partner = j;
-        a.partner_counter = b.counter;
-    }
-    if (tc < b.collision_time || (tc == b.collision_time && i < b.partner)) {
-        b.collision_time = tc;
-        b.partner = i;
-        b.partner_counter = a.counter;
-    }
-    with_event_.push_back(i);
-    with_event_.push_back(j);
-}
-
-// The listed kick's predictions (every disk synchronised at now_, the epoch):
-// the disks the last window gave an event or a separated partner are reset,
-// then every listed pair is tested. No crossings: the cells are not kept.
-void Engine::predict_window_listed() {
-    const double t = now_;
-    const double horizon = next_kick_;
-    for (const int32_t k : touched_in_window_) {
-        separated_from_[k] = -1;
-        clear_prediction(pending_[k]);
-    }
-    with_event_.clear();
-    // Most listed pairs cannot meet within the window: with dr = r_j - r_i,
-    // dv = v_j - v_i, b = dr . dv and c = |dr|^2 - sigma^2, contact at some
-    // tau <= span needs c + 2 b tau <= 0 (as |dr + dv tau|^2 >= c + sigma^2 +
-    // 2 b tau), so c <= -2 b span. That test (doubled, for round-off and the
-    // clock's rounding of now + tau) turns them away without a branch that
-    // depends on the sign of b; the rest go to contact_time. The difference
-    // is formed as the grid's sweep forms it, with the shift of the nearest
-    // image.
-    const double reach2 = 4.0 * (horizon - t);
-    const Motion* m = motion_.data();
-    const Vec* image = near_.images().data();
-    for (const NearList::Pair& q : near_.pairs()) {
-        const Motion& a = m[q.i];
-        const Motion& b = m[q.j];
-        const Vec dr = b.r + *image++ - a.r;
-        const double c = norm2(dr) - sigma2_;
-        const double closing = -dot(dr, b.v - a.v);
-        if (c > closing * reach2) continue;
-        consider_pair(q.i, q.j, dr, t, horizon);
-    }
-    calendar_.clear();
-    for (const int32_t i : with_event_) calendar_.set(i, pending_[i].time());
-    touched_in_window_.swap(with_event_);
-}
-
-// False only when disk i surely stays in its cell for `span` from now
-// (positions at the epoch now_): along each axis its distance to the wall
-// it moves toward exceeds what it travels, with a margin for the round-off
-// of earliest_crossing's division and of the clock. Saves the division of
-// earliest_crossing for almost every disk at a kick.
-inline bool Engine::may_cross(int32_t i, double span) const {
-    const CellGrid::Coord& c = grid_.coord(i);
-    const double cs = grid_.cell_size();
-    const Motion& d = motion_[i];
-    const double travel = span * (1.0 + 1e-9) + 1e-12 * std::fabs(now_);
-    bool may = false;
-    for (int k = 0; k < kDim; ++k) {
-        // Without branches: the sign of a velocity is a coin flip. A zero
-        // component (either sign) has no wall ahead and never skips.
-        const double wall = (c[k] + (d.v[k] > 0.0 ? 1 : 0)) * cs;
-        const double gap = std::copysign(1.0, d.v[k]) * (wall - d.r[k]);
-        may |= !(gap > std::fabs(d.v[k]) * travel);
-    }
-    return may;
 }
 
 // Sets ev's crossing to the time disk i leaves its cell (+inf at or past
@@ -536,8 +479,8 @@ void Engine::earliest_crossing(int32_t i, double t, Pending& ev) const {
 // calls f(j, shift) for each disk j (and periodic image) of some cells
 // around i's own. Of contacts at exactly the same time the lower slot wins,
 // so that the result does not depend on the order of the visit.
-template <class Block>
-void Engine::earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const {
+template <bool Sized, class Block>
+GG_ALWAYS_INLINE void Engine::earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const {
     // The earliest time taken so far, or the horizon; at most the largest
     // double, so that the neighbours that cannot meet (+inf) fail the first
     // test below also in free scenes, before any candidate is found.
@@ -551,14 +494,18 @@ void Engine::earliest_collision(int32_t i, double t, Pending& ev, Block&& block)
         if (j == i) return;
         const Motion& other = motion_[j];
         const Vec dr = other.r + other.v * dt + shift - ri;
-        const double tc = t + contact_time(dr, vi, other.v, sigma2_);
+        const double tc = t + contact_time(dr, vi, other.v, contact2<Sized>(i, j));
         if (!(tc <= best)) return;
         if (tc == best && !(j < ev.partner)) return;
         // A pair whose last event was with each other and left it separating
         // (as measured by the collision itself) cannot meet again while at
         // contact: round-off in n . g' ~ 0 (R = 0, grazing) must not make it
         // collide again at once.
-        if (j == separated && separated_from_[j] == i && norm2(dr) < contact_guard2_) return;
+        if constexpr (Sized) {
+            if (j == separated && separated_from_[j] == i && norm2(dr) < contact2<true>(i, j) * (1.0 + 1e-8)) return;
+        } else {
+            if (j == separated && separated_from_[j] == i && norm2(dr) < contact_guard2_) return;
+        }
         best = tc;
         ev.collision_time = best;
         ev.partner = j;
@@ -574,29 +521,6 @@ void Engine::file(int32_t i) {
         calendar_.set(i, te);
     else
         calendar_.erase(i);
-}
-
-// Files every disk's pending event anew: the calendar holds exactly the
-// disks with an event before the horizon, at that event's time.
-void Engine::file_all() {
-    const double horizon = next_kick_;
-    if (params_.drive.kind != DriveKind::None) {
-        // Driven: a handful of disks have an event before the next kick, and
-        // this runs at every kick; filing just those is the cheapest.
-        calendar_.clear();
-        for (int32_t i = 0; i < params_.n; ++i) {
-            const double te = pending_[i].time();
-            if (te < horizon) calendar_.set(i, te);
-        }
-        return;
-    }
-    // Free: every disk has an event; filed at once at the tuned width.
-    std::vector<double> due(static_cast<size_t>(params_.n), std::numeric_limits<double>::infinity());
-    for (int32_t i = 0; i < params_.n; ++i) {
-        const double te = pending_[i].time();
-        if (te < horizon) due[static_cast<size_t>(i)] = te;
-    }
-    calendar_.assign(due);
 }
 
 }  // namespace gg

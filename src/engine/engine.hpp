@@ -68,14 +68,17 @@
 
 #include "calendar/event_calendar.hpp"
 #include "collision/collision_rule.hpp"
+#include "collision/general_rule.hpp"
 #include "drive/drive.hpp"
 #include "engine/compensated_sum.hpp"
+#include "engine/disk_kinds.hpp"
 #include "engine/event_sink.hpp"
 #include "engine/motion.hpp"
 #include "engine/near_list.hpp"
 #include "geometry/cell_grid.hpp"
 #include "geometry/vec.hpp"
 #include "rng/xoshiro256pp.hpp"
+#include "species/species.hpp"
 
 namespace gg {
 
@@ -103,18 +106,44 @@ struct EngineTuning {
 struct EngineParams {
     int32_t n = 0;
     double box_length = 1.0;
-    double diameter = 0.0;
-    double mass = 1.0;
+    double diameter = 0.0;  // of every disk; in a mixture the largest species' (cells, near lists)
+    double mass = 1.0;      // of every disk (a mixture's are its species')
     CollisionModel model;
     Drive drive;
     ComPolicy com = ComPolicy::Subtract;
     uint64_t seed = 1;
     EngineTuning tuning;
+    double inertia = 0.5;   // q = I / (m r^2) of every disk (a mixture's are its species')
+    SpeciesTable mixture;   // empty: every disk alike
 };
 
 // The TC model changes a collision only if some collisions are inelastic;
 // only then are per-disk last-collision times kept.
-inline bool uses_tc_model(const EngineParams& p) { return p.model.restitution != 1.0 && p.model.tc_time > 0.0; }
+inline bool uses_tc_model(const EngineParams& p) {
+    return p.model.tc_time > 0.0 &&
+           (p.model.restitution != 1.0 || p.model.law != RestitutionLaw::Constant || p.mixture.any_inelastic_pair());
+}
+
+// Which version of the event loop a scene runs (Engine::run): the paper's
+// gas of equal smooth disks of constant restitution (Plain) pays for
+// nothing else. General: masses, species, rough disks or a restitution law,
+// each paid per collision; Sized: also contact distances per pair (paid per
+// pair a prediction tests).
+enum class Physics : uint8_t { Plain, General, Sized };
+struct PlainPhysics {
+    static constexpr bool kSized = false, kGeneral = false;
+};
+struct GeneralPhysics {
+    static constexpr bool kSized = false, kGeneral = true;
+};
+struct SizedPhysics {
+    static constexpr bool kSized = true, kGeneral = true;
+};
+inline Physics physics_of(const EngineParams& p) {
+    if (!p.mixture.empty() && p.mixture.sized()) return Physics::Sized;
+    if (!p.mixture.empty() || is_rough(p.model) || p.model.law != RestitutionLaw::Constant) return Physics::General;
+    return Physics::Plain;
+}
 
 // Only "rotate anyway" leaves pairs approaching after a collision, so only
 // then are immediate repeats possible and the partner each disk left
@@ -123,10 +152,30 @@ inline bool tracks_repeats(const EngineParams& p) {
     return p.model.rotation_max > 0.0 && p.model.policy == RotationPolicy::RotateAnyway;
 }
 
-// phi = pi N sigma^2 / (4 L^2).
+// phi = pi N sigma^2 / (4 L^2); a mixture's, the sum of its disks' areas over L^2.
 inline double area_fraction(const EngineParams& p) {
+    if (!p.mixture.empty()) return p.mixture.disk_area() / (p.box_length * p.box_length);
     return kPi * p.n * p.diameter * p.diameter / (4.0 * p.box_length * p.box_length);
 }
+
+// What a restitution law given by the host sees of one impact, and what it
+// answers (capi/restitution_api.cpp implements it over the C callback).
+struct Impact {
+    double time;
+    int32_t i, j;                  // ids
+    int32_t species_i, species_j;  // 0 without a mixture
+    double normal_speed;           // n . (v_i - v_j) > 0
+    double tangential_speed;       // g_t of the contact points (general_rule.hpp)
+    Vec normal, vi, vj;
+    double wi, wj;                 // spins (0 for smooth disks)
+};
+class RestitutionHook {
+public:
+    virtual ~RestitutionHook() = default;
+    // Sets e (and, for rough disks, beta, which holds the model's value on
+    // entry); false with `why` when the host's answer is unusable.
+    virtual bool restitution(const Impact& impact, double& e, double& beta, std::string& why) = 0;
+};
 
 struct Counters {
     int64_t collisions = 0;
@@ -137,7 +186,9 @@ struct Counters {
 };
 
 // Why a run returned.
-enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse, NotFinite, Stalled };
+// LawFailed: the host's restitution law refused a collision (law_failure()
+// says why), which was then not processed.
+enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse, NotFinite, Stalled, LawFailed };
 
 // A count of collisions (or of events without kicks) that nothing can bring
 // any closer is given up (RunResult::NoEvents): exactly when every disk
@@ -182,12 +233,24 @@ public:
     void set_positions(const std::vector<Vec>& r);
     void set_velocities(const std::vector<Vec>& v);
     void set_state(const std::vector<Vec>& r, const std::vector<Vec>& v);
+    // Angular velocities by id (rough scenes keep them; others ignore them
+    // until a rough model comes). Resets the energy totals like velocities.
+    void set_spins(const std::vector<double>& w);
 
     // Position of disk `id` at the current time (not wrapped) and velocity.
     Vec position_now(int32_t id) const { return position_at_slot(slot_of_[id]); }
     const Vec& velocity(int32_t id) const { return motion_[slot_of_[id]].v; }
+    // Angular velocity (0 where spins are not kept), species and its kind.
+    double spin(int32_t id) const { return kinds_.has_spin() ? kinds_.spins()[static_cast<size_t>(slot_of_[id])] : 0.0; }
+    bool has_spin() const { return kinds_.has_spin(); }
+    int32_t species(int32_t id) const { return kinds_.species(slot_of_[id]); }
+    const DiskKinds& kinds() const { return kinds_; }
+    Physics physics() const { return physics_; }
+    // The centre-of-mass velocity (the mean velocity for equal masses).
     Vec mean_velocity() const;
-    double kinetic_energy() const;  // lab frame
+    double total_mass() const;
+    double kinetic_energy() const;     // translational, lab frame
+    double rotational_energy() const;  // sum of (1/2) I w^2; 0 without spins
 
     // Runs until the first of: time t_end reached (events with time <= t_end
     // are processed), the collision counter reaching collision_target, the
@@ -202,6 +265,12 @@ public:
     void request_stop() { stop_requested_.store(true, std::memory_order_relaxed); }
 
     void set_sink(EventSink* sink) { sink_ = sink; }
+    // The host's restitution law (RestitutionLaw::Callback), or null.
+    void set_restitution_hook(RestitutionHook* hook) { restitution_hook_ = hook; }
+    const std::string& law_failure() const { return law_failure_; }
+    // A pair of species' own restitution (the caller validates), or NaN to
+    // follow the model's.
+    void set_pair_restitution(int32_t a, int32_t b, double r);
 
     // Replaces restitution, rotation and the TC model of a live simulation
     // (the caller validates; mass and geometry stay). Predictions depend on
@@ -230,29 +299,60 @@ private:
     Vec position_at_slot(int32_t k) const { return motion_[k].r + motion_[k].v * (now_ - epoch_); }
     Vec min_image(Vec d) const;
     RunResult start_run(int64_t collision_target, int64_t event_target);
+    template <class P>
+    RunResult run_loop(double t_end, int64_t collision_target, int64_t event_target);
     RunResult after_event(Control control);
     RunResult after_kick(Control control);
     RunResult finish(RunResult r);
     void prefetch_disk(int32_t k) const;
+    template <bool Sized>
     void process_crossing(int32_t i, double t);
-    void process_collision(int32_t i, double t, Control& control);
+    template <class P>
+    bool process_collision(int32_t i, double t, Control& control);  // false: the host's law refused it
+    template <bool Sized>
     void resting_contact(int32_t i, int32_t j, double t);
     double restitution_now(int32_t i, int32_t j, double t);
     void note_repeat(int32_t i, int32_t j, bool separating, bool repeat);
     Control report_collision(int32_t i, int32_t j, double t, const Vec& mid, const CollisionRule::Outcome& out,
                              const CollisionDetail* detail);
     bool collapsing(double t);
+    // sigma_ij^2 of slots i and j.
+    template <bool Sized>
+    double contact2(int32_t i, int32_t j) const {
+        if constexpr (Sized) {
+            const double* a = kinds_.radii();
+            const double s = a[i] + a[j];
+            return s * s;
+        } else {
+            (void)i;
+            (void)j;
+            return sigma2_;
+        }
+    }
+    template <bool Sized>
     void predict(int32_t i, double t);
+    template <bool Sized>
     void predict_listed(int32_t i, double t);
+    void predict_one(int32_t i, double t);  // predict() of this scene's geometry
     void predict_all();
+    template <bool Sized>
+    void predict_all_of();
     void predict_window_listed();
+    template <bool Sized>
+    void predict_window_listed_of();
+    template <bool Sized>
     void consider_pair(int32_t i, int32_t j, const Vec& dr, double t, double horizon);
     void earliest_crossing(int32_t i, double t, Pending& ev) const;
-    template <class Block>
+    template <bool Sized, class Block>
     void earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const;
     bool may_cross(int32_t i, double span) const;
     void file(int32_t i);
     void file_all();
+    // engine_general.cpp: the collisions of General and Sized scenes.
+    bool collide_general(int32_t i, int32_t j, double t, const Vec& n, CollisionRule::Outcome& out,
+                         CollisionDetail& d);
+    bool law_restitution(int32_t i, int32_t j, double t, const Vec& n, double& e, double& beta);
+    double kick_all_general(Vec& momentum, double& fastest2);
     // engine_kick.cpp: kicks and the choice between the list and the grid.
     bool process_kick(Control& control);  // false: the kick left a non-finite energy
     double kick_all(Vec& vsum, double& fastest2);
@@ -303,7 +403,12 @@ private:
     }
 
     EngineParams params_;
+    Physics physics_;
     CollisionRule rule_;
+    GeneralRule general_rule_;
+    DiskKinds kinds_;
+    RestitutionHook* restitution_hook_ = nullptr;
+    std::string law_failure_;
     double sigma2_;
     double contact_guard2_;  // sigma^2 (1 + 1e-8): "still at contact"
     double now_ = 0.0;

@@ -43,13 +43,16 @@ double Engine::kick_all(Vec& vsum, double& fastest2) {
 bool Engine::process_kick(Control& control) {
     now_ = next_kick_;
     const double m = params_.mass;
+    const bool plain = physics_ == Physics::Plain;
+    // Plain: vsum the sum of the velocities; else of the momenta.
     Vec vsum;
     double fastest2 = 0.0;
-    double injected = m * kick_all(vsum, fastest2);
+    double injected = plain ? m * kick_all(vsum, fastest2) : kick_all_general(vsum, fastest2);
     double speed = std::sqrt(fastest2);  // a bound on every speed after the kick
     if (params_.com == ComPolicy::Subtract) {
-        const Vec mean = vsum * (1.0 / params_.n);
-        injected -= 0.5 * m * params_.n * norm2(mean);
+        const double total = plain ? 0.0 : total_mass();
+        const Vec mean = plain ? vsum * (1.0 / params_.n) : vsum * (1.0 / total);
+        injected -= plain ? 0.5 * m * params_.n * norm2(mean) : 0.5 * total * norm2(mean);
         // The epoch is now_: the disks stay where they are.
         for (Motion& d : motion_) d.v -= mean;
         speed += std::sqrt(norm2(mean));
@@ -119,7 +122,7 @@ void Engine::start_list(double skin) {
 void Engine::leave_list(double t) {
     now_ = t;
     resync_all();
-    for (int32_t k = 0; k < params_.n; ++k) predict(k, t);
+    for (int32_t k = 0; k < params_.n; ++k) predict_one(k, t);
 }
 
 }  // namespace gg

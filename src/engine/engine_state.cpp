@@ -10,15 +10,24 @@
 namespace gg {
 
 Vec Engine::mean_velocity() const {
-    Vec s;
-    for (const Motion& d : motion_) s += d.v;
-    return s * (1.0 / params_.n);
+    if (kinds_.equal_masses()) {
+        Vec s;
+        for (const Motion& d : motion_) s += d.v;
+        return s * (1.0 / params_.n);
+    }
+    Vec p;
+    for (int32_t k = 0; k < params_.n; ++k) p += kinds_.of(k).mass * motion_[static_cast<size_t>(k)].v;
+    return p * (1.0 / total_mass());
 }
 
 double Engine::kinetic_energy() const {
     CompensatedSum s;
-    for (const Motion& d : motion_) s.add(norm2(d.v));
-    return 0.5 * params_.mass * s.value();
+    if (kinds_.count() == 1) {
+        for (const Motion& d : motion_) s.add(norm2(d.v));
+        return 0.5 * kinds_.kind(0).mass * s.value();
+    }
+    for (int32_t k = 0; k < params_.n; ++k) s.add(0.5 * kinds_.of(k).mass * norm2(motion_[static_cast<size_t>(k)].v));
+    return s.value();
 }
 
 void Engine::set_positions(const std::vector<Vec>& r) {
@@ -38,7 +47,7 @@ void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
     non_finite_ = false;
     injected_.reset();
     dissipated_.reset();
-    initial_energy_ = kinetic_energy();
+    initial_energy_ = kinetic_energy() + rotational_energy();
     set_positions(r);
 }
 
@@ -50,13 +59,16 @@ void Engine::set_velocities(const std::vector<Vec>& v) {
     reset_collapse_watch();
     injected_.reset();
     dissipated_.reset();
-    initial_energy_ = kinetic_energy();
+    initial_energy_ = kinetic_energy() + rotational_energy();
     predict_all();
 }
 
 void Engine::set_collision_model(const CollisionModel& model) {
     params_.model = model;
     rule_ = CollisionRule::of(model, params_.mass);
+    general_rule_ = GeneralRule{model.rotation_max, model.policy};
+    physics_ = physics_of(params_);
+    kinds_.set_model(model, params_.mixture);
     const size_t n = static_cast<size_t>(params_.n);
     // Previous collision times are unknown for a model that just began to
     // use them: no collision counts as recent.
@@ -200,21 +212,25 @@ Engine::Check Engine::check() const {
             }
         }
     }
-    const auto overlap = [&](const Vec& dr) {
+    const bool sized = physics_ == Physics::Sized;
+    const auto overlap = [&](int32_t i, int32_t j, const Vec& dr) {
+        const double s2 = sized ? contact2<true>(i, j) : sigma2_;
         const double d2 = norm2(dr);
-        if (d2 < sigma2_) out.worst_overlap = std::max(out.worst_overlap, 1.0 - std::sqrt(d2) / params_.diameter);
+        if (d2 < s2)
+            out.worst_overlap = std::max(out.worst_overlap, sized ? 1.0 - std::sqrt(d2 / s2)
+                                                                  : 1.0 - std::sqrt(d2) / params_.diameter);
     };
     if (listed) {
         for (const NearList::Pair& q : near_.pairs()) {
             const Vec d = position_at_slot(q.j) - position_at_slot(q.i);
-            overlap(d + near_.nearest_shift(d));
+            overlap(q.i, q.j, d + near_.nearest_shift(d));
         }
         return out;
     }
     for (int32_t i = 0; i < params_.n; ++i) {
         const Vec ri = position_at_slot(i);
         grid_.for_each_neighbour(grid_.coord(i), [&](int32_t j, const Vec& shift) {
-            if (j > i) overlap(position_at_slot(j) + shift - ri);
+            if (j > i) overlap(i, j, position_at_slot(j) + shift - ri);
         });
     }
     return out;

@@ -23,6 +23,13 @@ struct CollisionDetail {
     bool leaves_approaching;  // the pair still approaches after it (rotate anyway)
     bool tc_elastic;          // made elastic by the TC model
     bool angle_redrawn;       // the first angle pointed inward and the policy replaced it
+    // General and Sized scenes only (else as below): species, spins before
+    // and after, the tangential restitution applied and g_t of the contact
+    // points before (collision/general_rule.hpp).
+    int32_t species_i = 0, species_j = 0;
+    double wi_before = 0.0, wj_before = 0.0, wi_after = 0.0, wj_after = 0.0;
+    double tangential_restitution = -1.0;
+    double contact_tangential_speed = 0.0;
     // (-n_y, n_x) . (v_i - v_j) before the collision.
     double tangential_speed() const {
         Vec tangent;

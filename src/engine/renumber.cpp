@@ -69,6 +69,7 @@ void Engine::renumber(bool refile_calendar) {
     if (!approaching_partner_.empty()) permute(approaching_partner_);
     for (int32_t& k : approaching_set_) k = new_of[static_cast<size_t>(k)];
     permute(id_of_);
+    kinds_.permute(old_of);
     derive_slots();
     near_.leave();  // the near list names slots
     for (int32_t k = 0; k < n; ++k) {

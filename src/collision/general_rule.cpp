@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "collision/general_rule.hpp"
+
+#include "collision/rotation.hpp"
+
+namespace gg {
+
+CollisionRule::Outcome GeneralRule::apply(Vec& vi, Vec& vj, double* wi, double* wj, const Vec& n,
+                                          const ContactPair& p, double e, double beta, Xoshiro256pp& rng,
+                                          double& gt) const {
+    Vec t;
+    t[0] = -n[1];
+    t[1] = n[0];
+    const Vec g = vi - vj;
+    const double gn = dot(n, g);
+    const double M = p.mi + p.mj;
+    const double mu = p.mi * p.mj / M;
+    const bool rough = beta > -1.0;
+    gt = dot(t, g) + (rough ? p.ai * *wi + p.aj * *wj : 0.0);
+    const double jn = (1.0 + e) * mu * gn;
+    double jt = 0.0, mt = 0.0;
+    if (rough) {
+        mt = 1.0 / (1.0 / p.mi + 1.0 / p.mj + 1.0 / (p.qi * p.mi) + 1.0 / (p.qj * p.mj));
+        jt = (1.0 + beta) * mt * gt;
+        *wi -= jt / (p.qi * p.mi * p.ai);
+        *wj -= jt / (p.qj * p.mj * p.aj);
+    }
+    CollisionRule::Outcome out{gn, 0.5 * mu * (1.0 - e * e) * gn * gn + 0.5 * mt * (1.0 - beta * beta) * gt * gt,
+                               true};
+    const Vec impulse = jn * n + jt * t;  // on j; -impulse on i
+    vi -= impulse * (1.0 / p.mi);
+    vj += impulse * (1.0 / p.mj);
+    if (rotation_max <= 0.0) return out;
+    const Vec g_plain = vi - vj;
+    const Vec g_new = rotation::rotated(g_plain, n, rotation_max, policy, rng, out);
+    const Vec centre = (p.mi / M) * vi + (p.mj / M) * vj;
+    vi = centre + (p.mj / M) * g_new;
+    vj = centre - (p.mi / M) * g_new;
+    return out;
+}
+
+}  // namespace gg
