@@ -53,11 +53,14 @@ set(GG_SOURCES
   src/capi/measure_observers.cpp
   src/capi/observer_api.cpp
   src/capi/sim.cpp
+  src/capi/sim_create.cpp
+  src/capi/mixture_api.cpp
   src/capi/status.cpp
   src/collision/collision_rule.cpp
   src/collision/general_rule.cpp
   src/common/regular_file.cpp
   src/config/config.cpp
+  src/config/mixture.cpp
   src/engine/engine.cpp
   src/engine/disk_kinds.cpp
   src/engine/engine_general.cpp
@@ -69,6 +72,7 @@ set(GG_SOURCES
   src/engine/kick_pass.cpp
   src/engine/renumber.cpp
   src/geometry/cell_grid.cpp
+  src/init/compress.cpp
   src/init/initial_state.cpp
   src/measure/collision_rate.cpp
   src/measure/correlations.cpp

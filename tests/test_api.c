@@ -49,13 +49,18 @@ static void test_released_values_are_pinned(void** state) {
     assert_int_equal(GG_CONTINUE, 0);
     assert_int_equal(GG_STOP, 1);
     /* Version 0.1 layouts (x86_64 and every LP64 platform). */
-    assert_int_equal(sizeof(gg_config), 128);
+    assert_int_equal(sizeof(gg_config), 160); /* 0.3: tangential_restitution .. inertia appended to 0.1's 128 */
     assert_int_equal(offsetof(gg_config, tc_time), 120);
+    assert_int_equal(offsetof(gg_config, tangential_restitution), 128);
+    assert_int_equal(offsetof(gg_config, restitution_law), 136);
+    assert_int_equal(offsetof(gg_config, viscoelastic_delta), 144);
+    assert_int_equal(offsetof(gg_config, inertia), 152);
     assert_int_equal(offsetof(gg_config, n_particles), 8);
     assert_int_equal(offsetof(gg_config, rotation_policy), 64);
     assert_int_equal(offsetof(gg_config, kick_distribution), 88);
     assert_int_equal(offsetof(gg_config, seed), 112);
-    assert_int_equal(sizeof(gg_stats), 120); /* 0.2: repeat_collisions appended to 0.1's 112 */
+    assert_int_equal(sizeof(gg_stats), 128); /* 0.2: repeat_collisions appended to 0.1's 112; 0.3: rotational_energy */
+    assert_int_equal(offsetof(gg_stats, rotational_energy), 120);
     assert_int_equal(offsetof(gg_stats, kinetic_energy), 64);
     assert_int_equal(offsetof(gg_stats, roundoff_contacts), 104);
     assert_int_equal(offsetof(gg_stats, repeat_collisions), 112);
@@ -74,9 +79,24 @@ static void test_released_values_are_pinned(void** state) {
     assert_int_equal(offsetof(gg_collision_detail, normal), 120);
     assert_int_equal(offsetof(gg_collision_detail, tangential_speed), 136);
     assert_int_equal(offsetof(gg_collision_detail, flags), 160);
-    assert_int_equal(sizeof(gg_collision_model), 40);
+    assert_int_equal(sizeof(gg_collision_model), 64); /* 0.3: tangential_restitution .. viscoelastic_delta */
     assert_int_equal(offsetof(gg_collision_model, rotation_policy), 24);
     assert_int_equal(offsetof(gg_collision_model, tc_time), 32);
+    assert_int_equal(offsetof(gg_collision_model, tangential_restitution), 40);
+    assert_int_equal(offsetof(gg_collision_model, restitution_law), 48);
+    assert_int_equal(offsetof(gg_collision_model, viscoelastic_delta), 56);
+    /* 0.3 */
+    assert_int_equal(sizeof(gg_mixture), 64);
+    assert_int_equal(offsetof(gg_mixture, counts), 8);
+    assert_int_equal(offsetof(gg_mixture, species), 56);
+    assert_int_equal(sizeof(gg_species_info), 48);
+    assert_int_equal(offsetof(gg_species_info, kick_amplitude), 40);
+    assert_int_equal(sizeof(gg_impact), 120);
+    assert_int_equal(offsetof(gg_impact, normal_speed), 40);
+    assert_int_equal(offsetof(gg_impact, wj), 112);
+    assert_int_equal(sizeof(gg_collision_record), 224);
+    assert_int_equal(offsetof(gg_collision_record, species_i), 168);
+    assert_int_equal(offsetof(gg_collision_record, contact_tangential_speed), 216);
     /* Measurements (granulargas/measure.h). */
     assert_int_equal(GG_MEASURE_ENERGY, 1);
     assert_int_equal(GG_MEASURE_COLLISION_RATE, 2);
@@ -165,7 +185,7 @@ static void kt_negative(gg_config* c) { c->init_kT = -1.0; }
 static void kt_nan(gg_config* c) { c->init_kT = nan_value(); }
 static void tc_negative(gg_config* c) { c->tc_time = -1e-6; }
 static void tc_nan(gg_config* c) { c->tc_time = nan_value(); }
-static void bad_init(gg_config* c) { c->init_positions = 3; }
+static void bad_init(gg_config* c) { c->init_positions = 4; }
 static void bad_drive(gg_config* c) { c->drive = 7; }
 static void bad_policy(gg_config* c) { c->rotation_policy = -1; }
 static void bad_com(gg_config* c) { c->com_policy = 2; }

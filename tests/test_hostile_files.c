@@ -34,10 +34,11 @@ static unsigned char* checkpoint_of(const gg_sim* sim, int64_t* size) {
 }
 
 /* Offsets in a checkpoint: a 40-byte header, then the payload's gg_config
-   (docs/abi.md), then the engine state, whose per-disk records begin after
+   (docs/abi.md, 160 bytes), the mixture's six tables (each a count, all
+   empty here), then the engine state, whose per-disk records begin after
    two clocks and a count: position, velocity, time. */
-enum { kPayload = 40, kConfigN = kPayload + 8, kConfigDiameter = kPayload + 24,
-       kFirstVelocity = kPayload + 128 + 16 + 8 + 16, kWriterVersion = 16 };
+enum { kPayload = 40, kConfigN = kPayload + 8, kConfigDiameter = kPayload + 24, kState = kPayload + 160 + 6 * 8,
+       kFirstVelocity = kState + 16 + 8 + 16, kWriterVersion = 16 };
 
 static void test_checkpoint_claiming_many_disks(void** state) {
     (void)state;
@@ -108,7 +109,7 @@ static void test_checkpoint_of_another_major_version(void** state) {
    reaches. Each is refused naming what is wrong, and the checkpoint as it
    was still loads. (Issue 26: 1e10 and DBL_MAX as the next kick were
    accepted; a Poisson run then returned GG_OK at t = 1.8e308.) */
-enum { kClock = kPayload + 128, kNextKick = kClock + 8 };
+enum { kClock = kState, kNextKick = kClock + 8 };
 
 static void forge_time(const unsigned char* buf, int64_t size, int at, double t, double t2, int both) {
     unsigned char* bad = test_malloc((size_t)size);

@@ -259,7 +259,29 @@ enum gg_init_positions {
     GG_INIT_SQUARE_LATTICE = 1,
     /** A triangular lattice (rows offset by half a spacing), the densest
      *  start: up to about phi = 0.85 for N = 10^3, closer to 0.9069 for large N. */
-    GG_INIT_HEX_LATTICE = 2
+    GG_INIT_HEX_LATTICE = 2,
+    /** Random positions at the target area fraction, then compressed out of
+     *  their overlaps (soft-disk overlap relaxation, docs/model.md): for
+     *  dense gases and mixtures where random addition finds no room, up to
+     *  phi = 0.7 and beyond (a bidisperse 1:1.4 mixture jams near 0.84).
+     *  Since 0.3. */
+    GG_INIT_COMPRESSED = 3
+};
+
+/** Where a collision's normal restitution comes from (gg_config::restitution_law).
+ *  Since 0.3. */
+enum gg_restitution_law {
+    /** gg_config::restitution, or a pair of species' own (gg_mixture::restitution). */
+    GG_RESTITUTION_CONSTANT = 0,
+    /** Viscoelastic spheres (Brilliantov and Poeschel): e(g) = 1 - C1 delta g^(1/5)
+     *  + C2 delta^2 g^(2/5) with g the normal impact speed, C1 = 1.15344, C2 = (3/5) C1^2 and
+     *  delta = gg_config::viscoelastic_delta; e tends to 1 for slow impacts. See
+     *  gg_viscoelastic_restitution() and docs/model.md. */
+    GG_RESTITUTION_VISCOELASTIC = 1,
+    /** The host's function, set with gg_sim_set_restitution_callback(), gives each
+     *  collision's restitution from the impact; an advance without one fails with
+     *  GG_ERR_INVALID_ARGUMENT. */
+    GG_RESTITUTION_CALLBACK = 2
 };
 
 /** Initial velocities. */
@@ -305,6 +327,17 @@ typedef struct gg_config {
     double tc_time;         /**< TC model (Luding and McNamara) against inelastic collapse: a
                                  collision within tc_time of either disk's previous collision is
                                  elastic (R = 1). 0 turns it off. Default 0. */
+    double tangential_restitution; /**< beta in [-1, 1], rough disks: the tangential relative
+                                 velocity of the contact points becomes -beta times itself; -1 is
+                                 smooth (no spin is kept), +1 perfectly rough. Independent of the
+                                 rotation (rotation_max). Default -1. Since 0.3. */
+    int32_t restitution_law; /**< A ::gg_restitution_law. Default GG_RESTITUTION_CONSTANT. Since 0.3. */
+    int32_t reserved1;      /**< Must be 0. Since 0.3. */
+    double viscoelastic_delta; /**< delta >= 0 of GG_RESTITUTION_VISCOELASTIC, in (velocity)^(-1/5)
+                                 (ignored by the other laws). Default 0. Since 0.3. */
+    double inertia;         /**< q = I / (m r^2) in (0, 1] of every disk (1/2 for a uniform disk,
+                                 1 for a ring); matters only for rough disks. A mixture's species
+                                 have their own (gg_mixture::inertia). Default 0.5. Since 0.3. */
 } gg_config;
 
 /**
@@ -481,7 +514,8 @@ GG_API gg_status gg_sim_request_stop(gg_sim* sim);
  * @brief Counters and energies of a simulation. Fill struct_size with
  *        gg_stats_init() (or set it) before reading.
  *
- * Sizes accepted: 112 (0.1) and 120 (0.2, repeat_collisions).
+ * Sizes accepted: 112 (0.1), 120 (0.2, repeat_collisions) and 128 (0.3,
+ * rotational_energy).
  */
 typedef struct gg_stats {
     uint32_t struct_size;      /**< sizeof(gg_stats) of the caller; set by gg_stats_init(). */
@@ -497,8 +531,9 @@ typedef struct gg_stats {
     double kinetic_energy_com; /**< The same in the centre-of-mass frame. */
     double energy_injected;    /**< Total energy injected by kicks (after centre-of-mass removal). */
     double energy_dissipated;  /**< Total energy lost in collisions. */
-    double initial_kinetic_energy; /**< Kinetic energy when the velocities were last set (create or
-                                        gg_sim_set_velocities()); 0 for a single disk created with
+    double initial_kinetic_energy; /**< Kinetic energy when the velocities were last set (create,
+                                        gg_sim_set_velocities() or gg_sim_set_angular_velocities()),
+                                        rotational energy included; 0 for a single disk created with
                                         GG_INIT_MAXWELL, which is at rest. */
     int64_t roundoff_contacts; /**< Predicted contacts that the collision found not approaching
                                     (touching pairs whose normal speed is lost in round-off):
@@ -510,6 +545,10 @@ typedef struct gg_stats {
                                     docs/model.md; flagged GG_COLLISION_REPEAT in
                                     gg_sim_observe_collision_details(). A checkpoint of format 2
                                     (before 0.2) restarts it at 0. */
+    double rotational_energy;  /**< Since 0.3. Sum of (1/2) I w^2 of rough disks (0 for smooth ones);
+                                    not in kinetic_energy. The energy balance is
+                                    kinetic_energy + rotational_energy - initial_kinetic_energy =
+                                    energy_injected - energy_dissipated. */
 } gg_stats;
 
 /**
@@ -637,6 +676,10 @@ typedef struct gg_collision_model {
     int32_t rotation_policy; /**< A ::gg_rotation_policy. */
     int32_t reserved1;       /**< Must be 0. */
     double tc_time;          /**< >= 0, as gg_config::tc_time (0 = off). */
+    double tangential_restitution; /**< beta in [-1, 1], as gg_config::tangential_restitution. Since 0.3. */
+    int32_t restitution_law; /**< A ::gg_restitution_law, as gg_config::restitution_law. Since 0.3. */
+    int32_t reserved2;       /**< Must be 0. Since 0.3. */
+    double viscoelastic_delta; /**< >= 0, as gg_config::viscoelastic_delta. Since 0.3. */
 } gg_collision_model;
 
 /**
@@ -672,6 +715,249 @@ GG_API gg_status gg_sim_get_collision_model(const gg_sim* sim, gg_collision_mode
  *         error the simulation is unchanged.
  */
 GG_API gg_status gg_sim_set_collision_model(gg_sim* sim, const gg_collision_model* model);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------ */
+/** @name Mixtures and rough disks                                          */
+/* ------------------------------------------------------------------------ */
+/**@{*/
+
+/** Most species a mixture may have. Since 0.3. */
+#define GG_MAX_SPECIES 64
+
+/**
+ * @brief The species of a mixture: each has a diameter, a mass, a moment of
+ *        inertia and a kick amplitude, and each pair of species its own
+ *        normal restitution. Fill with gg_mixture_default(); pass to
+ *        gg_sim_create_mixture(). Since 0.3.
+ *
+ * Arrays are the caller's, read during gg_sim_create_mixture() only (copied).
+ * Diameters and masses are in units of the configuration's: species s has
+ * diameter diameters[s] sigma and mass masses[s] m, where sigma is
+ * gg_config::diameter, or, when the configuration gives the area fraction,
+ * the unit that makes the disks of all species cover that fraction of the
+ * box. A mixture of one species with diameter 1 and mass 1 is the gas
+ * gg_sim_create() makes (the same physics; not the same run, which takes the
+ * mixture's version of the event loop). Disk ids 0 .. N - 1 belong to the
+ * species in order (counts[0] disks of species 0 first, then species 1, ...)
+ * unless `species` gives each disk's species.
+ */
+typedef struct gg_mixture {
+    uint32_t struct_size;          /**< sizeof(gg_mixture); set by gg_mixture_default(). */
+    int32_t species_count;         /**< S in [1, ::GG_MAX_SPECIES]. Default 1. */
+    const int64_t* counts;         /**< S counts >= 0 adding up to gg_config::n_particles, or NULL
+                                        when `species` is given (exactly one of the two). Default NULL. */
+    const double* diameters;       /**< S diameters > 0, in units of sigma; the largest must stay below
+                                        half the box. NULL: all 1. Default NULL. */
+    const double* masses;          /**< S masses > 0, in units of gg_config::mass, within
+                                        ::GG_MAGNITUDE_LIMIT. NULL: all 1. Default NULL. */
+    const double* inertia;         /**< S moments of inertia q = I / (m r^2) in (0, 1]. NULL: all
+                                        gg_config::inertia. Default NULL. */
+    const double* kick_amplitudes; /**< S kick amplitudes dV >= 0 (velocity units), each species'
+                                        kicks of the drive. NULL: all gg_config::kick_amplitude.
+                                        Default NULL. */
+    const double* restitution;     /**< S x S normal restitutions in [0, 1], row-major and symmetric
+                                        (restitution[a S + b] = restitution[b S + a]), each pair's own
+                                        for GG_RESTITUTION_CONSTANT; NaN for a pair that follows
+                                        gg_config::restitution (and gg_sim_set_collision_model()).
+                                        NULL: every pair follows it. Default NULL. */
+    const int32_t* species;        /**< N species in [0, S), disk by disk, or NULL to number the disks
+                                        by `counts`. Default NULL. */
+} gg_mixture;
+
+/**
+ * @brief Fill a mixture with the defaults: one species, every array NULL.
+ * @param mixture     Caller's struct, overwritten up to struct_size bytes.
+ * @param struct_size sizeof(gg_mixture) as the caller sees it.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE. Thread-safe. Since 0.3.
+ */
+GG_API gg_status gg_mixture_default(gg_mixture* mixture, uint32_t struct_size);
+
+/**
+ * @brief Validate a configuration and a mixture and build a simulation of
+ *        the mixture with its initial state.
+ *
+ * Initial positions: GG_INIT_RANDOM places the largest disks first; dense
+ * mixtures need GG_INIT_COMPRESSED (lattices are spaced for the largest
+ * diameter). GG_INIT_MAXWELL gives every disk velocities of temperature
+ * init_kT (each species' variance kT / m_s), the total momentum removed and
+ * the translational energy exactly N kT; rough disks (tangential_restitution
+ * > -1) also spins of temperature kT (variance kT / I_s). The drive kicks
+ * species s with amplitude kick_amplitudes[s]; the centre of mass removed
+ * by GG_COM_SUBTRACT is the mass-weighted one.
+ * @param config  As for gg_sim_create(); copied.
+ * @param mixture The species; its arrays are copied.
+ * @param out     Receives the new handle, or NULL on failure.
+ * @return As gg_sim_create(): GG_ERR_NOT_FINITE, GG_ERR_OUT_OF_RANGE or
+ *         GG_ERR_INVALID_ARGUMENT naming the first bad field
+ *         (gg_last_error_field() gives a member of ::gg_config or of
+ *         ::gg_mixture, e.g. "diameters", "restitution"); GG_ERR_NULL_POINTER
+ *         for NULL pointers or a NULL where an array is required;
+ *         GG_ERR_PLACEMENT_FAILED; GG_ERR_OUT_OF_MEMORY. Thread-safe. Since 0.3.
+ */
+GG_API gg_status gg_sim_create_mixture(const gg_config* config, const gg_mixture* mixture, gg_sim** out);
+
+/**
+ * @brief Number of species: 1 for a simulation made by gg_sim_create().
+ * @param sim   A handle.
+ * @param count Receives S.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_BUSY. Since 0.3.
+ */
+GG_API gg_status gg_sim_get_species_count(const gg_sim* sim, int32_t* count);
+
+/**
+ * @brief The species of every disk (0 for all disks of gg_sim_create()).
+ * @param sim     A handle.
+ * @param species Caller's array of `length` values.
+ * @param length  Must be N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH; GG_ERR_BUSY. Since 0.3.
+ */
+GG_API gg_status gg_sim_get_species(const gg_sim* sim, int32_t* species, int64_t length);
+
+/** One species' properties, absolute (the configuration's units applied).
+ *  Prepare with gg_species_info_init(). Sizes accepted: 48 (0.3). Since 0.3. */
+typedef struct gg_species_info {
+    uint32_t struct_size;   /**< sizeof(gg_species_info); set by gg_species_info_init(). */
+    uint32_t reserved0;     /**< Written as 0. */
+    int64_t count;          /**< Disks of this species. */
+    double diameter;        /**< sigma_s, length units. */
+    double mass;            /**< m_s. */
+    double inertia;         /**< q_s = I_s / (m_s r_s^2). */
+    double kick_amplitude;  /**< dV_s (0 without a drive). */
+} gg_species_info;
+
+/**
+ * @brief Prepare a ::gg_species_info: zeroes it and sets struct_size.
+ * @param info        Caller's struct, overwritten up to struct_size bytes.
+ * @param struct_size sizeof(gg_species_info) as the caller sees it.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE. Thread-safe. Since 0.3.
+ */
+GG_API gg_status gg_species_info_init(gg_species_info* info, uint32_t struct_size);
+
+/**
+ * @brief The properties of species `s`.
+ * @param sim  A handle.
+ * @param s    In [0, S).
+ * @param out  Caller's struct with struct_size set; written up to that size.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_STRUCT_SIZE; GG_ERR_OUT_OF_RANGE
+ *         for a bad species; GG_ERR_BUSY. Since 0.3.
+ */
+GG_API gg_status gg_sim_get_species_info(const gg_sim* sim, int32_t s, gg_species_info* out);
+
+/**
+ * @brief The normal restitution of collisions between species a and b under
+ *        GG_RESTITUTION_CONSTANT: the pair's own, or the collision model's.
+ * @param sim         A handle.
+ * @param a           A species in [0, S).
+ * @param b           A species in [0, S).
+ * @param restitution Receives it.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_OUT_OF_RANGE; GG_ERR_BUSY. Since 0.3.
+ */
+GG_API gg_status gg_sim_get_pair_restitution(const gg_sim* sim, int32_t a, int32_t b, double* restitution);
+
+/**
+ * @brief Give the pair of species (a, b) its own normal restitution for the
+ *        rest of the run (both orders), or NaN to let it follow the model's
+ *        restitution again. Ends a collapse as gg_sim_set_collision_model() does.
+ * @param sim         A handle.
+ * @param a           A species in [0, S).
+ * @param b           A species in [0, S).
+ * @param restitution In [0, 1], or NaN.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_OUT_OF_RANGE naming "restitution"
+ *         or the species; GG_ERR_IN_CALLBACK; GG_ERR_BUSY. On error nothing
+ *         changes. Since 0.3.
+ */
+GG_API gg_status gg_sim_set_pair_restitution(gg_sim* sim, int32_t a, int32_t b, double restitution);
+
+/**
+ * @brief Angular velocities (radians per time unit, counter-clockwise) of
+ *        every disk; 0 for smooth disks, whose spin is never kept.
+ * @param sim    A handle.
+ * @param w      Caller's array of `length` values.
+ * @param length Must be N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH; GG_ERR_BUSY. Allowed
+ *         from callbacks. Since 0.3.
+ */
+GG_API gg_status gg_sim_get_angular_velocities(const gg_sim* sim, double* w, int64_t length);
+
+/**
+ * @brief Replace every disk's angular velocity (kept from now on even while
+ *        the disks are smooth). Resets initial_kinetic_energy and the
+ *        injected and dissipated totals as gg_sim_set_velocities() does.
+ * @param sim    A handle.
+ * @param w      N finite values; each with I w^2 N within ::GG_MAGNITUDE_LIMIT.
+ * @param length Must be N.
+ * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH; GG_ERR_NOT_FINITE;
+ *         GG_ERR_OUT_OF_RANGE naming the disk; GG_ERR_IN_CALLBACK; GG_ERR_BUSY.
+ *         On error nothing changes. Since 0.3.
+ */
+GG_API gg_status gg_sim_set_angular_velocities(gg_sim* sim, const double* w, int64_t length);
+
+/**
+ * @brief What a restitution callback is told of one impact, before it
+ *        happens. Vectors are (x, y). Since 0.3.
+ */
+typedef struct gg_impact {
+    uint32_t struct_size;     /**< sizeof(gg_impact) of the library; fields are appended only. */
+    int32_t reserved0;        /**< 0. */
+    double time;              /**< Time of contact. */
+    int64_t i;                /**< First disk. */
+    int64_t j;                /**< Second disk. */
+    int32_t species_i;        /**< Species of disk i (0 without a mixture). */
+    int32_t species_j;        /**< Species of disk j. */
+    double normal_speed;      /**< n . (v_i - v_j) > 0, the normal impact speed. */
+    double tangential_speed;  /**< Tangential relative speed of the contact points,
+                                   t . (v_i - v_j) + r_i w_i + r_j w_j, t = (-n_y, n_x). */
+    double normal[2];         /**< Unit vector from disk i to disk j. */
+    double vi[2];             /**< Velocity of disk i. */
+    double vj[2];             /**< Velocity of disk j. */
+    double wi;                /**< Angular velocity of disk i (0 for smooth disks). */
+    double wj;                /**< Angular velocity of disk j. */
+} gg_impact;
+
+/**
+ * A host's restitution law: sets *normal_restitution (in [0, 1]) and, for
+ * rough disks, may change *tangential_restitution (in [-1, 1]; it holds the
+ * model's tangential_restitution on entry, and is ignored for smooth disks).
+ * *normal_restitution holds gg_config::restitution on entry. Returns
+ * GG_CONTINUE (0); any other value fails the advance. The TC model still
+ * applies afterwards. `impact` is valid only during the call. The
+ * simulation is read-only there, as in observer callbacks.
+ */
+typedef int32_t (*gg_restitution_callback)(void* user_data, const gg_impact* impact,
+                                           double* normal_restitution, double* tangential_restitution);
+
+/**
+ * @brief Set (or, with NULL, remove) the host's restitution law used under
+ *        GG_RESTITUTION_CALLBACK: called once per collision, before it
+ *        happens. Costs only scenes whose law is GG_RESTITUTION_CALLBACK
+ *        (docs/performance.md gives the cost per collision).
+ *
+ * A callback that fails, or answers NaN or a value outside its range, fails
+ * the advance with GG_ERR_CALLBACK_FAILED and a message naming the value and
+ * the collision; that collision has not happened, the state is valid, and
+ * the next advance asks again (after the host mended its law, or set
+ * another). Not saved in checkpoints (a loaded simulation has none).
+ * @param sim       A handle.
+ * @param callback  The law, or NULL; must stay valid while set.
+ * @param user_data Passed back to it; not owned.
+ * @return GG_OK; GG_ERR_NULL_POINTER for sim; GG_ERR_IN_CALLBACK; GG_ERR_BUSY.
+ *         Since 0.3.
+ */
+GG_API gg_status gg_sim_set_restitution_callback(gg_sim* sim, gg_restitution_callback callback,
+                                                 void* user_data);
+
+/**
+ * @brief The viscoelastic law of GG_RESTITUTION_VISCOELASTIC, for a host to
+ *        tabulate or to reuse in its own callback.
+ * @param normal_speed The normal impact speed g >= 0.
+ * @param delta        delta >= 0.
+ * @return e(g) in [7/12, 1] (the series' minimum is kept for larger
+ *         delta g^(1/5), docs/model.md); NaN for a negative or non-finite
+ *         argument. Thread-safe; cannot fail otherwise. Since 0.3.
+ */
+GG_API double gg_viscoelastic_restitution(double normal_speed, double delta);
 
 /**@}*/
 
@@ -943,6 +1229,59 @@ GG_API gg_status gg_sim_observe_collisions(gg_sim* sim, const gg_observer_def* d
  */
 GG_API gg_status gg_sim_observe_collision_details(gg_sim* sim, const gg_observer_def* def,
                                                   gg_collision_detail_callback callback,
+                                                  gg_observer_id* id);
+
+/**
+ * @brief One collision of a mixture or of rough disks: the detailed record
+ *        followed by the species, the spins before and after, the tangential
+ *        restitution applied and the tangential speed of the contact points.
+ *
+ * Delivered by gg_sim_observe_collision_records() as arrays of records of
+ * the size the host registered with (this header's sizeof, 224 in 0.3):
+ * its layout is frozen per size, and a later release that appends fields
+ * accepts every older size too. For equal smooth disks the extra fields
+ * are species 0, spins 0 and tangential_restitution -1. Since 0.3.
+ */
+typedef struct gg_collision_record {
+    gg_collision_detail detail;     /**< Byte for byte what gg_sim_observe_collision_details()
+                                         delivers; detail.restitution is the normal restitution
+                                         applied (the law's or the host's, 1 under the TC model). */
+    int32_t species_i;              /**< Species of disk detail.event.i. */
+    int32_t species_j;              /**< Species of disk detail.event.j. */
+    double wi_before;               /**< Angular velocity of disk i before (0 for smooth disks). */
+    double wj_before;               /**< Angular velocity of disk j before. */
+    double wi_after;                /**< Angular velocity of disk i after. */
+    double wj_after;                /**< Angular velocity of disk j after. */
+    double tangential_restitution;  /**< beta applied (-1 for smooth disks). */
+    double contact_tangential_speed; /**< t . (v_i - v_j) + r_i w_i + r_j w_j before: the tangential
+                                         relative speed of the contact points (that of the centres
+                                         for smooth disks). */
+} gg_collision_record;
+
+/**
+ * Receives collision records. `events` (count >= 1, in time order, each of
+ * the size the observer was registered with) is valid only during the call.
+ * Returns a ::gg_callback_result. Since 0.3.
+ */
+typedef int32_t (*gg_collision_record_callback)(void* user_data, const gg_sim* sim,
+                                                const gg_collision_record* events, int64_t count);
+
+/**
+ * @brief Register a collision observer that receives ::gg_collision_record
+ *        records: what gg_sim_observe_collision_details() gives plus the
+ *        species and the spins. Delivered like gg_sim_observe_collisions(),
+ *        in registration order with the other collision observers.
+ * @param sim         A handle.
+ * @param def         Delivery options; copied.
+ * @param record_size sizeof(gg_collision_record) as the host sees it: the
+ *                    stride of the arrays it receives (224 in 0.3).
+ * @param callback    The function to call; must stay valid while registered.
+ * @param id          Receives the observer's id.
+ * @return As gg_sim_observe_collisions(), and GG_ERR_STRUCT_SIZE for a
+ *         record_size no release had. Since 0.3.
+ */
+GG_API gg_status gg_sim_observe_collision_records(gg_sim* sim, const gg_observer_def* def,
+                                                  uint32_t record_size, gg_collision_record_callback callback,
                                                   gg_observer_id* id);
 
 /**

@@ -18,6 +18,8 @@
 #include "capi/error_state.hpp"
 #include "capi/sim_handle.hpp"
 #include "checkpoint/checkpoint_format.hpp"
+#include "checkpoint/state_fields.hpp"
+#include "config/mixture.hpp"
 #include "common/regular_file.hpp"
 
 namespace {
@@ -42,32 +44,60 @@ size_t encoded_size(const gg_sim* sim) { return gg::checkpoint_size(saved_config
 // What the archive cannot see: values the interface would have refused.
 std::string loaded_values_problem(const gg::Engine& e) {
     const gg::EngineParams& p = e.params();
-    const double vmax = gg::speed_limit(p.mass, p.n, p.box_length);
+    const double vmax = gg::speed_limit(gg::largest_mass(p), p.n, p.box_length);
     for (int32_t i = 0; i < e.size(); ++i) {
         const gg::Vec& v = e.velocity(i);
         if (!(std::fabs(v[0]) <= vmax && std::fabs(v[1]) <= vmax))
             return "disk " + std::to_string(i) + " has a velocity beyond the limit of GG_MAGNITUDE_LIMIT";
     }
-    if (!std::isfinite(e.kinetic_energy()) || !std::isfinite(e.energy_injected()) ||
+    if (!std::isfinite(e.kinetic_energy()) || !std::isfinite(e.rotational_energy()) || !std::isfinite(e.energy_injected()) ||
         !std::isfinite(e.energy_dissipated()) || !std::isfinite(e.initial_kinetic_energy()))
         return "an energy is not finite";
     return "";
 }
 
+// The parameters of a checkpoint's configuration and mixture, checked as
+// gg_sim_create and gg_sim_create_mixture check them.
+Failure decode_params(const gg_config& c, const gg::SavedMixture& saved, gg::EngineParams& p, gg::InitSpec& init) {
+    const size_t s = saved.diameters.size();
+    if (s == 0) {
+        if (!saved.masses.empty() || !saved.inertia.empty() || !saved.amplitudes.empty() ||
+            !saved.restitution.empty() || !saved.species.empty())
+            return fail(GG_ERR_CHECKPOINT, "checkpoint holds part of a mixture");
+        return gg::translate_config(c, p, init);
+    }
+    if (saved.masses.size() != s || saved.inertia.size() != s || saved.amplitudes.size() != s ||
+        saved.restitution.size() != s * s || saved.species.size() != static_cast<size_t>(std::max<int64_t>(c.n_particles, 0)) ||
+        s > static_cast<size_t>(GG_MAX_SPECIES))
+        return fail(GG_ERR_CHECKPOINT, "checkpoint holds a mixture whose tables do not fit its species and disks");
+    gg_mixture m;
+    gg::fill_default_mixture(m);
+    m.species_count = static_cast<int32_t>(s);
+    m.diameters = saved.diameters.data();
+    m.masses = saved.masses.data();
+    m.inertia = saved.inertia.data();
+    m.kick_amplitudes = saved.amplitudes.data();
+    m.restitution = saved.restitution.data();
+    m.species = saved.species.data();
+    gg::MixtureShape shape;
+    Failure f = gg::check_mixture(c, m, shape);
+    if (!f.failed()) f = gg::translate_config(c, p, init, &shape);
+    if (!f.failed()) gg::apply_mixture(c, m, p);
+    return f;
+}
+
 Failure decode(const unsigned char* data, size_t size, gg_sim** out) {
-    gg_config c;
+    gg_config defaults, c;
+    gg::fill_default_config(defaults);
+    gg::SavedMixture mixture;
     const unsigned char* rest = nullptr;
     size_t rest_size = 0;
     uint32_t version = 0;
-    Failure f = gg::read_checkpoint_header(data, size, c, rest, rest_size, version);
+    Failure f = gg::read_checkpoint_header(data, size, defaults, c, mixture, rest, rest_size, version);
     if (f.status != GG_OK) return f;
-    if (c.struct_size != sizeof(gg_config))
-        return fail(GG_ERR_CHECKPOINT, "checkpoint holds a configuration of " + std::to_string(c.struct_size) +
-                                           " bytes; format " + std::to_string(version) + " stores " +
-                                           std::to_string(sizeof(gg_config)));
     gg::EngineParams p;
     gg::InitSpec init;
-    f = gg::translate_config(c, p, init);
+    f = decode_params(c, mixture, p, init);
     if (f.status != GG_OK) {
         f.message = "checkpoint holds an invalid configuration: " + f.message;
         f.field = "";  // not a field of the caller's

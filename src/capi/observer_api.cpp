@@ -107,6 +107,16 @@ GG_API gg_status gg_sim_observe_collision_details(gg_sim* sim, const gg_observer
     return observe_collisions(sim, def, callback, id, "gg_sim_observe_collision_details");
 }
 
+GG_API gg_status gg_sim_observe_collision_records(gg_sim* sim, const gg_observer_def* def, uint32_t record_size,
+                                                  gg_collision_record_callback callback, gg_observer_id* id) {
+    const char* fn = "gg_sim_observe_collision_records";
+    if (sim && !gg::known_size<gg_collision_record>(record_size))
+        return guard_sim(sim, fn, [&]() -> Failure {
+            return gg::check_size<gg_collision_record>(record_size, std::string(fn) + ": record_size");
+        });
+    return observe_collisions(sim, def, callback, id, fn);
+}
+
 GG_API gg_status gg_sim_observe_kicks(gg_sim* sim, const gg_observer_def* def,
                                       gg_kick_callback callback, gg_observer_id* id) {
     return guard_sim(sim, "gg_sim_observe_kicks", [&]() -> Failure {

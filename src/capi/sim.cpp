@@ -11,8 +11,10 @@
 #include "capi/error_state.hpp"
 #include "config/config.hpp"
 #include "engine/engine.hpp"
+#include "init/compress.hpp"
 #include "init/initial_state.hpp"
 #include "capi/measure_handle.hpp"
+#include "capi/sim_create.hpp"
 #include "capi/sim_handle.hpp"
 #include "capi/struct_sizes.hpp"
 #include "observers/observer_registry.hpp"
@@ -56,6 +58,16 @@ Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r,
                                                     " coordinate " + std::to_string(d) + " = " +
                                                     std::to_string(r[i][d]) + " is outside [0, " +
                                                     std::to_string(p.box_length) + ")");
+    if (!p.mixture.empty()) {
+        const std::vector<double> d = p.mixture.by_disk([](const gg::Species& s) { return s.diameter; });
+        const gg::OverlapPair o = gg::find_overlap_sized(p.box_length, d, r, GG_OVERLAP_TOLERANCE);
+        if (o.i >= 0)
+            return fail(GG_ERR_OVERLAP, std::string(fn) + ": disks " + std::to_string(o.i) + " and " +
+                                            std::to_string(o.j) + " are " + std::to_string(o.distance) +
+                                            " apart, closer than their contact distance " +
+                                            std::to_string(0.5 * (d[static_cast<size_t>(o.i)] + d[static_cast<size_t>(o.j)])));
+        return ok();
+    }
     const gg::OverlapPair o = gg::find_overlap(p.box_length, p.diameter, r, GG_OVERLAP_TOLERANCE);
     if (o.i >= 0)
         return fail(GG_ERR_OVERLAP, std::string(fn) + ": disks " + std::to_string(o.i) + " and " +
@@ -107,9 +119,9 @@ Failure read_config(const gg_config* config, const std::string& what, gg_config&
 
 // The model a caller passes, checked as gg_sim_create checks its fields.
 Failure translate_model(const gg_collision_model& m, gg::CollisionModel& model) {
-    if (m.reserved0 != 0 || m.reserved1 != 0)
-        return fail(GG_ERR_INVALID_ARGUMENT, "model->reserved0 and model->reserved1 must be 0",
-                    m.reserved0 != 0 ? "reserved0" : "reserved1");
+    if (m.reserved0 != 0 || m.reserved1 != 0 || m.reserved2 != 0)
+        return fail(GG_ERR_INVALID_ARGUMENT, "model->reserved0, model->reserved1 and model->reserved2 must be 0",
+                    m.reserved0 != 0 ? "reserved0" : m.reserved1 != 0 ? "reserved1" : "reserved2");
     model = gg::collision_model_of(m);
     return gg::check_collision_model(model, "model->");
 }
@@ -172,36 +184,9 @@ GG_API gg_status gg_sim_create(const gg_config* config, gg_sim** out) {
         gg_config c;
         Failure f = read_config(config, "config.struct_size", c);
         if (f.status != GG_OK) return f;
-        gg::EngineParams p;
-        gg::InitSpec init;
-        f = gg::translate_config(c, p, init);
+        std::unique_ptr<gg_sim> sim;
+        f = gg::build_sim(c, nullptr, sim);
         if (f.status != GG_OK) return f;
-        auto sim = std::make_unique<gg_sim>(p, init);
-        std::vector<Vec> r;
-        std::string why;
-        bool placed = false;
-        switch (init.positions) {
-            case GG_INIT_SQUARE_LATTICE:
-                placed = gg::place_square_lattice(p.box_length, p.diameter, p.n, r, why);
-                break;
-            case GG_INIT_HEX_LATTICE:
-                placed = gg::place_hex_lattice(p.box_length, p.diameter, p.n, r, why);
-                break;
-            default:
-                placed = gg::place_random(p.box_length, p.diameter, p.n,
-                                          sim->engine.streams().placement, r, why);
-                break;
-        }
-        if (!placed) return fail(GG_ERR_PLACEMENT_FAILED, "gg_sim_create: " + why);
-        std::vector<Vec> v = init.velocities == GG_INIT_MAXWELL
-                                 ? gg::maxwell_velocities(p.n, init.kT, p.mass,
-                                                          sim->engine.streams().velocities)
-                                 : std::vector<Vec>(static_cast<size_t>(p.n));
-        sim->engine.set_state(r, v);
-        const gg::Engine::Check check = sim->engine.check();
-        if (!check.finite || !std::isfinite(sim->engine.kinetic_energy()))
-            return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_create: init_kT / mass = " + std::to_string(init.kT / p.mass) +
-                                                 " gives velocities or energies that overflow double precision");
         *out = sim.release();
         return ok();
     });
@@ -311,12 +296,15 @@ GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
         s.stale_events = c.stale_events;
         s.kinetic_energy = e.kinetic_energy();
         const Vec mean = e.mean_velocity();
-        s.kinetic_energy_com = s.kinetic_energy - 0.5 * e.params().mass * e.size() * norm2(mean);
+        s.kinetic_energy_com = e.kinds().count() == 1
+                                   ? s.kinetic_energy - 0.5 * e.kinds().kind(0).mass * e.size() * norm2(mean)
+                                   : s.kinetic_energy - 0.5 * e.total_mass() * norm2(mean);
         s.energy_injected = e.energy_injected();
         s.energy_dissipated = e.energy_dissipated();
         s.initial_kinetic_energy = e.initial_kinetic_energy();
         s.roundoff_contacts = c.roundoff_contacts;
         s.repeat_collisions = e.repeat_collisions();
+        s.rotational_energy = e.rotational_energy();
         gg::narrow(out, out->struct_size, s);
         return ok();
     });

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "capi/error_state.hpp"
+#include "capi/restitution_hook.hpp"
 #include "common/failure.hpp"
 #include "config/config.hpp"
 #include "engine/engine.hpp"
@@ -18,6 +19,7 @@ struct gg_sim {
     gg::Engine engine;
     gg::InitSpec init;
     gg::ObserverRegistry observers;
+    gg::HostRestitution restitution{observers};
     mutable std::string last_error;
     // Measurements attached to this simulation (not owned): detached when it dies.
     std::vector<gg_measure*> measures;

@@ -22,13 +22,13 @@ struct Released;
 // the last is this library's sizeof. `fill` names the call that sets it.
 template <>
 struct Released<gg_config> {
-    static constexpr uint32_t sizes[] = {128};
+    static constexpr uint32_t sizes[] = {128, 160};  // 0.3: tangential_restitution .. inertia
     static constexpr const char* name = "gg_config";
     static constexpr const char* fill = "gg_config_default()";
 };
 template <>
 struct Released<gg_stats> {
-    static constexpr uint32_t sizes[] = {112, 120};  // 0.2: repeat_collisions
+    static constexpr uint32_t sizes[] = {112, 120, 128};  // 0.2: repeat_collisions; 0.3: rotational_energy
     static constexpr const char* name = "gg_stats";
     static constexpr const char* fill = "gg_stats_init()";
 };
@@ -40,9 +40,27 @@ struct Released<gg_observer_def> {
 };
 template <>
 struct Released<gg_collision_model> {
-    static constexpr uint32_t sizes[] = {40};  // since 0.2
+    static constexpr uint32_t sizes[] = {40, 64};  // since 0.2; 0.3: tangential_restitution .. viscoelastic_delta
     static constexpr const char* name = "gg_collision_model";
     static constexpr const char* fill = "gg_collision_model_default()";
+};
+template <>
+struct Released<gg_mixture> {
+    static constexpr uint32_t sizes[] = {64};  // since 0.3
+    static constexpr const char* name = "gg_mixture";
+    static constexpr const char* fill = "gg_mixture_default()";
+};
+template <>
+struct Released<gg_species_info> {
+    static constexpr uint32_t sizes[] = {48};  // since 0.3
+    static constexpr const char* name = "gg_species_info";
+    static constexpr const char* fill = "gg_species_info_init()";
+};
+template <>
+struct Released<gg_collision_record> {
+    static constexpr uint32_t sizes[] = {224};  // since 0.3; record_size of gg_sim_observe_collision_records
+    static constexpr const char* name = "gg_collision_record";
+    static constexpr const char* fill = "sizeof(gg_collision_record)";
 };
 template <>
 struct Released<gg_measure_def> {
@@ -59,6 +77,9 @@ struct Released<gg_fit> {
 
 // Every released size ends at a field of today's layout.
 static_assert(offsetof(gg_stats, repeat_collisions) == 112, "gg_stats of 0.1 ends at roundoff_contacts");
+static_assert(offsetof(gg_stats, rotational_energy) == 120, "gg_stats of 0.2 ends at repeat_collisions");
+static_assert(offsetof(gg_config, tangential_restitution) == 128, "gg_config of 0.1 ends at tc_time");
+static_assert(offsetof(gg_collision_model, tangential_restitution) == 40, "gg_collision_model of 0.2 ends at tc_time");
 
 template <class T>
 constexpr bool size_is_current() {
@@ -67,7 +88,9 @@ constexpr bool size_is_current() {
 }
 static_assert(size_is_current<gg_config>() && size_is_current<gg_stats>() &&
                   size_is_current<gg_observer_def>() && size_is_current<gg_collision_model>() &&
-                  size_is_current<gg_measure_def>() && size_is_current<gg_fit>(),
+                  size_is_current<gg_measure_def>() && size_is_current<gg_fit>() &&
+                  size_is_current<gg_mixture>() && size_is_current<gg_species_info>() &&
+                  size_is_current<gg_collision_record>(),
               "a struct grew: append its new size to Released<>");
 
 template <class T>

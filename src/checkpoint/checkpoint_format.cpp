@@ -28,14 +28,37 @@ T get(const unsigned char* p, size_t at) {
 uint64_t checksum(const unsigned char* data, size_t payload) {
     return fnv1a64(data + kCheckpointHeaderSize, payload, fnv1a64(data, 32));
 }
+
+// The bytes of the configuration formats 2 to 5 stored: 0.1's gg_config.
+constexpr size_t kConfigBytesBefore6 = 128;
+
+SavedMixture saved_mixture(const SpeciesTable& t) {
+    SavedMixture m;
+    for (const Species& s : t.species) {
+        m.diameters.push_back(s.relative_diameter);
+        m.masses.push_back(s.relative_mass);
+        m.inertia.push_back(s.inertia);
+        m.amplitudes.push_back(s.kick_amplitude);
+    }
+    m.restitution = t.restitution;
+    m.species = t.of_disk;
+    return m;
+}
+
+template <class A>
+void payload_fields(A& a, const gg_config& config, const Engine& engine) {
+    a.field(config);
+    const SavedMixture mixture = saved_mixture(engine.params().mixture);
+    mixture_fields(a, mixture);
+    const SavedState state = engine.save();
+    saved_state_fields(a, state, kCheckpointVersion);
+}
 }  // namespace
 
 std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engine& engine) {
     ArchiveWriter w;
     w.bytes().resize(kCheckpointHeaderSize);
-    w.field(config);
-    const SavedState state = engine.save();
-    saved_state_fields(w, state);
+    payload_fields(w, config, engine);
     std::vector<unsigned char>& out = w.bytes();
     const size_t payload = out.size() - kCheckpointHeaderSize;
     std::memcpy(out.data(), kMagic, sizeof kMagic);
@@ -50,9 +73,7 @@ std::vector<unsigned char> write_checkpoint(const gg_config& config, const Engin
 
 size_t checkpoint_size(const gg_config& config, const Engine& engine) {
     ArchiveSizer z;
-    z.field(config);
-    const SavedState state = engine.save();
-    saved_state_fields(z, state);
+    payload_fields(z, config, engine);
     return kCheckpointHeaderSize + z.size();
 }
 
@@ -60,8 +81,9 @@ static std::string version_string(uint32_t v) {
     return std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." + std::to_string(v % 100);
 }
 
-Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config& config,
-                               const unsigned char*& rest, size_t& rest_size, uint32_t& version) {
+Failure read_checkpoint_header(const unsigned char* data, size_t size, const gg_config& defaults, gg_config& config,
+                               SavedMixture& mixture, const unsigned char*& rest, size_t& rest_size,
+                               uint32_t& version) {
     if (size < kCheckpointHeaderSize || std::memcmp(data, kMagic, sizeof kMagic) != 0)
         return fail(GG_ERR_CHECKPOINT, "not a granulargas checkpoint (no magic header)");
     version = get<uint32_t>(data, 8);
@@ -88,11 +110,27 @@ Failure read_checkpoint_header(const unsigned char* data, size_t size, gg_config
         return fail(GG_ERR_CHECKPOINT, "checkpoint written by library version " + version_string(writer) +
                                            ", not a " + std::to_string(GG_VERSION_MAJOR) +
                                            ".x version (this library is " GG_VERSION_STRING ")");
-    ArchiveReader r(body, payload);
-    r.field(config);
-    if (!r.ok()) return fail(GG_ERR_CHECKPOINT, "checkpoint too short for its configuration");
-    rest = body + sizeof(gg_config);
-    rest_size = payload - sizeof(gg_config);
+    const size_t config_bytes = version >= 6 ? sizeof(gg_config) : kConfigBytesBefore6;
+    if (payload < config_bytes) return fail(GG_ERR_CHECKPOINT, "checkpoint too short for its configuration");
+    uint32_t stored_size = 0;
+    std::memcpy(&stored_size, body, sizeof stored_size);
+    if (stored_size != config_bytes)
+        return fail(GG_ERR_CHECKPOINT, "checkpoint holds a configuration of " + std::to_string(stored_size) +
+                                           " bytes; format " + std::to_string(version) + " stores " +
+                                           std::to_string(config_bytes));
+    config = defaults;
+    std::memcpy(&config, body, config_bytes);
+    config.struct_size = sizeof(gg_config);
+    rest = body + config_bytes;
+    rest_size = payload - config_bytes;
+    mixture = SavedMixture{};
+    if (version >= 6) {
+        ArchiveReader r(rest, rest_size);
+        mixture_fields(r, mixture);
+        if (!r.ok()) return fail(GG_ERR_CHECKPOINT, "checkpoint too short for its mixture");
+        rest += rest_size - r.left();
+        rest_size = r.left();
+    }
     return ok();
 }
 
@@ -109,7 +147,7 @@ Failure read_engine_state(const unsigned char* rest, size_t rest_size, uint32_t 
     SavedState state;
     if (version >= 5) {
         ArchiveReader r(rest, rest_size);
-        saved_state_fields(r, state);
+        saved_state_fields(r, state, version);
         if (!r.ok()) return fail(GG_ERR_CHECKPOINT, "checkpoint state is truncated or malformed");
         if (r.left() != 0)
             return fail(GG_ERR_CHECKPOINT, "checkpoint state has " + std::to_string(r.left()) + " bytes too many");

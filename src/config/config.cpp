@@ -21,7 +21,11 @@ void fill_default_config(gg_config& c) {
     model.rotation_max = 5.0 * kPi / 180.0;
     model.policy = RotationPolicy::RotateAnyway;
     model.tc_time = 0.0;
+    model.tangential_restitution = -1.0;
+    model.law = RestitutionLaw::Constant;
+    model.viscoelastic_delta = 0.0;
     put_collision_model(model, c);
+    c.inertia = 0.5;
     c.drive = GG_DRIVE_PERIODIC;
     c.kick_period = 0.002;
     c.kick_amplitude = 0.001;
@@ -80,6 +84,7 @@ Failure check_numbers(const gg_config& c) {
     Failure f = ok();
     const FieldCheck check{"config.", f};
     if (c.reserved0 != 0) return fail(GG_ERR_INVALID_ARGUMENT, "config.reserved0 must be 0", "reserved0");
+    if (c.reserved1 != 0) return fail(GG_ERR_INVALID_ARGUMENT, "config.reserved1 must be 0", "reserved1");
     if (c.n_particles < 1 || c.n_particles > 100000000)
         return fail(GG_ERR_OUT_OF_RANGE, "config.n_particles = " + std::to_string(c.n_particles) + " is outside [1, 10^8]",
                     "n_particles");
@@ -89,9 +94,10 @@ Failure check_numbers(const gg_config& c) {
     } doubles[] = {{"box_length", c.box_length},         {"diameter", c.diameter},
                    {"area_fraction", c.area_fraction},   {"mass", c.mass},
                    {"kick_period", c.kick_period},       {"kick_amplitude", c.kick_amplitude},
-                   {"init_kT", c.init_kT}};
+                   {"init_kT", c.init_kT},               {"inertia", c.inertia}};
     for (const auto& d : doubles)
         if (check.not_finite(d.name, d.value)) return f;
+    if (check.out_of_range("inertia", c.inertia, c.inertia > 0.0 && c.inertia <= 1.0, "(0, 1]")) return f;
     if (check.out_of_range("box_length", c.box_length, c.box_length > 0.0, "(0, inf)")) return f;
     if (check.out_of_range("mass", c.mass, c.mass > 0.0, "(0, inf)")) return f;
     if (check.out_of_range("mass", c.mass,
@@ -107,7 +113,7 @@ Failure check_enums(const gg_config& c) {
     Failure f = ok();
     const FieldCheck check{"config.", f};
     if (check.bad_enum("drive", c.drive, 3) || check.bad_enum("kick_distribution", c.kick_distribution, 2) ||
-        check.bad_enum("com_policy", c.com_policy, 2) || check.bad_enum("init_positions", c.init_positions, 3) ||
+        check.bad_enum("com_policy", c.com_policy, 2) || check.bad_enum("init_positions", c.init_positions, 4) ||
         check.bad_enum("init_velocities", c.init_velocities, 2))
         return f;
     return ok();
@@ -116,7 +122,7 @@ Failure check_enums(const gg_config& c) {
 // The diameter, given or derived from the area fraction, and what it must
 // satisfy. A failure names the one of the two fields the caller set
 // (area_fraction when both or neither).
-Failure derive_diameter(const gg_config& c, double& sigma) {
+Failure derive_diameter(const gg_config& c, const MixtureShape& shape, double& sigma) {
     Failure f = ok();
     const FieldCheck check{"config.", f};
     if (check.out_of_range("diameter", c.diameter, c.diameter >= 0.0, "[0, inf) (0 = derive it)")) return f;
@@ -124,7 +130,7 @@ Failure derive_diameter(const gg_config& c, double& sigma) {
                            "[0, pi/(2 sqrt 3)] (0 = derive it)"))
         return f;
     const char* given = c.diameter > 0.0 && c.area_fraction <= 0.0 ? "diameter" : "area_fraction";
-    const double n = static_cast<double>(c.n_particles);
+    const double n = shape.sum_d2;  // N for one species
     const double L = c.box_length;
     sigma = c.diameter;
     if (c.diameter <= 0.0 && c.area_fraction <= 0.0)
@@ -148,18 +154,19 @@ Failure derive_diameter(const gg_config& c, double& sigma) {
                     "diameter " + num(sigma) +
                         " cannot be squared in double precision; scale the box or the area fraction",
                     given);
-    if (!(sigma < 0.5 * L))
+    if (!(sigma * shape.d_max < 0.5 * L))
         return fail(GG_ERR_OUT_OF_RANGE,
-                    "diameter " + num(sigma) + " must be smaller than half the box length " + num(L), given);
+                    "diameter " + num(sigma * shape.d_max) + " must be smaller than half the box length " + num(L),
+                    given);
     return ok();
 }
 
 // The drive's period and amplitude, where there is a drive, and the
 // initial temperature.
-Failure check_drive_and_start(const gg_config& c, double sigma) {
+Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, double sigma) {
     Failure f = ok();
     const FieldCheck check{"config.", f};
-    const double vmax = speed_limit(c.mass, c.n_particles, c.box_length);
+    const double vmax = speed_limit(c.mass * shape.m_max, c.n_particles, c.box_length);
     if (c.drive != GG_DRIVE_NONE) {
         if (check.out_of_range("kick_period", c.kick_period, c.kick_period > 0.0, "(0, inf) while kicks are on"))
             return f;
@@ -171,9 +178,10 @@ Failure check_drive_and_start(const gg_config& c, double sigma) {
         // Each kick costs O(N): more than 1 / GG_MIN_KICK_PERIOD_FRACTION kicks
         // while a disk crosses its own diameter at the configuration's speed
         // scale u would make advancing one time unit practically endless.
-        const double thermal = c.init_velocities == GG_INIT_MAXWELL ? std::sqrt(2.0 * c.init_kT / c.mass) : 0.0;
-        const double u = std::max(c.kick_amplitude, thermal);
-        const double tau = u > 0.0 ? sigma / u : 1.0;
+        const double thermal =
+            c.init_velocities == GG_INIT_MAXWELL ? std::sqrt(2.0 * c.init_kT / (c.mass * shape.m_min)) : 0.0;
+        const double u = std::max({c.kick_amplitude, shape.amplitude_max, thermal});
+        const double tau = u > 0.0 ? sigma * shape.d_min / u : 1.0;
         const double t_min = GG_MIN_KICK_PERIOD_FRACTION * tau;
         if (check.out_of_range("kick_period", c.kick_period, c.kick_period >= t_min,
                                "[" + num(t_min) + ", inf): GG_MIN_KICK_PERIOD_FRACTION of the time scale sigma / u = " +
@@ -184,9 +192,10 @@ Failure check_drive_and_start(const gg_config& c, double sigma) {
     if (check.out_of_range("init_kT", c.init_kT, c.init_kT >= 0.0, "[0, inf)")) return f;
     // The whole energy N kT in one disk must still be a speed within the limit.
     const double n = static_cast<double>(c.n_particles);
+    const double m_min = c.mass * shape.m_min;
     if (check.out_of_range("init_kT", c.init_kT,
-                           c.init_velocities != GG_INIT_MAXWELL || 2.0 * n * c.init_kT <= c.mass * vmax * vmax,
-                           "[0, " + num(0.5 * c.mass * vmax * vmax / n) +
+                           c.init_velocities != GG_INIT_MAXWELL || 2.0 * n * c.init_kT <= m_min * vmax * vmax,
+                           "[0, " + num(0.5 * m_min * vmax * vmax / n) +
                                "], for which no speed can exceed the limit of GG_MAGNITUDE_LIMIT"))
         return f;
     return ok();
@@ -218,15 +227,27 @@ Failure check_collision_model(const CollisionModel& m, const char* prefix) {
     Failure f = ok();
     const FieldCheck check{prefix, f};
     if (check.not_finite("restitution", m.restitution) || check.not_finite("rotation_max", m.rotation_max) ||
-        check.not_finite("tc_time", m.tc_time))
+        check.not_finite("tc_time", m.tc_time) || check.not_finite("tangential_restitution", m.tangential_restitution) ||
+        check.not_finite("viscoelastic_delta", m.viscoelastic_delta))
         return f;
     if (check.out_of_range("restitution", m.restitution, m.restitution >= 0.0 && m.restitution <= 1.0, "[0, 1]") ||
         check.out_of_range("rotation_max", m.rotation_max, m.rotation_max >= 0.0 && m.rotation_max <= kPi,
                            "[0, pi] radians") ||
         check.bad_enum("rotation_policy", static_cast<int32_t>(m.policy), 3) ||
-        check.out_of_range("tc_time", m.tc_time, m.tc_time >= 0.0, "[0, inf) (0 = off)"))
+        check.out_of_range("tc_time", m.tc_time, m.tc_time >= 0.0, "[0, inf) (0 = off)") ||
+        check.out_of_range("tangential_restitution", m.tangential_restitution,
+                           m.tangential_restitution >= -1.0 && m.tangential_restitution <= 1.0,
+                           "[-1, 1] (-1 = smooth, +1 = perfectly rough)") ||
+        check.bad_enum("restitution_law", static_cast<int32_t>(m.law), 3) ||
+        check.out_of_range("viscoelastic_delta", m.viscoelastic_delta, m.viscoelastic_delta >= 0.0, "[0, inf)"))
         return f;
     return ok();
+}
+
+double largest_mass(const EngineParams& p) {
+    double m = p.mass;
+    for (const Species& s : p.mixture.species) m = std::max(m, s.mass);
+    return m;
 }
 
 double speed_limit(double mass, int64_t n, double box_length) {
@@ -235,7 +256,7 @@ double speed_limit(double mass, int64_t n, double box_length) {
 }
 
 Failure check_speeds(const EngineParams& p, const double* v, int64_t length, const std::string& fn) {
-    const double vmax = speed_limit(p.mass, p.n, p.box_length);
+    const double vmax = speed_limit(largest_mass(p), p.n, p.box_length);
     for (int64_t k = 0; k < length; ++k)
         if (!(std::fabs(v[k]) <= vmax))
             return fail(GG_ERR_OUT_OF_RANGE, fn + "v[" + std::to_string(k) + "] (disk " + std::to_string(k / 2) +
@@ -245,16 +266,19 @@ Failure check_speeds(const EngineParams& p, const double* v, int64_t length, con
     return ok();
 }
 
-Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
+Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, const MixtureShape* mixture) {
     if (c.struct_size != sizeof(gg_config))
         return fail(GG_ERR_INTERNAL, "translate_config: the configuration was not widened to this library's layout");
     const CollisionModel model = collision_model_of(c);
+    MixtureShape shape;
+    shape.sum_d2 = static_cast<double>(c.n_particles);
+    if (mixture) shape = *mixture;
     double sigma = 0.0;
     Failure f = check_numbers(c);
     if (!f.failed()) f = check_collision_model(model, "config.");
     if (!f.failed()) f = check_enums(c);
-    if (!f.failed()) f = derive_diameter(c, sigma);
-    if (!f.failed()) f = check_drive_and_start(c, sigma);
+    if (!f.failed()) f = derive_diameter(c, shape, sigma);
+    if (!f.failed()) f = check_drive_and_start(c, shape, sigma);
     if (f.failed()) return f;
     p.n = static_cast<int32_t>(c.n_particles);
     p.box_length = c.box_length;
@@ -267,6 +291,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init) {
     p.drive.amplitude = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_amplitude;
     p.com = static_cast<ComPolicy>(c.com_policy);
     p.seed = c.seed;
+    p.inertia = c.inertia;
     init.positions = c.init_positions;
     init.velocities = c.init_velocities;
     init.kT = c.init_kT;
@@ -277,9 +302,10 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     fill_default_config(out);
     out.n_particles = p.n;
     out.box_length = p.box_length;
-    out.diameter = p.diameter;
+    out.diameter = p.mixture.empty() ? p.diameter : p.mixture.diameter_unit;
     out.area_fraction = area_fraction(p);
-    out.mass = p.mass;
+    out.mass = p.mixture.empty() ? p.mass : p.mixture.mass_unit;
+    out.inertia = p.inertia;
     put_collision_model(p.model, out);
     out.drive = static_cast<int32_t>(p.drive.kind);
     out.kick_period = p.drive.period;

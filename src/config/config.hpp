@@ -21,10 +21,23 @@ struct InitSpec {
     double kT = 0.0;
 };
 
+// What the configuration's checks need of a mixture's species (relative to
+// the configuration's sigma and m): the sum over the disks of the squared
+// diameters (N for one species), the smallest and largest diameter and
+// mass, and the largest kick amplitude (absolute).
+struct MixtureShape {
+    double sum_d2 = 0.0;
+    double d_min = 1.0, d_max = 1.0;
+    double m_min = 1.0, m_max = 1.0;
+    double amplitude_max = 0.0;
+};
+
 // Checks every field; on success fills p and init (diameter derived).
 // `c` has this library's layout (widened from an older caller's first). A
-// failure names its field (Failure::field, the gg_config member).
-Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init);
+// failure names its field (Failure::field, the gg_config member). With a
+// mixture's shape, sigma is the unit of its diameters (derived so that all
+// disks cover area_fraction) and the limits hold for each species.
+Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, const MixtureShape* shape = nullptr);
 
 // The collision model's fields, each once: its name and where it lives in
 // gg_config, in gg_collision_model and in CollisionModel. Every conversion
@@ -36,6 +49,11 @@ void for_each_model_field(F&& f) {
     f("rotation_max", &gg_config::rotation_max, &gg_collision_model::rotation_max, &CollisionModel::rotation_max);
     f("rotation_policy", &gg_config::rotation_policy, &gg_collision_model::rotation_policy, &CollisionModel::policy);
     f("tc_time", &gg_config::tc_time, &gg_collision_model::tc_time, &CollisionModel::tc_time);
+    f("tangential_restitution", &gg_config::tangential_restitution, &gg_collision_model::tangential_restitution,
+      &CollisionModel::tangential_restitution);
+    f("restitution_law", &gg_config::restitution_law, &gg_collision_model::restitution_law, &CollisionModel::law);
+    f("viscoelastic_delta", &gg_config::viscoelastic_delta, &gg_collision_model::viscoelastic_delta,
+      &CollisionModel::viscoelastic_delta);
 }
 CollisionModel collision_model_of(const gg_config& c);
 CollisionModel collision_model_of(const gg_collision_model& c);
@@ -49,6 +67,8 @@ Failure check_collision_model(const CollisionModel& m, const char* prefix);
 // The largest velocity component GG_MAGNITUDE_LIMIT allows for disks of
 // mass m, n of them, in a box of side L: m n v^2 and (v L)^2 stay below it.
 double speed_limit(double mass, int64_t n, double box_length);
+// The heaviest disk's mass.
+double largest_mass(const EngineParams& p);
 
 // GG_ERR_OUT_OF_RANGE naming `what` if a component of v (2 n values,
 // interleaved) exceeds speed_limit(); `fn` prefixes the message.

@@ -149,7 +149,7 @@ double Engine::kick_all_general(Vec& momentum, double& fastest2) {
 }
 
 double Engine::total_mass() const {
-    if (kinds_.count() == 1) return params_.mass * params_.n;
+    if (kinds_.count() == 1) return kinds_.kind(0).mass * params_.n;
     CompensatedSum s;
     for (int32_t k = 0; k < params_.n; ++k) s.add(kinds_.of(k).mass);
     return s.value();

@@ -1,13 +1,58 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The engine's state between events: new states and collision models, the
-// synchronisation of every disk to the present, the guards of the event
-// loop (progress, collapse) and the consistency check.
+// The engine's state between events: its construction, new states and
+// collision models, the synchronisation of every disk to the present, the
+// guards of the event loop (progress, collapse) and the consistency check.
 #include <algorithm>
 #include <cmath>
 
 #include "engine/engine.hpp"
 
 namespace gg {
+
+namespace {
+
+// Cell size for the scene (the grid never makes cells smaller than one
+// diameter, nor more than about eight per disk). Driven: windows between
+// kicks are short, cell crossings inside them are rare, so the smallest
+// cells give the fewest candidate pairs. Free: crossings compete with
+// candidates. Per collision, crossings cost about A / (n sigma s) (mean free
+// path over cell side s) and the disks of a block B n s^2, least in total
+// at q = n s^2 disks per cell proportional to n^(-1/3), i.e. to phi^(-1/3);
+// the prefactor is measured (docs/performance.md, "Memory"). From
+// phi = 0.15 up the grid's floor of one diameter decides.
+double engine_cell_size(const EngineParams& p) {
+    if (p.drive.kind != DriveKind::None) return p.diameter;
+    const double density = p.n / (p.box_length * p.box_length);
+    const double per_cell = 0.2 * std::cbrt(0.16 / area_fraction(p));
+    return std::sqrt(per_cell / density);
+}
+
+}  // namespace
+
+Engine::Engine(const EngineParams& p)
+    : params_(p),
+      physics_(physics_of(p)),
+      rule_(CollisionRule::of(p.model, p.mass)),
+      general_rule_{p.model.rotation_max, p.model.policy},
+      sigma2_(p.diameter * p.diameter),
+      contact_guard2_(p.diameter * p.diameter * (1.0 + 1e-8)),
+      grid_(p.box_length, p.diameter, p.n, engine_cell_size(p)),
+      calendar_(p.n, p.drive.kind == DriveKind::None || p.tuning.calendar_queue),
+      near_(p.n, p.box_length, p.diameter, p.tuning.near_list && p.drive.kind != DriveKind::None,
+            p.tuning.near_cap_scale, p.tuning.near_bin_scale),
+      motion_(static_cast<size_t>(p.n)),
+      pending_(static_cast<size_t>(p.n)),
+      separated_from_(static_cast<size_t>(p.n), -1),
+      last_collision_(uses_tc_model(p) ? static_cast<size_t>(p.n) : 0, -std::numeric_limits<double>::infinity()),
+      approaching_partner_(tracks_repeats(p) ? static_cast<size_t>(p.n) : 0, -1),
+      collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
+      rng_(p.seed) {
+    next_kick_ = params_.drive.next_kick_time(0, 0.0, rng_.kick_times);
+    id_of_.resize(static_cast<size_t>(p.n));
+    for (int32_t k = 0; k < p.n; ++k) id_of_[k] = k;
+    derive_slots();
+    kinds_.build(p.n, p.mixture, p.mass, p.diameter, p.inertia, p.drive.amplitude, p.model, slot_of_);
+}
 
 Vec Engine::mean_velocity() const {
     if (kinds_.equal_masses()) {

@@ -38,6 +38,10 @@ std::string check_sizes(const SavedState& s, const EngineParams& p) {
     if (s.last_collision.size() != (uses_tc_model(p) ? n : 0)) return "last collision times do not have N entries";
     if (s.approaching_partner.size() != (tracks_repeats(p) ? n : 0)) return "repeat partners do not have N entries";
     if (s.cells.size() != (s.listed ? 0 : n)) return "cells do not have N entries";
+    if (s.spins.size() != 0 && s.spins.size() != n) return "spins do not have N entries";
+    if (is_rough(p.model) && s.spins.size() != n) return "rough disks without spins";
+    for (const double w : s.spins)
+        if (!std::isfinite(w)) return "a spin is not finite";
     return "";
 }
 
@@ -217,6 +221,7 @@ SavedState Engine::save() const {
     static_assert(SavedState::kStreams == 8, "the streams listed above");
     for (int k = 0; k < SavedState::kStreams; ++k) s.streams[k] = streams[k]->state();
     if (s.listed) s.near = near_.bounds();
+    s.spins = kinds_.spins();
     return s;
 }
 
@@ -235,6 +240,9 @@ std::string Engine::restore(const SavedState& s) {
     motion_ = s.motion;
     id_of_ = s.id;
     derive_slots();
+    kinds_.build(params_.n, params_.mixture, params_.mass, params_.diameter, params_.inertia, params_.drive.amplitude,
+                 params_.model, slot_of_);
+    if (!s.spins.empty()) kinds_.set_spins(s.spins);
     separated_from_ = s.separated_from;
     last_collision_ = s.last_collision;
     approaching_partner_ = s.approaching_partner;

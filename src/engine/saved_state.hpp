@@ -86,6 +86,8 @@ struct SavedState {
     Xoshiro256pp::State streams[kStreams];
     bool listed = false;
     NearList::Bounds near;  // zero unless listed
+    // Format 6: each slot's angular velocity (empty where no spin is kept).
+    std::vector<double> spins;
 };
 
 }  // namespace gg

@@ -113,6 +113,38 @@ std::vector<Vec> maxwell_velocities(int32_t n, double kT, double mass, Xoshiro25
     return v;
 }
 
+std::vector<Vec> maxwell_velocities_mixed(const std::vector<double>& m, double kT, Xoshiro256pp& rng) {
+    const size_t n = m.size();
+    std::vector<Vec> v(n);
+    if (kT <= 0.0 || n < 2) return v;
+    Vec p;
+    double total = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        const double s = std::sqrt(kT / m[i]);
+        for (int d = 0; d < kDim; ++d) v[i][d] = s * rng.normal();
+        p += m[i] * v[i];
+        total += m[i];
+    }
+    const Vec mean = p * (1.0 / total);
+    double energy = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        v[i] -= mean;
+        energy += 0.5 * m[i] * norm2(v[i]);
+    }
+    if (energy > 0.0) {
+        const double scale = std::sqrt(static_cast<double>(n) * kT / energy);
+        for (Vec& w : v) w *= scale;
+    }
+    return v;
+}
+
+std::vector<double> maxwell_spins(const std::vector<double>& inertia, double kT, Xoshiro256pp& rng) {
+    std::vector<double> w(inertia.size(), 0.0);
+    if (kT <= 0.0) return w;
+    for (size_t i = 0; i < w.size(); ++i) w[i] = std::sqrt(kT / inertia[i]) * rng.normal();
+    return w;
+}
+
 OverlapPair find_overlap(double L, double sigma, const std::vector<Vec>& r, double tolerance) {
     const int32_t n = static_cast<int32_t>(r.size());
     CellGrid grid(L, sigma, n);

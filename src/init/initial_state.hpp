@@ -28,6 +28,14 @@ bool place_hex_lattice(double L, double sigma, int32_t n, std::vector<Vec>& out,
 // n kT (2D); all zero if kT == 0 or n == 1.
 std::vector<Vec> maxwell_velocities(int32_t n, double kT, double mass, Xoshiro256pp& rng);
 
+// The same for disks of masses m (by id): each component of disk i of
+// variance kT / m_i, the total momentum removed, the kinetic energy exactly
+// n kT.
+std::vector<Vec> maxwell_velocities_mixed(const std::vector<double>& m, double kT, Xoshiro256pp& rng);
+
+// Gaussian angular velocities of temperature kT: disk i's of variance kT / I_i.
+std::vector<double> maxwell_spins(const std::vector<double>& inertia, double kT, Xoshiro256pp& rng);
+
 // The first pair (i < j) closer than sigma (1 - tolerance), or {-1, -1}.
 struct OverlapPair {
     int32_t i = -1, j = -1;

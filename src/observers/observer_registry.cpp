@@ -8,15 +8,22 @@ namespace gg {
 
 gg_observer_id ObserverRegistry::add_collisions(const gg_observer_def& def,
                                                 gg_collision_callback cb) {
-    collisions_.push_back({next_id_, cb, nullptr, def.user_data, def.batch_size, {}, {}, false});
+    collisions_.push_back({next_id_, cb, nullptr, nullptr, def.user_data, def.batch_size, {}, {}, {}, false});
     collisions_.back().buffer.reserve(static_cast<size_t>(std::min<int64_t>(def.batch_size, 1 << 16)));
     return next_id_++;
 }
 
 gg_observer_id ObserverRegistry::add_collisions(const gg_observer_def& def,
                                                 gg_collision_detail_callback cb) {
-    collisions_.push_back({next_id_, nullptr, cb, def.user_data, def.batch_size, {}, {}, false});
+    collisions_.push_back({next_id_, nullptr, cb, nullptr, def.user_data, def.batch_size, {}, {}, {}, false});
     collisions_.back().details.reserve(static_cast<size_t>(std::min<int64_t>(def.batch_size, 1 << 14)));
+    ++detailed_;
+    return next_id_++;
+}
+
+gg_observer_id ObserverRegistry::add_collisions(const gg_observer_def& def, gg_collision_record_callback cb) {
+    collisions_.push_back({next_id_, nullptr, nullptr, cb, def.user_data, def.batch_size, {}, {}, {}, false});
+    collisions_.back().records.reserve(static_cast<size_t>(std::min<int64_t>(def.batch_size, 1 << 14)));
     ++detailed_;
     return next_id_++;
 }
@@ -55,7 +62,7 @@ bool ObserverRegistry::remove(gg_observer_id id) {
 void ObserverRegistry::compact() {
     auto gone = [](const auto& s) { return s.removed; };
     for (const CollisionStream& s : collisions_)
-        if (s.removed && s.detailed) --detailed_;
+        if (s.removed && (s.detailed || s.recorded)) --detailed_;
     collisions_.erase(std::remove_if(collisions_.begin(), collisions_.end(), gone),
                       collisions_.end());
     kicks_.erase(std::remove_if(kicks_.begin(), kicks_.end(), gone), kicks_.end());
@@ -96,14 +103,18 @@ Control ObserverRegistry::deliver(CollisionStream& s, const char* kind) {
     if (buffered(s) == 0 || s.removed) {
         s.buffer.clear();
         s.details.clear();
+        s.records.clear();
         return Control::Continue;
     }
     ++depth_;
-    const int32_t r = s.detailed ? s.detailed(s.user, owner_, s.details.data(), static_cast<int64_t>(s.details.size()))
-                                 : s.basic(s.user, owner_, s.buffer.data(), static_cast<int64_t>(s.buffer.size()));
+    const int32_t r =
+        s.detailed   ? s.detailed(s.user, owner_, s.details.data(), static_cast<int64_t>(s.details.size()))
+        : s.recorded ? s.recorded(s.user, owner_, s.records.data(), static_cast<int64_t>(s.records.size()))
+                     : s.basic(s.user, owner_, s.buffer.data(), static_cast<int64_t>(s.buffer.size()));
     --depth_;
     s.buffer.clear();
     s.details.clear();
+    s.records.clear();
     return judge(r, s.id, kind);
 }
 
@@ -144,6 +155,23 @@ Control ObserverRegistry::on_collision(const CollisionRecord& c) {
         detail.flags = flag(d.repeat, GG_COLLISION_REPEAT) | flag(d.leaves_approaching, GG_COLLISION_LEAVES_APPROACHING) |
                        flag(d.tc_elastic, GG_COLLISION_TC_ELASTIC) | flag(d.angle_redrawn, GG_COLLISION_ANGLE_REDRAWN);
     }
+    // A record is the detail and what follows it (built per record stream:
+    // most scenes have none).
+    const auto record = [&]() {
+        gg_collision_record r{};
+        r.detail = detail;
+        if (const CollisionDetail* d = c.detail) {
+            r.species_i = d->species_i;
+            r.species_j = d->species_j;
+            r.wi_before = d->wi_before;
+            r.wj_before = d->wj_before;
+            r.wi_after = d->wi_after;
+            r.wj_after = d->wj_after;
+            r.tangential_restitution = d->tangential_restitution;
+            r.contact_tangential_speed = d->contact_tangential_speed;
+        }
+        return r;
+    };
     Control worst = Control::Continue;
     // Index loop: callbacks may mark entries removed but never add any.
     for (size_t k = 0; k < collisions_.size(); ++k) {
@@ -151,6 +179,8 @@ Control ObserverRegistry::on_collision(const CollisionRecord& c) {
         if (s.removed) continue;
         if (s.detailed)
             s.details.push_back(detail);
+        else if (s.recorded)
+            s.records.push_back(record());
         else
             s.buffer.push_back(ev);
         if (static_cast<int64_t>(buffered(s)) >= s.batch) {

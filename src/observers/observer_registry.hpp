@@ -19,12 +19,17 @@ public:
 
     gg_observer_id add_collisions(const gg_observer_def& def, gg_collision_callback cb);
     gg_observer_id add_collisions(const gg_observer_def& def, gg_collision_detail_callback cb);
+    gg_observer_id add_collisions(const gg_observer_def& def, gg_collision_record_callback cb);
     gg_observer_id add_kicks(const gg_observer_def& def, gg_kick_callback cb);
     gg_observer_id add_samples(const gg_observer_def& def, double t0, gg_sample_callback cb);
     bool remove(gg_observer_id id);
     bool empty() const { return collisions_.empty() && kicks_.empty() && samples_.empty(); }
 
     bool in_callback() const { return depth_ > 0; }
+    // Around a host callback that is not an observer (the restitution law):
+    // the simulation is read-only inside it, as in observers.
+    void enter_callback() { ++depth_; }
+    void leave_callback() { --depth_; }
     // Message and status of the last callback failure: GG_ERR_CALLBACK_FAILED,
     // or what the failing callback reported with report_failure().
     const std::string& failure() const { return failure_; }
@@ -66,16 +71,19 @@ private:
         double next_time() const { return t0 + static_cast<double>(next_index) * dt; }
     };
 
-    // Basic and detailed collision observers share one list, so that both
-    // kinds are called in registration order; each keeps its own buffer.
+    // Basic, detailed and record collision observers share one list, so
+    // that all kinds are called in registration order; each keeps its own
+    // buffer.
     struct CollisionStream {
         gg_observer_id id;
         gg_collision_callback basic;
-        gg_collision_detail_callback detailed;  // exactly one of the two is set
+        gg_collision_detail_callback detailed;  // exactly one of the three is set
+        gg_collision_record_callback recorded;
         void* user;
         int64_t batch;
         std::vector<gg_collision_event> buffer;
         std::vector<gg_collision_detail> details;
+        std::vector<gg_collision_record> records;
         bool removed = false;
     };
 
@@ -84,7 +92,9 @@ private:
     template <class S>
     Control deliver(S& s, const char* kind);
     Control deliver(CollisionStream& s, const char* kind);
-    size_t buffered(const CollisionStream& s) const { return s.detailed ? s.details.size() : s.buffer.size(); }
+    size_t buffered(const CollisionStream& s) const {
+        return s.detailed ? s.details.size() : s.recorded ? s.records.size() : s.buffer.size();
+    }
     Control judge(int32_t result, gg_observer_id id, const char* kind);
     void compact();
 

@@ -20,6 +20,10 @@ struct Species {
     double mass = 1.0;            // absolute
     double inertia = 0.5;         // q = I / (m r^2), (0, 1]; 1/2 for uniform disks
     double kick_amplitude = 0.0;  // dV of this species' kicks
+    // The diameter and mass as the caller gave them, in units of the
+    // configuration's (kept so that a checkpoint rebuilds the same bits).
+    double relative_diameter = 1.0;
+    double relative_mass = 1.0;
 };
 
 struct SpeciesTable {
@@ -56,6 +60,13 @@ struct SpeciesTable {
         for (const double r : restitution)
             if (!std::isnan(r) && r != 1.0) return true;
         return false;
+    }
+    // A property of each disk, by id.
+    template <class F>
+    std::vector<double> by_disk(F&& property) const {
+        std::vector<double> v(of_disk.size());
+        for (size_t i = 0; i < v.size(); ++i) v[i] = property(species[static_cast<size_t>(of_disk[i])]);
+        return v;
     }
     // Sum of the disks' areas.
     double disk_area() const {
