@@ -44,7 +44,10 @@ module granulargas
   integer(c_int32_t), parameter, public :: GG_KICK_UNIFORM = 0, GG_KICK_GAUSSIAN = 1
   integer(c_int32_t), parameter, public :: GG_COM_SUBTRACT = 0, GG_COM_FREE = 1
   integer(c_int32_t), parameter, public :: GG_INIT_RANDOM = 0, GG_INIT_SQUARE_LATTICE = 1, &
-    GG_INIT_HEX_LATTICE = 2
+    GG_INIT_HEX_LATTICE = 2, GG_INIT_COMPRESSED = 3
+  integer(c_int32_t), parameter, public :: GG_RESTITUTION_CONSTANT = 0, GG_RESTITUTION_VISCOELASTIC = 1, &
+    GG_RESTITUTION_HOST = 2
+  integer(c_int32_t), parameter, public :: GG_MAX_SPECIES = 64
   integer(c_int32_t), parameter, public :: GG_INIT_MAXWELL = 0, GG_INIT_AT_REST = 1
   integer(c_int32_t), parameter, public :: GG_FRAME_LAB = 0, GG_FRAME_COM = 1
   ! ---- observers --------------------------------------------------------------
@@ -72,9 +75,12 @@ module granulargas
     real(c_double) :: init_kT = 0
     integer(c_int64_t) :: seed = 0  ! uint64_t in C: seeds above huge(0_c_int64_t) are negative here
     real(c_double) :: tc_time = 0
+    real(c_double) :: tangential_restitution = 0
+    integer(c_int32_t) :: restitution_law = 0, reserved1 = 0
+    real(c_double) :: viscoelastic_delta = 0, inertia = 0
   end type
 
-  !> gg_stats (0.2 layout, 120 bytes): prepare with gg_stats_init().
+  !> gg_stats (0.3 layout, 128 bytes): prepare with gg_stats_init().
   type, bind(c), public :: gg_stats
     integer(c_int32_t) :: struct_size = 0, reserved0 = 0
     real(c_double) :: time = 0
@@ -85,6 +91,7 @@ module granulargas
     real(c_double) :: initial_kinetic_energy = 0
     integer(c_int64_t) :: roundoff_contacts = 0
     integer(c_int64_t) :: repeat_collisions = 0
+    real(c_double) :: rotational_energy = 0
   end type
 
   !> gg_collision_model: fill with gg_collision_model_default().
@@ -93,6 +100,36 @@ module granulargas
     real(c_double) :: restitution = 0, rotation_max = 0
     integer(c_int32_t) :: rotation_policy = 0, reserved1 = 0
     real(c_double) :: tc_time = 0
+    real(c_double) :: tangential_restitution = 0
+    integer(c_int32_t) :: restitution_law = 0, reserved2 = 0
+    real(c_double) :: viscoelastic_delta = 0
+  end type
+
+  !> gg_mixture: fill with gg_mixture_default(); the arrays are c_loc of
+  !> the caller's (or c_null_ptr), read at creation.
+  type, bind(c), public :: gg_mixture
+    integer(c_int32_t) :: struct_size = 0, species_count = 0
+    type(c_ptr) :: counts = c_null_ptr, diameters = c_null_ptr, masses = c_null_ptr
+    type(c_ptr) :: inertia = c_null_ptr, kick_amplitudes = c_null_ptr, restitution = c_null_ptr
+    type(c_ptr) :: species = c_null_ptr
+  end type
+
+  !> gg_species_info: prepare with gg_species_info_init().
+  type, bind(c), public :: gg_species_info
+    integer(c_int32_t) :: struct_size = 0, reserved0 = 0
+    integer(c_int64_t) :: count = 0
+    real(c_double) :: diameter = 0, mass = 0, inertia = 0, kick_amplitude = 0
+  end type
+
+  !> gg_impact: what a restitution callback is told of one impact.
+  type, bind(c), public :: gg_impact
+    integer(c_int32_t) :: struct_size = 0, reserved0 = 0
+    real(c_double) :: time = 0
+    integer(c_int64_t) :: i = 0, j = 0
+    integer(c_int32_t) :: species_i = 0, species_j = 0
+    real(c_double) :: normal_speed = 0, tangential_speed = 0
+    real(c_double) :: normal(2) = 0, vi(2) = 0, vj(2) = 0
+    real(c_double) :: wi = 0, wj = 0
   end type
 
   !> gg_collision_event (frozen layout, delivered as arrays).
@@ -122,6 +159,14 @@ module granulargas
     real(c_double) :: normal(2) = 0
     real(c_double) :: tangential_speed = 0, rotation_angle = 0, restitution = 0
     integer(c_int32_t) :: flags = 0, reserved0 = 0
+  end type
+
+  !> gg_collision_record (frozen layout per size, delivered as arrays).
+  type, bind(c), public :: gg_collision_record
+    type(gg_collision_detail) :: detail
+    integer(c_int32_t) :: species_i = 0, species_j = 0
+    real(c_double) :: wi_before = 0, wj_before = 0, wi_after = 0, wj_after = 0
+    real(c_double) :: tangential_restitution = 0, contact_tangential_speed = 0
   end type
 
   !> gg_observer_def: fill with gg_observer_def_default().
@@ -178,6 +223,19 @@ module granulargas
       integer(c_int64_t), value :: count
       integer(c_int32_t) :: r
     end function
+    function gg_collision_record_callback(user_data, sim, events, count) bind(c) result(r)
+      import :: c_ptr, c_int64_t, c_int32_t
+      type(c_ptr), value :: user_data, sim, events
+      integer(c_int64_t), value :: count
+      integer(c_int32_t) :: r
+    end function
+    !> `impact` points at one gg_impact; set normal (and, rough disks, tangential).
+    function gg_restitution_callback(user_data, impact, normal, tangential) bind(c) result(r)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: user_data, impact
+      real(c_double), intent(inout) :: normal, tangential
+      integer(c_int32_t) :: r
+    end function
     !> `sample` points at one gg_sample_event; `sim` may be read with the
     !> gg_sim_get_* functions (or gg_simulation_view(sim)).
     function gg_sample_callback(user_data, sim, sample) bind(c) result(r)
@@ -187,6 +245,7 @@ module granulargas
     end function
   end interface
   public :: gg_collision_callback, gg_collision_detail_callback, gg_kick_callback, gg_sample_callback
+  public :: gg_collision_record_callback, gg_restitution_callback
 
   ! ---- the C functions, under their C names -----------------------------------
   public :: gg_status_string, gg_last_error, gg_last_error_field, gg_version, gg_version_string
@@ -207,6 +266,10 @@ module granulargas
   public :: gg_measure_create_detached, gg_measure_feed_collisions, gg_measure_feed_kicks
   public :: gg_measure_feed_sample, gg_measure_set_baseline, gg_fit_init
   public :: gg_fit_collision_rate, gg_fit_power_law
+  public :: gg_mixture_default, gg_sim_create_mixture, gg_sim_get_species_count, gg_sim_get_species
+  public :: gg_species_info_init, gg_sim_get_species_info, gg_sim_get_pair_restitution
+  public :: gg_sim_set_pair_restitution, gg_sim_get_angular_velocities, gg_sim_set_angular_velocities
+  public :: gg_sim_set_restitution_callback, gg_viscoelastic_restitution, gg_sim_observe_collision_records
 
   interface
     function gg_status_string(status) bind(c, name="gg_status_string") result(r)
@@ -460,6 +523,101 @@ module granulargas
       import :: c_ptr, c_int64_t, c_int32_t
       type(c_ptr), value :: sim
       integer(c_int64_t), value :: id
+      integer(c_int32_t) :: r
+    end function
+    function gg_mixture_default(mixture, struct_size) bind(c, name="gg_mixture_default") result(r)
+      import :: gg_mixture, c_int32_t
+      type(gg_mixture), intent(inout) :: mixture
+      integer(c_int32_t), value :: struct_size
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_create_mixture(config, mixture, sim) bind(c, name="gg_sim_create_mixture") result(r)
+      import :: c_ptr, gg_config, gg_mixture, c_int32_t
+      type(gg_config), intent(in) :: config
+      type(gg_mixture), intent(in) :: mixture
+      type(c_ptr), intent(out) :: sim
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_get_species_count(sim, count) bind(c, name="gg_sim_get_species_count") result(r)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: sim
+      integer(c_int32_t), intent(out) :: count
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_get_species(sim, species, length) bind(c, name="gg_sim_get_species") result(r)
+      import :: c_ptr, c_int64_t, c_int32_t
+      type(c_ptr), value :: sim
+      integer(c_int32_t), intent(out) :: species(*)
+      integer(c_int64_t), value :: length
+      integer(c_int32_t) :: r
+    end function
+    function gg_species_info_init(info, struct_size) bind(c, name="gg_species_info_init") result(r)
+      import :: gg_species_info, c_int32_t
+      type(gg_species_info), intent(inout) :: info
+      integer(c_int32_t), value :: struct_size
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_get_species_info(sim, s, info) bind(c, name="gg_sim_get_species_info") result(r)
+      import :: c_ptr, gg_species_info, c_int32_t
+      type(c_ptr), value :: sim
+      integer(c_int32_t), value :: s
+      type(gg_species_info), intent(inout) :: info
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_get_pair_restitution(sim, a, b, restitution) &
+        bind(c, name="gg_sim_get_pair_restitution") result(r)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: sim
+      integer(c_int32_t), value :: a, b
+      real(c_double), intent(out) :: restitution
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_set_pair_restitution(sim, a, b, restitution) &
+        bind(c, name="gg_sim_set_pair_restitution") result(r)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: sim
+      integer(c_int32_t), value :: a, b
+      real(c_double), value :: restitution
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_get_angular_velocities(sim, w, length) bind(c, name="gg_sim_get_angular_velocities") result(r)
+      import :: c_ptr, c_double, c_int64_t, c_int32_t
+      type(c_ptr), value :: sim
+      real(c_double), intent(out) :: w(*)
+      integer(c_int64_t), value :: length
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_set_angular_velocities(sim, w, length) bind(c, name="gg_sim_set_angular_velocities") result(r)
+      import :: c_ptr, c_double, c_int64_t, c_int32_t
+      type(c_ptr), value :: sim
+      real(c_double), intent(in) :: w(*)
+      integer(c_int64_t), value :: length
+      integer(c_int32_t) :: r
+    end function
+    !> callback: c_funloc of a procedure(gg_restitution_callback), or c_null_funptr.
+    function gg_sim_set_restitution_callback(sim, callback, user_data) &
+        bind(c, name="gg_sim_set_restitution_callback") result(r)
+      import :: c_ptr, c_funptr, c_int32_t
+      type(c_ptr), value :: sim
+      type(c_funptr), value :: callback
+      type(c_ptr), value :: user_data
+      integer(c_int32_t) :: r
+    end function
+    function gg_viscoelastic_restitution(normal_speed, delta) bind(c, name="gg_viscoelastic_restitution") result(r)
+      import :: c_double
+      real(c_double), value :: normal_speed, delta
+      real(c_double) :: r
+    end function
+    !> callback: c_funloc of a procedure(gg_collision_record_callback);
+    !> record_size: c_sizeof of a type(gg_collision_record).
+    function gg_sim_observe_collision_records(sim, def, record_size, callback, id) &
+        bind(c, name="gg_sim_observe_collision_records") result(r)
+      import :: c_ptr, gg_observer_def, c_funptr, c_int64_t, c_int32_t
+      type(c_ptr), value :: sim
+      type(gg_observer_def), intent(in) :: def
+      integer(c_int32_t), value :: record_size
+      type(c_funptr), value :: callback
+      integer(c_int64_t), intent(out) :: id
       integer(c_int32_t) :: r
     end function
     function gg_measure_def_default(def, kind, struct_size) bind(c, name="gg_measure_def_default") result(r)

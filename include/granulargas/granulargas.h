@@ -281,7 +281,7 @@ enum gg_restitution_law {
     /** The host's function, set with gg_sim_set_restitution_callback(), gives each
      *  collision's restitution from the impact; an advance without one fails with
      *  GG_ERR_INVALID_ARGUMENT. */
-    GG_RESTITUTION_CALLBACK = 2
+    GG_RESTITUTION_HOST = 2
 };
 
 /** Initial velocities. */
@@ -930,8 +930,8 @@ typedef int32_t (*gg_restitution_callback)(void* user_data, const gg_impact* imp
 
 /**
  * @brief Set (or, with NULL, remove) the host's restitution law used under
- *        GG_RESTITUTION_CALLBACK: called once per collision, before it
- *        happens. Costs only scenes whose law is GG_RESTITUTION_CALLBACK
+ *        GG_RESTITUTION_HOST: called once per collision, before it
+ *        happens. Costs only scenes whose law is GG_RESTITUTION_HOST
  *        (docs/performance.md gives the cost per collision).
  *
  * A callback that fails, or answers NaN or a value outside its range, fails

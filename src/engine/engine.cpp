@@ -52,9 +52,9 @@ RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_targ
     if (start_run(collision_target, event_target) != RunResult::Done) return RunResult::NotFinite;
     if (physics_ == Physics::Plain) return run_loop<PlainPhysics>(t_end, collision_target, event_target);
     if (params_.model.law == RestitutionLaw::Callback && !restitution_hook_) {
-        law_failure_ = "the restitution law is GG_RESTITUTION_CALLBACK but no restitution callback is set "
+        law_failure_ = "the restitution law is GG_RESTITUTION_HOST but no restitution callback is set "
                        "(gg_sim_set_restitution_callback)";
-        return RunResult::LawFailed;
+        return RunResult::NoLaw;
     }
     if (physics_ == Physics::General) return run_loop<GeneralPhysics>(t_end, collision_target, event_target);
     return run_loop<SizedPhysics>(t_end, collision_target, event_target);

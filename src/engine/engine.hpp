@@ -187,8 +187,9 @@ struct Counters {
 
 // Why a run returned.
 // LawFailed: the host's restitution law refused a collision (law_failure()
-// says why), which was then not processed.
-enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse, NotFinite, Stalled, LawFailed };
+// says why), which was then not processed; NoLaw: the law is the host's
+// and none is set (nothing was processed).
+enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse, NotFinite, Stalled, LawFailed, NoLaw };
 
 // A count of collisions (or of events without kicks) that nothing can bring
 // any closer is given up (RunResult::NoEvents): exactly when every disk

@@ -23,6 +23,10 @@ program layout
   type(gg_observer_def), target :: v_gg_observer_def
   type(gg_measure_def), target :: v_gg_measure_def
   type(gg_fit), target :: v_gg_fit
+  type(gg_mixture), target :: v_gg_mixture
+  type(gg_species_info), target :: v_gg_species_info
+  type(gg_impact), target :: v_gg_impact
+  type(gg_collision_record), target :: v_gg_collision_record
 
   call expect("gg_config", int(c_sizeof(v_gg_config), c_int64_t))
   call expect("gg_config.struct_size", &
@@ -65,6 +69,16 @@ program layout
     offset(c_loc(v_gg_config%seed), c_loc(v_gg_config)))
   call expect("gg_config.tc_time", &
     offset(c_loc(v_gg_config%tc_time), c_loc(v_gg_config)))
+  call expect("gg_config.tangential_restitution", &
+    offset(c_loc(v_gg_config%tangential_restitution), c_loc(v_gg_config)))
+  call expect("gg_config.restitution_law", &
+    offset(c_loc(v_gg_config%restitution_law), c_loc(v_gg_config)))
+  call expect("gg_config.reserved1", &
+    offset(c_loc(v_gg_config%reserved1), c_loc(v_gg_config)))
+  call expect("gg_config.viscoelastic_delta", &
+    offset(c_loc(v_gg_config%viscoelastic_delta), c_loc(v_gg_config)))
+  call expect("gg_config.inertia", &
+    offset(c_loc(v_gg_config%inertia), c_loc(v_gg_config)))
   call expect("gg_stats", int(c_sizeof(v_gg_stats), c_int64_t))
   call expect("gg_stats.struct_size", &
     offset(c_loc(v_gg_stats%struct_size), c_loc(v_gg_stats)))
@@ -98,6 +112,8 @@ program layout
     offset(c_loc(v_gg_stats%roundoff_contacts), c_loc(v_gg_stats)))
   call expect("gg_stats.repeat_collisions", &
     offset(c_loc(v_gg_stats%repeat_collisions), c_loc(v_gg_stats)))
+  call expect("gg_stats.rotational_energy", &
+    offset(c_loc(v_gg_stats%rotational_energy), c_loc(v_gg_stats)))
   call expect("gg_collision_model", int(c_sizeof(v_gg_collision_model), c_int64_t))
   call expect("gg_collision_model.struct_size", &
     offset(c_loc(v_gg_collision_model%struct_size), c_loc(v_gg_collision_model)))
@@ -113,6 +129,14 @@ program layout
     offset(c_loc(v_gg_collision_model%reserved1), c_loc(v_gg_collision_model)))
   call expect("gg_collision_model.tc_time", &
     offset(c_loc(v_gg_collision_model%tc_time), c_loc(v_gg_collision_model)))
+  call expect("gg_collision_model.tangential_restitution", &
+    offset(c_loc(v_gg_collision_model%tangential_restitution), c_loc(v_gg_collision_model)))
+  call expect("gg_collision_model.restitution_law", &
+    offset(c_loc(v_gg_collision_model%restitution_law), c_loc(v_gg_collision_model)))
+  call expect("gg_collision_model.reserved2", &
+    offset(c_loc(v_gg_collision_model%reserved2), c_loc(v_gg_collision_model)))
+  call expect("gg_collision_model.viscoelastic_delta", &
+    offset(c_loc(v_gg_collision_model%viscoelastic_delta), c_loc(v_gg_collision_model)))
   call expect("gg_collision_event", int(c_sizeof(v_gg_collision_event), c_int64_t))
   call expect("gg_collision_event.time", &
     offset(c_loc(v_gg_collision_event%time), c_loc(v_gg_collision_event)))
@@ -230,6 +254,88 @@ program layout
     offset(c_loc(v_gg_fit%chi2_dof), c_loc(v_gg_fit)))
   call expect("gg_fit.dof", &
     offset(c_loc(v_gg_fit%dof), c_loc(v_gg_fit)))
+  call expect("gg_mixture", int(c_sizeof(v_gg_mixture), c_int64_t))
+  call expect("gg_mixture.struct_size", &
+    offset(c_loc(v_gg_mixture%struct_size), c_loc(v_gg_mixture)))
+  call expect("gg_mixture.species_count", &
+    offset(c_loc(v_gg_mixture%species_count), c_loc(v_gg_mixture)))
+  call expect("gg_mixture.counts", &
+    offset(c_loc(v_gg_mixture%counts), c_loc(v_gg_mixture)))
+  call expect("gg_mixture.diameters", &
+    offset(c_loc(v_gg_mixture%diameters), c_loc(v_gg_mixture)))
+  call expect("gg_mixture.masses", &
+    offset(c_loc(v_gg_mixture%masses), c_loc(v_gg_mixture)))
+  call expect("gg_mixture.inertia", &
+    offset(c_loc(v_gg_mixture%inertia), c_loc(v_gg_mixture)))
+  call expect("gg_mixture.kick_amplitudes", &
+    offset(c_loc(v_gg_mixture%kick_amplitudes), c_loc(v_gg_mixture)))
+  call expect("gg_mixture.restitution", &
+    offset(c_loc(v_gg_mixture%restitution), c_loc(v_gg_mixture)))
+  call expect("gg_mixture.species", &
+    offset(c_loc(v_gg_mixture%species), c_loc(v_gg_mixture)))
+  call expect("gg_species_info", int(c_sizeof(v_gg_species_info), c_int64_t))
+  call expect("gg_species_info.struct_size", &
+    offset(c_loc(v_gg_species_info%struct_size), c_loc(v_gg_species_info)))
+  call expect("gg_species_info.reserved0", &
+    offset(c_loc(v_gg_species_info%reserved0), c_loc(v_gg_species_info)))
+  call expect("gg_species_info.count", &
+    offset(c_loc(v_gg_species_info%count), c_loc(v_gg_species_info)))
+  call expect("gg_species_info.diameter", &
+    offset(c_loc(v_gg_species_info%diameter), c_loc(v_gg_species_info)))
+  call expect("gg_species_info.mass", &
+    offset(c_loc(v_gg_species_info%mass), c_loc(v_gg_species_info)))
+  call expect("gg_species_info.inertia", &
+    offset(c_loc(v_gg_species_info%inertia), c_loc(v_gg_species_info)))
+  call expect("gg_species_info.kick_amplitude", &
+    offset(c_loc(v_gg_species_info%kick_amplitude), c_loc(v_gg_species_info)))
+  call expect("gg_impact", int(c_sizeof(v_gg_impact), c_int64_t))
+  call expect("gg_impact.struct_size", &
+    offset(c_loc(v_gg_impact%struct_size), c_loc(v_gg_impact)))
+  call expect("gg_impact.reserved0", &
+    offset(c_loc(v_gg_impact%reserved0), c_loc(v_gg_impact)))
+  call expect("gg_impact.time", &
+    offset(c_loc(v_gg_impact%time), c_loc(v_gg_impact)))
+  call expect("gg_impact.i", &
+    offset(c_loc(v_gg_impact%i), c_loc(v_gg_impact)))
+  call expect("gg_impact.j", &
+    offset(c_loc(v_gg_impact%j), c_loc(v_gg_impact)))
+  call expect("gg_impact.species_i", &
+    offset(c_loc(v_gg_impact%species_i), c_loc(v_gg_impact)))
+  call expect("gg_impact.species_j", &
+    offset(c_loc(v_gg_impact%species_j), c_loc(v_gg_impact)))
+  call expect("gg_impact.normal_speed", &
+    offset(c_loc(v_gg_impact%normal_speed), c_loc(v_gg_impact)))
+  call expect("gg_impact.tangential_speed", &
+    offset(c_loc(v_gg_impact%tangential_speed), c_loc(v_gg_impact)))
+  call expect("gg_impact.normal", &
+    offset(c_loc(v_gg_impact%normal), c_loc(v_gg_impact)))
+  call expect("gg_impact.vi", &
+    offset(c_loc(v_gg_impact%vi), c_loc(v_gg_impact)))
+  call expect("gg_impact.vj", &
+    offset(c_loc(v_gg_impact%vj), c_loc(v_gg_impact)))
+  call expect("gg_impact.wi", &
+    offset(c_loc(v_gg_impact%wi), c_loc(v_gg_impact)))
+  call expect("gg_impact.wj", &
+    offset(c_loc(v_gg_impact%wj), c_loc(v_gg_impact)))
+  call expect("gg_collision_record", int(c_sizeof(v_gg_collision_record), c_int64_t))
+  call expect("gg_collision_record.detail", &
+    offset(c_loc(v_gg_collision_record%detail), c_loc(v_gg_collision_record)))
+  call expect("gg_collision_record.species_i", &
+    offset(c_loc(v_gg_collision_record%species_i), c_loc(v_gg_collision_record)))
+  call expect("gg_collision_record.species_j", &
+    offset(c_loc(v_gg_collision_record%species_j), c_loc(v_gg_collision_record)))
+  call expect("gg_collision_record.wi_before", &
+    offset(c_loc(v_gg_collision_record%wi_before), c_loc(v_gg_collision_record)))
+  call expect("gg_collision_record.wj_before", &
+    offset(c_loc(v_gg_collision_record%wj_before), c_loc(v_gg_collision_record)))
+  call expect("gg_collision_record.wi_after", &
+    offset(c_loc(v_gg_collision_record%wi_after), c_loc(v_gg_collision_record)))
+  call expect("gg_collision_record.wj_after", &
+    offset(c_loc(v_gg_collision_record%wj_after), c_loc(v_gg_collision_record)))
+  call expect("gg_collision_record.tangential_restitution", &
+    offset(c_loc(v_gg_collision_record%tangential_restitution), c_loc(v_gg_collision_record)))
+  call expect("gg_collision_record.contact_tangential_speed", &
+    offset(c_loc(v_gg_collision_record%contact_tangential_speed), c_loc(v_gg_collision_record)))
   print '(i0,a,i0,a)', checked, ' sizes and offsets checked, ', failures, ' wrong'
   if (failures /= 0 .or. checked < 100) error stop 1
 contains

@@ -111,6 +111,10 @@ const GG_COM_FREE = Int32(1)
 const GG_INIT_RANDOM = Int32(0)
 const GG_INIT_SQUARE_LATTICE = Int32(1)
 const GG_INIT_HEX_LATTICE = Int32(2)
+const GG_INIT_COMPRESSED = Int32(3)
+const GG_RESTITUTION_CONSTANT = Int32(0)
+const GG_RESTITUTION_VISCOELASTIC = Int32(1)
+const GG_RESTITUTION_HOST = Int32(2)
 const GG_INIT_MAXWELL = Int32(0)
 const GG_INIT_AT_REST = Int32(1)
 const GG_FRAME_LAB = Int32(0)
@@ -164,9 +168,14 @@ mutable struct Config
     init_kT::Float64
     seed::UInt64
     tc_time::Float64
+    tangential_restitution::Float64
+    restitution_law::Int32
+    reserved1::Int32
+    viscoelastic_delta::Float64
+    inertia::Float64
 end
 
-"gg_stats: counters and energies (0.2 layout)."
+"gg_stats: counters and energies (0.3 layout)."
 mutable struct Stats
     struct_size::UInt32
     reserved0::UInt32
@@ -184,6 +193,7 @@ mutable struct Stats
     initial_kinetic_energy::Float64
     roundoff_contacts::Int64
     repeat_collisions::Int64
+    rotational_energy::Float64
 end
 
 "gg_collision_model: the collision rule, changeable during a run."
@@ -195,6 +205,10 @@ mutable struct CollisionModel
     rotation_policy::Int32
     reserved1::Int32
     tc_time::Float64
+    tangential_restitution::Float64
+    restitution_law::Int32
+    reserved2::Int32
+    viscoelastic_delta::Float64
 end
 
 "gg_collision_event: one collision (frozen layout)."
@@ -234,6 +248,61 @@ struct CollisionDetail
     restitution::Float64
     flags::UInt32
     reserved0::UInt32
+end
+
+"gg_mixture: the species of a mixture (arrays are the caller's, read at creation)."
+mutable struct Mixture
+    struct_size::UInt32
+    species_count::Int32
+    counts::Ptr{Int64}
+    diameters::Ptr{Float64}
+    masses::Ptr{Float64}
+    inertia::Ptr{Float64}
+    kick_amplitudes::Ptr{Float64}
+    restitution::Ptr{Float64}
+    species::Ptr{Int32}
+end
+
+"gg_species_info: one species' properties."
+mutable struct SpeciesInfo
+    struct_size::UInt32
+    reserved0::UInt32
+    count::Int64
+    diameter::Float64
+    mass::Float64
+    inertia::Float64
+    kick_amplitude::Float64
+end
+
+"gg_impact: what a restitution callback is told of an impact."
+struct Impact
+    struct_size::UInt32
+    reserved0::Int32
+    time::Float64
+    i::Int64
+    j::Int64
+    species_i::Int32
+    species_j::Int32
+    normal_speed::Float64
+    tangential_speed::Float64
+    normal::NTuple{2,Float64}
+    vi::NTuple{2,Float64}
+    vj::NTuple{2,Float64}
+    wi::Float64
+    wj::Float64
+end
+
+"gg_collision_record: a detailed collision with species and spins."
+struct CollisionRecord
+    detail::CollisionDetail
+    species_i::Int32
+    species_j::Int32
+    wi_before::Float64
+    wj_before::Float64
+    wi_after::Float64
+    wj_after::Float64
+    tangential_restitution::Float64
+    contact_tangential_speed::Float64
 end
 
 "gg_observer_def: how an observer is delivered."
@@ -333,6 +402,30 @@ gg_sim_get_collision_model(sim, out) =
     ccall(fn(:gg_sim_get_collision_model), Int32, (Ptr{Cvoid}, Ref{CollisionModel}), sim, out)
 gg_sim_set_collision_model(sim, model) =
     ccall(fn(:gg_sim_set_collision_model), Int32, (Ptr{Cvoid}, Ref{CollisionModel}), sim, model)
+gg_mixture_default(mixture, struct_size) =
+    ccall(fn(:gg_mixture_default), Int32, (Ref{Mixture}, UInt32), mixture, struct_size)
+gg_sim_create_mixture(config, mixture, out) =
+    ccall(fn(:gg_sim_create_mixture), Int32, (Ref{Config}, Ref{Mixture}, Ref{Ptr{Cvoid}}), config, mixture, out)
+gg_sim_get_species_count(sim, count) =
+    ccall(fn(:gg_sim_get_species_count), Int32, (Ptr{Cvoid}, Ref{Int32}), sim, count)
+gg_sim_get_species(sim, species, length) =
+    ccall(fn(:gg_sim_get_species), Int32, (Ptr{Cvoid}, Ptr{Int32}, Int64), sim, species, length)
+gg_species_info_init(info, struct_size) =
+    ccall(fn(:gg_species_info_init), Int32, (Ref{SpeciesInfo}, UInt32), info, struct_size)
+gg_sim_get_species_info(sim, s, out) =
+    ccall(fn(:gg_sim_get_species_info), Int32, (Ptr{Cvoid}, Int32, Ref{SpeciesInfo}), sim, s, out)
+gg_sim_get_pair_restitution(sim, a, b, restitution) =
+    ccall(fn(:gg_sim_get_pair_restitution), Int32, (Ptr{Cvoid}, Int32, Int32, Ref{Float64}), sim, a, b, restitution)
+gg_sim_set_pair_restitution(sim, a, b, restitution) =
+    ccall(fn(:gg_sim_set_pair_restitution), Int32, (Ptr{Cvoid}, Int32, Int32, Float64), sim, a, b, restitution)
+gg_sim_get_angular_velocities(sim, w, length) =
+    ccall(fn(:gg_sim_get_angular_velocities), Int32, (Ptr{Cvoid}, Ptr{Float64}, Int64), sim, w, length)
+gg_sim_set_angular_velocities(sim, w, length) =
+    ccall(fn(:gg_sim_set_angular_velocities), Int32, (Ptr{Cvoid}, Ptr{Float64}, Int64), sim, w, length)
+gg_sim_set_restitution_callback(sim, callback, user_data) =
+    ccall(fn(:gg_sim_set_restitution_callback), Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{Cvoid}), sim, callback, user_data)
+gg_viscoelastic_restitution(normal_speed, delta) =
+    ccall(fn(:gg_viscoelastic_restitution), Float64, (Float64, Float64), normal_speed, delta)
 gg_sim_checkpoint_size(sim, size) =
     ccall(fn(:gg_sim_checkpoint_size), Int32, (Ptr{Cvoid}, Ref{Int64}), sim, size)
 gg_sim_save_buffer(sim, buffer, capacity, written) =
@@ -354,6 +447,9 @@ gg_sim_observe_collisions(sim, def, callback, id) =
 gg_sim_observe_collision_details(sim, def, callback, id) =
     ccall(fn(:gg_sim_observe_collision_details), Int32,
           (Ptr{Cvoid}, Ref{ObserverDef}, Ptr{Cvoid}, Ref{Int64}), sim, def, callback, id)
+gg_sim_observe_collision_records(sim, def, record_size, callback, id) =
+    ccall(fn(:gg_sim_observe_collision_records), Int32,
+          (Ptr{Cvoid}, Ref{ObserverDef}, UInt32, Ptr{Cvoid}, Ref{Int64}), sim, def, record_size, callback, id)
 gg_sim_observe_kicks(sim, def, callback, id) =
     ccall(fn(:gg_sim_observe_kicks), Int32, (Ptr{Cvoid}, Ref{ObserverDef}, Ptr{Cvoid}, Ref{Int64}),
           sim, def, callback, id)
@@ -641,6 +737,8 @@ const COLLISION_TRAMPOLINE = Ref{Ptr{Cvoid}}(C_NULL)
 const DETAIL_TRAMPOLINE = Ref{Ptr{Cvoid}}(C_NULL)
 const KICK_TRAMPOLINE = Ref{Ptr{Cvoid}}(C_NULL)
 const SAMPLE_TRAMPOLINE = Ref{Ptr{Cvoid}}(C_NULL)
+const RECORD_TRAMPOLINE = Ref{Ptr{Cvoid}}(C_NULL)
+const RESTITUTION_TRAMPOLINE = Ref{Ptr{Cvoid}}(C_NULL)
 
 callback_value(r) = r === :stop ? GG_STOP : GG_CONTINUE
 
@@ -660,6 +758,24 @@ collision_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, ev::Ptr{CollisionEvent}, n:
 detail_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, ev::Ptr{CollisionDetail}, n::Int64)::Int32 =
     deliver(user, ev, n)
 kick_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, ev::Ptr{KickEvent}, n::Int64)::Int32 = deliver(user, ev, n)
+record_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, ev::Ptr{CollisionRecord}, n::Int64)::Int32 =
+    deliver(user, ev, n)
+
+# A restitution law given as a Julia function f(impact, e, beta) -> (e, beta),
+# the function object passed as user_data. Raw layer only: the safe layer's
+# registration is still to come.
+function restitution_trampoline(user::Ptr{Cvoid}, impact::Ptr{Impact}, normal::Ptr{Float64},
+                                tangential::Ptr{Float64})::Int32
+    f = unsafe_pointer_to_objref(user)
+    try
+        e, beta = f(unsafe_load(impact), unsafe_load(normal), unsafe_load(tangential))
+        unsafe_store!(normal, Float64(e))
+        unsafe_store!(tangential, Float64(beta))
+        return GG_CONTINUE
+    catch
+        return Int32(-1)
+    end
+end
 
 function sample_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, sample::Ptr{SampleEvent})::Int32
     obs = unsafe_pointer_to_objref(user)::Observer
@@ -678,6 +794,10 @@ function __init__()
                                      (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{CollisionDetail}, Int64))
     KICK_TRAMPOLINE[] = @cfunction(kick_trampoline, Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{KickEvent}, Int64))
     SAMPLE_TRAMPOLINE[] = @cfunction(sample_trampoline, Int32, (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{SampleEvent}))
+    RECORD_TRAMPOLINE[] = @cfunction(record_trampoline, Int32,
+                                     (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{CollisionRecord}, Int64))
+    RESTITUTION_TRAMPOLINE[] = @cfunction(restitution_trampoline, Int32,
+                                          (Ptr{Cvoid}, Ptr{Impact}, Ptr{Float64}, Ptr{Float64}))
     return nothing
 end
 

@@ -25,14 +25,16 @@ import tempfile
 STRUCTS = {"gg_config": "Config", "gg_stats": "Stats", "gg_collision_model": "CollisionModel",
            "gg_collision_event": "CollisionEvent", "gg_kick_event": "KickEvent",
            "gg_sample_event": "SampleEvent", "gg_collision_detail": "CollisionDetail",
-           "gg_observer_def": "ObserverDef", "gg_measure_def": "MeasureDef", "gg_fit": "Fit"}
-IMMUTABLE = {"CollisionEvent", "KickEvent", "SampleEvent", "CollisionDetail"}
+           "gg_observer_def": "ObserverDef", "gg_measure_def": "MeasureDef", "gg_fit": "Fit",
+           "gg_mixture": "Mixture", "gg_species_info": "SpeciesInfo", "gg_impact": "Impact",
+           "gg_collision_record": "CollisionRecord"}
+IMMUTABLE = {"CollisionEvent", "KickEvent", "SampleEvent", "CollisionDetail", "Impact", "CollisionRecord"}
 OPAQUE = {"gg_sim", "gg_measure"}
 SCALARS = {"int32_t": {"Int32", "Cint"}, "gg_status": {"Int32", "Cint"}, "uint32_t": {"UInt32"},
            "int64_t": {"Int64"}, "gg_observer_id": {"Int64"}, "uint64_t": {"UInt64"},
            "double": {"Float64", "Cdouble"}, "void": {"Cvoid"}}
 CALLBACKS = {"gg_collision_callback", "gg_kick_callback", "gg_sample_callback",
-             "gg_collision_detail_callback"}
+             "gg_collision_detail_callback", "gg_collision_record_callback", "gg_restitution_callback"}
 
 
 def c_ast(clang, include, build_include):

@@ -85,7 +85,9 @@ class gg_config(Structure):
                 ("rotation_policy", c_int32), ("drive", c_int32), ("kick_period", c_double),
                 ("kick_amplitude", c_double), ("kick_distribution", c_int32), ("com_policy", c_int32),
                 ("init_positions", c_int32), ("init_velocities", c_int32), ("init_kT", c_double),
-                ("seed", c_uint64), ("tc_time", c_double)]
+                ("seed", c_uint64), ("tc_time", c_double), ("tangential_restitution", c_double),
+                ("restitution_law", c_int32), ("reserved1", c_int32), ("viscoelastic_delta", c_double),
+                ("inertia", c_double)]
 
 
 class gg_stats(Structure):
@@ -95,13 +97,14 @@ class gg_stats(Structure):
                 ("kinetic_energy", c_double), ("kinetic_energy_com", c_double),
                 ("energy_injected", c_double), ("energy_dissipated", c_double),
                 ("initial_kinetic_energy", c_double), ("roundoff_contacts", c_int64),
-                ("repeat_collisions", c_int64)]
+                ("repeat_collisions", c_int64), ("rotational_energy", c_double)]
 
 
 class gg_collision_model(Structure):
     _fields_ = [("struct_size", c_uint32), ("reserved0", c_uint32), ("restitution", c_double),
                 ("rotation_max", c_double), ("rotation_policy", c_int32), ("reserved1", c_int32),
-                ("tc_time", c_double)]
+                ("tc_time", c_double), ("tangential_restitution", c_double), ("restitution_law", c_int32),
+                ("reserved2", c_int32), ("viscoelastic_delta", c_double)]
 
 
 class gg_observer_def(Structure):
@@ -127,6 +130,31 @@ class gg_collision_detail(Structure):
                 ("vi_after", c_double * 2), ("vj_after", c_double * 2), ("normal", c_double * 2),
                 ("tangential_speed", c_double), ("rotation_angle", c_double), ("restitution", c_double),
                 ("flags", c_uint32), ("reserved0", c_uint32)]
+
+
+class gg_mixture(Structure):
+    _fields_ = [("struct_size", c_uint32), ("species_count", c_int32), ("counts", POINTER(c_int64)),
+                ("diameters", POINTER(c_double)), ("masses", POINTER(c_double)), ("inertia", POINTER(c_double)),
+                ("kick_amplitudes", POINTER(c_double)), ("restitution", POINTER(c_double)),
+                ("species", POINTER(c_int32))]
+
+
+class gg_species_info(Structure):
+    _fields_ = [("struct_size", c_uint32), ("reserved0", c_uint32), ("count", c_int64), ("diameter", c_double),
+                ("mass", c_double), ("inertia", c_double), ("kick_amplitude", c_double)]
+
+
+class gg_impact(Structure):
+    _fields_ = [("struct_size", c_uint32), ("reserved0", c_int32), ("time", c_double), ("i", c_int64),
+                ("j", c_int64), ("species_i", c_int32), ("species_j", c_int32), ("normal_speed", c_double),
+                ("tangential_speed", c_double), ("normal", c_double * 2), ("vi", c_double * 2),
+                ("vj", c_double * 2), ("wi", c_double), ("wj", c_double)]
+
+
+class gg_collision_record(Structure):
+    _fields_ = [("detail", gg_collision_detail), ("species_i", c_int32), ("species_j", c_int32),
+                ("wi_before", c_double), ("wj_before", c_double), ("wi_after", c_double), ("wj_after", c_double),
+                ("tangential_restitution", c_double), ("contact_tangential_speed", c_double)]
 
 
 class gg_measure_def(Structure):
@@ -168,6 +196,9 @@ gg_collision_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, c_void_p, c_void_p, 
 gg_kick_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, c_void_p, c_void_p, c_int64)
 gg_sample_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, c_void_p, POINTER(gg_sample_event))
 gg_collision_detail_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, c_void_p, c_void_p, c_int64)
+gg_collision_record_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, c_void_p, c_void_p, c_int64)
+gg_restitution_callback = ctypes.CFUNCTYPE(c_int32, c_void_p, POINTER(gg_impact), POINTER(c_double),
+                                           POINTER(c_double))
 
 # ---- functions: (name, restype, argtypes), every function of the two headers --
 _sim = c_void_p
@@ -201,6 +232,18 @@ PROTOTYPES = [
     ("gg_collision_model_default", c_int32, [POINTER(gg_collision_model), c_uint32]),
     ("gg_sim_get_collision_model", c_int32, [_sim, POINTER(gg_collision_model)]),
     ("gg_sim_set_collision_model", c_int32, [_sim, POINTER(gg_collision_model)]),
+    ("gg_mixture_default", c_int32, [POINTER(gg_mixture), c_uint32]),
+    ("gg_sim_create_mixture", c_int32, [POINTER(gg_config), POINTER(gg_mixture), POINTER(_sim)]),
+    ("gg_sim_get_species_count", c_int32, [_sim, POINTER(c_int32)]),
+    ("gg_sim_get_species", c_int32, [_sim, POINTER(c_int32), c_int64]),
+    ("gg_species_info_init", c_int32, [POINTER(gg_species_info), c_uint32]),
+    ("gg_sim_get_species_info", c_int32, [_sim, c_int32, POINTER(gg_species_info)]),
+    ("gg_sim_get_pair_restitution", c_int32, [_sim, c_int32, c_int32, _D]),
+    ("gg_sim_set_pair_restitution", c_int32, [_sim, c_int32, c_int32, c_double]),
+    ("gg_sim_get_angular_velocities", c_int32, [_sim, _D, c_int64]),
+    ("gg_sim_set_angular_velocities", c_int32, [_sim, _D, c_int64]),
+    ("gg_sim_set_restitution_callback", c_int32, [_sim, gg_restitution_callback, c_void_p]),
+    ("gg_viscoelastic_restitution", c_double, [c_double, c_double]),
     ("gg_sim_checkpoint_size", c_int32, [_sim, _I64]),
     ("gg_sim_save_buffer", c_int32, [_sim, c_void_p, c_int64, _I64]),
     ("gg_sim_create_from_buffer", c_int32, [c_void_p, c_int64, POINTER(_sim)]),
@@ -212,6 +255,8 @@ PROTOTYPES = [
     ("gg_sim_observe_collisions", c_int32, [_sim, POINTER(gg_observer_def), gg_collision_callback, _I64]),
     ("gg_sim_observe_collision_details", c_int32,
      [_sim, POINTER(gg_observer_def), gg_collision_detail_callback, _I64]),
+    ("gg_sim_observe_collision_records", c_int32,
+     [_sim, POINTER(gg_observer_def), c_uint32, gg_collision_record_callback, _I64]),
     ("gg_sim_observe_kicks", c_int32, [_sim, POINTER(gg_observer_def), gg_kick_callback, _I64]),
     ("gg_sim_observe_samples", c_int32, [_sim, POINTER(gg_observer_def), gg_sample_callback, _I64]),
     ("gg_sim_remove_observer", c_int32, [_sim, c_int64]),

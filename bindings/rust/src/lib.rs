@@ -1115,6 +1115,12 @@ impl Sim {
             rotation_policy: policy.raw(),
             reserved1: 0,
             tc_time: model.tc_time,
+            // The fields of 0.3 at their defaults (smooth, constant
+            // restitution) until the safe layer learns them.
+            tangential_restitution: -1.0,
+            restitution_law: sys::GG_RESTITUTION_CONSTANT,
+            reserved2: 0,
+            viscoelastic_delta: 0.0,
         };
         check(unsafe { sys::gg_sim_set_collision_model(self.raw, &raw) })
     }

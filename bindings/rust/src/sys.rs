@@ -57,6 +57,11 @@ pub const GG_COM_FREE: i32 = 1;
 pub const GG_INIT_RANDOM: i32 = 0;
 pub const GG_INIT_SQUARE_LATTICE: i32 = 1;
 pub const GG_INIT_HEX_LATTICE: i32 = 2;
+pub const GG_INIT_COMPRESSED: i32 = 3;
+pub const GG_RESTITUTION_CONSTANT: i32 = 0;
+pub const GG_RESTITUTION_VISCOELASTIC: i32 = 1;
+pub const GG_RESTITUTION_HOST: i32 = 2;
+pub const GG_MAX_SPECIES: i32 = 64;
 pub const GG_INIT_MAXWELL: i32 = 0;
 pub const GG_INIT_AT_REST: i32 = 1;
 pub const GG_FRAME_LAB: i32 = 0;
@@ -100,6 +105,11 @@ pub struct gg_config {
     pub init_kT: f64,
     pub seed: u64,
     pub tc_time: f64,
+    pub tangential_restitution: f64,
+    pub restitution_law: i32,
+    pub reserved1: i32,
+    pub viscoelastic_delta: f64,
+    pub inertia: f64,
 }
 
 #[repr(C)]
@@ -121,6 +131,7 @@ pub struct gg_stats {
     pub initial_kinetic_energy: f64,
     pub roundoff_contacts: i64,
     pub repeat_collisions: i64,
+    pub rotational_energy: f64,
 }
 
 #[repr(C)]
@@ -223,6 +234,69 @@ pub struct gg_collision_model {
     pub rotation_policy: i32,
     pub reserved1: i32,
     pub tc_time: f64,
+    pub tangential_restitution: f64,
+    pub restitution_law: i32,
+    pub reserved2: i32,
+    pub viscoelastic_delta: f64,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug)]
+pub struct gg_mixture {
+    pub struct_size: u32,
+    pub species_count: i32,
+    pub counts: *const i64,
+    pub diameters: *const f64,
+    pub masses: *const f64,
+    pub inertia: *const f64,
+    pub kick_amplitudes: *const f64,
+    pub restitution: *const f64,
+    pub species: *const i32,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct gg_species_info {
+    pub struct_size: u32,
+    pub reserved0: u32,
+    pub count: i64,
+    pub diameter: f64,
+    pub mass: f64,
+    pub inertia: f64,
+    pub kick_amplitude: f64,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct gg_impact {
+    pub struct_size: u32,
+    pub reserved0: i32,
+    pub time: f64,
+    pub i: i64,
+    pub j: i64,
+    pub species_i: i32,
+    pub species_j: i32,
+    pub normal_speed: f64,
+    pub tangential_speed: f64,
+    pub normal: [f64; 2],
+    pub vi: [f64; 2],
+    pub vj: [f64; 2],
+    pub wi: f64,
+    pub wj: f64,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct gg_collision_record {
+    pub detail: gg_collision_detail,
+    pub species_i: i32,
+    pub species_j: i32,
+    pub wi_before: f64,
+    pub wj_before: f64,
+    pub wi_after: f64,
+    pub wj_after: f64,
+    pub tangential_restitution: f64,
+    pub contact_tangential_speed: f64,
 }
 
 /// Opaque C handle (`gg_sim`).
@@ -242,6 +316,9 @@ pub type gg_kick_callback = extern "C" fn(*mut c_void, *const gg_sim, *const gg_
 pub type gg_sample_callback = extern "C" fn(*mut c_void, *const gg_sim, *const gg_sample_event) -> i32;
 pub type gg_collision_detail_callback =
     extern "C" fn(*mut c_void, *const gg_sim, *const gg_collision_detail, i64) -> i32;
+pub type gg_collision_record_callback =
+    extern "C" fn(*mut c_void, *const gg_sim, *const gg_collision_record, i64) -> i32;
+pub type gg_restitution_callback = extern "C" fn(*mut c_void, *const gg_impact, *mut f64, *mut f64) -> i32;
 
 extern "C" {
     pub fn gg_status_string(status: gg_status) -> *const c_char;
@@ -279,6 +356,23 @@ extern "C" {
     pub fn gg_collision_model_default(model: *mut gg_collision_model, struct_size: u32) -> gg_status;
     pub fn gg_sim_get_collision_model(sim: *const gg_sim, out: *mut gg_collision_model) -> gg_status;
     pub fn gg_sim_set_collision_model(sim: *mut gg_sim, model: *const gg_collision_model) -> gg_status;
+    pub fn gg_mixture_default(mixture: *mut gg_mixture, struct_size: u32) -> gg_status;
+    pub fn gg_sim_create_mixture(config: *const gg_config, mixture: *const gg_mixture, out: *mut *mut gg_sim)
+        -> gg_status;
+    pub fn gg_sim_get_species_count(sim: *const gg_sim, count: *mut i32) -> gg_status;
+    pub fn gg_sim_get_species(sim: *const gg_sim, species: *mut i32, length: i64) -> gg_status;
+    pub fn gg_species_info_init(info: *mut gg_species_info, struct_size: u32) -> gg_status;
+    pub fn gg_sim_get_species_info(sim: *const gg_sim, s: i32, out: *mut gg_species_info) -> gg_status;
+    pub fn gg_sim_get_pair_restitution(sim: *const gg_sim, a: i32, b: i32, restitution: *mut f64) -> gg_status;
+    pub fn gg_sim_set_pair_restitution(sim: *mut gg_sim, a: i32, b: i32, restitution: f64) -> gg_status;
+    pub fn gg_sim_get_angular_velocities(sim: *const gg_sim, w: *mut f64, length: i64) -> gg_status;
+    pub fn gg_sim_set_angular_velocities(sim: *mut gg_sim, w: *const f64, length: i64) -> gg_status;
+    pub fn gg_sim_set_restitution_callback(
+        sim: *mut gg_sim,
+        callback: Option<gg_restitution_callback>,
+        user_data: *mut c_void,
+    ) -> gg_status;
+    pub fn gg_viscoelastic_restitution(normal_speed: f64, delta: f64) -> f64;
     pub fn gg_sim_checkpoint_size(sim: *const gg_sim, size: *mut i64) -> gg_status;
     pub fn gg_sim_save_buffer(sim: *const gg_sim, buffer: *mut c_void, capacity: i64, written: *mut i64)
         -> gg_status;
@@ -299,6 +393,13 @@ extern "C" {
         sim: *mut gg_sim,
         def: *const gg_observer_def,
         callback: gg_collision_detail_callback,
+        id: *mut gg_observer_id,
+    ) -> gg_status;
+    pub fn gg_sim_observe_collision_records(
+        sim: *mut gg_sim,
+        def: *const gg_observer_def,
+        record_size: u32,
+        callback: gg_collision_record_callback,
         id: *mut gg_observer_id,
     ) -> gg_status;
     pub fn gg_sim_observe_kicks(

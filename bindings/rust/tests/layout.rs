@@ -5,13 +5,16 @@ use std::mem::{offset_of, size_of};
 
 #[test]
 fn struct_layouts_match_the_c_header() {
-    assert_eq!(size_of::<gg_config>(), 128);
+    assert_eq!(size_of::<gg_config>(), 160);
+    assert_eq!(offset_of!(gg_config, tangential_restitution), 128);
+    assert_eq!(offset_of!(gg_config, inertia), 152);
     assert_eq!(offset_of!(gg_config, n_particles), 8);
     assert_eq!(offset_of!(gg_config, rotation_policy), 64);
     assert_eq!(offset_of!(gg_config, kick_distribution), 88);
     assert_eq!(offset_of!(gg_config, seed), 112);
     assert_eq!(offset_of!(gg_config, tc_time), 120);
-    assert_eq!(size_of::<gg_stats>(), 120);
+    assert_eq!(size_of::<gg_stats>(), 128);
+    assert_eq!(offset_of!(gg_stats, rotational_energy), 120);
     assert_eq!(offset_of!(gg_stats, kinetic_energy), 64);
     assert_eq!(offset_of!(gg_stats, roundoff_contacts), 104);
     assert_eq!(offset_of!(gg_stats, repeat_collisions), 112);
@@ -24,7 +27,15 @@ fn struct_layouts_match_the_c_header() {
     assert_eq!(offset_of!(gg_collision_detail, normal), 120);
     assert_eq!(offset_of!(gg_collision_detail, tangential_speed), 136);
     assert_eq!(offset_of!(gg_collision_detail, flags), 160);
-    assert_eq!(size_of::<gg_collision_model>(), 40);
+    assert_eq!(size_of::<gg_collision_model>(), 64);
+    assert_eq!(offset_of!(gg_collision_model, viscoelastic_delta), 56);
+    assert_eq!(size_of::<gg_mixture>(), 64);
+    assert_eq!(offset_of!(gg_mixture, species), 56);
+    assert_eq!(size_of::<gg_species_info>(), 48);
+    assert_eq!(size_of::<gg_impact>(), 120);
+    assert_eq!(offset_of!(gg_impact, wj), 112);
+    assert_eq!(size_of::<gg_collision_record>(), 224);
+    assert_eq!(offset_of!(gg_collision_record, contact_tangential_speed), 216);
     assert_eq!(offset_of!(gg_collision_model, rotation_policy), 24);
     assert_eq!(offset_of!(gg_collision_model, tc_time), 32);
     assert_eq!(size_of::<gg_measure_def>(), 144);
