@@ -81,6 +81,7 @@ set(GG_SOURCES
   src/measure/energy.cpp
   src/measure/kinds.cpp
   src/measure/snapshots.cpp
+  src/measure/species.cpp
   src/measure/structure.cpp
   src/measure/tracers.cpp
   src/measure/velocity.cpp

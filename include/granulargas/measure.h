@@ -107,7 +107,15 @@ enum gg_measure_kind {
      *  "lag", "msd", "msd_com"; "frequency", "S", "S_com"; "slope_low",
      *  "slope_high", "slope_low_com", "slope_high_com" (each with "_error");
      *  "fit_range_low", "fit_range_high"; "unwrap_warnings". */
-    GG_MEASURE_TRACERS = 9
+    GG_MEASURE_TRACERS = 9,
+    /** Beyond the paper, mixtures and rough disks, per species (docs/measurements.md):
+     *  "time" (n_s); "T", "T_rot" (n_s x S: partial translational temperature m <v^2> / 2
+     *  and rotational temperature I <w^2> of each species at each sample); "T_mean",
+     *  "T_rot_mean", "T_ratio" (T_s / T_0), "a2" (S each, with "_error"), "collision_rate"
+     *  (S x S, with "_error": collisions per unit time of one disk of species a with disks of
+     *  species b); "c_edges", "c_density" (S x bins: the distribution of the speed in units of
+     *  its species' thermal speed sqrt(2 T_s / m_s), sample by sample). Since 0.3. */
+    GG_MEASURE_SPECIES = 10
 };
 
 /** Windows for spectra. */

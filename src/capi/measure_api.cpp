@@ -144,6 +144,34 @@ gg::measure::SimInfo sim_info(const gg_config& cfg) {
     return info;
 }
 
+// The species of sim (gg_sim_get_species, _info) into info; refuses the
+// paper's kinds that weigh every disk with one mass when the masses differ.
+Failure add_species(gg_sim* sim, const gg::measure::KindEntry* entry, gg::measure::SimInfo& info) {
+    int32_t count = 1;
+    if (gg_sim_get_species_count(sim, &count) != GG_OK) return fail(GG_ERR_INTERNAL, gg_last_error());
+    info.species_count = count;
+    info.species.assign(static_cast<size_t>(info.n), 0);
+    if (gg_sim_get_species(sim, info.species.data(), info.n) != GG_OK) return fail(GG_ERR_INTERNAL, gg_last_error());
+    bool equal = true;
+    for (int32_t s = 0; s < count; ++s) {
+        gg_species_info si;
+        gg_species_info_init(&si, sizeof si);
+        if (gg_sim_get_species_info(sim, s, &si) != GG_OK) return fail(GG_ERR_INTERNAL, gg_last_error());
+        info.species_mass.push_back(si.mass);
+        info.species_inertia.push_back(si.inertia * si.mass * 0.25 * si.diameter * si.diameter);
+        equal = equal && si.mass == info.species_mass.front();
+    }
+    const int32_t k = entry->kind;
+    if (!equal && (k == GG_MEASURE_ENERGY || k == GG_MEASURE_VELOCITY || k == GG_MEASURE_CORRELATIONS))
+        return fail(GG_ERR_INVALID_ARGUMENT,
+                    std::string("the ") + entry->name +
+                        " measurement weighs every disk with one mass, and this mixture's species have "
+                        "different masses; GG_MEASURE_SPECIES measures each species",
+                    "kind");
+    if (count == 1) info.mass = info.species_mass.front();
+    return ok();
+}
+
 // Makes the measurement of `def` for the system `info` and checks the
 // shared fields; the handle is not attached.
 Failure build(gg_measure& m, const gg_measure_def& def, const gg::measure::SimInfo& info,
@@ -226,6 +254,8 @@ GG_API gg_status gg_measure_create(gg_sim* sim, const gg_measure_def* def_in, gg
             return fail(GG_ERR_INTERNAL, fn + "could not read the simulation: " + gg_last_error());
         gg::measure::SimInfo info = sim_info(cfg);
         info.created_at = st.time;
+        f = add_species(sim, entry, info);
+        if (f.status != GG_OK) return gg::prefixed(f, fn);
         auto m = std::make_unique<gg_measure>();
         f = build(*m, *def, info, entry, fn, gg::min_sample_interval(sim));
         if (f.status != GG_OK) return f;
@@ -262,6 +292,9 @@ GG_API gg_status gg_measure_create_detached(const gg_config* config_in, const gg
         gg::describe_config(params, init, resolved);
         gg::measure::SimInfo info = sim_info(resolved);
         info.created_at = std::isnan(def->start) ? 0.0 : std::min(0.0, def->start);
+        info.species.assign(static_cast<size_t>(info.n), 0);
+        info.species_mass.assign(1, info.mass);
+        info.species_inertia.assign(1, 0.0);
         auto m = std::make_unique<gg_measure>();
         f = build(*m, *def, info, entry, fn, 0.0);
         if (f.status != GG_OK) return f;

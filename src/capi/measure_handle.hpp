@@ -21,6 +21,7 @@ struct gg_measure {
     mutable gg::measure::ResultSet cache;
     mutable bool cache_valid = false;
     std::vector<double> xy, v;    // scratch for one sample (2 N each)
+    std::vector<double> w;        // and its spins (N), for kinds that read them
     bool fed = false;             // created detached: takes gg_measure_feed_* input
     // Attached: ran out of memory at some event; records nothing more (its
     // data so far stay readable), the advance failed with GG_ERR_OUT_OF_MEMORY.

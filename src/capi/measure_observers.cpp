@@ -105,6 +105,11 @@ int32_t take_sample(void* user, const gg_sim* sim, const gg_sample_event* s) {
         if (gg_sim_get_positions(sim, m->xy.data(), len) != GG_OK ||
             gg_sim_get_velocities(sim, m->impl->def().frame, m->v.data(), len) != GG_OK)
             return kMeasureFailed;
+        if (m->impl->wants_spins()) {
+            m->w.resize(static_cast<size_t>(len / 2));
+            if (gg_sim_get_angular_velocities(sim, m->w.data(), len / 2) != GG_OK) return kMeasureFailed;
+            m->impl->on_spins(m->w.data());
+        }
         gg::deliver_sample(m, s->time, m->xy.data(), m->v.data());
         return GG_CONTINUE;
     } catch (const std::bad_alloc&) {

@@ -34,7 +34,7 @@ const KindEntry* find_kind(int32_t kind) {
     static const KindEntry* const table[] = {
         &kEnergyKind,        &kCollisionRateKind, &kSnapshotsKind,
         &kDissipationPlacesKind, &kVelocityKind,  &kCorrelationsKind,
-        &kStructureKind,     &kDissipatedEnergyKind, &kTracersKind,
+        &kStructureKind,     &kDissipatedEnergyKind, &kTracersKind, &kSpeciesKind,
     };
     for (const KindEntry* e : table)
         if (e->kind == kind) return e;

@@ -42,5 +42,6 @@ extern const KindEntry kCorrelationsKind;       // correlations.cpp
 extern const KindEntry kStructureKind;          // structure.cpp
 extern const KindEntry kDissipatedEnergyKind;   // dissipated_energy.cpp
 extern const KindEntry kTracersKind;            // tracers.cpp
+extern const KindEntry kSpeciesKind;            // species.cpp
 
 }  // namespace gg::measure

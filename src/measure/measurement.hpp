@@ -28,6 +28,12 @@ struct SimInfo {
     int32_t drive = 0, kick_distribution = 0, com_policy = 0;
     double kick_period = 0, kick_amplitude = 0;
     double created_at = 0;  // simulation time when the measurement was created
+    // The species (gg_sim_get_species and _info): each disk's, and each
+    // species' mass and moment of inertia I (absolute). One species, all
+    // disks of mass `mass` and I = 0, for a detached measurement.
+    int32_t species_count = 1;
+    std::vector<int32_t> species;
+    std::vector<double> species_mass, species_inertia;
 };
 
 // Which event streams a measurement needs.
@@ -80,6 +86,11 @@ public:
     // The state at `time`: xy and v hold 2 N values (x, y per disk);
     // positions in [0, L), velocities in def.frame.
     virtual void on_sample(double /*time*/, const double* /*xy*/, const double* /*v*/) {}
+    // Kinds that read spins: w holds N angular velocities, given just before
+    // the on_sample of the same time (attached only; a detached measurement
+    // is fed none).
+    virtual bool wants_spins() const { return false; }
+    virtual void on_spins(const double* /*w*/) {}
 
     virtual void reset() = 0;
     // Fills `out` with every name of names(): values or the reason why not.

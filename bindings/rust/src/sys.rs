@@ -81,6 +81,7 @@ pub const GG_MEASURE_CORRELATIONS: i32 = 6;
 pub const GG_MEASURE_STRUCTURE: i32 = 7;
 pub const GG_MEASURE_DISSIPATED_ENERGY: i32 = 8;
 pub const GG_MEASURE_TRACERS: i32 = 9;
+pub const GG_MEASURE_SPECIES: i32 = 10;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default)]
