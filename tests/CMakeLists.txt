@@ -44,6 +44,10 @@ gg_add_test(test_measure_fit "api;physics")
 gg_add_test(test_measure_correlations "physics")
 gg_add_test(test_measure_structure "physics")
 gg_add_test(test_storage_order "api;physics")
+gg_add_test(test_mixture "api;physics")
+gg_add_test(test_rough "api;physics")
+gg_add_test(test_restitution_law "api;physics")
+gg_add_test(test_kinetic_theory "physics")
 # Internal units, compiled from their sources (not part of the C API): data
 # structures whose correctness the physics tests can only see indirectly.
 function(gg_add_unit_test name)
@@ -137,3 +141,14 @@ set_tests_properties(readme_first_program PROPERTIES LABELS "packaging")
 if(TARGET granulargas_program)
   add_subdirectory(program)
 endif()
+
+# Kinetic theory: the formulas' limits and short physics checks (test), and
+# the generator of docs/kinetic_theory.md (gg_kinetic_theory; its quick mode
+# as a test that it runs).
+add_executable(gg_kinetic_theory theory/kinetic_theory.c theory/report.c theory/runs.c
+               theory/experiments_mixture.c theory/experiments_cooling.c theory/experiments_rough.c)
+target_link_libraries(gg_kinetic_theory PRIVATE granulargas m)
+target_compile_options(gg_kinetic_theory PRIVATE ${GG_WARNINGS})
+add_test(NAME kinetic_theory_quick
+         COMMAND gg_kinetic_theory --quick ${CMAKE_CURRENT_BINARY_DIR}/kinetic_theory_quick.md)
+set_tests_properties(kinetic_theory_quick PROPERTIES LABELS "physics" TIMEOUT 300)

@@ -1,0 +1,187 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Rough disks and viscoelastic disks in free cooling, and the energy of
+ * elastic rough disks (beta = +-1, R = 1), against kinetic theory. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "kinetic_theory.h"
+#include "report.h"
+
+/* R = T_rot / T_tr of the Gaussian theory at scaled time tau from R(0) = r0
+ * (dR/dtau = 2B - (2C - A) R - B R^2, kinetic_theory.h), by RK4. */
+static double rough_ratio_at(double e, double beta, double q, double r0, double tau) {
+    const kt_rough k = kt_rough_coefficients(e, beta, q);
+    double r = r0;
+    const int steps = 20000;
+    const double h = tau / steps;
+    for (int s = 0; s < steps; ++s) {
+#define F(x) (2.0 * k.b - (2.0 * k.c - k.a) * (x) - k.b * (x) * (x))
+        const double k1 = F(r), k2 = F(r + 0.5 * h * k1), k3 = F(r + 0.5 * h * k2), k4 = F(r + h * k3);
+#undef F
+        r += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    return r;
+}
+
+static void rough_point(FILE* out, const scale* sc, double beta) {
+    const int seeds = sc->seeds;
+    const double e = 0.9, q = 0.5, tau_end = 30.0 * (sc->quick ? 0.5 : 1.0);
+    double at_end[64], plateau[64], cool[64];
+    for (int s = 0; s < seeds; ++s) {
+        gg_config c;
+        gg_config_default(&c, sizeof c);
+        c.n_particles = sc->n;
+        c.area_fraction = 0.05;
+        c.drive = GG_DRIVE_NONE;
+        c.rotation_max = 0.0;
+        c.restitution = e;
+        c.tangential_restitution = beta;
+        c.inertia = q;
+        c.seed = 5000 + (uint64_t)s;
+        gg_sim* sim = NULL;
+        run_check(gg_sim_create(&c, &sim), "gg_sim_create");
+        const species_state first = state_of(sim);
+        const int64_t step = c.n_particles / 4;
+        double sum = 0.0, taus[256], lnT[256];
+        int k = 0;
+        while (collisions_per_disk(sim) < tau_end) {
+            run_check(gg_sim_advance_collisions(sim, step), "advance");
+            const species_state st = state_of(sim);
+            const double tau = collisions_per_disk(sim);
+            if (tau >= 2.0 * tau_end / 3.0 && k < 256) {
+                sum += st.T_rot[0] / st.T[0];
+                taus[k] = tau;
+                lnT[k++] = log(st.T[0]);
+            }
+            at_end[s] = st.T_rot[0] / st.T[0];
+        }
+        (void)first;
+        plateau[s] = sum / k;
+        cool[s] = -slope_of(taus, lnT, k, NULL);
+        gg_sim_destroy(sim);
+    }
+    const double r_ode = rough_ratio_at(e, beta, q, 1.0, tau_end), r_star = kt_rough_ratio(e, beta, q);
+    const kt_rough k = kt_rough_coefficients(e, beta, q);
+    char qn[160], note[160];
+    snprintf(qn, sizeof qn, "T_rot / T_tr at tau = %.0f, beta = %+.2g (from 1)", tau_end, beta);
+    snprintf(note, sizeof note, "the theory's time evolution; its fixed point is %.4g", r_star);
+    row(out, qn, estimate_of(at_end, seeds), r_ode, 0.05, note);
+    if (fabs(r_ode - r_star) < 0.01 * r_star) {
+        snprintf(qn, sizeof qn, "T_rot / T_tr, cooling state, beta = %+.2g (tau %.0f to %.0f)", beta,
+                 2.0 * tau_end / 3.0, tau_end);
+        row(out, qn, estimate_of(plateau, seeds), r_star, 0.05, "");
+        snprintf(qn, sizeof qn, "-d ln T_tr / d tau, same window, beta = %+.2g", beta);
+        row(out, qn, estimate_of(cool, seeds), k.a - k.b * r_star, 0.05, "A - B T_rot/T_tr");
+    }
+}
+
+void section_rough(FILE* out, const scale* sc) {
+    fprintf(out,
+            "\n## Rough disks cooling freely\n\n"
+            "N = %lld equal rough disks, q = I / (m r^2) = 1/2, normal restitution 0.9, phi = 0.05, started "
+            "with T_rot = T_tr (kT = 1e-3); the ratio R = T_rot / T_tr is read every half collision per disk. "
+            "Theory: the Gaussian (Huthmann-Zippelius) closure written for 2D in kinetic_theory.h, "
+            "dR/dtau = 2B - (2C - A) R - B R^2 with A = (1 - e^2)/2 + eta (1 - eta), B = eta^2 / q, "
+            "C = (eta / q)(1 - eta / q), eta = q (1 + beta) / (2 (1 + q)): its value at the same tau from R = 1, "
+            "and, where the run has reached it, its fixed point and the cooling rate A - B R there. Not "
+            "checked against the 2D formulas of Luding et al. (the text is not here); the closure's "
+            "coefficients satisfy equipartition for beta = 1, R = 1 (test_kinetic_theory). Tolerance 5 %%: "
+            "the Gaussian closure neglects the velocity-spin correlations those papers report.\n\n",
+            (long long)sc->n);
+    fprintf(out, "| quantity | ours | theory | tolerance | verdict |\n|---|---|---|---|---|\n");
+    const double betas[6] = {-0.8, -0.5, 0.0, 0.5, 0.8, 1.0};
+    for (int k = 0; k < 6; ++k) rough_point(out, sc, betas[k]);
+}
+
+void section_viscoelastic(FILE* out, const scale* sc) {
+    const int seeds = sc->seeds < 4 ? sc->seeds : 4;
+    const double delta = 0.15, t_end = (sc->quick ? 400.0 : 8000.0) * sc->length;
+    double exponent[64];
+    for (int s = 0; s < seeds; ++s) {
+        gg_config c;
+        gg_config_default(&c, sizeof c);
+        c.n_particles = sc->n;
+        c.area_fraction = 0.05;
+        c.drive = GG_DRIVE_NONE;
+        c.rotation_max = 0.0;
+        c.restitution = 1.0;
+        c.restitution_law = GG_RESTITUTION_VISCOELASTIC;
+        c.viscoelastic_delta = delta;
+        c.seed = 6000 + (uint64_t)s;
+        gg_sim* sim = NULL;
+        run_check(gg_sim_create(&c, &sim), "gg_sim_create");
+        double lt[64], lT[64];
+        int k = 0;
+        for (double t = t_end / 10.0; t <= t_end * (1.0 + 1e-9) && k < 64; t *= pow(10.0, 1.0 / 16.0)) {
+            run_check(gg_sim_advance_until(sim, t), "advance");
+            lt[k] = log(t);
+            lT[k++] = log(state_of(sim).T[0]);
+        }
+        exponent[s] = slope_of(lt, lT, k, NULL);
+        gg_sim_destroy(sim);
+    }
+    fprintf(out,
+            "\n## Viscoelastic disks cooling freely\n\n"
+            "N = %lld disks, phi = 0.05, the viscoelastic law e(g) = 1 - C1 delta g^(1/5) + C2 delta^2 g^(2/5) "
+            "with delta = %g (e of about 0.9 at the initial thermal speed, kT = 1e-3); the exponent of "
+            "T(t) fitted on the last decade of the run (t from %g to %g, about 1000 initial cooling times), "
+            "against Schwager and Poeschel's late-time T ~ t^(-5/3) (with 1 - e proportional to g^(1/5), "
+            "d T / dt proportional to -T^(8/5) in any dimension; their prefactors were not checked here). "
+            "Tolerance 3 %%: at the end of a finite run the exponent still approaches -5/3 (by about "
+            "t0 / t).\n\n",
+            (long long)sc->n, delta, t_end / 10.0, t_end);
+    fprintf(out, "| quantity | ours | theory | tolerance | verdict |\n|---|---|---|---|---|\n");
+    row(out, "d ln T / d ln t, last decade", estimate_of(exponent, seeds), -5.0 / 3.0, 0.03,
+        "Haff's constant-e law would give -2");
+}
+
+/* Elastic rough or smooth disks (and a mixture) conserve the total kinetic
+ * energy, translational plus rotational: the relative change over a run. */
+static double energy_drift(const scale* sc, double beta, int mixture, uint64_t seed) {
+    gg_config c;
+    gg_config_default(&c, sizeof c);
+    c.drive = GG_DRIVE_NONE;
+    c.rotation_max = 0.0;
+    c.restitution = 1.0;
+    c.tangential_restitution = beta;
+    c.seed = seed;
+    gg_sim* sim = NULL;
+    if (mixture) {
+        binary b = {1000, 0.3, 1.4, 4.0, 1.0, 0.0, 0.0};
+        sim = make_binary(&b, &c);
+    } else {
+        c.n_particles = 1000;
+        c.area_fraction = 0.3;
+        run_check(gg_sim_create(&c, &sim), "gg_sim_create");
+    }
+    const double e0 = total_energy(sim);
+    run_check(gg_sim_advance_collisions(sim, sc->quick ? 100000 : 1000000), "advance");
+    const double drift = fabs(total_energy(sim) - e0) / e0;
+    gg_sim_destroy(sim);
+    return drift;
+}
+
+void section_conservation(FILE* out, const scale* sc) {
+    fprintf(out,
+            "\n## Energy of elastic rough disks\n\n"
+            "1000 disks at phi = 0.3, R = 1, %d collisions: the relative change of the kinetic energy, "
+            "translational plus rotational (gg_stats rotational_energy), worst over the seeds. beta = +1 "
+            "reverses the contact points' tangential velocity, beta = -1 leaves it (smooth): both conserve "
+            "energy exactly; what remains is round-off.\n\n",
+            sc->quick ? 100000 : 1000000);
+    fprintf(out, "| quantity | ours | exact | bound | verdict |\n|---|---|---|---|---|\n");
+    const struct {
+        const char* name;
+        double beta;
+        int mixture;
+    } cases[] = {{"beta = +1, one species", 1.0, 0},
+                 {"beta = -1, one species", -1.0, 0},
+                 {"beta = +1, binary 1 : 1.4, masses 1 : 4", 1.0, 1},
+                 {"beta = -1, binary 1 : 1.4, masses 1 : 4", -1.0, 1}};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; ++k) {
+        double worst = 0.0;
+        for (int s = 0; s < sc->seeds; ++s)
+            worst = fmax(worst, energy_drift(sc, cases[k].beta, cases[k].mixture, 7000 + (uint64_t)s));
+        bound_row(out, cases[k].name, worst, 1e-10, sc->seeds, "");
+    }
+}
