@@ -21,6 +21,15 @@
  *                wide grows the box with N, L^2 = N / 1024, keeping the
  *                Fig. 1 system's diameter);
  *                bench/compare.sh interleaves two builds case by case.
+ *                Beyond the paper, each against the case of the paper's
+ *                gas at the same N and density: mixture-N-PHI (elastic,
+ *                diameters 1 : 1.4, masses 1 : 1.96, half each), rough-N-PHI
+ *                (elastic rough disks, beta = 1), general-N-PHI (one
+ *                species through gg_sim_create_mixture: the general event
+ *                loop, the paper's physics), host-N-PHI (general-N-PHI with
+ *                a host restitution law that answers 1: its cost per
+ *                collision), drivenmix-N-T and drivenrough-N-T (the Fig. 1
+ *                drive on the same binary, or on rough disks, beta = 0.5).
  */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -43,22 +52,13 @@ static double resident_bytes(void) {
     return (double)rss * 4096.0;
 }
 
-static gg_sim* make(gg_config* c) {
-    gg_sim* sim = NULL;
-    if (gg_sim_create(c, &sim) != GG_OK) {
-        fprintf(stderr, "gg_sim_create: %s\n", gg_last_error());
-        exit(1);
-    }
-    return sim;
-}
-
 /* Free elastic gas: collisions per wall second after a warm-up. */
-static void bench_elastic(int64_t n, double phi, double seconds) {
+static void bench_elastic(int64_t n, double phi, double seconds, enum variant v) {
     gg_config c = elastic_gas(n, phi);
     c.init_kT = 0.5;
     if (phi > 0.45) c.init_positions = GG_INIT_SQUARE_LATTICE;
     const double rss0 = resident_bytes();
-    gg_sim* sim = make(&c);
+    gg_sim* sim = make_variant(&c, v);
     const double rss1 = resident_bytes();
     gg_sim_advance_collisions(sim, 2 * n); /* warm-up: two collisions per disk */
     int64_t batch = 100000;
@@ -79,7 +79,7 @@ static void bench_elastic(int64_t n, double phi, double seconds) {
         total += done;
     }
     const gg_stats b = stats(sim);
-    printf("elastic\t%lld\t%.2f\t%.4g\t%.1f\t%.3f\t%.0f\n", (long long)n, phi, 1.0 / best,
+    printf("%s\t%lld\t%.2f\t%.4g\t%.1f\t%.3f\t%.0f\n", kVariantNames[v], (long long)n, phi, 1.0 / best,
            1e9 * best, (double)(b.cell_crossings - a.cell_crossings) / (double)total,
            (rss1 - rss0) / n);
     fflush(stdout);
@@ -88,7 +88,7 @@ static void bench_elastic(int64_t n, double phi, double seconds) {
 
 /* The paper's driven regime: simulated time per wall second, ns per disk per
    kick, and that cost over the floor of a kick (kick_floor.h) at the same N. */
-static void bench_driven(const char* name, int64_t n, double period, double phi, double seconds) {
+static void bench_driven(const char* name, int64_t n, double period, double phi, double seconds, enum variant v) {
     gg_config c;
     gg_config_default(&c, sizeof c);
     c.n_particles = n;
@@ -102,7 +102,7 @@ static void bench_driven(const char* name, int64_t n, double period, double phi,
     if (phi > 0.45) c.init_positions = GG_INIT_SQUARE_LATTICE;
     c.mass = 2.0;
     c.init_kT = 1.2e-3;
-    gg_sim* sim = make(&c);
+    gg_sim* sim = make_variant(&c, v);
     /* Warm-up and first timed span: 2 and 0.25 time units, at most 2e8 and
        2e6 disk-kicks (N = 10^5 at T = 1e-4 would otherwise take minutes). */
     gg_sim_advance_time(sim, fmin(2.0, 2e8 / (double)n * period));
@@ -140,14 +140,26 @@ static int run_case(const char* name, double seconds) {
     long long n = 0;
     double x = 0.0;
     char label[32];
-    if (sscanf(name, "elastic-%lld-%lf", &n, &x) == 2 && n > 0) {
-        bench_elastic(n, x, seconds);
+    for (int v = PLAIN; v <= HOST; ++v) {
+        char format[32];
+        snprintf(format, sizeof format, "%s-%%lld-%%lf", kVariantNames[v]);
+        if (sscanf(name, format, &n, &x) == 2 && n > 0) {
+            bench_elastic(n, x, seconds, (enum variant)v);
+            return 0;
+        }
+    }
+    if (sscanf(name, "drivenmix-%lld-%lf", &n, &x) == 2 && n > 0) {
+        bench_driven("mix", n, x, 0.16, seconds, MIXTURE);
+        return 0;
+    }
+    if (sscanf(name, "drivenrough-%lld-%lf", &n, &x) == 2 && n > 0) {
+        bench_driven("rough", n, x, 0.16, seconds, ROUGH);
         return 0;
     }
     double phi = 0.16;
     const int got = sscanf(name, "driven-%31[a-z0-9]-%lld-%lf-%lf", label, &n, &x, &phi);
     if (got >= 3 && n > 0) {
-        bench_driven(label, n, x, phi, seconds);
+        bench_driven(label, n, x, phi, seconds, PLAIN);
         return 0;
     }
     fprintf(stderr, "gg_bench: unknown case %s\n", name);
@@ -174,12 +186,12 @@ int main(int argc, char** argv) {
     const double phis[] = {0.16, 0.5};
     for (int p = 0; p < 2; ++p)
         for (int64_t n = 1000; n <= (large ? 1000000 : 100000); n *= 10)
-            bench_elastic(n, phis[p], seconds);
+            bench_elastic(n, phis[p], seconds, PLAIN);
     printf("case\tN\tT\tsim_time_per_s\tns_per_disk_per_kick\tcollisions_per_kick\tcollisions_per_s\tphi"
            "\tfloor_ns_per_disk_per_kick\tengine_over_floor\n");
-    bench_driven("fig1", 1024, 0.002, 0.16, seconds);
-    bench_driven("fig6corner", 1024, 0.0001, 0.16, seconds);
-    bench_driven("fig1", 10000, 0.002, 0.16, seconds);
-    if (large) bench_driven("fig1", 100000, 0.002, 0.16, seconds);
+    bench_driven("fig1", 1024, 0.002, 0.16, seconds, PLAIN);
+    bench_driven("fig6corner", 1024, 0.0001, 0.16, seconds, PLAIN);
+    bench_driven("fig1", 10000, 0.002, 0.16, seconds, PLAIN);
+    if (large) bench_driven("fig1", 100000, 0.002, 0.16, seconds, PLAIN);
     return 0;
 }

@@ -8,6 +8,8 @@
  *   gg_bench_fixed elastic N PHI COLLISIONS
  *       free elastic gas (random start; square lattice for PHI > 0.45),
  *       2 N collisions of warm-up, then COLLISIONS timed ones
+ *   gg_bench_fixed mixture|rough|general|host N PHI COLLISIONS
+ *       the same for the variants of bench_support.h (beyond the paper)
  *   gg_bench_fixed driven N T SPAN [PHI]
  *       the Fig. 1 system with N disks and kick period T, SPAN time units
  *       (area fraction PHI, default 0.16; square lattice start for PHI > 0.45)
@@ -24,11 +26,15 @@
 #include "bench_support.h"
 
 int main(int argc, char** argv) {
-    if ((argc != 5 && !(argc == 6 && !strcmp(argv[1], "driven"))) || (strcmp(argv[1], "elastic") && strcmp(argv[1], "driven"))) {
-        fprintf(stderr, "usage: %s elastic N PHI COLLISIONS | driven N T SPAN [PHI]\n", argv[0]);
+    int variant = -1;
+    for (int v = PLAIN; v <= HOST; ++v)
+        if (!strcmp(argv[1], kVariantNames[v])) variant = v;
+    if ((argc != 5 && !(argc == 6 && !strcmp(argv[1], "driven"))) || (variant < 0 && strcmp(argv[1], "driven"))) {
+        fprintf(stderr, "usage: %s elastic|mixture|rough|general|host N PHI COLLISIONS | driven N T SPAN [PHI]\n",
+                argv[0]);
         return 2;
     }
-    const int elastic = !strcmp(argv[1], "elastic");
+    const int elastic = variant >= 0;
     const long long n = atoll(argv[2]);
     gg_config c;
     if (elastic) {
@@ -42,11 +48,7 @@ int main(int argc, char** argv) {
         if (argc == 6) c.area_fraction = atof(argv[5]);
         if (c.area_fraction > 0.45) c.init_positions = GG_INIT_SQUARE_LATTICE;
     }
-    gg_sim* sim = NULL;
-    if (gg_sim_create(&c, &sim) != GG_OK) {
-        fprintf(stderr, "gg_sim_create: %s\n", gg_last_error());
-        return 1;
-    }
+    gg_sim* sim = make_variant(&c, elastic ? (enum variant)variant : PLAIN);
     if (elastic) gg_sim_advance_collisions(sim, 2 * n);
     const gg_stats a = stats(sim);
     const double t0 = now_seconds();

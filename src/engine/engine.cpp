@@ -286,7 +286,7 @@ GG_ALWAYS_INLINE bool Engine::process_collision(int32_t i, double t, Control& co
     CollisionRule::Outcome out;
     // General scenes: the rule's part of the detailed record (restitutions,
     // spins, species), filled whether or not a record is built.
-    CollisionDetail general{};
+    GeneralCollision general;
     if constexpr (P::kGeneral) {
         if (!collide_general(i, j, t, n, out, general)) return false;
         R = general.restitution;
@@ -319,16 +319,13 @@ GG_ALWAYS_INLINE bool Engine::process_collision(int32_t i, double t, Control& co
         CollisionDetail detail{};
         if (extras & kBuildDetails) {
             if constexpr (P::kGeneral) {
-                detail = general;
-                detail.vi_before = before[0];
-                detail.vj_before = before[1];
-                detail.vi_after = a.v;
-                detail.vj_after = b.v;
-                detail.normal = n;
-                detail.rotation_angle = out.angle;
-                detail.repeat = repeat;
-                detail.leaves_approaching = !out.separating;
-                detail.angle_redrawn = out.redrawn;
+                detail = CollisionDetail{before[0],        before[1],         a.v,
+                                         b.v,              n,                 out.angle,
+                                         R,                repeat,            !out.separating,
+                                         general.tc_elastic, out.redrawn,     general.species_i,
+                                         general.species_j, general.wi_before, general.wj_before,
+                                         general.wi_after, general.wj_after,  general.tangential_restitution,
+                                         general.contact_tangential_speed};
             } else {
                 detail = CollisionDetail{before[0], before[1], a.v, b.v, n, out.angle, R, repeat, !out.separating,
                                          R != rule_.restitution, out.redrawn};

@@ -351,7 +351,7 @@ private:
     void file_all();
     // engine_general.cpp: the collisions of General and Sized scenes.
     bool collide_general(int32_t i, int32_t j, double t, const Vec& n, CollisionRule::Outcome& out,
-                         CollisionDetail& d);
+                         GeneralCollision& g);
     bool law_restitution(int32_t i, int32_t j, double t, const Vec& n, double& e, double& beta);
     double kick_all_general(Vec& momentum, double& fastest2);
     // engine_kick.cpp: kicks and the choice between the list and the grid.

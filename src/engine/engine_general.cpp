@@ -62,35 +62,34 @@ bool Engine::law_restitution(int32_t i, int32_t j, double t, const Vec& n, doubl
     std::string why;
     double e_host = params_.model.restitution, beta_host = beta;
     const bool answered = restitution_hook_ && restitution_hook_->restitution(im, e_host, beta_host, why);
+    const bool rough = is_rough(params_.model);
+    if (answered && e_host >= 0.0 && e_host <= 1.0 && (!rough || (beta_host >= -1.0 && beta_host <= 1.0))) {
+        e = e_host;
+        if (rough) beta = beta_host;
+        return true;
+    }
     const std::string where = " for the collision of disks " + std::to_string(im.i) + " and " + std::to_string(im.j) +
                               " at t = " + num(t) + " (normal speed " + num(gn) + "); the collision was not processed";
-    if (!answered) {
+    if (!answered)
         law_failure_ = "the restitution callback failed" + (why.empty() ? std::string() : ": " + why) + where;
-        return false;
-    }
-    if (!(e_host >= 0.0 && e_host <= 1.0)) {
+    else if (!(e_host >= 0.0 && e_host <= 1.0))
         law_failure_ = "the restitution callback returned the normal restitution " + num(e_host) +
                        ", which is not in [0, 1]" + where;
-        return false;
-    }
-    if (is_rough(params_.model) && !(beta_host >= -1.0 && beta_host <= 1.0)) {
+    else
         law_failure_ = "the restitution callback returned the tangential restitution " + num(beta_host) +
                        ", which is not in [-1, 1]" + where;
-        return false;
-    }
-    e = e_host;
-    if (is_rough(params_.model)) beta = beta_host;
-    return true;
+    return false;
 }
 
 // The collision of slots i and j at time t along n (touching, approaching):
 // velocities and spins updated by the general rule, the TC model applied
-// after the law. `d` gets the rule's part of the detailed record. False if
-// the host's law refused it (nothing changed).
+// after the law. `d` gets the rule's part of the detailed record, every
+// field. False if the host's law refused it (nothing changed).
 bool Engine::collide_general(int32_t i, int32_t j, double t, const Vec& n, CollisionRule::Outcome& out,
-                             CollisionDetail& d) {
+                             GeneralCollision& d) {
     double e = 1.0, beta = params_.model.tangential_restitution;
     if (!law_restitution(i, j, t, n, e, beta)) return false;
+    d.tc_elastic = false;
     if (!last_collision_.empty()) {
         const double tc = params_.model.tc_time;
         const bool recent = t - last_collision_[i] < tc || t - last_collision_[j] < tc;
@@ -128,6 +127,9 @@ double Engine::kick_all_general(Vec& momentum, double& fastest2) {
     Xoshiro256pp* const gens[kKickLanes] = {&rng_.kicks, &rng_.kick_lanes[0], &rng_.kick_lanes[1],
                                             &rng_.kick_lanes[2]};
     const bool uniform = params_.drive.distribution == KickDistribution::Uniform;
+    // Uniform draws as the paper's kick makes them (XoshiroLanes, 52 bits),
+    // Gaussian ones from each lane's own generator.
+    XoshiroLanes lanes(gens);
     double gain = 0.0;
     Vec p;
     fastest2 = 0.0;
@@ -136,13 +138,18 @@ double Engine::kick_all_general(Vec& momentum, double& fastest2) {
         const DiskKinds::Kind& kind = kinds_.of(k);
         d.r += d.v * dt;
         Vec xi;
-        const double s = uniform ? kind.amplitude : kind.amplitude / std::sqrt(3.0);
-        for (int c = 0; c < kDim; ++c) xi[c] = s * (uniform ? gens[l]->symmetric() : gens[l]->normal());
+        if (uniform) {
+            for (int c = 0; c < kDim; ++c) xi[c] = kind.amplitude * lanes.symmetric(l);
+        } else {
+            const double s = kind.amplitude / std::sqrt(3.0);
+            for (int c = 0; c < kDim; ++c) xi[c] = s * gens[l]->normal();
+        }
         gain += kind.mass * (dot(d.v, xi) + 0.5 * norm2(xi));
         d.v += xi;
         p += kind.mass * d.v;
         fastest2 = std::max(fastest2, norm2(d.v));
     }
+    if (uniform) lanes.store(gens);
     epoch_ = now_;
     momentum = p;
     return gain;

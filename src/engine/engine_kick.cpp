@@ -43,8 +43,10 @@ double Engine::kick_all(Vec& vsum, double& fastest2) {
 bool Engine::process_kick(Control& control) {
     now_ = next_kick_;
     const double m = params_.mass;
-    const bool plain = physics_ == Physics::Plain;
-    // Plain: vsum the sum of the velocities; else of the momenta.
+    // Disks of one kind (the paper's gas, and rough disks or a law alone)
+    // take the paper's kick pass; vsum is the sum of the velocities, else
+    // of the momenta.
+    const bool plain = kinds_.count() == 1 && params_.mixture.empty();
     Vec vsum;
     double fastest2 = 0.0;
     double injected = plain ? m * kick_all(vsum, fastest2) : kick_all_general(vsum, fastest2);

@@ -39,6 +39,16 @@ struct CollisionDetail {
     }
 };
 
+// What the general collision rule adds to a record (engine_general.cpp),
+// filled at every collision of General and Sized scenes: every field is
+// written, so it needs no initialisation.
+struct GeneralCollision {
+    double restitution, tangential_restitution, contact_tangential_speed;
+    double wi_before, wj_before, wi_after, wj_after;
+    int32_t species_i, species_j;
+    bool tc_elastic;
+};
+
 struct CollisionRecord {
     double time;
     int32_t i, j;

@@ -1,9 +1,10 @@
 # libFuzzer targets (configure with CC=clang CXX=clang++ -DGG_FUZZ=ON): the
-# library's inputs (configurations, states, checkpoints, measurements) and
+# library's inputs (configurations, states, checkpoints, measurements,
+# mixtures with host restitution laws) and
 # the program's scene files.
 # `fuzz-smoke` runs each for a bounded time on its committed corpus.
 set(GG_FUZZ_SECONDS 45 CACHE STRING "Seconds per fuzz target in fuzz-smoke")
-foreach(target config state checkpoint measure)
+foreach(target config state checkpoint measure mixture)
   add_executable(fuzz_${target} fuzz_${target}.c)
   target_link_libraries(fuzz_${target} PRIVATE granulargas_static)
   target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer ${GG_WARNINGS})
@@ -37,4 +38,4 @@ list(APPEND GG_FUZZ_RUNS
 add_executable(make_fuzz_seeds make_seeds.c)
 target_link_libraries(make_fuzz_seeds PRIVATE granulargas_static)
 add_custom_target(fuzz-smoke ${GG_FUZZ_RUNS} USES_TERMINAL
-                  DEPENDS fuzz_config fuzz_state fuzz_checkpoint fuzz_measure fuzz_scene)
+                  DEPENDS fuzz_config fuzz_state fuzz_checkpoint fuzz_measure fuzz_mixture fuzz_scene)

@@ -54,6 +54,18 @@ static inline int32_t gg_fuzz_stop_after_budget_detailed(void* user, const gg_si
     return *seen >= GG_FUZZ_COLLISION_BUDGET ? GG_STOP : GG_CONTINUE;
 }
 
+/* A scene whose restitution law is the host's (GG_RESTITUTION_HOST) needs a
+   function to run; unless the target sets its own (gg_fuzz_own_law), this
+   one answers 0.5 and keeps the tangential restitution. */
+static int gg_fuzz_own_law = 0;
+static inline int32_t gg_fuzz_half(void* user, const gg_impact* impact, double* e, double* beta) {
+    (void)user;
+    (void)beta;
+    if (!(impact->normal_speed > 0.0)) __builtin_trap();
+    *e = 0.5;
+    return GG_CONTINUE;
+}
+
 /* Advances the simulation over about 5% of the time a typical disk needs to
    cross the box, if that is a bounded amount of work, or until the
    collision budget is spent. Returns the status (GG_OK also when the budget
@@ -64,6 +76,12 @@ static gg_status run_bounded_observed(gg_sim* sim, int detailed) {
     c.struct_size = sizeof c;
     s.struct_size = sizeof s;
     if (gg_sim_get_config(sim, &c) != GG_OK || gg_sim_get_stats(sim, &s) != GG_OK) __builtin_trap();
+    gg_collision_model model;
+    if (gg_collision_model_default(&model, sizeof model) != GG_OK || gg_sim_get_collision_model(sim, &model) != GG_OK)
+        __builtin_trap();
+    if (model.restitution_law == GG_RESTITUTION_HOST && !gg_fuzz_own_law &&
+        gg_sim_set_restitution_callback(sim, gg_fuzz_half, NULL) != GG_OK)
+        __builtin_trap();
     if (s.n_particles > GG_FUZZ_MAX_DISKS || !(c.box_length >= 1e-6 && c.box_length <= 1e6)) return GG_OK;
     const double L = c.box_length;
     /* From the velocities, not from the kinetic energy: with a denormal

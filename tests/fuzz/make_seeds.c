@@ -6,8 +6,10 @@
    and the pending events are non-trivial; and each driven checkpoint again
    with its times forged (the checksum recomputed): the next kick at 1e10 and
    at DBL_MAX, the clock past the next kick, the epoch before the last kick.
-   Usage: make_seeds CORPUS_DIR (writes CORPUS_DIR/{config,checkpoint,state}/
-   seed_NN and CORPUS_DIR/checkpoint/time_NN_F). */
+   Mixtures (fuzz_mixture's input, and checkpoints of them and of rough
+   disks): a binary and a ternary, rough, viscoelastic, a host law.
+   Usage: make_seeds CORPUS_DIR (writes CORPUS_DIR/{config,checkpoint,state,
+   mixture}/seed_NN and CORPUS_DIR/checkpoint/time_NN_F). */
 #include <float.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -35,16 +37,20 @@ static void reseal(unsigned char* p, size_t size) {
     memcpy(p + 32, &h, sizeof h);
 }
 
+/* Where format 6's engine state begins in a checkpoint of a gas of one
+   kind: the header, the configuration, the mixture's six empty tables. */
+enum { kState = 40 + 160 + 6 * 8 };
+
 /* Checkpoint k with one of its times (the clock, the next kick, the epoch at
-   byte 168, 176, 184) forged. */
+   kState, + 8, + 16) forged. */
 static void write_forged_times(const char* dir, int k, const unsigned char* buf, size_t n, double period) {
     double now, next;
-    memcpy(&now, buf + 168, sizeof now);
-    memcpy(&next, buf + 176, sizeof next);
+    memcpy(&now, buf + kState, sizeof now);
+    memcpy(&next, buf + kState + 8, sizeof next);
     const struct {
         int at;
         double t;
-    } forged[] = {{176, 1e10}, {176, DBL_MAX}, {168, next + period}, {184, now - 10.0 * period}};
+    } forged[] = {{kState + 8, 1e10}, {kState + 8, DBL_MAX}, {kState, next + period}, {kState + 16, now - 10.0 * period}};
     static unsigned char copy[1 << 20];
     for (size_t f = 0; f < sizeof forged / sizeof forged[0]; ++f) {
         memcpy(copy, buf, n);
@@ -53,6 +59,71 @@ static void write_forged_times(const char* dir, int k, const unsigned char* buf,
         char path[512];
         snprintf(path, sizeof path, "%s/checkpoint/time_%02d_%zu", dir, k, f);
         write_named(path, copy, n);
+    }
+}
+
+/* fuzz_mixture's input (see there) for k = 0 .. 5, and a checkpoint of each. */
+static void write_mixture_seeds(const char* dir) {
+    for (int k = 0; k < 6; ++k) {
+        unsigned char in[1024];
+        size_t n = 0;
+        gg_config c;
+        gg_config_default(&c, sizeof c);
+        c.n_particles = 12 + 8 * k;
+        c.drive = k % 2 ? GG_DRIVE_PERIODIC : GG_DRIVE_NONE;
+        c.tangential_restitution = k >= 2 ? 0.5 - 0.3 * k : -1.0;
+        c.restitution_law = k == 4 ? GG_RESTITUTION_VISCOELASTIC : k == 5 ? GG_RESTITUTION_HOST : 0;
+        c.viscoelastic_delta = 0.2;
+        if (c.drive == GG_DRIVE_NONE) c.init_kT = 0.1;
+        memcpy(in, &c, sizeof c);
+        n += sizeof c;
+        const uint8_t s8 = k % 3 == 2 ? 2 : 1; /* 3 or 2 species */
+        in[n++] = s8;
+        const int s = 1 + s8;
+        for (int q = 0; q < s; ++q) {
+            const double props[4] = {1.0 + 0.2 * q, 1.0 + q, 0.5, 0.001 * (q + 1)};
+            memcpy(in + n, props, sizeof props);
+            n += sizeof props;
+        }
+        for (int q = 0; q < s * s; ++q) {
+            const double r = 0.9 - 0.05 * (q / s + q % s);
+            memcpy(in + n, &r, sizeof r);
+            n += sizeof r;
+        }
+        in[n++] = (unsigned char)(k == 3 ? 1 : 0);
+        if (k == 3)
+            for (int i = 0; i < c.n_particles; ++i) in[n++] = (unsigned char)(i % s);
+        const double answers[2] = {0.8, 0.3};
+        memcpy(in + n, answers, sizeof answers);
+        n += sizeof answers;
+        write_file(dir, "mixture", k, in, n);
+        /* Its checkpoint, mid-run (not for the host law: a loaded
+           simulation has none). */
+        if (c.restitution_law == GG_RESTITUTION_HOST) continue;
+        double d[3], m[3];
+        int64_t counts[3];
+        for (int q = 0; q < s; ++q) {
+            d[q] = 1.0 + 0.2 * q;
+            m[q] = 1.0 + q;
+            counts[q] = c.n_particles / s + (q < c.n_particles % s ? 1 : 0);
+        }
+        gg_mixture mix;
+        gg_mixture_default(&mix, sizeof mix);
+        mix.species_count = s;
+        mix.counts = counts;
+        mix.diameters = d;
+        mix.masses = m;
+        gg_sim* sim = NULL;
+        if (gg_sim_create_mixture(&c, &mix, &sim) != GG_OK) continue;
+        gg_sim_advance_events(sim, 60);
+        static unsigned char buf[1 << 20];
+        int64_t size = 0;
+        if (gg_sim_save_buffer(sim, buf, sizeof buf, &size) == GG_OK) {
+            char path[512];
+            snprintf(path, sizeof path, "%s/checkpoint/mixture_%02d", dir, k);
+            write_named(path, buf, (size_t)size);
+        }
+        gg_sim_destroy(sim);
     }
 }
 
@@ -83,6 +154,7 @@ int main(int argc, char** argv) {
         }
         gg_sim_destroy(sim);
     }
+    write_mixture_seeds(argv[1]);
     for (int k = 0; k < 3; ++k) { /* 16 disks on a lattice, random-ish velocities */
         double state[64];
         for (int i = 0; i < 16; ++i) {

@@ -60,12 +60,28 @@ static samples* scratch(void) {
 static void hcs_point(FILE* out, const scale* sc, double alpha) {
     const int seeds = sc->seeds;
     const double rate0 = kt_cooling_per_collision(alpha, 0.0);
-    /* From 5 collisions per disk (a2 relaxed) until T has fallen about 50-fold, at most 40. */
-    const double tau_from = 5.0, tau_to = fmin(40.0, tau_from + log(50.0) / rate0) * (sc->quick ? 0.5 : 1.0);
-    double cool[64], a2[64], haff[64];
+    /* From 3 collisions per disk (a2 has relaxed) until T has fallen e-fold,
+       at most 12 more: the earliest cooling state, before the velocity
+       correlations and the clustering instability grow (tests at N = 1000
+       and 4000 showed the rate per collision drifting down after that, more
+       in the larger box). */
+    const double tau_from = 3.0, tau_to = tau_from + fmin(12.0, 1.0 / rate0) * (sc->quick ? 0.5 : 1.0);
+    double cool[64], cool_small[64], a2[64], haff[64];
     const double a2_theory = kt_hcs_a2(alpha, 2);
     double haff_theory = 0.0;
     for (int s = 0; s < seeds; ++s) {
+        /* The same window in a box of a quarter of the disks: the rate
+           should not depend on N if the gas is homogeneous. */
+        const scale small = {sc->seeds, sc->n / 4, sc->length, sc->quick};
+        gg_config c4 = cooling_config(&small, alpha, 3500 + (uint64_t)s);
+        gg_sim* sim4 = NULL;
+        run_check(gg_sim_create(&c4, &sim4), "gg_sim_create");
+        samples* sm4 = scratch();
+        sample_cooling(sim4, tau_from, tau_to, sm4);
+        double lnT4[MAX_SAMPLES];
+        for (int k = 0; k < sm4->n; ++k) lnT4[k] = log(sm4->st[k].T[0]);
+        cool_small[s] = -slope_of(sm4->tau, lnT4, sm4->n, NULL);
+        gg_sim_destroy(sim4);
         gg_config c = cooling_config(sc, alpha, 3000 + (uint64_t)s);
         gg_sim* sim = NULL;
         run_check(gg_sim_create(&c, &sim), "gg_sim_create");
@@ -93,6 +109,8 @@ static void hcs_point(FILE* out, const scale* sc, double alpha) {
     snprintf(q, sizeof q, "-d ln T / d tau, R = %.2g (tau %.0f to %.0f)", alpha, tau_from, tau_to);
     snprintf(note, sizeof note, "without a2: %.5g", rate0);
     row(out, q, estimate_of(cool, seeds), kt_cooling_per_collision(alpha, a2_theory), 0.01, note);
+    snprintf(q, sizeof q, "the same, N = %lld", (long long)(sc->n / 4));
+    row(out, q, estimate_of(cool_small, seeds), kt_cooling_per_collision(alpha, a2_theory), 0.01, "");
     snprintf(q, sizeof q, "a2 of the cooling state, R = %.2g", alpha);
     /* a2 is small: its tolerance is absolute, 0.01 (the first Sonine order's error at moderate R). */
     row_abs(out, q, estimate_of(a2, seeds), a2_theory, 0.01, "");
@@ -140,9 +158,11 @@ void section_cooling(FILE* out, const scale* sc) {
             "(the cooling rate per collision, which no contact value enters), the mean a2 of the window, "
             "and the slope of T^(-1/2) against t (Haff's law T = T0 / (1 + t / t0)^2 makes it a constant, "
             "zeta / (2 sqrt T), with Enskog's frequency and Henderson's contact value). The window starts at "
-            "5 collisions per disk (a2 has relaxed from 0) and ends where T has fallen about 50-fold or at "
-            "40, before clustering. Theory: zeta / omega = (1 - R^2)/2 (1 + 3 a2/16) / (1 - a2/16) with "
-            "van Noije and Ernst's first-Sonine a2 (formula from memory, see kinetic_theory.h).\n\n",
+            "3 collisions per disk (a2 has relaxed from 0) and ends where T has fallen e-fold (at most 12 "
+            "more): later, the rate per collision drifts down, faster in the larger box, as velocity "
+            "correlations and the clustering instability grow. Theory: zeta / omega = (1 - R^2)/2 "
+            "(1 + 3 a2/16) / (1 - a2/16) with van Noije and Ernst's first-Sonine a2 (formula from memory, "
+            "see kinetic_theory.h); both assume molecular chaos.\n\n",
             (long long)sc->n);
     fprintf(out, "| quantity | ours | theory | tolerance | verdict |\n|---|---|---|---|---|\n");
     const double alphas[5] = {0.95, 0.9, 0.8, 0.7, 0.5};

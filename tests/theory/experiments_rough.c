@@ -25,7 +25,10 @@ static double rough_ratio_at(double e, double beta, double q, double r0, double 
 
 static void rough_point(FILE* out, const scale* sc, double beta) {
     const int seeds = sc->seeds;
-    const double e = 0.9, q = 0.5, tau_end = 30.0 * (sc->quick ? 0.5 : 1.0);
+    /* Until 12 collisions per disk: the ratio has reached its fixed point
+       for beta >= 0 (relaxation in about 4), and T_tr has fallen about
+       10-fold, before clustering (the same ratios at N = 1000 and 4000). */
+    const double e = 0.9, q = 0.5, tau_end = 12.0 * (sc->quick ? 0.5 : 1.0);
     double at_end[64], plateau[64], cool[64];
     for (int s = 0; s < seeds; ++s) {
         gg_config c;
@@ -66,7 +69,7 @@ static void rough_point(FILE* out, const scale* sc, double beta) {
     snprintf(qn, sizeof qn, "T_rot / T_tr at tau = %.0f, beta = %+.2g (from 1)", tau_end, beta);
     snprintf(note, sizeof note, "the theory's time evolution; its fixed point is %.4g", r_star);
     row(out, qn, estimate_of(at_end, seeds), r_ode, 0.05, note);
-    if (fabs(r_ode - r_star) < 0.01 * r_star) {
+    if (fabs(r_ode - r_star) < 0.02 * r_star) {
         snprintf(qn, sizeof qn, "T_rot / T_tr, cooling state, beta = %+.2g (tau %.0f to %.0f)", beta,
                  2.0 * tau_end / 3.0, tau_end);
         row(out, qn, estimate_of(plateau, seeds), r_star, 0.05, "");
@@ -79,7 +82,8 @@ void section_rough(FILE* out, const scale* sc) {
     fprintf(out,
             "\n## Rough disks cooling freely\n\n"
             "N = %lld equal rough disks, q = I / (m r^2) = 1/2, normal restitution 0.9, phi = 0.05, started "
-            "with T_rot = T_tr (kT = 1e-3); the ratio R = T_rot / T_tr is read every half collision per disk. "
+            "with T_rot = T_tr (kT = 1e-3); the ratio R = T_rot / T_tr is read every half collision per disk, "
+            "until 12 (T_tr has then fallen about 10-fold; tests at N = 1000 and 4000 gave the same ratios). "
             "Theory: the Gaussian (Huthmann-Zippelius) closure written for 2D in kinetic_theory.h, "
             "dR/dtau = 2B - (2C - A) R - B R^2 with A = (1 - e^2)/2 + eta (1 - eta), B = eta^2 / q, "
             "C = (eta / q)(1 - eta / q), eta = q (1 + beta) / (2 (1 + q)): its value at the same tau from R = 1, "
@@ -93,10 +97,37 @@ void section_rough(FILE* out, const scale* sc) {
     for (int k = 0; k < 6; ++k) rough_point(out, sc, betas[k]);
 }
 
+/* The Gaussian theory of viscoelastic cooling, integrated: one disk loses
+ * (omega / 2) (m / 4) <(1 - e(g)^2) g^2> per unit time, g the normal impact
+ * speed, distributed as (g / s^2) exp(-g^2 / (2 s^2)) over collisions,
+ * s^2 = 2 T / m; omega Enskog's. T at the times lt (log t), from T0 at t = 0. */
+static void viscoelastic_theory(double n, double sigma, double chi, double m, double delta, double T0,
+                                const double* lt, int count, double* lT) {
+    double T = T0, t = 0.0;
+    for (int k = 0; k < count; ++k) {
+        const double target = exp(lt[k]);
+        while (t < target) {
+            const double s2 = 2.0 * T / m, s = sqrt(s2);
+            double loss = 0.0;
+            const int points = 400;
+            for (int q = 1; q <= points; ++q) {
+                const double g = 10.0 * s * (q - 0.5) / points, e = gg_viscoelastic_restitution(g, delta);
+                loss += (1.0 - e * e) * g * g * (g / s2) * exp(-g * g / (2.0 * s2)) * (10.0 * s / points);
+            }
+            const double omega = 2.0 * n * sigma * chi * sqrt(KT_PI * T / m);
+            const double rate = 0.5 * omega * 0.25 * m * loss / T;  /* -d ln T / dt */
+            const double dt = fmin(0.01 / rate, target - t);
+            T *= exp(-rate * dt);
+            t += dt;
+        }
+        lT[k] = log(T);
+    }
+}
+
 void section_viscoelastic(FILE* out, const scale* sc) {
     const int seeds = sc->seeds < 4 ? sc->seeds : 4;
     const double delta = 0.15, t_end = (sc->quick ? 400.0 : 8000.0) * sc->length;
-    double exponent[64];
+    double exponent[64], theory_exponent = 0.0;
     for (int s = 0; s < seeds; ++s) {
         gg_config c;
         gg_config_default(&c, sizeof c);
@@ -118,6 +149,15 @@ void section_viscoelastic(FILE* out, const scale* sc) {
             lT[k++] = log(state_of(sim).T[0]);
         }
         exponent[s] = slope_of(lt, lT, k, NULL);
+        if (s == 0) {
+            gg_config back;
+            gg_config_default(&back, sizeof back);
+            run_check(gg_sim_get_config(sim, &back), "gg_sim_get_config");
+            double lT_theory[64];
+            viscoelastic_theory((double)c.n_particles, back.diameter, kt_chi_henderson(0.05), 1.0, delta, c.init_kT, lt,
+                                k, lT_theory);
+            theory_exponent = slope_of(lt, lT_theory, k, NULL);
+        }
         gg_sim_destroy(sim);
     }
     fprintf(out,
@@ -127,12 +167,15 @@ void section_viscoelastic(FILE* out, const scale* sc) {
             "T(t) fitted on the last decade of the run (t from %g to %g, about 1000 initial cooling times), "
             "against Schwager and Poeschel's late-time T ~ t^(-5/3) (with 1 - e proportional to g^(1/5), "
             "d T / dt proportional to -T^(8/5) in any dimension; their prefactors were not checked here). "
-            "Tolerance 3 %%: at the end of a finite run the exponent still approaches -5/3 (by about "
-            "t0 / t).\n\n",
+            "Tolerance 3 %%: at the end of a finite run the exponent still approaches -5/3 (the second-order "
+            "term of e(g) and t0 / t), so the second row compares with the Gaussian (Enskog) theory's own "
+            "T(t), integrated with the same law over the same times.\n\n",
             (long long)sc->n, delta, t_end / 10.0, t_end);
     fprintf(out, "| quantity | ours | theory | tolerance | verdict |\n|---|---|---|---|---|\n");
     row(out, "d ln T / d ln t, last decade", estimate_of(exponent, seeds), -5.0 / 3.0, 0.03,
         "Haff's constant-e law would give -2");
+    row(out, "the same, against the Gaussian theory integrated over the run (same window)", estimate_of(exponent, seeds),
+        theory_exponent, 0.03, "Enskog's frequency, e(g) averaged over the impacts");
 }
 
 /* Elastic rough or smooth disks (and a mixture) conserve the total kinetic
