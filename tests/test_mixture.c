@@ -395,6 +395,42 @@ static void test_one_mass_measurements_refuse_mixtures(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+/* Each disk's speed is bounded by GG_MAGNITUDE_LIMIT with its own mass: a
+ * light disk may move faster than a heavy one may. Set, saved and loaded
+ * (the fuzzer found a mixture whose checkpoint was refused: the bound was
+ * taken with the heaviest species' mass). */
+static void test_speed_limits_per_species(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 4;
+    c.area_fraction = 0.05;
+    c.drive = GG_DRIVE_NONE;
+    c.init_velocities = GG_INIT_AT_REST;
+    int64_t counts[2] = {2, 2};
+    const double m[2] = {1.0, 1e270};
+    gg_mixture mix;
+    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
+    mix.species_count = 2;
+    mix.counts = counts;
+    mix.masses = m;
+    gg_sim* sim = create_mixture(&c, &mix);
+    /* 1e133: m N v^2 = 4e266 for the light disks, 4e536 for the heavy. */
+    double v[8] = {1e133, 0, -1e133, 0, 0, 0, 0, 0};
+    assert_gg_ok(gg_sim_set_velocities(sim, v, 8));
+    v[4] = 1e133;
+    assert_int_equal(gg_sim_set_velocities(sim, v, 8), GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_last_error(), "disk 2"));
+    int64_t size = 0;
+    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
+    unsigned char* buf = malloc((size_t)size);
+    assert_gg_ok(gg_sim_save_buffer(sim, buf, size, NULL));
+    gg_sim* loaded = NULL;
+    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &loaded));
+    free(buf);
+    assert_gg_ok(gg_sim_destroy(loaded));
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bounds_refused_by_name),
@@ -404,6 +440,7 @@ int main(void) {
         cmocka_unit_test(test_checkpoint_bitwise),
         cmocka_unit_test(test_elastic_equipartition_and_rates),
         cmocka_unit_test(test_one_mass_measurements_refuse_mixtures),
+        cmocka_unit_test(test_speed_limits_per_species),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -44,8 +44,8 @@ size_t encoded_size(const gg_sim* sim) { return gg::checkpoint_size(saved_config
 // What the archive cannot see: values the interface would have refused.
 std::string loaded_values_problem(const gg::Engine& e) {
     const gg::EngineParams& p = e.params();
-    const double vmax = gg::speed_limit(gg::largest_mass(p), p.n, p.box_length);
     for (int32_t i = 0; i < e.size(); ++i) {
+        const double vmax = gg::speed_limit(gg::mass_of(p, i), p.n, p.box_length);
         const gg::Vec& v = e.velocity(i);
         if (!(std::fabs(v[0]) <= vmax && std::fabs(v[1]) <= vmax))
             return "disk " + std::to_string(i) + " has a velocity beyond the limit of GG_MAGNITUDE_LIMIT";

@@ -256,9 +256,8 @@ double speed_limit(double mass, int64_t n, double box_length) {
 }
 
 Failure check_speeds(const EngineParams& p, const double* v, int64_t length, const std::string& fn) {
-    const double vmax = speed_limit(largest_mass(p), p.n, p.box_length);
     for (int64_t k = 0; k < length; ++k)
-        if (!(std::fabs(v[k]) <= vmax))
+        if (const double vmax = speed_limit(mass_of(p, k / 2), p.n, p.box_length); !(std::fabs(v[k]) <= vmax))
             return fail(GG_ERR_OUT_OF_RANGE, fn + "v[" + std::to_string(k) + "] (disk " + std::to_string(k / 2) +
                                                  ") = " + num(v[k]) + " exceeds " + num(vmax) +
                                                  ", the largest speed for which m N v^2 and (v L)^2 stay below "

@@ -67,11 +67,15 @@ Failure check_collision_model(const CollisionModel& m, const char* prefix);
 // The largest velocity component GG_MAGNITUDE_LIMIT allows for disks of
 // mass m, n of them, in a box of side L: m n v^2 and (v L)^2 stay below it.
 double speed_limit(double mass, int64_t n, double box_length);
-// The heaviest disk's mass.
+// The heaviest disk's mass, and disk `id`'s.
 double largest_mass(const EngineParams& p);
+inline double mass_of(const EngineParams& p, int64_t id) {
+    return p.mixture.empty() ? p.mass : p.mixture.species[static_cast<size_t>(p.mixture.of_disk[static_cast<size_t>(id)])].mass;
+}
 
 // GG_ERR_OUT_OF_RANGE naming `what` if a component of v (2 n values,
-// interleaved) exceeds speed_limit(); `fn` prefixes the message.
+// interleaved) exceeds speed_limit() for its disk's mass; `fn` prefixes the
+// message.
 Failure check_speeds(const EngineParams& p, const double* v, int64_t length, const std::string& fn);
 
 // The configuration as the user would have written it, derived values filled.
