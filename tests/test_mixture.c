@@ -431,6 +431,36 @@ static void test_speed_limits_per_species(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+/* A detached species measurement fed collisions of disks it does not have
+ * (indices outside [0, N)) counts only those it has (fuzz_measure found it
+ * reading out of bounds). */
+static void test_species_measure_fed_foreign_disks(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 10;
+    gg_measure_def d;
+    assert_gg_ok(gg_measure_def_default(&d, GG_MEASURE_SPECIES, sizeof d));
+    gg_measure* m = NULL;
+    assert_gg_ok(gg_measure_create_detached(&c, &d, &m));
+    const gg_collision_event ev[4] = {{0.1, -5, 2, 0.5, 0.5, 1.0, 0.0},
+                                      {0.2, 3, 1000000000, 0.5, 0.5, 1.0, 0.0},
+                                      {0.3, 3, 4, 0.5, 0.5, 1.0, 0.0},
+                                      {0.4, INT64_MIN, INT64_MAX, 0.5, 0.5, 1.0, 0.0}};
+    assert_gg_ok(gg_measure_feed_collisions(m, ev, 4));
+    double xy[20] = {0}, v[20] = {0};
+    for (int k = 0; k < 10; ++k) {
+        xy[2 * k] = 0.05 + 0.1 * k;
+        xy[2 * k + 1] = 0.5;
+        v[2 * k] = k % 2 ? 0.01 : -0.01;
+    }
+    assert_gg_ok(gg_measure_feed_sample(m, 1.0, xy, v, 20));
+    double rate = 0.0;
+    int64_t len = 0;
+    assert_gg_ok(gg_measure_get(m, "collision_rate", &rate, 1, &len));
+    assert_true(fabs(rate - 2.0 / 10.0) < 1e-12);  /* one collision of two disks of ten, in one time unit */
+    assert_gg_ok(gg_measure_destroy(m));
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bounds_refused_by_name),
@@ -441,6 +471,7 @@ int main(void) {
         cmocka_unit_test(test_elastic_equipartition_and_rates),
         cmocka_unit_test(test_one_mass_measurements_refuse_mixtures),
         cmocka_unit_test(test_speed_limits_per_species),
+        cmocka_unit_test(test_species_measure_fed_foreign_disks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -49,8 +49,11 @@ public:
                 "collision_rate_error", "c_edges", "c_density"};
     }
 
+    // Events naming no disk of the system (a detached measurement is fed
+    // whatever the caller has) are not counted.
     void on_collisions(const gg_collision_event* ev, int64_t count) override {
         for (int64_t k = 0; k < count; ++k) {
+            if (ev[k].i < 0 || ev[k].i >= sim_.n || ev[k].j < 0 || ev[k].j >= sim_.n) continue;
             const size_t a = static_cast<size_t>(sim_.species[static_cast<size_t>(ev[k].i)]);
             const size_t b = static_cast<size_t>(sim_.species[static_cast<size_t>(ev[k].j)]);
             counts_[a * s_ + b] += 1.0;
