@@ -9,42 +9,6 @@
 
 namespace gg {
 
-bool place_random_sized(double L, const std::vector<double>& d, Xoshiro256pp& rng, std::vector<Vec>& out,
-                        std::string& why) {
-    constexpr int kAttempts = 100000;
-    const int32_t n = static_cast<int32_t>(d.size());
-    const double largest = *std::max_element(d.begin(), d.end());
-    CellGrid grid(L, largest, n);
-    std::vector<int32_t> order(static_cast<size_t>(n));
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return d[a] > d[b]; });
-    out.assign(static_cast<size_t>(n), Vec{});
-    for (const int32_t i : order) {
-        bool placed = false;
-        for (int attempt = 0; attempt < kAttempts && !placed; ++attempt) {
-            Vec r;
-            for (int k = 0; k < kDim; ++k) r[k] = wrap_coordinate(L * rng.uniform(), L);
-            const CellGrid::Coord c = grid.coord_of(r);
-            bool free = true;
-            grid.for_each_neighbour(c, [&](int32_t j, const Vec& shift) {
-                const double s = 0.5 * (d[i] + d[j]);
-                if (free && norm2(out[j] + shift - r) < s * s) free = false;
-            });
-            if (free) {
-                out[i] = r;
-                grid.insert(i, c);
-                placed = true;
-            }
-        }
-        if (!placed) {
-            why = "random placement found no room for disk " + std::to_string(i) + " after " +
-                  std::to_string(kAttempts) + " attempts; use init_positions = GG_INIT_COMPRESSED for dense systems";
-            return false;
-        }
-    }
-    return true;
-}
-
 namespace {
 
 // Soft-disk forces of the inflated disks at positions r (in [0, L)):
@@ -119,23 +83,6 @@ bool place_compressed(double L, const std::vector<double>& d, Xoshiro256pp& rng,
     why = "compression left disks overlapping after " + std::to_string(kCompressSteps) +
           " steps (the area fraction is near or past jamming)";
     return false;
-}
-
-OverlapPair find_overlap_sized(double L, const std::vector<double>& d, const std::vector<Vec>& r, double tolerance) {
-    const int32_t n = static_cast<int32_t>(r.size());
-    const double largest = *std::max_element(d.begin(), d.end());
-    CellGrid grid(L, largest, n);
-    for (int32_t i = 0; i < n; ++i) grid.insert(i, grid.coord_of(r[i]));
-    OverlapPair found;
-    for (int32_t i = 0; i < n && found.i < 0; ++i) {
-        grid.for_each_neighbour(grid.coord(i), [&](int32_t j, const Vec& shift) {
-            if (found.i >= 0 || j <= i) return;
-            const double limit = 0.5 * (d[i] + d[j]) * (1.0 - tolerance);
-            const double d2 = norm2(r[j] + shift - r[i]);
-            if (d2 < limit * limit) found = OverlapPair{i, j, std::sqrt(d2)};
-        });
-    }
-    return found;
 }
 
 }  // namespace gg

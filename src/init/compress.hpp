@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Initial positions of disks of several diameters: random sequential
-// addition (largest first), and compression for dense gases where random
-// addition finds no room (GG_INIT_COMPRESSED).
+// Initial positions for dense gases where random addition finds no room
+// (GG_INIT_COMPRESSED), of one diameter or several.
 #pragma once
 
 #include <cstdint>
@@ -13,11 +12,6 @@
 #include "rng/xoshiro256pp.hpp"
 
 namespace gg {
-
-// Random sequential addition of disks of diameters d (by id), the largest
-// first. False (and why) if some disk found no room.
-bool place_random_sized(double L, const std::vector<double>& d, Xoshiro256pp& rng, std::vector<Vec>& out,
-                        std::string& why);
 
 // Compression (docs/model.md, "Initial positions"): uniformly random
 // positions at the final area fraction, then the overlaps removed by
@@ -32,8 +26,5 @@ inline constexpr double kCompressMargin = 1e-4;
 inline constexpr int64_t kCompressSteps = 200000;
 bool place_compressed(double L, const std::vector<double>& d, Xoshiro256pp& rng, std::vector<Vec>& out,
                       std::string& why);
-
-// The first pair (i < j) closer than (d_i + d_j) / 2 (1 - tolerance), or {-1, -1}.
-OverlapPair find_overlap_sized(double L, const std::vector<double>& d, const std::vector<Vec>& r, double tolerance);
 
 }  // namespace gg

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "geometry/cell_grid.hpp"
 
@@ -10,19 +11,29 @@ namespace gg {
 
 bool place_random(double L, double sigma, int32_t n, Xoshiro256pp& rng, std::vector<Vec>& out,
                   std::string& why) {
+    return place_random_sized(L, std::vector<double>(static_cast<size_t>(n), sigma), rng, out, why);
+}
+
+bool place_random_sized(double L, const std::vector<double>& d, Xoshiro256pp& rng, std::vector<Vec>& out,
+                        std::string& why) {
     constexpr int kAttempts = 100000;
-    CellGrid grid(L, sigma, n);
+    const int32_t n = static_cast<int32_t>(d.size());
+    const double largest = *std::max_element(d.begin(), d.end());
+    CellGrid grid(L, largest, n);
+    std::vector<int32_t> order(static_cast<size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int32_t a, int32_t b) { return d[a] > d[b]; });
     out.assign(static_cast<size_t>(n), Vec{});
-    const double s2 = sigma * sigma;
-    for (int32_t i = 0; i < n; ++i) {
+    for (const int32_t i : order) {
         bool placed = false;
         for (int attempt = 0; attempt < kAttempts && !placed; ++attempt) {
             Vec r;
-            for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(L * rng.uniform(), L);
+            for (int k = 0; k < kDim; ++k) r[k] = wrap_coordinate(L * rng.uniform(), L);
             const CellGrid::Coord c = grid.coord_of(r);
             bool free = true;
             grid.for_each_neighbour(c, [&](int32_t j, const Vec& shift) {
-                if (free && norm2(out[j] + shift - r) < s2) free = false;
+                const double s = 0.5 * (d[i] + d[j]);
+                if (free && norm2(out[j] + shift - r) < s * s) free = false;
             });
             if (free) {
                 out[i] = r;
@@ -31,9 +42,10 @@ bool place_random(double L, double sigma, int32_t n, Xoshiro256pp& rng, std::vec
             }
         }
         if (!placed) {
-            why = "random placement found no room for disk " + std::to_string(i) + " of " +
-                  std::to_string(n) + " after " + std::to_string(kAttempts) +
-                  " attempts; use init_positions = GG_INIT_SQUARE_LATTICE for dense systems";
+            why = "random placement found no room for disk " + std::to_string(i) + " of " + std::to_string(n) +
+                  " after " + std::to_string(kAttempts) +
+                  " attempts; use init_positions = GG_INIT_COMPRESSED (or a lattice, GG_INIT_HEX_LATTICE) for "
+                  "dense systems";
             return false;
         }
     }
@@ -146,17 +158,21 @@ std::vector<double> maxwell_spins(const std::vector<double>& inertia, double kT,
 }
 
 OverlapPair find_overlap(double L, double sigma, const std::vector<Vec>& r, double tolerance) {
+    return find_overlap_sized(L, std::vector<double>(r.size(), sigma), r, tolerance);
+}
+
+OverlapPair find_overlap_sized(double L, const std::vector<double>& d, const std::vector<Vec>& r, double tolerance) {
     const int32_t n = static_cast<int32_t>(r.size());
-    CellGrid grid(L, sigma, n);
+    const double largest = *std::max_element(d.begin(), d.end());
+    CellGrid grid(L, largest, n);
     for (int32_t i = 0; i < n; ++i) grid.insert(i, grid.coord_of(r[i]));
-    const double limit = sigma * (1.0 - tolerance);
-    const double limit2 = limit * limit;
     OverlapPair found;
     for (int32_t i = 0; i < n && found.i < 0; ++i) {
         grid.for_each_neighbour(grid.coord(i), [&](int32_t j, const Vec& shift) {
             if (found.i >= 0 || j <= i) return;
+            const double limit = 0.5 * (d[i] + d[j]) * (1.0 - tolerance);
             const double d2 = norm2(r[j] + shift - r[i]);
-            if (d2 < limit2) found = OverlapPair{i, j, std::sqrt(d2)};
+            if (d2 < limit * limit) found = OverlapPair{i, j, std::sqrt(d2)};
         });
     }
     return found;

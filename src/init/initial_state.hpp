@@ -12,9 +12,12 @@
 namespace gg {
 
 // Random sequential addition. Returns false (and says why) if some disk found
-// no free place within a fixed number of attempts.
+// no free place within a fixed number of attempts. Of disks of diameters d
+// (by id): the largest first.
 bool place_random(double L, double sigma, int32_t n, Xoshiro256pp& rng, std::vector<Vec>& out,
                   std::string& why);
+bool place_random_sized(double L, const std::vector<double>& d, Xoshiro256pp& rng, std::vector<Vec>& out,
+                        std::string& why);
 
 // Square lattice with ceil(sqrt(n)) sites a side, filled row by row.
 bool place_square_lattice(double L, double sigma, int32_t n, std::vector<Vec>& out,
@@ -42,5 +45,7 @@ struct OverlapPair {
     double distance = 0.0;
 };
 OverlapPair find_overlap(double L, double sigma, const std::vector<Vec>& r, double tolerance);
+// The first pair (i < j) closer than (d_i + d_j) / 2 (1 - tolerance), or {-1, -1}.
+OverlapPair find_overlap_sized(double L, const std::vector<double>& d, const std::vector<Vec>& r, double tolerance);
 
 }  // namespace gg

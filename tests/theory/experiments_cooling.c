@@ -39,15 +39,7 @@ static void sample_cooling(gg_sim* sim, double tau_from, double tau_to, samples*
 }
 
 static gg_config cooling_config(const scale* sc, double alpha, uint64_t seed) {
-    gg_config c;
-    gg_config_default(&c, sizeof c);
-    c.n_particles = sc->n;
-    c.area_fraction = 0.05;
-    c.drive = GG_DRIVE_NONE;
-    c.rotation_max = 0.0;
-    c.restitution = alpha;
-    c.seed = seed;
-    return c;
+    return free_config(sc->n, 0.05, alpha, seed);
 }
 
 static samples* scratch(void) {
@@ -125,18 +117,8 @@ static void mixture_cooling_point(FILE* out, const scale* sc, double m1) {
         gg_config c = cooling_config(sc, 0.9, 4000 + (uint64_t)s);
         binary b = {sc->n, 0.05, 1.0, m1, 0.9, 0.0, 0.0};
         gg_sim* sim = make_binary(&b, &c);
-        kt_mixture x = {0};
-        x.s = 2;
-        for (int k = 0; k < 2; ++k) {
-            gg_species_info info;
-            gg_species_info_init(&info, sizeof info);
-            run_check(gg_sim_get_species_info(sim, k, &info), "info");
-            x.n[k] = (double)info.count;
-            x.sigma[k] = info.diameter;
-            x.m[k] = info.mass;
-            x.alpha[k][0] = x.alpha[k][1] = 0.9;
-        }
-        kt_mixture_chi(&x);
+        kt_mixture x;
+        theory_of(sim, 0.9, &x);
         theory = kt_cooling_ratio(&x);
         samples* sm = scratch();
         sample_cooling(sim, 10.0, 30.0 * (sc->quick ? 0.5 : 1.0), sm);

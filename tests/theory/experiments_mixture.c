@@ -10,24 +10,6 @@
 #include "kinetic_theory.h"
 #include "report.h"
 
-/* The theory's mixture for a binary of N disks (half each) at area fraction
- * phi in a unit box. */
-static kt_mixture theory_of(const binary* b, const gg_sim* sim) {
-    kt_mixture x = {0};
-    x.s = 2;
-    for (int k = 0; k < 2; ++k) {
-        gg_species_info info;
-        gg_species_info_init(&info, sizeof info);
-        run_check(gg_sim_get_species_info(sim, k, &info), "gg_sim_get_species_info");
-        x.n[k] = (double)info.count;  /* box of side 1 */
-        x.sigma[k] = info.diameter;
-        x.m[k] = info.mass;
-        for (int j = 0; j < 2; ++j) x.alpha[k][j] = b->alpha;
-    }
-    kt_mixture_chi(&x);
-    return x;
-}
-
 static gg_measure* species_measure(gg_sim* sim, double interval, double from) {
     gg_measure_def d;
     run_check(gg_measure_def_default(&d, GG_MEASURE_SPECIES, sizeof d), "gg_measure_def_default");
@@ -58,7 +40,8 @@ static void elastic_point(FILE* out, const scale* sc, double phi, int first) {
         binary b = {sc->n, phi, 1.4, 4.0, 1.0, 0.0, 0.0};
         gg_sim* sim = make_binary(&b, &c);
         scale_species(sim, 1, 2.0);
-        const kt_mixture x = theory_of(&b, sim);
+        kt_mixture x;
+        theory_of(sim, b.alpha, &x);
         /* An elastic gas exchanges energy between the species in a few
          * collisions per disk: measure from 20 to 20 + 60 of them. */
         const double per = 2.0 * kt_rate(&x, (double[]){1e-3, 1e-3}, 0, 0);
@@ -123,7 +106,8 @@ static void driven_point(FILE* out, const scale* sc, double m1, int equal_power)
         c.seed = 2000 + (uint64_t)s;
         binary b = {sc->n, 0.1, 1.0, m1, 0.9, dv0, dv1};
         gg_sim* sim = make_binary(&b, &c);
-        const kt_mixture x = theory_of(&b, sim);
+        kt_mixture x;
+        theory_of(sim, b.alpha, &x);
         const double power[2] = {dv0 * dv0 / (3.0 * tk), m1 * dv1 * dv1 / (3.0 * tk)};
         kt_driven_binary(&x, power, theory);
         gg_measure* m = species_measure(sim, 0.5, 20.0);

@@ -31,16 +31,9 @@ static void rough_point(FILE* out, const scale* sc, double beta) {
     const double e = 0.9, q = 0.5, tau_end = 12.0 * (sc->quick ? 0.5 : 1.0);
     double at_end[64], plateau[64], cool[64];
     for (int s = 0; s < seeds; ++s) {
-        gg_config c;
-        gg_config_default(&c, sizeof c);
-        c.n_particles = sc->n;
-        c.area_fraction = 0.05;
-        c.drive = GG_DRIVE_NONE;
-        c.rotation_max = 0.0;
-        c.restitution = e;
+        gg_config c = free_config(sc->n, 0.05, e, 5000 + (uint64_t)s);
         c.tangential_restitution = beta;
         c.inertia = q;
-        c.seed = 5000 + (uint64_t)s;
         gg_sim* sim = NULL;
         run_check(gg_sim_create(&c, &sim), "gg_sim_create");
         const species_state first = state_of(sim);
@@ -129,16 +122,9 @@ void section_viscoelastic(FILE* out, const scale* sc) {
     const double delta = 0.15, t_end = (sc->quick ? 400.0 : 8000.0) * sc->length;
     double exponent[64], theory_exponent = 0.0;
     for (int s = 0; s < seeds; ++s) {
-        gg_config c;
-        gg_config_default(&c, sizeof c);
-        c.n_particles = sc->n;
-        c.area_fraction = 0.05;
-        c.drive = GG_DRIVE_NONE;
-        c.rotation_max = 0.0;
-        c.restitution = 1.0;
+        gg_config c = free_config(sc->n, 0.05, 1.0, 6000 + (uint64_t)s);
         c.restitution_law = GG_RESTITUTION_VISCOELASTIC;
         c.viscoelastic_delta = delta;
-        c.seed = 6000 + (uint64_t)s;
         gg_sim* sim = NULL;
         run_check(gg_sim_create(&c, &sim), "gg_sim_create");
         double lt[64], lT[64];
@@ -181,20 +167,13 @@ void section_viscoelastic(FILE* out, const scale* sc) {
 /* Elastic rough or smooth disks (and a mixture) conserve the total kinetic
  * energy, translational plus rotational: the relative change over a run. */
 static double energy_drift(const scale* sc, double beta, int mixture, uint64_t seed) {
-    gg_config c;
-    gg_config_default(&c, sizeof c);
-    c.drive = GG_DRIVE_NONE;
-    c.rotation_max = 0.0;
-    c.restitution = 1.0;
+    gg_config c = free_config(1000, 0.3, 1.0, seed);
     c.tangential_restitution = beta;
-    c.seed = seed;
     gg_sim* sim = NULL;
     if (mixture) {
         binary b = {1000, 0.3, 1.4, 4.0, 1.0, 0.0, 0.0};
         sim = make_binary(&b, &c);
     } else {
-        c.n_particles = 1000;
-        c.area_fraction = 0.3;
         run_check(gg_sim_create(&c, &sim), "gg_sim_create");
     }
     const double e0 = total_energy(sim);

@@ -36,11 +36,12 @@ static inline double kt_chi_mixture(double phi, double si, double sj, double m1,
 
 /* A mixture at one state: S species, each with its number density, diameter,
  * mass, temperature; the pairs' restitutions and contact values. */
-typedef struct kt_mixture {
+typedef struct kt_mixture kt_mixture;
+struct kt_mixture {
     int s;
     double n[KT_MAX_SPECIES], sigma[KT_MAX_SPECIES], m[KT_MAX_SPECIES];
     double alpha[KT_MAX_SPECIES][KT_MAX_SPECIES], chi[KT_MAX_SPECIES][KT_MAX_SPECIES];
-} kt_mixture;
+};
 
 /* Fills the contact values of Jenkins and Mancini at the mixture's area fraction. */
 static inline void kt_mixture_chi(kt_mixture* x) {

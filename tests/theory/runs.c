@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 #include "runs.h"
 
+#include "kinetic_theory.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -102,6 +104,35 @@ double total_energy(const gg_sim* sim) {
     gg_stats_init(&s, sizeof s);
     run_check(gg_sim_get_stats(sim, &s), "gg_sim_get_stats");
     return s.kinetic_energy + s.rotational_energy;
+}
+
+gg_config free_config(int64_t n, double phi, double alpha, uint64_t seed) {
+    gg_config c;
+    gg_config_default(&c, sizeof c);
+    c.n_particles = n;
+    c.area_fraction = phi;
+    c.drive = GG_DRIVE_NONE;
+    c.rotation_max = 0.0;
+    c.restitution = alpha;
+    c.seed = seed;
+    return c;
+}
+
+void theory_of(const gg_sim* sim, double alpha, kt_mixture* x) {
+    int32_t count = 1;
+    run_check(gg_sim_get_species_count(sim, &count), "gg_sim_get_species_count");
+    *x = (kt_mixture){0};
+    x->s = count;
+    for (int k = 0; k < count && k < KT_MAX_SPECIES; ++k) {
+        gg_species_info info;
+        gg_species_info_init(&info, sizeof info);
+        run_check(gg_sim_get_species_info(sim, k, &info), "gg_sim_get_species_info");
+        x->n[k] = (double)info.count;
+        x->sigma[k] = info.diameter;
+        x->m[k] = info.mass;
+        for (int j = 0; j < KT_MAX_SPECIES; ++j) x->alpha[k][j] = alpha;
+    }
+    kt_mixture_chi(x);
 }
 
 void scale_species(gg_sim* sim, int s, double f) {

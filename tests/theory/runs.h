@@ -45,6 +45,16 @@ double collisions_per_disk(const gg_sim* sim);
 double time_of(const gg_sim* sim);
 double total_energy(const gg_sim* sim);  /* kinetic, rotational included */
 
+/* A free gas of n disks at area fraction phi (no drive, no rotation),
+ * restitution alpha, seed. */
+gg_config free_config(int64_t n, double phi, double alpha, uint64_t seed);
+
+/* The theory's picture (kinetic_theory.h) of a simulation's species, in
+ * its box of side 1, every pair of restitution alpha, Jenkins-Mancini's
+ * contact values. */
+struct kt_mixture;
+void theory_of(const gg_sim* sim, double alpha, struct kt_mixture* x);
+
 /* Multiplies every velocity of species s by f. */
 void scale_species(gg_sim* sim, int s, double f);
 
