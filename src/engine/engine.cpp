@@ -317,23 +317,31 @@ GG_ALWAYS_INLINE bool Engine::process_collision(int32_t i, double t, Control& co
     }
     if (sink_ && sink_->wants_collisions()) {
         CollisionDetail detail{};
-        if (extras & kBuildDetails) {
-            if constexpr (P::kGeneral) {
-                detail = CollisionDetail{before[0],        before[1],         a.v,
-                                         b.v,              n,                 out.angle,
-                                         R,                repeat,            !out.separating,
-                                         general.tc_elastic, out.redrawn,     general.species_i,
-                                         general.species_j, general.wi_before, general.wj_before,
-                                         general.wi_after, general.wj_after,  general.tangential_restitution,
-                                         general.contact_tangential_speed};
-            } else {
-                detail = CollisionDetail{before[0], before[1], a.v, b.v, n, out.angle, R, repeat, !out.separating,
-                                         R != rule_.restitution, out.redrawn};
-            }
-        }
+        if (extras & kBuildDetails) detail = detail_of<P>(before, a.v, b.v, n, out, R, repeat, general);
         control = report_collision(i, j, t, ri + 0.5 * dr, out, extras & kBuildDetails ? &detail : nullptr);
     }
     return true;
+}
+
+// The detailed record of a collision: velocities before and after, the
+// normal, the rule's choices (and, general scenes, species and spins).
+template <class P>
+GG_ALWAYS_INLINE CollisionDetail Engine::detail_of(const Vec (&before)[2], const Vec& vi, const Vec& vj, const Vec& n,
+                                                   const CollisionRule::Outcome& out, double R, bool repeat,
+                                                   const GeneralCollision& general) const {
+    if constexpr (P::kGeneral) {
+        return CollisionDetail{before[0],          before[1],         vi,
+                               vj,                 n,                 out.angle,
+                               R,                  repeat,            !out.separating,
+                               general.tc_elastic, out.redrawn,       general.species_i,
+                               general.species_j,  general.wi_before, general.wj_before,
+                               general.wi_after,   general.wj_after,  general.tangential_restitution,
+                               general.contact_tangential_speed};
+    } else {
+        (void)general;
+        return CollisionDetail{before[0], before[1], vi, vj, n, out.angle, R, repeat, !out.separating,
+                               R != rule_.restitution, out.redrawn};
+    }
 }
 
 // The record of a collision of i and j at time t, midpoint `mid`, for the

@@ -314,6 +314,10 @@ private:
     void resting_contact(int32_t i, int32_t j, double t);
     double restitution_now(int32_t i, int32_t j, double t);
     void note_repeat(int32_t i, int32_t j, bool separating, bool repeat);
+    template <class P>
+    CollisionDetail detail_of(const Vec (&before)[2], const Vec& vi, const Vec& vj, const Vec& n,
+                              const CollisionRule::Outcome& out, double R, bool repeat,
+                              const GeneralCollision& general) const;
     Control report_collision(int32_t i, int32_t j, double t, const Vec& mid, const CollisionRule::Outcome& out,
                              const CollisionDetail* detail);
     bool collapsing(double t);

@@ -117,12 +117,12 @@ static void viscoelastic_theory(double n, double sigma, double chi, double m, do
     }
 }
 
-void section_viscoelastic(FILE* out, const scale* sc) {
-    const int seeds = sc->seeds < 4 ? sc->seeds : 4;
-    const double delta = 0.15, t_end = (sc->quick ? 400.0 : 8000.0) * sc->length;
-    double exponent[64], theory_exponent = 0.0;
+/* The exponent of T(t) over the last decade of a viscoelastic run of n
+ * disks, per seed; the Gaussian theory's over the same times in *theory. */
+static void viscoelastic_runs(const scale* sc, int64_t n, int seeds, double delta, double t_end, double* exponent,
+                              double* theory) {
     for (int s = 0; s < seeds; ++s) {
-        gg_config c = free_config(sc->n, 0.05, 1.0, 6000 + (uint64_t)s);
+        gg_config c = free_config(n, 0.05, 1.0, 6000 + (uint64_t)s);
         c.restitution_law = GG_RESTITUTION_VISCOELASTIC;
         c.viscoelastic_delta = delta;
         gg_sim* sim = NULL;
@@ -135,17 +135,26 @@ void section_viscoelastic(FILE* out, const scale* sc) {
             lT[k++] = log(state_of(sim).T[0]);
         }
         exponent[s] = slope_of(lt, lT, k, NULL);
-        if (s == 0) {
+        if (s == 0 && theory) {
             gg_config back;
             gg_config_default(&back, sizeof back);
             run_check(gg_sim_get_config(sim, &back), "gg_sim_get_config");
             double lT_theory[64];
             viscoelastic_theory((double)c.n_particles, back.diameter, kt_chi_henderson(0.05), 1.0, delta, c.init_kT, lt,
                                 k, lT_theory);
-            theory_exponent = slope_of(lt, lT_theory, k, NULL);
+            *theory = slope_of(lt, lT_theory, k, NULL);
         }
         gg_sim_destroy(sim);
     }
+    (void)sc;
+}
+
+void section_viscoelastic(FILE* out, const scale* sc) {
+    const int seeds = sc->seeds < 4 ? sc->seeds : 4;
+    const double delta = 0.15, t_end = (sc->quick ? 400.0 : 8000.0) * sc->length;
+    double exponent[64], small[64], theory_exponent = 0.0;
+    viscoelastic_runs(sc, sc->n, seeds, delta, t_end, exponent, &theory_exponent);
+    viscoelastic_runs(sc, sc->n / 4, seeds, delta, t_end, small, NULL);
     fprintf(out,
             "\n## Viscoelastic disks cooling freely\n\n"
             "N = %lld disks, phi = 0.05, the viscoelastic law e(g) = 1 - C1 delta g^(1/5) + C2 delta^2 g^(2/5) "
@@ -162,6 +171,9 @@ void section_viscoelastic(FILE* out, const scale* sc) {
         "Haff's constant-e law would give -2");
     row(out, "the same, against the Gaussian theory integrated over the run (same window)", estimate_of(exponent, seeds),
         theory_exponent, 0.03, "Enskog's frequency, e(g) averaged over the impacts");
+    char q[120];
+    snprintf(q, sizeof q, "the same, N = %lld", (long long)(sc->n / 4));
+    row(out, q, estimate_of(small, seeds), theory_exponent, 0.03, "a quarter of the box's area");
 }
 
 /* Elastic rough or smooth disks (and a mixture) conserve the total kinetic
