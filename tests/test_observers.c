@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "support/test_support.h"
+#include "granulargas/measure.h"
 
 static gg_config scene(void) {
     gg_config c = test_config();
@@ -198,6 +199,9 @@ static int32_t misbehave(void* user, const gg_sim* csim, const gg_collision_even
     assert_gg_ok(gg_sim_get_velocities(csim, GG_FRAME_COM, v, 512));
     assert_gg_ok(gg_sim_validate(csim, NULL));
     assert_int_equal(gg_sim_advance_time(sim, 1.0), GG_ERR_IN_CALLBACK);
+    /* The message names the function called, not the one it uses inside. */
+    assert_non_null(strstr(gg_sim_last_error(sim), "gg_sim_advance_time may not"));
+    assert_null(strstr(gg_sim_last_error(sim), "advance_until"));
     assert_int_equal(gg_sim_advance_collisions(sim, 1), GG_ERR_IN_CALLBACK);
     assert_int_equal(gg_sim_advance_events(sim, 1), GG_ERR_IN_CALLBACK);
     assert_int_equal(gg_sim_set_velocities(sim, v, 512), GG_ERR_IN_CALLBACK);
@@ -289,6 +293,64 @@ static void test_samples(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+
+/* Every refusal of gg_sim_advance_time() names gg_sim_advance_time(). */
+static void test_advance_time_messages_name_it(void** state) {
+    (void)state;
+    const gg_config c = scene();
+    gg_sim* sim = create_sim(&c);
+    const double bad[] = {-1.0, NAN, INFINITY};
+    for (int k = 0; k < 3; ++k) {
+        assert_int_not_equal(gg_sim_advance_time(sim, bad[k]), GG_OK);
+        assert_ptr_equal(strstr(gg_sim_last_error(sim), "gg_sim_advance_time: duration"), gg_sim_last_error(sim));
+        assert_ptr_equal(strstr(gg_last_error(), "gg_sim_advance_time: duration"), gg_last_error());
+    }
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
+/* The observers a measurement registers for itself are not the host's:
+   gg_sim_remove_observer() refuses their ids, and the measurement's results
+   are those of an untouched twin, bit for bit. */
+static void test_measurement_observers_are_not_removable(void** state) {
+    (void)state;
+    const gg_config c = scene();
+    gg_sim* sims[2] = {create_sim(&c), create_sim(&c)};
+    gg_measure* m[2];
+    gg_measure_def md;
+    assert_gg_ok(gg_measure_def_default(&md, GG_MEASURE_COLLISION_RATE, sizeof md));
+    for (int k = 0; k < 2; ++k) assert_gg_ok(gg_measure_create(sims[k], &md, &m[k]));
+    /* The careless host removes ids it never received. */
+    for (gg_observer_id id = 1; id <= 4; ++id) {
+        assert_int_equal(gg_sim_remove_observer(sims[0], id), GG_ERR_NOT_FOUND);
+        if (id <= 2) assert_non_null(strstr(gg_sim_last_error(sims[0]), "measurement"));
+    }
+    /* Its own observers stay removable. */
+    collision_store store = {NULL, 0, 0, 0};
+    const gg_observer_id own = observe(sims[0], &store, 8, store_collisions);
+    assert_gg_ok(gg_sim_remove_observer(sims[0], own));
+    double rate[2], count[2];
+    for (int k = 0; k < 2; ++k) {
+        assert_gg_ok(gg_sim_advance_until(sims[k], 3.0));
+        assert_gg_ok(gg_measure_get_scalar(m[k], "rate", &rate[k]));
+        int64_t n = 0;
+        assert_gg_ok(gg_measure_get(m[k], "count", NULL, 0, &n));
+        assert_true(n > 10);
+        double* counts = test_calloc((size_t)n, sizeof(double));
+        assert_gg_ok(gg_measure_get(m[k], "count", counts, n, &n));
+        count[k] = counts[n - 1];
+        test_free(counts);
+    }
+    assert_true(rate[0] == rate[1]);
+    assert_true(count[0] == count[1]);
+    /* Detaching removes them; the ids are then unknown, as any removed id. */
+    assert_gg_ok(gg_measure_detach(m[0]));
+    assert_int_equal(gg_sim_remove_observer(sims[0], 1), GG_ERR_NOT_FOUND);
+    for (int k = 0; k < 2; ++k) {
+        assert_gg_ok(gg_measure_destroy(m[k]));
+        assert_gg_ok(gg_sim_destroy(sims[k]));
+    }
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_batched_equals_per_event),
@@ -298,6 +360,8 @@ int main(void) {
         cmocka_unit_test(test_forbidden_calls),
         cmocka_unit_test(test_failing_callback),
         cmocka_unit_test(test_samples),
+        cmocka_unit_test(test_advance_time_messages_name_it),
+        cmocka_unit_test(test_measurement_observers_are_not_removable),
     };
     return cmocka_run_group_tests_name("observers", tests, NULL, NULL);
 }

@@ -937,8 +937,11 @@ GG_API gg_status gg_sim_observe_samples(gg_sim* sim, const gg_observer_def* def,
  *        and events buffered for it are discarded.
  * @param sim A handle.
  * @param id  An id returned by one of the gg_sim_observe_* calls.
- * @return GG_OK; GG_ERR_NOT_FOUND if no such observer is registered;
- *         GG_ERR_BUSY.
+ * @return GG_OK; GG_ERR_NOT_FOUND if no such observer is registered, and
+ *         for the id of an observer a measurement registered for itself
+ *         (gg_measure_create()): only gg_measure_detach() and
+ *         gg_measure_destroy() remove those (since 0.3; 0.2 removed it and
+ *         the measurement went on with wrong results); GG_ERR_BUSY.
  */
 GG_API gg_status gg_sim_remove_observer(gg_sim* sim, gg_observer_id id);
 

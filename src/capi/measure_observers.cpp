@@ -109,7 +109,11 @@ Failure attach_measure(gg_measure* m, gg_sim* sim, double interval) {
     od.user_data = m;
     Failure f = ok();
     auto registered = [&](gg_status s) -> bool {
-        if (s == GG_OK) return true;
+        if (s == GG_OK) {
+            for (gg_observer_id id : {m->collisions_id, m->kicks_id, m->samples_id})
+                if (id > 0 && !sim->observers.is_internal(id)) sim->observers.mark_internal(id);
+            return true;
+        }
         f = fail(s, std::string("registering the observer failed: ") + gg_last_error());
         detach_measure(m);
         return false;

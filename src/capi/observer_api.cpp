@@ -151,6 +151,11 @@ GG_API gg_status gg_sim_observe_samples(gg_sim* sim, const gg_observer_def* def,
 
 GG_API gg_status gg_sim_remove_observer(gg_sim* sim, gg_observer_id id) {
     return guard_sim(sim, "gg_sim_remove_observer", [&]() -> Failure {
+        if (sim->observers.is_internal(id))
+            return fail(GG_ERR_NOT_FOUND, "gg_sim_remove_observer: observer " + std::to_string(id) +
+                                              " was not registered by the host but by a measurement "
+                                              "for itself (gg_measure_detach() or gg_measure_destroy() "
+                                              "removes it)");
         if (!sim->observers.remove(id))
             return fail(GG_ERR_NOT_FOUND, "gg_sim_remove_observer: no observer with id " +
                                               std::to_string(id));

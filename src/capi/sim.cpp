@@ -247,27 +247,35 @@ GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out) {
     });
 }
 
+// The body of gg_sim_advance_until, with the name of the function the caller
+// called in its messages.
+static Failure advance_to(gg_sim* sim, double t_end, const char* fn) {
+    if (sim->observers.in_callback()) return gg::in_callback(fn);
+    if (!std::isfinite(t_end)) return fail(GG_ERR_NOT_FINITE, std::string(fn) + ": t_end is not finite");
+    if (t_end < sim->engine.time())
+        return fail(GG_ERR_OUT_OF_RANGE, std::string(fn) + ": t_end = " + std::to_string(t_end) +
+                                             " is before the current time " + std::to_string(sim->engine.time()));
+    return map_run(sim, sim->engine.run(t_end, kNoLimit, kNoLimit));
+}
+
 GG_API gg_status gg_sim_advance_until(gg_sim* sim, double t_end) {
-    return guard_sim(sim, "gg_sim_advance_until", [&]() -> Failure {
-        if (sim->observers.in_callback()) return gg::in_callback("gg_sim_advance_until");
-        if (!std::isfinite(t_end))
-            return fail(GG_ERR_NOT_FINITE, "gg_sim_advance_until: t_end is not finite");
-        if (t_end < sim->engine.time())
-            return fail(GG_ERR_OUT_OF_RANGE, "gg_sim_advance_until: t_end = " + std::to_string(t_end) +
-                                                 " is before the current time " +
-                                                 std::to_string(sim->engine.time()));
-        return map_run(sim, sim->engine.run(t_end, kNoLimit, kNoLimit));
-    });
+    return guard_sim(sim, "gg_sim_advance_until",
+                     [&]() -> Failure { return advance_to(sim, t_end, "gg_sim_advance_until"); });
 }
 
 GG_API gg_status gg_sim_advance_time(gg_sim* sim, double duration) {
     return guard_sim(sim, "gg_sim_advance_time", [&]() -> Failure {
+        const char* fn = "gg_sim_advance_time";
+        if (sim->observers.in_callback()) return gg::in_callback(fn);
         if (!std::isfinite(duration) || duration < 0.0)
             return fail(std::isfinite(duration) ? GG_ERR_OUT_OF_RANGE : GG_ERR_NOT_FINITE,
-                        "gg_sim_advance_time: duration must be finite and >= 0");
-        const gg_status st = gg_sim_advance_until(sim, sim->engine.time() + duration);
-        // The inner call has reported any failure already; pass its status on.
-        return Failure{st, st == GG_OK || st == GG_STOPPED ? std::string() : sim->last_error};
+                        std::string(fn) + ": duration = " + std::to_string(duration) +
+                            " but must be finite and >= 0");
+        const double t_end = sim->engine.time() + duration;
+        if (!std::isfinite(t_end))
+            return fail(GG_ERR_OUT_OF_RANGE, std::string(fn) + ": the current time + duration = " +
+                                                 std::to_string(duration) + " overflows");
+        return advance_to(sim, t_end, fn);
     });
 }
 
@@ -300,6 +308,7 @@ GG_API gg_status gg_sim_request_stop(gg_sim* sim) {
     sim->engine.request_stop();
     return GG_OK;
 }
+
 
 GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
     return guard_sim(sim, "gg_sim_get_stats", [&]() -> Failure {

@@ -45,11 +45,16 @@ bool ObserverRegistry::remove(gg_observer_id id) {
     mark(collisions_);
     mark(kicks_);
     mark(samples_);
+    internal_.erase(std::remove(internal_.begin(), internal_.end(), id), internal_.end());
     if (found) {
         dirty_ = true;
         if (depth_ == 0) compact();
     }
     return found;
+}
+
+bool ObserverRegistry::is_internal(gg_observer_id id) const {
+    return std::find(internal_.begin(), internal_.end(), id) != internal_.end();
 }
 
 void ObserverRegistry::compact() {

@@ -21,6 +21,11 @@ public:
     gg_observer_id add_kicks(const gg_observer_def& def, gg_kick_callback cb);
     gg_observer_id add_samples(const gg_observer_def& def, double t0, gg_sample_callback cb);
     bool remove(gg_observer_id id);
+    // Observers a measurement registered for itself: the host did not
+    // register them, so gg_sim_remove_observer() refuses their ids (only the
+    // measurement removes them, through remove()).
+    void mark_internal(gg_observer_id id) { internal_.push_back(id); }
+    bool is_internal(gg_observer_id id) const;
     bool empty() const { return collisions_.empty() && kicks_.empty() && samples_.empty(); }
 
     bool in_callback() const { return depth_ > 0; }
@@ -87,6 +92,7 @@ private:
     int64_t detailed_ = 0;  // detailed collision observers not yet compacted away
     std::vector<Stream<gg_kick_event, gg_kick_callback>> kicks_;
     std::vector<Sampler> samples_;
+    std::vector<gg_observer_id> internal_;  // a few per attached measurement
 };
 
 }  // namespace gg
