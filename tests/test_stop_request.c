@@ -189,6 +189,41 @@ static void test_stop_from_observer(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+
+/* A request that came too late for the advance it was meant for is
+   withdrawn, so that it does not stop the next one; the pending flag says
+   whether there was one. */
+static void test_withdraw_pending_request(void** state) {
+    (void)state;
+    const gg_config c = driven_scene();
+    gg_sim* sim = create_sim(&c);
+    int32_t pending = -1;
+    assert_gg_ok(gg_sim_withdraw_stop_request(sim, &pending));
+    assert_int_equal(pending, 0);
+    assert_gg_ok(gg_sim_request_stop(sim));
+    assert_gg_ok(gg_sim_request_stop(sim));
+    assert_gg_ok(gg_sim_withdraw_stop_request(sim, &pending));
+    assert_int_equal(pending, 1);
+    assert_gg_ok(gg_sim_withdraw_stop_request(sim, NULL));
+    assert_gg_ok(gg_sim_advance_until(sim, 0.2));
+    assert_true(read_stats(sim).time == 0.2);
+    /* A request an advance took is gone already. */
+    assert_gg_ok(gg_sim_request_stop(sim));
+    assert_int_equal(gg_sim_advance_until(sim, 0.4), GG_STOPPED);
+    assert_gg_ok(gg_sim_withdraw_stop_request(sim, &pending));
+    assert_int_equal(pending, 0);
+    /* NULL: refused without touching the thread's message. */
+    gg_config bad = c;
+    bad.n_particles = 0;
+    gg_sim* none = NULL;
+    assert_int_equal(gg_sim_create(&bad, &none), GG_ERR_OUT_OF_RANGE);
+    char message[512];
+    snprintf(message, sizeof message, "%s", gg_last_error());
+    assert_int_equal(gg_sim_withdraw_stop_request(NULL, &pending), GG_ERR_NULL_POINTER);
+    assert_string_equal(gg_last_error(), message);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_pending_request_stops_next_advance),
@@ -197,6 +232,7 @@ int main(void) {
         cmocka_unit_test(test_stop_from_thread_free),
         cmocka_unit_test(test_stop_from_signal_handler),
         cmocka_unit_test(test_stop_from_observer),
+        cmocka_unit_test(test_withdraw_pending_request),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

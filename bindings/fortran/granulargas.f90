@@ -191,7 +191,8 @@ module granulargas
   public :: gg_status_string, gg_last_error, gg_version, gg_version_string, gg_config_default
   public :: gg_sim_create, gg_sim_destroy, gg_sim_last_error, gg_sim_get_config
   public :: gg_sim_advance_until, gg_sim_advance_time, gg_sim_advance_collisions
-  public :: gg_sim_advance_events, gg_sim_request_stop, gg_stats_init, gg_sim_get_stats, gg_sim_get_positions
+  public :: gg_sim_advance_events, gg_sim_request_stop, gg_sim_withdraw_stop_request
+  public :: gg_stats_init, gg_sim_get_stats, gg_sim_get_positions
   public :: gg_sim_get_velocities, gg_sim_get_disks, gg_sim_set_positions, gg_sim_set_velocities
   public :: gg_sim_validate, gg_collision_model_default, gg_sim_get_collision_model
   public :: gg_sim_set_collision_model, gg_sim_checkpoint_size, gg_sim_save_buffer
@@ -280,6 +281,12 @@ module granulargas
     function gg_sim_request_stop(sim) bind(c, name="gg_sim_request_stop") result(r)
       import :: c_ptr, c_int32_t
       type(c_ptr), value :: sim
+      integer(c_int32_t) :: r
+    end function
+    !> pending: c_null_ptr, or c_loc of an integer(c_int32_t).
+    function gg_sim_withdraw_stop_request(sim, pending) bind(c, name="gg_sim_withdraw_stop_request") result(r)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: sim, pending
       integer(c_int32_t) :: r
     end function
     function gg_stats_init(stats, struct_size) bind(c, name="gg_stats_init") result(r)

@@ -436,6 +436,30 @@ GG_API gg_status gg_sim_advance_events(gg_sim* sim, int64_t count);
 GG_API gg_status gg_sim_request_stop(gg_sim* sim);
 
 /**
+ * @brief Withdraw a stop request that no advance has taken yet.
+ *
+ * A host that asks for a stop from another thread or a signal handler
+ * (gg_sim_request_stop()) cannot always know whether its request came
+ * before the advance ended for another reason: then the request is still
+ * pending and would stop the next advance before its first event. Called
+ * after the advance has returned, this withdraws such a request, so that the
+ * next advance runs (a host's Ctrl-C handling: the interrupted call reports
+ * the interruption, the next one is not stopped by it). A request that an
+ * advance took (it returned GG_STOPPED because of it) is already withdrawn.
+ *
+ * Thread-safety: as gg_sim_request_stop(): any thread, async-signal-safe (one
+ * lock-free atomic exchange; no allocation, no lock, no message), and the
+ * caller must know that the handle is alive. Called while an advance runs,
+ * it races with that advance taking the request: either may win.
+ * @param sim     A handle.
+ * @param pending If not NULL, receives 1 if a request was pending (it is now
+ *                withdrawn), else 0.
+ * @return GG_OK; GG_ERR_NULL_POINTER for a NULL sim (gg_last_error() is not
+ *         changed). Since 0.3.
+ */
+GG_API gg_status gg_sim_withdraw_stop_request(gg_sim* sim, int32_t* pending);
+
+/**
  * @brief Counters and energies of a simulation. Fill struct_size with
  *        gg_stats_init() (or set it) before reading.
  *

@@ -309,6 +309,13 @@ GG_API gg_status gg_sim_request_stop(gg_sim* sim) {
     return GG_OK;
 }
 
+// As gg_sim_request_stop: one atomic exchange, nothing else.
+GG_API gg_status gg_sim_withdraw_stop_request(gg_sim* sim, int32_t* pending) {
+    if (!sim) return GG_ERR_NULL_POINTER;
+    const bool was = sim->engine.withdraw_stop();
+    if (pending) *pending = was ? 1 : 0;
+    return GG_OK;
+}
 
 GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
     return guard_sim(sim, "gg_sim_get_stats", [&]() -> Failure {

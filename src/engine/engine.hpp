@@ -196,6 +196,8 @@ public:
     // before its next event. Any thread, and signal handlers: one lock-free
     // atomic store.
     void request_stop() { stop_requested_.store(true, std::memory_order_relaxed); }
+    // Withdraws a request no run has taken yet; true if there was one.
+    bool withdraw_stop() { return stop_requested_.exchange(false, std::memory_order_relaxed); }
 
     void set_sink(EventSink* sink) { sink_ = sink; }
 

@@ -309,6 +309,8 @@ gg_sim_advance_events(sim, count) =
     ccall(fn(:gg_sim_advance_events), Int32, (Ptr{Cvoid}, Int64), sim, count)
 gg_sim_request_stop(sim) =
     ccall(fn(:gg_sim_request_stop), Int32, (Ptr{Cvoid},), sim)
+gg_sim_withdraw_stop_request(sim, pending) =
+    ccall(fn(:gg_sim_withdraw_stop_request), Int32, (Ptr{Cvoid}, Ptr{Int32}), sim, pending)
 gg_stats_init(stats, struct_size) =
     ccall(fn(:gg_stats_init), Int32, (Ref{Stats}, UInt32), stats, struct_size)
 gg_sim_get_stats(sim, out) = ccall(fn(:gg_sim_get_stats), Int32, (Ptr{Cvoid}, Ref{Stats}), sim, out)

@@ -188,6 +188,7 @@ PROTOTYPES = [
     ("gg_sim_advance_collisions", c_int32, [_sim, c_int64]),
     ("gg_sim_advance_events", c_int32, [_sim, c_int64]),
     ("gg_sim_request_stop", c_int32, [_sim]),
+    ("gg_sim_withdraw_stop_request", c_int32, [_sim, POINTER(c_int32)]),
     ("gg_stats_init", c_int32, [POINTER(gg_stats), c_uint32]),
     ("gg_sim_get_stats", c_int32, [_sim, POINTER(gg_stats)]),
     ("gg_sim_get_positions", c_int32, [_sim, _D, c_int64]),

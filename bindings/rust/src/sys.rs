@@ -258,6 +258,7 @@ extern "C" {
     pub fn gg_sim_advance_collisions(sim: *mut gg_sim, count: i64) -> gg_status;
     pub fn gg_sim_advance_events(sim: *mut gg_sim, count: i64) -> gg_status;
     pub fn gg_sim_request_stop(sim: *mut gg_sim) -> gg_status;
+    pub fn gg_sim_withdraw_stop_request(sim: *mut gg_sim, pending: *mut i32) -> gg_status;
     pub fn gg_stats_init(stats: *mut gg_stats, struct_size: u32) -> gg_status;
     pub fn gg_sim_get_stats(sim: *const gg_sim, out: *mut gg_stats) -> gg_status;
     pub fn gg_sim_get_positions(sim: *const gg_sim, xy: *mut f64, length: i64) -> gg_status;
