@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The C enums and the configuration structs in Rust's idiom.
+
+use crate::error::size_of_u32;
+use crate::sys;
+
+// ---------------------------------------------------------------------------
+// Configuration
+
+macro_rules! c_enum {
+    ($(#[$m:meta])* $name:ident { $($(#[$vm:meta])* $variant:ident = $value:expr),+ $(,)? }) => {
+        $(#[$m])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum $name { $($(#[$vm])* $variant = $value),+ }
+        impl $name {
+            /// The C value.
+            pub fn raw(self) -> i32 { self as i32 }
+            /// The variant of a C value, if this version knows it.
+            pub fn from_raw(v: i32) -> Option<Self> {
+                match v { $(x if x == $value => Some($name::$variant),)+ _ => None }
+            }
+        }
+    };
+}
+
+c_enum!(
+    /// `gg_rotation_policy`: what the Deltour-Barrat rotation does when the
+    /// rotated relative velocity would make the pair approach again.
+    RotationPolicy { RotateAnyway = 0, Resample = 1, Skip = 2 }
+);
+c_enum!(
+    /// `gg_drive_kind`: when energy is injected.
+    Drive { None = 0, Periodic = 1, Poisson = 2 }
+);
+c_enum!(
+    /// `gg_kick_distribution`: the random velocity increment of a kick.
+    KickDistribution { Uniform = 0, Gaussian = 1 }
+);
+c_enum!(
+    /// `gg_com_policy`: what happens to the centre-of-mass velocity.
+    ComPolicy { Subtract = 0, Free = 1 }
+);
+c_enum!(
+    /// `gg_init_positions`.
+    InitPositions { Random = 0, SquareLattice = 1, HexLattice = 2 }
+);
+c_enum!(
+    /// `gg_init_velocities`.
+    InitVelocities { Maxwell = 0, AtRest = 1 }
+);
+c_enum!(
+    /// `gg_frame`: the frame velocities are reported in.
+    Frame { Lab = 0, Com = 1 }
+);
+c_enum!(
+    /// `gg_window`: window of spectra.
+    Window { Hann = 0, Rectangular = 1 }
+);
+c_enum!(
+    /// `gg_measure_kind`: the built-in measurements, one per figure of the paper.
+    Kind {
+        Energy = 1,
+        CollisionRate = 2,
+        Snapshots = 3,
+        DissipationPlaces = 4,
+        Velocity = 5,
+        Correlations = 6,
+        Structure = 7,
+        DissipatedEnergy = 8,
+        Tracers = 9,
+    }
+);
+
+/// A configuration, built from the library's defaults (the paper's Fig. 1
+/// system with m = 1) by chained setters:
+///
+/// ```
+/// use granulargas::{Config, RotationPolicy};
+/// let cfg = Config::default().particles(256).mass(2.0).rotation_policy(RotationPolicy::Resample);
+/// assert_eq!(cfg.get_particles(), 256);
+/// ```
+///
+/// The library checks the values when a [`Sim`] is created.
+#[derive(Clone, Copy, Debug)]
+pub struct Config {
+    pub(crate) raw: sys::gg_config,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        // SAFETY: gg_config is plain data; gg_config_default fills it.
+        let mut raw: sys::gg_config = unsafe { std::mem::zeroed() };
+        let st = unsafe { sys::gg_config_default(&mut raw, size_of_u32::<sys::gg_config>()) };
+        // Cannot fail for our own size, which every 0.x library knows.
+        debug_assert_eq!(st, sys::GG_OK);
+        Config { raw }
+    }
+}
+
+macro_rules! setters {
+    ($($(#[$m:meta])* $set:ident, $get:ident, $field:ident: $t:ty;)+) => {
+        $(
+            $(#[$m])*
+            pub fn $set(mut self, value: $t) -> Self { self.raw.$field = value; self }
+            #[doc = concat!("The `", stringify!($field), "` field.")]
+            pub fn $get(&self) -> $t { self.raw.$field }
+        )+
+    };
+}
+macro_rules! enum_setters {
+    ($($(#[$m:meta])* $set:ident, $get:ident, $field:ident: $t:ident;)+) => {
+        $(
+            $(#[$m])*
+            pub fn $set(mut self, value: $t) -> Self { self.raw.$field = value.raw(); self }
+            #[doc = concat!("The `", stringify!($field), "` field (None for a value this version does not know).")]
+            pub fn $get(&self) -> Option<$t> { $t::from_raw(self.raw.$field) }
+        )+
+    };
+}
+
+impl Config {
+    setters! {
+        /// N >= 1.
+        particles, get_particles, n_particles: i64;
+        /// L > 0, side of the periodic box.
+        box_length, get_box_length, box_length: f64;
+        /// m > 0, the mass of every disk (the paper's is 2).
+        mass, get_mass, mass: f64;
+        /// R in [0, 1].
+        restitution, get_restitution, restitution: f64;
+        /// theta_max in radians, in [0, pi]; 0 turns the rotation off.
+        rotation_max, get_rotation_max, rotation_max: f64;
+        /// T > 0, the kick period.
+        kick_period, get_kick_period, kick_period: f64;
+        /// dV >= 0, the kick amplitude.
+        kick_amplitude, get_kick_amplitude, kick_amplitude: f64;
+        /// kT >= 0 of the initial Maxwellian.
+        init_kt, get_init_kt, init_kT: f64;
+        /// Seed of all random streams.
+        seed, get_seed, seed: u64;
+        /// TC model time (0 = off).
+        tc_time, get_tc_time, tc_time: f64;
+    }
+    enum_setters! {
+        /// The rotation policy.
+        rotation_policy, get_rotation_policy, rotation_policy: RotationPolicy;
+        /// The drive.
+        drive, get_drive, drive: Drive;
+        /// The kick distribution.
+        kick_distribution, get_kick_distribution, kick_distribution: KickDistribution;
+        /// The centre-of-mass policy.
+        com_policy, get_com_policy, com_policy: ComPolicy;
+        /// How the disks are placed initially.
+        init_positions, get_init_positions, init_positions: InitPositions;
+        /// The initial velocities.
+        init_velocities, get_init_velocities, init_velocities: InitVelocities;
+    }
+
+    /// The disk diameter sigma > 0 (the area fraction is then derived).
+    pub fn diameter(mut self, sigma: f64) -> Self {
+        self.raw.diameter = sigma;
+        self.raw.area_fraction = 0.0;
+        self
+    }
+
+    /// The area fraction phi (the diameter is then derived).
+    pub fn area_fraction(mut self, phi: f64) -> Self {
+        self.raw.area_fraction = phi;
+        self.raw.diameter = 0.0;
+        self
+    }
+
+    /// The diameter (0 if it is to be derived from the area fraction).
+    pub fn get_diameter(&self) -> f64 {
+        self.raw.diameter
+    }
+
+    /// The area fraction (0 if it is to be derived from the diameter).
+    pub fn get_area_fraction(&self) -> f64 {
+        self.raw.area_fraction
+    }
+
+    /// The C struct, for the [`sys`] layer.
+    pub fn as_raw(&self) -> &sys::gg_config {
+        &self.raw
+    }
+}
+
+/// The collision rule of a live simulation ([`Sim::collision_model`],
+/// [`Sim::set_collision_model`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CollisionModel {
+    pub restitution: f64,
+    pub rotation_max: f64,
+    /// None for a policy this version does not know.
+    pub rotation_policy: Option<RotationPolicy>,
+    pub tc_time: f64,
+}
+
+impl Default for CollisionModel {
+    fn default() -> Self {
+        // SAFETY: plain data filled by the library.
+        let mut raw: sys::gg_collision_model = unsafe { std::mem::zeroed() };
+        let st = unsafe { sys::gg_collision_model_default(&mut raw, size_of_u32::<sys::gg_collision_model>()) };
+        debug_assert_eq!(st, sys::GG_OK);
+        CollisionModel::from_raw(&raw)
+    }
+}
+
+impl CollisionModel {
+    pub(crate) fn from_raw(raw: &sys::gg_collision_model) -> Self {
+        CollisionModel {
+            restitution: raw.restitution,
+            rotation_max: raw.rotation_max,
+            rotation_policy: RotationPolicy::from_raw(raw.rotation_policy),
+            tc_time: raw.tc_time,
+        }
+    }
+}
