@@ -29,7 +29,11 @@ set(GG_CARGO_ARGS --offline --quiet --manifest-path ${CMAKE_CURRENT_SOURCE_DIR}/
 add_test(NAME rust_bindings COMMAND ${GG_CARGO_ENV} ${GG_CARGO} test ${GG_CARGO_ARGS})
 add_test(NAME rust_clippy
          COMMAND ${GG_CARGO_ENV} ${GG_CARGO} clippy ${GG_CARGO_ARGS} --all-targets -- -D warnings)
-set(GG_RUST_TESTS rust_bindings rust_clippy)
+# The docs' example built as a new user's crate (its own target directory).
+add_test(NAME rust_docs_example
+         COMMAND ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs_example.py ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:granulargas> ${PROJECT_BINARY_DIR}/rust-docs-example ${GG_CARGO})
+set(GG_RUST_TESTS rust_bindings rust_clippy rust_docs_example)
 if(TARGET gg_reference_scenario)
   add_test(NAME rust_reference
          COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py

@@ -80,7 +80,7 @@ c_enum!(
 /// assert_eq!(cfg.get_particles(), 256);
 /// ```
 ///
-/// The library checks the values when a [`Sim`] is created.
+/// The library checks the values when a [`Sim`](crate::Sim) is created.
 #[derive(Clone, Copy, Debug)]
 pub struct Config {
     pub(crate) raw: sys::gg_config,
@@ -186,8 +186,8 @@ impl Config {
     }
 }
 
-/// The collision rule of a live simulation ([`Sim::collision_model`],
-/// [`Sim::set_collision_model`]).
+/// The collision rule of a live simulation ([`Sim::collision_model`](crate::Sim::collision_model),
+/// [`Sim::set_collision_model`](crate::Sim::set_collision_model)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CollisionModel {
     pub restitution: f64,
@@ -215,5 +215,29 @@ impl CollisionModel {
             rotation_policy: RotationPolicy::from_raw(raw.rotation_policy),
             tc_time: raw.tc_time,
         }
+    }
+}
+
+impl sys::gg_collision_detail {
+    /// `flags` bit: an immediate repeat of the pair's previous collision
+    /// (docs/model.md; counted in `Stats::repeat_collisions`).
+    pub const REPEAT: u32 = sys::GG_COLLISION_REPEAT;
+    /// `flags` bit: the collision left the pair touching and approaching.
+    pub const LEAVES_APPROACHING: u32 = sys::GG_COLLISION_LEAVES_APPROACHING;
+    /// `flags` bit: the TC model made the collision elastic.
+    pub const TC_ELASTIC: u32 = sys::GG_COLLISION_TC_ELASTIC;
+    /// `flags` bit: the first rotation angle drawn was replaced by the policy.
+    pub const ANGLE_REDRAWN: u32 = sys::GG_COLLISION_ANGLE_REDRAWN;
+
+    /// Whether `flag` (one of the constants above, or several or-ed) is set:
+    ///
+    /// ```
+    /// # use granulargas::CollisionDetail;
+    /// # let mut d: CollisionDetail = unsafe { std::mem::zeroed() };
+    /// d.flags = CollisionDetail::REPEAT | CollisionDetail::TC_ELASTIC;
+    /// assert!(d.has(CollisionDetail::REPEAT) && !d.has(CollisionDetail::ANGLE_REDRAWN));
+    /// ```
+    pub fn has(&self, flag: u32) -> bool {
+        self.flags & flag == flag
     }
 }

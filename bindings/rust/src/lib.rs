@@ -19,7 +19,7 @@
 //!     .unwrap();
 //! sim.advance_time(20.0).unwrap();
 //! println!("tau = {}", sim.measure(energy).unwrap().scalar("tau").unwrap());
-//! sim.remove_observer(seen).unwrap();
+//! let _closure = sim.remove_observer(seen).unwrap(); // handed back
 //! ```
 //!
 //! # Threads
@@ -61,27 +61,58 @@
 //! [`Sim::remove_observer`] unregisters it and hands it back (it is freed
 //! when the caller drops it, not kept until the simulation ends).
 //!
+//! An id names the simulation that issued it: another simulation refuses
+//! it ([`Status::InvalidArgument`]) instead of acting on its own observer
+//! of the same number.
+//!
 //! A panic in an observer is caught at the C boundary: the advance call
 //! returns an [`Error`] with [`Status::CallbackFailed`] and the panic's
-//! message, instead of unwinding into C.
+//! message, instead of unwinding into C; also a panic whose payload panics
+//! again when dropped. Detailed records carry their flags as
+//! [`CollisionDetail::REPEAT`], [`CollisionDetail::TC_ELASTIC`], ... and
+//! [`CollisionDetail::has`].
+//!
+//! # Cancelling
+//!
+//! [`Sim::cancel_token`] gives a [`CancelToken`] (`Send`, `Sync`, `Clone`,
+//! async-signal-safe) that makes the running advance return `Ok(false)`
+//! before its next event, from another thread or a signal handler; the run
+//! continued afterwards is bitwise the one never stopped.
 //!
 //! # Measurements
 //!
 //! Attached measurements belong to their simulation ([`Sim::attach`],
 //! [`Sim::measure`]), because the C library ties them to the simulation's
-//! thread; [`Sim::detach_measure`] turns one into an independent
-//! [`Measure`] that keeps its results. [`Measure::detached`] builds one that
-//! is fed recorded data.
+//! thread: [`Sim::measure_mut`] hands out an [`AttachedMeasure`] guard, never
+//! a `&mut Measure` that could be swapped out of the simulation.
+//! [`Sim::detach_measure`] turns one into an independent [`Measure`] that
+//! keeps its results. [`Measure::detached`] builds one that is fed recorded
+//! data.
+//!
+//! # Dropping
+//!
+//! Dropping a [`Sim`] destroys everything it owns. A failed destroy (only
+//! `unsafe` code using [`Sim::as_ptr`] on another thread can cause one) is
+//! never ignored: see [`Sim`] for the wait, the stop request and the loud
+//! leak, and [`Sim::close`] for the error as a value.
 
 pub mod sys;
 
+mod cancel;
 mod config;
 mod error;
 mod fit;
+mod lifetime;
 mod measure;
 mod observer;
 mod sim;
+mod sim_measures;
+mod sim_observers;
 mod view;
+
+pub use cancel::CancelToken;
+pub use lifetime::leaked_simulations;
+pub use sim_measures::AttachedMeasure;
 
 pub use config::{
     CollisionModel, ComPolicy, Config, Drive, Frame, InitPositions, InitVelocities, KickDistribution, Kind,

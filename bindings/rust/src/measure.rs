@@ -114,8 +114,8 @@ impl MeasureDef {
 }
 
 /// A built-in measurement that observes no simulation: detached from one
-/// ([`Sim::detach_measure`]) or fed recorded data ([`Measure::detached`]).
-/// Attached measurements are read through [`Sim::measure`].
+/// ([`Sim::detach_measure`](crate::Sim::detach_measure)) or fed recorded data ([`Measure::detached`]).
+/// Attached measurements are read through [`Sim::measure`](crate::Sim::measure).
 pub struct Measure {
     pub(crate) raw: *mut sys::gg_measure,
 }
@@ -225,6 +225,9 @@ impl Drop for Measure {
     }
 }
 
-/// An attached measurement of a [`Sim`] ([`Sim::attach`]).
+/// An attached measurement of a [`Sim`](crate::Sim) ([`Sim::attach`](crate::Sim::attach)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct MeasureId(pub(crate) u64);
+pub struct MeasureId {
+    pub(crate) sim: u64,
+    pub(crate) k: u64,
+}

@@ -59,6 +59,8 @@ observer_trait!(
 /// A registered observer of type `O`, as returned by the `observe_*` calls.
 pub struct ObserverId<O> {
     pub(crate) id: i64,
+    // The Sim that registered it (Sim::id): an id is refused by any other.
+    pub(crate) sim: u64,
     pub(crate) _type: PhantomData<fn() -> O>,
 }
 
@@ -70,7 +72,7 @@ impl<O> Clone for ObserverId<O> {
 impl<O> Copy for ObserverId<O> {}
 impl<O> fmt::Debug for ObserverId<O> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "ObserverId({})", self.id)
+        write!(f, "ObserverId({} of simulation #{})", self.id, self.sim)
     }
 }
 
@@ -106,10 +108,25 @@ pub(crate) fn deliver(sim: *const sys::gg_sim, f: impl FnOnce(&SimView<'_>) -> C
         Ok(Control::Stop) => sys::GG_STOP,
         Err(p) => {
             let msg = panic_message(&*p);
+            drop_payload(p);
             OBSERVER_PANIC.with(|slot| *slot.borrow_mut() = Some(msg));
             CALLBACK_PANICKED
         }
     }
+}
+
+// A payload's own Drop may panic too, and no panic may leave the extern "C"
+// trampoline: the payload is dropped inside another fence, and so is the
+// payload of that panic; a third one is forgotten (a small leak, not an
+// abort of the process).
+fn drop_payload(mut p: Box<dyn Any + Send>) {
+    for _ in 0..2 {
+        match catch_unwind(AssertUnwindSafe(move || drop(p))) {
+            Ok(()) => return,
+            Err(next) => p = next,
+        }
+    }
+    std::mem::forget(p);
 }
 
 /// # Safety

@@ -1,27 +1,43 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The simulation.
+// The simulation: creation, checkpoints, stepping, state. Its observers are
+// in sim_observers.rs, its measurements in sim_measures.rs, its end in
+// lifetime.rs.
 
+use crate::cancel::{CancelToken, TokenState};
 use crate::config::{CollisionModel, Config, Frame};
-use crate::error::{check, cstring, error, last_error, len_i64, size_of_u32, Result, Status};
-use crate::measure::{Measure, MeasureDef, MeasureId};
+use crate::error::{check, cstring, error, last_error, len_i64, size_of_u32, Error, Result, Status};
+use crate::measure::Measure;
 use crate::observer::*;
 use crate::sys;
 use crate::view::*;
-use crate::{CollisionDetail, CollisionEvent, KickEvent, SampleEvent, Stats};
-use std::any::TypeId;
+use crate::Stats;
 use std::ffi::CStr;
-use std::marker::PhantomData;
 use std::os::raw::c_void;
-
-// ---------------------------------------------------------------------------
-// The simulation
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
 
 /// One simulation. `Send`, not `Sync`: see the crate documentation.
+///
+/// Dropping it destroys the C handle, its observers and its attached
+/// measurements. The safe API never lets another thread use a `Sim` it
+/// does not own, so the destroy cannot fail; if `unsafe` code (the raw
+/// handle of [`Sim::as_ptr`] used on another thread) makes it fail, `Drop`
+/// does not ignore it: it asks an advance running there to stop and retries
+/// for up to [`Sim::set_drop_timeout`] (10 s by default), and if the handle
+/// is still in use then, it leaks the handle and its observers (it never
+/// frees what the other thread may still touch), says so on stderr and
+/// counts it in [`leaked_simulations`](crate::leaked_simulations).
+/// [`Sim::close`] returns that error instead.
 pub struct Sim {
-    raw: *mut sys::gg_sim,
-    observers: Vec<Slot>,
-    measures: Vec<(u64, Measure)>,
-    next_measure: u64,
+    pub(crate) raw: *mut sys::gg_sim,
+    // Names this Sim in its observer and measurement ids (unique per process).
+    pub(crate) id: u64,
+    pub(crate) observers: Vec<Slot>,
+    pub(crate) measures: Vec<(u64, Measure)>,
+    pub(crate) next_measure: u64,
+    pub(crate) token: Arc<TokenState>,
+    pub(crate) drop_timeout: Duration,
 }
 
 // SAFETY: the C handle may be used from any thread, one at a time; &mut Sim
@@ -30,9 +46,47 @@ pub struct Sim {
 // attached measurements move with it.
 unsafe impl Send for Sim {}
 
+static NEXT_SIM: AtomicU64 = AtomicU64::new(1);
+
 impl Sim {
     fn wrap(raw: *mut sys::gg_sim) -> Sim {
-        Sim { raw, observers: Vec::new(), measures: Vec::new(), next_measure: 1 }
+        Sim {
+            raw,
+            id: NEXT_SIM.fetch_add(1, Ordering::Relaxed),
+            observers: Vec::new(),
+            measures: Vec::new(),
+            next_measure: 1,
+            token: TokenState::new(raw),
+            drop_timeout: Duration::from_secs(10),
+        }
+    }
+
+    /// A token that stops this simulation's advance from another thread or
+    /// a signal handler ([`CancelToken`]).
+    pub fn cancel_token(&self) -> CancelToken {
+        CancelToken { state: self.token.clone() }
+    }
+
+    /// How long `Drop` (and [`Sim::close`]) wait for another thread's call
+    /// on the handle before giving up (see [`Sim`]).
+    pub fn set_drop_timeout(&mut self, timeout: Duration) {
+        self.drop_timeout = timeout;
+    }
+
+    /// Destroys the simulation now, reporting what `Drop` cannot: on
+    /// failure (only `unsafe` code using the handle on another thread can
+    /// cause one) the `Sim` comes back, intact and usable, with the error.
+    #[allow(clippy::result_large_err)]
+    pub fn close(mut self) -> std::result::Result<(), (Sim, Error)> {
+        match self.destroy_within(self.drop_timeout) {
+            Ok(()) => Ok(()),
+            Err(e) => {
+                self.token.revive();
+                // A stop request made while waiting must not stop the next advance.
+                unsafe { sys::gg_sim_withdraw_stop_request(self.raw, std::ptr::null_mut()) };
+                Err((self, e))
+            }
+        }
     }
 
     /// Creates a simulation (places the disks, draws the velocities).
@@ -187,196 +241,5 @@ impl Sim {
             tc_time: model.tc_time,
         };
         check(unsafe { sys::gg_sim_set_collision_model(self.raw, &raw) })
-    }
-
-    fn observer_def(batch: i64, user: *mut c_void) -> Result<sys::gg_observer_def> {
-        // SAFETY: plain data filled by the library.
-        let mut def: sys::gg_observer_def = unsafe { std::mem::zeroed() };
-        check(unsafe { sys::gg_observer_def_default(&mut def, size_of_u32::<sys::gg_observer_def>()) })?;
-        def.user_data = user;
-        def.batch_size = batch;
-        Ok(def)
-    }
-
-    fn register<O: Send + 'static>(
-        &mut self,
-        obs: O,
-        register: impl FnOnce(*mut sys::gg_sim, *mut c_void) -> Result<i64>,
-    ) -> Result<ObserverId<O>> {
-        let ptr = Box::into_raw(Box::new(obs)) as *mut c_void;
-        match register(self.raw, ptr) {
-            Ok(id) => {
-                self.observers.push(Slot { id, ptr, type_id: TypeId::of::<O>(), drop: drop_boxed::<O> });
-                Ok(ObserverId { id, _type: PhantomData })
-            }
-            Err(e) => {
-                // SAFETY: the C side refused it and holds no pointer to it.
-                unsafe { drop_boxed::<O>(ptr) };
-                Err(e)
-            }
-        }
-    }
-
-    /// Observes collisions, `batch` per call (1 = each) with a closure.
-    pub fn observe_collisions<F>(&mut self, batch: i64, f: F) -> Result<ObserverId<F>>
-    where
-        F: FnMut(&SimView<'_>, &[CollisionEvent]) -> Control + Send + 'static,
-    {
-        self.observe_collisions_with(batch, f)
-    }
-
-    /// Observes collisions with any [`CollisionObserver`].
-    pub fn observe_collisions_with<O: CollisionObserver>(&mut self, batch: i64, obs: O) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_collisions(sim, &def, collision_trampoline::<O>, &mut id) })?;
-            Ok(id)
-        })
-    }
-
-    /// Observes detailed collision records with a closure.
-    pub fn observe_collision_details<F>(&mut self, batch: i64, f: F) -> Result<ObserverId<F>>
-    where
-        F: FnMut(&SimView<'_>, &[CollisionDetail]) -> Control + Send + 'static,
-    {
-        self.observe_collision_details_with(batch, f)
-    }
-
-    /// Observes detailed collision records with any [`CollisionDetailObserver`].
-    pub fn observe_collision_details_with<O: CollisionDetailObserver>(
-        &mut self,
-        batch: i64,
-        obs: O,
-    ) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_collision_details(sim, &def, detail_trampoline::<O>, &mut id) })?;
-            Ok(id)
-        })
-    }
-
-    /// Observes kicks, `batch` per call, with a closure.
-    pub fn observe_kicks<F>(&mut self, batch: i64, f: F) -> Result<ObserverId<F>>
-    where
-        F: FnMut(&SimView<'_>, &[KickEvent]) -> Control + Send + 'static,
-    {
-        self.observe_kicks_with(batch, f)
-    }
-
-    /// Observes kicks with any [`KickObserver`].
-    pub fn observe_kicks_with<O: KickObserver>(&mut self, batch: i64, obs: O) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_kicks(sim, &def, kick_trampoline::<O>, &mut id) })?;
-            Ok(id)
-        })
-    }
-
-    /// Observes samples every `interval` from `start` (None = now) with a closure.
-    pub fn observe_samples<F>(&mut self, interval: f64, start: Option<f64>, f: F) -> Result<ObserverId<F>>
-    where
-        F: FnMut(&SimView<'_>, &SampleEvent) -> Control + Send + 'static,
-    {
-        self.observe_samples_with(interval, start, f)
-    }
-
-    /// Observes samples with any [`SampleObserver`].
-    pub fn observe_samples_with<O: SampleObserver>(
-        &mut self,
-        interval: f64,
-        start: Option<f64>,
-        obs: O,
-    ) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let mut def = Self::observer_def(1, user)?;
-            def.sample_interval = interval;
-            def.sample_start = start.unwrap_or(f64::NAN);
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_samples(sim, &def, sample_trampoline::<O>, &mut id) })?;
-            Ok(id)
-        })
-    }
-
-    fn slot<O: 'static>(&self, id: ObserverId<O>) -> Result<usize> {
-        self.observers
-            .iter()
-            .position(|s| s.id == id.id && s.type_id == TypeId::of::<O>())
-            .ok_or_else(|| error(Status::NotFound, format!("no observer {} of this type on this simulation", id.id)))
-    }
-
-    /// The observer registered as `id`, to read what it gathered.
-    pub fn observer<O: 'static>(&self, id: ObserverId<O>) -> Result<&O> {
-        let k = self.slot(id)?;
-        // SAFETY: the slot holds a Box<O> (same TypeId); &self excludes a
-        // running advance call, the only other user of the pointer.
-        Ok(unsafe { &*(self.observers[k].ptr as *const O) })
-    }
-
-    /// The observer registered as `id`, mutably.
-    pub fn observer_mut<O: 'static>(&mut self, id: ObserverId<O>) -> Result<&mut O> {
-        let k = self.slot(id)?;
-        // SAFETY: as for observer(), and &mut self makes the borrow unique.
-        Ok(unsafe { &mut *(self.observers[k].ptr as *mut O) })
-    }
-
-    /// Unregisters an observer and hands it back.
-    pub fn remove_observer<O: 'static>(&mut self, id: ObserverId<O>) -> Result<O> {
-        let k = self.slot(id)?;
-        check(unsafe { sys::gg_sim_remove_observer(self.raw, id.id) })?;
-        let slot = self.observers.swap_remove(k);
-        // SAFETY: the C side no longer calls it; the slot held a Box<O>.
-        Ok(*unsafe { Box::from_raw(slot.ptr as *mut O) })
-    }
-
-    /// Creates a built-in measurement attached to this simulation.
-    pub fn attach(&mut self, def: &MeasureDef) -> Result<MeasureId> {
-        let d = def.to_raw();
-        let mut raw = std::ptr::null_mut();
-        check(unsafe { sys::gg_measure_create(self.raw, &d, &mut raw) })?;
-        let id = self.next_measure;
-        self.next_measure += 1;
-        self.measures.push((id, Measure { raw }));
-        Ok(MeasureId(id))
-    }
-
-    fn measure_index(&self, id: MeasureId) -> Result<usize> {
-        self.measures
-            .iter()
-            .position(|(k, _)| *k == id.0)
-            .ok_or_else(|| error(Status::NotFound, "no such measurement on this simulation"))
-    }
-
-    /// An attached measurement, to read its results.
-    pub fn measure(&self, id: MeasureId) -> Result<&Measure> {
-        Ok(&self.measures[self.measure_index(id)?].1)
-    }
-
-    /// An attached measurement, to reset it.
-    pub fn measure_mut(&mut self, id: MeasureId) -> Result<&mut Measure> {
-        let k = self.measure_index(id)?;
-        Ok(&mut self.measures[k].1)
-    }
-
-    /// Stops a measurement observing and hands it over with its results.
-    pub fn detach_measure(&mut self, id: MeasureId) -> Result<Measure> {
-        let k = self.measure_index(id)?;
-        check(unsafe { sys::gg_measure_detach(self.measures[k].1.raw) })?;
-        Ok(self.measures.swap_remove(k).1)
-    }
-}
-
-impl Drop for Sim {
-    fn drop(&mut self) {
-        // Measurements first (they unregister their own observers), then the
-        // handle, then the observers: no callback can run after that.
-        self.measures.clear();
-        unsafe { sys::gg_sim_destroy(self.raw) };
-        for slot in self.observers.drain(..) {
-            // SAFETY: each slot holds the Box its drop function expects.
-            unsafe { (slot.drop)(slot.ptr) };
-        }
     }
 }

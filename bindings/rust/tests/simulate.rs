@@ -267,9 +267,8 @@ fn a_detached_measurement_fed_the_events_agrees_with_the_attached_one() {
     assert_eq!(live_m.scalar("collisions").unwrap(), 3000.0);
     assert_eq!(fed.get("counts").unwrap(), live_m.get("counts").unwrap());
     assert_eq!(fed.feed_sample(0.0, &[0.5; 4], &[0.0; 6]).unwrap_err().status, Status::ArrayLength);
-    // Feeding is for detached measurements only.
-    let err = live.measure_mut(attached).unwrap().feed_collisions(&[]).unwrap_err();
-    assert_eq!(err.status, Status::InvalidArgument);
+    // Feeding is for detached measurements only: an attached one is reached
+    // through a guard that has no feed_* calls (they would not compile).
 }
 
 #[test]
