@@ -5,23 +5,51 @@ dynamics, from Python (ctypes over the C interface; numpy for arrays).
     import granulargas as gg
     with gg.Sim(mass=2.0, seed=7) as sim:
         energy = sim.measure(gg.Kind.ENERGY, interval=0.05)
-        sim.observe_collisions(lambda ev: print(ev["normal_speed"].mean()), batch_size=1024)
-        sim.advance_time(20.0)
-        print(energy.scalar("tau"))
+        with sim.record(collisions=True) as rec:
+            sim.advance_time(20.0)
+        print(rec.collisions["normal_speed"].mean(), energy.results().tau)
 
-`granulargas._capi` is the raw layer: every C function with its argtypes
-and restype, the structs, and numpy dtypes of the event records.
+Sim is one simulation, Config its configuration, Measure a built-in
+measurement, Recorder the events of a span as numpy structured arrays.
+Every failure is a GranularGasError that is also the standard exception
+(ValueError, TypeError, MemoryError, OSError, LookupError, RuntimeError).
+`granulargas._capi` is the raw layer: every C function with its argtypes and
+restype, the structs, and numpy dtypes of the event records.
 """
-from ._capi import (collision_detail_dtype, collision_dtype, kick_dtype, library_path,
-                    sample_dtype)
-from .core import (CONTINUE, STOP, CollisionFlags, CollisionModel, ComPolicy, Config, Drive, Fit,
-                   Frame, GranularGasError, InitPositions, InitVelocities, Kind, KickDistribution,
-                   Measure, RotationPolicy, Sample, Sim, Stats, Status, Window, fit_collision_rate,
-                   fit_power_law, status_string, version)
+from ._capi import collision_detail_dtype, collision_dtype, kick_dtype, library_path, sample_dtype
+from ._config import (CollisionFlags, CollisionModel, ComPolicy, Config, Drive, Fit, Frame, InitPositions,
+                      InitVelocities, KickDistribution, Kind, RotationPolicy, Sample, Stats, Window)
+from ._errors import (ArgumentTypeError, ArrayLengthError, BusyError, CallbackFailedError, CheckpointError,
+                      ClosedError, CollapseError, FieldError, FileError, FitFailedError, GranularGasError,
+                      InCallbackError, InternalError, InvalidArgumentError, NoEventsError, NotEnoughDataError,
+                      NotFiniteError, NotFoundError, NullPointerError, OutOfMemoryError, OutOfRangeError,
+                      OutsideBoxError, OverlapError, PlacementFailedError, Status, StructSizeError, error_for,
+                      status_string)
+from ._interrupt import set_interrupt_handling
+from ._measure import Measure, Results, fit_collision_rate, fit_power_law
+from ._observers import Recorder
+from ._sim import Sim
+from . import _capi
+
+CONTINUE: int = _capi.GG_CONTINUE
+STOP: int = _capi.GG_STOP
+
+
+def version() -> str:
+    """The loaded C library's version string ("MAJOR.MINOR.PATCH")."""
+    return _capi.lib.gg_version_string().decode()
+
 
 __version__ = "0.2.0"
-__all__ = ["CONTINUE", "STOP", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit",
-           "Frame", "GranularGasError", "InitPositions", "InitVelocities", "Kind", "KickDistribution",
-           "Measure", "RotationPolicy", "Sample", "Sim", "Stats", "Status", "Window", "collision_detail_dtype",
-           "collision_dtype", "fit_collision_rate", "fit_power_law", "kick_dtype", "library_path",
-           "sample_dtype", "status_string", "version"]
+__all__ = [
+    "CONTINUE", "STOP", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit", "Frame",
+    "InitPositions", "InitVelocities", "KickDistribution", "Kind", "Measure", "Recorder", "Results",
+    "RotationPolicy", "Sample", "Sim", "Stats", "Status", "Window", "collision_detail_dtype",
+    "collision_dtype", "error_for", "fit_collision_rate", "fit_power_law", "kick_dtype", "library_path",
+    "sample_dtype", "set_interrupt_handling", "status_string", "version",
+    "GranularGasError", "ArgumentTypeError", "ArrayLengthError", "BusyError", "CallbackFailedError",
+    "CheckpointError", "ClosedError", "CollapseError", "FieldError", "FileError", "FitFailedError",
+    "InCallbackError", "InternalError", "InvalidArgumentError", "NoEventsError", "NotEnoughDataError",
+    "NotFiniteError", "NotFoundError", "NullPointerError", "OutOfMemoryError", "OutOfRangeError",
+    "OutsideBoxError", "OverlapError", "PlacementFailedError", "StructSizeError",
+]
