@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The Fortran 2008 binding: built, installed and tested when a Fortran
 # compiler exists (gfortran on Debian). Installs
-#   lib/libgranulargas_fortran.a                (the module's code)
-#   include/granulargas/fortran/granulargas.mod (compiler-specific, gfortran's)
-#   include/granulargas/fortran/granulargas.f90 (to rebuild it with another compiler)
+#   lib/libgranulargas_fortran.a                (the modules' code and the table of handles)
+#   include/granulargas/fortran/granulargas.mod, granulargas_c.mod (compiler-specific, gfortran's)
+#   include/granulargas/fortran/granulargas_c.f90, granulargas.f90, handle_table.c
+#                                               (to rebuild it with another compiler)
 #   lib/pkgconfig/granulargas-fortran.pc, and granulargas::fortran for find_package.
 include(CheckLanguage)
 check_language(Fortran)
@@ -18,21 +19,28 @@ set(GG_FORTRAN_FLAGS -std=f2008 -Wall -Wextra -Werror
     -Wno-unused-dummy-argument)
 set(GG_FORTRAN_MODDIR ${CMAKE_INSTALL_INCLUDEDIR}/granulargas/fortran)
 
-add_library(granulargas_fortran STATIC granulargas.f90)
+add_library(granulargas_fortran STATIC granulargas_c.f90 granulargas.f90 handle_table.c)
 set_target_properties(granulargas_fortran PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME fortran
   Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules)
-target_compile_options(granulargas_fortran PRIVATE ${GG_FORTRAN_FLAGS})
+target_compile_options(granulargas_fortran PRIVATE
+  $<$<COMPILE_LANGUAGE:Fortran>:${GG_FORTRAN_FLAGS}> $<$<COMPILE_LANGUAGE:C>:${GG_WARNINGS}>)
+find_package(Threads REQUIRED)
 target_include_directories(granulargas_fortran PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/modules>
   $<INSTALL_INTERFACE:${GG_FORTRAN_MODDIR}>)
-target_link_libraries(granulargas_fortran PUBLIC granulargas)
+# The table of handles takes a pthread mutex: the thread flag as a plain
+# flag (empty with glibc >= 2.34), not the Threads::Threads target, which a
+# Fortran-only consumer's find_package could not provide.
+target_link_libraries(granulargas_fortran PUBLIC granulargas ${CMAKE_THREAD_LIBS_INIT})
 add_library(granulargas::fortran ALIAS granulargas_fortran)
 
 install(TARGETS granulargas_fortran EXPORT granulargasFortranTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas.mod granulargas.f90
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas.mod ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas_c.mod
+              ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas_table.mod
+              granulargas_c.f90 granulargas.f90 handle_table.c
         DESTINATION ${GG_FORTRAN_MODDIR})
 install(EXPORT granulargasFortranTargets NAMESPACE granulargas:: DESTINATION ${GG_CMAKE_DIR})
 configure_file(granulargas-fortran.pc.in ${PROJECT_BINARY_DIR}/granulargas-fortran.pc @ONLY)
@@ -60,6 +68,9 @@ if(GG_BUILD_TESTS)
   add_test(NAME fortran_layout COMMAND fortran_layout)
   gg_fortran_program(fortran_api tests/api.f90)
   add_test(NAME fortran_api COMMAND fortran_api WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # Misuse of handle variables (a = a, raw destroy, views, sim = make()).
+  gg_fortran_program(fortran_misuse tests/misuse.f90)
+  add_test(NAME fortran_misuse COMMAND fortran_misuse)
   gg_fortran_program(fortran_error_stop tests/error_stop.f90)
   # ERROR STOP exits non-zero (WILL_FAIL) after printing the message (checked by a
   # second test on the output, as CTest cannot require both of one run).
@@ -69,7 +80,7 @@ if(GG_BUILD_TESTS)
   set_tests_properties(fortran_error_stop_message PROPERTIES
     PASS_REGULAR_EXPRESSION "granulargas: gg_sim_create: [^\n]*: [^\n]*restitution"
     FAIL_REGULAR_EXPRESSION "not reached")
-  set_tests_properties(fortran_layout fortran_api fortran_error_stop fortran_error_stop_message
+  set_tests_properties(fortran_layout fortran_api fortran_misuse fortran_error_stop fortran_error_stop_message
                        PROPERTIES LABELS "api;fortran" TIMEOUT 120)
   if(GG_BUILD_EXAMPLES)
     add_test(NAME fortran_reference

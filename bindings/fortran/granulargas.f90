@@ -2,599 +2,95 @@
 !> Fortran 2008 binding of the whole granulargas C interface
 !> (include/granulargas/granulargas.h and measure.h), in two layers:
 !>
-!> * the C layer: every C function as a bind(c) interface under its C name,
-!>   every C struct as a bind(c) derived type field for field, every enum
-!>   value as a named constant, and abstract interfaces for the four
-!>   observer callbacks (bind(c) procedures taking a type(c_ptr) user-data
-!>   argument). Handles are type(c_ptr). Arguments C allows to be NULL are
-!>   type(c_ptr), value (pass c_null_ptr or c_loc(x)).
-!> * the Fortran layer: gg_simulation and gg_measurement derived types with
-!>   type-bound procedures and final procedures (the handle is destroyed
-!>   when the variable goes out of scope), Fortran strings, allocatable
-!>   arrays, and errors through optional `stat` and `errmsg` arguments:
-!>   without `stat`, a failing call writes its message to error_unit and
-!>   stops with ERROR STOP, as Fortran's intrinsic statements do.
-!>
-!> Layouts are checked against the C compiler's sizeof/offsetof by
-!> bindings/fortran/tests/layout.f90; keep the types in step with the headers.
-module granulargas
+!> * the C layer, module granulargas_c (granulargas_c.f90): every C function
+!>   as a bind(c) interface under its C name, every C struct as a bind(c)
+!>   derived type, every enum value as a named constant, the callback
+!>   interfaces; this module makes all of it public again;
+!> * the Fortran layer, here: gg_simulation and gg_measurement derived types
+!>   with type-bound procedures and final procedures (the handle is
+!>   destroyed when the owning variable goes out of scope; see the types for
+!>   what assignment and views do), Fortran strings, allocatable arrays, and
+!>   errors through optional `stat` and `errmsg` arguments: without `stat`,
+!>   a failing call writes its message to error_unit and stops with ERROR
+!>   STOP, as Fortran's intrinsic statements do.
+! The Fortran layer's table of handles (handle_table.c), for module
+! granulargas only (it makes these names private).
+module granulargas_table
   use, intrinsic :: iso_c_binding
-  use, intrinsic :: iso_fortran_env, only: error_unit, int8
   implicit none
-  private
-
-  ! ---- status codes (enum gg_status_code) ---------------------------------
-  integer(c_int32_t), parameter, public :: GG_OK = 0, GG_STOPPED = 1, GG_ERR_NULL_POINTER = 2, &
-    GG_ERR_STRUCT_SIZE = 3, GG_ERR_NOT_FINITE = 4, GG_ERR_OUT_OF_RANGE = 5, &
-    GG_ERR_INVALID_ARGUMENT = 6, GG_ERR_ARRAY_LENGTH = 7, GG_ERR_OVERLAP = 8, &
-    GG_ERR_OUTSIDE_BOX = 9, GG_ERR_PLACEMENT_FAILED = 10, GG_ERR_OUT_OF_MEMORY = 11, &
-    GG_ERR_IN_CALLBACK = 12, GG_ERR_NOT_FOUND = 13, GG_ERR_CALLBACK_FAILED = 14, &
-    GG_ERR_INTERNAL = 15, GG_ERR_NO_EVENTS = 16, GG_ERR_COLLAPSE = 17, GG_ERR_CHECKPOINT = 18, &
-    GG_ERR_IO = 19, GG_ERR_NOT_ENOUGH_DATA = 20, GG_ERR_FIT_FAILED = 21, GG_ERR_BUSY = 22
-  ! ---- limits ---------------------------------------------------------------
-  real(c_double), parameter, public :: GG_MAGNITUDE_LIMIT = 1e280_c_double
-  real(c_double), parameter, public :: GG_MIN_SAMPLE_FRACTION = 1e-6_c_double
-  real(c_double), parameter, public :: GG_OVERLAP_TOLERANCE = 1e-9_c_double
-  ! ---- configuration enums --------------------------------------------------
-  integer(c_int32_t), parameter, public :: GG_ROTATION_ROTATE_ANYWAY = 0, GG_ROTATION_RESAMPLE = 1, &
-    GG_ROTATION_SKIP = 2
-  integer(c_int32_t), parameter, public :: GG_DRIVE_NONE = 0, GG_DRIVE_PERIODIC = 1, &
-    GG_DRIVE_POISSON = 2
-  integer(c_int32_t), parameter, public :: GG_KICK_UNIFORM = 0, GG_KICK_GAUSSIAN = 1
-  integer(c_int32_t), parameter, public :: GG_COM_SUBTRACT = 0, GG_COM_FREE = 1
-  integer(c_int32_t), parameter, public :: GG_INIT_RANDOM = 0, GG_INIT_SQUARE_LATTICE = 1, &
-    GG_INIT_HEX_LATTICE = 2
-  integer(c_int32_t), parameter, public :: GG_INIT_MAXWELL = 0, GG_INIT_AT_REST = 1
-  integer(c_int32_t), parameter, public :: GG_FRAME_LAB = 0, GG_FRAME_COM = 1
-  ! ---- observers --------------------------------------------------------------
-  integer(c_int32_t), parameter, public :: GG_CONTINUE = 0, GG_STOP = 1
-  integer(c_int32_t), parameter, public :: GG_COLLISION_REPEAT = 1, &
-    GG_COLLISION_LEAVES_APPROACHING = 2, GG_COLLISION_TC_ELASTIC = 4, GG_COLLISION_ANGLE_REDRAWN = 8
-  ! ---- measurements -----------------------------------------------------------
-  integer(c_int32_t), parameter, public :: GG_MEASURE_ENERGY = 1, GG_MEASURE_COLLISION_RATE = 2, &
-    GG_MEASURE_SNAPSHOTS = 3, GG_MEASURE_DISSIPATION_PLACES = 4, GG_MEASURE_VELOCITY = 5, &
-    GG_MEASURE_CORRELATIONS = 6, GG_MEASURE_STRUCTURE = 7, GG_MEASURE_DISSIPATED_ENERGY = 8, &
-    GG_MEASURE_TRACERS = 9
-  integer(c_int32_t), parameter, public :: GG_WINDOW_HANN = 0, GG_WINDOW_RECTANGULAR = 1
-
-  ! ---- the C structs ----------------------------------------------------------
-  !> gg_config: fill with gg_config_default().
-  type, bind(c), public :: gg_config
-    integer(c_int32_t) :: struct_size = 0, reserved0 = 0
-    integer(c_int64_t) :: n_particles = 0
-    real(c_double) :: box_length = 0, diameter = 0, area_fraction = 0, mass = 0
-    real(c_double) :: restitution = 0, rotation_max = 0
-    integer(c_int32_t) :: rotation_policy = 0, drive = 0
-    real(c_double) :: kick_period = 0, kick_amplitude = 0
-    integer(c_int32_t) :: kick_distribution = 0, com_policy = 0
-    integer(c_int32_t) :: init_positions = 0, init_velocities = 0
-    real(c_double) :: init_kT = 0
-    integer(c_int64_t) :: seed = 0  ! uint64_t in C: seeds above huge(0_c_int64_t) are negative here
-    real(c_double) :: tc_time = 0
-  end type
-
-  !> gg_stats (0.2 layout, 120 bytes): prepare with gg_stats_init().
-  type, bind(c), public :: gg_stats
-    integer(c_int32_t) :: struct_size = 0, reserved0 = 0
-    real(c_double) :: time = 0
-    integer(c_int64_t) :: n_particles = 0, collisions = 0, kicks = 0, events = 0
-    integer(c_int64_t) :: cell_crossings = 0, stale_events = 0
-    real(c_double) :: kinetic_energy = 0, kinetic_energy_com = 0
-    real(c_double) :: energy_injected = 0, energy_dissipated = 0
-    real(c_double) :: initial_kinetic_energy = 0
-    integer(c_int64_t) :: roundoff_contacts = 0
-    integer(c_int64_t) :: repeat_collisions = 0
-  end type
-
-  !> gg_collision_model: fill with gg_collision_model_default().
-  type, bind(c), public :: gg_collision_model
-    integer(c_int32_t) :: struct_size = 0, reserved0 = 0
-    real(c_double) :: restitution = 0, rotation_max = 0
-    integer(c_int32_t) :: rotation_policy = 0, reserved1 = 0
-    real(c_double) :: tc_time = 0
-  end type
-
-  !> gg_collision_event (frozen layout, delivered as arrays).
-  type, bind(c), public :: gg_collision_event
-    real(c_double) :: time = 0
-    integer(c_int64_t) :: i = 0, j = 0
-    real(c_double) :: x = 0, y = 0, normal_speed = 0, energy_dissipated = 0
-  end type
-
-  !> gg_kick_event.
-  type, bind(c), public :: gg_kick_event
-    real(c_double) :: time = 0
-    integer(c_int64_t) :: index = 0
-    real(c_double) :: energy_injected = 0
-  end type
-
-  !> gg_sample_event.
-  type, bind(c), public :: gg_sample_event
-    real(c_double) :: time = 0
-    integer(c_int64_t) :: index = 0
-  end type
-
-  !> gg_collision_detail (frozen layout). `flags` is uint32_t in C.
-  type, bind(c), public :: gg_collision_detail
-    type(gg_collision_event) :: event
-    real(c_double) :: vi_before(2) = 0, vj_before(2) = 0, vi_after(2) = 0, vj_after(2) = 0
-    real(c_double) :: normal(2) = 0
-    real(c_double) :: tangential_speed = 0, rotation_angle = 0, restitution = 0
-    integer(c_int32_t) :: flags = 0, reserved0 = 0
-  end type
-
-  !> gg_observer_def: fill with gg_observer_def_default().
-  type, bind(c), public :: gg_observer_def
-    integer(c_int32_t) :: struct_size = 0, reserved0 = 0
-    type(c_ptr) :: user_data = c_null_ptr
-    integer(c_int64_t) :: batch_size = 0
-    real(c_double) :: sample_interval = 0, sample_start = 0
-  end type
-
-  !> gg_measure_def: fill with gg_measure_def_default(). `particles` is
-  !> c_loc of an int64 array (copied at creation) or c_null_ptr.
-  type, bind(c), public :: gg_measure_def
-    integer(c_int32_t) :: struct_size = 0, kind = 0
-    real(c_double) :: interval = 0, start = 0, stop = 0
-    integer(c_int32_t) :: frame = 0, window = 0
-    integer(c_int64_t) :: bins = 0
-    real(c_double) :: range_min = 0, range_max = 0, cell_size = 0
-    integer(c_int64_t) :: segment_length = 0, capacity = 0, blocks = 0
-    type(c_ptr) :: particles = c_null_ptr
-    integer(c_int64_t) :: particle_count = 0
-    real(c_double) :: fit_min = 0, fit_max = 0, fit2_min = 0, fit2_max = 0
-  end type
-
-  !> gg_fit: prepare with gg_fit_init().
-  type, bind(c), public :: gg_fit
-    integer(c_int32_t) :: struct_size = 0, n_params = 0
-    real(c_double) :: params(4) = 0, errors(4) = 0
-    real(c_double) :: chi2_dof = 0
-    integer(c_int64_t) :: dof = 0
-  end type
-
-  ! ---- observer callbacks ---------------------------------------------------------
-  !> Write observers as bind(c) functions with these interfaces and register
-  !> them with c_funloc(f). `events` points at `count` records valid during
-  !> the call only: view them with gg_events(events, count, array).
-  !> Return GG_CONTINUE, GG_STOP, or any other value to fail the run.
-  abstract interface
-    function gg_collision_callback(user_data, sim, events, count) bind(c) result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: user_data, sim, events
-      integer(c_int64_t), value :: count
+  interface
+    function table_serial() bind(c, name="granulargas_fortran_serial") result(r)
+      import :: c_int64_t
+      integer(c_int64_t) :: r
+    end function
+    function table_add(handle, kind, owner) bind(c, name="granulargas_fortran_add") result(r)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: handle
+      integer(c_int32_t), value :: kind
+      integer(c_int64_t), value :: owner
+      integer(c_int64_t) :: r
+    end function
+    ! Pure: they only read the table (under its lock), so that alive() and
+    ! owns() are pure and may appear in any expression.
+    pure function table_get(key, kind) bind(c, name="granulargas_fortran_get") result(r)
+      import :: c_ptr, c_int32_t, c_int64_t
+      integer(c_int64_t), value :: key
+      integer(c_int32_t), value :: kind
+      type(c_ptr) :: r
+    end function
+    pure function table_owns(key, kind, serial) bind(c, name="granulargas_fortran_owns") result(r)
+      import :: c_int32_t, c_int64_t
+      integer(c_int64_t), value :: key, serial
+      integer(c_int32_t), value :: kind
       integer(c_int32_t) :: r
     end function
-    function gg_collision_detail_callback(user_data, sim, events, count) bind(c) result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: user_data, sim, events
-      integer(c_int64_t), value :: count
-      integer(c_int32_t) :: r
-    end function
-    function gg_kick_callback(user_data, sim, events, count) bind(c) result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: user_data, sim, events
-      integer(c_int64_t), value :: count
-      integer(c_int32_t) :: r
-    end function
-    !> `sample` points at one gg_sample_event; `sim` may be read with the
-    !> gg_sim_get_* functions (or gg_simulation_view(sim)).
-    function gg_sample_callback(user_data, sim, sample) bind(c) result(r)
-      import :: c_ptr, c_int32_t
-      type(c_ptr), value :: user_data, sim, sample
+    subroutine table_give(key, kind, serial) bind(c, name="granulargas_fortran_give")
+      import :: c_int32_t, c_int64_t
+      integer(c_int64_t), value :: key, serial
+      integer(c_int32_t), value :: kind
+    end subroutine
+    function table_destroy(key, kind) bind(c, name="granulargas_fortran_destroy") result(r)
+      import :: c_int32_t, c_int64_t
+      integer(c_int64_t), value :: key
+      integer(c_int32_t), value :: kind
       integer(c_int32_t) :: r
     end function
   end interface
-  public :: gg_collision_callback, gg_collision_detail_callback, gg_kick_callback, gg_sample_callback
+end module granulargas_table
 
-  ! ---- the C functions, under their C names -----------------------------------
-  public :: gg_status_string, gg_last_error, gg_version, gg_version_string, gg_config_default
-  public :: gg_sim_create, gg_sim_destroy, gg_sim_last_error, gg_sim_get_config
-  public :: gg_sim_advance_until, gg_sim_advance_time, gg_sim_advance_collisions
-  public :: gg_sim_advance_events, gg_sim_request_stop, gg_sim_withdraw_stop_request
-  public :: gg_stats_init, gg_sim_get_stats, gg_sim_get_positions
-  public :: gg_sim_get_velocities, gg_sim_get_disks, gg_sim_set_positions, gg_sim_set_velocities
-  public :: gg_sim_validate, gg_collision_model_default, gg_sim_get_collision_model
-  public :: gg_sim_set_collision_model, gg_sim_checkpoint_size, gg_sim_save_buffer
-  public :: gg_sim_create_from_buffer, gg_sim_create_from_file, gg_sim_load_buffer
-  public :: gg_sim_save_file, gg_sim_load_file, gg_observer_def_default
-  public :: gg_sim_observe_collisions, gg_sim_observe_collision_details, gg_sim_observe_kicks
-  public :: gg_sim_observe_samples, gg_sim_remove_observer
-  public :: gg_measure_def_default, gg_measure_create, gg_measure_destroy, gg_measure_detach
-  public :: gg_measure_reset, gg_measure_result_count, gg_measure_result_name
-  public :: gg_measure_get_result_name, gg_measure_get, gg_measure_get_scalar
-  public :: gg_measure_create_detached, gg_measure_feed_collisions, gg_measure_feed_kicks
-  public :: gg_measure_feed_sample, gg_measure_set_baseline, gg_fit_init
-  public :: gg_fit_collision_rate, gg_fit_power_law
+module granulargas
+  use, intrinsic :: iso_c_binding
+  use, intrinsic :: iso_fortran_env, only: error_unit, int8
+  use granulargas_c
+  use granulargas_table
+  implicit none
+  ! Everything of granulargas_c is public here too; the procedures behind
+  ! the type-bound ones, and the helpers, are not.
+  private :: cstr, check_sim, check_thread, events_collision, events_detail, events_kick, events_sample
+  private :: sim_view, sim_alive, sim_owns, sim_handle, sim_assign, sim_final, adopt, sim_create
+  private :: sim_destroy, sim_load_file, sim_load_buffer, sim_save_file, sim_save_buffer, sim_config
+  private :: sim_stats, sim_last_error, sim_advance_until, sim_advance_time, sim_advance_collisions
+  private :: sim_advance_events, sim_n_particles, sim_positions, sim_velocities, sim_disks
+  private :: sim_set_positions, sim_set_velocities, sim_validate, sim_collision_model
+  private :: sim_set_collision_model, observer_def, sim_observe_collisions, sim_observe_collision_details
+  private :: sim_observe_kicks, sim_observe_samples, sim_remove_observer, sim_request_stop
+  private :: sim_withdraw_stop_request, meas_view, meas_alive, meas_owns, meas_handle, meas_assign
+  private :: meas_final, meas_adopt, meas_create, meas_create_detached, meas_destroy, meas_detach
+  private :: meas_reset, meas_result_count, meas_result_name, meas_get, meas_scalar, meas_feed_collisions
+  private :: meas_feed_kicks, meas_feed_sample, meas_set_baseline, meas_remove_baseline
+  private :: KIND_SIM, KIND_MEASURE, GONE
+  private :: c_strlen, table_serial, table_add, table_get, table_owns, table_give, table_destroy
 
   interface
-    function gg_status_string(status) bind(c, name="gg_status_string") result(r)
-      import :: c_int32_t, c_ptr
-      integer(c_int32_t), value :: status
-      type(c_ptr) :: r
-    end function
-    function gg_last_error() bind(c, name="gg_last_error") result(r)
-      import :: c_ptr
-      type(c_ptr) :: r
-    end function
-    !> uint32_t in C (the value fits an int32).
-    function gg_version() bind(c, name="gg_version") result(r)
-      import :: c_int32_t
-      integer(c_int32_t) :: r
-    end function
-    function gg_version_string() bind(c, name="gg_version_string") result(r)
-      import :: c_ptr
-      type(c_ptr) :: r
-    end function
-    function gg_config_default(config, struct_size) bind(c, name="gg_config_default") result(r)
-      import :: gg_config, c_int32_t
-      type(gg_config), intent(inout) :: config
-      integer(c_int32_t), value :: struct_size
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_create(config, sim) bind(c, name="gg_sim_create") result(r)
-      import :: gg_config, c_ptr, c_int32_t
-      type(gg_config), intent(in) :: config
-      type(c_ptr), intent(out) :: sim
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_destroy(sim) bind(c, name="gg_sim_destroy") result(r)
-      import :: c_ptr, c_int32_t
-      type(c_ptr), value :: sim
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_last_error(sim) bind(c, name="gg_sim_last_error") result(r)
-      import :: c_ptr
-      type(c_ptr), value :: sim
-      type(c_ptr) :: r
-    end function
-    function gg_sim_get_config(sim, config) bind(c, name="gg_sim_get_config") result(r)
-      import :: gg_config, c_ptr, c_int32_t
-      type(c_ptr), value :: sim
-      type(gg_config), intent(inout) :: config
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_advance_until(sim, t_end) bind(c, name="gg_sim_advance_until") result(r)
-      import :: c_ptr, c_double, c_int32_t
-      type(c_ptr), value :: sim
-      real(c_double), value :: t_end
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_advance_time(sim, duration) bind(c, name="gg_sim_advance_time") result(r)
-      import :: c_ptr, c_double, c_int32_t
-      type(c_ptr), value :: sim
-      real(c_double), value :: duration
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_advance_collisions(sim, count) bind(c, name="gg_sim_advance_collisions") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      integer(c_int64_t), value :: count
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_advance_events(sim, count) bind(c, name="gg_sim_advance_events") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      integer(c_int64_t), value :: count
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_request_stop(sim) bind(c, name="gg_sim_request_stop") result(r)
-      import :: c_ptr, c_int32_t
-      type(c_ptr), value :: sim
-      integer(c_int32_t) :: r
-    end function
-    !> pending: c_null_ptr, or c_loc of an integer(c_int32_t).
-    function gg_sim_withdraw_stop_request(sim, pending) bind(c, name="gg_sim_withdraw_stop_request") result(r)
-      import :: c_ptr, c_int32_t
-      type(c_ptr), value :: sim, pending
-      integer(c_int32_t) :: r
-    end function
-    function gg_stats_init(stats, struct_size) bind(c, name="gg_stats_init") result(r)
-      import :: gg_stats, c_int32_t
-      type(gg_stats), intent(inout) :: stats
-      integer(c_int32_t), value :: struct_size
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_get_stats(sim, stats) bind(c, name="gg_sim_get_stats") result(r)
-      import :: c_ptr, gg_stats, c_int32_t
-      type(c_ptr), value :: sim
-      type(gg_stats), intent(inout) :: stats
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_get_positions(sim, xy, length) bind(c, name="gg_sim_get_positions") result(r)
-      import :: c_ptr, c_double, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      real(c_double), intent(inout) :: xy(*)
-      integer(c_int64_t), value :: length
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_get_velocities(sim, frame, v, length) bind(c, name="gg_sim_get_velocities") result(r)
-      import :: c_ptr, c_double, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      integer(c_int32_t), value :: frame
-      real(c_double), intent(inout) :: v(*)
-      integer(c_int64_t), value :: length
-      integer(c_int32_t) :: r
-    end function
-    !> xy and v: c_loc of 2*count doubles, or c_null_ptr to skip one.
-    function gg_sim_get_disks(sim, first, count, frame, xy, v, length) &
-        bind(c, name="gg_sim_get_disks") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      integer(c_int64_t), value :: first, count
-      integer(c_int32_t), value :: frame
-      type(c_ptr), value :: xy, v
-      integer(c_int64_t), value :: length
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_set_positions(sim, xy, length) bind(c, name="gg_sim_set_positions") result(r)
-      import :: c_ptr, c_double, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      real(c_double), intent(in) :: xy(*)
-      integer(c_int64_t), value :: length
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_set_velocities(sim, v, length) bind(c, name="gg_sim_set_velocities") result(r)
-      import :: c_ptr, c_double, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      real(c_double), intent(in) :: v(*)
-      integer(c_int64_t), value :: length
-      integer(c_int32_t) :: r
-    end function
-    !> worst_overlap may be NULL in C; here it is always a variable (the
-    !> 0.1 binding's signature, kept).
-    function gg_sim_validate(sim, worst_overlap) bind(c, name="gg_sim_validate") result(r)
-      import :: c_ptr, c_double, c_int32_t
-      type(c_ptr), value :: sim
-      real(c_double), intent(out) :: worst_overlap
-      integer(c_int32_t) :: r
-    end function
-    function gg_collision_model_default(model, struct_size) &
-        bind(c, name="gg_collision_model_default") result(r)
-      import :: gg_collision_model, c_int32_t
-      type(gg_collision_model), intent(inout) :: model
-      integer(c_int32_t), value :: struct_size
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_get_collision_model(sim, model) bind(c, name="gg_sim_get_collision_model") result(r)
-      import :: c_ptr, gg_collision_model, c_int32_t
-      type(c_ptr), value :: sim
-      type(gg_collision_model), intent(inout) :: model
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_set_collision_model(sim, model) bind(c, name="gg_sim_set_collision_model") result(r)
-      import :: c_ptr, gg_collision_model, c_int32_t
-      type(c_ptr), value :: sim
-      type(gg_collision_model), intent(in) :: model
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_checkpoint_size(sim, size) bind(c, name="gg_sim_checkpoint_size") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      integer(c_int64_t), intent(out) :: size
-      integer(c_int32_t) :: r
-    end function
-    !> buffer: c_loc of `capacity` bytes; written: c_loc of an int64 or c_null_ptr.
-    function gg_sim_save_buffer(sim, buffer, capacity, written) bind(c, name="gg_sim_save_buffer") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim, buffer
-      integer(c_int64_t), value :: capacity
-      type(c_ptr), value :: written
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_create_from_buffer(buffer, size, sim) bind(c, name="gg_sim_create_from_buffer") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: buffer
-      integer(c_int64_t), value :: size
-      type(c_ptr), intent(out) :: sim
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_create_from_file(path, sim) bind(c, name="gg_sim_create_from_file") result(r)
-      import :: c_ptr, c_char, c_int32_t
-      character(kind=c_char), intent(in) :: path(*)
-      type(c_ptr), intent(out) :: sim
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_load_buffer(buffer, size, sim) bind(c, name="gg_sim_load_buffer") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: buffer
-      integer(c_int64_t), value :: size
-      type(c_ptr), intent(out) :: sim
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_save_file(sim, path) bind(c, name="gg_sim_save_file") result(r)
-      import :: c_ptr, c_char, c_int32_t
-      type(c_ptr), value :: sim
-      character(kind=c_char), intent(in) :: path(*)
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_load_file(path, sim) bind(c, name="gg_sim_load_file") result(r)
-      import :: c_ptr, c_char, c_int32_t
-      character(kind=c_char), intent(in) :: path(*)
-      type(c_ptr), intent(out) :: sim
-      integer(c_int32_t) :: r
-    end function
-    function gg_observer_def_default(def, struct_size) bind(c, name="gg_observer_def_default") result(r)
-      import :: gg_observer_def, c_int32_t
-      type(gg_observer_def), intent(inout) :: def
-      integer(c_int32_t), value :: struct_size
-      integer(c_int32_t) :: r
-    end function
-    !> callback: c_funloc of a procedure(gg_collision_callback).
-    function gg_sim_observe_collisions(sim, def, callback, id) bind(c, name="gg_sim_observe_collisions") result(r)
-      import :: c_ptr, gg_observer_def, c_funptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      type(gg_observer_def), intent(in) :: def
-      type(c_funptr), value :: callback
-      integer(c_int64_t), intent(out) :: id
-      integer(c_int32_t) :: r
-    end function
-    !> callback: c_funloc of a procedure(gg_collision_detail_callback).
-    function gg_sim_observe_collision_details(sim, def, callback, id) &
-        bind(c, name="gg_sim_observe_collision_details") result(r)
-      import :: c_ptr, gg_observer_def, c_funptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      type(gg_observer_def), intent(in) :: def
-      type(c_funptr), value :: callback
-      integer(c_int64_t), intent(out) :: id
-      integer(c_int32_t) :: r
-    end function
-    !> callback: c_funloc of a procedure(gg_kick_callback).
-    function gg_sim_observe_kicks(sim, def, callback, id) bind(c, name="gg_sim_observe_kicks") result(r)
-      import :: c_ptr, gg_observer_def, c_funptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      type(gg_observer_def), intent(in) :: def
-      type(c_funptr), value :: callback
-      integer(c_int64_t), intent(out) :: id
-      integer(c_int32_t) :: r
-    end function
-    !> callback: c_funloc of a procedure(gg_sample_callback).
-    function gg_sim_observe_samples(sim, def, callback, id) bind(c, name="gg_sim_observe_samples") result(r)
-      import :: c_ptr, gg_observer_def, c_funptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      type(gg_observer_def), intent(in) :: def
-      type(c_funptr), value :: callback
-      integer(c_int64_t), intent(out) :: id
-      integer(c_int32_t) :: r
-    end function
-    function gg_sim_remove_observer(sim, id) bind(c, name="gg_sim_remove_observer") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: sim
-      integer(c_int64_t), value :: id
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_def_default(def, kind, struct_size) bind(c, name="gg_measure_def_default") result(r)
-      import :: gg_measure_def, c_int32_t
-      type(gg_measure_def), intent(inout) :: def
-      integer(c_int32_t), value :: kind, struct_size
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_create(sim, def, measure) bind(c, name="gg_measure_create") result(r)
-      import :: gg_measure_def, c_ptr, c_int32_t
-      type(c_ptr), value :: sim
-      type(gg_measure_def), intent(in) :: def
-      type(c_ptr), intent(inout) :: measure
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_destroy(measure) bind(c, name="gg_measure_destroy") result(r)
-      import :: c_ptr, c_int32_t
-      type(c_ptr), value :: measure
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_detach(measure) bind(c, name="gg_measure_detach") result(r)
-      import :: c_ptr, c_int32_t
-      type(c_ptr), value :: measure
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_reset(measure) bind(c, name="gg_measure_reset") result(r)
-      import :: c_ptr, c_int32_t
-      type(c_ptr), value :: measure
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_result_count(measure, count) bind(c, name="gg_measure_result_count") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: measure
-      integer(c_int64_t), intent(out) :: count
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_result_name(measure, index) bind(c, name="gg_measure_result_name") result(r)
-      import :: c_ptr, c_int64_t
-      type(c_ptr), value :: measure
-      integer(c_int64_t), value :: index
-      type(c_ptr) :: r
-    end function
-    function gg_measure_get_result_name(measure, index, name) bind(c, name="gg_measure_get_result_name") result(r)
-      import :: c_ptr, c_int64_t, c_int32_t
-      type(c_ptr), value :: measure
-      integer(c_int64_t), value :: index
-      type(c_ptr), intent(out) :: name
-      integer(c_int32_t) :: r
-    end function
-    !> values: c_loc of `capacity` doubles, or c_null_ptr to ask for the length.
-    function gg_measure_get(measure, name, values, capacity, length) bind(c, name="gg_measure_get") result(r)
-      import :: c_ptr, c_char, c_int64_t, c_int32_t
-      type(c_ptr), value :: measure
-      character(kind=c_char), intent(in) :: name(*)
-      type(c_ptr), value :: values
-      integer(c_int64_t), value :: capacity
-      integer(c_int64_t), intent(out) :: length
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_get_scalar(measure, name, value) bind(c, name="gg_measure_get_scalar") result(r)
-      import :: c_ptr, c_char, c_double, c_int32_t
-      type(c_ptr), value :: measure
-      character(kind=c_char), intent(in) :: name(*)
-      real(c_double), intent(out) :: value
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_create_detached(config, def, measure) &
-        bind(c, name="gg_measure_create_detached") result(r)
-      import :: gg_config, gg_measure_def, c_ptr, c_int32_t
-      type(gg_config), intent(in) :: config
-      type(gg_measure_def), intent(in) :: def
-      type(c_ptr), intent(inout) :: measure
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_feed_collisions(measure, events, count) &
-        bind(c, name="gg_measure_feed_collisions") result(r)
-      import :: c_ptr, gg_collision_event, c_int64_t, c_int32_t
-      type(c_ptr), value :: measure
-      type(gg_collision_event), intent(in) :: events(*)
-      integer(c_int64_t), value :: count
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_feed_kicks(measure, events, count) bind(c, name="gg_measure_feed_kicks") result(r)
-      import :: c_ptr, gg_kick_event, c_int64_t, c_int32_t
-      type(c_ptr), value :: measure
-      type(gg_kick_event), intent(in) :: events(*)
-      integer(c_int64_t), value :: count
-      integer(c_int32_t) :: r
-    end function
-    function gg_measure_feed_sample(measure, time, positions, velocities, length) &
-        bind(c, name="gg_measure_feed_sample") result(r)
-      import :: c_ptr, c_double, c_int64_t, c_int32_t
-      type(c_ptr), value :: measure
-      real(c_double), value :: time
-      real(c_double), intent(in) :: positions(*), velocities(*)
-      integer(c_int64_t), value :: length
-      integer(c_int32_t) :: r
-    end function
-    !> baseline: a measure handle, or c_null_ptr to remove the subtraction.
-    function gg_measure_set_baseline(measure, baseline) bind(c, name="gg_measure_set_baseline") result(r)
-      import :: c_ptr, c_int32_t
-      type(c_ptr), value :: measure, baseline
-      integer(c_int32_t) :: r
-    end function
-    function gg_fit_init(fit, struct_size) bind(c, name="gg_fit_init") result(r)
-      import :: gg_fit, c_int32_t
-      type(gg_fit), intent(inout) :: fit
-      integer(c_int32_t), value :: struct_size
-      integer(c_int32_t) :: r
-    end function
-    !> gamma_err: c_loc of n doubles, or c_null_ptr for an unweighted fit.
-    function gg_fit_collision_rate(eps, gamma, gamma_err, n, fit) bind(c, name="gg_fit_collision_rate") result(r)
-      import :: c_double, c_ptr, c_int64_t, c_int32_t, gg_fit
-      real(c_double), intent(in) :: eps(*), gamma(*)
-      type(c_ptr), value :: gamma_err
-      integer(c_int64_t), value :: n
-      type(gg_fit), intent(inout) :: fit
-      integer(c_int32_t) :: r
-    end function
-    !> y_err: c_loc of n doubles, or c_null_ptr for an unweighted fit.
-    function gg_fit_power_law(x, y, y_err, n, fit) bind(c, name="gg_fit_power_law") result(r)
-      import :: c_double, c_ptr, c_int64_t, c_int32_t, gg_fit
-      real(c_double), intent(in) :: x(*), y(*)
-      type(c_ptr), value :: y_err
-      integer(c_int64_t), value :: n
-      type(gg_fit), intent(inout) :: fit
-      integer(c_int32_t) :: r
-    end function
     function c_strlen(s) bind(c, name="strlen") result(r)
       import :: c_ptr, c_size_t
       type(c_ptr), value :: s
       integer(c_size_t) :: r
     end function
   end interface
+  integer(c_int32_t), parameter :: KIND_SIM = 1, KIND_MEASURE = 2
+  character(len=*), parameter :: GONE = "does not exist: never created, destroyed, or this variable " // &
+                                        "is a view of one that was destroyed"
 
   ! ---- the Fortran layer ------------------------------------------------------------
   public :: gg_string, gg_error_message, gg_status_message, gg_version_text, gg_events
@@ -607,12 +103,25 @@ module granulargas
   end interface
 
   !> One simulation. Created with sim%create(config) or sim%load_file(path);
-  !> destroyed by sim%destroy() or when the variable goes out of scope.
-  !> Assigning one gg_simulation to another gives a view that does not own
-  !> the handle (one owner, so one destroy).
+  !> destroyed by sim%destroy() or when the owning variable goes out of
+  !> scope. One variable owns the handle; the others that refer to it are
+  !> views, which work while it lives and report GG_ERR_NULL_POINTER after
+  !> (never touching freed memory):
+  !>   a = a          nothing happens;
+  !>   b = a          b takes a's simulation and its ownership (a move): a
+  !>                  stays a view of it; b's own simulation, if any, is
+  !>                  destroyed first (sim = make() from a function works so);
+  !>   v = a%view()   v is a view, a still owns;
+  !>   a raw gg_sim_destroy(a%handle): a and its views know it (the C
+  !>                  layer's destroy goes through the table of handles),
+  !>                  the finalizer does nothing more.
+  !> A compiler's bitwise copy (intrinsic assignment of arrays, temporaries)
+  !> is harmless too: the handle is destroyed once at most. `handle` is the
+  !> raw handle for the C layer (valid while alive() is true).
   type, public :: gg_simulation
     type(c_ptr) :: handle = c_null_ptr
-    logical :: owner = .false.
+    integer(c_int64_t), private :: key = 0     ! entry in the table of handles (handle_table.c)
+    integer(c_int64_t), private :: serial = 0  ! this variable, as owner
   contains
     procedure :: create => sim_create
     procedure :: destroy => sim_destroy
@@ -641,17 +150,23 @@ module granulargas
     procedure :: observe_kicks => sim_observe_kicks
     procedure :: observe_samples => sim_observe_samples
     procedure :: remove_observer => sim_remove_observer
+    procedure :: request_stop => sim_request_stop
+    procedure :: withdraw_stop_request => sim_withdraw_stop_request
+    procedure :: view => sim_view
+    procedure :: alive => sim_alive
+    procedure :: owns => sim_owns
     procedure, private :: sim_assign
     generic :: assignment(=) => sim_assign
     final :: sim_final
   end type
 
   !> One built-in measurement, attached (create) or fed by hand
-  !> (create_detached); destroyed by m%destroy() or out of scope. Assignment
-  !> gives a non-owning view, as for gg_simulation.
+  !> (create_detached); destroyed by m%destroy() or when the owning variable
+  !> goes out of scope. Assignment, views and a raw gg_measure_destroy as
+  !> for gg_simulation.
   type, public :: gg_measurement
     type(c_ptr) :: handle = c_null_ptr
-    logical :: owner = .false.
+    integer(c_int64_t), private :: key = 0, serial = 0
   contains
     procedure :: create => meas_create
     procedure :: create_detached => meas_create_detached
@@ -667,6 +182,9 @@ module granulargas
     procedure :: feed_sample => meas_feed_sample
     procedure :: set_baseline => meas_set_baseline
     procedure :: remove_baseline => meas_remove_baseline
+    procedure :: view => meas_view
+    procedure :: alive => meas_alive
+    procedure :: owns => meas_owns
     procedure, private :: meas_assign
     generic :: assignment(=) => meas_assign
     final :: meas_final
@@ -844,21 +362,73 @@ contains
 
   ! ---- gg_simulation ----------------------------------------------------------------------
 
-  !> A view of a handle that does not own it: for the `sim` argument of a
-  !> callback, to read the state with the type-bound procedures.
+  !> A view of a raw handle that does not own it: for the `sim` argument of
+  !> a callback, to read the state with the type-bound procedures. It is as
+  !> safe as the raw handle (the table does not know it).
   function gg_simulation_view(handle) result(sim)
     type(c_ptr), intent(in) :: handle
     type(gg_simulation) :: sim
     sim%handle = handle
-    sim%owner = .false.
   end function
 
+  !> A view of this variable's simulation: it works while the simulation
+  !> lives and reports GG_ERR_NULL_POINTER after; it never destroys it.
+  function sim_view(self) result(v)
+    class(gg_simulation), intent(in) :: self
+    type(gg_simulation) :: v
+    v%handle = self%handle
+    v%key = self%key
+  end function
+
+  !> Whether the simulation exists (created and not destroyed).
+  pure logical function sim_alive(self)
+    class(gg_simulation), intent(in) :: self
+    if (self%key == 0) then
+      sim_alive = c_associated(self%handle)
+    else
+      sim_alive = c_associated(table_get(self%key, KIND_SIM))
+    end if
+  end function
+
+  !> Whether this variable owns the simulation (destroys it at its end).
+  pure logical function sim_owns(self)
+    class(gg_simulation), intent(in) :: self
+    sim_owns = .false.
+    if (self%key /= 0) sim_owns = table_owns(self%key, KIND_SIM, self%serial) /= 0
+  end function
+
+  ! The live handle, or c_null_ptr after reporting GG_ERR_NULL_POINTER.
+  function sim_handle(self, what, stat, errmsg) result(h)
+    class(gg_simulation), intent(in) :: self
+    character(len=*), intent(in) :: what
+    integer, intent(out), optional :: stat
+    character(len=*), intent(inout), optional :: errmsg
+    type(c_ptr) :: h
+    h = self%handle
+    if (self%key /= 0) h = table_get(self%key, KIND_SIM)
+    if (.not. c_associated(h)) call gg_check(GG_ERR_NULL_POINTER, what, "the simulation " // GONE, stat, errmsg)
+  end function
+
+  ! b = a: see the type's comment.
   subroutine sim_assign(self, other)
     class(gg_simulation), intent(inout) :: self
     class(gg_simulation), intent(in) :: other
-    call sim_destroy(self)
+    logical :: take
+    if (self%key == other%key .and. self%serial == other%serial .and. &
+        (c_associated(self%handle, other%handle) .or. .not. c_associated(other%handle))) return
+    take = sim_owns(other)
+    if (self%key /= other%key .or. self%key == 0) then
+      call sim_destroy(self)
+    else
+      if (sim_owns(self)) take = .true.
+    end if
     self%handle = other%handle
-    self%owner = .false.
+    self%key = other%key
+    self%serial = 0
+    if (take) then
+      self%serial = table_serial()
+      call table_give(self%key, KIND_SIM, self%serial)
+    end if
   end subroutine
 
   subroutine sim_final(self)
@@ -867,6 +437,7 @@ contains
     call sim_destroy(self, stat=st)
   end subroutine
 
+  ! Makes this variable the owner of a new handle (after a successful call).
   subroutine adopt(self, handle, status, what, stat, errmsg)
     class(gg_simulation), intent(inout) :: self
     type(c_ptr), intent(in) :: handle
@@ -874,11 +445,21 @@ contains
     character(len=*), intent(in) :: what
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
+    integer(c_int64_t) :: serial, key
+    integer(c_int32_t) :: st
     call check_thread(status, what, stat, errmsg)
     if (status /= GG_OK) return
     call sim_destroy(self)
+    serial = table_serial()
+    key = table_add(handle, KIND_SIM, serial)
+    if (key == 0) then
+      st = gg_sim_destroy(handle)
+      call gg_check(GG_ERR_OUT_OF_MEMORY, what, "no memory for the table of handles", stat, errmsg)
+      return
+    end if
     self%handle = handle
-    self%owner = .true.
+    self%key = key
+    self%serial = serial
   end subroutine
 
   !> Create from a configuration (default: gg_default_config()). A handle
@@ -900,18 +481,24 @@ contains
     call adopt(self, h, status, "gg_sim_create", stat, errmsg)
   end subroutine
 
-  !> Destroy the handle (if this variable owns it); a view just forgets it.
+  !> Destroy the simulation if this variable owns it; a view just forgets it.
   subroutine sim_destroy(self, stat, errmsg)
     class(gg_simulation), intent(inout) :: self
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     integer(c_int32_t) :: status
+    type(c_ptr) :: h
     status = GG_OK
-    if (self%owner .and. c_associated(self%handle)) status = gg_sim_destroy(self%handle)
-    call check_sim(self%handle, status, "gg_sim_destroy", stat, errmsg)
+    h = c_null_ptr
+    if (sim_owns(self)) then
+      h = table_get(self%key, KIND_SIM)
+      status = table_destroy(self%key, KIND_SIM)
+    end if
+    call check_sim(h, status, "gg_sim_destroy", stat, errmsg)
     if (status /= GG_OK) return
     self%handle = c_null_ptr
-    self%owner = .false.
+    self%key = 0
+    self%serial = 0
   end subroutine
 
   !> Replace this variable's simulation by one loaded from a checkpoint file.
@@ -948,7 +535,10 @@ contains
     character(len=*), intent(in) :: path
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_save_file(self%handle, cstr(path)), "gg_sim_save_file", stat, errmsg)
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_save_file", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_save_file(h, cstr(path)), "gg_sim_save_file", stat, errmsg)
   end subroutine
 
   !> The checkpoint as bytes (allocated to its size).
@@ -959,13 +549,16 @@ contains
     character(len=*), intent(inout), optional :: errmsg
     integer(c_int64_t), target :: n, written
     integer(c_int32_t) :: status
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_save_buffer", stat, errmsg)
+    if (.not. c_associated(h)) return
     n = 0
-    status = gg_sim_checkpoint_size(self%handle, n)
+    status = gg_sim_checkpoint_size(h, n)
     if (status == GG_OK) then
       allocate(bytes(n))
-      status = gg_sim_save_buffer(self%handle, c_loc(bytes), n, c_loc(written))
+      status = gg_sim_save_buffer(h, c_loc(bytes), n, c_loc(written))
     end if
-    call check_sim(self%handle, status, "gg_sim_save_buffer", stat, errmsg)
+    call check_sim(h, status, "gg_sim_save_buffer", stat, errmsg)
   end subroutine
 
   !> The effective configuration.
@@ -974,8 +567,11 @@ contains
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     type(gg_config) :: c
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_get_config", stat, errmsg)
+    if (.not. c_associated(h)) return
     c%struct_size = int(c_sizeof(c), c_int32_t)
-    call check_sim(self%handle, gg_sim_get_config(self%handle, c), "gg_sim_get_config", stat, errmsg)
+    call check_sim(h, gg_sim_get_config(h, c), "gg_sim_get_config", stat, errmsg)
   end function
 
   !> Counters and energies.
@@ -984,15 +580,22 @@ contains
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     type(gg_stats) :: s
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_get_stats", stat, errmsg)
+    if (.not. c_associated(h)) return
     s%struct_size = int(c_sizeof(s), c_int32_t)
-    call check_sim(self%handle, gg_sim_get_stats(self%handle, s), "gg_sim_get_stats", stat, errmsg)
+    call check_sim(h, gg_sim_get_stats(h, s), "gg_sim_get_stats", stat, errmsg)
   end function
 
   !> Message of the last failing call on this handle.
   function sim_last_error(self) result(msg)
     class(gg_simulation), intent(in) :: self
     character(len=:), allocatable :: msg
-    msg = gg_string(gg_sim_last_error(self%handle))
+    type(c_ptr) :: h
+    h = self%handle
+    if (self%key /= 0) h = table_get(self%key, KIND_SIM)
+    msg = "the simulation " // GONE
+    if (c_associated(h)) msg = gg_string(gg_sim_last_error(h))
   end function
 
   !> The advance calls. GG_STOPPED (an observer asked to stop) is not an
@@ -1002,7 +605,10 @@ contains
     real(c_double), intent(in) :: t_end
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_advance_until(self%handle, t_end), "gg_sim_advance_until", stat, errmsg)
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_advance_until", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_advance_until(h, t_end), "gg_sim_advance_until", stat, errmsg)
   end subroutine
 
   subroutine sim_advance_time(self, duration, stat, errmsg)
@@ -1010,7 +616,10 @@ contains
     real(c_double), intent(in) :: duration
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_advance_time(self%handle, duration), "gg_sim_advance_time", stat, errmsg)
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_advance_time", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_advance_time(h, duration), "gg_sim_advance_time", stat, errmsg)
   end subroutine
 
   subroutine sim_advance_collisions(self, count, stat, errmsg)
@@ -1018,7 +627,10 @@ contains
     integer(c_int64_t), intent(in) :: count
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_advance_collisions(self%handle, count), "gg_sim_advance_collisions", &
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_advance_collisions", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_advance_collisions(h, count), "gg_sim_advance_collisions", &
                    stat, errmsg)
   end subroutine
 
@@ -1027,7 +639,10 @@ contains
     integer(c_int64_t), intent(in) :: count
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_advance_events(self%handle, count), "gg_sim_advance_events", stat, errmsg)
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_advance_events", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_advance_events(h, count), "gg_sim_advance_events", stat, errmsg)
   end subroutine
 
   function sim_n_particles(self) result(n)
@@ -1045,9 +660,12 @@ contains
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     integer(c_int64_t) :: n
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_get_positions", stat, errmsg)
+    if (.not. c_associated(h)) return
     n = sim_n_particles(self)
     allocate(xy(2, n))
-    call check_sim(self%handle, gg_sim_get_positions(self%handle, xy, 2 * n), "gg_sim_get_positions", stat, errmsg)
+    call check_sim(h, gg_sim_get_positions(h, xy, 2 * n), "gg_sim_get_positions", stat, errmsg)
   end subroutine
 
   !> Velocities as a 2 x N array; frame GG_FRAME_LAB (default) or GG_FRAME_COM.
@@ -1059,11 +677,14 @@ contains
     character(len=*), intent(inout), optional :: errmsg
     integer(c_int64_t) :: n
     integer(c_int32_t) :: f
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_get_velocities", stat, errmsg)
+    if (.not. c_associated(h)) return
     f = GG_FRAME_LAB
     if (present(frame)) f = frame
     n = sim_n_particles(self)
     allocate(v(2, n))
-    call check_sim(self%handle, gg_sim_get_velocities(self%handle, f, v, 2 * n), "gg_sim_get_velocities", &
+    call check_sim(h, gg_sim_get_velocities(h, f, v, 2 * n), "gg_sim_get_velocities", &
                    stat, errmsg)
   end subroutine
 
@@ -1078,6 +699,9 @@ contains
     character(len=*), intent(inout), optional :: errmsg
     type(c_ptr) :: pxy, pv
     integer(c_int32_t) :: f
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_get_disks", stat, errmsg)
+    if (.not. c_associated(h)) return
     f = GG_FRAME_LAB
     if (present(frame)) f = frame
     pxy = c_null_ptr
@@ -1090,7 +714,7 @@ contains
       allocate(v(2, max(count, 0_c_int64_t)))
       if (count > 0) pv = c_loc(v)
     end if
-    call check_sim(self%handle, gg_sim_get_disks(self%handle, first, count, f, pxy, pv, 2 * count), &
+    call check_sim(h, gg_sim_get_disks(h, first, count, f, pxy, pv, 2 * count), &
                    "gg_sim_get_disks", stat, errmsg)
   end subroutine
 
@@ -1100,7 +724,10 @@ contains
     real(c_double), intent(in) :: xy(:, :)
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_set_positions(self%handle, xy, int(size(xy), c_int64_t)), &
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_set_positions", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_set_positions(h, xy, int(size(xy), c_int64_t)), &
                    "gg_sim_set_positions", stat, errmsg)
   end subroutine
 
@@ -1110,7 +737,10 @@ contains
     real(c_double), intent(in) :: v(:, :)
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_set_velocities(self%handle, v, int(size(v), c_int64_t)), &
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_set_velocities", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_set_velocities(h, v, int(size(v), c_int64_t)), &
                    "gg_sim_set_velocities", stat, errmsg)
   end subroutine
 
@@ -1121,7 +751,10 @@ contains
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     real(c_double) :: w
-    call check_sim(self%handle, gg_sim_validate(self%handle, w), "gg_sim_validate", stat, errmsg)
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_validate", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_validate(h, w), "gg_sim_validate", stat, errmsg)
     if (present(worst_overlap)) worst_overlap = w
   end subroutine
 
@@ -1130,8 +763,11 @@ contains
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     type(gg_collision_model) :: m
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_get_collision_model", stat, errmsg)
+    if (.not. c_associated(h)) return
     m%struct_size = int(c_sizeof(m), c_int32_t)
-    call check_sim(self%handle, gg_sim_get_collision_model(self%handle, m), "gg_sim_get_collision_model", &
+    call check_sim(h, gg_sim_get_collision_model(h, m), "gg_sim_get_collision_model", &
                    stat, errmsg)
   end function
 
@@ -1140,7 +776,10 @@ contains
     type(gg_collision_model), intent(in) :: model
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_set_collision_model(self%handle, model), "gg_sim_set_collision_model", &
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_set_collision_model", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_set_collision_model(h, model), "gg_sim_set_collision_model", &
                    stat, errmsg)
   end subroutine
 
@@ -1167,7 +806,10 @@ contains
     integer(c_int64_t), intent(in), optional :: batch_size
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_observe_collisions(self%handle, &
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_observe_collisions", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_observe_collisions(h, &
                    observer_def(user_data, batch_size), c_funloc(callback), id), &
                    "gg_sim_observe_collisions", stat, errmsg)
   end subroutine
@@ -1181,7 +823,10 @@ contains
     integer(c_int64_t), intent(in), optional :: batch_size
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_observe_collision_details(self%handle, &
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_observe_collision_details", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_observe_collision_details(h, &
                    observer_def(user_data, batch_size), c_funloc(callback), id), &
                    "gg_sim_observe_collision_details", stat, errmsg)
   end subroutine
@@ -1194,7 +839,10 @@ contains
     integer(c_int64_t), intent(in), optional :: batch_size
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_observe_kicks(self%handle, &
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_observe_kicks", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_observe_kicks(h, &
                    observer_def(user_data, batch_size), c_funloc(callback), id), &
                    "gg_sim_observe_kicks", stat, errmsg)
   end subroutine
@@ -1209,7 +857,10 @@ contains
     real(c_double), intent(in), optional :: start
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_observe_samples(self%handle, &
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_observe_samples", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_observe_samples(h, &
                    observer_def(user_data, sample_interval=interval, sample_start=start), &
                    c_funloc(callback), id), "gg_sim_observe_samples", stat, errmsg)
   end subroutine
@@ -1219,23 +870,128 @@ contains
     integer(c_int64_t), intent(in) :: id
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_sim(self%handle, gg_sim_remove_observer(self%handle, id), "gg_sim_remove_observer", stat, errmsg)
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_remove_observer", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_remove_observer(h, id), "gg_sim_remove_observer", stat, errmsg)
+  end subroutine
+
+  !> Ask the advance running on this simulation (in another thread, or in
+  !> a signal handler through the C layer's gg_sim_request_stop) to stop
+  !> before its next event: it returns with stat = GG_STOPPED. Made while no
+  !> advance runs, it stops the next one before its first event.
+  subroutine sim_request_stop(self, stat, errmsg)
+    class(gg_simulation), intent(in) :: self
+    integer, intent(out), optional :: stat
+    character(len=*), intent(inout), optional :: errmsg
+    type(c_ptr) :: h
+    h = sim_handle(self, "gg_sim_request_stop", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_thread(gg_sim_request_stop(h), "gg_sim_request_stop", stat, errmsg)
+  end subroutine
+
+  !> Withdraw a stop request no advance has taken yet; pending tells
+  !> whether there was one.
+  subroutine sim_withdraw_stop_request(self, pending, stat, errmsg)
+    class(gg_simulation), intent(in) :: self
+    logical, intent(out), optional :: pending
+    integer, intent(out), optional :: stat
+    character(len=*), intent(inout), optional :: errmsg
+    type(c_ptr) :: h
+    integer(c_int32_t), target :: p
+    p = 0
+    if (present(pending)) pending = .false.
+    h = sim_handle(self, "gg_sim_withdraw_stop_request", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_thread(gg_sim_withdraw_stop_request(h, c_loc(p)), "gg_sim_withdraw_stop_request", stat, errmsg)
+    if (present(pending)) pending = p /= 0
   end subroutine
 
   ! ---- gg_measurement ------------------------------------------------------------------
 
+  !> A view of this variable's measurement (as gg_simulation's view()).
+  function meas_view(self) result(v)
+    class(gg_measurement), intent(in) :: self
+    type(gg_measurement) :: v
+    v%handle = self%handle
+    v%key = self%key
+  end function
+
+  !> Whether the measurement exists (created and not destroyed).
+  pure logical function meas_alive(self)
+    class(gg_measurement), intent(in) :: self
+    meas_alive = .false.
+    if (self%key /= 0) meas_alive = c_associated(table_get(self%key, KIND_MEASURE))
+  end function
+
+  !> Whether this variable owns the measurement.
+  pure logical function meas_owns(self)
+    class(gg_measurement), intent(in) :: self
+    meas_owns = .false.
+    if (self%key /= 0) meas_owns = table_owns(self%key, KIND_MEASURE, self%serial) /= 0
+  end function
+
+  ! The live handle, or c_null_ptr after reporting GG_ERR_NULL_POINTER.
+  function meas_handle(self, what, stat, errmsg) result(h)
+    class(gg_measurement), intent(in) :: self
+    character(len=*), intent(in) :: what
+    integer, intent(out), optional :: stat
+    character(len=*), intent(inout), optional :: errmsg
+    type(c_ptr) :: h
+    h = c_null_ptr
+    if (self%key /= 0) h = table_get(self%key, KIND_MEASURE)
+    if (.not. c_associated(h)) call gg_check(GG_ERR_NULL_POINTER, what, "the measurement " // GONE, stat, errmsg)
+  end function
+
   subroutine meas_assign(self, other)
     class(gg_measurement), intent(inout) :: self
     class(gg_measurement), intent(in) :: other
-    call meas_destroy(self)
+    logical :: take
+    if (self%key == other%key .and. self%serial == other%serial) return
+    take = meas_owns(other)
+    if (self%key /= other%key .or. self%key == 0) then
+      call meas_destroy(self)
+    else
+      if (meas_owns(self)) take = .true.
+    end if
     self%handle = other%handle
-    self%owner = .false.
+    self%key = other%key
+    self%serial = 0
+    if (take) then
+      self%serial = table_serial()
+      call table_give(self%key, KIND_MEASURE, self%serial)
+    end if
   end subroutine
 
   subroutine meas_final(self)
     type(gg_measurement), intent(inout) :: self
     integer :: st
     call meas_destroy(self, stat=st)
+  end subroutine
+
+  ! Makes this variable the owner of a new measurement handle.
+  subroutine meas_adopt(self, h, status, what, stat, errmsg)
+    class(gg_measurement), intent(inout) :: self
+    type(c_ptr), intent(in) :: h
+    integer(c_int32_t), intent(in) :: status
+    character(len=*), intent(in) :: what
+    integer, intent(out), optional :: stat
+    character(len=*), intent(inout), optional :: errmsg
+    integer(c_int64_t) :: serial, key
+    integer(c_int32_t) :: st
+    call check_thread(status, what, stat, errmsg)
+    if (status /= GG_OK) return
+    call meas_destroy(self)
+    serial = table_serial()
+    key = table_add(h, KIND_MEASURE, serial)
+    if (key == 0) then
+      st = gg_measure_destroy(h)
+      call gg_check(GG_ERR_OUT_OF_MEMORY, what, "no memory for the table of handles", stat, errmsg)
+      return
+    end if
+    self%handle = h
+    self%key = key
+    self%serial = serial
   end subroutine
 
   !> Attach a measurement to a simulation: def (from
@@ -1246,15 +1002,11 @@ contains
     type(gg_measure_def), intent(in) :: def
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    type(c_ptr) :: h
-    integer(c_int32_t) :: status
+    type(c_ptr) :: h, s
+    s = sim_handle(sim, "gg_measure_create", stat, errmsg)
+    if (.not. c_associated(s)) return
     h = c_null_ptr
-    status = gg_measure_create(sim%handle, def, h)
-    call check_thread(status, "gg_measure_create", stat, errmsg)
-    if (status /= GG_OK) return
-    call meas_destroy(self)
-    self%handle = h
-    self%owner = .true.
+    call meas_adopt(self, h, gg_measure_create(s, def, h), "gg_measure_create", stat, errmsg)
   end subroutine
 
   !> A measurement fed by hand (feed_collisions, feed_kicks, feed_sample).
@@ -1265,41 +1017,44 @@ contains
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     type(c_ptr) :: h
-    integer(c_int32_t) :: status
     h = c_null_ptr
-    status = gg_measure_create_detached(config, def, h)
-    call check_thread(status, "gg_measure_create_detached", stat, errmsg)
-    if (status /= GG_OK) return
-    call meas_destroy(self)
-    self%handle = h
-    self%owner = .true.
+    call meas_adopt(self, h, gg_measure_create_detached(config, def, h), "gg_measure_create_detached", &
+                    stat, errmsg)
   end subroutine
 
+  !> Destroy the measurement if this variable owns it; a view forgets it.
   subroutine meas_destroy(self, stat, errmsg)
     class(gg_measurement), intent(inout) :: self
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     integer(c_int32_t) :: status
     status = GG_OK
-    if (self%owner .and. c_associated(self%handle)) status = gg_measure_destroy(self%handle)
+    if (meas_owns(self)) status = table_destroy(self%key, KIND_MEASURE)
     call check_thread(status, "gg_measure_destroy", stat, errmsg)
     if (status /= GG_OK) return
     self%handle = c_null_ptr
-    self%owner = .false.
+    self%key = 0
+    self%serial = 0
   end subroutine
 
   subroutine meas_detach(self, stat, errmsg)
     class(gg_measurement), intent(inout) :: self
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_thread(gg_measure_detach(self%handle), "gg_measure_detach", stat, errmsg)
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_detach", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_thread(gg_measure_detach(h), "gg_measure_detach", stat, errmsg)
   end subroutine
 
   subroutine meas_reset(self, stat, errmsg)
     class(gg_measurement), intent(inout) :: self
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_thread(gg_measure_reset(self%handle), "gg_measure_reset", stat, errmsg)
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_reset", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_thread(gg_measure_reset(h), "gg_measure_reset", stat, errmsg)
   end subroutine
 
   function meas_result_count(self, stat, errmsg) result(n)
@@ -1307,8 +1062,11 @@ contains
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     integer(c_int64_t) :: n
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_result_count", stat, errmsg)
+    if (.not. c_associated(h)) return
     n = 0
-    call check_thread(gg_measure_result_count(self%handle, n), "gg_measure_result_count", stat, errmsg)
+    call check_thread(gg_measure_result_count(h, n), "gg_measure_result_count", stat, errmsg)
   end function
 
   !> Name of result `index` (0-based, as in C).
@@ -1319,8 +1077,11 @@ contains
     character(len=*), intent(inout), optional :: errmsg
     character(len=:), allocatable :: name
     type(c_ptr) :: p
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_get_result_name", stat, errmsg)
+    if (.not. c_associated(h)) return
     p = c_null_ptr
-    call check_thread(gg_measure_get_result_name(self%handle, index, p), "gg_measure_get_result_name", &
+    call check_thread(gg_measure_get_result_name(h, index, p), "gg_measure_get_result_name", &
                       stat, errmsg)
     name = gg_string(p)
   end function
@@ -1332,7 +1093,10 @@ contains
     real(c_double), allocatable, intent(out) :: values(:)
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_thread(gg_measure_array(self%handle, name, values), "gg_measure_get(" // trim(name) // ")", &
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_get", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_thread(gg_measure_array(h, name, values), "gg_measure_get(" // trim(name) // ")", &
                       stat, errmsg)
     if (.not. allocated(values)) allocate(values(0))
   end subroutine
@@ -1344,8 +1108,11 @@ contains
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     real(c_double) :: value
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_get_scalar", stat, errmsg)
+    if (.not. c_associated(h)) return
     value = 0
-    call check_thread(gg_measure_get_scalar(self%handle, cstr(name), value), &
+    call check_thread(gg_measure_get_scalar(h, cstr(name), value), &
                       "gg_measure_get_scalar(" // trim(name) // ")", stat, errmsg)
   end function
 
@@ -1354,7 +1121,10 @@ contains
     type(gg_collision_event), intent(in) :: events(:)
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_thread(gg_measure_feed_collisions(self%handle, events, int(size(events), c_int64_t)), &
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_feed_collisions", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_thread(gg_measure_feed_collisions(h, events, int(size(events), c_int64_t)), &
                       "gg_measure_feed_collisions", stat, errmsg)
   end subroutine
 
@@ -1363,7 +1133,10 @@ contains
     type(gg_kick_event), intent(in) :: events(:)
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_thread(gg_measure_feed_kicks(self%handle, events, int(size(events), c_int64_t)), &
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_feed_kicks", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_thread(gg_measure_feed_kicks(h, events, int(size(events), c_int64_t)), &
                       "gg_measure_feed_kicks", stat, errmsg)
   end subroutine
 
@@ -1375,12 +1148,15 @@ contains
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
     integer(c_int32_t) :: status
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_feed_sample", stat, errmsg)
+    if (.not. c_associated(h)) return
     if (size(positions) /= size(velocities)) then
       status = GG_ERR_ARRAY_LENGTH
       call gg_check(status, "gg_measure_feed_sample", "positions and velocities differ in size", stat, errmsg)
       return
     end if
-    call check_thread(gg_measure_feed_sample(self%handle, time, positions, velocities, &
+    call check_thread(gg_measure_feed_sample(h, time, positions, velocities, &
                       int(size(positions), c_int64_t)), "gg_measure_feed_sample", stat, errmsg)
   end subroutine
 
@@ -1389,7 +1165,12 @@ contains
     class(gg_measurement), intent(in) :: baseline
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_thread(gg_measure_set_baseline(self%handle, baseline%handle), "gg_measure_set_baseline", &
+    type(c_ptr) :: h, b
+    h = meas_handle(self, "gg_measure_set_baseline", stat, errmsg)
+    if (.not. c_associated(h)) return
+    b = meas_handle(baseline, "gg_measure_set_baseline", stat, errmsg)
+    if (.not. c_associated(b)) return
+    call check_thread(gg_measure_set_baseline(h, b), "gg_measure_set_baseline", &
                       stat, errmsg)
   end subroutine
 
@@ -1397,7 +1178,10 @@ contains
     class(gg_measurement), intent(inout) :: self
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    call check_thread(gg_measure_set_baseline(self%handle, c_null_ptr), "gg_measure_set_baseline", stat, errmsg)
+    type(c_ptr) :: h
+    h = meas_handle(self, "gg_measure_set_baseline", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_thread(gg_measure_set_baseline(h, c_null_ptr), "gg_measure_set_baseline", stat, errmsg)
   end subroutine
 
   ! ---- helpers on raw handles (kept from the first version of this module) -----------------

@@ -66,15 +66,18 @@ for kind in shared static; do
 done
 
 echo "== Fortran host, static, pkg-config"
-( cd "$work" && gfortran -std=f2008 -Wall -Werror -c "$src/bindings/fortran/granulargas.f90" \
-    "$src/tests/install/consumer.f90" )
-gfortran -o "$work/fortran_static" "$work/granulargas.o" "$work/consumer.o" $(static_libs)
+( cd "$work" && gfortran -std=f2008 -Wall -Werror -c "$src/bindings/fortran/granulargas_c.f90" \
+    "$src/bindings/fortran/granulargas.f90" "$src/tests/install/consumer.f90" \
+  && cc -std=c99 -Wall -Werror -c $(pkg-config --cflags granulargas) "$src/bindings/fortran/handle_table.c" )
+gfortran -o "$work/fortran_static" "$work/granulargas_c.o" "$work/granulargas.o" "$work/handle_table.o" \
+    "$work/consumer.o" $(static_libs) -pthread
 expect_static "$work/fortran_static"
 "$work/fortran_static"
 echo "== Fortran host, shared, pkg-config granulargas-fortran (the installed module)"
 moddir=$(pkg-config --variable=moddir granulargas-fortran)
-[ -f "$moddir/granulargas.mod" ] && [ -f "$moddir/granulargas.f90" ] \
-  || { echo "granulargas.mod or granulargas.f90 not installed in $moddir"; exit 1; }
+for f in granulargas.mod granulargas_c.mod granulargas_table.mod granulargas.f90 granulargas_c.f90 handle_table.c; do
+  [ -f "$moddir/$f" ] || { echo "$f not installed in $moddir"; exit 1; }
+done
 ( cd "$work" && gfortran -std=f2008 -o fortran_reference "$src/bindings/fortran/examples/reference.f90" \
     $(pkg-config --cflags --libs granulargas-fortran) -Wl,-rpath,"$libdir" )
 expect_shared "$work/fortran_reference"
