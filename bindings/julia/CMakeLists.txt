@@ -1,7 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The Julia binding cannot be run here (no Julia); it is checked mechanically:
-#   julia_binding_check  every C function, struct, enum value and callback type
-#                        of the headers (read by clang) against the Julia source;
+#   julia_binding_check  every C function, struct, enum value, callback type and
+#                        observer registration of the headers (read by clang)
+#                        against the Julia source (parsed by tree-sitter-julia);
+#   julia_binding_mutations  the checker itself, on mutated copies of the source
+#                        that must fail (and two that must pass);
 #   julia_parse          tree-sitter-julia parses every Julia file without an
 #                        error node. Its npm modules are installed into the build
 #                        tree when CMake configures (npm registry needed once):
@@ -14,17 +17,6 @@ endif()
 set(GG_JULIA_FILES ${CMAKE_CURRENT_SOURCE_DIR}/src/GranularGas.jl
                    ${CMAKE_CURRENT_SOURCE_DIR}/test/runtests.jl
                    ${CMAKE_CURRENT_SOURCE_DIR}/examples/reference.jl)
-
-find_program(GG_CLANG NAMES clang clang-14)
-if(GG_CLANG)
-  add_test(NAME julia_binding_check
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_binding.py ${GG_CLANG}
-                   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
-                   ${CMAKE_CURRENT_SOURCE_DIR}/src/GranularGas.jl)
-  set_tests_properties(julia_binding_check PROPERTIES LABELS "api;julia" TIMEOUT 120)
-else()
-  message(STATUS "clang not found: the Julia binding is not checked against the headers")
-endif()
 
 option(GG_JULIA_NPM "Install tree-sitter-julia from npm into the build tree for the Julia parse check" ON)
 find_program(GG_NODE node)
@@ -45,6 +37,19 @@ if(GG_NODE)
            COMMAND ${GG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/parse_check.js ${GG_NODE_DIR}/node_modules
                    ${GG_JULIA_FILES})
   set_tests_properties(julia_parse PROPERTIES LABELS "julia" TIMEOUT 120 SKIP_RETURN_CODE 77)
+  find_program(GG_CLANG NAMES clang clang-14)
+  if(GG_CLANG)
+    set(GG_JULIA_CHECK_ARGS ${GG_CLANG} ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
+        ${CMAKE_CURRENT_SOURCE_DIR}/src/GranularGas.jl ${GG_NODE} ${GG_NODE_DIR}/node_modules)
+    add_test(NAME julia_binding_check
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_binding.py ${GG_JULIA_CHECK_ARGS})
+    add_test(NAME julia_binding_mutations
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_binding.py ${GG_JULIA_CHECK_ARGS})
+    set_tests_properties(julia_binding_check julia_binding_mutations PROPERTIES
+                         LABELS "api;julia" TIMEOUT 300 SKIP_RETURN_CODE 77)
+  else()
+    message(STATUS "clang not found: the Julia binding is not checked against the headers")
+  endif()
 else()
-  message(STATUS "node not found: the Julia sources are not parsed")
+  message(STATUS "node not found: the Julia sources are neither parsed nor checked against the headers")
 endif()

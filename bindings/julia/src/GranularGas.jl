@@ -672,6 +672,9 @@ function sample_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, sample::Ptr{SampleEve
 end
 
 function __init__()
+    # The C library's int64_t is Julia's Int only on a 64-bit Julia (where
+    # the checker, tools/check_binding.py, accepts Int for it).
+    Sys.WORD_SIZE == 64 || error("GranularGas needs a 64-bit Julia")
     COLLISION_TRAMPOLINE[] = @cfunction(collision_trampoline, Int32,
                                         (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{CollisionEvent}, Int64))
     DETAIL_TRAMPOLINE[] = @cfunction(detail_trampoline, Int32,

@@ -2,21 +2,35 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Check the Julia binding against the C headers without Julia.
 
-The headers are read by clang (-Xclang -ast-dump=json), so what is checked
-is what a C compiler sees. The Julia source is read for its ccall, struct,
-const and @cfunction forms (the binding writes them in one regular style).
-Checked:
+Both sides are parsed, not pattern-matched: the headers by clang
+(-Xclang -ast-dump=json), so what is checked is what a C compiler sees; the
+Julia source by tree-sitter-julia (tools/julia_ast.js), so that comments,
+also `#= ... =#` blocks, strings and layout cannot hide or fake a
+definition. Checked:
+  - the Julia file parses without an error node;
   - every public C function is ccalled, through fn(:name), with the C return
     type and, argument by argument, a Julia type that passes the C type (and
     as many arguments as the C function takes); no ccall names a function the
     headers lack;
-  - every public C struct has a Julia struct with the same fields in the same
-    order and matching types; records delivered as arrays (and structs
-    nested in others) are immutable (isbits), the rest mutable;
-  - every enum constant is a Julia const of the same value;
-  - every callback typedef has an @cfunction trampoline with its signature.
-Usage: check_binding.py CLANG INCLUDE_DIR BUILD_INCLUDE_DIR JULIA_SOURCE"""
+  - every public C struct has exactly one Julia struct with the same fields in
+    the same order and matching types; records delivered as arrays (and
+    structs nested in others) are immutable (isbits), the rest mutable;
+  - every enum constant is one Julia const of the same value;
+  - every callback typedef has an @cfunction trampoline with its signature,
+    whose Julia method exists with those argument and return types;
+  - every observer registration, register(gg_sim_observe_X, sim, f, T[]),
+    passes the trampoline T made (in __init__) by an @cfunction of the
+    callback type gg_sim_observe_X takes (a detail observer given the plain
+    collision trampoline would read 56-byte records as 168-byte ones), and
+    gg_sim_observe_X is called nowhere else.
+The rule for Int: Julia's Int is Int64 on a 64-bit Julia and Int32 on a
+32-bit one, so Int (and UInt) pass int64_t (uint64_t) only when the module
+refuses a 32-bit Julia (`Sys.WORD_SIZE == 64 || error(...)` in its source);
+without that guard, and anywhere for a 32-bit C type, Int is an error.
+Usage: check_binding.py CLANG INCLUDE_DIR BUILD_INCLUDE_DIR JULIA_SOURCE NODE NODE_MODULES
+Exit 77 (skipped) when node or tree-sitter-julia is missing."""
 import json
+import os
 import re
 import subprocess
 import sys
@@ -31,6 +45,8 @@ OPAQUE = {"gg_sim", "gg_measure"}
 SCALARS = {"int32_t": {"Int32", "Cint"}, "gg_status": {"Int32", "Cint"}, "uint32_t": {"UInt32"},
            "int64_t": {"Int64"}, "gg_observer_id": {"Int64"}, "uint64_t": {"UInt64"},
            "double": {"Float64", "Cdouble"}, "void": {"Cvoid"}}
+# Int and UInt are these only on a 64-bit Julia (see the module's docstring).
+WORD_SIZED = {"int64_t": "Int", "gg_observer_id": "Int", "uint64_t": "UInt"}
 CALLBACKS = {"gg_collision_callback", "gg_kick_callback", "gg_sample_callback",
              "gg_collision_detail_callback"}
 
@@ -50,14 +66,15 @@ def norm(t):
     return t.replace("struct", "")
 
 
-def julia_types(ctype, where):
-    """The Julia spellings that pass C type `ctype` (normalised)."""
+def julia_types(ctype, where, word64=False):
+    """The Julia spellings that pass C type `ctype` (normalised); with
+    `word64` (the module refuses a 32-bit Julia) Int and UInt too."""
     t = norm(ctype)
     if where == "field" and re.fullmatch(r"(\w+)\[(\d+)\]", t):
         base, n = re.fullmatch(r"(\w+)\[(\d+)\]", t).groups()
-        return {f"NTuple{{{n},{j}}}" for j in julia_types(base, "field")}
+        return {f"NTuple{{{n},{j}}}" for j in julia_types(base, "field", word64)}
     if t in SCALARS:
-        return SCALARS[t]
+        return SCALARS[t] | ({WORD_SIZED[t]} if word64 and t in WORD_SIZED else set())
     if t in STRUCTS:
         return {STRUCTS[t]}
     if t in CALLBACKS:
@@ -77,54 +94,30 @@ def julia_types(ctype, where):
     if m is None:
         m = re.fullmatch(r"(\w+)\*", t)
         if m:
-            inner = julia_types(m.group(1), "pointee")
+            inner = julia_types(m.group(1), "pointee", word64)
             if where == "field":
                 return {f"Ptr{{{j}}}" for j in inner}
             return {f"{w}{{{j}}}" for j in inner for w in ("Ptr", "Ref")}
     raise SystemExit(f"check_binding.py does not know the C type {ctype!r}")
 
 
-def split_top(s):
-    """Split at commas not inside brackets or parentheses."""
-    parts, depth, cur = [], 0, ""
-    for ch in s:
-        if ch in "({[":
-            depth += 1
-        elif ch in ")}]":
-            depth -= 1
-        if ch == "," and depth == 0:
-            parts.append(cur.strip())
-            cur = ""
-        else:
-            cur += ch
-    if cur.strip():
-        parts.append(cur.strip())
-    return parts
+def julia_ast(node, modules, source):
+    """The parse of the Julia source (tools/julia_ast.js); exits 77 if it cannot be made."""
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "julia_ast.js")
+    try:
+        r = subprocess.run([node, script, modules, source], capture_output=True, text=True)
+    except OSError as e:
+        print(f"SKIPPED: cannot run {node}: {e}")
+        sys.exit(77)
+    if r.returncode == 77:
+        print(r.stdout.strip())
+        sys.exit(77)
+    if r.returncode != 0:
+        raise SystemExit(f"julia_ast.js failed: {r.stderr}")
+    return json.loads(r.stdout)
 
 
-def calls(src, word):
-    """The argument lists of every `word(...)` in src."""
-    for m in re.finditer(re.escape(word) + r"\(", src):
-        depth, k = 1, m.end()
-        while depth:
-            depth += {"(": 1, ")": -1}.get(src[k], 0)
-            k += 1
-        yield split_top(src[m.end():k - 1])
-
-
-def tuple_items(s):
-    s = s.strip()
-    if not (s.startswith("(") and s.endswith(")")):
-        return None
-    return [x.replace(" ", "") for x in split_top(s[1:-1])]
-
-
-def main():
-    clang, include, build_include, source = sys.argv[1:5]
-    ast = c_ast(clang, include, build_include)
-    src = open(source).read()
-    src_nocomment = re.sub(r"#.*", "", src)
-    errors = []
+def c_declarations(ast):
     functions, records, enums, typedefs = {}, {}, {}, {}
     for d in ast:
         name = d.get("name", "")
@@ -144,85 +137,157 @@ def main():
                     enums[e["name"]] = int(values[0]) if values else None
         elif d["kind"] == "TypedefDecl" and name in CALLBACKS:
             typedefs[name] = d["type"]["qualType"]
+    return functions, records, enums, typedefs
 
-    # ---- functions
-    seen = {}
-    for args in calls(src_nocomment, "ccall"):
-        m = re.fullmatch(r"fn\(:(\w+)\)", args[0].replace(" ", ""))
+
+def check_functions(jl, functions, word64, errors):
+    """The ccalls against the C functions; returns the Julia wrapper of each."""
+    wrappers = {}
+    for c in jl["ccalls"]:
+        args, where = c["args"], f"line {c['line']}"
+        m = re.fullmatch(r"fn\(:(\w+)\)", args[0]) if args else None
         if not m:
-            errors.append(f"ccall not through fn(:name): {args[0]}")
+            errors.append(f"{where}: ccall not through fn(:name): {args[:1]}")
             continue
         name = m.group(1)
         if name not in functions:
-            errors.append(f"ccall of {name}, which the headers do not declare")
+            errors.append(f"{where}: ccall of {name}, which the headers do not declare")
             continue
-        seen[name] = seen.get(name, 0) + 1
+        wrappers.setdefault(name, []).append(c["enclosing"])
         ret, params = functions[name]
-        if args[1].replace(" ", "") not in julia_types(ret, "return"):
-            errors.append(f"{name}: returns {ret}, ccall says {args[1]}")
-        types = tuple_items(args[2])
+        if args[1] not in julia_types(ret, "return", word64):
+            errors.append(f"{where}: {name}: returns {ret}, ccall says {args[1]}")
+        types = c["types"]
         if types is None:
-            errors.append(f"{name}: argument types are not a literal tuple: {args[2]}")
+            errors.append(f"{where}: {name}: argument types are not a literal tuple: {args[2:3]}")
             continue
         if len(types) != len(params) or len(args) - 3 != len(params):
-            errors.append(f"{name}: C takes {len(params)} arguments, ccall declares {len(types)} "
+            errors.append(f"{where}: {name}: C takes {len(params)} arguments, ccall declares {len(types)} "
                           f"and passes {len(args) - 3}")
             continue
         for k, (jt, ct) in enumerate(zip(types, params)):
-            if jt not in julia_types(ct, "argument"):
-                errors.append(f"{name}: argument {k + 1} is {ct} in C, {jt} in Julia "
-                              f"(expected one of {sorted(julia_types(ct, 'argument'))})")
-    for name in sorted(set(functions) - set(seen)):
+            allowed = julia_types(ct, "argument", word64)
+            if jt not in allowed:
+                errors.append(f"{where}: {name}: argument {k + 1} is {ct} in C, {jt} in Julia "
+                              f"(expected one of {sorted(allowed)})")
+    for name in sorted(set(functions) - set(wrappers)):
         errors.append(f"{name} is not bound")
+    return wrappers
 
-    # ---- structs
+
+def check_structs(jl, records, word64, errors):
+    by_name = {}
+    for st in jl["structs"]:
+        by_name.setdefault(st["name"], []).append(st)
     for cname, fields in records.items():
         jname = STRUCTS.get(cname)
         if jname is None:
             errors.append(f"struct {cname} has no Julia counterpart in the checker's table")
             continue
-        m = re.search(r"^(mutable\s+)?struct\s+" + jname + r"\b\s*\n(.*?)^end", src_nocomment, re.M | re.S)
-        if not m:
-            errors.append(f"struct {cname}: no Julia struct {jname}")
+        found = by_name.get(jname, [])
+        if len(found) != 1:
+            errors.append(f"struct {cname}: {len(found)} Julia structs {jname} (lines "
+                          f"{[x['line'] for x in found]}), one wanted")
             continue
-        mutable = bool(m.group(1))
-        if jname in IMMUTABLE and mutable:
+        st = found[0]
+        if jname in IMMUTABLE and st["mutable"]:
             errors.append(f"{jname} must be immutable (records arrive as arrays, or nest in structs)")
-        if jname not in IMMUTABLE and not mutable:
+        if jname not in IMMUTABLE and not st["mutable"]:
             errors.append(f"{jname} should be mutable (the library fills it through a pointer)")
-        jfields = [tuple(x.strip() for x in line.split("::", 1))
-                   for line in m.group(2).splitlines() if "::" in line]
+        jfields = [(f, t) for f, t in st["fields"]]
         if [f for f, _ in jfields] != [f for f, _ in fields]:
             errors.append(f"{jname}: fields {[f for f, _ in jfields]} differ from C's {[f for f, _ in fields]}")
             continue
         for (fname, jt), (_, ct) in zip(jfields, fields):
-            if jt.replace(" ", "") not in julia_types(ct, "field"):
+            if jt is None or jt not in julia_types(ct, "field", word64):
                 errors.append(f"{jname}.{fname}: C {ct}, Julia {jt}")
 
-    # ---- enum constants
+
+def check_enums(jl, enums, errors):
+    consts = {}
+    for c in jl["consts"]:
+        consts.setdefault(c["name"], []).append(c)
     for name, value in enums.items():
-        m = re.search(r"^const\s+" + name + r"\s*=\s*Int32\((-?\d+)\)", src_nocomment, re.M)
+        found = consts.get(name, [])
+        m = re.fullmatch(r"Int32\((-?\d+)\)", found[0]["value"]) if len(found) == 1 else None
         if not m:
-            errors.append(f"enum constant {name} is not defined as const {name} = Int32(...)")
+            errors.append(f"enum constant {name} is not defined once as const {name} = Int32(...)")
         elif value is not None and int(m.group(1)) != value:
             errors.append(f"{name} = {m.group(1)} in Julia, {value} in C")
 
-    # ---- callback trampolines
-    cfuncs = [tuple(x.replace(" ", "") for x in [a[1]] + (tuple_items(a[2]) or []))
-              for a in calls(src_nocomment, "@cfunction")]
-    for name, qual in typedefs.items():
-        m = re.fullmatch(r"(.*?)\(\*\)\((.*)\)", qual.strip())
-        ret, params = m.group(1), [p.strip() for p in m.group(2).split(",")]
-        ok = any(len(cf) == len(params) + 1 and cf[0] in julia_types(ret, "return")
-                 and all(j in julia_types(c, "argument") and not j.startswith("Ref")
-                         for j, c in zip(cf[1:], params)) for cf in cfuncs)
-        if not ok:
-            errors.append(f"no @cfunction matches {name}: {qual}")
 
+def callback_signature(qual):
+    m = re.fullmatch(r"(.*?)\(\*\)\((.*)\)", qual.strip())
+    return m.group(1), [p.strip() for p in m.group(2).split(",")]
+
+
+def matches(cf, typedef, word64):
+    ret, params = callback_signature(typedef)
+    return (cf["params"] is not None and len(cf["params"]) == len(params)
+            and cf["ret"] in julia_types(ret, "return", word64)
+            and all(j in julia_types(c, "argument", word64) and not j.startswith("Ref")
+                    for j, c in zip(cf["params"], params)))
+
+
+def check_trampolines(jl, typedefs, word64, errors):
+    for name, qual in typedefs.items():
+        if not any(matches(cf, qual, word64) for cf in jl["cfunctions"]):
+            errors.append(f"no @cfunction matches {name}: {qual}")
+    methods = {}
+    for m in jl["methods"]:
+        methods.setdefault(m["name"], []).append(m)
+    for cf in jl["cfunctions"]:
+        if not any(m["params"] == cf["params"] and m["ret"] == cf["ret"] for m in methods.get(cf["function"], [])):
+            errors.append(f"line {cf['line']}: @cfunction({cf['function']}, {cf['ret']}, {cf['params']}): no "
+                          f"method {cf['function']} with these argument and return types")
+
+
+def check_registrations(jl, functions, wrappers, typedefs, word64, errors):
+    made = {}
+    for cf in jl["cfunctions"]:
+        if cf["target"]:
+            made.setdefault(cf["target"], []).append(cf)
+    observe = {name: next(t for t in params if norm(t) in CALLBACKS)
+               for name, (_, params) in functions.items() if any(norm(t) in CALLBACKS for t in params)}
+    registered = set()
+    for call in jl["calls"]:
+        where = f"line {call['line']}"
+        if call["callee"] == "register" and call["args"] and call["args"][0] in observe:
+            cname = call["args"][0]
+            registered.add(cname)
+            typedef = norm(observe[cname])
+            trampoline = call["args"][3] if len(call["args"]) > 3 else None
+            makers = made.get(trampoline, [])
+            if len(makers) != 1:
+                errors.append(f"{where}: register({cname}, ..., {trampoline}): {len(makers)} @cfunction "
+                              f"assignments make {trampoline}, one wanted")
+            elif not matches(makers[0], typedefs[typedef], word64):
+                errors.append(f"{where}: register({cname}, ..., {trampoline}): {trampoline} is "
+                              f"@cfunction({makers[0]['function']}, ..., {makers[0]['params']}), not a "
+                              f"{typedef} ({typedefs[typedef]})")
+        elif call["callee"] in observe and call["enclosing"] != call["callee"]:
+            errors.append(f"{where}: {call['callee']} called outside register(): its trampoline is not checked")
+    for cname in sorted(set(observe) - registered):
+        errors.append(f"{cname} is never registered through register(): no observer can use it")
+
+
+def main():
+    clang, include, build_include, source, node, modules = sys.argv[1:7]
+    jl = julia_ast(node, modules, source)
+    functions, records, enums, typedefs = c_declarations(c_ast(clang, include, build_include))
+    errors = [f"line {e['line']}: syntax error: {e['text']!r}" for e in jl["errors"]]
+    word64 = any(g["condition"] == "Sys.WORD_SIZE==64" and g["enclosing"] in (None, "__init__")
+                 for g in jl["guards"])
+    wrappers = check_functions(jl, functions, word64, errors)
+    check_structs(jl, records, word64, errors)
+    check_enums(jl, enums, errors)
+    check_trampolines(jl, typedefs, word64, errors)
+    check_registrations(jl, functions, wrappers, typedefs, word64, errors)
     for e in errors:
         print("ERROR:", e)
-    print(f"{len(functions)} functions ({sum(seen.values())} ccalls), {len(records)} structs, "
-          f"{len(enums)} enum constants, {len(typedefs)} callback types checked: {len(errors)} errors")
+    print(f"{len(functions)} functions ({len(jl['ccalls'])} ccalls), {len(records)} structs, "
+          f"{len(enums)} enum constants, {len(typedefs)} callback types, {len(jl['calls'])} registrations "
+          f"checked (Int {'accepted' if word64 else 'refused'} for int64_t): {len(errors)} errors")
     return 1 if errors or len(functions) < 50 else 0
 
 
