@@ -68,6 +68,7 @@ module granulargas
   ! the type-bound ones, and the helpers, are not.
   private :: cstr, check_sim, check_thread, events_collision, events_detail, events_kick, events_sample
   private :: sim_view, sim_alive, sim_owns, sim_handle, sim_assign, sim_final, adopt, sim_create
+  private :: table_take, handover
   private :: sim_destroy, sim_load_file, sim_load_buffer, sim_save_file, sim_save_buffer, sim_config
   private :: sim_stats, sim_last_error, sim_advance_until, sim_advance_time, sim_advance_collisions
   private :: sim_advance_events, sim_n_particles, sim_positions, sim_velocities, sim_disks
@@ -424,11 +425,7 @@ contains
     end if
     self%handle = other%handle
     self%key = other%key
-    self%serial = 0
-    if (take) then
-      self%serial = table_serial()
-      call table_give(self%key, KIND_SIM, self%serial)
-    end if
+    self%serial = handover(self%key, KIND_SIM, take)
   end subroutine
 
   subroutine sim_final(self)
@@ -445,22 +442,51 @@ contains
     character(len=*), intent(in) :: what
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    integer(c_int64_t) :: serial, key
-    integer(c_int32_t) :: st
+    integer(c_int64_t) :: key, serial
     call check_thread(status, what, stat, errmsg)
     if (status /= GG_OK) return
     call sim_destroy(self)
-    serial = table_serial()
-    key = table_add(handle, KIND_SIM, serial)
-    if (key == 0) then
-      st = gg_sim_destroy(handle)
-      call gg_check(GG_ERR_OUT_OF_MEMORY, what, "no memory for the table of handles", stat, errmsg)
-      return
-    end if
+    call table_take(handle, KIND_SIM, what, key, serial, stat, errmsg)
+    if (key == 0) return
     self%handle = handle
     self%key = key
     self%serial = serial
   end subroutine
+
+  ! Enters a new handle in the table for a variable that will own it: its
+  ! key and serial; or key 0, the handle destroyed, GG_ERR_OUT_OF_MEMORY
+  ! reported, when the table cannot grow.
+  subroutine table_take(h, kind, what, key, serial, stat, errmsg)
+    type(c_ptr), intent(in) :: h
+    integer(c_int32_t), intent(in) :: kind
+    character(len=*), intent(in) :: what
+    integer(c_int64_t), intent(out) :: key, serial
+    integer, intent(out), optional :: stat
+    character(len=*), intent(inout), optional :: errmsg
+    integer(c_int32_t) :: st
+    serial = table_serial()
+    key = table_add(h, kind, serial)
+    if (key /= 0) return
+    if (kind == KIND_SIM) then
+      st = gg_sim_destroy(h)
+    else
+      st = gg_measure_destroy(h)
+    end if
+    call gg_check(GG_ERR_OUT_OF_MEMORY, what, "no memory for the table of handles", stat, errmsg)
+  end subroutine
+
+  ! The serial of a variable that now refers to the handle of `key`: a new
+  ! one that owns it if `take`, else 0 (a view).
+  function handover(key, kind, take) result(serial)
+    integer(c_int64_t), intent(in) :: key
+    integer(c_int32_t), intent(in) :: kind
+    logical, intent(in) :: take
+    integer(c_int64_t) :: serial
+    serial = 0
+    if (.not. take) return
+    serial = table_serial()
+    call table_give(key, kind, serial)
+  end function
 
   !> Create from a configuration (default: gg_default_config()). A handle
   !> the variable held before is destroyed once the new one exists.
@@ -956,11 +982,7 @@ contains
     end if
     self%handle = other%handle
     self%key = other%key
-    self%serial = 0
-    if (take) then
-      self%serial = table_serial()
-      call table_give(self%key, KIND_MEASURE, self%serial)
-    end if
+    self%serial = handover(self%key, KIND_MEASURE, take)
   end subroutine
 
   subroutine meas_final(self)
@@ -977,18 +999,12 @@ contains
     character(len=*), intent(in) :: what
     integer, intent(out), optional :: stat
     character(len=*), intent(inout), optional :: errmsg
-    integer(c_int64_t) :: serial, key
-    integer(c_int32_t) :: st
+    integer(c_int64_t) :: key, serial
     call check_thread(status, what, stat, errmsg)
     if (status /= GG_OK) return
     call meas_destroy(self)
-    serial = table_serial()
-    key = table_add(h, KIND_MEASURE, serial)
-    if (key == 0) then
-      st = gg_measure_destroy(h)
-      call gg_check(GG_ERR_OUT_OF_MEMORY, what, "no memory for the table of handles", stat, errmsg)
-      return
-    end if
+    call table_take(h, KIND_MEASURE, what, key, serial, stat, errmsg)
+    if (key == 0) return
     self%handle = h
     self%key = key
     self%serial = serial

@@ -9,16 +9,7 @@
 'use strict';
 const fs = require('fs');
 const path = require('path');
-let Parser, Julia;
-try {
-  Parser = require(path.resolve(process.argv[2], 'tree-sitter'));
-  Julia = require(path.resolve(process.argv[2], 'tree-sitter-julia'));
-} catch (e) {
-  console.log(`SKIPPED: tree-sitter or tree-sitter-julia not installed in ${process.argv[2]} (${e.message})`);
-  process.exit(77);
-}
-const parser = new Parser();
-parser.setLanguage(Julia);
+const parser = require(path.join(__dirname, 'tree_sitter_julia.js'))(process.argv[2]);
 const text = fs.readFileSync(process.argv[3], 'utf8');
 const tree = parser.parse(text, null, { bufferSize: Math.max(1 << 16, 2 * text.length) });
 

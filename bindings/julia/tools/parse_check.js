@@ -6,16 +6,7 @@
 'use strict';
 const fs = require('fs');
 const path = require('path');
-let Parser, Julia;
-try {
-  Parser = require(path.join(process.argv[2], 'tree-sitter'));
-  Julia = require(path.join(process.argv[2], 'tree-sitter-julia'));
-} catch (e) {
-  console.log(`SKIPPED: tree-sitter or tree-sitter-julia not installed in ${process.argv[2]} (${e.message})`);
-  process.exit(77);
-}
-const parser = new Parser();
-parser.setLanguage(Julia);
+const parser = require(path.join(__dirname, 'tree_sitter_julia.js'))(process.argv[2]);
 let bad = 0;
 for (const file of process.argv.slice(3)) {
   const text = fs.readFileSync(file, 'utf8');

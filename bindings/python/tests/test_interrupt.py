@@ -9,22 +9,14 @@ left alone.
 Each case runs in a child process that sends itself SIGINT: a Ctrl-C that
 is ignored shows as a timeout of that child, not as a hung test run."""
 import os
-import subprocess
-import sys
-import textwrap
 
 import pytest
 
+import children
+
 # Under valgrind everything is some 50 times slower.
 LATENCY_BOUND = float(os.environ.get("GRANULARGAS_TEST_LATENCY", "0.1"))
-
-
-def run_child(code, timeout=60):
-    """Runs PRELUDE and then code in a fresh interpreter; its stdout."""
-    r = subprocess.run([sys.executable, "-c", PRELUDE + textwrap.dedent(code)], capture_output=True, text=True,
-                       timeout=timeout)
-    assert r.returncode == 0, f"exit {r.returncode}\n{r.stdout}\n{r.stderr}"
-    return r.stdout
+TIMEOUT = float(os.environ.get("GRANULARGAS_TEST_TIMEOUT", "60"))
 
 
 PRELUDE = """
@@ -48,6 +40,10 @@ def same_future(sim, make, span):
     assert (sim.velocities() == ref.velocities()).all()
     assert sim.stats() == ref.stats()
 """
+
+
+def run_child(code):
+    return children.run_child(code, timeout=TIMEOUT, prelude=PRELUDE)
 
 
 @pytest.mark.parametrize("observer", ["none", "collisions", "samples"])

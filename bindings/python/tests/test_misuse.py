@@ -10,11 +10,7 @@ A case that crashed the interpreter runs in a child process, so that a
 crash fails that test instead of the whole run."""
 import copy
 import gc
-import os
 import pickle
-import subprocess
-import sys
-import textwrap
 import threading
 import time
 import weakref
@@ -23,15 +19,7 @@ import numpy as np
 import pytest
 
 import granulargas as gg
-
-
-def run_child(code, timeout=120):
-    """Runs code in a fresh interpreter; its stdout, or a failure with its stderr."""
-    env = dict(os.environ)
-    r = subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True,
-                       timeout=timeout, env=env)
-    assert r.returncode == 0, f"exit {r.returncode}\n{r.stdout}\n{r.stderr}"
-    return r.stdout
+from children import run_child
 
 
 # ---- item 4: close() racing another thread --------------------------------------------

@@ -61,6 +61,18 @@ impl Sim {
         }
     }
 
+    // Refuses an id that another simulation issued (observers and
+    // measurements are numbered per simulation, so its number may exist here).
+    pub(crate) fn issued(&self, what: &str, number: impl std::fmt::Display, sim: u64) -> Result<()> {
+        if sim == self.id {
+            return Ok(());
+        }
+        Err(error(
+            Status::InvalidArgument,
+            format!("{what} {number} belongs to another simulation (#{sim}), not to this one (#{})", self.id),
+        ))
+    }
+
     /// A token that stops this simulation's advance from another thread or
     /// a signal handler ([`CancelToken`]).
     pub fn cancel_token(&self) -> CancelToken {

@@ -20,12 +20,7 @@ impl Sim {
     }
 
     fn measure_index(&self, id: MeasureId) -> Result<usize> {
-        if id.sim != self.id {
-            return Err(error(
-                Status::InvalidArgument,
-                format!("measurement {} belongs to another simulation (#{}), not to this one (#{})", id.k, id.sim, self.id),
-            ));
-        }
+        self.issued("measurement", id.k, id.sim)?;
         self.measures
             .iter()
             .position(|(k, _)| *k == id.k)

@@ -125,12 +125,7 @@ impl Sim {
     }
 
     fn slot<O: 'static>(&self, id: ObserverId<O>) -> Result<usize> {
-        if id.sim != self.id {
-            return Err(error(
-                Status::InvalidArgument,
-                format!("observer {} belongs to another simulation (#{}), not to this one (#{})", id.id, id.sim, self.id),
-            ));
-        }
+        self.issued("observer", id.id, id.sim)?;
         self.observers
             .iter()
             .position(|s| s.id == id.id && s.type_id == TypeId::of::<O>())
