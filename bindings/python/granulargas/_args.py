@@ -29,6 +29,8 @@ def type_error(name: str, wanted: str, value: Any) -> ArgumentTypeError:
 def integer(value: Any, name: str, bounds: Tuple[int, int] = INT64) -> int:
     """An exact integer (int, numpy integer, anything with __index__; not a
     bool, not a float) within bounds (default: int64)."""
+    if type(value) is int and bounds[0] <= value <= bounds[1]:  # the common case, fast
+        return value
     if isinstance(value, (bool, np.bool_)):
         raise type_error(name, "an integer", value)
     try:
@@ -45,6 +47,8 @@ def integer(value: Any, name: str, bounds: Tuple[int, int] = INT64) -> int:
 def real(value: Any, name: str) -> float:
     """A real number as a float (int, float, numpy real; not a bool, not a
     string). NaN and infinities pass: the library refuses them by name."""
+    if type(value) is float:  # the common case, fast
+        return value
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise type_error(name, "a real number", value)
     try:

@@ -8,6 +8,7 @@ is a use after free. So every call counts itself in (`enter`) and out
 running, then destroys. A thread that is itself inside a call (an observer
 closing its own simulation) is refused instead of waiting for itself."""
 import threading
+from threading import get_ident
 from typing import Callable, Dict, Optional
 
 from ._errors import ClosedError, InCallbackError, Status, check
@@ -16,13 +17,16 @@ from ._errors import ClosedError, InCallbackError, Status, check
 class Handle:
     """A C pointer (`ptr`, an int) with the enter/leave/close protocol."""
 
-    __slots__ = ("ptr", "what", "_destroy", "_cond", "_users", "_closing", "__weakref__")
+    __slots__ = ("ptr", "what", "_destroy", "_lock", "_cond", "_users", "_closing", "__weakref__")
 
     def __init__(self, ptr: int, what: str, destroy: Callable[[int], int]) -> None:
         self.ptr: Optional[int] = ptr
         self.what = what
         self._destroy = destroy
-        self._cond = threading.Condition(threading.Lock())
+        # The calls take the plain lock (its `with` is C code, fast); close()
+        # waits on a condition over the same lock.
+        self._lock = threading.Lock()
+        self._cond = threading.Condition(self._lock)
         self._users: Dict[int, int] = {}   # thread ident -> calls it is inside
         self._closing = False
 
@@ -34,22 +38,22 @@ class Handle:
         """Counts a call in; returns the pointer, or raises ClosedError. A
         close() in progress refuses new calls, except `while_closing` ones
         (a stop request, which lets the close go on sooner)."""
-        me = threading.get_ident()
-        with self._cond:
+        me = get_ident()
+        with self._lock:
             if self.ptr is None or (self._closing and not while_closing and me not in self._users):
                 raise ClosedError(Status.ERR_NULL_POINTER, f"{fn}: the {self.what} is closed")
             self._users[me] = self._users.get(me, 0) + 1
             return self.ptr
 
     def leave(self) -> None:
-        me = threading.get_ident()
-        with self._cond:
+        me = get_ident()
+        with self._lock:
             n = self._users[me] - 1
             if n:
                 self._users[me] = n
             else:
                 del self._users[me]
-                if not self._users:
+                if self._closing and not self._users:
                     self._cond.notify_all()
 
     def enter_if_open(self, fn: str) -> bool:

@@ -31,7 +31,8 @@ except ImportError:  # another Python implementation
 from ._capi import lib
 
 _SIGINT = int(signal.SIGINT)
-_lock = threading.Condition(threading.Lock())
+_lock = threading.Lock()                 # its `with` is C code: the fast path takes it
+_caught_up = threading.Condition(_lock)  # the rare wait for the watcher
 _running: List[int] = []     # handles being advanced on the main thread (nested advances too)
 _requested: Set[int] = set()  # ... that the watcher asked to stop
 _state = {"enabled": True, "depth": 0, "old_handler": None, "old_fd": -1, "pipe": None, "pid": None,
@@ -61,7 +62,7 @@ def _watch(fd: int) -> None:
                     lib.gg_sim_request_stop(h)
                     _requested.add(h)
                 _state["watched"] += data.count(_SIGINT)
-                _lock.notify_all()
+                _caught_up.notify_all()
             forward = _state["old_fd"]
         if forward >= 0:
             try:
@@ -81,6 +82,12 @@ def _pipe() -> int:
     return _state["pipe"]
 
 
+def wanted() -> bool:
+    """Whether an advance starting now on this thread gets Ctrl-C handling
+    (cheap: it is asked once per advance call)."""
+    return _state["enabled"] and threading.get_ident() == threading.main_thread().ident
+
+
 def _on_sigint(signum: int, frame: object) -> None:
     _state["handled"] += 1
 
@@ -98,7 +105,7 @@ class Guard:
         self.handled = 0
 
     def __enter__(self) -> "Guard":
-        if not _state["enabled"] or threading.current_thread() is not threading.main_thread():
+        if not wanted():
             return self
         if _state["depth"] == 0:
             if _sig.getsignal(_SIGINT) is not signal.default_int_handler:
@@ -135,6 +142,6 @@ class Guard:
                 _state["old_fd"] = -1
             if _state["handled"] != self.handled:
                 # Let the watcher read the signal's byte now, not during a later advance.
-                with _lock:
-                    _lock.wait_for(lambda: _state["watched"] >= _state["handled"], timeout=1.0)
+                with _caught_up:
+                    _caught_up.wait_for(lambda: _state["watched"] >= _state["handled"], timeout=1.0)
         self.interrupted = requested or _state["handled"] != self.handled

@@ -14,6 +14,7 @@ from ._config import CollisionModel, Config, Frame, Kind, RotationPolicy, Sample
 from ._errors import ArgumentTypeError, OutOfRangeError, Status, check
 from ._handle import Handle
 from ._interrupt import Guard
+from ._interrupt import wanted as interrupt_wanted
 from ._observers import Recorder, batch_trampoline, sample_trampoline
 
 if TYPE_CHECKING:
@@ -180,12 +181,15 @@ class Sim:
     def _advance(self, name: str, f: Callable[[int, Any], int], arg: Any) -> bool:
         core = self._core
         ptr = core.handle.enter(name)
-        guard = Guard(ptr)
+        guard = Guard(ptr) if interrupt_wanted() else None
         try:
             core.depth += 1
             try:
-                with guard:
+                if guard is None:
                     st = f(ptr, arg)
+                else:
+                    with guard:
+                        st = f(ptr, arg)
             finally:
                 core.depth -= 1
                 core.version += 1
@@ -194,7 +198,7 @@ class Sim:
         finally:
             core.handle.leave()
         pending, core.pending = core.pending, None
-        if guard.interrupted:
+        if guard is not None and guard.interrupted:
             raise pending if isinstance(pending, KeyboardInterrupt) else KeyboardInterrupt()
         if pending is not None:
             raise pending
