@@ -311,6 +311,8 @@ gg_sim_advance_events(sim, count) =
     ccall(fn(:gg_sim_advance_events), Int32, (Ptr{Cvoid}, Int64), sim, count)
 gg_sim_request_stop(sim) =
     ccall(fn(:gg_sim_request_stop), Int32, (Ptr{Cvoid},), sim)
+gg_sim_withdraw_stop_request(sim, pending) =
+    ccall(fn(:gg_sim_withdraw_stop_request), Int32, (Ptr{Cvoid}, Ptr{Int32}), sim, pending)
 gg_stats_init(stats, struct_size) =
     ccall(fn(:gg_stats_init), Int32, (Ref{Stats}, UInt32), stats, struct_size)
 gg_sim_get_stats(sim, out) = ccall(fn(:gg_sim_get_stats), Int32, (Ptr{Cvoid}, Ref{Stats}), sim, out)
@@ -672,6 +674,9 @@ function sample_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, sample::Ptr{SampleEve
 end
 
 function __init__()
+    # The C library's int64_t is Julia's Int only on a 64-bit Julia (where
+    # the checker, tools/check_binding.py, accepts Int for it).
+    Sys.WORD_SIZE == 64 || error("GranularGas needs a 64-bit Julia")
     COLLISION_TRAMPOLINE[] = @cfunction(collision_trampoline, Int32,
                                         (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{CollisionEvent}, Int64))
     DETAIL_TRAMPOLINE[] = @cfunction(detail_trampoline, Int32,
