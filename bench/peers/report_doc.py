@@ -127,6 +127,7 @@ def _panel_cost(ax, ctx, a):
 def figure(ctx, path):
     import matplotlib
     matplotlib.use("Agg")
+    matplotlib.rcParams["svg.hashsalt"] = "dem_peers"  # the same file for the same numbers
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(1, 3, figsize=(14, 4.3))
     a = [r for r in ctx.rows if r["s"] == 20]
@@ -134,7 +135,7 @@ def figure(ctx, path):
     _panel_tc(ax[1], ctx, a)
     _panel_cost(ax[2], ctx, a)
     fig.tight_layout()
-    fig.savefig(path)
+    fig.savefig(path, metadata={"Date": None})
     fig.savefig(os.path.join(ctx.a.work, "dem_peers.png"), dpi=80)
     plt.close(fig)
 
