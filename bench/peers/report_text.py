@@ -246,7 +246,7 @@ is the last column.
 (the ± columns: {100 * per_replica:.2f} % per replica of {ctx.a.span:g} time
 units, divided by the square root of the replicas) and a systematic one (the
 deviation itself). At 20 steps per contact the deviation at the realised e
-fits A tc^p with A = {100 * fr['A']:.3g} %, p = {fr['p']:.2f} ± {sp:.2f}
+fits A tc^p (tc in time units) with A = {100 * fr['A']:.3g} %, p = {fr['p']:.2f} ± {sp:.2f}
 (chi^2 = {fr['chi2']:.1f} for {fr['dof']} degrees of freedom), {order};
 with p = 1, A = {100 * fr['A1']:.3g} ± {100 * fr['A1_err']:.2g} % per time unit
 of tc (chi^2 = {fr['chi2_1']:.1f} for {fr['dof_1']}). After the oblique
@@ -255,7 +255,11 @@ impacts' restitution is also accounted for, the rest fits p =
 head-on restitution (the column "from e head-on": {", ".join(f"{rd.pct(r['d_R'])} at {r['s']}" for r in b_rows)}
 steps per contact at tc = {sweep.TC_B:g}); sweep B's deviations at the realised e,
 {", ".join(f"{rd.pm_pct(r['d_real'], r['s_real'])} at {r['s']}" for r in b_rows)},
-show what the step does beyond that: {b_verdict}. granulargas has no systematic error
+show what the step does beyond that: {b_verdict}. At the nominal e = 0.8 the
+two errors have opposite signs here (the head-on e falls below 0.8 between
+6 and several hundred steps per contact, while the finite duration raises
+E), so that the nominal column looks better than the realised one: a
+cancellation of this system, not a property of the method. granulargas has no systematic error
 of this kind (exact event-driven dynamics; its error is the statistical
 ±{100 * ctx.gg['E_cv'][1] / ctx.gg['E_cv'][0]:.3f} % of {ctx.gg['n']} replicas).
 
