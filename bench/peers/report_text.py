@@ -143,6 +143,8 @@ def text(ctx):
                   "restitution" if pb > 0.05 else "the step does more than change the restitution"))
     if len(b_rows) < 2:
         b_verdict = "not measured"
+    below = [int(c[0]) for i, c in enumerate(ctx.curve) if np.all(ctx.curve[i:, 1] < 0.8)]
+    s_below = below[0] if below else "no"
     tc05 = (0.0005 / fr["A"]) ** (1.0 / fr["p"])
     t01 = (per_replica * math.sqrt(ctx.a.span) / 0.00025) ** 2
     cost01 = t01 * (a + b * math.ceil(20 * pr.T / tc05))
@@ -256,9 +258,9 @@ head-on restitution (the column "from e head-on": {", ".join(f"{rd.pct(r['d_R'])
 steps per contact at tc = {sweep.TC_B:g}); sweep B's deviations at the realised e,
 {", ".join(f"{rd.pm_pct(r['d_real'], r['s_real'])} at {r['s']}" for r in b_rows)},
 show what the step does beyond that: {b_verdict}. At the nominal e = 0.8 the
-two errors have opposite signs here (the head-on e falls below 0.8 between
-6 and several hundred steps per contact, while the finite duration raises
-E), so that the nominal column looks better than the realised one: a
+two errors have opposite signs here (the head-on e is below 0.8 from
+{s_below} steps per contact on, up to the {int(ctx.curve[-1, 0])} measured, while the finite duration
+raises E), so that the nominal column looks better than the realised one: a
 cancellation of this system, not a property of the method. granulargas has no systematic error
 of this kind (exact event-driven dynamics; its error is the statistical
 ±{100 * ctx.gg['E_cv'][1] / ctx.gg['E_cv'][0]:.3f} % of {ctx.gg['n']} replicas).
