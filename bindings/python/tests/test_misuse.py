@@ -290,7 +290,15 @@ def test_errors_are_also_the_standard_exceptions(sim):
 
 def test_positions_reports_its_own_function_when_busy():
     with gg.Sim(n_particles=256, seed=1) as s:
-        t = threading.Thread(target=lambda: s.advance_time(1e6))
+        def advance():
+            # The main thread's polling below can hold the handle just when
+            # this advance starts (likely under valgrind): then try again.
+            while True:
+                try:
+                    return s.advance_time(1e6)
+                except gg.BusyError:
+                    time.sleep(0.001)
+        t = threading.Thread(target=advance)
         t.start()
         try:
             deadline = time.monotonic() + 10
