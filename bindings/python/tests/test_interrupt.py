@@ -110,7 +110,9 @@ def test_the_programs_own_sigint_handler_is_left_alone():
         sent = {}
         sigint_after(0.05, sent)
         t0 = time.monotonic()
-        while time.monotonic() - t0 < 0.3:
+        # Until the handler has run (0.05 s here; seconds under valgrind),
+        # then a little longer, in short advances.
+        while (not calls or time.monotonic() - calls[0] < 0.2) and time.monotonic() - t0 < 60:
             assert sim.advance_time(0.01) is True
         assert signal.getsignal(signal.SIGINT) is handler
         assert len(calls) == 1, calls
