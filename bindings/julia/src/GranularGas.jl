@@ -27,6 +27,7 @@ using Libdl
 
 export Config, Sim, Measure, Stats, CollisionModel, CollisionEvent, CollisionDetail, KickEvent,
        SampleEvent, Fit, GranularGasError, CallbackError
+export observe_collision_records!, set_restitution_law!
 export advance_until!, advance_time!, advance_collisions!, advance_events!, stats, config,
        positions, velocities, disks, set_positions!, set_velocities!, validate, collision_model,
        set_collision_model!, save, save_buffer, load, load_buffer, observe_collisions!,
@@ -381,6 +382,8 @@ gg_sim_advance_events(sim, count) =
     ccall(fn(:gg_sim_advance_events), Int32, (Ptr{Cvoid}, Int64), sim, count)
 gg_sim_request_stop(sim) =
     ccall(fn(:gg_sim_request_stop), Int32, (Ptr{Cvoid},), sim)
+gg_sim_withdraw_stop_request(sim, pending) =
+    ccall(fn(:gg_sim_withdraw_stop_request), Int32, (Ptr{Cvoid}, Ptr{Int32}), sim, pending)
 gg_stats_init(stats, struct_size) =
     ccall(fn(:gg_stats_init), Int32, (Ref{Stats}, UInt32), stats, struct_size)
 gg_sim_get_stats(sim, out) = ccall(fn(:gg_sim_get_stats), Int32, (Ptr{Cvoid}, Ref{Stats}), sim, out)
@@ -583,8 +586,9 @@ mutable struct Sim
     ptr::Ptr{Cvoid}
     observers::Dict{Int64,Observer}   # keep user_data objects alive while registered
     pending::Union{Nothing,CallbackError}
+    law::Union{Nothing,Base.RefValue{Any}}  # the host restitution law's user_data, kept alive
     function Sim(ptr::Ptr{Cvoid})
-        s = new(ptr, Dict{Int64,Observer}(), nothing)
+        s = new(ptr, Dict{Int64,Observer}(), nothing, nothing)
         finalizer(destroy_quietly, s)
         return s
     end
@@ -762,13 +766,13 @@ kick_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, ev::Ptr{KickEvent}, n::Int64)::I
 record_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, ev::Ptr{CollisionRecord}, n::Int64)::Int32 =
     deliver(user, ev, n)
 
-# A restitution law given as a Julia function f(impact, e, beta) -> (e, beta),
-# the function object passed as user_data. Raw layer only: the safe layer's
-# registration is still to come.
+# A restitution law given as a Julia function f(impact, e, beta) -> (e, beta);
+# user_data is a Ref{Any} holding it (set_restitution_law!). An exception is
+# the law's failure (non-zero): the advance reports GG_ERR_CALLBACK_FAILED.
 function restitution_trampoline(user::Ptr{Cvoid}, impact::Ptr{Impact}, normal::Ptr{Float64},
                                 tangential::Ptr{Float64})::Int32
-    f = unsafe_pointer_to_objref(user)
     try
+        f = (unsafe_pointer_to_objref(user)::Base.RefValue{Any})[]
         e, beta = f(unsafe_load(impact), unsafe_load(normal), unsafe_load(tangential))
         unsafe_store!(normal, Float64(e))
         unsafe_store!(tangential, Float64(beta))
@@ -789,6 +793,9 @@ function sample_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, sample::Ptr{SampleEve
 end
 
 function __init__()
+    # The C library's int64_t is Julia's Int only on a 64-bit Julia (where
+    # the checker, tools/check_binding.py, accepts Int for it).
+    Sys.WORD_SIZE == 64 || error("GranularGas needs a 64-bit Julia")
     COLLISION_TRAMPOLINE[] = @cfunction(collision_trampoline, Int32,
                                         (Ptr{Cvoid}, Ptr{Cvoid}, Ptr{CollisionEvent}, Int64))
     DETAIL_TRAMPOLINE[] = @cfunction(detail_trampoline, Int32,
@@ -802,8 +809,11 @@ function __init__()
     return nothing
 end
 
+# record_size > 0: register_call takes the record's size before the callback
+# (gg_sim_observe_collision_records).
 function register(register_call::Function, s::Sim, f, trampoline::Ptr{Cvoid};
-                  batch::Integer = 1, copy::Bool = false, interval::Real = 0.1, start::Real = NaN)
+                  batch::Integer = 1, copy::Bool = false, interval::Real = 0.1, start::Real = NaN,
+                  record_size::Integer = 0)
     obs = Observer(f, s, copy)
     def = zeroed(ObserverDef)
     check(gg_observer_def_default(def, UInt32(sizeof(ObserverDef))))
@@ -812,7 +822,9 @@ function register(register_call::Function, s::Sim, f, trampoline::Ptr{Cvoid};
     def.sample_interval = interval
     def.sample_start = start
     id = Ref{Int64}(0)
-    GC.@preserve obs checks(s, register_call(handle(s), def, trampoline, id))
+    GC.@preserve obs checks(s, record_size > 0 ?
+                                register_call(handle(s), def, UInt32(record_size), trampoline, id) :
+                                register_call(handle(s), def, trampoline, id))
     s.observers[id[]] = obs
     return id[]
 end
@@ -845,6 +857,39 @@ state with positions(sim), velocities(sim), stats(sim) inside.
 """
 observe_samples!(f, s::Sim; interval::Real, start::Real = NaN) =
     register(gg_sim_observe_samples, s, f, SAMPLE_TRAMPOLINE[]; interval = interval, start = start)
+
+"""
+    observe_collision_records!(f, sim; batch = 1, copy = false) -> id
+
+As observe_collisions!, with CollisionRecord records: the detailed record,
+the species of both disks and, for rough disks, their spins before and after.
+"""
+observe_collision_records!(f, s::Sim; batch::Integer = 1, copy::Bool = false) =
+    register(gg_sim_observe_collision_records, s, f, RECORD_TRAMPOLINE[]; batch = batch, copy = copy,
+             record_size = sizeof(CollisionRecord))
+
+"""
+    set_restitution_law!(f, sim) -> sim
+    set_restitution_law!(nothing, sim) -> sim
+
+The host's restitution law of GG_RESTITUTION_HOST: `f(impact::Impact, e, beta)`
+returns `(e, beta)` for one impact, before it happens (e in [0, 1], beta in
+[-1, 1]). An exception, or a value out of range, fails the advance
+(GG_ERR_CALLBACK_FAILED) with the state as before the impact. `nothing`
+removes the law.
+"""
+function set_restitution_law!(f, s::Sim)
+    if f === nothing
+        checks(s, gg_sim_set_restitution_callback(handle(s), C_NULL, C_NULL))
+        s.law = nothing
+        return s
+    end
+    law = Ref{Any}(f)
+    GC.@preserve law checks(s, gg_sim_set_restitution_callback(handle(s), RESTITUTION_TRAMPOLINE[],
+                                                               pointer_from_objref(law)))
+    s.law = law
+    return s
+end
 
 function remove_observer!(s::Sim, id::Integer)
     checks(s, gg_sim_remove_observer(handle(s), Int64(id)))
