@@ -16,6 +16,7 @@ from ._handle import Handle
 from ._interrupt import Guard
 from ._interrupt import wanted as interrupt_wanted
 from ._observers import Recorder, batch_trampoline, sample_trampoline
+from ._species import SpeciesMethods
 
 if TYPE_CHECKING:
     from ._measure import Measure
@@ -56,7 +57,7 @@ class Core:
         self.cache.clear()
 
 
-class Sim:
+class Sim(SpeciesMethods):
     """One simulation of the driven granular gas.
 
         with gg.Sim(mass=2.0, seed=7) as sim:      # gg_config fields, or Sim(config)
