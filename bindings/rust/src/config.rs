@@ -42,7 +42,11 @@ c_enum!(
 );
 c_enum!(
     /// `gg_init_positions`.
-    InitPositions { Random = 0, SquareLattice = 1, HexLattice = 2 }
+    InitPositions { Random = 0, SquareLattice = 1, HexLattice = 2, Compressed = 3 }
+);
+c_enum!(
+    /// `gg_restitution_law`: where a collision's normal restitution comes from.
+    RestitutionLaw { Constant = 0, Viscoelastic = 1, Host = 2 }
 );
 c_enum!(
     /// `gg_init_velocities`.
@@ -68,6 +72,7 @@ c_enum!(
         Structure = 7,
         DissipatedEnergy = 8,
         Tracers = 9,
+        Species = 10,
     }
 );
 
@@ -140,6 +145,12 @@ impl Config {
         seed, get_seed, seed: u64;
         /// TC model time (0 = off).
         tc_time, get_tc_time, tc_time: f64;
+        /// beta in [-1, 1] of rough disks: -1 smooth (no spin), +1 perfectly rough.
+        tangential_restitution, get_tangential_restitution, tangential_restitution: f64;
+        /// delta >= 0 of the viscoelastic law, in velocity^(-1/5).
+        viscoelastic_delta, get_viscoelastic_delta, viscoelastic_delta: f64;
+        /// q = I / (m r^2) in (0, 1] of every disk (rough disks).
+        inertia, get_inertia, inertia: f64;
     }
     enum_setters! {
         /// The rotation policy.
@@ -154,6 +165,8 @@ impl Config {
         init_positions, get_init_positions, init_positions: InitPositions;
         /// The initial velocities.
         init_velocities, get_init_velocities, init_velocities: InitVelocities;
+        /// The restitution law (Host needs a law set on the C handle).
+        restitution_law, get_restitution_law, restitution_law: RestitutionLaw;
     }
 
     /// The disk diameter sigma > 0 (the area fraction is then derived).
@@ -195,6 +208,11 @@ pub struct CollisionModel {
     /// None for a policy this version does not know.
     pub rotation_policy: Option<RotationPolicy>,
     pub tc_time: f64,
+    /// beta in [-1, 1] (rough disks).
+    pub tangential_restitution: f64,
+    /// None for a law this version does not know.
+    pub restitution_law: Option<RestitutionLaw>,
+    pub viscoelastic_delta: f64,
 }
 
 impl Default for CollisionModel {
@@ -214,6 +232,9 @@ impl CollisionModel {
             rotation_max: raw.rotation_max,
             rotation_policy: RotationPolicy::from_raw(raw.rotation_policy),
             tc_time: raw.tc_time,
+            tangential_restitution: raw.tangential_restitution,
+            restitution_law: RestitutionLaw::from_raw(raw.restitution_law),
+            viscoelastic_delta: raw.viscoelastic_delta,
         }
     }
 }

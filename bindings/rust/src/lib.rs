@@ -108,6 +108,7 @@ mod observer;
 mod sim;
 mod sim_measures;
 mod sim_observers;
+mod species;
 mod view;
 
 pub use cancel::CancelToken;
@@ -116,7 +117,7 @@ pub use sim_measures::AttachedMeasure;
 
 pub use config::{
     CollisionModel, ComPolicy, Config, Drive, Frame, InitPositions, InitVelocities, KickDistribution, Kind,
-    RotationPolicy, Window,
+    RestitutionLaw, RotationPolicy, Window,
 };
 pub use error::{status_string, version, version_number, Error, Result, Status};
 pub use fit::{fit_collision_rate, fit_power_law, Fit};
@@ -125,6 +126,7 @@ pub use observer::{
     CollisionDetailObserver, CollisionObserver, Control, KickObserver, ObserverId, SampleObserver,
 };
 pub use sim::Sim;
+pub use species::{Mixture, SpeciesInfo};
 pub use view::SimView;
 
 pub use sys::gg_collision_detail as CollisionDetail;

@@ -49,7 +49,7 @@ unsafe impl Send for Sim {}
 static NEXT_SIM: AtomicU64 = AtomicU64::new(1);
 
 impl Sim {
-    fn wrap(raw: *mut sys::gg_sim) -> Sim {
+    pub(crate) fn wrap(raw: *mut sys::gg_sim) -> Sim {
         Sim {
             raw,
             id: NEXT_SIM.fetch_add(1, Ordering::Relaxed),
@@ -243,6 +243,9 @@ impl Sim {
         let policy = model
             .rotation_policy
             .ok_or_else(|| error(Status::OutOfRange, "rotation_policy is not set"))?;
+        let law = model
+            .restitution_law
+            .ok_or_else(|| error(Status::OutOfRange, "restitution_law is not set"))?;
         let raw = sys::gg_collision_model {
             struct_size: size_of_u32::<sys::gg_collision_model>(),
             reserved0: 0,
@@ -251,12 +254,10 @@ impl Sim {
             rotation_policy: policy.raw(),
             reserved1: 0,
             tc_time: model.tc_time,
-            // The fields of 0.3 at their defaults (smooth, constant
-            // restitution) until the safe layer learns them.
-            tangential_restitution: -1.0,
-            restitution_law: sys::GG_RESTITUTION_CONSTANT,
+            tangential_restitution: model.tangential_restitution,
+            restitution_law: law.raw(),
             reserved2: 0,
-            viscoelastic_delta: 0.0,
+            viscoelastic_delta: model.viscoelastic_delta,
         };
         check(unsafe { sys::gg_sim_set_collision_model(self.raw, &raw) })
     }

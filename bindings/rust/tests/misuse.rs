@@ -181,6 +181,9 @@ unsafe impl Send for Raw {}
 static ENTERED_A: AtomicBool = AtomicBool::new(false);
 static ENTERED_B: AtomicBool = AtomicBool::new(false);
 static HOLD_B: AtomicBool = AtomicBool::new(true);
+// The two tests that read the process-wide leak counter run one at a time:
+// the one that leaks on purpose would otherwise count in the other's window.
+static LEAK_COUNTER: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 extern "C" fn note_a(_: *mut c_void, _: *const sys::gg_sim, _: *const sys::gg_kick_event, _: i64) -> i32 {
     ENTERED_A.store(true, Ordering::SeqCst);
@@ -218,6 +221,7 @@ fn advance_elsewhere(sim: &Sim, entered: &'static AtomicBool) -> std::thread::Jo
 
 #[test]
 fn dropping_a_sim_another_thread_advances_stops_that_advance_first() {
+    let _serial = LEAK_COUNTER.lock().unwrap_or_else(|e| e.into_inner());
     let sim = Sim::new(&small()).unwrap();
     observe_raw(&sim, note_a);
     let before = leaked_simulations();
@@ -229,6 +233,7 @@ fn dropping_a_sim_another_thread_advances_stops_that_advance_first() {
 
 #[test]
 fn a_sim_that_cannot_be_destroyed_is_leaked_loudly_never_freed() {
+    let _serial = LEAK_COUNTER.lock().unwrap_or_else(|e| e.into_inner());
     let mut sim = Sim::new(&small()).unwrap();
     sim.set_drop_timeout(Duration::from_millis(100));
     observe_raw(&sim, hold_b);

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Mixtures and rough disks through the safe layer: the species a mixture
+// has, lengths checked before the C call, refusals with the library's
+// message, spins carrying (1/2) q m r^2 w^2, elastic perfectly rough disks
+// conserving translational + rotational energy, the collision model's 0.3
+// fields, and the species measurement: an elastic 1:2 mass mixture started
+// at T_1 / T_0 = 4 reaches equipartition.
+use granulargas::{Config, Drive, Frame, Kind, MeasureDef, Mixture, RestitutionLaw, Sim, Status};
+
+fn refused(cfg: &Config, mix: &Mixture) -> granulargas::Error {
+    match Sim::new_mixture(cfg, mix) {
+        Ok(_) => panic!("{mix:?} was accepted"),
+        Err(e) => e,
+    }
+}
+
+fn binary() -> Mixture {
+    Mixture::counts(&[300, 100]).diameters(&[1.0, 2.0]).masses(&[1.0, 4.0])
+}
+
+#[test]
+fn a_mixture_has_its_species() {
+    let cfg = Config::default().particles(400).mass(2.0).area_fraction(0.1);
+    let mut sim = Sim::new_mixture(&cfg, &binary().restitution(&[0.9, 0.5, 0.5, f64::NAN])).unwrap();
+    assert_eq!(sim.species_count().unwrap(), 2);
+    let sp = sim.species().unwrap();
+    assert!(sp[..300].iter().all(|&s| s == 0) && sp[300..].iter().all(|&s| s == 1));
+    let (small, large) = (sim.species_info(0).unwrap(), sim.species_info(1).unwrap());
+    assert_eq!((small.count, large.count), (300, 100));
+    assert_eq!((small.mass, large.mass), (2.0, 8.0));
+    assert!((large.diameter - 2.0 * small.diameter).abs() < 1e-15 * large.diameter);
+    assert_eq!(sim.pair_restitution(1, 0).unwrap(), 0.5);
+    assert_eq!(sim.pair_restitution(0, 0).unwrap(), 0.9);
+    assert_eq!(sim.pair_restitution(1, 1).unwrap(), sim.config().unwrap().get_restitution());
+    sim.set_pair_restitution(0, 1, 0.25).unwrap();
+    assert_eq!(sim.pair_restitution(1, 0).unwrap(), 0.25);
+    assert!(sim.advance_collisions(2000).unwrap());
+    assert!(sim.validate().unwrap() < 1e-9);
+
+    let ids: Vec<i32> = (0..200).map(|k| k % 3).collect();
+    let sim = Sim::new_mixture(&Config::default().particles(200), &Mixture::species(&ids)).unwrap();
+    assert_eq!(sim.species().unwrap(), ids);
+    assert_eq!(sim.species_info(2).unwrap().count, 66);
+}
+
+#[test]
+fn bad_mixtures_are_refused() {
+    let cfg = Config::default().particles(400);
+    let e = refused(&cfg, &Mixture::counts(&[300, 100]).masses(&[1.0, 2.0, 3.0]));
+    assert_eq!(e.status, Status::ArrayLength);
+    assert!(e.message.contains("masses"), "{}", e.message);
+    let e = refused(&cfg, &Mixture::counts(&[300, 99]));
+    assert!(e.message.contains("counts"), "{}", e.message);
+    let e = refused(&cfg, &Mixture::counts(&[300, 100]).restitution(&[0.9, 0.5, 0.4, 0.9]));
+    assert!(e.message.contains("restitution"), "{}", e.message);
+    let e = refused(&cfg, &Mixture::default());
+    assert_eq!(e.status, Status::InvalidArgument);
+    let mut sim = Sim::new_mixture(&cfg, &binary()).unwrap();
+    assert_eq!(sim.species_info(2).unwrap_err().status, Status::OutOfRange);
+    assert_eq!(sim.set_pair_restitution(0, 1, 1.5).unwrap_err().status, Status::OutOfRange);
+    assert_eq!(sim.species_info(usize::MAX).unwrap_err().status, Status::OutOfRange);
+}
+
+#[test]
+fn elastic_rough_disks_conserve_energy_with_their_spins() {
+    let cfg = Config::default()
+        .particles(256)
+        .restitution(1.0)
+        .tangential_restitution(1.0)
+        .rotation_max(0.0)
+        .drive(Drive::None)
+        .seed(5);
+    let mut sim = Sim::new(&cfg).unwrap();
+    let c = sim.config().unwrap();
+    let w = sim.angular_velocities().unwrap();
+    assert_eq!(w.len(), 256);
+    let inertia = c.get_inertia() * c.get_mass() * (c.get_diameter() / 2.0).powi(2);
+    let spin_energy: f64 = w.iter().map(|w| 0.5 * inertia * w * w).sum();
+    let st = sim.stats().unwrap();
+    assert!(spin_energy > 0.0 && (st.rotational_energy - spin_energy).abs() < 1e-12 * spin_energy);
+    let total = st.kinetic_energy + st.rotational_energy;
+    assert!(sim.advance_collisions(5000).unwrap());
+    let st = sim.stats().unwrap();
+    assert!((st.kinetic_energy + st.rotational_energy - total).abs() < 1e-12 * total);
+    assert!((st.rotational_energy - spin_energy).abs() > 1e-6 * spin_energy, "the spins took part");
+    sim.set_angular_velocities(&[0.0; 256]).unwrap();
+    assert_eq!(sim.stats().unwrap().rotational_energy, 0.0);
+    assert_eq!(sim.set_angular_velocities(&[0.0; 255]).unwrap_err().status, Status::ArrayLength);
+    assert_eq!(sim.set_angular_velocities(&[f64::NAN; 256]).unwrap_err().status, Status::NotFinite);
+    assert!(sim.angular_velocities().unwrap().iter().all(|&w| w == 0.0));
+}
+
+#[test]
+fn the_collision_model_has_the_new_fields() {
+    let mut sim = Sim::new(&Config::default().particles(64).tangential_restitution(0.5)).unwrap();
+    let mut m = sim.collision_model().unwrap();
+    assert_eq!(m.tangential_restitution, 0.5);
+    assert_eq!(m.restitution_law, Some(RestitutionLaw::Constant));
+    m.restitution_law = Some(RestitutionLaw::Viscoelastic);
+    m.viscoelastic_delta = 0.1;
+    sim.set_collision_model(&m).unwrap();
+    assert_eq!(sim.collision_model().unwrap(), m);
+    m.tangential_restitution = 2.0;
+    let e = sim.set_collision_model(&m).unwrap_err();
+    assert!(e.message.contains("tangential_restitution"), "{}", e.message);
+}
+
+#[test]
+fn an_elastic_mixture_reaches_equipartition() {
+    let mut ratios = Vec::new();
+    for seed in 1..=4u64 {
+        let cfg = Config::default()
+            .particles(500)
+            .area_fraction(0.1)
+            .restitution(1.0)
+            .rotation_max(0.0)
+            .drive(Drive::None)
+            .seed(seed);
+        let mut sim = Sim::new_mixture(&cfg, &Mixture::counts(&[250, 250]).masses(&[1.0, 2.0])).unwrap();
+        let sp = sim.species().unwrap();
+        let mut v = sim.velocities(Frame::Lab).unwrap();
+        for (k, x) in v.iter_mut().enumerate() {
+            if sp[k / 2] == 1 {
+                *x *= 2.0;
+            }
+        }
+        sim.set_velocities(&v).unwrap();
+        let id = sim.attach(&MeasureDef::new(Kind::Species).interval(0.5).fit_min(5.0)).unwrap();
+        assert!(sim.advance_time(20.0).unwrap());
+        let m = sim.measure(id).unwrap();
+        let t = m.get("T").unwrap();
+        assert!((t[1] / t[0] - 4.0).abs() < 0.4, "started at T_1/T_0 = {}", t[1] / t[0]);
+        ratios.push(m.get("T_ratio").unwrap()[1]);
+    }
+    let n = ratios.len() as f64;
+    let mean = ratios.iter().sum::<f64>() / n;
+    let err = (ratios.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1.0) / n).sqrt();
+    assert!((mean - 1.0).abs() < (3.0 * err).max(0.01), "T_1/T_0 = {mean} +- {err}");
+}
