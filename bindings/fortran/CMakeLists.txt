@@ -3,7 +3,7 @@
 # compiler exists (gfortran on Debian). Installs
 #   lib/libgranulargas_fortran.a                (the modules' code and the table of handles)
 #   include/granulargas/fortran/granulargas.mod, granulargas_c.mod (compiler-specific, gfortran's)
-#   include/granulargas/fortran/granulargas_c.f90, granulargas.f90, handle_table.c
+#   include/granulargas/fortran/granulargas_c.f90, granulargas.f90, granulargas_species.inc, handle_table.c
 #                                               (to rebuild it with another compiler)
 #   lib/pkgconfig/granulargas-fortran.pc, and granulargas::fortran for find_package.
 include(CheckLanguage)
@@ -40,7 +40,7 @@ install(TARGETS granulargas_fortran EXPORT granulargasFortranTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas.mod ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas_c.mod
               ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas_table.mod
-              granulargas_c.f90 granulargas.f90 handle_table.c
+              granulargas_c.f90 granulargas.f90 granulargas_species.inc handle_table.c
         DESTINATION ${GG_FORTRAN_MODDIR})
 install(EXPORT granulargasFortranTargets NAMESPACE granulargas:: DESTINATION ${GG_CMAKE_DIR})
 configure_file(granulargas-fortran.pc.in ${PROJECT_BINARY_DIR}/granulargas-fortran.pc @ONLY)
@@ -71,6 +71,8 @@ if(GG_BUILD_TESTS)
   # Misuse of handle variables (a = a, raw destroy, views, sim = make()).
   gg_fortran_program(fortran_misuse tests/misuse.f90)
   add_test(NAME fortran_misuse COMMAND fortran_misuse)
+  gg_fortran_program(fortran_mixture tests/mixture.f90)
+  add_test(NAME fortran_mixture COMMAND fortran_mixture)
   gg_fortran_program(fortran_error_stop tests/error_stop.f90)
   # ERROR STOP exits non-zero (WILL_FAIL) after printing the message (checked by a
   # second test on the output, as CTest cannot require both of one run).
@@ -80,7 +82,7 @@ if(GG_BUILD_TESTS)
   set_tests_properties(fortran_error_stop_message PROPERTIES
     PASS_REGULAR_EXPRESSION "granulargas: gg_sim_create: [^\n]*: [^\n]*restitution"
     FAIL_REGULAR_EXPRESSION "not reached")
-  set_tests_properties(fortran_layout fortran_api fortran_misuse fortran_error_stop fortran_error_stop_message
+  set_tests_properties(fortran_layout fortran_api fortran_misuse fortran_mixture fortran_error_stop fortran_error_stop_message
                        PROPERTIES LABELS "api;fortran" TIMEOUT 120)
   if(GG_BUILD_EXAMPLES)
     add_test(NAME fortran_reference

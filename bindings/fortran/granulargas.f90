@@ -75,6 +75,8 @@ module granulargas
   private :: sim_set_positions, sim_set_velocities, sim_validate, sim_collision_model
   private :: sim_set_collision_model, observer_def, sim_observe_collisions, sim_observe_collision_details
   private :: sim_observe_kicks, sim_observe_samples, sim_remove_observer, sim_request_stop
+  private :: sim_create_mixture, sim_species, sim_species_info, sim_angular_velocities
+  private :: sim_set_angular_velocities
   private :: sim_withdraw_stop_request, meas_view, meas_alive, meas_owns, meas_handle, meas_assign
   private :: meas_final, meas_adopt, meas_create, meas_create_detached, meas_destroy, meas_detach
   private :: meas_reset, meas_result_count, meas_result_name, meas_get, meas_scalar, meas_feed_collisions
@@ -153,6 +155,11 @@ module granulargas
     procedure :: remove_observer => sim_remove_observer
     procedure :: request_stop => sim_request_stop
     procedure :: withdraw_stop_request => sim_withdraw_stop_request
+    procedure :: create_mixture => sim_create_mixture
+    procedure :: species => sim_species
+    procedure :: species_info => sim_species_info
+    procedure :: angular_velocities => sim_angular_velocities
+    procedure :: set_angular_velocities => sim_set_angular_velocities
     procedure :: view => sim_view
     procedure :: alive => sim_alive
     procedure :: owns => sim_owns
@@ -932,6 +939,8 @@ contains
     call check_thread(gg_sim_withdraw_stop_request(h, c_loc(p)), "gg_sim_withdraw_stop_request", stat, errmsg)
     if (present(pending)) pending = p /= 0
   end subroutine
+
+  include 'granulargas_species.inc'
 
   ! ---- gg_measurement ------------------------------------------------------------------
 

@@ -75,7 +75,7 @@ expect_static "$work/fortran_static"
 "$work/fortran_static"
 echo "== Fortran host, shared, pkg-config granulargas-fortran (the installed module)"
 moddir=$(pkg-config --variable=moddir granulargas-fortran)
-for f in granulargas.mod granulargas_c.mod granulargas_table.mod granulargas.f90 granulargas_c.f90 handle_table.c; do
+for f in granulargas.mod granulargas_c.mod granulargas_table.mod granulargas.f90 granulargas_c.f90 granulargas_species.inc handle_table.c; do
   [ -f "$moddir/$f" ] || { echo "$f not installed in $moddir"; exit 1; }
 done
 ( cd "$work" && gfortran -std=f2008 -o fortran_reference "$src/bindings/fortran/examples/reference.f90" \
