@@ -24,13 +24,13 @@ report() {  # name, status
 }
 
 echo "== Fortran"
-for t in fortran_layout fortran_api fortran_misuse; do
+for t in fortran_layout fortran_api fortran_misuse fortran_mixture; do
   (cd "$build/bindings/fortran" && "${vg[@]}" --errors-for-leak-kinds=definite "./$t") > "$logs/$t.log" 2>&1
   report "$t" $?
 done
 
 echo "== Rust"
-for t in "$build"/rust/debug/deps/{layout,simulate,misuse}-*; do
+for t in "$build"/rust/debug/deps/{layout,simulate,misuse,species}-*; do
   [ -x "$t" ] && [ -f "$t" ] || continue
   name=$(basename "$t")
   LD_LIBRARY_PATH=$build "${vg[@]}" --errors-for-leak-kinds=definite "$t" --test-threads=2 \

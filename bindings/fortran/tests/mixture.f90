@@ -72,6 +72,9 @@ program mixture
   call check(.not. st%rotational_energy > 0, "spins set to 0")
   call sim%set_angular_velocities(w(1:255), stat=s)
   call check(s == GG_ERR_ARRAY_LENGTH, "spins of the wrong length")
+  ! The main program's variables are never finalized or deallocated.
+  call sim%destroy()
+  deallocate(sp, w)
   print '(a)', "fortran_mixture: all checks passed"
 contains
   subroutine check(ok, what)
