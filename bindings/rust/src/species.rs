@@ -48,6 +48,19 @@ pub struct SpeciesInfo {
     pub kick_amplitude: f64,
 }
 
+// The builder methods that set one optional array.
+macro_rules! arrays {
+    ($($(#[$m:meta])* $field:ident;)+) => {
+        $(
+            $(#[$m])*
+            pub fn $field(mut self, values: &[f64]) -> Mixture {
+                self.$field = Some(values.to_vec());
+                self
+            }
+        )+
+    };
+}
+
 impl Mixture {
     /// counts[s] disks of species s, ids in order of species.
     pub fn counts(counts: &[i64]) -> Mixture {
@@ -57,31 +70,18 @@ impl Mixture {
     pub fn species(species: &[i32]) -> Mixture {
         Mixture { species: Some(species.to_vec()), ..Mixture::default() }
     }
-    /// S diameters, in units of the configuration's diameter.
-    pub fn diameters(mut self, d: &[f64]) -> Mixture {
-        self.diameters = Some(d.to_vec());
-        self
-    }
-    /// S masses, in units of the configuration's mass.
-    pub fn masses(mut self, m: &[f64]) -> Mixture {
-        self.masses = Some(m.to_vec());
-        self
-    }
-    /// S moments of inertia q = I / (m r^2) in (0, 1].
-    pub fn inertia(mut self, q: &[f64]) -> Mixture {
-        self.inertia = Some(q.to_vec());
-        self
-    }
-    /// S kick amplitudes (velocity).
-    pub fn kick_amplitudes(mut self, a: &[f64]) -> Mixture {
-        self.kick_amplitudes = Some(a.to_vec());
-        self
-    }
-    /// S x S normal restitutions, row-major and symmetric; NaN for a pair
-    /// that follows the configuration's restitution.
-    pub fn restitution(mut self, r: &[f64]) -> Mixture {
-        self.restitution = Some(r.to_vec());
-        self
+    arrays! {
+        /// S diameters, in units of the configuration's diameter.
+        diameters;
+        /// S masses, in units of the configuration's mass.
+        masses;
+        /// S moments of inertia q = I / (m r^2) in (0, 1].
+        inertia;
+        /// S kick amplitudes (velocity).
+        kick_amplitudes;
+        /// S x S normal restitutions, row-major and symmetric; NaN for a pair
+        /// that follows the configuration's restitution.
+        restitution;
     }
 
     fn species_count(&self) -> Result<usize> {
