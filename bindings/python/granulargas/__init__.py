@@ -29,6 +29,7 @@ from ._errors import (ArgumentTypeError, ArrayLengthError, BusyError, CallbackFa
 from ._interrupt import set_interrupt_handling
 from ._measure import Measure, Results, fit_collision_rate, fit_power_law
 from ._observers import Recorder
+from ._law import Impact
 from ._sim import Sim
 from ._species import Species
 from . import _capi
@@ -45,10 +46,10 @@ def version() -> str:
 __version__ = "0.2.0"
 __all__ = [
     "CONTINUE", "STOP", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit", "Frame",
-    "InitPositions", "InitVelocities", "KickDistribution", "Kind", "Measure", "Recorder", "Results",
+    "Impact", "InitPositions", "InitVelocities", "KickDistribution", "Kind", "Measure", "Recorder", "Results",
     "RestitutionLaw", "RotationPolicy", "Sample", "Sim", "Species", "Stats", "Status", "Window",
-    "collision_detail_dtype", "collision_dtype", "error_for", "fit_collision_rate", "fit_power_law", "kick_dtype", "library_path",
-    "sample_dtype", "set_interrupt_handling", "status_string", "version",
+    "collision_detail_dtype", "collision_dtype", "error_for", "fit_collision_rate", "fit_power_law", "kick_dtype",
+    "library_path", "sample_dtype", "set_interrupt_handling", "status_string", "version",
     "GranularGasError", "ArgumentTypeError", "ArrayLengthError", "BusyError", "CallbackFailedError",
     "CheckpointError", "ClosedError", "CollapseError", "FieldError", "FileError", "FitFailedError",
     "InCallbackError", "InternalError", "InvalidArgumentError", "NoEventsError", "NotEnoughDataError",

@@ -15,6 +15,7 @@ from ._errors import ArgumentTypeError, OutOfRangeError, Status, check
 from ._handle import Handle
 from ._interrupt import Guard
 from ._interrupt import wanted as interrupt_wanted
+from ._law import LawMethods
 from ._observers import Recorder, batch_trampoline, sample_trampoline
 from ._species import SpeciesMethods
 
@@ -32,7 +33,8 @@ class Core:
     """What the observers' trampolines and the measurements hold of a
     simulation: the handle and the state of its calls, never the Sim."""
 
-    __slots__ = ("handle", "n", "callbacks", "retired", "pending", "depth", "version", "cache", "__weakref__")
+    __slots__ = ("handle", "n", "callbacks", "retired", "pending", "depth", "version", "cache", "law",
+                 "__weakref__")
 
     def __init__(self, ptr: int) -> None:
         self.handle = Handle(ptr, "simulation", lib.gg_sim_destroy)
@@ -49,15 +51,17 @@ class Core:
         self.depth = 0                       # advance calls running (observers may be running)
         self.version = 0                     # changes whenever the state may have changed
         self.cache: Dict[Any, Tuple[int, np.ndarray]] = {}
+        self.law: Any = None                 # the host restitution law's thunk, alive while set
 
     def close(self) -> None:
         self.handle.close("Sim.close")
         self.callbacks.clear()
         self.retired.clear()
         self.cache.clear()
+        self.law = None
 
 
-class Sim(SpeciesMethods):
+class Sim(SpeciesMethods, LawMethods):
     """One simulation of the driven granular gas.
 
         with gg.Sim(mass=2.0, seed=7) as sim:      # gg_config fields, or Sim(config)

@@ -115,3 +115,69 @@ def test_species_measurement_sees_equipartition_reached():
             ratios.append(r["T_ratio"][1])
     mean, err = np.mean(ratios), np.std(ratios, ddof=1) / math.sqrt(len(ratios))
     assert abs(mean - 1.0) < max(3 * err, 0.01), (mean, err)
+
+
+def free_gas(**fields):
+    return gg.Sim(n_particles=256, drive=gg.Drive.NONE, rotation_max=0.0,
+                  restitution_law=gg.RestitutionLaw.HOST, seed=9, **fields)
+
+
+def test_a_host_law_sets_each_collisions_restitution():
+    impacts = []
+
+    def law(impact):
+        impacts.append(impact)
+        return 0.7
+
+    with free_gas() as s:
+        with pytest.raises(gg.GranularGasError, match="restitution_law|callback"):
+            s.advance_collisions(10)   # HOST without a law
+        s.set_restitution_law(law)
+        assert s.advance_collisions(3000)
+        st = s.stats()
+        assert len(impacts) == st.collisions == 3000
+        assert all(im.normal_speed > 0 and im.i != im.j for im in impacts)
+        # Each collision of equal disks m dissipates (1 - e^2) (m / 4) v_n^2.
+        m = s.config().mass
+        expected = sum((1 - 0.7 ** 2) * m / 4 * im.normal_speed ** 2 for im in impacts)
+        assert st.energy_dissipated == pytest.approx(expected, rel=1e-9)
+        s.set_restitution_law(None)
+        with pytest.raises(gg.GranularGasError):
+            s.advance_collisions(10)
+
+
+def test_a_failing_law_leaves_the_state_as_it_was():
+    calls = []
+
+    def law(impact):
+        calls.append(impact)
+        if len(calls) == 50:
+            raise ValueError("law failed on purpose")
+        return 0.9
+
+    with free_gas() as s:
+        s.set_restitution_law(law)
+        with pytest.raises(ValueError, match="on purpose"):
+            s.advance_collisions(100)
+        assert s.stats().collisions == 49 and s.validate() < 1e-9
+        s.set_restitution_law(lambda impact: 1.5)
+        with pytest.raises(gg.CallbackFailedError):
+            s.advance_collisions(100)
+        assert s.stats().collisions == 49
+        s.set_restitution_law(lambda impact: (0.9, "rough"))
+        with pytest.raises(ValueError):
+            s.advance_collisions(100)
+        s.set_restitution_law(lambda impact: 0.9)
+        assert s.advance_collisions(100) and s.stats().collisions == 149
+
+
+def test_a_host_law_gives_rough_disks_their_tangential_restitution():
+    # The model's beta = 0 would dissipate; the law's beta = +1 conserves.
+    with free_gas(restitution=1.0, tangential_restitution=0.0) as s:
+        s.set_angular_velocities(np.zeros(256))
+        s.set_restitution_law(lambda impact: (1.0, 1.0))   # elastic, perfectly rough
+        total = s.stats().kinetic_energy
+        assert s.advance_collisions(2000)
+        st = s.stats()
+        assert st.rotational_energy > 1e-3 * total    # the spins were given energy
+        assert abs(st.kinetic_energy + st.rotational_energy - total) < 1e-12 * total
