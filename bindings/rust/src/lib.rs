@@ -102,6 +102,7 @@ mod cancel;
 mod config;
 mod error;
 mod fit;
+mod law;
 mod lifetime;
 mod measure;
 mod observer;
@@ -131,6 +132,7 @@ pub use view::SimView;
 
 pub use sys::gg_collision_detail as CollisionDetail;
 pub use sys::gg_collision_event as CollisionEvent;
+pub use sys::gg_impact as Impact;
 pub use sys::gg_kick_event as KickEvent;
 pub use sys::gg_sample_event as SampleEvent;
 pub use sys::gg_stats as Stats;

@@ -19,6 +19,7 @@ struct Leaked {
     _raw: usize,
     _observers: Vec<Slot>,
     _measures: Vec<(u64, Measure)>,
+    _law: Option<Box<crate::law::LawFn>>,
 }
 // SAFETY: nothing in a Leaked is ever used again; it is only kept.
 unsafe impl Send for Leaked {}
@@ -95,6 +96,7 @@ impl Sim {
             _raw: self.raw as usize,
             _observers: std::mem::take(&mut self.observers),
             _measures: std::mem::take(&mut self.measures),
+            _law: self.law.take(),
         };
         if let Ok(mut list) = LEAKED.lock() {
             list.push(left);

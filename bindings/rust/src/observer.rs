@@ -109,7 +109,7 @@ pub(crate) fn deliver(sim: *const sys::gg_sim, f: impl FnOnce(&SimView<'_>) -> C
         Err(p) => {
             let msg = panic_message(&*p);
             drop_payload(p);
-            OBSERVER_PANIC.with(|slot| *slot.borrow_mut() = Some(msg));
+            OBSERVER_PANIC.with(|slot| *slot.borrow_mut() = Some(format!("an observer panicked: {msg}")));
             CALLBACK_PANICKED
         }
     }
@@ -119,7 +119,7 @@ pub(crate) fn deliver(sim: *const sys::gg_sim, f: impl FnOnce(&SimView<'_>) -> C
 // trampoline: the payload is dropped inside another fence, and so is the
 // payload of that panic; a third one is forgotten (a small leak, not an
 // abort of the process).
-fn drop_payload(mut p: Box<dyn Any + Send>) {
+pub(crate) fn drop_payload(mut p: Box<dyn Any + Send>) {
     for _ in 0..2 {
         match catch_unwind(AssertUnwindSafe(move || drop(p))) {
             Ok(()) => return,

@@ -38,6 +38,8 @@ pub struct Sim {
     pub(crate) next_measure: u64,
     pub(crate) token: Arc<TokenState>,
     pub(crate) drop_timeout: Duration,
+    // The host's restitution law, alive while the library may call it.
+    pub(crate) law: Option<Box<crate::law::LawFn>>,
 }
 
 // SAFETY: the C handle may be used from any thread, one at a time; &mut Sim
@@ -58,6 +60,7 @@ impl Sim {
             next_measure: 1,
             token: TokenState::new(raw),
             drop_timeout: Duration::from_secs(10),
+            law: None,
         }
     }
 
@@ -164,7 +167,7 @@ impl Sim {
             (sys::GG_OK, _) => Ok(true),
             (sys::GG_STOPPED, _) => Ok(false),
             (sys::GG_ERR_CALLBACK_FAILED, Some(msg)) => {
-                Err(error(Status::CallbackFailed, format!("an observer panicked: {msg} ({})", last_error())))
+                Err(error(Status::CallbackFailed, format!("{msg} ({})", last_error())))
             }
             (st, _) => check(st).map(|_| true),
         }

@@ -5,7 +5,8 @@
 // conserving translational + rotational energy, the collision model's 0.3
 // fields, and the species measurement: an elastic 1:2 mass mixture started
 // at T_1 / T_0 = 4 reaches equipartition.
-use granulargas::{Config, Drive, Frame, Kind, MeasureDef, Mixture, RestitutionLaw, Sim, Status};
+use granulargas::{Config, Drive, Frame, Impact, Kind, MeasureDef, Mixture, RestitutionLaw, Sim, Status};
+use std::sync::{Arc, Mutex};
 
 fn refused(cfg: &Config, mix: &Mixture) -> granulargas::Error {
     match Sim::new_mixture(cfg, mix) {
@@ -136,4 +137,74 @@ fn an_elastic_mixture_reaches_equipartition() {
     let mean = ratios.iter().sum::<f64>() / n;
     let err = (ratios.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1.0) / n).sqrt();
     assert!((mean - 1.0).abs() < (3.0 * err).max(0.01), "T_1/T_0 = {mean} +- {err}");
+}
+
+fn free_gas() -> Config {
+    Config::default()
+        .particles(256)
+        .drive(Drive::None)
+        .rotation_max(0.0)
+        .restitution_law(RestitutionLaw::Host)
+        .seed(9)
+}
+
+#[test]
+fn a_host_law_sets_each_collisions_restitution() {
+    let mut sim = Sim::new(&free_gas()).unwrap();
+    assert_eq!(sim.advance_collisions(10).unwrap_err().status, Status::InvalidArgument); // no law yet
+    let speeds = Arc::new(Mutex::new(Vec::new()));
+    let seen = speeds.clone();
+    sim.set_restitution_law(move |impact: &Impact| {
+        seen.lock().unwrap().push(impact.normal_speed);
+        (0.7, None)
+    })
+    .unwrap();
+    assert!(sim.advance_collisions(3000).unwrap());
+    let st = sim.stats().unwrap();
+    let speeds = speeds.lock().unwrap();
+    assert_eq!(speeds.len() as i64, st.collisions);
+    // Each collision of equal disks m dissipates (1 - e^2) (m / 4) v_n^2.
+    let m = sim.config().unwrap().get_mass();
+    let expected: f64 = speeds.iter().map(|v| (1.0 - 0.49) * m / 4.0 * v * v).sum();
+    assert!((st.energy_dissipated - expected).abs() < 1e-9 * expected);
+    sim.remove_restitution_law().unwrap();
+    assert!(sim.advance_collisions(10).is_err());
+}
+
+#[test]
+fn a_failing_law_leaves_the_state_as_it_was() {
+    let mut sim = Sim::new(&free_gas()).unwrap();
+    let mut calls = 0;
+    sim.set_restitution_law(move |_: &Impact| {
+        calls += 1;
+        if calls == 50 {
+            panic!("law failed on purpose");
+        }
+        (0.9, None)
+    })
+    .unwrap();
+    // The panic is caught in the trampoline (its message still printed).
+    let e = sim.advance_collisions(100).unwrap_err();
+    assert_eq!(e.status, Status::CallbackFailed);
+    assert!(e.message.contains("on purpose"), "{}", e.message);
+    assert_eq!(sim.stats().unwrap().collisions, 49);
+    sim.set_restitution_law(|_: &Impact| (f64::NAN, None)).unwrap();
+    assert_eq!(sim.advance_collisions(100).unwrap_err().status, Status::CallbackFailed);
+    assert_eq!(sim.stats().unwrap().collisions, 49);
+    sim.set_restitution_law(|_: &Impact| (0.9, None)).unwrap();
+    assert!(sim.advance_collisions(100).unwrap());
+    assert_eq!(sim.stats().unwrap().collisions, 149);
+}
+
+#[test]
+fn a_host_law_gives_rough_disks_their_tangential_restitution() {
+    // The model's beta = 0 would dissipate; the law's beta = +1 conserves.
+    let mut sim = Sim::new(&free_gas().restitution(1.0).tangential_restitution(0.0)).unwrap();
+    sim.set_angular_velocities(&[0.0; 256]).unwrap();
+    sim.set_restitution_law(|_: &Impact| (1.0, Some(1.0))).unwrap();
+    let total = sim.stats().unwrap().kinetic_energy;
+    assert!(sim.advance_collisions(2000).unwrap());
+    let st = sim.stats().unwrap();
+    assert!(st.rotational_energy > 1e-3 * total);
+    assert!((st.kinetic_energy + st.rotational_energy - total).abs() < 1e-12 * total);
 }
