@@ -47,6 +47,8 @@ export GRANULARGAS_LIB_DIR=$build PYTHONPATH=$src/bindings/python PYTHONDONTWRIT
   > "$logs/python.out" 2>&1
 status=$?
 tail -1 "$logs/python.out"
+# Name what failed, with pytest's own short summary, so that a CI log says it.
+[ "$status" -eq 0 ] || grep -E "^(FAILED|ERROR) |^E  " "$logs/python.out" | head -40
 # Definite leaks that pass through the library or the package.
 ours=$(awk '/definitely lost/ {block = 1; text = ""} block {text = text $0 "\n"} /^==[0-9]+== $/ && block {
          if (text ~ /libgranulargas|granulargas\//) print text; block = 0 }' "$logs"/python.*.log)
