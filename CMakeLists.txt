@@ -72,6 +72,10 @@ set(GG_SOURCES
   src/measure/dissipation_places.cpp
   src/measure/energy.cpp
   src/measure/kinds.cpp
+  src/measure/place_spectrum.cpp
+  src/measure/place_windows.cpp
+  src/measure/repeat_filter.cpp
+  src/measure/repeats.cpp
   src/measure/snapshots.cpp
   src/measure/structure.cpp
   src/measure/tracers.cpp

@@ -43,6 +43,7 @@ gg_add_test(test_measure_velocity "physics")
 gg_add_test(test_measure_fit "api;physics")
 gg_add_test(test_measure_correlations "physics")
 gg_add_test(test_measure_structure "physics")
+gg_add_test(test_measure_repeats "api;physics")
 gg_add_test(test_storage_order "api;physics")
 # Internal units, compiled from their sources (not part of the C API): data
 # structures whose correctness the physics tests can only see indirectly.

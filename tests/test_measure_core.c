@@ -12,10 +12,10 @@ static void test_defaults_and_bad_definitions(void** state) {
     (void)state;
     gg_measure_def d;
     assert_int_equal(gg_measure_def_default(NULL, GG_MEASURE_ENERGY, sizeof d), GG_ERR_NULL_POINTER);
-    assert_int_equal(gg_measure_def_default(&d, GG_MEASURE_ENERGY, sizeof d - 8), GG_ERR_STRUCT_SIZE);
+    assert_int_equal(gg_measure_def_default(&d, GG_MEASURE_ENERGY, sizeof d - 4), GG_ERR_STRUCT_SIZE);
     assert_int_equal(gg_measure_def_default(&d, 0, sizeof d), GG_ERR_OUT_OF_RANGE);
     assert_int_equal(gg_measure_def_default(&d, 1000, sizeof d), GG_ERR_OUT_OF_RANGE);
-    for (int32_t k = GG_MEASURE_ENERGY; k <= GG_MEASURE_TRACERS; ++k) {
+    for (int32_t k = GG_MEASURE_ENERGY; k <= GG_MEASURE_PLACE_WINDOWS; ++k) {
         assert_gg_ok(gg_measure_def_default(&d, k, sizeof d));
         assert_int_equal(d.kind, k);
         assert_int_equal(d.struct_size, sizeof d);

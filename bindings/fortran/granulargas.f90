@@ -55,7 +55,7 @@ module granulargas
   integer(c_int32_t), parameter, public :: GG_MEASURE_ENERGY = 1, GG_MEASURE_COLLISION_RATE = 2, &
     GG_MEASURE_SNAPSHOTS = 3, GG_MEASURE_DISSIPATION_PLACES = 4, GG_MEASURE_VELOCITY = 5, &
     GG_MEASURE_CORRELATIONS = 6, GG_MEASURE_STRUCTURE = 7, GG_MEASURE_DISSIPATED_ENERGY = 8, &
-    GG_MEASURE_TRACERS = 9
+    GG_MEASURE_TRACERS = 9, GG_MEASURE_REPEATS = 10, GG_MEASURE_PLACE_WINDOWS = 11
   integer(c_int32_t), parameter, public :: GG_WINDOW_HANN = 0, GG_WINDOW_RECTANGULAR = 1
 
   ! ---- the C structs ----------------------------------------------------------
@@ -144,6 +144,7 @@ module granulargas
     type(c_ptr) :: particles = c_null_ptr
     integer(c_int64_t) :: particle_count = 0
     real(c_double) :: fit_min = 0, fit_max = 0, fit2_min = 0, fit2_max = 0
+    real(c_double) :: repeat_window = 0
   end type
 
   !> gg_fit: prepare with gg_fit_init().

@@ -125,11 +125,13 @@ GG_API const char* gg_last_error(void);
  * when both or neither), of ::gg_collision_model for gg_sim_set_collision_model()
  * ("restitution", ...), of ::gg_measure_def for the fields every kind of
  * measurement shares ("start", "stop", "frame", "window", "blocks",
- * "interval", "kind"), and "struct_size" for any struct's size. The same
+ * "interval", "kind", "repeat_window") and for those a kind reads
+ * ("capacity", "bins", "cell_size", "range_max", "fit_min", "particles",
+ * ...), and "struct_size" for any struct's size. The same
  * failure as gg_last_error() describes, in words: both are set by one
  * failing call, and neither changes on success. Failures about no one
- * field (a NULL pointer, a damaged checkpoint, a collapse, a field
- * particular to one kind of measurement) give "". So that a host that maps
+ * field (a NULL pointer, a damaged checkpoint, a collapse) give "". So
+ * that a host that maps
  * its own settings to these fields (a configuration file's keys) can point
  * at the one to change without reading the English message.
  * @return A static string; never NULL; never to be freed. Thread-safe

@@ -106,8 +106,21 @@ enum gg_measure_kind {
     /** Fig. 11, tracer trajectories: "time"; "x", "y", "x_com", "y_com";
      *  "lag", "msd", "msd_com"; "frequency", "S", "S_com"; "slope_low",
      *  "slope_high", "slope_low_com", "slope_high_com" (each with "_error");
-     *  "fit_range_low", "fit_range_high"; "unwrap_warnings". */
-    GG_MEASURE_TRACERS = 9
+     *  "fit_range_low", "fit_range_high"; "unwrap_warnings"; the
+     *  centre-of-mass walk "com_x", "com_y" (n_s, since 0.3). */
+    GG_MEASURE_TRACERS = 9,
+    /** Immediate same-pair repeats (a collision of the pair that both disks
+     *  collided with last, within `repeat_window`): "collisions",
+     *  "repeats", "repeat_fraction", "repeat_dissipated_fraction", "rate",
+     *  "rate_without_repeats", "chain_lengths", "recollision_log10_dt",
+     *  "recollision_counts". Since 0.3. */
+    GG_MEASURE_REPEATS = 10,
+    /** Figs. 3 and 4 over consecutive windows of `capacity` places (the
+     *  paper's 20480): per window "window_time", "window_alpha",
+     *  "window_alpha_error", "window_dispersion"; "windows", "alpha",
+     *  "alpha_error", "dispersion", "dispersion_error", "cells",
+     *  "disk_dispersion", "disk_dispersion_error". Since 0.3. */
+    GG_MEASURE_PLACE_WINDOWS = 11
 };
 
 /** Windows for spectra. */
@@ -119,7 +132,8 @@ enum gg_window {
 /**
  * @brief Parameters of a measurement. Fill with gg_measure_def_default(),
  *        which sets the defaults of the chosen kind; each kind reads only
- *        the fields docs/measurements.md names for it.
+ *        the fields docs/measurements.md names for it. Sizes accepted: 144
+ *        (0.1) and 152 (0.3, repeat_window).
  */
 typedef struct gg_measure_def {
     uint32_t struct_size;   /**< sizeof(gg_measure_def); set by gg_measure_def_default(). */
@@ -147,6 +161,12 @@ typedef struct gg_measure_def {
     double fit_max;         /**< Fit range upper end; NaN = automatic. */
     double fit2_min;        /**< Second fit range (tracers: high frequencies); NaN = automatic. */
     double fit2_max;        /**< Second fit range upper end; NaN = automatic. */
+    double repeat_window;   /**< Since 0.3. Kinds that take collisions leave out the immediate
+                                 same-pair repeats: a collision of disks i and j whose previous
+                                 collisions were with each other, at most this much time (>= 0,
+                                 finite) earlier. 0 (the default) keeps every collision;
+                                 ::GG_MEASURE_REPEATS counts the repeats it defines (default
+                                 1e-9). Hosts built against 0.2 headers get 0. */
 } gg_measure_def;
 
 /** Opaque handle to one measurement. Create with gg_measure_create(). */

@@ -13,6 +13,7 @@
 #include "capi/struct_sizes.hpp"
 #include "config/config.hpp"
 #include "measure/kinds.hpp"
+#include "measure/repeat_filter.hpp"
 
 namespace {
 
@@ -62,6 +63,12 @@ Failure check_common(const gg_measure_def& d, double now) {
     if (d.blocks < 2 || d.blocks > 1000)
         return fail(GG_ERR_OUT_OF_RANGE, "blocks = " + std::to_string(d.blocks) + " must be in [2, 1000]",
                     "blocks");
+    if (!std::isfinite(d.repeat_window))
+        return fail(GG_ERR_NOT_FINITE, "repeat_window is not finite", "repeat_window");
+    if (d.repeat_window < 0)
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "repeat_window = " + std::to_string(d.repeat_window) + " must be >= 0 (0 keeps every collision)",
+                    "repeat_window");
     return ok();
 }
 
@@ -156,6 +163,10 @@ Failure build(gg_measure& m, const gg_measure_def& def, const gg::measure::SimIn
     if (f.status != GG_OK) return gg::prefixed(f, fn + entry->name + ": ");
     m.names = m.impl->names();
     m.names.push_back("callback_seconds");
+    // The repeats kind counts the repeats it is given the window of; every
+    // other kind that takes collisions has them left out.
+    if (def.repeat_window > 0 && def.kind != GG_MEASURE_REPEATS && m.impl->streams().collisions)
+        m.repeats = std::make_unique<gg::measure::RepeatDetector>(info.n, def.repeat_window);
     m.start = std::isnan(def.start) ? info.created_at : def.start;
     m.stop = def.stop;
     m.xy.assign(static_cast<size_t>(2 * info.n), 0.0);

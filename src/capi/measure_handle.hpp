@@ -10,6 +10,7 @@
 #include "common/failure.hpp"
 #include "engine/engine.hpp"
 #include "measure/measurement.hpp"
+#include "measure/repeat_filter.hpp"
 
 struct gg_measure {
     std::unique_ptr<gg::measure::Measurement> impl;
@@ -28,6 +29,10 @@ struct gg_measure {
     gg::EngineParams params;      // detached: the system fed samples must fit (speed limit)
     // Wall time spent in this measurement's callbacks ("callback_seconds").
     std::chrono::steady_clock::duration callback_time{};
+    // def.repeat_window > 0: the collisions delivered leave out the
+    // immediate repeats (measure/repeat_filter.hpp); kept is the scratch.
+    std::unique_ptr<gg::measure::RepeatDetector> repeats;
+    std::vector<gg_collision_event> kept;
 };
 
 namespace gg {

@@ -68,6 +68,17 @@ int32_t out_of_memory(gg_measure* m, double time) {
     return kMeasureFailed;
 }
 
+// The collisions a measurement is given: without the immediate repeats
+// when it leaves them out (after the window: a pair's history starts with
+// the measurement).
+void drop_repeats(gg_measure* m, const gg_collision_event*& ev, int64_t& n) {
+    if (!m->repeats || n == 0) return;
+    m->repeats->keep_non_repeats(ev, n, m->kept);
+    ev = m->kept.data();
+    n = static_cast<int64_t>(m->kept.size());
+}
+void drop_repeats(gg_measure*, const gg_kick_event*&, int64_t&) {}
+
 // Window, deliver, mark the cache stale.
 template <class Event>
 int32_t take(gg_measure* m, const Event* ev, int64_t n,
@@ -76,6 +87,7 @@ int32_t take(gg_measure* m, const Event* ev, int64_t n,
     if (m->full && !m->fed) return GG_CONTINUE;
     try {
         window(m, ev, n);
+        drop_repeats(m, ev, n);
         if (n > 0) {
             m->cache_valid = false;
             (m->impl.get()->*deliver)(ev, n);

@@ -46,7 +46,7 @@ struct Released<gg_collision_model> {
 };
 template <>
 struct Released<gg_measure_def> {
-    static constexpr uint32_t sizes[] = {144};
+    static constexpr uint32_t sizes[] = {144, 152};  // 0.3: repeat_window
     static constexpr const char* name = "gg_measure_def";
     static constexpr const char* fill = "gg_measure_def_default()";
 };
@@ -59,6 +59,7 @@ struct Released<gg_fit> {
 
 // Every released size ends at a field of today's layout.
 static_assert(offsetof(gg_stats, repeat_collisions) == 112, "gg_stats of 0.1 ends at roundoff_contacts");
+static_assert(offsetof(gg_measure_def, repeat_window) == 144, "gg_measure_def of 0.2 ends at fit2_max");
 
 template <class T>
 constexpr bool size_is_current() {

@@ -236,7 +236,8 @@ Failure make(const gg_measure_def& d, const SimInfo& s, std::unique_ptr<Measurem
     const double cells = std::floor(s.box / (d.cell_size * s.sigma));
     if (cells > static_cast<double>(kMaxCells))
         return fail(GG_ERR_OUT_OF_RANGE, "cell_size = " + std::to_string(d.cell_size) + " sigma gives more than " +
-                                             std::to_string(kMaxCells) + " cells per side");
+                                             std::to_string(kMaxCells) + " cells per side",
+                    "cell_size");
     const int64_t m = cells < 1 ? 1 : static_cast<int64_t>(cells);
     out = std::make_unique<Correlations>(d, s, m);
     return ok();

@@ -227,7 +227,8 @@ Failure make(const gg_measure_def& d, const SimInfo& s, std::unique_ptr<Measurem
         f.failed())
         return f;
     if ((!std::isnan(d.fit_min) && !(d.fit_min > 0)) || (!std::isnan(d.fit_max) && !(d.fit_max > 0)))
-        return fail(GG_ERR_OUT_OF_RANGE, "fit_min and fit_max are energies and must be > 0 (or NaN)");
+        return fail(GG_ERR_OUT_OF_RANGE, "fit_min and fit_max are energies and must be > 0 (or NaN)",
+                    !std::isnan(d.fit_min) && !(d.fit_min > 0) ? "fit_min" : "fit_max");
     out = std::make_unique<DissipatedEnergy>(d, s);
     return ok();
 }

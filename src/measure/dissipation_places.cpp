@@ -14,6 +14,7 @@
 
 #include "analysis/spectrum.hpp"
 #include "measure/kinds.hpp"
+#include "measure/place_spectrum.hpp"
 
 namespace gg::measure {
 namespace {
@@ -59,52 +60,19 @@ public:
         out.set("time", time_);
         out.set("x", x_);
         out.set("y", y_);
-        const int64_t n = static_cast<int64_t>(x_.size());
-        if (n < def_.segment_length) {
-            const std::string why = std::to_string(n) + " places, fewer than segment_length = " +
-                                    std::to_string(def_.segment_length);
+        const PlaceSpectrum p = place_spectrum(def_, x_, y_);
+        if (!p.ok) {
             for (const char* name : {"frequency", "power", "log_frequency", "log_power", "log_power_error",
                                      "alpha", "alpha_error"})
-                out.unavailable(name, GG_ERR_NOT_ENOUGH_DATA, why);
+                out.unavailable(name, GG_ERR_NOT_ENOUGH_DATA, p.why);
             return;
         }
-        analysis::SpectrumAverage avg;
-        avg.add(analysis::welch(x_.data(), n, def_.segment_length, def_.window, 1.0));
-        avg.add(analysis::welch(y_.data(), n, def_.segment_length, def_.window, 1.0));
-        const analysis::Spectrum s = avg.result();
-        out.set("frequency", s.frequency);
-        out.set("power", s.power);
-
-        const analysis::LogBins b = analysis::log_bin(s.frequency, s.power, def_.bins);
-        // Each Welch ordinate is an average of `segments` (x and y together)
-        // periodogram values, each exponentially distributed (relative
-        // standard deviation 1), so a bin mean of `count` ordinates has the
-        // relative error 1 / sqrt(count * segments) if they are independent.
-        // Not the scatter within the bin: with two or three ordinates that
-        // scatter is itself so noisy that a lucky bin would dominate the
-        // weighted fit. Overlapping segments and the window's leakage
-        // correlate neighbouring ordinates, which this ignores; the fit's
-        // chi^2 sees it, and alpha_error is scaled up by it (below).
-        std::vector<double> err(b.y.size());
-        for (size_t i = 0; i < b.y.size(); ++i)
-            err[i] = b.y[i] / std::sqrt(static_cast<double>(b.count[i]) * static_cast<double>(s.segments));
-        out.set("log_frequency", b.x);
-        out.set("log_power", b.y);
-        out.set("log_power_error", err);
-
-        std::vector<double> f, p, e;
-        analysis::select_range(b.x, b.y, err, def_.fit_min, def_.fit_max, f, p, e);
-        // fit_power_law gives {c, lambda} with P = c f^lambda: alpha = -lambda.
-        analysis::FitResult r = analysis::fit_power_law(f, p, e);
-        if (r.ok) {
-            // Birge ratio: the errors above are a lower bound (correlated
-            // ordinates), so a chi^2 per degree of freedom above 1 widens
-            // the error; one below 1 does not narrow it.
-            const double scale = r.chi2_dof > 1 ? std::sqrt(r.chi2_dof) : 1.0;
-            r.params = {-r.params[1]};
-            r.errors = {r.errors[1] * scale};
-        }
-        report_fit(out, r, {"alpha"});
+        out.set("frequency", p.welch.frequency);
+        out.set("power", p.welch.power);
+        out.set("log_frequency", p.bins.x);
+        out.set("log_power", p.bins.y);
+        out.set("log_power_error", p.bin_error);
+        report_fit(out, p.alpha, {"alpha"});
     }
 
 private:

@@ -28,6 +28,7 @@ void common_defaults(gg_measure_def& d, int32_t kind) {
     d.particles = nullptr;
     d.particle_count = 16;
     d.fit_min = d.fit_max = d.fit2_min = d.fit2_max = std::numeric_limits<double>::quiet_NaN();
+    d.repeat_window = 0;
 }
 
 const KindEntry* find_kind(int32_t kind) {
@@ -35,6 +36,7 @@ const KindEntry* find_kind(int32_t kind) {
         &kEnergyKind,        &kCollisionRateKind, &kSnapshotsKind,
         &kDissipationPlacesKind, &kVelocityKind,  &kCorrelationsKind,
         &kStructureKind,     &kDissipatedEnergyKind, &kTracersKind,
+        &kRepeatsKind,       &kPlaceWindowsKind,
     };
     for (const KindEntry* e : table)
         if (e->kind == kind) return e;
@@ -84,25 +86,30 @@ Failure require_series_capacity(const gg_measure_def& d) {
 }
 
 Failure require_positive(double v, const char* field) {
-    if (!std::isfinite(v)) return fail(GG_ERR_NOT_FINITE, std::string(field) + " is not finite");
-    if (!(v > 0)) return fail(GG_ERR_OUT_OF_RANGE, std::string(field) + " = " + std::to_string(v) + " must be > 0");
+    if (!std::isfinite(v)) return fail(GG_ERR_NOT_FINITE, std::string(field) + " is not finite", field);
+    if (!(v > 0))
+        return fail(GG_ERR_OUT_OF_RANGE, std::string(field) + " = " + std::to_string(v) + " must be > 0", field);
     return ok();
 }
 
 Failure require_range_count(int64_t v, int64_t lo, int64_t hi, const char* field) {
     if (v < lo || v > hi)
-        return fail(GG_ERR_OUT_OF_RANGE, std::string(field) + " = " + std::to_string(v) + " must be in [" +
-                                             std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    std::string(field) + " = " + std::to_string(v) + " must be in [" + std::to_string(lo) + ", " +
+                        std::to_string(hi) + "]",
+                    field);
     return ok();
 }
 
 Failure require_fit_range(double lo, double hi, const char* lo_name, const char* hi_name) {
     if (std::isinf(lo) || std::isinf(hi))
-        return fail(GG_ERR_NOT_FINITE,
-                    std::string(lo_name) + " and " + hi_name + " must be finite or NaN (automatic)");
+        return fail(GG_ERR_NOT_FINITE, std::string(lo_name) + " and " + hi_name + " must be finite or NaN (automatic)",
+                    std::isinf(lo) ? lo_name : hi_name);
     if (!std::isnan(lo) && !std::isnan(hi) && !(lo < hi))
-        return fail(GG_ERR_INVALID_ARGUMENT, std::string(lo_name) + " = " + std::to_string(lo) +
-                                                 " must be below " + hi_name + " = " + std::to_string(hi));
+        return fail(GG_ERR_INVALID_ARGUMENT,
+                    std::string(lo_name) + " = " + std::to_string(lo) + " must be below " + hi_name + " = " +
+                        std::to_string(hi),
+                    lo_name);
     return ok();
 }
 

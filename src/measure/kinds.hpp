@@ -42,5 +42,7 @@ extern const KindEntry kCorrelationsKind;       // correlations.cpp
 extern const KindEntry kStructureKind;          // structure.cpp
 extern const KindEntry kDissipatedEnergyKind;   // dissipated_energy.cpp
 extern const KindEntry kTracersKind;            // tracers.cpp
+extern const KindEntry kRepeatsKind;            // repeats.cpp
+extern const KindEntry kPlaceWindowsKind;       // place_windows.cpp
 
 }  // namespace gg::measure

@@ -324,8 +324,8 @@ Failure make(const gg_measure_def& d, const SimInfo& s, std::unique_ptr<Measurem
                                    require_fit_range(d.fit_min, d.fit_max, "fit_min", "fit_max")});
         f.failed())
         return f;
-    if (!std::isfinite(d.range_max)) return fail(GG_ERR_NOT_FINITE, "range_max is not finite");
-    if (d.range_max < 0) return fail(GG_ERR_OUT_OF_RANGE, "range_max must be >= 0 (0 = automatic)");
+    if (!std::isfinite(d.range_max)) return fail(GG_ERR_NOT_FINITE, "range_max is not finite", "range_max");
+    if (d.range_max < 0) return fail(GG_ERR_OUT_OF_RANGE, "range_max must be >= 0 (0 = automatic)", "range_max");
     const double k0 = 2.0 * M_PI / s.box;
     // Automatic: the first 20 shells (k up to 40 pi / L, past the paper's
     // fit range k <= 100 for L = 1), or 2 pi / sigma if that is smaller.
@@ -333,14 +333,16 @@ Failure make(const gg_measure_def& d, const SimInfo& s, std::unique_ptr<Measurem
     const double kmax = d.range_max > 0 ? d.range_max : std::min(2.0 * M_PI / s.sigma, 20.0 * k0);
     if (kmax < k0 * (1 - 1e-12))
         return fail(GG_ERR_OUT_OF_RANGE, "range_max = " + std::to_string(kmax) +
-                                             " is below the smallest wave vector 2 pi / L = " + std::to_string(k0));
+                                             " is below the smallest wave vector 2 pi / L = " + std::to_string(k0),
+                    "range_max");
     // Half-plane wave vectors, about pi q^2 / 2: each holds six doubles.
     const double q = kmax / k0;
-    if (d.capacity < 1) return fail(GG_ERR_OUT_OF_RANGE, "capacity must be >= 1");
+    if (d.capacity < 1) return fail(GG_ERR_OUT_OF_RANGE, "capacity must be >= 1", "capacity");
     if (0.5 * M_PI * q * q > static_cast<double>(d.capacity))
         return fail(GG_ERR_OUT_OF_RANGE, "range_max = " + std::to_string(kmax) + " gives about " +
                                              std::to_string(0.5 * M_PI * q * q) +
-                                             " wave vectors, more than capacity = " + std::to_string(d.capacity));
+                                             " wave vectors, more than capacity = " + std::to_string(d.capacity),
+                    "range_max");
     out = std::make_unique<Structure>(d, s, kmax);
     return ok();
 }

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fig. 11: trajectories of marked disks, unwrapped across the periodic box,
 // with and without the centre-of-mass displacement; their mean-square
-// displacement, power spectrum and the spectrum's power-law slopes.
+// displacement, power spectrum and the spectrum's power-law slopes; and the
+// centre-of-mass displacement itself (the walk the kicks drive when the
+// centre of mass is free).
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -39,7 +41,8 @@ public:
                 "slope_high_error", "slope_low_com",
                 "slope_low_com_error", "slope_high_com",
                 "slope_high_com_error", "fit_range_low",
-                "fit_range_high", "unwrap_warnings"};
+                "fit_range_high", "unwrap_warnings",
+                "com_x",         "com_y"};
     }
 
     // Positions only (always the lab frame: def.frame concerns velocities).
@@ -120,6 +123,15 @@ public:
         out.set("y", std::move(y));
         out.set("x_com", std::move(xc));
         out.set("y_com", std::move(yc));
+        // The centre of mass's own walk (its displacement since the first
+        // sample), which the tracers' _com results have removed.
+        std::vector<double> cx(ns), cy(ns);
+        for (size_t s = 0; s < ns; ++s) {
+            cx[s] = com_[2 * s];
+            cy[s] = com_[2 * s + 1];
+        }
+        out.set("com_x", std::move(cx));
+        out.set("com_y", std::move(cy));
     }
 
 private:
@@ -243,12 +255,14 @@ Failure make(const gg_measure_def& d, const SimInfo& s, std::unique_ptr<Measurem
             if (tracers[static_cast<size_t>(k)] < 0 || tracers[static_cast<size_t>(k)] >= s.n)
                 return fail(GG_ERR_OUT_OF_RANGE, "particles[" + std::to_string(k) + "] = " +
                                                      std::to_string(tracers[static_cast<size_t>(k)]) +
-                                                     " is not a disk index in [0, " + std::to_string(s.n) + ")");
+                                                     " is not a disk index in [0, " + std::to_string(s.n) + ")",
+                            "particles");
         std::vector<int64_t> sorted = tracers;
         std::sort(sorted.begin(), sorted.end());
         const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
         if (dup != sorted.end())
-            return fail(GG_ERR_INVALID_ARGUMENT, "particles lists disk " + std::to_string(*dup) + " more than once");
+            return fail(GG_ERR_INVALID_ARGUMENT, "particles lists disk " + std::to_string(*dup) + " more than once",
+                        "particles");
     }
     out = std::make_unique<Tracers>(d, s, std::move(tracers));
     return ok();

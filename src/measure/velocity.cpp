@@ -205,9 +205,10 @@ void defaults(gg_measure_def& d) {
 Failure make(const gg_measure_def& d, const SimInfo& s, std::unique_ptr<Measurement>& out) {
     // Three histograms of bins doubles (plus edges): 48 MB at the cap.
     if (Failure f = require_range_count(d.bins, 1, 1000000, "bins"); f.failed()) return f;
-    if (!std::isfinite(d.range_max)) return fail(GG_ERR_NOT_FINITE, "range_max is not finite");
+    if (!std::isfinite(d.range_max)) return fail(GG_ERR_NOT_FINITE, "range_max is not finite", "range_max");
     if (d.range_max < 0)
-        return fail(GG_ERR_OUT_OF_RANGE, "range_max = " + std::to_string(d.range_max) + " must be >= 0 (0 = automatic)");
+        return fail(GG_ERR_OUT_OF_RANGE, "range_max = " + std::to_string(d.range_max) + " must be >= 0 (0 = automatic)",
+                    "range_max");
     // Merging halves the stored entries: at least `blocks` must remain
     // (blocks itself is checked after make(), hence the clamp).
     const int64_t blocks = std::min<int64_t>(std::max<int64_t>(d.blocks, 2), 1000000);

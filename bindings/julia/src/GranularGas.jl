@@ -130,6 +130,8 @@ const GG_MEASURE_CORRELATIONS = Int32(6)
 const GG_MEASURE_STRUCTURE = Int32(7)
 const GG_MEASURE_DISSIPATED_ENERGY = Int32(8)
 const GG_MEASURE_TRACERS = Int32(9)
+const GG_MEASURE_REPEATS = Int32(10)
+const GG_MEASURE_PLACE_WINDOWS = Int32(11)
 const GG_WINDOW_HANN = Int32(0)
 const GG_WINDOW_RECTANGULAR = Int32(1)
 
@@ -268,6 +270,7 @@ mutable struct MeasureDef
     fit_max::Float64
     fit2_min::Float64
     fit2_max::Float64
+    repeat_window::Float64
 end
 
 "gg_fit: parameters of a fit with their standard errors."
@@ -737,7 +740,8 @@ const KINDS = Dict(:energy => GG_MEASURE_ENERGY, :collision_rate => GG_MEASURE_C
                    :snapshots => GG_MEASURE_SNAPSHOTS, :dissipation_places => GG_MEASURE_DISSIPATION_PLACES,
                    :velocity => GG_MEASURE_VELOCITY, :correlations => GG_MEASURE_CORRELATIONS,
                    :structure => GG_MEASURE_STRUCTURE, :dissipated_energy => GG_MEASURE_DISSIPATED_ENERGY,
-                   :tracers => GG_MEASURE_TRACERS)
+                   :tracers => GG_MEASURE_TRACERS, :repeats => GG_MEASURE_REPEATS,
+                   :place_windows => GG_MEASURE_PLACE_WINDOWS)
 
 "A built-in measurement; closed by `close(m)` or the garbage collector."
 mutable struct Measure

@@ -76,6 +76,8 @@ pub const GG_MEASURE_CORRELATIONS: i32 = 6;
 pub const GG_MEASURE_STRUCTURE: i32 = 7;
 pub const GG_MEASURE_DISSIPATED_ENERGY: i32 = 8;
 pub const GG_MEASURE_TRACERS: i32 = 9;
+pub const GG_MEASURE_REPEATS: i32 = 10;
+pub const GG_MEASURE_PLACE_WINDOWS: i32 = 11;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default)]
@@ -184,6 +186,7 @@ pub struct gg_measure_def {
     pub fit_max: f64,
     pub fit2_min: f64,
     pub fit2_max: f64,
+    pub repeat_window: f64,
 }
 
 #[repr(C)]
