@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Immediate same-pair repeats (GG_MEASURE_REPEATS and the repeat_window
    option of every kind that takes collisions), the windowed places of
-   Figs. 3 and 4 (GG_MEASURE_PLACE_WINDOWS), and the centre-of-mass walk of the
-   tracers kind. Known answers are fed to detached measurements;
+   Figs. 3 and 4 (GG_MEASURE_PLACE_WINDOWS), the centre-of-mass walk of the
+   tracers kind, and the rule that a relaxation fit which does not describe
+   its data is no number. Known answers are fed to detached measurements;
    real runs are checked against the engine's own count of repeats and
    against the test's own detector in a user observer. */
 #include <stdlib.h>
@@ -380,12 +381,44 @@ static void test_tracers_com_walk(void** state) {
     gg_measure_destroy(m);
 }
 
+/* A flat energy (a steady state with noise) has no relaxation to fit: the
+   fit's results are no numbers but GG_ERR_FIT_FAILED saying why; the mean
+   is still there. */
+static void test_flat_energy_is_no_relaxation(void** state) {
+    (void)state;
+    gg_config c = small_config();
+    c.mass = 2;
+    gg_measure_def d = def_of(GG_MEASURE_ENERGY);
+    gg_measure* m = detached_with(&c, &d);
+    const int64_t n2 = 2 * c.n_particles;
+    double* xy = (double*)test_malloc(sizeof(double) * (size_t)n2);
+    double* v = (double*)test_malloc(sizeof(double) * (size_t)n2);
+    for (int64_t k = 0; k < n2; ++k) xy[k] = 0.5;
+    test_rng r = {5};
+    for (int s = 0; s < 2000; ++s) {
+        for (int64_t k = 0; k < n2; k += 2) rng_normal_pair(&r, &v[k], &v[k + 1]);
+        for (int64_t k = 0; k < n2; ++k) v[k] *= 0.03;
+        assert_gg_ok(gg_measure_feed_sample(m, 0.05 * s, xy, v, n2));
+    }
+    double x;
+    const char* names[] = {"E_inf", "A", "tau", "tau_error", "fit_residual_rms"};
+    for (size_t k = 0; k < sizeof names / sizeof names[0]; ++k) {
+        assert_int_equal(gg_measure_get_scalar(m, names[k], &x), GG_ERR_FIT_FAILED);
+        assert_non_null(strstr(gg_last_error(), "does not describe the data"));
+    }
+    assert_true(get_scalar(m, "mean") > 0);
+    test_free(xy);
+    test_free(v);
+    gg_measure_destroy(m);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_repeats_known_answer),    cmocka_unit_test(test_repeat_window_option),
         cmocka_unit_test(test_repeat_window_refused),   cmocka_unit_test(test_repeats_in_a_run),
         cmocka_unit_test(test_place_windows_uniform),   cmocka_unit_test(test_place_windows_clustered),
         cmocka_unit_test(test_place_windows_refused),   cmocka_unit_test(test_tracers_com_walk),
+        cmocka_unit_test(test_flat_energy_is_no_relaxation),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Fig. 1: the energy per particle as a time series, and its relaxation fit
-// E(t) = E_inf + A exp(-(t - t_first) / tau). At most `capacity` points are
+// E(t) = E_inf + A exp(-(t - t_first) / tau), reported only where the
+// energy relaxes (reject_unresolved()). At most `capacity` points are
 // kept: beyond, neighbours are averaged in pairs (analysis/merging_store.hpp).
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -70,6 +72,7 @@ private:
                 return p[0] + p[1] * std::exp(-x / p[2]);
             };
             r = analysis::fit_nonlinear(model, t, e, {}, {tail, a0, tau0});
+            reject_unresolved(r);
         } else {
             r.why = std::to_string(t.size()) + " samples in the fit range; need at least 4";
             r.degenerate = true;
@@ -80,6 +83,26 @@ private:
         else
             out.unavailable("fit_residual_rms", r.degenerate ? GG_ERR_NOT_ENOUGH_DATA : GG_ERR_FIT_FAILED, r.why);
     }
+
+    // A fit describes its data only when the data relax: the amplitude A
+    // and the time constant tau are both at least kResolved standard errors
+    // from zero. A window where the energy is flat (a steady state) gives a
+    // tau that is as large as its error and an E_inf far from the data
+    // (tau = 59850 +- 59851 on 100 time units of the Fig. 1 steady state);
+    // such a fit is reported as failed, with its numbers in the reason.
+    static void reject_unresolved(analysis::FitResult& r) {
+        if (!r.ok) return;
+        const double a = r.params[1], sa = r.errors[1], tau = r.params[2], st = r.errors[2];
+        if (std::fabs(a) >= kResolved * sa && tau >= kResolved * st) return;
+        char why[256];
+        std::snprintf(why, sizeof why,
+                      "the fit does not describe the data: A = %.3g +- %.2g, tau = %.3g +- %.2g; a relaxation "
+                      "needs both at least %g standard errors from 0 (the energy does not relax in this range)",
+                      a, sa, tau, st, kResolved);
+        r.ok = false;
+        r.why = why;
+    }
+    static constexpr double kResolved = 2.0;
 
     SeriesStore series_;  // (time, energy per disk)
 };

@@ -16,6 +16,10 @@ int main(void) {
     gg_sim* sim = NULL;
     gg_config_default(&c, sizeof c);
     c.n_particles = 256;
+    /* Started 50 times hotter than its steady state, so that the energy
+       relaxes over the record and its fit describes it (from the default
+       start the library reports no relaxation). */
+    c.init_kT = 0.05;
     gg_measure_def d;
     gg_measure* energy = NULL;
     gg_measure_def_default(&d, GG_MEASURE_ENERGY, sizeof d);

@@ -14,6 +14,10 @@ program consumer
   real(c_double) :: x(3) = [1.0_c_double, 2.0_c_double, 4.0_c_double], y(3)
   if (gg_config_default(cfg, int(c_sizeof(cfg), c_int32_t)) /= GG_OK) stop 1
   cfg%n_particles = 256
+  ! Started 50 times hotter than its steady state, so that the energy relaxes
+  ! over the record and its fit describes it (from the default start the
+  ! library reports no relaxation).
+  cfg%init_kT = 0.05_c_double
   if (gg_sim_create(cfg, sim) /= GG_OK) then
     print *, gg_error_message()
     stop 1
