@@ -28,21 +28,29 @@ message(STATUS "granulargas program: MPI sweeps ${GG_PROGRAM_MPI} (GG_WITH_MPI=$
 # The reusable part (scene -> run -> record; sweeps, thread pool, MPI):
 # a static library that later commands link as well.
 add_library(granulargas_program_lib STATIC
-  lib/distribute.cpp
-  lib/files.cpp
-  lib/interrupt.cpp
-  lib/output_folder.cpp
-  lib/pool.cpp
-  lib/run.cpp
-  lib/runner.cpp
-  lib/paper.cpp
-  lib/scene.cpp
-  lib/state_file.cpp
-  lib/sweep.cpp
-  lib/toml_input.cpp
-  lib/trajectory.cpp
+  lib/base/atomic_file.cpp
+  lib/base/distribute.cpp
+  lib/base/interrupt.cpp
+  lib/base/output_folder.cpp
+  lib/base/pool.cpp
+  lib/base/state_file.cpp
+  lib/base/toml_input.cpp
+  lib/base/trajectory.cpp
+  lib/scene/measure_keys.cpp
+  lib/scene/scene_check.cpp
+  lib/scene/scene_keys.cpp
+  lib/scene/scene_parse.cpp
+  lib/scene/scene_text.cpp
+  lib/scene/values.cpp
+  lib/replica/records.cpp
+  lib/replica/replica.cpp
+  lib/replica/results.cpp
+  lib/replica/tables.cpp
+  lib/run/run_command.cpp
+  lib/sweep/sweep_file.cpp
+  lib/paper/paper_command.cpp
   ${PROJECT_SOURCE_DIR}/src/common/regular_file.cpp)
-target_include_directories(granulargas_program_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(granulargas_program_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
 # That one header of the library's inside, alone on an include path.
 configure_file(${PROJECT_SOURCE_DIR}/src/common/regular_file.hpp
                ${CMAKE_CURRENT_BINARY_DIR}/library_inside/common/regular_file.hpp COPYONLY)

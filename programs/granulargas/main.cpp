@@ -10,12 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "lib/paper.hpp"
-#include "lib/run.hpp"
-#include "lib/scene.hpp"
-#include "lib/sweep.hpp"
-#include "lib/toml_input.hpp"
-#include "lib/trajectory.hpp"
+#include "paper/paper.hpp"
+#include "run/run.hpp"
+#include "scene/scene.hpp"
+#include "sweep/sweep.hpp"
+#include "base/interrupt.hpp"
+#include "base/toml_input.hpp"
+#include "base/trajectory.hpp"
 
 namespace {
 

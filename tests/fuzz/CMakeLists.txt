@@ -14,16 +14,17 @@ foreach(target config state checkpoint measure)
                -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/new_${target}
                ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
 endforeach()
-# The program's scene parser (programs/granulargas/lib/scene.cpp and the
+# The program's scene parser (programs/granulargas/lib/scene/ and the
 # TOML reader in front of it), toml++ compiled in header-only so that the
 # fuzzer's coverage reaches it too. Seeds: the example and test scenes.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP_FUZZ REQUIRED tomlplusplus)
 find_package(nlohmann_json 3.10 REQUIRED)
 set(GG_PROGRAM_LIB ${PROJECT_SOURCE_DIR}/programs/granulargas/lib)
-add_executable(fuzz_scene fuzz_scene.cpp ${GG_PROGRAM_LIB}/scene.cpp ${GG_PROGRAM_LIB}/toml_input.cpp
-               ${GG_PROGRAM_LIB}/output_folder.cpp)
-target_include_directories(fuzz_scene PRIVATE ${PROJECT_SOURCE_DIR}/programs/granulargas ${PROJECT_SOURCE_DIR}/src
+file(GLOB GG_PROGRAM_SCENE ${GG_PROGRAM_LIB}/scene/*.cpp)
+add_executable(fuzz_scene fuzz_scene.cpp ${GG_PROGRAM_SCENE} ${GG_PROGRAM_LIB}/base/toml_input.cpp
+               ${GG_PROGRAM_LIB}/base/output_folder.cpp)
+target_include_directories(fuzz_scene PRIVATE ${GG_PROGRAM_LIB} ${PROJECT_SOURCE_DIR}/src
                            ${TOMLPP_FUZZ_INCLUDE_DIRS})
 target_compile_definitions(fuzz_scene PRIVATE TOML_HEADER_ONLY=1)
 target_link_libraries(fuzz_scene PRIVATE granulargas_static nlohmann_json::nlohmann_json)

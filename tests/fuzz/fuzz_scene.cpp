@@ -8,8 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "lib/scene.hpp"
-#include "lib/toml_input.hpp"
+#include "base/toml_input.hpp"
+#include "scene/scene.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

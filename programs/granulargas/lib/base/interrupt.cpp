@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "interrupt.hpp"
+#include "base/interrupt.hpp"
 
 #include <csignal>
 #include <sched.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "sweep.hpp"
+#include "sweep/sweep.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,12 +12,15 @@
 #include <set>
 #include <sstream>
 
-#include "distribute.hpp"
-#include "files.hpp"
-#include "output_folder.hpp"
-#include "pool.hpp"
-#include "run.hpp"
-#include "toml_input.hpp"
+#include "base/distribute.hpp"
+#include "base/interrupt.hpp"
+#include "base/atomic_file.hpp"
+#include "replica/records.hpp"
+#include "replica/tables.hpp"
+#include "base/output_folder.hpp"
+#include "base/pool.hpp"
+#include "run/run.hpp"
+#include "base/toml_input.hpp"
 
 namespace ggp {
 namespace fs = std::filesystem;
@@ -115,8 +118,7 @@ RunRecord record_from_json(const nlohmann::ordered_json& j) {
     r.id = j.at("id").get<std::string>();
     for (const auto& k : j.at("param_order")) r.params.emplace_back(k.get<std::string>(), j.at("params").at(k.get<std::string>()));
     r.seed = j.at("seed").get<uint64_t>();
-    const std::string s = j.at("status").get<std::string>();
-    r.status = s == "finished" ? Status::finished : s == "interrupted" ? Status::interrupted : Status::failed;
+    r.status = status_from(j.at("status").get<std::string>());
     r.error = j.at("error").get<std::string>();
     r.counters = counters_from_json(j.at("counters"));
     const auto& c = j.at("config");

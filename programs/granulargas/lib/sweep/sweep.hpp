@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
-#include "runner.hpp"
-#include "scene.hpp"
+#include "replica/replica.hpp"
+#include "scene/scene.hpp"
 
 namespace ggp {
 

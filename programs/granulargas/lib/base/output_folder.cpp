@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "output_folder.hpp"
+#include "base/output_folder.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "runner.hpp"
-#include "scene.hpp"
+#include "replica/replica.hpp"
+#include "scene/scene.hpp"
 
 namespace ggp {
 

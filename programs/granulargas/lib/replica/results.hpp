@@ -1,20 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// One replica of a scene: one gg_sim on the calling thread, from its initial
-// state through the burn-in and the run, with its measurements, trajectory
-// and checkpoints. The result is a plain record (ReplicaResult) that the
-// run folder, the sweep table and MPI transfer all use.
+// What one replica leaves: its counters, every result of its measurements,
+// its status. A plain record that the run folder, the sweep table and an
+// MPI transfer all use.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "interrupt.hpp"
-#include "scene.hpp"
+#include "granulargas/granulargas.h"
 
 namespace ggp {
 
@@ -40,6 +35,7 @@ struct Counters {
 
 enum class Status { finished, interrupted, failed };
 const char* status_name(Status s);
+Status status_from(const std::string& name);
 
 struct ReplicaResult {
     int64_t replica = 0;
@@ -50,6 +46,7 @@ struct ReplicaResult {
     std::vector<MeasureResult> measures;
     gg_config config{};          // the effective configuration (derived diameter filled in)
     double wall_seconds = 0;     // this session's
+    double cpu_seconds = 0;      // this session's, of the thread that ran it
     double replayed_time = 0;    // simulated time re-run on resume to rebuild measurements
     bool resumed = false;
 
@@ -57,39 +54,5 @@ struct ReplicaResult {
     // "measure.result" -> value, NaN when unavailable.
     std::map<std::string, double> scalars() const;
 };
-
-// With arrays = false only the scalars, counters and status (what a sweep
-// table and an MPI transfer need).
-nlohmann::ordered_json replica_to_json(const ReplicaResult& r, bool arrays);
-ReplicaResult replica_from_json(const nlohmann::ordered_json& j);
-
-// Shared between the worker running a replica and whoever shows progress.
-struct Progress {
-    std::atomic<double> fraction{0};
-    std::atomic<double> time{0};
-    std::atomic<int64_t> collisions{0};
-    std::atomic<double> energy{0};  // current kinetic energy per disk, COM frame
-    std::atomic<bool> running{false};
-    std::atomic<bool> done{false};
-};
-
-struct ReplicaJob {
-    const Scene* scene = nullptr;
-    int64_t replica = 0;
-    std::string dir;          // the run folder (exists)
-    bool resume = false;      // continue from dir/checkpoints if there is a checkpoint
-    Progress* progress = nullptr;
-    double interrupt_at = -1;  // tests: act as if SIGINT arrived once t0 + this is passed (< 0: never)
-};
-
-// Runs (or resumes) one replica. Never throws; failures are in the result.
-// A finished replica's result is also saved in dir/checkpoints so that a
-// resumed run does not redo it.
-ReplicaResult run_replica(const ReplicaJob& job);
-
-// The saved result of a finished replica, if dir holds one for this scene.
-bool load_finished_replica(const std::string& dir, int64_t replica, ReplicaResult& out);
-
-std::string checkpoint_dir(const std::string& dir);
 
 }  // namespace ggp

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "paper.hpp"
+#include "paper/paper.hpp"
 
 #include <sys/resource.h>
 #include <sys/time.h>
@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "pool.hpp"
+#include "base/pool.hpp"
 
 extern "C" {
 // The job programs (programs/granulargas/paper/job_*.c): plain C hosts of

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "run.hpp"
+#include "run/run.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -16,9 +16,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "files.hpp"
-#include "output_folder.hpp"
-#include "pool.hpp"
+#include "base/atomic_file.hpp"
+#include "replica/records.hpp"
+#include "replica/tables.hpp"
+#include "base/output_folder.hpp"
+#include "base/pool.hpp"
 
 extern char** environ;
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "pool.hpp"
+#include "base/pool.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "state_file.hpp"
+#include "base/state_file.hpp"
 
 #include <algorithm>
 #include <cctype>

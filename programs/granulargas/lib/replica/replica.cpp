@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "runner.hpp"
+#include "replica/replica.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -11,10 +11,12 @@
 #include <memory>
 #include <sstream>
 
-#include "files.hpp"
-#include "interrupt.hpp"
-#include "state_file.hpp"
-#include "trajectory.hpp"
+#include "base/atomic_file.hpp"
+#include "replica/records.hpp"
+#include "replica/tables.hpp"
+#include "base/interrupt.hpp"
+#include "base/state_file.hpp"
+#include "base/trajectory.hpp"
 
 namespace ggp {
 namespace fs = std::filesystem;
@@ -727,31 +729,7 @@ private:
 
 }  // namespace
 
-const char* status_name(Status s) {
-    return s == Status::finished ? "finished" : s == Status::interrupted ? "interrupted" : "failed";
-}
-
 std::string checkpoint_dir(const std::string& dir) { return dir + "/checkpoints"; }
-
-std::map<std::string, double> ReplicaResult::scalars() const {
-    std::map<std::string, double> s;
-    for (const MeasureResult& m : measures) {
-        for (const std::string& name : m.order) {
-            auto it = m.values.find(name);
-            const std::string key = m.name + "." + name;
-            if (it == m.values.end()) {
-                if (m.unavailable.count(name) && is_scalar_name(m.kind, name)) s[key] = NAN;
-                continue;
-            }
-            if (it->second.size() == 1) s[key] = it->second[0];
-            else if (it->second.size() == 2 && is_range_name(m.kind, name)) {
-                s[key + "_min"] = it->second[0];
-                s[key + "_max"] = it->second[1];
-            }
-        }
-    }
-    return s;
-}
 
 ReplicaResult run_replica(const ReplicaJob& job) {
     ReplicaResult out;

@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "toml_input.hpp"
+#include "base/toml_input.hpp"
 
 #include <cctype>
 #include <vector>
 
 #include "common/regular_file.hpp"
-#include "scene.hpp"
 
 namespace ggp {
 
@@ -232,6 +231,12 @@ private:
 };
 
 }  // namespace
+
+std::string where(const toml::source_region& r) {
+    if (!r.begin) return "";
+    std::string s = r.path ? *r.path : std::string("<scene>");
+    return s + ":" + std::to_string(r.begin.line) + ":" + std::to_string(r.begin.column) + ": ";
+}
 
 ScanProblem scan_toml(std::string_view text, int limit) { return DepthScan(text, limit).run(); }
 

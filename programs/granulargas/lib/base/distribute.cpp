@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "distribute.hpp"
+#include "base/distribute.hpp"
 
 #include <chrono>
 #include <cstdint>
@@ -13,8 +13,8 @@
 #include <mpi.h>
 #endif
 
-#include "pool.hpp"
-#include "runner.hpp"
+#include "base/pool.hpp"
+#include "base/interrupt.hpp"
 
 namespace ggp {
 

@@ -16,14 +16,11 @@
 #include <toml++/toml.h>
 
 #include "granulargas/granulargas.h"
+#include "base/toml_input.hpp"
+#include "granulargas/granulargas.h"
 #include "granulargas/measure.h"
 
 namespace ggp {
-
-// A bad scene or sweep: the message starts with "FILE:LINE:COLUMN: KEY: ".
-struct SceneError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 // When a measurement or a trajectory records.
 enum class During { burn_in, run, all };
@@ -130,8 +127,5 @@ const KindInfo* find_kind(const std::string& name);
 const KindInfo* find_kind(int32_t id);
 
 const char* during_name(During d);
-
-// "file:line:col: " of a node, or "" if it has no source.
-std::string where(const toml::source_region& r);
 
 }  // namespace ggp

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "trajectory.hpp"
+#include "base/trajectory.hpp"
 
 #include <hdf5.h>
 

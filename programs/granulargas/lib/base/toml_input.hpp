@@ -12,12 +12,21 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include <toml++/toml.h>
 
 namespace ggp {
+
+// A bad scene or sweep: the message starts with "FILE:LINE:COLUMN: KEY: ".
+struct SceneError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// "file:line:col: " of a node, or "" if it has no source.
+std::string where(const toml::source_region& r);
 
 // Largest scene or sweep file read.
 constexpr std::uint64_t kMaxTomlBytes = std::uint64_t{64} << 20;

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The library's own check of a scene: its configuration and every
+// measurement, made without building a state (detached measurements). A
+// refusal points at the scene key of the field the library names
+// (gg_last_error_field(), not the English message).
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <new>
+#include <utility>
+
+#include "scene/key_table.hpp"
+#include "scene/values.hpp"
+
+namespace ggp {
+
+namespace {
+
+// The scene key of a gg_config field ("system" when there is none).
+std::string config_key(const std::string& field) {
+    static const std::pair<const char*, const char*> keys[] = {
+        {"n_particles", "system.n_particles"},
+        {"box_length", "system.box_length"},
+        {"area_fraction", "system.area_fraction"},
+        {"diameter", "system.diameter"},
+        {"mass", "system.mass"},
+        {"restitution", "system.restitution"},
+        {"rotation_max", "system.rotation_max_degrees"},
+        {"rotation_policy", "system.rotation_policy"},
+        {"tc_time", "system.tc_time"},
+        {"drive", "drive.kind"},
+        {"kick_period", "drive.period"},
+        {"kick_amplitude", "drive.amplitude"},
+        {"kick_distribution", "drive.distribution"},
+        {"com_policy", "drive.com"},
+        {"init_positions", "initial.positions"},
+        {"init_velocities", "initial.velocities"},
+        {"init_kT", "initial.kT"},
+        {"seed", "seed"},
+    };
+    for (const auto& [f, key] : keys)
+        if (field == f) return key;
+    return "system";
+}
+
+// Memory running out is not the scene's fault.
+bool refused(gg_status st) {
+    if (st == GG_ERR_OUT_OF_MEMORY) throw std::bad_alloc();
+    return st != GG_OK;
+}
+
+[[noreturn]] void config_refused(const toml::table* table) {
+    const std::string msg = gg_last_error();
+    const std::string key = config_key(gg_last_error_field());
+    const toml::node* n = find_path(table, key);
+    fail_at(n ? n->source() : (table ? table->source() : toml::source_region{}), key, msg);
+}
+
+[[noreturn]] void measure_refused(const MeasureSpec& spec, size_t i, const toml::table* table) {
+    const std::string msg = gg_last_error();
+    const std::string field = gg_last_error_field();
+    const toml::node* marr_node = table ? table->get("measure") : nullptr;
+    const toml::array* marr = marr_node ? marr_node->as_array() : nullptr;
+    const toml::table* mt = marr && i < marr->size() ? (*marr)[i].as_table() : nullptr;
+    std::string key = "measure[" + std::to_string(i) + "]";
+    toml::source_region r = mt ? mt->source() : (table ? table->source() : toml::source_region{});
+    // The measurement key of the same name, where the scene set it.
+    if (!field.empty() && mt && mt->get(field)) {
+        key += "." + field;
+        r = mt->get(field)->source();
+    }
+    fail_at(r, key, "measurement \"" + spec.name + "\": " + msg);
+}
+
+}  // namespace
+
+void validate_with_library(const Scene& s, const toml::table* table) {
+    if (!s.checkpoint_file.empty()) return;  // the checkpoint's configuration is checked when it loads
+    gg_measure_def probe;
+    gg_measure_def_default(&probe, GG_MEASURE_COLLISION_RATE, sizeof probe);
+    gg_measure* m = nullptr;
+    if (refused(gg_measure_create_detached(&s.config, &probe, &m))) config_refused(table);
+    gg_measure_destroy(m);
+    for (size_t i = 0; i < s.measures.size(); ++i) {
+        const MeasureSpec& spec = s.measures[i];
+        gg_measure_def d = spec.def;
+        d.start = NAN;
+        d.stop = std::numeric_limits<double>::infinity();
+        d.particles = spec.particles.empty() ? nullptr : spec.particles.data();
+        if (!spec.particles.empty()) d.particle_count = static_cast<int64_t>(spec.particles.size());
+        if (refused(gg_measure_create_detached(&s.config, &d, &m))) measure_refused(spec, i, table);
+        gg_measure_destroy(m);
+    }
+}
+
+}  // namespace ggp

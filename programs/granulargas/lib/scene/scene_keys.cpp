@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The scene's keys, one table (Key: path, type, unit, documentation, how to
+// read it into a Scene and how to write it back), section by section. The
+// parser, the resolved output and `granulargas defaults` all come from it.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "base/output_folder.hpp"
+#include "scene/key_table.hpp"
+#include "scene/values.hpp"
+
+namespace ggp {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+
+const std::vector<std::string> kRotation{"rotate_anyway", "resample", "skip"};
+const std::vector<std::string> kDrive{"none", "periodic", "poisson"};
+const std::vector<std::string> kKick{"uniform", "gaussian"};
+const std::vector<std::string> kCom{"subtract", "free"};
+const std::vector<std::string> kPositions{"random", "square_lattice", "hex_lattice", "file"};
+const std::vector<std::string> kVelocities{"maxwell", "at_rest", "file"};
+const std::vector<std::string> kUnits{"time", "collisions"};
+
+nlohmann::ordered_json span_value(const Span& s) {
+    if (s.collisions) return static_cast<int64_t>(s.value);
+    return s.value;
+}
+
+// Appends a Key to the table.
+struct KeyAdder {
+    std::vector<Key>& v;
+    void operator()(std::string path, std::string type, std::string unit, std::string doc, Key::Reader read,
+                    Key::Writer write) {
+        v.push_back(Key{std::move(path), std::move(type), std::move(unit), std::move(doc), std::move(read),
+                        std::move(write)});
+    }
+};
+
+void identity_keys(KeyAdder& add) {
+    add("name", "string", "", "Name of the scene; the output folder is named after it (no '/', not \".\" or \"..\").",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            s.name = read_string(n, key);
+            const std::string problem = folder_name_problem(s.name);
+            if (!problem.empty()) fail_at(n.source(), key, "\"" + s.name + "\" " + problem);
+        },
+        [](const Scene& s) { return nlohmann::ordered_json(s.name); });
+    add("seed", "integer", "", "Seed of every random stream (placement, velocities, kicks, rotations); replica k uses seed + k.",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            s.seed = static_cast<uint64_t>(integer_in(n, key, 0, std::numeric_limits<int64_t>::max()));
+        },
+        [](const Scene& s) { return nlohmann::ordered_json(s.seed); });
+}
+
+void system_keys(KeyAdder& add) {
+    add("system.n_particles", "integer", "", "Number of disks N, in [1, 10^8].",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.n_particles = integer_in(n, key, 1, 100000000); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.n_particles); });
+    add("system.box_length", "float", "length", "Side L of the periodic square box; the unit of length of every output.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.box_length = real_in(n, key, 0, kInf, true, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.box_length); });
+    add("system.area_fraction", "float", "", "Area fraction phi = pi N sigma^2 / (4 L^2), in (0, 0.9069]; 0 when system.diameter is given.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.area_fraction = real_in(n, key, 0, 0.9069, false, false); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.area_fraction); });
+    add("system.diameter", "float", "length", "Disk diameter sigma; give it instead of system.area_fraction (0: derived from it).",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.diameter = real_in(n, key, 0, kInf, false, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.diameter); });
+    add("system.mass", "float", "mass", "Mass m of every disk; the unit of mass of every output. The paper's is 2.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.mass = real_in(n, key, 0, kInf, true, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.mass); });
+    add("system.restitution", "float", "", "Restitution coefficient R, in [0, 1].",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.restitution = real_in(n, key, 0, 1, false, false); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.restitution); });
+    add("system.rotation_max_degrees", "float", "degree", "Largest Deltour-Barrat rotation of the post-collision relative velocity, in [0, 180]; 0 turns it off.",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            s.config.rotation_max = real_in(n, key, 0, 180, false, false) * kPi / 180.0;
+        },
+        [](const Scene& s) {
+            // Degrees as written: the exact inverse of the conversion above
+            // for every value read from a file is not guaranteed, so the
+            // shortest decimal that converts back to the same radians.
+            const double rad = s.config.rotation_max;
+            double deg = rad * 180.0 / kPi;
+            for (int p = 1; p <= 17; ++p) {
+                std::ostringstream u;
+                u.precision(p);
+                u << deg;
+                const double d = std::stod(u.str());
+                if (d * kPi / 180.0 == rad) {
+                    deg = d;
+                    break;
+                }
+            }
+            return nlohmann::ordered_json(deg);
+        });
+    add("system.rotation_policy", "choice: rotate_anyway, resample, skip", "",
+        "What a rotation that would make the pair approach again does (docs/model.md).",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            const std::string c = read_choice(n, key, kRotation);
+            s.config.rotation_policy = static_cast<int32_t>(std::find(kRotation.begin(), kRotation.end(), c) - kRotation.begin());
+        },
+        [](const Scene& s) { return nlohmann::ordered_json(kRotation.at(static_cast<size_t>(s.config.rotation_policy))); });
+    add("system.tc_time", "float", "time", "TC model against inelastic collapse: a collision within tc_time of either disk's previous one is elastic; 0 = off.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.tc_time = real_in(n, key, 0, kInf, false, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.tc_time); });
+}
+
+void drive_keys(KeyAdder& add) {
+    add("drive.kind", "choice: periodic, poisson, none", "", "Kicks at t = k T (periodic, the paper's), at Poisson times of mean spacing T, or none (a free gas).",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            const std::string c = read_choice(n, key, {"periodic", "poisson", "none"});
+            s.config.drive = static_cast<int32_t>(std::find(kDrive.begin(), kDrive.end(), c) - kDrive.begin());
+        },
+        [](const Scene& s) { return nlohmann::ordered_json(kDrive.at(static_cast<size_t>(s.config.drive))); });
+    add("drive.period", "float", "time", "Kick period T > 0, at least GG_MIN_KICK_PERIOD_FRACTION = 1e-7 of sigma / max(dV, sqrt(2 kT / m)).",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.kick_period = real_in(n, key, 0, kInf, true, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.kick_period); });
+    add("drive.amplitude", "float", "length/time", "Kick amplitude dV >= 0: each velocity component gains a random number in [-dV, dV].",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.kick_amplitude = real_in(n, key, 0, kInf, false, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.kick_amplitude); });
+    add("drive.distribution", "choice: uniform, gaussian", "", "Distribution of a kick's components (gaussian: same variance dV^2/3).",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            const std::string c = read_choice(n, key, kKick);
+            s.config.kick_distribution = static_cast<int32_t>(std::find(kKick.begin(), kKick.end(), c) - kKick.begin());
+        },
+        [](const Scene& s) { return nlohmann::ordered_json(kKick.at(static_cast<size_t>(s.config.kick_distribution))); });
+    add("drive.com", "choice: subtract, free", "", "Subtract the mean velocity after each kick (the paper's) or leave the centre of mass free.",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            const std::string c = read_choice(n, key, kCom);
+            s.config.com_policy = static_cast<int32_t>(std::find(kCom.begin(), kCom.end(), c) - kCom.begin());
+        },
+        [](const Scene& s) { return nlohmann::ordered_json(kCom.at(static_cast<size_t>(s.config.com_policy))); });
+}
+
+void initial_keys(KeyAdder& add) {
+    add("initial.positions", "choice: random, square_lattice, hex_lattice, file", "",
+        "Initial positions: random sequential addition, a lattice, or the x, y columns of initial.file.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.positions = read_choice(n, key, kPositions); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.positions); });
+    add("initial.velocities", "choice: maxwell, at_rest, file", "",
+        "Initial velocities: Maxwellian with energy exactly N kT, at rest, or the vx, vy columns of initial.file.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.velocities = read_choice(n, key, kVelocities); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.velocities); });
+    add("initial.kT", "float", "energy", "kT of the initial Maxwellian (kinetic energy per disk); the paper's E(0) = 1.65e-3.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.init_kT = real_in(n, key, 0, kInf, false, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.init_kT); });
+    add("initial.file", "string", "", "CSV file with a header and N rows: columns x, y (length) and, for velocities = \"file\", vx, vy (length/time). Relative to the scene file.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.state_file = read_string(n, key); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.state_file); });
+    add("initial.checkpoint", "string", "", "Start from this checkpoint (gg_sim_save_file, or a run's checkpoint.ggck): it defines the system, the drive, the state and the random streams. Relative to the scene file.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.checkpoint_file = read_string(n, key); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.checkpoint_file); });
+}
+
+void run_keys(KeyAdder& add) {
+    auto span_key = [&](const std::string& path, Span Scene::*field, const std::string& unit_path, bool positive,
+                        const std::string& doc) {
+        add(path, "float or integer", "time or collisions", doc,
+            [field, positive](Scene& s, const toml::node& n, const std::string& key) {
+                (s.*field).value = real_in(n, key, 0, kInf, positive, true);
+            },
+            [field](const Scene& s) { return span_value(s.*field); });
+        add(unit_path, "choice: time, collisions", "", "Unit of " + path + ".",
+            [field](Scene& s, const toml::node& n, const std::string& key) {
+                (s.*field).collisions = read_choice(n, key, kUnits) == "collisions";
+            },
+            [field](const Scene& s) { return nlohmann::ordered_json((s.*field).collisions ? "collisions" : "time"); });
+    };
+    span_key("run.burn_in", &Scene::burn_in, "run.burn_in_unit", false,
+             "Length of the burn-in (relaxation) before the run proper; measurements and trajectories with during = \"run\" start after it.");
+    span_key("run.duration", &Scene::duration, "run.duration_unit", true, "Length of the run after the burn-in (> 0).");
+    add("run.replicas", "integer", "", "Independent realisations (seeds seed, seed + 1, ...), run in parallel; errors of the summary come from their spread. In [1, 10000].",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.replicas = integer_in(n, key, 1, 10000); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.replicas); });
+}
+
+void output_keys(KeyAdder& add) {
+    add("output.directory", "string", "", "Output folder, below the working directory (no \"..\", not absolute: -o names any other); \"\" = the scene's name.",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            s.directory = read_string(n, key);
+            const std::string problem = output_path_problem(s.directory);
+            if (!problem.empty()) fail_at(n.source(), key, "\"" + s.directory + "\" " + problem);
+        },
+        [](const Scene& s) { return nlohmann::ordered_json(s.directory); });
+    add("output.figures", "bool", "", "Draw a PNG per measurement with matplotlib (/usr/bin/python3); a missing plotter never fails the run.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.figures = read_bool(n, key); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.figures); });
+
+    add("checkpoint.interval", "float", "time", "Write a checkpoint every this much simulated time; 0 = only on SIGINT/SIGTERM and at the end.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.checkpoint_interval = real_in(n, key, 0, kInf, false, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.checkpoint_interval); });
+    add("checkpoint.wall_interval", "float", "second", "Also write one after this much wall-clock time since the last; 0 = never.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.checkpoint_wall_interval = real_in(n, key, 0, kInf, false, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.checkpoint_wall_interval); });
+}
+
+void trajectory_keys(KeyAdder& add) {
+    add("trajectory.formats", "array of \"xyz\", \"h5md\"", "", "Trajectory files to write: extended XYZ (trajectory.xyz, OVITO and ASE read it) and H5MD 1.1 (trajectory.h5).",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            const toml::array* a = n.as_array();
+            if (!a) fail_at(n.source(), key, "expected an array of strings, e.g. [\"xyz\", \"h5md\"]");
+            s.trajectory.xyz = s.trajectory.h5md = false;
+            for (const toml::node& e : *a) {
+                const std::string f = read_choice(e, key, {"xyz", "h5md"});
+                (f == "xyz" ? s.trajectory.xyz : s.trajectory.h5md) = true;
+            }
+        },
+        [](const Scene& s) {
+            nlohmann::ordered_json a = nlohmann::ordered_json::array();
+            if (s.trajectory.xyz) a.push_back("xyz");
+            if (s.trajectory.h5md) a.push_back("h5md");
+            return a;
+        });
+    add("trajectory.interval", "float", "time", "Simulated time between frames (> 0).",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.trajectory.interval = real_in(n, key, 0, kInf, true, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.trajectory.interval); });
+    add("trajectory.during", "choice: run, burn_in, all", "", "Which part of the run the frames cover.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.trajectory.during = read_during(n, key); },
+        [](const Scene& s) { return nlohmann::ordered_json(during_name(s.trajectory.during)); });
+    add("trajectory.velocities", "bool", "", "Store velocities (lab frame) with the positions.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.trajectory.velocities = read_bool(n, key); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.trajectory.velocities); });
+    add("trajectory.replica", "integer", "", "The replica whose trajectory is written, in [0, run.replicas).",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.trajectory.replica = integer_in(n, key, 0, 9999); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.trajectory.replica); });
+}
+
+}  // namespace
+
+const std::vector<Key>& keys() {
+    static const std::vector<Key> k = [] {
+        std::vector<Key> v;
+        KeyAdder add{v};
+        for (void (*section)(KeyAdder&) : {identity_keys, system_keys, drive_keys, initial_keys, run_keys,
+                                           output_keys, trajectory_keys})
+            section(add);
+        return v;
+    }();
+    return k;
+}
+
+const Key* find_key(const std::string& path) {
+    for (const Key& k : keys())
+        if (k.path == path) return &k;
+    return nullptr;
+}
+
+}  // namespace ggp
