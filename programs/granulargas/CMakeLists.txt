@@ -42,10 +42,14 @@ add_library(granulargas_program_lib STATIC
   lib/scene/scene_parse.cpp
   lib/scene/scene_text.cpp
   lib/scene/values.cpp
+  lib/replica/measure_set.cpp
+  lib/replica/position.cpp
   lib/replica/records.cpp
   lib/replica/replica.cpp
   lib/replica/results.cpp
+  lib/replica/sim_io.cpp
   lib/replica/tables.cpp
+  lib/replica/trajectory_recorder.cpp
   lib/run/run_command.cpp
   lib/sweep/sweep_file.cpp
   lib/paper/paper_command.cpp

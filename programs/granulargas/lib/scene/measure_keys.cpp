@@ -106,6 +106,10 @@ const std::vector<MeasureKey>& measure_keys() {
     return k;
 }
 
+bool MeasureSpec::keeps(const std::string& name) const {
+    return results.empty() || name == "callback_seconds" || std::find(results.begin(), results.end(), name) != results.end();
+}
+
 const MeasureKey* find_measure_key(const std::string& name) {
     for (const MeasureKey& k : measure_keys())
         if (k.name == name) return &k;

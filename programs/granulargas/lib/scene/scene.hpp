@@ -39,8 +39,15 @@ struct MeasureSpec {
     gg_measure_def def{};  // library defaults of the kind, then the scene's keys;
                            // start/stop are relative to the run's start (t0)
     bool start_given = false;
+    // interval_unit = "collisions": def.interval is collisions per disk,
+    // converted to time when the measurement begins (replica/measure_set.hpp).
+    bool interval_collisions = false;
     std::vector<int64_t> particles;  // tracers; empty = evenly spaced
+    std::vector<std::string> results;  // the results kept; empty = all
     std::vector<std::string> given;  // keys set in the file (for the resolved output)
+
+    // Whether the result `name` is kept in the run's outputs.
+    bool keeps(const std::string& name) const;
 };
 
 struct TrajectorySpec {

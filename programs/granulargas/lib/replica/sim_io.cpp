@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "replica/sim_io.hpp"
+
+#include <cstring>
+
+#include "base/state_file.hpp"
+
+namespace ggp {
+
+void check(gg_status st, const std::string& what, const gg_sim* sim) {
+    if (st == GG_OK) return;
+    throw ReplicaFailure(what + ": " + gg_status_string(st) + ": " + (sim ? gg_sim_last_error(sim) : gg_last_error()));
+}
+
+Counters read_counters(const gg_sim* sim, double t0) {
+    gg_stats s;
+    std::memset(&s, 0, sizeof s);
+    s.struct_size = sizeof s;
+    check(gg_sim_get_stats(sim, &s), "gg_sim_get_stats", sim);
+    Counters c;
+    c.t0 = t0;
+    c.time = s.time;
+    c.collisions = s.collisions;
+    c.kicks = s.kicks;
+    c.events = s.events;
+    c.roundoff_contacts = s.roundoff_contacts;
+    c.stale_events = s.stale_events;
+    c.cell_crossings = s.cell_crossings;
+    c.kinetic_energy = s.kinetic_energy;
+    c.kinetic_energy_com = s.kinetic_energy_com;
+    c.initial_kinetic_energy = s.initial_kinetic_energy;
+    c.energy_injected = s.energy_injected;
+    c.energy_dissipated = s.energy_dissipated;
+    return c;
+}
+
+// Every result of a measurement, read with the library's getters.
+MeasureResult read_results(const gg_measure* m, const MeasureSpec& spec) {
+    MeasureResult r;
+    r.name = spec.name;
+    r.kind = spec.kind;
+    int64_t count = 0;
+    check(gg_measure_result_count(m, &count), "gg_measure_result_count");
+    for (int64_t i = 0; i < count; ++i) {
+        const char* name = gg_measure_result_name(m, i);
+        if (!name) continue;
+        const std::string n(name);
+        if (!spec.keeps(n)) continue;
+        int64_t len = 0;
+        gg_status st = gg_measure_get(m, name, nullptr, 0, &len);
+        if (st != GG_OK && st != GG_ERR_ARRAY_LENGTH) {
+            r.unavailable[n] = gg_last_error();
+            r.order.push_back(n);
+            continue;
+        }
+        std::vector<double> v(static_cast<size_t>(len));
+        st = gg_measure_get(m, name, v.data(), len, &len);
+        if (st != GG_OK) {
+            r.unavailable[n] = gg_last_error();
+        } else if (n == "callback_seconds") {
+            r.callback_seconds = v.empty() ? 0 : v[0];
+            continue;  // wall time: kept apart from the results
+        } else {
+            r.values[n] = std::move(v);
+        }
+        r.order.push_back(n);
+    }
+    return r;
+}
+
+gg_sim* create_initial(const Scene& sc, uint64_t seed) {
+    gg_sim* sim = nullptr;
+    if (!sc.checkpoint_file.empty()) {
+        check(gg_sim_load_file(sc.resolve(sc.checkpoint_file).c_str(), &sim), "loading initial.checkpoint " +
+                                                                                   sc.resolve(sc.checkpoint_file));
+        return sim;
+    }
+    gg_config c = sc.config;
+    c.seed = seed;
+    c.init_positions = sc.positions == "square_lattice" ? GG_INIT_SQUARE_LATTICE
+                       : sc.positions == "random"       ? GG_INIT_RANDOM
+                                                        : GG_INIT_HEX_LATTICE;  // hex also under a file's positions
+    c.init_velocities = sc.velocities == "maxwell" ? GG_INIT_MAXWELL : GG_INIT_AT_REST;
+    check(gg_sim_create(&c, &sim), "creating the simulation");
+    SimPtr guard;
+    guard.p = sim;
+    if (sc.positions == "file" || sc.velocities == "file") {
+        std::vector<double> xy, v;
+        read_state_file(sc.resolve(sc.state_file), c.n_particles, sc.velocities == "file", xy, v);
+        const int64_t len = 2 * c.n_particles;
+        if (sc.positions == "file") check(gg_sim_set_positions(sim, xy.data(), len), "initial.file positions", sim);
+        if (sc.velocities == "file") check(gg_sim_set_velocities(sim, v.data(), len), "initial.file velocities", sim);
+    }
+    guard.p = nullptr;
+    return sim;
+}
+
+std::vector<unsigned char> state_bytes(const gg_sim* sim) {
+    int64_t size = 0;
+    check(gg_sim_checkpoint_size(sim, &size), "gg_sim_checkpoint_size", sim);
+    std::vector<unsigned char> b(static_cast<size_t>(size));
+    int64_t written = 0;
+    check(gg_sim_save_buffer(sim, b.data(), size, &written), "gg_sim_save_buffer", sim);
+    b.resize(static_cast<size_t>(written));
+    return b;
+}
+
+gg_config read_config(const gg_sim* sim) {
+    gg_config c;
+    c.struct_size = sizeof c;
+    check(gg_sim_get_config(sim, &c), "gg_sim_get_config", sim);
+    return c;
+}
+
+}  // namespace ggp

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "replica/trajectory_recorder.hpp"
+
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "base/trajectory.hpp"
+#include "replica/sim_io.hpp"
+
+namespace ggp {
+
+struct TrajectoryRecorder::Frames {
+    std::vector<std::unique_ptr<TrajectoryWriter>> writers;
+    std::vector<bool> xyz;  // which writer is the XYZ one (its position is bytes)
+    int64_t seen = 0;       // frames delivered so far (the frame index)
+    int64_t skip = 0;       // frames already in the files (a resume replays them)
+    int64_t n = 0;
+    bool velocities = true;
+    std::vector<double> xy, v;
+    std::string error;
+    gg_observer_id id = 0;
+};
+
+namespace {
+
+extern "C" int32_t on_frame(void* user, const gg_sim* sim, const gg_sample_event* ev) {
+    auto* t = static_cast<TrajectoryRecorder::Frames*>(user);
+    const int64_t k = t->seen++;
+    if (k < t->skip) return GG_CONTINUE;
+    try {
+        const int64_t len = 2 * t->n;
+        t->xy.resize(static_cast<size_t>(len));
+        t->v.resize(static_cast<size_t>(len));
+        if (gg_sim_get_positions(sim, t->xy.data(), len) != GG_OK ||
+            (t->velocities && gg_sim_get_velocities(sim, GG_FRAME_LAB, t->v.data(), len) != GG_OK))
+            throw std::runtime_error(gg_sim_last_error(sim));
+        gg_stats s;
+        std::memset(&s, 0, sizeof s);
+        s.struct_size = sizeof s;
+        gg_sim_get_stats(sim, &s);
+        for (auto& w : t->writers) w->frame(k, ev->time, s.collisions, t->xy.data(), t->v.data());
+        return GG_CONTINUE;
+    } catch (const std::exception& e) {
+        t->error = std::string("trajectory: ") + e.what();
+        return 2;  // neither continue nor stop: the advance call fails
+    }
+}
+
+}  // namespace
+
+TrajectoryRecorder::TrajectoryRecorder(const TrajectorySpec& spec, const gg_config& config, const std::string& dir,
+                                       int64_t xyz_keep, int64_t h5md_keep, int64_t frames_seen, int64_t skip)
+    : spec_(spec), f_(std::make_unique<Frames>()) {
+    f_->n = config.n_particles;
+    f_->velocities = spec.velocities;
+    f_->seen = frames_seen;
+    f_->skip = skip;
+    if (spec.xyz) {
+        f_->writers.push_back(open_xyz(dir + "/trajectory.xyz", config, spec.velocities, xyz_keep));
+        f_->xyz.push_back(true);
+    }
+    if (spec.h5md) {
+        f_->writers.push_back(open_h5md(dir + "/trajectory.h5", config, spec.velocities, h5md_keep));
+        f_->xyz.push_back(false);
+    }
+}
+
+TrajectoryRecorder::~TrajectoryRecorder() = default;
+
+void TrajectoryRecorder::attach(gg_sim* sim, Phase p) {
+    if (f_->id != 0 || !records_in(spec_.during, p)) return;
+    gg_observer_def def;
+    gg_observer_def_default(&def, sizeof def);
+    def.user_data = f_.get();
+    def.sample_interval = spec_.interval;
+    check(gg_sim_observe_samples(sim, &def, on_frame, &f_->id), "trajectory observer", sim);
+}
+
+void TrajectoryRecorder::detach_after(gg_sim* sim, Phase p) {
+    if (f_->id <= 0 || p != Phase::burn_in || spec_.during != During::burn_in) return;
+    check(gg_sim_remove_observer(sim, f_->id), "trajectory observer", sim);
+    f_->id = -1;  // done for good
+}
+
+int64_t TrajectoryRecorder::frames() const { return f_->seen; }
+
+const std::string& TrajectoryRecorder::error() const { return f_->error; }
+
+void TrajectoryRecorder::sync(Position& p) {
+    for (size_t i = 0; i < f_->writers.size(); ++i) {
+        const int64_t pos = f_->writers[i]->sync();
+        (f_->xyz[i] ? p.xyz_bytes : p.h5md_frames) = pos;
+    }
+}
+
+void TrajectoryRecorder::close() {
+    for (auto& w : f_->writers) w->sync();
+    f_->writers.clear();
+}
+
+}  // namespace ggp
