@@ -128,6 +128,11 @@ endforeach()
 add_test(NAME include_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/include_layers.sh
                                      ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(include_layers PROPERTIES LABELS "packaging")
+# The same for the program's library: base, scene, replica, run, sweep, paper.
+add_test(NAME program_include_layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/include_layers.sh
+                                             ${PROJECT_SOURCE_DIR}/programs/granulargas/lib
+                                             "common=0 base=0 scene=1 replica=2 run=3 sweep=4 paper=5")
+set_tests_properties(program_include_layers PROPERTIES LABELS "packaging")
 
 # The README's first program is examples/first.c, verbatim.
 add_test(NAME readme_first_program

@@ -29,6 +29,7 @@ message(STATUS "granulargas program: MPI sweeps ${GG_PROGRAM_MPI} (GG_WITH_MPI=$
 # a static library that later commands link as well.
 add_library(granulargas_program_lib STATIC
   lib/base/atomic_file.cpp
+  lib/base/cli.cpp
   lib/base/distribute.cpp
   lib/base/interrupt.cpp
   lib/base/output_folder.cpp
@@ -50,8 +51,17 @@ add_library(granulargas_program_lib STATIC
   lib/replica/sim_io.cpp
   lib/replica/tables.cpp
   lib/replica/trajectory_recorder.cpp
+  lib/base/python.cpp
+  lib/run/describe.cpp
+  lib/run/figures.cpp
   lib/run/run_command.cpp
+  lib/run/run_folder.cpp
+  lib/run/summary.cpp
+  lib/sweep/sweep_command.cpp
   lib/sweep/sweep_file.cpp
+  lib/sweep/sweep_fits.cpp
+  lib/sweep/sweep_outputs.cpp
+  lib/sweep/sweep_runs.cpp
   lib/paper/paper_command.cpp
   ${PROJECT_SOURCE_DIR}/src/common/regular_file.cpp)
 target_include_directories(granulargas_program_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
@@ -63,8 +73,21 @@ target_link_libraries(granulargas_program_lib PUBLIC granulargas PkgConfig::TOML
                       nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(granulargas_program_lib PRIVATE ${GG_WARNINGS})
 target_compile_definitions(granulargas_program_lib PRIVATE
-  GG_PLOT_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/share/granulargas_plot.py"
   GG_PAPER_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/share/granulargas_paper.py")
+target_link_libraries(granulargas_program_lib PRIVATE ${CMAKE_DL_LIBS})
+
+# The program's share folder (its Python package with the granulargas
+# binding it takes the library's fits from, the paper's plan, the
+# examples), laid out in the build tree as it is installed: share/granulargas
+# beside the executable there, BIN/../share/granulargas once installed
+# (lib/base/python.cpp finds either; never the source tree).
+set(GG_SHARE ${CMAKE_CURRENT_BINARY_DIR}/share/granulargas)
+add_custom_target(granulargas_share ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/python ${GG_SHARE}/python
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/bindings/python/granulargas
+          ${GG_SHARE}/python/granulargas
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/examples ${GG_SHARE}/examples
+  COMMENT "granulargas: the share folder in the build tree")
 
 # The jobs of `granulargas paper` (paper/job_*.c): C99 hosts of the public
 # API, each a program of its own whose main is renamed, run as
@@ -89,10 +112,14 @@ add_executable(granulargas_program main.cpp)
 set_target_properties(granulargas_program PROPERTIES OUTPUT_NAME granulargas
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(granulargas_program PRIVATE granulargas_program_lib)
+add_dependencies(granulargas_program granulargas_share)
 target_compile_options(granulargas_program PRIVATE ${GG_WARNINGS})
 
 install(TARGETS granulargas_program RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(PROGRAMS share/granulargas_plot.py share/granulargas_paper.py share/granulargas_paper_report.py share/granulargas_paper_theory.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas)
+install(PROGRAMS share/granulargas_paper.py share/granulargas_paper_report.py share/granulargas_paper_theory.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas)
+install(DIRECTORY python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/python PATTERN __pycache__ EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/python/granulargas DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/python
+        PATTERN __pycache__ EXCLUDE)
 install(FILES examples/fig1.toml examples/fig6_sweep.toml examples/fig2_sweep.toml examples/all_measurements.toml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/examples)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/granulargas.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

@@ -14,6 +14,7 @@
 #include "run/run.hpp"
 #include "scene/scene.hpp"
 #include "sweep/sweep.hpp"
+#include "base/cli.hpp"
 #include "base/interrupt.hpp"
 #include "base/toml_input.hpp"
 #include "base/trajectory.hpp"
@@ -109,86 +110,8 @@ Options:
   -h, --help           this text
 )";
 
-struct Args {
-    std::string file;
-    std::string output;
-    int threads = 0;
-    bool resume = false, force = false, quiet = false, no_figures = false, check = false;
-    double interrupt_at = -1;
-    std::vector<std::string> sets;
-};
-
-[[noreturn]] void usage_error(const std::string& what, const char* command) {
-    std::fprintf(stderr, "granulargas %s: %s\nTry 'granulargas %s --help'.\n", command, what.c_str(), command);
-    std::exit(ggp::kExitUsage);
-}
-
-Args parse_args(int argc, char** argv, int first, const char* command, const char* help, bool allow_set) {
-    Args a;
-    for (int i = first; i < argc; ++i) {
-        const std::string s = argv[i];
-        auto value = [&](const std::string& opt) -> std::string {
-            if (i + 1 >= argc) usage_error(opt + " needs a value", command);
-            return argv[++i];
-        };
-        auto eq = [&](const std::string& opt, std::string& out) {
-            if (s.rfind(opt + "=", 0) == 0) {
-                out = s.substr(opt.size() + 1);
-                return true;
-            }
-            return false;
-        };
-        std::string v;
-        if (s == "-h" || s == "--help") {
-            std::fputs(help, stdout);
-            std::exit(ggp::kExitOk);
-        } else if (s == "--resume") {
-            a.resume = true;
-        } else if (s == "--force") {
-            a.force = true;
-        } else if (s == "-q" || s == "--quiet") {
-            a.quiet = true;
-        } else if (s == "--no-figures") {
-            a.no_figures = true;
-        } else if (s == "--check") {
-            a.check = true;
-        } else if (s == "-o" || s == "--output" || eq("--output", v)) {
-            a.output = v.empty() ? value(s) : v;
-            if (a.output.empty()) usage_error("--output needs a folder", command);
-        } else if (s == "-j" || s == "--threads" || eq("--threads", v)) {
-            const std::string t = v.empty() ? value(s) : v;
-            char* end = nullptr;
-            const long n = std::strtol(t.c_str(), &end, 10);
-            if (end == t.c_str() || *end || n < 1 || n > 4096)
-                usage_error("--threads: \"" + t + "\" is not a number of threads in [1, 4096]", command);
-            a.threads = static_cast<int>(n);
-        } else if (allow_set && (s == "-s" || s == "--set" || eq("--set", v))) {
-            a.sets.push_back(v.empty() ? value(s) : v);
-        } else if (s == "--interrupt-at" || eq("--interrupt-at", v)) {
-            const std::string t = v.empty() ? value(s) : v;
-            char* end = nullptr;
-            const double x = std::strtod(t.c_str(), &end);
-            if (end == t.c_str() || *end || !(x >= 0)) usage_error("--interrupt-at: \"" + t + "\" is not a time >= 0", command);
-            a.interrupt_at = x;
-        } else if (!s.empty() && s[0] == '-') {
-            usage_error("unknown option " + s, command);
-        } else if (a.file.empty()) {
-            a.file = s;
-        } else {
-            usage_error("one file at most (got \"" + a.file + "\" and \"" + s + "\")", command);
-        }
-    }
-    return a;
-}
-
-std::string command_line(int argc, char** argv) {
-    std::string c;
-    for (int i = 0; i < argc; ++i) c += (i ? " " : "") + std::string(argv[i]);
-    return c;
-}
-
 // The scene's table with the --set overrides applied.
-toml::table scene_table(const Args& a, std::string& source, ggp::SourceMap& sources) {
+toml::table scene_table(const ggp::Options& a, std::string& source, ggp::SourceMap& sources) {
     toml::table t;
     if (!a.file.empty()) {
         source = a.file;
@@ -213,7 +136,10 @@ toml::table scene_table(const Args& a, std::string& source, ggp::SourceMap& sour
 }
 
 int cmd_run(int argc, char** argv) {
-    const Args a = parse_args(argc, argv, 2, "run", kRunHelp, true);
+    const ggp::Options a = ggp::parse_options(argc, argv, 2, "run", kRunHelp,
+                                              ggp::kOutput | ggp::kThreads | ggp::kResume | ggp::kForce | ggp::kQuiet |
+                                                  ggp::kNoFigures | ggp::kCheck | ggp::kInterruptAt | ggp::kSet |
+                                                  ggp::kFile);
     ggp::Scene scene;
     try {
         std::string source;
@@ -242,7 +168,7 @@ int cmd_run(int argc, char** argv) {
     opt.quiet = a.quiet;
     opt.figures = !a.no_figures;
     opt.interrupt_at = a.interrupt_at;
-    opt.command = command_line(argc, argv);
+    opt.command = a.command;
     ggp::install_signal_handlers();
     const ggp::RunOutcome out = ggp::execute_run(scene, opt);
     if (out.exit_code == ggp::kExitOk && !a.quiet) std::fputs(ggp::describe_run(scene, out).c_str(), stdout);

@@ -1,5 +1,6 @@
 # Tests of the granulargas program (programs/granulargas), run by CTest.
-# Scripts use Debian's /usr/bin/python3 (python3-numpy, python3-h5py) and
+# Scripts use Debian's /usr/bin/python3 (python3-numpy, python3-h5py), also for the
+# program's own figures and report (GRANULARGAS_PYTHON), and
 # hdf5-tools, which the README's first command installs.
 set(GG_PY /usr/bin/python3)
 set(GG_EXE $<TARGET_FILE:granulargas_program>)
@@ -12,7 +13,7 @@ target_compile_options(library_numbers PRIVATE ${GG_WARNINGS})
 function(gg_program_test name)
   add_test(NAME ${name} COMMAND ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS "program" TIMEOUT 300
-                       ENVIRONMENT "GRANULARGAS_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/programs/granulargas/share/granulargas_plot.py")
+                       ENVIRONMENT "GRANULARGAS_PYTHON=${GG_PY}")
 endfunction()
 
 gg_program_test(program_library_numbers ${GG_PY} ${here}/check_library_numbers.py ${GG_EXE}

@@ -57,6 +57,12 @@ SCENES = [
     ("[[measure]]\nkind = \"tracers\"\nparticle_count = 5000\n", 2,
      ["bad.toml:3:18: measure[0].particle_count: measurement \"tracers\":"]),
     ("[[measure]]\nkind = \"tracers\"\nparticles = [1, 1]\n", 2, ["measure[0].particles"]),
+    # The library names the field it refused (gg_last_error_field), not the
+    # first key the message mentions: capacity is in the message too.
+    ("[[measure]]\nkind = \"structure\"\ncapacity = 1000\nrange_max = 500.0\n", 2,
+     ["bad.toml:4:13: measure[0].range_max: measurement \"structure\""]),
+    ("[[measure]]\nkind = \"place_windows\"\ncell_size = 1000.0\n", 2,
+     ["bad.toml:3:13: measure[0].cell_size: measurement \"place_windows\""]),
     ("[[measure]]\nkind = \"energy\"\nname = \"a b\"\n", 2, ["measure[0].name: must be letters, digits"]),
     ("measure = 3\n", 2, ["bad.toml:1:11: measure: expected an array of tables"]),
     # Found only while running: status 1, with the reason.

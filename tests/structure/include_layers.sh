@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The include graph between the folders of src/, and its direction.
-#   tests/structure/include_layers.sh [SRC_DIR]
+# The include graph between the folders of src/ (or of another tree given
+# with its own layers), and its direction.
+#   tests/structure/include_layers.sh [SRC_DIR ["FOLDER=LAYER ..."]]
 # prints every cross-folder arrow "from -> to" with the number of #include
 # lines behind it, then checks that each arrow points down the layers
 # below (a folder may include its own layer and the ones under it, and the
 # public headers from anywhere), and exits 1 naming any arrow that points up.
+# The program's library (programs/granulargas/lib) is checked with
+#   "common=0 base=0 scene=1 replica=2 run=3 sweep=4 paper=5"
+# (common: the one library header it compiles, src/common/regular_file.hpp).
 #
 #   6  capi                             the C boundary: shims, handles
 #   5  measure                          measurements (observe through the C API)
@@ -18,6 +22,10 @@ set -euo pipefail
 src=${1:-$(cd "$(dirname "$0")/../../src" && pwd)}
 declare -A layer=([common]=0 [geometry]=1 [rng]=1 [analysis]=1 [calendar]=2 [collision]=2 [drive]=2
                   [init]=2 [engine]=3 [config]=4 [checkpoint]=4 [observers]=4 [measure]=5 [capi]=6)
+if [ -n "${2:-}" ]; then
+    layer=()
+    for pair in $2; do layer[${pair%%=*}]=${pair#*=}; done
+fi
 arrows=$(cd "$src" && grep -H '^#include "' */*.hpp */*.cpp |
          sed -E 's|^([^/]+)/[^:]+:#include "([^/"]+)/.*|\1 \2|' |
          awk '$1 != $2' | sort | uniq -c | awk '{print $2, $3, $1}')

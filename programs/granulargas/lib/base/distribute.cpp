@@ -81,59 +81,72 @@ std::pair<size_t, std::string> recv_result(const MPI_Status& st) {
     return {static_cast<size_t>(std::stoull(msg.substr(0, nl))), msg.substr(nl + 1)};
 }
 
-void run_mpi(const MpiSession& mpi, const std::vector<size_t>& todo, int threads,
-             const std::function<std::string(size_t)>& work,
-             const std::function<void(size_t, const std::string&)>& on_result, const std::function<void()>& tick) {
+using Work = std::function<std::string(size_t)>;
+using OnResult = std::function<void(size_t, const std::string&)>;
+
+// One message from another rank: a request for a task (answered with the
+// next one, or -1), a result, or a rank that is done. False when none waits.
+bool serve_one(const std::vector<size_t>& todo, size_t& next, int& done_ranks, const OnResult& on_result) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (!flag) return false;
+    if (st.MPI_TAG == kRequest) {
+        int64_t dummy = 0;
+        MPI_Recv(&dummy, 1, MPI_INT64_T, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        int64_t task = -1;
+        if (next < todo.size() && !g_interrupt.load()) task = static_cast<int64_t>(todo[next++]);
+        MPI_Send(&task, 1, MPI_INT64_T, st.MPI_SOURCE, kTask, MPI_COMM_WORLD);
+    } else if (st.MPI_TAG == kResult) {
+        auto [i, r] = recv_result(st);
+        on_result(i, r);
+    } else if (st.MPI_TAG == kDone) {
+        int64_t dummy = 0;
+        MPI_Recv(&dummy, 1, MPI_INT64_T, st.MPI_SOURCE, kDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        ++done_ranks;
+    }
+    return true;
+}
+
+// Rank 0: hands out the tasks, to its own threads and to the other ranks,
+// and collects every result.
+void coordinate(const MpiSession& mpi, const std::vector<size_t>& todo, int threads, const Work& work,
+                const OnResult& on_result, const std::function<void()>& tick) {
     Inbox inbox;
     ThreadPool pool(threads);
     auto last_tick = std::chrono::steady_clock::now();
-    if (mpi.coordinator()) {
-        size_t next = 0;
-        int done_ranks = 0;
-        for (;;) {
-            bool busy = false;
-            while (static_cast<int>(pool.pending()) < threads && next < todo.size() && !g_interrupt.load()) {
-                submit(pool, inbox, work, todo[next++]);
-                busy = true;
-            }
-            int flag = 0;
-            MPI_Status st;
-            MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
-            if (flag) {
-                busy = true;
-                if (st.MPI_TAG == kRequest) {
-                    int64_t dummy = 0;
-                    MPI_Recv(&dummy, 1, MPI_INT64_T, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-                    int64_t task = -1;
-                    if (next < todo.size() && !g_interrupt.load()) task = static_cast<int64_t>(todo[next++]);
-                    MPI_Send(&task, 1, MPI_INT64_T, st.MPI_SOURCE, kTask, MPI_COMM_WORLD);
-                } else if (st.MPI_TAG == kResult) {
-                    auto [i, r] = recv_result(st);
-                    on_result(i, r);
-                } else if (st.MPI_TAG == kDone) {
-                    int64_t dummy = 0;
-                    MPI_Recv(&dummy, 1, MPI_INT64_T, st.MPI_SOURCE, kDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-                    ++done_ranks;
-                }
-            }
-            for (auto& [i, r] : inbox.take()) {
-                on_result(i, r);
-                busy = true;
-            }
-            if (std::chrono::steady_clock::now() - last_tick > std::chrono::milliseconds(200)) {
-                tick();
-                last_tick = std::chrono::steady_clock::now();
-            }
-            const bool no_more = next >= todo.size() || g_interrupt.load();
-            if (no_more && pool.pending() == 0 && done_ranks == mpi.size() - 1) {
-                for (auto& [i, r] : inbox.take()) on_result(i, r);
-                break;
-            }
-            if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    size_t next = 0;
+    int done_ranks = 0;
+    for (;;) {
+        bool busy = false;
+        while (static_cast<int>(pool.pending()) < threads && next < todo.size() && !g_interrupt.load()) {
+            submit(pool, inbox, work, todo[next++]);
+            busy = true;
         }
-        tick();
-        return;
+        busy = serve_one(todo, next, done_ranks, on_result) || busy;
+        for (auto& [i, r] : inbox.take()) {
+            on_result(i, r);
+            busy = true;
+        }
+        if (std::chrono::steady_clock::now() - last_tick > std::chrono::milliseconds(200)) {
+            tick();
+            last_tick = std::chrono::steady_clock::now();
+        }
+        const bool no_more = next >= todo.size() || g_interrupt.load();
+        if (no_more && pool.pending() == 0 && done_ranks == mpi.size() - 1) {
+            for (auto& [i, r] : inbox.take()) on_result(i, r);
+            break;
+        }
+        if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
+    tick();
+}
+
+// Another rank: asks rank 0 for tasks while a thread is free, sends back
+// each result, and says when it is done.
+void serve(int threads, const Work& work) {
+    Inbox inbox;
+    ThreadPool pool(threads);
     int outstanding = 0;
     bool no_more = false;
     for (;;) {
@@ -168,6 +181,14 @@ void run_mpi(const MpiSession& mpi, const std::vector<size_t>& todo, int threads
         }
         if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
+}
+
+void run_mpi(const MpiSession& mpi, const std::vector<size_t>& todo, int threads, const Work& work,
+             const OnResult& on_result, const std::function<void()>& tick) {
+    if (mpi.coordinator())
+        coordinate(mpi, todo, threads, work, on_result, tick);
+    else
+        serve(threads, work);
 }
 #endif
 

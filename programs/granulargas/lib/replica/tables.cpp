@@ -31,9 +31,8 @@ std::vector<Column> cols(std::initializer_list<std::pair<const char*, const char
     return c;
 }
 
-const std::vector<KindUnits>& all_units() {
-    static const std::vector<KindUnits> u = [] {
-        std::vector<KindUnits> v;
+// The kinds of Figs. 1-5.
+void early_figures(std::vector<KindUnits>& v) {
         v.push_back({"energy",
                      {{"", cols({{"time", kT}, {"energy", kE}})}},
                      {{"mean", kE}, {"mean_error", kE}, {"E_inf", kE}, {"E_inf_error", kE}, {"A", kE}, {"A_error", kE},
@@ -62,6 +61,10 @@ const std::vector<KindUnits>& all_units() {
                      {{"v2_overflow", kCount}, {"v_overflow", kCount}, {"T_g", kV2}, {"T_g_error", kV2},
                       {"kurtosis", k1}, {"kurtosis_error", k1}, {"a2", k1}, {"a2_error", k1}},
                      {}});
+}
+
+// The kinds of Figs. 7-11 and the paper's extras.
+void late_figures(std::vector<KindUnits>& v) {
         v.push_back({"correlations",
                      {{"", cols({{"r", "sigma"}, {"C_rhorho", k1}, {"C_rhorho_error", k1}, {"C_par", kV2},
                                  {"C_par_error", kV2}, {"C_perp", kV2}, {"C_perp_error", kV2},
@@ -89,12 +92,32 @@ const std::vector<KindUnits>& all_units() {
                      {{"", {{"time", "time", kT}, {"x", "x", kL}, {"y", "y", kL}, {"x_com", "x_com", kL},
                             {"y_com", "y_com", kL}}, "tracers"},
                       {"msd", cols({{"lag", kT}, {"msd", "length^2"}, {"msd_com", "length^2"}})},
-                      {"spectrum", cols({{"frequency", "1/time"}, {"S", "length^2*time"}, {"S_com", "length^2*time"}})}},
+                      {"spectrum", cols({{"frequency", "1/time"}, {"S", "length^2*time"}, {"S_com", "length^2*time"}})},
+                      {"com", cols({{"time", kT}, {"com_x", kL}, {"com_y", kL}})}},
                      {{"slope_low", k1}, {"slope_low_error", k1}, {"slope_high", k1}, {"slope_high_error", k1},
                       {"slope_low_com", k1}, {"slope_low_com_error", k1}, {"slope_high_com", k1},
                       {"slope_high_com_error", k1}, {"unwrap_warnings", kCount}, {"fit_range_low", "1/time"},
                       {"fit_range_high", "1/time"}},
                      {"fit_range_low", "fit_range_high"}});
+        v.push_back({"repeats",
+                     {{"recollisions", cols({{"recollision_log10_dt", "log10(time)"}, {"recollision_counts", kCount}})}},
+                     {{"collisions", kCount}, {"repeats", kCount}, {"repeat_fraction", k1},
+                      {"repeat_dissipated_fraction", k1}, {"rate", "1/time"}, {"rate_without_repeats", "1/time"}},
+                     {}});
+        v.push_back({"place_windows",
+                     {{"windows", cols({{"window_time", kT}, {"window_alpha", k1}, {"window_alpha_error", k1},
+                                        {"window_dispersion", k1}})}},
+                     {{"windows", kCount}, {"alpha", k1}, {"alpha_error", k1}, {"dispersion", k1},
+                      {"dispersion_error", k1}, {"cells", kCount}, {"disk_dispersion", k1},
+                      {"disk_dispersion_error", k1}},
+                     {}});
+}
+
+const std::vector<KindUnits>& all_units() {
+    static const std::vector<KindUnits> u = [] {
+        std::vector<KindUnits> v;
+        early_figures(v);
+        late_figures(v);
         return v;
     }();
     return u;
@@ -144,94 +167,113 @@ bool is_range_name(const std::string& kind, const std::string& result) {
     return k && std::find(k->ranges.begin(), k->ranges.end(), result) != k->ranges.end();
 }
 
+namespace {
+
+using Values = std::vector<const std::vector<double>*>;
+
+const std::vector<double>* result_of(const MeasureResult* m, const std::string& r) {
+    auto it = m->values.find(r);
+    return it == m->values.end() ? nullptr : &it->second;
+}
+
+std::string header(const Table& t) {
+    std::string text = "replica";
+    if (t.shape == "edges") {
+        const Column& e = t.columns[0];
+        text += "," + head(e.header + "_low", e.unit) + "," + head(e.header + "_high", e.unit);
+        for (size_t k = 1; k < t.columns.size(); ++k) text += "," + head(t.columns[k].header, t.columns[k].unit);
+        return text + "\n";
+    }
+    if (t.shape == "snapshots") text += ",snapshot,disk";
+    if (t.shape == "tracers") text += ",tracer";
+    for (const Column& c : t.columns) text += "," + head(c.header, c.unit);
+    return text + "\n";
+}
+
+// Bin edges (n + 1) as low, high, then the per-bin columns.
+void edge_rows(const std::string& rep, const Values& v, std::string& text) {
+    const size_t n = v[1]->size();
+    for (size_t i = 0; i < n && i + 1 < v[0]->size(); ++i) {
+        text += rep + "," + shortest((*v[0])[i]) + "," + shortest((*v[0])[i + 1]);
+        for (size_t k = 1; k < v.size(); ++k) text += "," + shortest(i < v[k]->size() ? (*v[k])[i] : NAN);
+        text += "\n";
+    }
+}
+
+// time (n_s); positions and velocities n_s x 2N: a row per disk and snapshot.
+void snapshot_rows(const std::string& rep, const Values& v, std::string& text) {
+    const size_t ns = v[0]->size();
+    const size_t n2 = ns ? v[1]->size() / ns : 0;
+    for (size_t s = 0; s < ns; ++s)
+        for (size_t d = 0; 2 * d + 1 < n2; ++d) {
+            const size_t at = s * n2 + 2 * d;
+            text += rep + "," + std::to_string(s) + "," + std::to_string(d) + "," + shortest((*v[0])[s]) + "," +
+                    shortest((*v[1])[at]) + "," + shortest((*v[2])[at + 1]) + "," + shortest((*v[3])[at]) + "," +
+                    shortest((*v[4])[at + 1]) + "\n";
+        }
+}
+
+// time (n_s); x, y, x_com, y_com: one row of n_s per tracer.
+void tracer_rows(const std::string& rep, const Values& v, std::string& text) {
+    const size_t ns = v[0]->size();
+    const size_t tracers = ns ? v[1]->size() / ns : 0;
+    for (size_t p = 0; p < tracers; ++p)
+        for (size_t s = 0; s < ns; ++s) {
+            const size_t at = p * ns + s;
+            text += rep + "," + std::to_string(p) + "," + shortest((*v[0])[s]);
+            for (size_t k = 1; k < v.size(); ++k) text += "," + shortest((*v[k])[at]);
+            text += "\n";
+        }
+}
+
+// Column k of row i is result k's value i (empty cells past a shorter one).
+void plain_rows(const std::string& rep, const Values& v, std::string& text) {
+    size_t n = 0;
+    for (const auto* a : v) n = std::max(n, a->size());
+    for (size_t i = 0; i < n; ++i) {
+        text += rep;
+        for (const auto* a : v) text += "," + (i < a->size() ? shortest((*a)[i]) : std::string());
+        text += "\n";
+    }
+}
+
+// The table's text, or "" when no replica has all its columns.
+std::string table_text(const Table& t, const std::vector<const MeasureResult*>& replicas) {
+    std::string text;
+    for (size_t ri = 0; ri < replicas.size(); ++ri) {
+        Values v;
+        bool all = true;
+        for (const Column& c : t.columns) {
+            v.push_back(result_of(replicas[ri], c.result));
+            all = all && v.back();
+        }
+        if (!all) continue;
+        if (text.empty()) text = header(t);
+        const std::string rep = std::to_string(ri);
+        if (t.shape == "edges") edge_rows(rep, v, text);
+        else if (t.shape == "snapshots") snapshot_rows(rep, v, text);
+        else if (t.shape == "tracers") tracer_rows(rep, v, text);
+        else plain_rows(rep, v, text);
+    }
+    return text;
+}
+
+}  // namespace
+
 std::vector<std::string> write_measure_tables(const std::string& dir, const std::string& name,
                                               const std::string& kind,
                                               const std::vector<const MeasureResult*>& replicas) {
     std::vector<std::string> files;
     std::set<std::string> covered;
-    auto get = [](const MeasureResult* m, const std::string& r) -> const std::vector<double>* {
-        auto it = m->values.find(r);
-        return it == m->values.end() ? nullptr : &it->second;
-    };
     for (const Table& t : tables_of(kind)) {
         for (const Column& c : t.columns) covered.insert(c.result);
-        // A table is written when at least one replica has all its columns.
-        bool any = false;
-        for (const MeasureResult* m : replicas) {
-            bool all = true;
-            for (const Column& c : t.columns) all = all && get(m, c.result);
-            any = any || all;
-        }
-        if (!any) continue;
-        std::string text = "replica";
-        if (t.shape == "edges") {
-            const Column& e = t.columns[0];
-            text += "," + head(e.header + "_low", e.unit) + "," + head(e.header + "_high", e.unit);
-            for (size_t k = 1; k < t.columns.size(); ++k) text += "," + head(t.columns[k].header, t.columns[k].unit);
-        } else if (t.shape == "snapshots") {
-            text += ",snapshot,disk";
-            for (const Column& c : t.columns) text += "," + head(c.header, c.unit);
-        } else if (t.shape == "tracers") {
-            text += ",tracer";
-            for (const Column& c : t.columns) text += "," + head(c.header, c.unit);
-        } else {
-            for (const Column& c : t.columns) text += "," + head(c.header, c.unit);
-        }
-        text += "\n";
-        for (size_t ri = 0; ri < replicas.size(); ++ri) {
-            const MeasureResult* m = replicas[ri];
-            std::vector<const std::vector<double>*> v;
-            bool all = true;
-            for (const Column& c : t.columns) {
-                v.push_back(get(m, c.result));
-                all = all && v.back();
-            }
-            if (!all) continue;
-            const std::string rep = std::to_string(ri);
-            if (t.shape == "edges") {
-                const size_t n = v[1]->size();
-                for (size_t i = 0; i < n && i + 1 < v[0]->size(); ++i) {
-                    text += rep + "," + shortest((*v[0])[i]) + "," + shortest((*v[0])[i + 1]);
-                    for (size_t k = 1; k < v.size(); ++k) text += "," + shortest(i < v[k]->size() ? (*v[k])[i] : NAN);
-                    text += "\n";
-                }
-            } else if (t.shape == "snapshots") {
-                // time (n_s); positions and velocities n_s x 2N.
-                const size_t ns = v[0]->size();
-                const size_t n2 = ns ? v[1]->size() / ns : 0;
-                for (size_t s = 0; s < ns; ++s)
-                    for (size_t d = 0; 2 * d + 1 < n2; ++d) {
-                        const size_t at = s * n2 + 2 * d;
-                        text += rep + "," + std::to_string(s) + "," + std::to_string(d) + "," + shortest((*v[0])[s]) + "," +
-                                shortest((*v[1])[at]) + "," + shortest((*v[2])[at + 1]) + "," + shortest((*v[3])[at]) + "," +
-                                shortest((*v[4])[at + 1]) + "\n";
-                    }
-            } else if (t.shape == "tracers") {
-                // time (n_s); x, y, x_com, y_com: one row of n_s per tracer.
-                const size_t ns = v[0]->size();
-                const size_t tracers = ns ? v[1]->size() / ns : 0;
-                for (size_t p = 0; p < tracers; ++p)
-                    for (size_t s = 0; s < ns; ++s) {
-                        const size_t at = p * ns + s;
-                        text += rep + "," + std::to_string(p) + "," + shortest((*v[0])[s]);
-                        for (size_t k = 1; k < v.size(); ++k) text += "," + shortest((*v[k])[at]);
-                        text += "\n";
-                    }
-            } else {
-                size_t n = 0;
-                for (const auto* a : v) n = std::max(n, a->size());
-                for (size_t i = 0; i < n; ++i) {
-                    text += rep;
-                    for (const auto* a : v) text += "," + (i < a->size() ? shortest((*a)[i]) : std::string());
-                    text += "\n";
-                }
-            }
-        }
+        const std::string text = table_text(t, replicas);
+        if (text.empty()) continue;
         const std::string file = name + (t.suffix.empty() ? "" : "_" + t.suffix) + ".csv";
         write_file_atomic(dir + "/" + file, text);
         files.push_back(file);
     }
-    // Results this program does not know (a newer library): one table each.
+    // Arrays no table has (a newer library's, or a kind's lone arrays): one table each.
     std::set<std::string> extra;
     for (const MeasureResult* m : replicas)
         for (const auto& [r, values] : m->values)
@@ -240,7 +282,7 @@ std::vector<std::string> write_measure_tables(const std::string& dir, const std:
     for (const std::string& r : extra) {
         std::string text = "replica,index," + r + "\n";
         for (size_t ri = 0; ri < replicas.size(); ++ri) {
-            const auto* a = get(replicas[ri], r);
+            const auto* a = result_of(replicas[ri], r);
             if (!a) continue;
             for (size_t i = 0; i < a->size(); ++i)
                 text += std::to_string(ri) + "," + std::to_string(i) + "," + shortest((*a)[i]) + "\n";

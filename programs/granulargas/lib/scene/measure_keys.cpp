@@ -43,7 +43,16 @@ struct MeasureKeyAdder {
 };
 
 void window_keys(MeasureKeyAdder& add) {
-    add.real("interval", &gg_measure_def::interval, 0, true, "time", "Sampling interval (> 0).", false);
+    add.real("interval", &gg_measure_def::interval, 0, true, "time or collisions",
+             "Sampling interval (> 0), in the unit interval_unit names.", false);
+    add("interval_unit", "choice: time, collisions", "",
+        "Unit of interval: simulated time, or collisions per disk (during = \"run\" only: converted to time when the run "
+        "begins, with the mean collision rate of the burn-in, 2 C / (N t), so that hot and cold systems sample the same "
+        "number of mean free times).",
+        [](MeasureSpec& m, const toml::node& n, const std::string& key) {
+            m.interval_collisions = read_choice(n, key, {"time", "collisions"}) == "collisions";
+        },
+        [](const MeasureSpec& m) { return nlohmann::ordered_json(m.interval_collisions ? "collisions" : "time"); });
     add("start", "float", "time",
         "Record from this time after the run's start on (>= 0); default: when `during` begins.",
         [](MeasureSpec& m, const toml::node& n, const std::string& key) {
@@ -87,6 +96,24 @@ void tracer_keys(MeasureKeyAdder& add) {
     add.integer("particle_count", &gg_measure_def::particle_count, 1, 100000000, "Number of tracers when particles = [].");
 }
 
+void stream_keys(MeasureKeyAdder& add) {
+    add.real("repeat_window", &gg_measure_def::repeat_window, 0, false, "time",
+             "Leave out the immediate same-pair repeats, collisions of the pair both disks last collided with, at most "
+             "this much later (0 keeps every collision; repeats: what counts as one, 1e-9).",
+             false);
+    add("results", "array of strings", "",
+        "The results kept in the run's files, by the library's names ([] = all); large arrays not listed are not "
+        "written (e.g. the places of a long record: results = [\"log_frequency\", \"log_power\", \"log_power_error\", "
+        "\"alpha\", \"alpha_error\"]).",
+        [](MeasureSpec& m, const toml::node& n, const std::string& key) {
+            const toml::array* a = n.as_array();
+            if (!a) fail_at(n.source(), key, "expected an array of result names");
+            m.results.clear();
+            for (const toml::node& e : *a) m.results.push_back(read_string(e, key));
+        },
+        [](const MeasureSpec& m) { return nlohmann::ordered_json(m.results); });
+}
+
 void fit_keys(MeasureKeyAdder& add) {
     add.real("fit_min", &gg_measure_def::fit_min, -kInf, false, "axis", "Fit range, lower end, in the unit of the fitted axis; nan = automatic.", true);
     add.real("fit_max", &gg_measure_def::fit_max, -kInf, false, "axis", "Fit range, upper end; nan = automatic.", true);
@@ -100,7 +127,8 @@ const std::vector<MeasureKey>& measure_keys() {
     static const std::vector<MeasureKey> k = [] {
         std::vector<MeasureKey> v;
         MeasureKeyAdder add{v};
-        for (void (*section)(MeasureKeyAdder&) : {window_keys, shape_keys, tracer_keys, fit_keys}) section(add);
+        for (void (*section)(MeasureKeyAdder&) : {window_keys, shape_keys, tracer_keys, stream_keys, fit_keys})
+            section(add);
         return v;
     }();
     return k;
@@ -152,10 +180,10 @@ std::vector<MeasureSpec> default_measures() {
 
 MeasureSpec parse_measure(const toml::table& t, size_t index, std::set<std::string>& names) {
     const std::string base = "measure[" + std::to_string(index) + "]";
-    const toml::node* kind_node = t.get("kind");
-    if (!kind_node) fail_at(t.source(), base, "needs kind = one of energy, collision_rate, snapshots, dissipation_places, velocity, correlations, structure, dissipated_energy, tracers");
     std::vector<std::string> kind_names;
     for (const KindInfo& k : measure_kinds()) kind_names.push_back(k.name);
+    const toml::node* kind_node = t.get("kind");
+    if (!kind_node) fail_at(t.source(), base, "needs kind = one of " + join(kind_names));
     const KindInfo* kind = find_kind(read_choice(*kind_node, base + ".kind", kind_names));
     MeasureSpec m = make_measure(*kind, kind->name, During::run);
     m.given.push_back("kind");
@@ -194,26 +222,34 @@ const toml::node* find_path(const toml::table* t, const std::string& path) {
 
 const std::vector<KindInfo>& measure_kinds() {
     static const std::vector<KindInfo> k{
-        {"energy", GG_MEASURE_ENERGY, "interval start stop frame blocks capacity fit_min fit_max",
+        {"energy", GG_MEASURE_ENERGY, "interval interval_unit start stop frame blocks capacity fit_min fit_max results",
          "Fig. 1: energy per particle E(t) = (1/N) sum (1/2) m v^2, its mean and the fit E_inf + A exp(-t/tau)"},
-        {"collision_rate", GG_MEASURE_COLLISION_RATE, "interval start stop blocks capacity",
+        {"collision_rate", GG_MEASURE_COLLISION_RATE, "interval interval_unit start stop blocks capacity repeat_window results",
          "Fig. 2: collision count C(t) and the rate gamma"},
-        {"snapshots", GG_MEASURE_SNAPSHOTS, "interval start stop frame capacity",
+        {"snapshots", GG_MEASURE_SNAPSHOTS, "interval interval_unit start stop frame capacity results",
          "Fig. 3(a): configurations (positions, velocities)"},
         {"dissipation_places", GG_MEASURE_DISSIPATION_PLACES,
-         "start stop capacity segment_length window bins fit_min fit_max",
+         "start stop capacity segment_length window bins fit_min fit_max repeat_window results",
          "Figs. 3(b), 4: collision places and their power spectrum P ~ f^-alpha"},
-        {"velocity", GG_MEASURE_VELOCITY, "interval start stop frame bins range_max blocks capacity",
+        {"velocity", GG_MEASURE_VELOCITY, "interval interval_unit start stop frame bins range_max blocks capacity results",
          "Fig. 5: velocity distributions, T_g = <v^2>, kurtosis, a2"},
-        {"correlations", GG_MEASURE_CORRELATIONS, "interval start stop frame cell_size bins blocks",
+        {"correlations", GG_MEASURE_CORRELATIONS, "interval interval_unit start stop frame cell_size bins blocks results",
          "Fig. 7: real-space correlations C_rhorho, C_par, C_perp, C_ee"},
-        {"structure", GG_MEASURE_STRUCTURE, "interval start stop frame range_max capacity bins blocks fit_min fit_max",
+        {"structure", GG_MEASURE_STRUCTURE,
+         "interval interval_unit start stop frame range_max capacity bins blocks fit_min fit_max results",
          "Figs. 8, 9: structure factors S_rho(k), S_v(k) and their exponents"},
-        {"dissipated_energy", GG_MEASURE_DISSIPATED_ENERGY, "start stop bins capacity fit_min fit_max",
+        {"dissipated_energy", GG_MEASURE_DISSIPATED_ENERGY, "start stop bins capacity fit_min fit_max repeat_window results",
          "Fig. 10: distribution of the energy dissipated per collision, mu, Delta"},
         {"tracers", GG_MEASURE_TRACERS,
-         "interval start stop particles particle_count capacity segment_length window bins fit_min fit_max fit2_min fit2_max",
-         "Fig. 11: tracer trajectories, mean-square displacement, spectra"},
+         "interval interval_unit start stop particles particle_count capacity segment_length window bins fit_min fit_max "
+         "fit2_min fit2_max results",
+         "Fig. 11: tracer trajectories, mean-square displacement, spectra, the centre-of-mass walk"},
+        {"repeats", GG_MEASURE_REPEATS, "interval interval_unit start stop repeat_window results",
+         "Figs. 2, 4: immediate same-pair repeats, the collision rate with and without them"},
+        {"place_windows", GG_MEASURE_PLACE_WINDOWS,
+         "interval interval_unit start stop capacity segment_length window bins fit_min fit_max cell_size repeat_window "
+         "results",
+         "Figs. 3, 4 per window of capacity places: alpha, the places' index of dispersion and the disks'"},
     };
     return k;
 }

@@ -3,6 +3,7 @@
 // measurement, made without building a state (detached measurements). A
 // refusal points at the scene key of the field the library names
 // (gg_last_error_field(), not the English message).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -72,6 +73,20 @@ bool refused(gg_status st) {
     fail_at(r, key, "measurement \"" + spec.name + "\": " + msg);
 }
 
+// The first name of spec.results that the measurement has no result of,
+// with the names it has; "" when there is none.
+std::string unknown_result(const gg_measure* m, const MeasureSpec& spec) {
+    int64_t count = 0;
+    gg_measure_result_count(m, &count);
+    std::vector<std::string> names;
+    for (int64_t k = 0; k < count; ++k)
+        if (const char* n = gg_measure_result_name(m, k)) names.emplace_back(n);
+    for (const std::string& r : spec.results)
+        if (std::find(names.begin(), names.end(), r) == names.end())
+            return "no result named \"" + r + "\"; kind \"" + spec.kind + "\" has " + join(names);
+    return "";
+}
+
 }  // namespace
 
 void validate_with_library(const Scene& s, const toml::table* table) {
@@ -89,7 +104,16 @@ void validate_with_library(const Scene& s, const toml::table* table) {
         d.particles = spec.particles.empty() ? nullptr : spec.particles.data();
         if (!spec.particles.empty()) d.particle_count = static_cast<int64_t>(spec.particles.size());
         if (refused(gg_measure_create_detached(&s.config, &d, &m))) measure_refused(spec, i, table);
+        const std::string missing = unknown_result(m, spec);
         gg_measure_destroy(m);
+        if (!missing.empty()) {
+            const toml::node* marr = table ? table->get("measure") : nullptr;
+            const toml::table* mt = marr && marr->as_array() && i < marr->as_array()->size()
+                                        ? (*marr->as_array())[i].as_table() : nullptr;
+            const toml::node* n = find_path(mt, "results");
+            fail_at(n ? n->source() : toml::source_region{}, "measure[" + std::to_string(i) + "].results",
+                    "measurement \"" + spec.name + "\": " + missing);
+        }
     }
 }
 

@@ -143,6 +143,12 @@ void check_windows(const toml::table& table, const Scene& s) {
                         num(m.def.start) + " is outside its window: during = \"" + during_name(m.during) +
                             "\" records from t = " + num(begin) + " to " + num(end));
         }
+        if (m.interval_collisions && (m.during != During::run || s.burn_in.value <= 0)) {
+            const toml::node* un = find_path(mt, "interval_unit");
+            fail_at(un ? un->source() : r, base + ".interval_unit",
+                    "\"collisions\" needs during = \"run\" and run.burn_in > 0: the burn-in's collision rate converts "
+                    "it to time");
+        }
         if (m.during == During::burn_in && s.burn_in.value == 0)
             fail_at(find_path(mt, "during") ? find_path(mt, "during")->source() : r, base + ".during",
                     "\"burn_in\" needs run.burn_in > 0");

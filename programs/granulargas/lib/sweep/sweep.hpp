@@ -2,9 +2,10 @@
 // Sweeps: a grid and/or a list of points in scene-key space, times a list of
 // seeds, expanded into independent runs (one replica each) that are spread
 // over threads and MPI ranks. The pieces are separate so that other
-// commands (a future `granulargas paper`) can reuse them:
-//   load_sweep() -> expand() -> run_tasks() (distribute.hpp) with run_point()
-//   -> RunRecord per run -> write_sweep_outputs() (tables, fits).
+// commands (`granulargas paper` runs its plan's sweeps with them):
+//   load_sweep() -> expand() (sweep_file.cpp) -> run_sweeps() (sweep_runs.cpp:
+//   run_point() for each run, on the threads of every rank) -> RunRecord per
+//   run -> write_sweep_outputs() (sweep_outputs.cpp: tables, sweep_fits()).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include "base/distribute.hpp"
 #include "replica/replica.hpp"
 #include "scene/scene.hpp"
 
@@ -64,6 +66,7 @@ struct RunRecord {
     gg_config config{};
     std::map<std::string, double> scalars;  // "measure.result"
     double wall_seconds = 0;
+    double cpu_seconds = 0;  // of the thread that ran it, this session
 };
 nlohmann::ordered_json record_to_json(const RunRecord& r);
 RunRecord record_from_json(const nlohmann::ordered_json& j);
@@ -77,19 +80,42 @@ double count_runs(const Sweep& sweep);
 // divided by 10^4 (this program, 0.2.x, x86-64).
 constexpr size_t kSweepRunBytes = 2600;
 
-struct SweepOptions {
-    int threads = 0;
-    bool resume = false;
-    bool quiet = false;
-    bool figures = true;
-    double interrupt_at = -1;
-    std::string output;
-    std::string command;
+// Runs one point in its folder (resuming it when asked); never throws.
+RunRecord run_point(const SweepRun& run, bool resume, double interrupt_at, Progress* progress);
+
+// One sweep being run: its runs, the records of those finished (earlier, or
+// as they come back to rank 0) and the ones left to do.
+struct SweepBatch {
+    Sweep sweep;
+    std::vector<SweepRun> runs;
+    std::vector<RunRecord> records;
+    std::vector<bool> have;
+    std::vector<size_t> todo;
+    double cost = 1;  // relative cost of a run, for the order (longest first)
 };
 
-// Runs one point in its folder (resuming it when asked); never throws.
-RunRecord run_point(const SweepRun& run, const std::string& sweep_dir, bool resume, double interrupt_at,
-                    Progress* progress);
+// Fills batch.todo: every run but, on resume, those whose record.json and
+// scene.toml show them finished with the same scene (their records kept).
+void find_todo(SweepBatch& batch, bool resume);
+
+struct RunSettings {
+    int threads = 0;          // per rank
+    bool resume = false;
+    bool quiet = false;
+    double interrupt_at = -1;
+    std::string label;        // of the progress line ("granulargas sweep")
+};
+
+// Runs the todo runs of every batch, most costly first, on the threads of
+// every MPI rank (distribute.hpp); on rank 0 records and have are filled
+// as runs come back, and failures are printed as they happen.
+void run_sweeps(const MpiSession& mpi, std::vector<SweepBatch>& batches, const RunSettings& settings);
+
+// Marks the runs that did not come back as interrupted; counts each status.
+struct Tally {
+    size_t finished = 0, interrupted = 0, failed = 0, earlier = 0;
+};
+Tally tally(SweepBatch& batch);
 
 // results.csv, results.json, fits.json, timing.csv, sweep.json, figures.
 void write_sweep_outputs(const Sweep& sweep, const std::vector<SweepRun>& runs, const std::vector<RunRecord>& records,
@@ -97,6 +123,13 @@ void write_sweep_outputs(const Sweep& sweep, const std::vector<SweepRun>& runs, 
 
 // The paper's sweep-level fits that the sweep's axes allow.
 nlohmann::ordered_json sweep_fits(const Sweep& sweep, const std::vector<SweepRun>& runs, const std::vector<RunRecord>& records);
+
+// A TOML value as JSON (tables are no parameter values: null).
+nlohmann::ordered_json node_json(const toml::node& n);
+// A parameter value as text (results.csv, messages).
+std::string param_text(const nlohmann::ordered_json& v);
+// Leaves of a table as dotted paths, in file order.
+void leaves(const toml::table& t, const std::string& prefix, std::vector<std::pair<std::string, const toml::node*>>& out);
 
 // `granulargas sweep ...`; returns the exit code.
 int cmd_sweep(int argc, char** argv, const char* help);

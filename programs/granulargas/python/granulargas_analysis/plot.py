@@ -1,0 +1,245 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Figures of a granulargas run or sweep folder, drawn with matplotlib.
+
+Usage: python3 -m granulargas_analysis.plot run DIR      one PNG per measurement in DIR/figures
+       python3 -m granulargas_analysis.plot sweep DIR    the sweep's fits in DIR/figures
+
+granulargas runs this after a run (docs/program.md, "Figures"); it can also
+be rerun by hand, with share/granulargas/python on PYTHONPATH. Prints
+"wrote PATH" per figure. Exit status 3 when matplotlib is missing (the run
+itself never depends on it).
+"""
+import json
+import math
+import os
+import sys
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except Exception as e:  # the program reports this line and carries on
+    print(f"matplotlib is not available ({e}); Debian: apt-get install python3-matplotlib")
+    sys.exit(3)
+
+from .tables import by_replica, read_table  # noqa: E402
+
+
+def label(name, units):
+    u = units.get(name, "")
+    return f"{name} [{u}]" if u and u != "1" else name
+
+
+def lines(ax, path, x, ys, logx=False, logy=False, max_replicas=8):
+    cols, units = read_table(path)
+    for k, c in by_replica(cols):
+        if k >= max_replicas:
+            break
+        for y in ys:
+            ax.plot(c[x], c[y], lw=0.8, label=f"{y}, replica {k}" if len(ys) > 1 else f"replica {k}")
+    ax.set_xlabel(label(x, units))
+    ax.set_ylabel(label(ys[0], units) if len(ys) == 1 else ", ".join(ys))
+    if logx:
+        ax.set_xscale("log")
+    if logy:
+        ax.set_yscale("log")
+    ax.legend(fontsize=7)
+
+
+def positive(values):
+    return [v if isinstance(v, float) and v > 0 else math.nan for v in values]
+
+
+def draw_energy(ax, dir_, name, summary, mass):
+    lines(ax, os.path.join(dir_, name + ".csv"), "time", ["energy"])
+    s = summary.get(name + ".mean")
+    if s and s["mean"] is not None:
+        ax.axhline(s["mean"], color="k", lw=1, ls="--", label="mean")
+    return f", E = (1/2) m v^2 per disk, m = {mass:g}"
+
+
+def draw_collision_rate(ax, dir_, name, summary, mass):
+    lines(ax, os.path.join(dir_, name + ".csv"), "time", ["count"])
+
+
+def draw_snapshots(ax, dir_, name, summary, mass):
+    cols, units = read_table(os.path.join(dir_, name + ".csv"))
+    last = max(c for c in cols["snapshot"])
+    idx = [i for i, (r, s) in enumerate(zip(cols["replica"], cols["snapshot"])) if r == 0 and s == last]
+    ax.scatter([cols["x"][i] for i in idx], [cols["y"][i] for i in idx], s=2)
+    ax.set_aspect("equal")
+    ax.set_xlabel(label("x", units))
+    ax.set_ylabel(label("y", units))
+    return ", last snapshot of replica 0"
+
+
+def draw_dissipation_places(ax, dir_, name, summary, mass):
+    path = os.path.join(dir_, name + "_log_spectrum.csv")
+    if os.path.exists(path):
+        lines(ax, path, "log_frequency", ["log_power"], logx=True, logy=True)
+        s = summary.get(name + ".alpha")
+        return f", alpha = {s['mean']:.3g}" if s and s["mean"] is not None else ""
+    cols, units = read_table(os.path.join(dir_, name + ".csv"))
+    ax.scatter(cols["x"], cols["y"], s=0.3)
+    ax.set_aspect("equal")
+
+
+def draw_velocity(ax, dir_, name, summary, mass):
+    cols, units = read_table(os.path.join(dir_, name + ".csv"))
+    for k, c in by_replica(cols):
+        if k >= 8:
+            break
+        mid = [(a + b) / 2 for a, b in zip(c["v2_low"], c["v2_high"])]
+        ax.semilogy(mid, positive(c["count"]), ".", ms=3, label=f"replica {k}")
+    ax.set_xlabel("v^2 [" + units.get("v2_low", "") + "]")
+    ax.set_ylabel("count")
+    ax.legend(fontsize=7)
+
+
+def draw_correlations(ax, dir_, name, summary, mass):
+    cols, units = read_table(os.path.join(dir_, name + ".csv"))
+    for y in ("C_rhorho", "C_par", "C_perp"):
+        c = dict(next(by_replica(cols))[1])
+        ax.plot(c["r"], c[y], label=y + " (replica 0)")
+    ax.set_xlabel(label("r", units))
+    ax.legend(fontsize=7)
+
+
+def draw_structure(ax, dir_, name, summary, mass):
+    cols, units = read_table(os.path.join(dir_, name + ".csv"))
+    c = next(by_replica(cols))[1]
+    ax.loglog(c["k"], positive(c["S_rho"]), ".", label="S_rho")
+    ax2 = ax.twinx()
+    ax2.loglog(c["k"], positive(c["S_v"]), "r.", label="S_v")
+    ax.set_xlabel(label("k", units))
+    ax.set_ylabel("S_rho")
+    ax2.set_ylabel("S_v [" + units.get("S_v", "") + "]")
+
+
+def draw_dissipated_energy(ax, dir_, name, summary, mass):
+    cols, units = read_table(os.path.join(dir_, name + ".csv"))
+    for k, c in by_replica(cols):
+        if k >= 8:
+            break
+        ax.loglog(c["dE"], positive(c["density"]), ".", ms=3, label=f"replica {k}")
+    ax.set_xlabel(label("dE", units))
+    ax.set_ylabel(label("density", units))
+    ax.legend(fontsize=7)
+
+
+def draw_tracers(ax, dir_, name, summary, mass):
+    path = os.path.join(dir_, name + "_msd.csv")
+    if os.path.exists(path):
+        lines(ax, path, "lag", ["msd"], logx=True, logy=True)
+
+
+def draw_place_windows(ax, dir_, name, summary, mass):
+    cols, units = read_table(os.path.join(dir_, name + "_windows.csv"))
+    for k, c in by_replica(cols):
+        if k >= 8:
+            break
+        ax.plot(c["window_time"], c["window_alpha"], ".-", ms=3, lw=0.6, label=f"replica {k}")
+    ax.set_xlabel(label("window_time", units))
+    ax.set_ylabel("alpha of the window")
+    ax.legend(fontsize=7)
+
+
+DRAW = {"energy": draw_energy, "collision_rate": draw_collision_rate, "snapshots": draw_snapshots,
+        "dissipation_places": draw_dissipation_places, "velocity": draw_velocity,
+        "correlations": draw_correlations, "structure": draw_structure,
+        "dissipated_energy": draw_dissipated_energy, "tracers": draw_tracers,
+        "place_windows": draw_place_windows}
+
+
+def plot_measure(dir_, name, kind, files, summary, mass):
+    if kind not in DRAW:
+        return None
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    title = f"{name} ({kind})" + (DRAW[kind](ax, dir_, name, summary, mass) or "")
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    os.makedirs(os.path.join(dir_, "figures"), exist_ok=True)
+    out = os.path.join("figures", name + ".png")
+    fig.savefig(os.path.join(dir_, out), dpi=110)
+    plt.close(fig)
+    return out
+
+
+def plot_run(dir_):
+    with open(os.path.join(dir_, "run.json")) as f:
+        run = json.load(f)
+    mass = run["scene"]["system"]["mass"]
+    summary = run.get("summary", {})
+    for name, m in run.get("measurements", {}).items():
+        if not m.get("files"):
+            continue
+        try:
+            out = plot_measure(dir_, name, m["kind"], m["files"], summary, mass)
+        except Exception as e:  # one bad figure does not stop the others
+            print(f"figure of {name} failed: {e}", file=sys.stderr)
+            continue
+        if out:
+            print("wrote " + os.path.join(dir_, out))
+
+
+def draw_collision_rate_fit(ax, fit):
+    x = [d["eps"] for d in fit["data"]]
+    y = [d["gamma"] for d in fit["data"]]
+    e = [d["error"] or 0 for d in fit["data"]]
+    ax.errorbar(x, y, yerr=e, fmt="o", label="runs")
+    r = fit.get("result")
+    if r:
+        p = r["params"]
+        xs = [i / 200 * max(x) for i in range(201)]
+        ax.plot(xs, [p["gamma0"] + p["gamma1"] / (1 - v) ** p["c"] for v in xs],
+                label=f"gamma0 + gamma1/(1-eps)^c, c = {p['c']:.3g}")
+    ax.set_xlabel("eps = 1 - R^2")
+    ax.set_ylabel("gamma [1/time]")
+
+
+def draw_temperature_fit(ax, fit):
+    x = [d["zeta"] for d in fit["data"]]
+    y = [d["T_g"] for d in fit["data"]]
+    e = [d["error"] or 0 for d in fit["data"]]
+    ax.errorbar(x, y, yerr=e, fmt="o", ms=3, label="runs")
+    r = fit.get("result")
+    if r:
+        p = r["params"]
+        xs = sorted(x)
+        ax.plot(xs, [p["c0"] * v ** p["lambda"] for v in xs], label=f"c0 zeta^lambda, lambda = {p['lambda']:.3g}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("zeta = (dV^2/T) / (1 - R^2) [length^2/time^3]")
+    ax.set_ylabel("T_g = <v^2> [length^2/time^2]")
+
+
+def plot_sweep(dir_):
+    with open(os.path.join(dir_, "fits.json")) as f:
+        fits = json.load(f)
+    os.makedirs(os.path.join(dir_, "figures"), exist_ok=True)
+    for n, fit in enumerate(fits):
+        if "data" not in fit or not fit["data"]:
+            continue
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        group = ", ".join(f"{k} = {v}" for k, v in fit.get("group", {}).items())
+        (draw_collision_rate_fit if fit["fit"] == "collision_rate" else draw_temperature_fit)(ax, fit)
+        ax.set_title(f"{fit['fit']} ({fit['measurement']}) {group}", fontsize=9)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        out = os.path.join("figures", f"fit_{n}_{fit['fit']}.png")
+        fig.savefig(os.path.join(dir_, out), dpi=110)
+        plt.close(fig)
+        print("wrote " + os.path.join(dir_, out))
+
+
+def main():
+    if len(sys.argv) != 3 or sys.argv[1] not in ("run", "sweep"):
+        print(__doc__)
+        return 2
+    (plot_run if sys.argv[1] == "run" else plot_sweep)(sys.argv[2])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
