@@ -63,6 +63,7 @@ add_library(granulargas_program_lib STATIC
   lib/sweep/sweep_outputs.cpp
   lib/sweep/sweep_runs.cpp
   lib/paper/paper_command.cpp
+  lib/paper/plan.cpp
   ${PROJECT_SOURCE_DIR}/src/common/regular_file.cpp)
 target_include_directories(granulargas_program_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
 # That one header of the library's inside, alone on an include path.
@@ -72,8 +73,6 @@ target_include_directories(granulargas_program_lib PRIVATE ${CMAKE_CURRENT_BINAR
 target_link_libraries(granulargas_program_lib PUBLIC granulargas PkgConfig::TOMLPP PkgConfig::HDF5
                       nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(granulargas_program_lib PRIVATE ${GG_WARNINGS})
-target_compile_definitions(granulargas_program_lib PRIVATE
-  GG_PAPER_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/share/granulargas_paper.py")
 target_link_libraries(granulargas_program_lib PRIVATE ${CMAKE_DL_LIBS})
 
 # The program's share folder (its Python package with the granulargas
@@ -86,23 +85,10 @@ add_custom_target(granulargas_share ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/python ${GG_SHARE}/python
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/bindings/python/granulargas
           ${GG_SHARE}/python/granulargas
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/paper ${GG_SHARE}/paper
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/examples ${GG_SHARE}/examples
   COMMENT "granulargas: the share folder in the build tree")
 
-# The jobs of `granulargas paper` (paper/job_*.c): C99 hosts of the public
-# API, each a program of its own whose main is renamed, run as
-# `granulargas paper-job KIND ...` in a process of its own.
-set(GG_PAPER_JOBS policy tg relax structure tracers correl)
-set(GG_PAPER_JOB_SOURCES)
-foreach(job ${GG_PAPER_JOBS})
-  list(APPEND GG_PAPER_JOB_SOURCES paper/job_${job}.c)
-  set_source_files_properties(paper/job_${job}.c PROPERTIES COMPILE_DEFINITIONS "main=gg_job_${job}_main")
-endforeach()
-add_library(granulargas_paper_jobs STATIC ${GG_PAPER_JOB_SOURCES})
-set_target_properties(granulargas_paper_jobs PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_link_libraries(granulargas_paper_jobs PRIVATE granulargas m)
-target_compile_options(granulargas_paper_jobs PRIVATE ${GG_WARNINGS})
-target_link_libraries(granulargas_program_lib PRIVATE granulargas_paper_jobs)
 if(GG_PROGRAM_MPI)
   target_link_libraries(granulargas_program_lib PUBLIC MPI::MPI_CXX)
   target_compile_definitions(granulargas_program_lib PRIVATE GG_WITH_MPI)
@@ -116,7 +102,7 @@ add_dependencies(granulargas_program granulargas_share)
 target_compile_options(granulargas_program PRIVATE ${GG_WARNINGS})
 
 install(TARGETS granulargas_program RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(PROGRAMS share/granulargas_paper.py share/granulargas_paper_report.py share/granulargas_paper_theory.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas)
+install(DIRECTORY paper/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/paper)
 install(DIRECTORY python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/python PATTERN __pycache__ EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/python/granulargas DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/python
         PATTERN __pycache__ EXCLUDE)

@@ -27,8 +27,9 @@ Usage:
   granulargas run [SCENE.toml] [options]     simulate a scene (no file: the paper's Fig. 1 system)
   granulargas sweep SWEEP.toml [options]     a grid or list of scenes and seeds, on all cores
                                              (and across ranks under mpirun)
-  granulargas paper [--quick] [options]      every figure of the paper reproduced, with a report
-                                             (docs/reproduction.md) and the headline numbers checked
+  granulargas paper [--quick] [options]      every figure of the paper reproduced (the plan's sweeps),
+                                             with a report (docs/reproduction.md) and the headline
+                                             numbers checked
   granulargas defaults [--keys]              print the default scene: every key, its default, its unit
                                              (--keys: one line per key, tab-separated)
   granulargas --help | -h                    this text; `granulargas run --help` and
@@ -53,6 +54,7 @@ Exit status:
      or an output folder in use by another granulargas or holding other files
   3  interrupted by SIGINT or SIGTERM: checkpoints written; the same command with --resume continues
   4  a sweep finished, but some of its runs failed
+  5  paper --quick: a headline number outside its band
 
 Documentation: docs/program.md (installed in share/doc/granulargas), man granulargas.
 )";
@@ -259,7 +261,6 @@ int dispatch(int argc, char** argv) {
     if (cmd == "sweep") return ggp::cmd_sweep(argc, argv, kSweepHelp);
     if (cmd == "defaults") return cmd_defaults(argc, argv);
     if (cmd == "paper") return ggp::cmd_paper(argc, argv);
-    if (cmd == "paper-job") return ggp::cmd_paper_job(argc, argv);
     std::fprintf(stderr, "granulargas: unknown command \"%s\"\n\n%s", cmd.c_str(), kMainHelp);
     return ggp::kExitUsage;
 }

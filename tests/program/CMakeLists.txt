@@ -38,12 +38,22 @@ if(GG_PROGRAM_MPI)
                   --mpi ${MPIEXEC_EXECUTABLE})
 endif()
 
-# `granulargas paper`: the --quick reproduction with its bands (about a minute
-# of CPU), and the check that docs/reproduction.md is what the last full run
-# wrote (its recorded input hash against the inputs now).
+# `granulargas paper`: the --quick reproduction with its bands (about ten
+# seconds of CPU), the check that docs/reproduction.md is what the last full
+# run wrote (its recorded input hash against the inputs now: the installed
+# plan, the analysis, the versions), and the plans read without running.
 add_test(NAME paper_quick COMMAND ${GG_PY} ${here}/check_paper_quick.py ${GG_EXE} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(paper_quick PROPERTIES LABELS "paper" TIMEOUT 600)
-add_test(NAME paper_input_hash COMMAND ${GG_PY} ${PROJECT_SOURCE_DIR}/programs/granulargas/share/granulargas_paper.py
-         input-hash --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
-set_tests_properties(paper_input_hash PROPERTIES LABELS "paper" TIMEOUT 60)
-gg_program_test(program_paper_jobs ${GG_PY} ${here}/check_paper_jobs.py ${GG_EXE})
+set(GG_SHARE_BUILD $<TARGET_FILE_DIR:granulargas_program>/share/granulargas)
+add_test(NAME paper_input_hash COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${GG_SHARE_BUILD}/python
+         PYTHONDONTWRITEBYTECODE=1 ${GG_PY} -m granulargas_analysis.paper input-hash --plan ${GG_SHARE_BUILD}/paper/plan.toml
+         --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
+set_tests_properties(paper_quick paper_input_hash PROPERTIES LABELS "paper" TIMEOUT 600
+                     ENVIRONMENT "GRANULARGAS_PYTHON=${GG_PY}")
+gg_program_test(program_paper_plan ${GG_PY} ${here}/check_paper_plan.py ${GG_EXE})
+# The analysis's fits are the library's, through the binding (which a
+# sanitizer build's library cannot be loaded by).
+if(NOT GG_SANITIZE)
+  add_test(NAME paper_analysis_fits COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${GG_SHARE_BUILD}/python
+           PYTHONDONTWRITEBYTECODE=1 GRANULARGAS_LIBRARY=$<TARGET_FILE:granulargas> ${GG_PY} ${here}/check_analysis.py)
+  set_tests_properties(paper_analysis_fits PROPERTIES LABELS "paper" TIMEOUT 60)
+endif()

@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""`granulargas paper --quick` from an empty folder: every job runs, the
-analysis checks each headline number against its band (exit 5 if one is
-outside), and the report's figures and table are written.
+"""`granulargas paper --quick` from an empty folder: every run of the quick
+plan's sweeps, the report checking each headline number against its band
+(exit 5 if one is outside), the document and its figures; then the same
+command again, which finds every run done and only writes the report.
 
     check_paper_quick.py GRANULARGAS WORKDIR
 """
+import json
 import os
 import shutil
 import subprocess
@@ -13,7 +15,7 @@ import sys
 
 exe, work = sys.argv[1], sys.argv[2]
 out = os.path.join(work, "paper-quick")
-shutil.rmtree(out, ignore_errors=True)  # a resumed folder would skip the runs
+shutil.rmtree(out, ignore_errors=True)
 os.makedirs(work, exist_ok=True)
 doc = os.path.join(out, "reproduction.md")
 p = subprocess.run([exe, "paper", "--quick", "-q", "-o", out, "--doc", doc], capture_output=True, text=True)
@@ -28,8 +30,17 @@ text = open(doc).read()
 for piece in ["| quantity | paper | ours |", "alpha", "m = 2", "input hash `"]:
     if piece not in text:
         sys.exit(f"{doc} lacks {piece!r}")
-# A job that fails must fail the command (exit 1), not be skipped.
-p = subprocess.run([exe, "paper-job", "policy", "N=-5"], capture_output=True, text=True)
-if p.returncode == 0:
-    sys.exit("paper-job with N=-5 succeeded")
+# Each campaign is a sweep folder with the outputs of `granulargas sweep`.
+record = json.load(open(os.path.join(out, "paper.json")))
+for c in record["campaigns"]:
+    for f in ["results.csv", "results.json", "fits.json", "sweep.json", "timing.csv"]:
+        if not os.path.exists(os.path.join(out, c["name"], f)):
+            sys.exit(f"campaign {c['name']} has no {f}")
+    if c["finished"] != c["runs"] or not c["cpu_seconds"] > 0:
+        sys.exit(f"campaign {c['name']}: {c}")
+# Again: every run is kept, only the report is written (no new session).
+p = subprocess.run([exe, "paper", "--quick", "-q", "-o", out], capture_output=True, text=True)
+again = json.load(open(os.path.join(out, "paper.json")))
+if p.returncode != 0 or len(again["sessions"]) != len(record["sessions"]):
+    sys.exit(f"the second run: exit {p.returncode}, sessions {again['sessions']}: {p.stderr}")
 print("paper --quick: ok")

@@ -71,6 +71,8 @@ Options parse_options(int argc, char** argv, int first, const char* command, con
             o.interrupt_at = time_of(value(), command);
         } else if ((takes & kPaper) && opt == "--doc") {
             o.doc = value();
+        } else if ((takes & kPaper) && opt == "--plan") {
+            o.plan = value();
         } else if (!s.empty() && s[0] == '-') {
             usage_error("unknown option " + s, command);
         } else if (!(takes & kFile)) {

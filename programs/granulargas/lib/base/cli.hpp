@@ -18,6 +18,7 @@ struct Options {
     std::vector<std::string> sets;  // -s, --set
     bool quick = false, no_report = false;  // paper
     std::string doc;                        // paper --doc
+    std::string plan;                       // paper --plan
     std::string command;                    // the whole command line
 };
 

@@ -22,11 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string exe_dir() {
-    std::error_code ec;
-    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-    return ec ? std::string() : p.parent_path().string();
-}
+std::string exe_dir() { return fs::path(self_executable()).parent_path().string(); }
 
 // The shared library gg_version_string() is in (the one this program runs on).
 std::string library_file() {
@@ -78,6 +74,12 @@ bool imports(const std::string& python, const std::vector<std::string>& modules)
 }
 
 }  // namespace
+
+std::string self_executable() {
+    std::error_code ec;
+    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? std::string() : p.string();
+}
 
 std::string share_dir() {
     const std::string dir = exe_dir();

@@ -16,6 +16,8 @@ namespace ggp {
 // The program's share folder (paper plans, examples, the Python package),
 // or "" when neither place has one.
 std::string share_dir();
+// This program's executable ("" when /proc does not say).
+std::string self_executable();
 
 struct PythonChoice {
     std::string interpreter;  // "" when none was found

@@ -237,8 +237,25 @@ void plain_rows(const std::string& rep, const Values& v, std::string& text) {
     }
 }
 
+// The columns of a table of rows that the run kept: a result the
+// measurement's `results` left out is in neither the values nor the
+// reasons of any replica. (Other shapes need all their columns.)
+Table kept_columns(const Table& t, const std::vector<const MeasureResult*>& replicas) {
+    if (t.shape != "rows") return t;
+    Table kept = t;
+    kept.columns.clear();
+    for (const Column& c : t.columns) {
+        bool known = false;
+        for (const MeasureResult* m : replicas) known = known || m->values.count(c.result) || m->unavailable.count(c.result);
+        if (known) kept.columns.push_back(c);
+    }
+    return kept;
+}
+
 // The table's text, or "" when no replica has all its columns.
-std::string table_text(const Table& t, const std::vector<const MeasureResult*>& replicas) {
+std::string table_text(const Table& table, const std::vector<const MeasureResult*>& replicas) {
+    const Table t = kept_columns(table, replicas);
+    if (t.columns.empty()) return "";
     std::string text;
     for (size_t ri = 0; ri < replicas.size(); ++ri) {
         Values v;

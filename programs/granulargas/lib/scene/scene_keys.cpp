@@ -186,7 +186,7 @@ void output_keys(KeyAdder& add) {
             if (!problem.empty()) fail_at(n.source(), key, "\"" + s.directory + "\" " + problem);
         },
         [](const Scene& s) { return nlohmann::ordered_json(s.directory); });
-    add("output.figures", "bool", "", "Draw a PNG per measurement with matplotlib (/usr/bin/python3); a missing plotter never fails the run.",
+    add("output.figures", "bool", "", "Draw a PNG per measurement with matplotlib (\"Figures\" below); a missing plotter never fails the run.",
         [](Scene& s, const toml::node& n, const std::string& key) { s.figures = read_bool(n, key); },
         [](const Scene& s) { return nlohmann::ordered_json(s.figures); });
 

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The report of `granulargas paper` (Peng & Ohta reproduced).
+
+    python3 -m granulargas_analysis.paper report DIR --plan PLAN [--quick] [--doc FILE]
+    python3 -m granulargas_analysis.paper input-hash --plan PLAN [--doc FILE] [--exe GRANULARGAS]
+
+`granulargas paper` runs the plan's sweeps into DIR (one folder per
+campaign, paper.json) and then `report`. The physics behind every rule, band
+and verdict is docs/reproduction/findings.md (quoted as FINDINGS §N).
+Energies are per disk, E = (m/2) T_g, with m = 2 as in the paper.
+"""

@@ -1,0 +1,114 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Statistics shared by the report and the findings.
+
+Every "+-" is the standard error of the mean over independent runs (seeds)
+unless a line says otherwise. Power-law fits are the library's own
+(gg_fit_power_law through the granulargas binding: weighted least squares of
+log y on log x with weights from the given errors), with the error scaled by
+sqrt(chi^2/dof) when that exceeds 1; the collision-rate form of Fig. 2 is
+gg_fit_collision_rate. Fits the library has no function for (several
+regressors) are numpy least squares here.
+"""
+import math
+
+import numpy as np
+
+
+def binding():
+    """The granulargas binding (imported when a fit needs it: the figures of a run do not)."""
+    import granulargas
+    return granulargas
+
+
+def mean_err(v):
+    """(mean, its standard error, n) over the finite values of v; error NaN for one value."""
+    v = np.asarray([x for x in v if x is not None and np.isfinite(x)], float)
+    if len(v) == 0:
+        return float("nan"), float("nan"), 0
+    if len(v) == 1:
+        return float(v[0]), float("nan"), 1
+    return float(v.mean()), float(v.std(ddof=1) / math.sqrt(len(v))), len(v)
+
+
+def pm(v, digits=3, scale=1.0):
+    """'mean +- error (n)' of a list of values, or of a (mean, error, n) tuple."""
+    m, e, n = mean_err(np.asarray(v, float) * scale) if not isinstance(v, tuple) else v
+    if not np.isfinite(e):
+        return f"{m:.{digits}g} (1 run, no error)"
+    return f"{m:.{digits}g} +- {e:.2g} ({n})"
+
+
+def cmp(m, e, ref, ref_err=0.0, rel=0.0):
+    """'agrees' or 'disagrees', from the numbers: |ours - ref| against 2 x the combined error
+    (ours over seeds, the paper's stated error, and a stated relative tolerance for the paper's
+    precision), with the deviation."""
+    e = e if np.isfinite(e) else 0.0
+    tol = 2 * math.sqrt(e * e + ref_err * ref_err + (rel * ref) ** 2)
+    word = "agrees" if abs(m - ref) <= tol else "disagrees"
+    return f"{word} ({(m / ref - 1) * 100:+.1f} %)"
+
+
+def power_law(x, y, e=None):
+    """The library's fit y = c x^p (gg_fit_power_law) on the points with x, y > 0 (and e > 0):
+    (c, p, error of p, chi2/dof, n). The error of a weighted fit is scaled by sqrt(chi2/dof)
+    when that exceeds 1 (an unweighted fit's already comes from the scatter). NaNs with fewer
+    than 3 points."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    m = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
+    if e is not None:
+        e = np.asarray(e, float)
+        m &= np.isfinite(e) & (e > 0)
+    n = int(m.sum())
+    if n < 3:
+        return float("nan"), float("nan"), float("nan"), float("nan"), n
+    gg = binding()
+    try:
+        f = gg.fit_power_law(x[m], y[m], None if e is None else e[m])
+    except gg.GranularGasError:
+        return float("nan"), float("nan"), float("nan"), float("nan"), n
+    err = f.errors[1] * (math.sqrt(max(1.0, f.chi2_dof)) if e is not None else 1.0)
+    return float(f.params[0]), float(f.params[1]), float(err), float(f.chi2_dof), n
+
+
+def wfit(x, y, e, lo=-np.inf, hi=np.inf):
+    """Weighted power-law fit y ~ x^-a on lo <= x <= hi: (a, error, chi2/dof, n)."""
+    x, y, e = (np.asarray(v, float) for v in (x, y, e))
+    m = (x >= lo) & (x <= hi)
+    c, p, err, chi2, n = power_law(x[m], y[m], e[m])
+    return -p, err, chi2, n
+
+
+def slope(f, S, lo, hi):
+    """The unweighted log-log slope of S(f) on lo <= f <= hi (the library's fit), NaN with
+    fewer than 3 points."""
+    f, S = np.asarray(f, float), np.asarray(S, float)
+    m = (f >= lo) & (f <= hi)
+    return power_law(f[m], S[m])[1]
+
+
+def lin_fit(X, y, w):
+    """Weighted linear least squares y ~ X p: (p, covariance, chi2/dof)."""
+    X, y, w = np.asarray(X, float), np.asarray(y, float), np.asarray(w, float)
+    cov = np.linalg.inv(X.T @ (X * w[:, None]))
+    p = cov @ (X.T @ (w * y))
+    chi2 = float(((y - X @ p) ** 2 * w).sum() / max(1, len(y) - X.shape[1]))
+    return p, cov, chi2
+
+
+def collision_rate_fit(R, gamma, err):
+    """The library's fit of the paper's eq. (8), gamma = gamma0 + gamma1 / (1 - eps)^c with
+    eps = 1 - R^2 (gg_fit_collision_rate), weighted by err: ([gamma0, gamma1, c], chi2/dof)."""
+    R = np.asarray(R, float)
+    f = binding().fit_collision_rate(1 - R * R, np.asarray(gamma, float), np.asarray(err, float))
+    return np.asarray(f.params), float(f.chi2_dof)
+
+
+def periodogram(x, dt):
+    """Hann-windowed periodogram of x (spacing dt), mean removed, DC dropped: (f, P), one-sided,
+    sum P df = variance."""
+    x = np.asarray(x, float)
+    m = len(x)
+    w = 0.5 - 0.5 * np.cos(2 * math.pi * np.arange(m) / m)
+    F = np.fft.rfft((x - x.mean()) * w)
+    P = 2 * dt * np.abs(F[1:m // 2 + 1]) ** 2 / (w * w).sum()
+    return np.arange(1, m // 2 + 1) / (m * dt), P
