@@ -33,84 +33,84 @@ std::vector<Column> cols(std::initializer_list<std::pair<const char*, const char
 
 // The kinds of Figs. 1-5.
 void early_figures(std::vector<KindUnits>& v) {
-        v.push_back({"energy",
-                     {{"", cols({{"time", kT}, {"energy", kE}})}},
-                     {{"mean", kE}, {"mean_error", kE}, {"E_inf", kE}, {"E_inf_error", kE}, {"A", kE}, {"A_error", kE},
-                      {"tau", kT}, {"tau_error", kT}, {"fit_residual_rms", kE}},
-                     {}});
-        v.push_back({"collision_rate",
-                     {{"", cols({{"time", kT}, {"count", kCount}})}},
-                     {{"rate", "1/time"}, {"rate_error", "1/time"}, {"rate_per_particle", "1/time"},
-                      {"rate_per_particle_error", "1/time"}},
-                     {}});
-        v.push_back({"snapshots",
-                     {{"", {{"time", "time", kT}, {"positions", "x", kL}, {"positions", "y", kL},
-                            {"velocities", "vx", kV}, {"velocities", "vy", kV}}, "snapshots"}},
-                     {},
-                     {}});
-        const char* kP = "length^2*collision";
-        v.push_back({"dissipation_places",
-                     {{"", cols({{"time", kT}, {"x", kL}, {"y", kL}})},
-                      {"spectrum", cols({{"frequency", "1/collision"}, {"power", kP}})},
-                      {"log_spectrum", cols({{"log_frequency", "1/collision"}, {"log_power", kP}, {"log_power_error", kP}})}},
-                     {{"alpha", k1}, {"alpha_error", k1}},
-                     {}});
-        v.push_back({"velocity",
-                     {{"", {{"v2_edges", "v2", kV2}, {"v2_counts", "count", kCount}}, "edges"},
-                      {"components", {{"v_edges", "v", kV}, {"vx_counts", "vx_count", kCount}, {"vy_counts", "vy_count", kCount}}, "edges"}},
-                     {{"v2_overflow", kCount}, {"v_overflow", kCount}, {"T_g", kV2}, {"T_g_error", kV2},
-                      {"kurtosis", k1}, {"kurtosis_error", k1}, {"a2", k1}, {"a2_error", k1}},
-                     {}});
+    v.push_back({"energy",
+                 {{"", cols({{"time", kT}, {"energy", kE}})}},
+                 {{"mean", kE}, {"mean_error", kE}, {"E_inf", kE}, {"E_inf_error", kE}, {"A", kE}, {"A_error", kE},
+                  {"tau", kT}, {"tau_error", kT}, {"fit_residual_rms", kE}},
+                 {}});
+    v.push_back({"collision_rate",
+                 {{"", cols({{"time", kT}, {"count", kCount}})}},
+                 {{"rate", "1/time"}, {"rate_error", "1/time"}, {"rate_per_particle", "1/time"},
+                  {"rate_per_particle_error", "1/time"}},
+                 {}});
+    v.push_back({"snapshots",
+                 {{"", {{"time", "time", kT}, {"positions", "x", kL}, {"positions", "y", kL},
+                        {"velocities", "vx", kV}, {"velocities", "vy", kV}}, "snapshots"}},
+                 {},
+                 {}});
+    const char* kP = "length^2*collision";
+    v.push_back({"dissipation_places",
+                 {{"", cols({{"time", kT}, {"x", kL}, {"y", kL}})},
+                  {"spectrum", cols({{"frequency", "1/collision"}, {"power", kP}})},
+                  {"log_spectrum", cols({{"log_frequency", "1/collision"}, {"log_power", kP}, {"log_power_error", kP}})}},
+                 {{"alpha", k1}, {"alpha_error", k1}},
+                 {}});
+    v.push_back({"velocity",
+                 {{"", {{"v2_edges", "v2", kV2}, {"v2_counts", "count", kCount}}, "edges"},
+                  {"components", {{"v_edges", "v", kV}, {"vx_counts", "vx_count", kCount}, {"vy_counts", "vy_count", kCount}}, "edges"}},
+                 {{"v2_overflow", kCount}, {"v_overflow", kCount}, {"T_g", kV2}, {"T_g_error", kV2},
+                  {"kurtosis", k1}, {"kurtosis_error", k1}, {"a2", k1}, {"a2_error", k1}},
+                 {}});
 }
 
 // The kinds of Figs. 7-11 and the paper's extras.
 void late_figures(std::vector<KindUnits>& v) {
-        v.push_back({"correlations",
-                     {{"", cols({{"r", "sigma"}, {"C_rhorho", k1}, {"C_rhorho_error", k1}, {"C_par", kV2},
-                                 {"C_par_error", kV2}, {"C_perp", kV2}, {"C_perp_error", kV2},
-                                 {"C_ee", "mass^2*length^4/time^4"}, {"C_ee_error", "mass^2*length^4/time^4"}})}},
-                     {{"cell_size", "sigma"}},
-                     {}});
-        v.push_back({"structure",
-                     {{"", cols({{"k", "1/length"}, {"modes", kCount}, {"S_rho", k1}, {"S_rho_error", k1},
-                                 {"S_v", kV2}, {"S_v_error", kV2}, {"S_rho_raw", k1}, {"S_rho_raw_error", k1},
-                                 {"S_v_raw", kV2}, {"S_v_raw_error", kV2}})}},
-                     {{"beta1", k1}, {"beta1_error", k1}, {"beta2", k1}, {"beta2_error", k1}, {"s0", k1},
-                      {"s0_error", k1}, {"s1", "length^2"}, {"s1_error", "length^2"}, {"beta1_chi2_dof", k1},
-                      {"beta2_chi2_dof", k1}, {"s_chi2_dof", k1}},
-                     {}});
-        v.push_back({"dissipated_energy",
-                     {{"", cols({{"dE", kE}, {"density", "time^2/(mass*length^2)"},
-                                 {"density_error", "time^2/(mass*length^2)"}, {"counts", kCount}})},
-                      {"series", cols({{"series_time", kT}, {"series_dE", kE}})}},
-                     {{"zero_count", kCount}, {"collisions", kCount}, {"mu", k1}, {"mu_error", k1},
-                      {"amplitude", "energy^(mu-1)"}, {"amplitude_error", "energy^(mu-1)"}, {"rate", "1/time"},
-                      {"input_rate", "mass*length^2/time^3"}, {"total_dissipated", kE}, {"total_injected", kE},
-                      {"cutoff", kE}},
-                     {}});
-        v.push_back({"tracers",
-                     {{"", {{"time", "time", kT}, {"x", "x", kL}, {"y", "y", kL}, {"x_com", "x_com", kL},
-                            {"y_com", "y_com", kL}}, "tracers"},
-                      {"msd", cols({{"lag", kT}, {"msd", "length^2"}, {"msd_com", "length^2"}})},
-                      {"spectrum", cols({{"frequency", "1/time"}, {"S", "length^2*time"}, {"S_com", "length^2*time"}})},
-                      {"com", cols({{"time", kT}, {"com_x", kL}, {"com_y", kL}})}},
-                     {{"slope_low", k1}, {"slope_low_error", k1}, {"slope_high", k1}, {"slope_high_error", k1},
-                      {"slope_low_com", k1}, {"slope_low_com_error", k1}, {"slope_high_com", k1},
-                      {"slope_high_com_error", k1}, {"unwrap_warnings", kCount}, {"fit_range_low", "1/time"},
-                      {"fit_range_high", "1/time"}},
-                     {"fit_range_low", "fit_range_high"}});
-        v.push_back({"repeats",
-                     {{"recollisions", cols({{"recollision_log10_dt", "log10(time)"}, {"recollision_counts", kCount}})}},
-                     {{"collisions", kCount}, {"repeats", kCount}, {"repeat_fraction", k1},
-                      {"repeat_dissipated_fraction", k1}, {"rate", "1/time"}, {"rate_without_repeats", "1/time"}},
-                     {}});
-        v.push_back({"place_windows",
-                     {{"windows", cols({{"window_time", kT}, {"window_alpha", k1}, {"window_alpha_error", k1},
-                                        {"window_dispersion", k1}})}},
-                     {{"windows", kCount}, {"alpha", k1}, {"alpha_error", k1}, {"dispersion", k1},
-                      {"dispersion_error", k1}, {"cells", kCount}, {"disk_dispersion", k1},
-                      {"disk_dispersion_error", k1}},
-                     {}});
+    v.push_back({"correlations",
+                 {{"", cols({{"r", "sigma"}, {"C_rhorho", k1}, {"C_rhorho_error", k1}, {"C_par", kV2},
+                             {"C_par_error", kV2}, {"C_perp", kV2}, {"C_perp_error", kV2},
+                             {"C_ee", "mass^2*length^4/time^4"}, {"C_ee_error", "mass^2*length^4/time^4"}})}},
+                 {{"cell_size", "sigma"}},
+                 {}});
+    v.push_back({"structure",
+                 {{"", cols({{"k", "1/length"}, {"modes", kCount}, {"S_rho", k1}, {"S_rho_error", k1},
+                             {"S_v", kV2}, {"S_v_error", kV2}, {"S_rho_raw", k1}, {"S_rho_raw_error", k1},
+                             {"S_v_raw", kV2}, {"S_v_raw_error", kV2}})}},
+                 {{"beta1", k1}, {"beta1_error", k1}, {"beta2", k1}, {"beta2_error", k1}, {"s0", k1},
+                  {"s0_error", k1}, {"s1", "length^2"}, {"s1_error", "length^2"}, {"beta1_chi2_dof", k1},
+                  {"beta2_chi2_dof", k1}, {"s_chi2_dof", k1}},
+                 {}});
+    v.push_back({"dissipated_energy",
+                 {{"", cols({{"dE", kE}, {"density", "time^2/(mass*length^2)"},
+                             {"density_error", "time^2/(mass*length^2)"}, {"counts", kCount}})},
+                  {"series", cols({{"series_time", kT}, {"series_dE", kE}})}},
+                 {{"zero_count", kCount}, {"collisions", kCount}, {"mu", k1}, {"mu_error", k1},
+                  {"amplitude", "energy^(mu-1)"}, {"amplitude_error", "energy^(mu-1)"}, {"rate", "1/time"},
+                  {"input_rate", "mass*length^2/time^3"}, {"total_dissipated", kE}, {"total_injected", kE},
+                  {"cutoff", kE}},
+                 {}});
+    v.push_back({"tracers",
+                 {{"", {{"time", "time", kT}, {"x", "x", kL}, {"y", "y", kL}, {"x_com", "x_com", kL},
+                        {"y_com", "y_com", kL}}, "tracers"},
+                  {"msd", cols({{"lag", kT}, {"msd", "length^2"}, {"msd_com", "length^2"}})},
+                  {"spectrum", cols({{"frequency", "1/time"}, {"S", "length^2*time"}, {"S_com", "length^2*time"}})},
+                  {"com", cols({{"time", kT}, {"com_x", kL}, {"com_y", kL}})}},
+                 {{"slope_low", k1}, {"slope_low_error", k1}, {"slope_high", k1}, {"slope_high_error", k1},
+                  {"slope_low_com", k1}, {"slope_low_com_error", k1}, {"slope_high_com", k1},
+                  {"slope_high_com_error", k1}, {"unwrap_warnings", kCount}, {"fit_range_low", "1/time"},
+                  {"fit_range_high", "1/time"}},
+                 {"fit_range_low", "fit_range_high"}});
+    v.push_back({"repeats",
+                 {{"recollisions", cols({{"recollision_log10_dt", "log10(time)"}, {"recollision_counts", kCount}})}},
+                 {{"collisions", kCount}, {"repeats", kCount}, {"repeat_fraction", k1},
+                  {"repeat_dissipated_fraction", k1}, {"rate", "1/time"}, {"rate_without_repeats", "1/time"}},
+                 {}});
+    v.push_back({"place_windows",
+                 {{"windows", cols({{"window_time", kT}, {"window_alpha", k1}, {"window_alpha_error", k1},
+                                    {"window_dispersion", k1}})}},
+                 {{"windows", kCount}, {"alpha", k1}, {"alpha_error", k1}, {"dispersion", k1},
+                  {"dispersion_error", k1}, {"cells", kCount}, {"disk_dispersion", k1},
+                  {"disk_dispersion_error", k1}},
+                 {}});
 }
 
 const std::vector<KindUnits>& all_units() {
