@@ -73,6 +73,19 @@ bool imports(const std::string& python, const std::vector<std::string>& modules)
     return spawn({python, "-c", code}, {}, "/dev/null") == 0;
 }
 
+// name itself when it has a '/', else the first executable of that name along PATH ("" if none).
+std::string on_path(const std::string& name) {
+    if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "");
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+        const std::string candidate = (fs::path(dir.empty() ? "." : dir) / name).string();
+        if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+    return "";
+}
+
 }  // namespace
 
 std::string self_executable() {
@@ -86,19 +99,6 @@ std::string share_dir() {
     for (const fs::path& p : {fs::path(dir) / ".." / "share" / "granulargas", fs::path(dir) / "share" / "granulargas"}) {
         std::error_code ec;
         if (fs::is_directory(p / "python", ec)) return p.lexically_normal().string();
-    }
-    return "";
-}
-
-// name itself when it has a '/', else the first executable of that name along PATH ("" if none).
-std::string on_path(const std::string& name) {
-    if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
-    const char* path = std::getenv("PATH");
-    std::istringstream dirs(path ? path : "");
-    std::string dir;
-    while (std::getline(dirs, dir, ':')) {
-        const std::string candidate = (fs::path(dir.empty() ? "." : dir) / name).string();
-        if (access(candidate.c_str(), X_OK) == 0) return candidate;
     }
     return "";
 }
