@@ -41,7 +41,8 @@ endif()
 # `granulargas paper`: the --quick reproduction with its bands (about ten
 # seconds of CPU), the check that docs/reproduction.md is what the last full
 # run wrote (its recorded input hash against the inputs now: the installed
-# plan, the analysis, the versions), and the plans read without running.
+# plan, the analysis, the versions), and the plans (the paper's and the
+# findings') read without running.
 add_test(NAME paper_quick COMMAND ${GG_PY} ${here}/check_paper_quick.py ${GG_EXE} ${CMAKE_CURRENT_BINARY_DIR})
 set(GG_SHARE_BUILD $<TARGET_FILE_DIR:granulargas_program>/share/granulargas)
 add_test(NAME paper_input_hash COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${GG_SHARE_BUILD}/python
@@ -49,7 +50,7 @@ add_test(NAME paper_input_hash COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${GG_S
          --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
 set_tests_properties(paper_quick paper_input_hash PROPERTIES LABELS "paper" TIMEOUT 600
                      ENVIRONMENT "GRANULARGAS_PYTHON=${GG_PY}")
-gg_program_test(program_paper_plan ${GG_PY} ${here}/check_paper_plan.py ${GG_EXE})
+gg_program_test(program_paper_plan ${GG_PY} ${here}/check_paper_plan.py ${GG_EXE} ${PROJECT_SOURCE_DIR})
 # The analysis's fits are the library's, through the binding (which a
 # sanitizer build's library cannot be loaded by).
 if(NOT GG_SANITIZE)

@@ -4,7 +4,8 @@
 fits from the library through the binding: they must give what the direct
 numpy computations they replaced gave (the report's old weighted log-log
 least squares and Gauss-Newton fit of eq. (8)), to round-off, on data with a
-known answer, and refuse what the library refuses as NaN.
+known answer, and refuse what the library refuses as NaN. The findings'
+analysis (granulargas_analysis.findings), which shares them, imports.
 
     PYTHONPATH=SHARE/python check_analysis.py
 """
@@ -61,6 +62,11 @@ p, c2 = stats.collision_rate_fit(R, g, ge)
 q, d2 = gauss_newton(R, g, ge)
 if not (np.allclose(p, q, rtol=1e-6) and abs(c2 - d2) <= 1e-6 * d2):
     failures.append(f"eq. (8): library {p}, {c2}; Gauss-Newton {q}, {d2}")
+# The findings' sections share these statistics: every module imports, and each section is named.
+from granulargas_analysis.findings import report  # noqa: E402
+
+if sorted(report.SECTIONS) != sorted(report.TITLES):
+    failures.append(f"findings: sections {sorted(report.SECTIONS)} against titles {sorted(report.TITLES)}")
 if failures:
     sys.exit("\n".join(failures))
 print(f"analysis fits: ok (alpha {a:.6f} +- {ae:.2g}; eq. (8) c = {p[2]:.6f})")

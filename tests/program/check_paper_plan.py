@@ -5,18 +5,25 @@
 the sanitizer and Debug builds read them too; a bad plan is refused with
 exit status 2 and a message naming the file, line and key.
 
-    check_paper_plan.py GRANULARGAS
+    check_paper_plan.py GRANULARGAS SOURCE_DIR
+
+The findings' plan (docs/reproduction/findings/plan.toml, whose report is
+granulargas_analysis.findings) is read and checked the same way.
 """
 import os
 import subprocess
 import sys
 import tempfile
 
-exe = sys.argv[1]
-for args, campaigns, runs in [([], 26, 335), (["--quick"], 12, 40)]:
+exe, source = sys.argv[1], sys.argv[2]
+findings = os.path.join(source, "docs", "reproduction", "findings", "plan.toml")
+for args, campaigns, runs, report in [([], 26, 335, "granulargas_analysis.paper"),
+                                      (["--quick"], 12, 40, "granulargas_analysis.paper"),
+                                      (["--plan", findings], 26, 688, "granulargas_analysis.findings")]:
     p = subprocess.run([exe, "paper", "--check"] + args, capture_output=True, text=True, timeout=120)
     last = p.stdout.strip().splitlines()[-1] if p.stdout.strip() else ""
-    if p.returncode != 0 or not last.startswith(f"{campaigns} campaigns, {runs} runs"):
+    if p.returncode != 0 or not last.startswith(f"{campaigns} campaigns, {runs} runs") or \
+            not last.endswith(f"report: {report}"):
         sys.exit(f"paper --check {args}: exit {p.returncode}, {last!r}, {p.stderr}")
 work = tempfile.mkdtemp()
 bad = {
@@ -27,6 +34,10 @@ bad = {
     "[[campaign]]\nname = \"a\"\nsweep = \"s.toml\"\n[[campaign]]\nname = \"a\"\nsweep = \"s.toml\"\n":
         "campaign[1].name: \"a\" is used twice",
     "[other]\n": "plan.toml:1:2: other: unknown key",
+    "report = \"os; rm\"\n[[campaign]]\nname = \"a\"\nsweep = \"s.toml\"\n":
+        "plan.toml:1:10: report: \"os; rm\" is not a Python module name",
+    "report = \"granulargas_analysis.\"\n[[campaign]]\nname = \"a\"\nsweep = \"s.toml\"\n":
+        "report: \"granulargas_analysis.\" is not a Python module name",
 }
 with open(os.path.join(work, "s.toml"), "w") as f:
     f.write("[sweep]\nseeds = [1]\n[scene]\nrun.duration = 1.0\n")

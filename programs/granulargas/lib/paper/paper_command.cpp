@@ -42,7 +42,8 @@ Options:
   -j, --threads N    runs at a time per rank (default: all cores)
       --quick        the short plan (CI, about a minute of CPU), with the bands;
                      exit status 5 if a headline number is outside its band
-      --plan FILE    another plan (a copy of plan.toml with other campaigns)
+      --plan FILE    another plan (a copy of plan.toml with other campaigns; its
+                     report = "MODULE" names the analysis that writes its report)
       --doc FILE     write the report to FILE (its figures beside it, in
                      FILE's stem as a folder), e.g. --doc docs/reproduction.md
       --no-report    run the plan only
@@ -50,9 +51,10 @@ Options:
   -q, --quiet        no progress line
   -h, --help         this text
 
-The report is the program's Python package (granulargas_analysis.paper, with
-numpy, and matplotlib for --doc's figures), run by $GRANULARGAS_PYTHON or the
-first python3 on PATH that has them. Energies are per disk with the paper's m = 2.
+The report is a module of the program's Python package (the plan's report,
+granulargas_analysis.paper by default: numpy, and matplotlib for --doc's
+figures), run by $GRANULARGAS_PYTHON or the first python3 on PATH that has
+them. Energies are per disk with the paper's m = 2.
 
 Exit status: 0 success; 1 a run or the report failed; 2 bad command line, plan or
 sweep; 3 interrupted (the same command continues); 5 (--quick) a headline
@@ -83,7 +85,8 @@ void print_plan(const Plan& plan, const std::vector<SweepBatch>& batches) {
         runs += batches[i].runs.size();
         cost += c.cost * static_cast<double>(batches[i].runs.size());
     }
-    std::printf("%zu campaigns, %zu runs, about %.0f CPU s (the plan's costs)\n", batches.size(), runs, cost);
+    std::printf("%zu campaigns, %zu runs, about %.0f CPU s (the plan's costs); report: %s\n", batches.size(), runs,
+                cost, plan.report.c_str());
 }
 
 // paper.json: the plan, each campaign's runs and CPU time, and one entry
@@ -140,7 +143,7 @@ int finish_runs(const std::string& dir, const Plan& plan, std::vector<SweepBatch
     return failed || interrupted ? kExitFailed : kExitOk;
 }
 
-int report(const Options& a, const std::string& dir, const std::string& plan) {
+int report(const Options& a, const std::string& dir, const std::string& plan, const std::string& module) {
     const PythonChoice py = find_python(a.doc.empty() ? std::vector<std::string>{"numpy"}
                                                       : std::vector<std::string>{"numpy", "matplotlib"});
     if (py.interpreter.empty()) {
@@ -153,7 +156,7 @@ int report(const Options& a, const std::string& dir, const std::string& plan) {
         args.push_back("--doc");
         args.push_back(a.doc);
     }
-    const int st = run_python_module(py.interpreter, "granulargas_analysis.paper", args, "");
+    const int st = run_python_module(py.interpreter, module, args, "");
     return st == kExitOk || st == kExitBand ? st : kExitFailed;
 }
 
@@ -208,7 +211,7 @@ int cmd_paper(int argc, char** argv) {
     const Json session{{"wall_seconds", wall}, {"threads_per_rank", s.threads}, {"ranks", mpi.size()}, {"command", a.command}};
     const int st = finish_runs(dir, plan, batches, session, a.quiet);
     if (st != kExitOk || a.no_report) return st;
-    return report(a, dir, plan_file);
+    return report(a, dir, plan_file, plan.report);
 }
 
 }  // namespace ggp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "paper/plan.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <set>
 
@@ -35,6 +36,22 @@ Campaign read_campaign(const toml::table& t, const std::string& base, const std:
     return c;
 }
 
+// A dotted Python module name: identifiers of letters, digits and _ joined by '.'.
+bool module_name(const std::string& m) {
+    bool start = true;
+    for (const char ch : m) {
+        const bool letter = std::isalpha(static_cast<unsigned char>(ch)) || ch == '_';
+        if (ch == '.' && !start) {
+            start = true;
+        } else if (letter || (!start && std::isdigit(static_cast<unsigned char>(ch)))) {
+            start = false;
+        } else {
+            return false;
+        }
+    }
+    return !m.empty() && !start;
+}
+
 }  // namespace
 
 Plan load_plan(const std::string& path) {
@@ -44,8 +61,15 @@ Plan load_plan(const std::string& path) {
     const std::string dir = fs::path(path).parent_path().string();
     std::set<std::string> names;
     for (const auto& [k, v] : t) {
+        if (std::string(k.str()) == "report") {
+            p.report = read_string(v, "report");
+            if (!module_name(p.report))
+                fail_at(v.source(), "report", "\"" + p.report + "\" is not a Python module name (granulargas_analysis.paper)");
+            continue;
+        }
         if (std::string(k.str()) != "campaign" || !v.as_array())
-            fail_at(k.source(), std::string(k.str()), "unknown key; a plan is a list of [[campaign]] tables");
+            fail_at(k.source(), std::string(k.str()),
+                    "unknown key; a plan is a list of [[campaign]] tables and an optional report");
         size_t i = 0;
         for (const toml::node& e : *v.as_array()) {
             const std::string base = "campaign[" + std::to_string(i++) + "]";

@@ -17,10 +17,13 @@ struct Campaign {
 
 struct Plan {
     std::string source;  // the plan file
+    // The module of the program's Python package that writes the plan's
+    // report (`report = "..."` at the top of the plan).
+    std::string report = "granulargas_analysis.paper";
     std::vector<Campaign> campaigns;
 };
 
-// Reads a plan; throws SceneError "FILE:LINE:COLUMN: KEY: what" on a bad one.
+// Reads a plan ([[campaign]] tables and an optional report = "MODULE"); throws SceneError "FILE:LINE:COLUMN: KEY: what" on a bad one.
 Plan load_plan(const std::string& path);
 
 // The installed plan: share/granulargas/paper/plan.toml, or quick.toml;

@@ -8,7 +8,7 @@ from . import __doc__ as DOC
 from .plan import input_hash
 
 
-def check_hash(doc, ours):
+def check_hash(doc, ours, how="granulargas paper --doc docs/reproduction.md"):
     text = open(doc).read()
     m = re.search(r"input hash `([0-9a-f]{64})`", text)
     if not m:
@@ -16,7 +16,7 @@ def check_hash(doc, ours):
         return 1
     if m.group(1) != ours:
         print(f"{doc} records input hash {m.group(1)}, the inputs now hash to {ours}: "
-              "rerun `granulargas paper --doc docs/reproduction.md`", file=sys.stderr)
+              f"rerun `{how}`", file=sys.stderr)
         return 1
     print(f"{doc}: input hash {ours} matches")
     return 0

@@ -39,9 +39,9 @@ def input_files(plan_path):
     return out
 
 
-def analysis_files():
+def analysis_files(modules):
     out = []
-    for m in REPORT_MODULES:
+    for m in modules:
         p = os.path.join(ANALYSIS, m)
         if os.path.isdir(p):
             out += sorted(os.path.join(p, f) for f in os.listdir(p) if f.endswith(".py"))
@@ -50,13 +50,13 @@ def analysis_files():
     return out
 
 
-def input_hash(plan_path, exe=None):
+def input_hash(plan_path, exe=None, modules=REPORT_MODULES):
     h = hashlib.sha256()
     for name, path in input_files(plan_path):
         h.update(name.encode())
         with open(path, "rb") as f:
             h.update(f.read())
-    for path in analysis_files():
+    for path in analysis_files(modules):
         h.update(os.path.relpath(path, ANALYSIS).encode())
         with open(path, "rb") as f:
             h.update(f.read())
