@@ -96,7 +96,9 @@ public:
         return n;
     }
 
-    void on_sample(double, const double* xy, const double* v) override {
+    // The coarse-grained fields (number, momentum, energy per cell, the
+    // number's and energy's means removed) and their Fourier transforms.
+    void transform_fields(const double* xy, const double* v) {
         const int64_t m = m_, cells = m * m;
         const double inv_a = static_cast<double>(m) / sim_.box;
         std::vector<double>& f = field_values_;
@@ -132,6 +134,12 @@ public:
                 fields_[q * nk + k][1] = spec_[k][1];
             }
         }
+    }
+
+    void on_sample(double, const double* xy, const double* v) override {
+        const int64_t m = m_, cells = m * m;
+        const size_t nk = static_cast<size_t>(m * half_);
+        transform_fields(xy, v);
         // Normalisation: c2r gives M^2 sum_c f(c) g(c + R); C has 1/N.
         const double norm = 1.0 / (static_cast<double>(cells) * static_cast<double>(sim_.n));
         std::fill(profile_.begin(), profile_.end(), 0.0);
