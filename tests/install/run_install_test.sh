@@ -91,18 +91,23 @@ cmake --build "$work/fp_fortran" > /dev/null
 expect_shared "$work/fp_fortran/consumer"
 "$work/fp_fortran/consumer"
 
-echo "== the granulargas program, its man page, plotter and examples"
+echo "== the granulargas program, its man page, analysis package, paper plans and examples"
 if [ -x "$prefix/bin/granulargas" ]; then
   found=$(ldd "$prefix/bin/granulargas" | awk -v so="$soname" '$1 == so {print $3}')
   [ -n "$found" ] && [ "$(readlink -f "$found")" = "$(readlink -f "$libdir/$soname")" ] \
     || { ldd "$prefix/bin/granulargas"; echo "granulargas not resolved to $libdir (RPATH \$ORIGIN/../lib)"; exit 1; }
   "$prefix/bin/granulargas" --version
-  for f in share/man/man1/granulargas.1 share/granulargas/granulargas_plot.py share/doc/granulargas/program.md \
+  for f in share/man/man1/granulargas.1 share/doc/granulargas/program.md \
+           share/granulargas/python/granulargas_analysis/plot.py share/granulargas/python/granulargas/__init__.py \
+           share/granulargas/paper/plan.toml share/granulargas/paper/quick.toml \
            share/granulargas/examples/fig1.toml share/granulargas/examples/fig6_sweep.toml; do
     [ -f "$prefix/$f" ] || { echo "not installed: $f"; exit 1; }
   done
   "$prefix/bin/granulargas" run "$prefix/share/granulargas/examples/fig6_sweep.toml" --check > /dev/null 2>&1 \
     && { echo "a sweep file passed as a scene"; exit 1; }
   "$prefix/bin/granulargas" run "$prefix/share/granulargas/examples/fig1.toml" --check > /dev/null
+  # The installed plan, found beside the installed program, from outside the source tree.
+  ( cd "$work" && "$prefix/bin/granulargas" paper --check --quick | tail -1 | grep -q "^12 campaigns" ) \
+    || { echo "the installed program does not read its installed quick plan"; exit 1; }
 fi
 echo "install test: 7 hosts linked and ran"
