@@ -216,14 +216,21 @@ void growing_dataset(hid_t parent, const char* name, hid_t type, const std::vect
     if (unit) attr_string(d, "unit", unit);
 }
 
-// Appends one frame at index `at` to an extensible dataset.
-void append(hid_t file, const std::string& path, hid_t type, hsize_t at, const void* data) {
-    H5 d(check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open " + path), H5Dclose);
+// The dimensions of dataset d (path names it in a message).
+std::vector<hsize_t> extent(hid_t d, const std::string& path) {
     H5 space(check(H5Dget_space(d), "H5Dget_space"), H5Sclose);
     const int rank = H5Sget_simple_extent_ndims(space);
     if (rank < 1) throw std::runtime_error("HDF5: the rank of " + path + " is unknown");
     std::vector<hsize_t> dims(static_cast<size_t>(rank));
     check(H5Sget_simple_extent_dims(space, dims.data(), nullptr), "the extent of " + path, 0);
+    return dims;
+}
+
+// Appends one frame at index `at` to an extensible dataset.
+void append(hid_t file, const std::string& path, hid_t type, hsize_t at, const void* data) {
+    H5 d(check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open " + path), H5Dclose);
+    std::vector<hsize_t> dims = extent(d, path);
+    const int rank = static_cast<int>(dims.size());
     dims[0] = at + 1;
     check(H5Dset_extent(d, dims.data()), "extend " + path, 0);
     H5 fspace(check(H5Dget_space(d), "H5Dget_space"), H5Sclose);
@@ -237,11 +244,7 @@ void append(hid_t file, const std::string& path, hid_t type, hsize_t at, const v
 
 void shrink(hid_t file, const std::string& path, hsize_t frames) {
     H5 d(check(H5Dopen2(file, path.c_str(), H5P_DEFAULT), "open " + path), H5Dclose);
-    H5 space(check(H5Dget_space(d), "H5Dget_space"), H5Sclose);
-    const int rank = H5Sget_simple_extent_ndims(space);
-    if (rank < 1) throw std::runtime_error("HDF5: the rank of " + path + " is unknown");
-    std::vector<hsize_t> dims(static_cast<size_t>(rank));
-    check(H5Sget_simple_extent_dims(space, dims.data(), nullptr), "the extent of " + path, 0);
+    std::vector<hsize_t> dims = extent(d, path);
     if (dims[0] < frames) throw std::runtime_error(path + " holds " + std::to_string(dims[0]) +
                                                    " frames, fewer than the checkpoint's " + std::to_string(frames));
     dims[0] = frames;
