@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The analysis of granulargas outputs, shared by the program's figures, the
-reproduction of Peng & Ohta (`granulargas paper`) and the investigations
+reproduction of Peng & Ohta (`granulargas paper`) and the findings
 behind its verdicts.
 
     tables   the CSV tables of a run folder, read by their headers

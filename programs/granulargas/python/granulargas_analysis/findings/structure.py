@@ -6,6 +6,7 @@ import math
 import numpy as np
 
 from .. import theory
+from ..paper.correlations import first_zero
 from ..stats import lin_fit, wfit
 from .common import Section, fmt, mean_cpu  # noqa: F401
 
@@ -116,15 +117,6 @@ def q5(s):
         seed_fits(s, inel, el, drop, Srho_e, Sv_e)
         local_exponents(s, k, sig, Srho, Sv)
         elastic_fit(s, k, sig, el)
-
-
-def first_zero(r, c, rmin=0.5):
-    """First r > rmin where c changes sign from + to - (linear interpolation)."""
-    r, c = np.asarray(r), np.asarray(c)
-    for i in range(len(r) - 1):
-        if r[i] > rmin and c[i] > 0 and c[i + 1] <= 0:
-            return r[i] + (r[i + 1] - r[i]) * c[i] / (c[i] - c[i + 1])
-    return float("nan")
 
 
 def fig7(s):
