@@ -65,6 +65,15 @@ else:
         rows = f.read().splitlines()
     if len(rows) != 25:
         failures.append(f"results.csv has {len(rows) - 1} runs, expected 24")
+    # results.json carries each run's whole configuration, as its own record.json does.
+    with open(os.path.join(work, "two", "results.json")) as f:
+        for r in json.load(f)["runs"]:
+            with open(os.path.join(work, "two", "runs", r["id"], "record.json")) as g:
+                own = json.load(g)["config"]
+            if r["config"] != own:
+                diff = {k: (v, r["config"].get(k)) for k, v in own.items() if r["config"].get(k) != v}
+                failures.append(f"results.json run {r['id']}: config differs from its record.json: {diff}")
+                break
 
     # SIGINT once the first run has finished; one thread, so the next is running.
     p = subprocess.Popen([program, "sweep", sweep, "-o", os.path.join(work, "cut"), "-q", "--no-figures", "-j", "1"])

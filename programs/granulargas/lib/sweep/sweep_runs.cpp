@@ -119,17 +119,7 @@ RunRecord record_from_json(const nlohmann::ordered_json& j) {
     r.status = status_from(j.at("status").get<std::string>());
     r.error = j.at("error").get<std::string>();
     r.counters = counters_from_json(j.at("counters"));
-    const auto& c = j.at("config");
-    gg_config_default(&r.config, sizeof r.config);
-    r.config.n_particles = c.at("n_particles").get<int64_t>();
-    r.config.area_fraction = c.at("area_fraction").get<double>();
-    r.config.diameter = c.at("diameter").get<double>();
-    r.config.box_length = c.at("box_length").get<double>();
-    r.config.mass = c.at("mass").get<double>();
-    r.config.restitution = c.at("restitution").get<double>();
-    r.config.kick_period = c.at("kick_period").get<double>();
-    r.config.kick_amplitude = c.at("kick_amplitude").get<double>();
-    r.config.seed = c.at("seed").get<uint64_t>();
+    r.config = config_from_json(j.at("config"));
     for (const auto& [k, v] : j.at("scalars").items()) r.scalars[k] = number_from(v);
     r.wall_seconds = j.value("wall_seconds", 0.0);
     r.cpu_seconds = j.value("cpu_seconds", 0.0);
