@@ -118,8 +118,9 @@ def correlations():
 def tracers():
     """tracers_R0.1, tracers_R0.8: scenes/tracers_R*.toml."""
     def first16(r):
-        x, n = r.column("first16", "x_com"), len(r.column("first16", "time"))
-        return [x[p * n:(p + 1) * n] for p in range(len(x) // n)]
+        """Each of the 16 tracers' x_com series (first16.csv: a row per tracer and sample)."""
+        t = r.table("first16")
+        return [t["x_com"][t["tracer"] == p] for p in np.unique(t["tracer"])]
 
     def fit_range(k):
         return lambda r: [r.scalar(f"tracers.{k}_min"), r.scalar(f"tracers.{k}_max")]
