@@ -28,21 +28,44 @@ message(STATUS "granulargas program: MPI sweeps ${GG_PROGRAM_MPI} (GG_WITH_MPI=$
 # The reusable part (scene -> run -> record; sweeps, thread pool, MPI):
 # a static library that later commands link as well.
 add_library(granulargas_program_lib STATIC
-  lib/distribute.cpp
-  lib/files.cpp
-  lib/interrupt.cpp
-  lib/output_folder.cpp
-  lib/pool.cpp
-  lib/run.cpp
-  lib/runner.cpp
-  lib/paper.cpp
-  lib/scene.cpp
-  lib/state_file.cpp
-  lib/sweep.cpp
-  lib/toml_input.cpp
-  lib/trajectory.cpp
+  lib/base/atomic_file.cpp
+  lib/base/cli.cpp
+  lib/base/distribute.cpp
+  lib/base/interrupt.cpp
+  lib/base/output_folder.cpp
+  lib/base/pool.cpp
+  lib/base/state_file.cpp
+  lib/base/toml_input.cpp
+  lib/base/trajectory.cpp
+  lib/scene/measure_keys.cpp
+  lib/scene/scene_check.cpp
+  lib/scene/scene_keys.cpp
+  lib/scene/scene_parse.cpp
+  lib/scene/scene_text.cpp
+  lib/scene/values.cpp
+  lib/replica/measure_set.cpp
+  lib/replica/position.cpp
+  lib/replica/records.cpp
+  lib/replica/replica.cpp
+  lib/replica/results.cpp
+  lib/replica/sim_io.cpp
+  lib/replica/tables.cpp
+  lib/replica/trajectory_recorder.cpp
+  lib/base/python.cpp
+  lib/run/describe.cpp
+  lib/run/figures.cpp
+  lib/run/run_command.cpp
+  lib/run/run_folder.cpp
+  lib/run/summary.cpp
+  lib/sweep/sweep_command.cpp
+  lib/sweep/sweep_file.cpp
+  lib/sweep/sweep_fits.cpp
+  lib/sweep/sweep_outputs.cpp
+  lib/sweep/sweep_runs.cpp
+  lib/paper/paper_command.cpp
+  lib/paper/plan.cpp
   ${PROJECT_SOURCE_DIR}/src/common/regular_file.cpp)
-target_include_directories(granulargas_program_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(granulargas_program_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
 # That one header of the library's inside, alone on an include path.
 configure_file(${PROJECT_SOURCE_DIR}/src/common/regular_file.hpp
                ${CMAKE_CURRENT_BINARY_DIR}/library_inside/common/regular_file.hpp COPYONLY)
@@ -50,24 +73,22 @@ target_include_directories(granulargas_program_lib PRIVATE ${CMAKE_CURRENT_BINAR
 target_link_libraries(granulargas_program_lib PUBLIC granulargas PkgConfig::TOMLPP PkgConfig::HDF5
                       nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(granulargas_program_lib PRIVATE ${GG_WARNINGS})
-target_compile_definitions(granulargas_program_lib PRIVATE
-  GG_PLOT_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/share/granulargas_plot.py"
-  GG_PAPER_SCRIPT_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/share/granulargas_paper.py")
+target_link_libraries(granulargas_program_lib PRIVATE ${CMAKE_DL_LIBS})
 
-# The jobs of `granulargas paper` (paper/job_*.c): C99 hosts of the public
-# API, each a program of its own whose main is renamed, run as
-# `granulargas paper-job KIND ...` in a process of its own.
-set(GG_PAPER_JOBS policy tg relax structure tracers correl)
-set(GG_PAPER_JOB_SOURCES)
-foreach(job ${GG_PAPER_JOBS})
-  list(APPEND GG_PAPER_JOB_SOURCES paper/job_${job}.c)
-  set_source_files_properties(paper/job_${job}.c PROPERTIES COMPILE_DEFINITIONS "main=gg_job_${job}_main")
-endforeach()
-add_library(granulargas_paper_jobs STATIC ${GG_PAPER_JOB_SOURCES})
-set_target_properties(granulargas_paper_jobs PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_link_libraries(granulargas_paper_jobs PRIVATE granulargas m)
-target_compile_options(granulargas_paper_jobs PRIVATE ${GG_WARNINGS})
-target_link_libraries(granulargas_program_lib PRIVATE granulargas_paper_jobs)
+# The program's share folder (its Python package with the granulargas
+# binding it takes the library's fits from, the paper's plan, the
+# examples), laid out in the build tree as it is installed: share/granulargas
+# beside the executable there, BIN/../share/granulargas once installed
+# (lib/base/python.cpp finds either; never the source tree).
+set(GG_SHARE ${CMAKE_CURRENT_BINARY_DIR}/share/granulargas)
+add_custom_target(granulargas_share ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/python ${GG_SHARE}/python
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/bindings/python/granulargas
+          ${GG_SHARE}/python/granulargas
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/paper ${GG_SHARE}/paper
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/examples ${GG_SHARE}/examples
+  COMMENT "granulargas: the share folder in the build tree")
+
 if(GG_PROGRAM_MPI)
   target_link_libraries(granulargas_program_lib PUBLIC MPI::MPI_CXX)
   target_compile_definitions(granulargas_program_lib PRIVATE GG_WITH_MPI)
@@ -77,10 +98,14 @@ add_executable(granulargas_program main.cpp)
 set_target_properties(granulargas_program PROPERTIES OUTPUT_NAME granulargas
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(granulargas_program PRIVATE granulargas_program_lib)
+add_dependencies(granulargas_program granulargas_share)
 target_compile_options(granulargas_program PRIVATE ${GG_WARNINGS})
 
 install(TARGETS granulargas_program RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(PROGRAMS share/granulargas_plot.py share/granulargas_paper.py share/granulargas_paper_report.py share/granulargas_paper_theory.py DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas)
+install(DIRECTORY paper/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/paper)
+install(DIRECTORY python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/python PATTERN __pycache__ EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/python/granulargas DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/python
+        PATTERN __pycache__ EXCLUDE)
 install(FILES examples/fig1.toml examples/fig6_sweep.toml examples/fig2_sweep.toml examples/all_measurements.toml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/examples)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/granulargas.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

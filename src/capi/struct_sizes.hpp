@@ -64,7 +64,7 @@ struct Released<gg_collision_record> {
 };
 template <>
 struct Released<gg_measure_def> {
-    static constexpr uint32_t sizes[] = {144};
+    static constexpr uint32_t sizes[] = {144, 152};  // 0.3: repeat_window
     static constexpr const char* name = "gg_measure_def";
     static constexpr const char* fill = "gg_measure_def_default()";
 };
@@ -80,6 +80,7 @@ static_assert(offsetof(gg_stats, repeat_collisions) == 112, "gg_stats of 0.1 end
 static_assert(offsetof(gg_stats, rotational_energy) == 120, "gg_stats of 0.2 ends at repeat_collisions");
 static_assert(offsetof(gg_config, tangential_restitution) == 128, "gg_config of 0.1 ends at tc_time");
 static_assert(offsetof(gg_collision_model, tangential_restitution) == 40, "gg_collision_model of 0.2 ends at tc_time");
+static_assert(offsetof(gg_measure_def, repeat_window) == 144, "gg_measure_def of 0.2 ends at fit2_max");
 
 template <class T>
 constexpr bool size_is_current() {

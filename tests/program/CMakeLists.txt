@@ -1,5 +1,6 @@
 # Tests of the granulargas program (programs/granulargas), run by CTest.
-# Scripts use Debian's /usr/bin/python3 (python3-numpy, python3-h5py) and
+# Scripts use Debian's /usr/bin/python3 (python3-numpy, python3-h5py), also for the
+# program's own figures and report (GRANULARGAS_PYTHON), and
 # hdf5-tools, which the README's first command installs.
 set(GG_PY /usr/bin/python3)
 set(GG_EXE $<TARGET_FILE:granulargas_program>)
@@ -12,7 +13,7 @@ target_compile_options(library_numbers PRIVATE ${GG_WARNINGS})
 function(gg_program_test name)
   add_test(NAME ${name} COMMAND ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS "program" TIMEOUT 300
-                       ENVIRONMENT "GRANULARGAS_PLOT_SCRIPT=${PROJECT_SOURCE_DIR}/programs/granulargas/share/granulargas_plot.py")
+                       ENVIRONMENT "GRANULARGAS_PYTHON=${GG_PY}")
 endfunction()
 
 gg_program_test(program_library_numbers ${GG_PY} ${here}/check_library_numbers.py ${GG_EXE}
@@ -37,12 +38,23 @@ if(GG_PROGRAM_MPI)
                   --mpi ${MPIEXEC_EXECUTABLE})
 endif()
 
-# `granulargas paper`: the --quick reproduction with its bands (about a minute
-# of CPU), and the check that docs/reproduction.md is what the last full run
-# wrote (its recorded input hash against the inputs now).
+# `granulargas paper`: the --quick reproduction with its bands (about ten
+# seconds of CPU), the check that docs/reproduction.md is what the last full
+# run wrote (its recorded input hash against the inputs now: the installed
+# plan, the analysis, the versions), and the plans (the paper's and the
+# findings') read without running.
 add_test(NAME paper_quick COMMAND ${GG_PY} ${here}/check_paper_quick.py ${GG_EXE} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(paper_quick PROPERTIES LABELS "paper" TIMEOUT 600)
-add_test(NAME paper_input_hash COMMAND ${GG_PY} ${PROJECT_SOURCE_DIR}/programs/granulargas/share/granulargas_paper.py
-         input-hash --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
-set_tests_properties(paper_input_hash PROPERTIES LABELS "paper" TIMEOUT 60)
-gg_program_test(program_paper_jobs ${GG_PY} ${here}/check_paper_jobs.py ${GG_EXE})
+set(GG_SHARE_BUILD $<TARGET_FILE_DIR:granulargas_program>/share/granulargas)
+add_test(NAME paper_input_hash COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${GG_SHARE_BUILD}/python
+         PYTHONDONTWRITEBYTECODE=1 ${GG_PY} -m granulargas_analysis.paper input-hash --plan ${GG_SHARE_BUILD}/paper/plan.toml
+         --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
+set_tests_properties(paper_quick paper_input_hash PROPERTIES LABELS "paper" TIMEOUT 600
+                     ENVIRONMENT "GRANULARGAS_PYTHON=${GG_PY}")
+gg_program_test(program_paper_plan ${GG_PY} ${here}/check_paper_plan.py ${GG_EXE} ${PROJECT_SOURCE_DIR})
+# The analysis's fits are the library's, through the binding (which a
+# sanitizer build's library cannot be loaded by).
+if(NOT GG_SANITIZE)
+  add_test(NAME paper_analysis_fits COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${GG_SHARE_BUILD}/python
+           PYTHONDONTWRITEBYTECODE=1 GRANULARGAS_LIBRARY=$<TARGET_FILE:granulargas> ${GG_PY} ${here}/check_analysis.py)
+  set_tests_properties(paper_analysis_fits PROPERTIES LABELS "paper" TIMEOUT 60)
+endif()

@@ -86,7 +86,9 @@ class Kind(enum.IntEnum):
     STRUCTURE = 7
     DISSIPATED_ENERGY = 8
     TRACERS = 9
-    SPECIES = 10
+    REPEATS = 10
+    PLACE_WINDOWS = 11
+    SPECIES = 12
 
 
 class CollisionFlags(enum.IntFlag):

@@ -82,7 +82,8 @@ def test_a_recorder_returns_the_events_of_a_span_as_structured_arrays(sim):
 
 ALL_KINDS = {gg.Kind.ENERGY: {}, gg.Kind.COLLISION_RATE: {}, gg.Kind.SNAPSHOTS: {"interval": 0.1},
              gg.Kind.DISSIPATION_PLACES: {}, gg.Kind.VELOCITY: {}, gg.Kind.CORRELATIONS: {},
-             gg.Kind.STRUCTURE: {}, gg.Kind.DISSIPATED_ENERGY: {}, gg.Kind.TRACERS: {"particles": [0, 3, 9]}}
+             gg.Kind.STRUCTURE: {}, gg.Kind.DISSIPATED_ENERGY: {}, gg.Kind.TRACERS: {"particles": [0, 3, 9]},
+             gg.Kind.REPEATS: {"repeat_window": 1e-3}, gg.Kind.PLACE_WINDOWS: {"capacity": 2048}}
 
 
 def test_every_kind_gives_its_results_as_a_dict_of_arrays():

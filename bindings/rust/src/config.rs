@@ -72,7 +72,9 @@ c_enum!(
         Structure = 7,
         DissipatedEnergy = 8,
         Tracers = 9,
-        Species = 10,
+        Repeats = 10,
+        PlaceWindows = 11,
+        Species = 12,
     }
 );
 

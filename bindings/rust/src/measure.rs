@@ -79,6 +79,9 @@ impl MeasureDef {
         fit2_min, get_fit2_min, fit2_min: f64;
         /// Second fit range upper end.
         fit2_max, get_fit2_max, fit2_max: f64;
+        /// Kinds that take collisions leave out immediate same-pair repeats at
+        /// most this much time apart (0 keeps every collision).
+        repeat_window, get_repeat_window, repeat_window: f64;
     }
 
     /// The frame of velocities.

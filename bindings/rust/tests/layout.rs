@@ -38,10 +38,11 @@ fn struct_layouts_match_the_c_header() {
     assert_eq!(offset_of!(gg_collision_record, contact_tangential_speed), 216);
     assert_eq!(offset_of!(gg_collision_model, rotation_policy), 24);
     assert_eq!(offset_of!(gg_collision_model, tc_time), 32);
-    assert_eq!(size_of::<gg_measure_def>(), 144);
+    assert_eq!(size_of::<gg_measure_def>(), 152);
     assert_eq!(offset_of!(gg_measure_def, frame), 32);
     assert_eq!(offset_of!(gg_measure_def, particles), 96);
     assert_eq!(offset_of!(gg_measure_def, fit2_max), 136);
+    assert_eq!(offset_of!(gg_measure_def, repeat_window), 144);
     assert_eq!(size_of::<gg_fit>(), 88);
     assert_eq!(offset_of!(gg_fit, chi2_dof), 72);
 }
