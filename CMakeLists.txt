@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(granulargas VERSION 0.2.0
+project(granulargas VERSION 0.3.0
         DESCRIPTION "Driven granular gas of inelastic hard disks, exact event-driven dynamics"
         LANGUAGES C CXX)
 include(GNUInstallDirs)

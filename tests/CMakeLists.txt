@@ -105,6 +105,12 @@ add_test(NAME exported_symbols
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_exports.sh
                  $<TARGET_FILE:granulargas> ${PROJECT_VERSION_MAJOR})
 set_tests_properties(exported_symbols PROPERTIES LABELS "packaging")
+# The release's numbers agree: CHANGELOG.md's top entry, the version, the
+# functions added beyond the 0.1.0 baseline, struct sizes, checkpoint formats.
+add_test(NAME release_consistency
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/abi/check_release.py ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:granulargas>)
+set_tests_properties(release_consistency PROPERTIES LABELS "packaging")
 
 # Every public header compiles on its own as C99 and as C++17, pedantic: a
 # translation unit that includes only that header (plus one declaration,

@@ -40,7 +40,7 @@ def version() -> str:
     return _capi.lib.gg_version_string().decode()
 
 
-__version__ = "0.2.0"
+__version__ = "0.3.0"
 __all__ = [
     "CONTINUE", "STOP", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit", "Frame",
     "InitPositions", "InitVelocities", "KickDistribution", "Kind", "Measure", "Recorder", "Results",

@@ -149,7 +149,7 @@ pub(crate) fn size_of_u32<T>() -> u32 {
     std::mem::size_of::<T>() as u32
 }
 
-/// The library's run-time version string, e.g. "0.2.0".
+/// The library's run-time version string, e.g. "0.3.0".
 pub fn version() -> String {
     // SAFETY: a static string.
     unsafe { CStr::from_ptr(sys::gg_version_string()) }.to_string_lossy().into_owned()
