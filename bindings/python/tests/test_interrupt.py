@@ -23,9 +23,22 @@ PRELUDE = """
 import os, signal, threading, time
 import numpy as np
 import granulargas as gg
+from granulargas import _interrupt
 
-def sigint_after(delay, sent):
+# Ctrl-C as an interactive Python has it, whatever this test was started
+# from: a shell's background job inherits SIGINT ignored, and then a process
+# neither raises KeyboardInterrupt nor lets the binding handle it.
+signal.signal(signal.SIGINT, signal.default_int_handler)
+
+def sigint_after(delay, sent, wait=True):
+    # `delay` after the main thread's advance is under way (its Ctrl-C
+    # handling entered; `wait`): under valgrind, getting there can take
+    # longer than any fixed delay, and a Ctrl-C before the advance is not
+    # these tests' case.
     def send():
+        t0 = time.monotonic()
+        while wait and not _interrupt._running and time.monotonic() - t0 < 600:
+            time.sleep(0.001)
         time.sleep(delay)
         sent["t"] = time.monotonic()
         os.kill(os.getpid(), signal.SIGINT)
@@ -108,7 +121,7 @@ def test_the_programs_own_sigint_handler_is_left_alone():
         handler = signal.getsignal(signal.SIGINT)
         sim = gg.Sim(n_particles=256, seed=2)
         sent = {}
-        sigint_after(0.05, sent)
+        sigint_after(0.05, sent, wait=False)   # no handling of ours to wait for
         t0 = time.monotonic()
         # Until the handler has run (0.05 s here; seconds under valgrind),
         # then a little longer, in short advances.

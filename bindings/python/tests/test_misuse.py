@@ -57,10 +57,13 @@ def test_close_waits_for_an_advance_on_another_thread():
         import threading, time
         import granulargas as gg
         sim = gg.Sim(n_particles=256, seed=2)
-        result = {}
+        result, started = {}, threading.Event()
+        # close() comes once the advance runs (its first collision), not
+        # after a fixed delay, which valgrind's slower start can outlast.
+        sim.observe_collisions(lambda ev: started.set(), batch_size=1)
         runner = threading.Thread(target=lambda: result.setdefault("ran", sim.advance_time(1e6)))
         runner.start()
-        time.sleep(0.2)
+        assert started.wait(600)
         closer = threading.Thread(target=sim.close)
         closer.start()
         closer.join(0.3)
