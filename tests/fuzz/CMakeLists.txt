@@ -24,7 +24,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 set(GG_PROGRAM_LIB ${PROJECT_SOURCE_DIR}/programs/granulargas/lib)
 file(GLOB GG_PROGRAM_SCENE ${GG_PROGRAM_LIB}/scene/*.cpp)
 add_executable(fuzz_scene fuzz_scene.cpp ${GG_PROGRAM_SCENE} ${GG_PROGRAM_LIB}/base/toml_input.cpp
-               ${GG_PROGRAM_LIB}/base/output_folder.cpp)
+               ${GG_PROGRAM_LIB}/base/output_folder.cpp ${GG_PROGRAM_LIB}/base/atomic_file.cpp)
 target_include_directories(fuzz_scene PRIVATE ${GG_PROGRAM_LIB} ${PROJECT_SOURCE_DIR}/src
                            ${TOMLPP_FUZZ_INCLUDE_DIRS})
 target_compile_definitions(fuzz_scene PRIVATE TOML_HEADER_ONLY=1)

@@ -17,6 +17,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include "base/atomic_file.hpp"  // shortest
+
 namespace ggp {
 namespace {
 
@@ -25,12 +27,6 @@ void refuse_link(const std::string& path) {
     struct stat st;
     if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode))
         throw std::runtime_error(path + " is a symbolic link; granulargas does not write through it");
-}
-
-std::string shortest(double x) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x);
-    return std::string(buf, r.ptr);
 }
 
 double diameter_of(const gg_config& c) {
