@@ -2,6 +2,7 @@
 /* Mixtures: creation and every bound refused by name, dense placement, the
  * species getters, checkpoints, and the physics of an elastic binary
  * (equipartition, Enskog's collision rates per pair). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -431,6 +432,63 @@ static void test_speed_limits_per_species(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+/* Two disks of a species near the mass bound collide: their masses'
+ * product overflows a double, the collision must not (fuzz_mixture: a pair
+ * of 1.6e159 disks went NaN). Head on, elastic: the velocities swap. */
+static void test_heavy_pair_collides_finitely(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 4;
+    c.area_fraction = 0.05;
+    c.drive = GG_DRIVE_NONE;
+    c.restitution = 1.0;
+    c.rotation_max = 0.0;
+    c.tangential_restitution = 0.3;   /* rough: the general rule's every term */
+    c.init_velocities = GG_INIT_AT_REST;
+    int64_t counts[2] = {2, 2};
+    const double m[2] = {1.0, 1e200};
+    gg_mixture mix;
+    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
+    mix.species_count = 2;
+    mix.counts = counts;
+    mix.masses = m;
+    gg_sim* sim = create_mixture(&c, &mix);
+    int32_t species[4];
+    assert_gg_ok(gg_sim_get_species(sim, species, 4));
+    int heavy[2], h = 0;
+    for (int k = 0; k < 4; ++k)
+        if (species[k] == 1) heavy[h++] = k;
+    assert_int_equal(h, 2);
+    double x[8], v[8] = {0};
+    assert_gg_ok(gg_sim_get_positions(sim, x, 8));
+    /* The heavy pair on one horizontal line, moving toward each other; the
+     * light disks far away on another line, at rest. */
+    const double y = 0.25, gap = 0.2;
+    int light = 0;
+    for (int k = 0; k < 4; ++k) {
+        if (species[k] == 1) {
+            x[2 * k] = k == heavy[0] ? 0.5 - gap / 2 : 0.5 + gap / 2;
+            x[2 * k + 1] = y;
+        } else {
+            x[2 * k] = 0.25 + 0.5 * light++;
+            x[2 * k + 1] = 0.75;
+        }
+    }
+    assert_gg_ok(gg_sim_set_positions(sim, x, 8));
+    v[2 * heavy[0]] = 1e-3;
+    v[2 * heavy[1]] = -1e-3;
+    assert_gg_ok(gg_sim_set_velocities(sim, v, 8));
+    assert_gg_ok(gg_sim_advance_time(sim, 150.0));   /* they meet after < 100 */
+    gg_stats st;
+    gg_stats_init(&st, sizeof st);
+    assert_gg_ok(gg_sim_get_stats(sim, &st));
+    assert_true(st.collisions >= 1);
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 8));
+    for (int k = 0; k < 8; ++k) assert_true(isfinite(v[k]));
+    assert_gg_ok(gg_sim_validate(sim, NULL));
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
 /* A detached species measurement fed collisions of disks it does not have
  * (indices outside [0, N)) counts only those it has (fuzz_measure found it
  * reading out of bounds). */
@@ -472,6 +530,7 @@ int main(void) {
         cmocka_unit_test(test_one_mass_measurements_refuse_mixtures),
         cmocka_unit_test(test_speed_limits_per_species),
         cmocka_unit_test(test_species_measure_fed_foreign_disks),
+        cmocka_unit_test(test_heavy_pair_collides_finitely),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

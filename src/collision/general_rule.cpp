@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "collision/general_rule.hpp"
 
+#include <cmath>
+
 #include "collision/rotation.hpp"
 
 namespace gg {
@@ -14,7 +16,11 @@ CollisionRule::Outcome GeneralRule::apply(Vec& vi, Vec& vj, double* wi, double* 
     const Vec g = vi - vj;
     const double gn = dot(n, g);
     const double M = p.mi + p.mj;
-    const double mu = p.mi * p.mj / M;
+    double mu = p.mi * p.mj / M;
+    // Masses above ~1e154 each (allowed up to GG_MAGNITUDE_LIMIT) overflow the
+    // product: then the order that cannot, only there, so that every other
+    // pair keeps these bits (fuzz_mixture: two 1.6e159 disks went NaN).
+    if (!std::isfinite(mu)) mu = p.mi * (p.mj / M);
     const bool rough = beta > -1.0;
     gt = dot(t, g) + (rough ? p.ai * *wi + p.aj * *wj : 0.0);
     const double jn = (1.0 + e) * mu * gn;
