@@ -42,6 +42,7 @@ add_library(granulargas_program_lib STATIC
   lib/scene/scene_keys.cpp
   lib/scene/scene_parse.cpp
   lib/scene/scene_text.cpp
+  lib/scene/species.cpp
   lib/scene/values.cpp
   lib/replica/measure_set.cpp
   lib/replica/position.cpp
@@ -107,6 +108,7 @@ install(DIRECTORY python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/pytho
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/python/granulargas DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/python
         PATTERN __pycache__ EXCLUDE)
 install(FILES examples/fig1.toml examples/fig6_sweep.toml examples/fig2_sweep.toml examples/all_measurements.toml
+        examples/binary_mixture.toml examples/rough_cooling.toml examples/cooling_clusters.toml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/examples)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/granulargas.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/program.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

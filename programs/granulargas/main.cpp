@@ -193,7 +193,7 @@ int cmd_defaults(int argc, char** argv) {
     for (const ggp::KeyDoc& k : ggp::scene_key_docs()) {
         const size_t dot = k.path.find('.');
         const std::string sec = dot == std::string::npos ? "" : k.path.substr(0, dot);
-        if (sec == "measure") continue;
+        if (sec == "measure" || sec == "species") continue;
         if (sec != section) {
             std::printf("\n[%s]\n", sec.c_str());
             section = sec;
@@ -208,6 +208,13 @@ int cmd_defaults(int argc, char** argv) {
         if (k.path == "output.directory") def = "\"\"";
         std::printf("%s = %s\n", dot == std::string::npos ? k.path.c_str() : k.path.substr(dot + 1).c_str(), def.c_str());
     }
+    std::printf("\n# A mixture: one [[species]] table per species (none: every disk alike). Keys:\n");
+    for (const ggp::KeyDoc& k : ggp::scene_key_docs())
+        if (k.path.rfind("species.", 0) == 0)
+            std::printf("#   %-15s %s (default: %s)%s\n", k.path.substr(8).c_str(), k.doc.c_str(), k.def.c_str(),
+                        k.unit.empty() ? "" : (" Unit: " + k.unit + ".").c_str());
+    std::printf("# e.g.\n# [[species]]\n# name = \"small\"\n# fraction = 0.5\n# [[species]]\n# name = \"large\"\n"
+                "# fraction = 0.5\n# diameter = 1.4\n# mass = 2.0\n");
     std::printf("\n# Measurements: the default list (absent key `measure`) is these three;\n"
                 "# `measure = []` attaches none. Keys a kind does not read are errors.\n");
     const ggp::Scene s;

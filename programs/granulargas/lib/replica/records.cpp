@@ -42,7 +42,7 @@ MeasureResult measure_from_json(const nlohmann::ordered_json& j) {
 }
 
 nlohmann::ordered_json counters_to_json(const Counters& c) {
-    return {{"t0", c.t0},
+    nlohmann::ordered_json j = {{"t0", c.t0},
             {"time", c.time},
             {"collisions", c.collisions},
             {"kicks", c.kicks},
@@ -55,6 +55,9 @@ nlohmann::ordered_json counters_to_json(const Counters& c) {
             {"initial_kinetic_energy", c.initial_kinetic_energy},
             {"energy_injected", c.energy_injected},
             {"energy_dissipated", c.energy_dissipated}};
+    // Smooth disks have none: their records stay as they were.
+    if (c.rotational_energy != 0) j["rotational_energy"] = c.rotational_energy;
+    return j;
 }
 
 Counters counters_from_json(const nlohmann::ordered_json& j) {
@@ -72,6 +75,7 @@ Counters counters_from_json(const nlohmann::ordered_json& j) {
     c.initial_kinetic_energy = j.at("initial_kinetic_energy").get<double>();
     c.energy_injected = j.at("energy_injected").get<double>();
     c.energy_dissipated = j.at("energy_dissipated").get<double>();
+    c.rotational_energy = j.value("rotational_energy", 0.0);
     return c;
 }
 

@@ -29,8 +29,12 @@ struct Counters {
     int64_t collisions = 0, kicks = 0, events = 0, roundoff_contacts = 0, stale_events = 0, cell_crossings = 0;
     double kinetic_energy = 0, kinetic_energy_com = 0;
     double initial_kinetic_energy = 0, energy_injected = 0, energy_dissipated = 0;
-    // E0 + injected - dissipated - E: zero up to round-off.
-    double balance() const { return initial_kinetic_energy + energy_injected - energy_dissipated - kinetic_energy; }
+    double rotational_energy = 0;  // sum (1/2) I w^2 of rough disks; not in kinetic_energy
+    // E0 + injected - dissipated - E - E_rot: zero up to round-off (E0
+    // includes the initial rotational energy).
+    double balance() const {
+        return initial_kinetic_energy + energy_injected - energy_dissipated - kinetic_energy - rotational_energy;
+    }
 };
 
 enum class Status { finished, interrupted, failed };

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "base/state_file.hpp"
+#include "scene/species.hpp"
 
 namespace ggp {
 
@@ -31,6 +32,7 @@ Counters read_counters(const gg_sim* sim, double t0) {
     c.initial_kinetic_energy = s.initial_kinetic_energy;
     c.energy_injected = s.energy_injected;
     c.energy_dissipated = s.energy_dissipated;
+    c.rotational_energy = s.rotational_energy;
     return c;
 }
 
@@ -79,9 +81,22 @@ gg_sim* create_initial(const Scene& sc, uint64_t seed) {
     c.seed = seed;
     c.init_positions = sc.positions == "square_lattice" ? GG_INIT_SQUARE_LATTICE
                        : sc.positions == "random"       ? GG_INIT_RANDOM
+                       : sc.positions == "compressed"   ? GG_INIT_COMPRESSED
                                                         : GG_INIT_HEX_LATTICE;  // hex also under a file's positions
     c.init_velocities = sc.velocities == "maxwell" ? GG_INIT_MAXWELL : GG_INIT_AT_REST;
-    check(gg_sim_create(&c, &sim), "creating the simulation");
+    if (sc.species.empty()) {
+        check(gg_sim_create(&c, &sim), "creating the simulation");
+    } else {
+        const MixtureArrays mix(sc);
+        const gg_status st = gg_sim_create_mixture(&c, &mix.mixture, &sim);
+        if (st != GG_OK) {
+            const std::string field = gg_last_error_field();
+            std::string key = species_key_of_field(field);
+            // The largest species' size against the box: the diameter unit and the species' diameters.
+            if (field == "diameter" || field == "area_fraction") key = "diameter, with system." + field;
+            check(st, "creating the mixture" + (key.empty() ? std::string() : " (species." + key + ")"));
+        }
+    }
     SimPtr guard;
     guard.p = sim;
     if (sc.positions == "file" || sc.velocities == "file") {

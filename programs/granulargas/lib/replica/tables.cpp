@@ -111,6 +111,19 @@ void late_figures(std::vector<KindUnits>& v) {
                   {"dispersion_error", k1}, {"cells", kCount}, {"disk_dispersion", k1},
                   {"disk_dispersion_error", k1}},
                  {}});
+    // Per species s (a column "species", its index in [[species]]).
+    v.push_back({"species",
+                 {{"", cols({{"time", kT}, {"T", kE}, {"T_rot", kE}}), "species_series"},
+                  {"means", cols({{"T_mean", kE}, {"T_mean_error", kE}, {"T_rot_mean", kE}, {"T_rot_mean_error", kE},
+                                  {"T_ratio", k1}, {"T_ratio_error", k1}, {"a2", k1}, {"a2_error", k1}}),
+                   "species_values"},
+                  {"rates", cols({{"collision_rate", "1/time"}, {"collision_rate_error", "1/time"}}), "species_pairs"},
+                  {"speeds", {{"c_edges", "c", k1}, {"c_density", "density", k1}}, "species_edges"}},
+                 // One species: these are single values, reported as scalars too.
+                 {{"T_mean", kE}, {"T_mean_error", kE}, {"T_rot_mean", kE}, {"T_rot_mean_error", kE},
+                  {"T_ratio", k1}, {"T_ratio_error", k1}, {"a2", k1}, {"a2_error", k1},
+                  {"collision_rate", "1/time"}, {"collision_rate_error", "1/time"}},
+                 {}});
 }
 
 const std::vector<KindUnits>& all_units() {
@@ -176,6 +189,8 @@ const std::vector<double>* result_of(const MeasureResult* m, const std::string& 
     return it == m->values.end() ? nullptr : &it->second;
 }
 
+bool species_shape(const Table& t) { return t.shape.rfind("species", 0) == 0; }
+
 std::string header(const Table& t) {
     std::string text = "replica";
     if (t.shape == "edges") {
@@ -183,6 +198,13 @@ std::string header(const Table& t) {
         text += "," + head(e.header + "_low", e.unit) + "," + head(e.header + "_high", e.unit);
         for (size_t k = 1; k < t.columns.size(); ++k) text += "," + head(t.columns[k].header, t.columns[k].unit);
         return text + "\n";
+    }
+    if (t.shape == "species_pairs") text += ",species_a,species_b";
+    else if (species_shape(t)) text += ",species";
+    if (t.shape == "species_edges") {
+        const Column& e = t.columns[0];
+        text += "," + head(e.header + "_low", e.unit) + "," + head(e.header + "_high", e.unit);
+        return text + "," + head(t.columns[1].header, t.columns[1].unit) + "\n";
     }
     if (t.shape == "snapshots") text += ",snapshot,disk";
     if (t.shape == "tracers") text += ",tracer";
@@ -237,6 +259,54 @@ void plain_rows(const std::string& rep, const Values& v, std::string& text) {
     }
 }
 
+// Species tables (tables.hpp): the first column fixes the shape, a column
+// the replica lacks (an error with too few samples) is left empty.
+std::string cell(const std::vector<double>* a, size_t i) {
+    return a && i < a->size() ? shortest((*a)[i]) : std::string();
+}
+
+// time (n_s); the others n_s x S: a row per sample and species.
+void species_series_rows(const std::string& rep, const Values& v, std::string& text) {
+    const size_t ns = v[0]->size();
+    const size_t S = ns && v[1] ? v[1]->size() / ns : 0;
+    for (size_t i = 0; i < ns; ++i)
+        for (size_t sp = 0; sp < S; ++sp) {
+            text += rep + "," + std::to_string(sp) + "," + shortest((*v[0])[i]);
+            for (size_t k = 1; k < v.size(); ++k) text += "," + cell(v[k], i * S + sp);
+            text += "\n";
+        }
+}
+
+// S values each: a row per species.
+void species_value_rows(const std::string& rep, const Values& v, std::string& text) {
+    for (size_t sp = 0; sp < v[0]->size(); ++sp) {
+        text += rep + "," + std::to_string(sp);
+        for (const auto* a : v) text += "," + cell(a, sp);
+        text += "\n";
+    }
+}
+
+// S x S values each: a row per ordered pair.
+void species_pair_rows(const std::string& rep, const Values& v, std::string& text) {
+    const size_t S = static_cast<size_t>(std::llround(std::sqrt(static_cast<double>(v[0]->size()))));
+    for (size_t a = 0; a < S; ++a)
+        for (size_t b = 0; b < S; ++b) {
+            text += rep + "," + std::to_string(a) + "," + std::to_string(b);
+            for (const auto* c : v) text += "," + cell(c, a * S + b);
+            text += "\n";
+        }
+}
+
+// Edges (bins + 1), then S x bins densities: a row per species and bin.
+void species_edge_rows(const std::string& rep, const Values& v, std::string& text) {
+    const size_t bins = v[0]->size() > 1 ? v[0]->size() - 1 : 0;
+    const size_t S = bins && v[1] ? v[1]->size() / bins : 0;
+    for (size_t sp = 0; sp < S; ++sp)
+        for (size_t i = 0; i < bins; ++i)
+            text += rep + "," + std::to_string(sp) + "," + shortest((*v[0])[i]) + "," + shortest((*v[0])[i + 1]) + "," +
+                    cell(v[1], sp * bins + i) + "\n";
+}
+
 // The columns of a table of rows that the run kept: a result the
 // measurement's `results` left out is in neither the values nor the
 // reasons of any replica. (Other shapes need all their columns.)
@@ -262,7 +332,7 @@ std::string table_text(const Table& table, const std::vector<const MeasureResult
         bool all = true;
         for (const Column& c : t.columns) {
             v.push_back(result_of(replicas[ri], c.result));
-            all = all && v.back();
+            all = all && (v.back() || (species_shape(t) && v.size() > 1));
         }
         if (!all) continue;
         if (text.empty()) text = header(t);
@@ -270,6 +340,10 @@ std::string table_text(const Table& table, const std::vector<const MeasureResult
         if (t.shape == "edges") edge_rows(rep, v, text);
         else if (t.shape == "snapshots") snapshot_rows(rep, v, text);
         else if (t.shape == "tracers") tracer_rows(rep, v, text);
+        else if (t.shape == "species_series") species_series_rows(rep, v, text);
+        else if (t.shape == "species_values") species_value_rows(rep, v, text);
+        else if (t.shape == "species_pairs") species_pair_rows(rep, v, text);
+        else if (t.shape == "species_edges") species_edge_rows(rep, v, text);
         else plain_rows(rep, v, text);
     }
     return text;

@@ -20,7 +20,10 @@ struct Table {
     std::vector<Column> columns;
     // How rows are formed: "rows" = column k of row i is result[k][i];
     // "edges" = first result is bin edges (n + 1) written as low, high;
-    // "snapshots" / "tracers" = per-disk or per-tracer blocks.
+    // "snapshots" / "tracers" = per-disk or per-tracer blocks; "species_series"
+    // (time, then n_s x S), "species_values" (S), "species_pairs" (S x S),
+    // "species_edges" (edges, then S x bins): a row per species (and sample,
+    // pair or bin).
     std::string shape = "rows";
 };
 const std::vector<Table>& tables_of(const std::string& kind);

@@ -114,13 +114,16 @@ std::string describe_run(const Scene& scene, const RunOutcome& out) {
     for (const MeasureSpec& m : scene.measures) s.measurement(m, c);
     double worst = 0, injected = 0;
     int64_t collisions = 0;
+    bool rough = false;
     for (const ReplicaResult& r : out.replicas) {
+        rough = rough || r.counters.rotational_energy != 0;
         worst = std::max(worst, std::fabs(r.counters.balance()));
         injected += r.counters.energy_injected;
         collisions += r.counters.collisions;
     }
     char b[256];
-    std::snprintf(b, sizeof b, "E0 + injected - dissipated - E = %.1e at worst (of %.3g injected per replica)", worst,
+    std::snprintf(b, sizeof b, "E0 + injected - dissipated - E%s = %.1e at worst (of %.3g injected per replica)",
+                  rough ? " - E_rot" : "", worst,
                   injected / static_cast<double>(std::max<size_t>(1, out.replicas.size())));
     s.line("energy balance", b);
     std::snprintf(b, sizeof b, "%.3g collisions in %.1f s of wall time (%.3g per second)", static_cast<double>(collisions),

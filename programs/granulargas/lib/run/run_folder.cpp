@@ -73,6 +73,10 @@ std::string results_csv(const Scene& scene, const std::vector<ReplicaResult>& re
     std::string results = "replica,seed,time [time],collisions [count],kicks [count],events [count],"
                           "energy_injected [mass*length^2/time^2],energy_dissipated [mass*length^2/time^2],"
                           "energy_balance [mass*length^2/time^2]";
+    // Rough disks carry rotational energy, which the balance includes.
+    bool rough = false;
+    for (const ReplicaResult& r : reps) rough = rough || r.config.tangential_restitution > -1 || r.counters.rotational_energy != 0;
+    if (rough) results += ",rotational_energy [mass*length^2/time^2]";
     for (const std::string& k : keys) {
         const std::string mname = k.substr(0, k.find('.'));
         std::string unit;
@@ -86,6 +90,7 @@ std::string results_csv(const Scene& scene, const std::vector<ReplicaResult>& re
         results += std::to_string(r.replica) + "," + std::to_string(r.seed) + "," + shortest(c.time) + "," +
                    std::to_string(c.collisions) + "," + std::to_string(c.kicks) + "," + std::to_string(c.events) + "," +
                    shortest(c.energy_injected) + "," + shortest(c.energy_dissipated) + "," + shortest(c.balance());
+        if (rough) results += "," + shortest(c.rotational_energy);
         const auto s = r.scalars();
         for (const std::string& k : keys) {
             auto it = s.find(k);
@@ -128,6 +133,7 @@ Json replicas_json(const std::vector<ReplicaResult>& reps) {
                                 {"final", c.kinetic_energy},
                                 {"balance", c.balance()},
                                 {"relative", number(c.energy_injected > 0 ? std::fabs(c.balance()) / c.energy_injected : NAN)}};
+        if (c.rotational_energy != 0) rj["energy_balance"]["final_rotational"] = c.rotational_energy;
         replicas.push_back(rj);
     }
     return replicas;

@@ -250,6 +250,10 @@ const std::vector<KindInfo>& measure_kinds() {
          "interval interval_unit start stop capacity segment_length window bins fit_min fit_max cell_size repeat_window "
          "results",
          "Figs. 3, 4 per window of capacity places: alpha, the places' index of dispersion and the disks'"},
+        {"species", GG_MEASURE_SPECIES,
+         "interval interval_unit start stop frame bins range_max blocks capacity fit_min results",
+         "Beyond the paper: per species of a mixture (or rough disks) the partial and rotational temperatures, "
+         "their ratios, a2, collision rates per pair of species, the scaled speed distribution"},
     };
     return k;
 }

@@ -5,6 +5,7 @@
 // parser, the resolved-configuration output and `granulargas defaults`.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -59,6 +60,18 @@ struct TrajectorySpec {
     int64_t replica = 0;
 };
 
+// One species of a mixture ([[species]]); NaN inertia / kick_amplitude
+// follow collision.inertia / drive.amplitude.
+struct SpeciesSpec {
+    std::string name;
+    int64_t count = -1;  // -1 until resolved from the fraction
+    double fraction = NAN;
+    double diameter = 1, mass = 1;  // relative to sigma and system.mass
+    double inertia = NAN, kick_amplitude = NAN;
+    std::vector<double> restitution;  // row of the pair matrix; empty: every pair follows system.restitution
+    std::vector<std::string> given;
+};
+
 struct Scene {
     std::string name = "fig1";
     std::string source;      // file it came from; "" for the built-in scene
@@ -78,6 +91,7 @@ struct Scene {
     double checkpoint_wall_interval = 600;  // seconds of wall time; 0 = none
     TrajectorySpec trajectory;
     std::vector<MeasureSpec> measures;
+    std::vector<SpeciesSpec> species;    // empty: one species (gg_sim_create)
     bool builtin = false;  // the default scene, unchanged (the summary then quotes the paper)
 
     Scene();

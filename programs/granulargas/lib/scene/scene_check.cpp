@@ -38,6 +38,10 @@ std::string config_key(const std::string& field) {
         {"init_velocities", "initial.velocities"},
         {"init_kT", "initial.kT"},
         {"seed", "seed"},
+        {"tangential_restitution", "collision.tangential_restitution"},
+        {"inertia", "collision.inertia"},
+        {"restitution_law", "collision.restitution_law"},
+        {"viscoelastic_delta", "collision.viscoelastic_delta"},
     };
     for (const auto& [f, key] : keys)
         if (field == f) return key;

@@ -22,7 +22,8 @@ const std::vector<std::string> kRotation{"rotate_anyway", "resample", "skip"};
 const std::vector<std::string> kDrive{"none", "periodic", "poisson"};
 const std::vector<std::string> kKick{"uniform", "gaussian"};
 const std::vector<std::string> kCom{"subtract", "free"};
-const std::vector<std::string> kPositions{"random", "square_lattice", "hex_lattice", "file"};
+const std::vector<std::string> kPositions{"random", "square_lattice", "hex_lattice", "compressed", "file"};
+const std::vector<std::string> kLaws{"constant", "viscoelastic"};
 const std::vector<std::string> kVelocities{"maxwell", "at_rest", "file"};
 const std::vector<std::string> kUnits{"time", "collisions"};
 
@@ -136,9 +137,30 @@ void drive_keys(KeyAdder& add) {
         [](const Scene& s) { return nlohmann::ordered_json(kCom.at(static_cast<size_t>(s.config.com_policy))); });
 }
 
+void collision_keys(KeyAdder& add) {
+    add("collision.tangential_restitution", "float", "", "Rough disks: tangential restitution beta in [-1, 1]; -1 is smooth (no spin), +1 perfectly rough.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.tangential_restitution = real_in(n, key, -1, 1, false, false); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.tangential_restitution); });
+    add("collision.inertia", "float", "", "Moment of inertia q = I / (m r^2) in (0, 1] of every disk (1/2 uniform, 1 a ring); a species may set its own. Matters only for rough disks.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.inertia = real_in(n, key, 0, 1, true, false); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.inertia); });
+    add("collision.restitution_law", "choice: constant, viscoelastic", "",
+        "Normal restitution: constant (system.restitution, or a pair of species' own) or viscoelastic (Brilliantov and Poeschel, e(g) = 1 - C1 delta g^(1/5) + C2 delta^2 g^(2/5) of the normal impact speed g; docs/model.md).",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            const std::string c = read_choice(n, key, kLaws);
+            s.config.restitution_law = c == "viscoelastic" ? GG_RESTITUTION_VISCOELASTIC : GG_RESTITUTION_CONSTANT;
+        },
+        [](const Scene& s) {
+            return nlohmann::ordered_json(s.config.restitution_law == GG_RESTITUTION_VISCOELASTIC ? "viscoelastic" : "constant");
+        });
+    add("collision.viscoelastic_delta", "float", "(length/time)^(-1/5)", "delta >= 0 of the viscoelastic law (read only with restitution_law = \"viscoelastic\").",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.viscoelastic_delta = real_in(n, key, 0, kInf, false, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.viscoelastic_delta); });
+}
+
 void initial_keys(KeyAdder& add) {
-    add("initial.positions", "choice: random, square_lattice, hex_lattice, file", "",
-        "Initial positions: random sequential addition, a lattice, or the x, y columns of initial.file.",
+    add("initial.positions", "choice: random, square_lattice, hex_lattice, compressed, file", "",
+        "Initial positions: random sequential addition, a lattice, random overlapping disks compressed out of their overlaps (dense gases and mixtures, phi up to 0.7 and beyond), or the x, y columns of initial.file.",
         [](Scene& s, const toml::node& n, const std::string& key) { s.positions = read_choice(n, key, kPositions); },
         [](const Scene& s) { return nlohmann::ordered_json(s.positions); });
     add("initial.velocities", "choice: maxwell, at_rest, file", "",
@@ -235,7 +257,7 @@ const std::vector<Key>& keys() {
     static const std::vector<Key> k = [] {
         std::vector<Key> v;
         KeyAdder add{v};
-        for (void (*section)(KeyAdder&) : {identity_keys, system_keys, drive_keys, initial_keys, run_keys,
+        for (void (*section)(KeyAdder&) : {identity_keys, system_keys, collision_keys, drive_keys, initial_keys, run_keys,
                                            output_keys, trajectory_keys})
             section(add);
         return v;

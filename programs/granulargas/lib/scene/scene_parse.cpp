@@ -8,6 +8,7 @@
 #include <map>
 
 #include "scene/key_table.hpp"
+#include "scene/species.hpp"
 #include "scene/values.hpp"
 
 namespace ggp {
@@ -21,10 +22,10 @@ using Given = std::map<std::string, const toml::node*>;
 
 // Every key of the table but `measure`, into s; `given` records which.
 void read_keys(const toml::table& table, Scene& s, Given& given) {
-    const std::set<std::string> sections{"system", "drive", "initial", "run", "output", "checkpoint", "trajectory"};
+    const std::set<std::string> sections{"system", "collision", "drive", "initial", "run", "output", "checkpoint", "trajectory"};
     for (const auto& [k, node] : table) {
         const std::string key(k.str());
-        if (key == "measure") continue;
+        if (key == "measure" || key == "species") continue;
         if (sections.count(key)) {
             const toml::table* sub = node.as_table();
             if (!sub) fail_at(node.source(), key, "expected a table [" + key + "]");
@@ -45,8 +46,8 @@ void read_keys(const toml::table& table, Scene& s, Given& given) {
         const Key* def = find_key(key);
         if (!def || key.find('.') != std::string::npos)
             fail_at(k.source(), key,
-                    "unknown key; a scene has name, seed, [system], [drive], [initial], [run], [output], "
-                    "[checkpoint], [trajectory] and [[measure]]");
+                    "unknown key; a scene has name, seed, [system], [collision], [drive], [initial], [run], [output], "
+                    "[checkpoint], [trajectory], [[species]] and [[measure]]");
         def->read(s, node, key);
         given[key] = &node;
     }
@@ -99,7 +100,8 @@ void check_rules(const toml::table& table, Scene& s, Given& given) {
                 "is read only with initial.positions = \"file\" or initial.velocities = \"file\"");
     if (!s.checkpoint_file.empty()) {
         for (const auto& [path, node] : given) {
-            const bool system = path.rfind("system.", 0) == 0 || path.rfind("drive.", 0) == 0;
+            const bool system = path.rfind("system.", 0) == 0 || path.rfind("drive.", 0) == 0 ||
+                                path.rfind("collision.", 0) == 0;
             const bool init = path == "initial.positions" || path == "initial.velocities" || path == "initial.kT" ||
                               path == "initial.file" || path == "seed";
             if (system || init)
@@ -202,6 +204,7 @@ Scene parse_scene(const toml::table& table, const std::string& source, const std
     read_keys(table, s, given);
     s.config.seed = s.seed;
     read_measures(table, s);
+    read_species(table, s);
     check_rules(table, s, given);
     check_windows(table, s);
     validate_with_library(s, &table);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "scene/key_table.hpp"
+#include "scene/species.hpp"
 #include "scene/values.hpp"
 
 namespace ggp {
@@ -33,6 +34,7 @@ nlohmann::ordered_json scene_to_json(const Scene& s) {
         measures.push_back(e);
     }
     j["measure"] = measures;
+    if (!s.species.empty()) j["species"] = species_to_json(s);
     return j;
 }
 
@@ -125,7 +127,7 @@ std::string scene_to_toml(const Scene& s) {
             if (!root.contains(sec)) root.insert(sec, toml::table{});
             // A checkpoint start must not repeat the system it carries.
             if (!s.checkpoint_file.empty() &&
-                (sec == "system" || sec == "drive" ||
+                (sec == "system" || sec == "drive" || sec == "collision" ||
                  (sec == "initial" && k.path != "initial.checkpoint")))
                 continue;
             if (k.path == "system.diameter" && s.config.diameter <= 0) continue;
@@ -162,6 +164,7 @@ std::string scene_to_toml(const Scene& s) {
         measures.push_back(e);
     }
     root.insert("measure", measures);
+    if (!s.species.empty()) root.insert("species", species_to_toml(s));
     return emit_toml(root);
 }
 
@@ -177,6 +180,7 @@ std::vector<KeyDoc> scene_key_docs() {
         if (v.is_number_float()) def = num(v.get<double>());
         out.push_back(KeyDoc{k.path, k.type, def, k.unit, k.doc});
     }
+    for (KeyDoc& d : species_key_docs()) out.push_back(std::move(d));
     for (const MeasureKey& mk : measure_keys()) {
         std::string kinds;
         for (const KindInfo& kd : measure_kinds())
