@@ -66,6 +66,7 @@ void check_axis_key(const std::string& key, const toml::source_region& r, const 
     if (key == "run.replicas") fail_at(r, where_ + "." + key, "a sweep runs one replica per run; use sweep.seeds");
     if (key.rfind("output.", 0) == 0 || key == "name") fail_at(r, where_ + "." + key, "the sweep names and places its runs");
     if (key.rfind("measure", 0) == 0) fail_at(r, where_ + "." + key, "measurements are the same for every run: set them in [scene]");
+    if (key.rfind("species", 0) == 0) fail_at(r, where_ + "." + key, "the species are the same for every run: set them in [scene]");
     bool known = false;
     for (const KeyDoc& d : scene_key_docs())
         if (d.path == key) known = true;
