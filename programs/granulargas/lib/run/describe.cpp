@@ -54,7 +54,11 @@ void Lines::energy(const MeasureSpec& m, const gg_config& c) {
     if (m.during != During::burn_in && mean) {
         char b[64];
         std::snprintf(b, sizeof b, "%g", c.mass);
-        line("steady energy per disk", "E = (1/2) m <v^2> = " + plus_minus(mean->mean, mean->error) + "  (m = " + b +
+        // Without a drive an inelastic gas cools: its mean is over a changing energy.
+        const bool free = c.drive == GG_DRIVE_NONE;
+        line(free ? "mean energy per disk" : "steady energy per disk",
+             "E = (1/2) m <v^2> = " + plus_minus(mean->mean, mean->error) + "  (" +
+                 (free ? "no drive: steady only if elastic; " : "") + "m = " + b +
                                            "; " + error_note(*mean) + (scene_.builtin ? "; paper: 1.21e-03" : "") + ")");
     }
     if (m.during == During::run && mean) return;  // a steady window: its fit is no relaxation time
