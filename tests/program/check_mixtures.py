@@ -155,6 +155,13 @@ for label, at in (("burn_in", "1.0"), ("run", "5.2")):
         k = json.load(f)
     if [r["counters"] for r in k["replicas"]] != [r["counters"] for r in j["replicas"]]:
         failures.append(f"interrupted in the {label}: the counters differ")
+    # Nothing records in the burn-in: that resume continues from the
+    # checkpoint itself (its mixture and spins), re-running nothing.
+    replayed = [r["replayed_time"] for r in k["execution"]["replicas"]]
+    if label == "burn_in" and any(t != 0 for t in replayed):
+        failures.append(f"interrupted in the burn-in: the resume re-ran {replayed} instead of loading the checkpoint")
+    if label == "run" and not any(t > 0 for t in replayed):
+        failures.append("interrupted in the run: the resume re-ran nothing, but the species measurement was recording")
 
 # 5. The example scenes of mixtures, rough disks and free cooling are valid.
 for name in ("binary_mixture.toml", "rough_cooling.toml", "cooling_clusters.toml"):
