@@ -145,11 +145,34 @@ def draw_place_windows(ax, dir_, name, summary, mass):
     ax.legend(fontsize=7)
 
 
+def draw_species(ax, dir_, name, summary, mass):
+    """T and T_rot of each species against time, replica 0; logarithmic
+    axes when the temperature changes tenfold (a cooling gas)."""
+    cols, units = read_table(os.path.join(dir_, name + ".csv"))
+    rows = [i for i, r in enumerate(cols["replica"]) if r == 0]
+    temps = [cols["T"][i] for i in rows if cols["T"][i] > 0]
+    for sp in sorted({cols["species"][i] for i in rows}):
+        idx = [i for i in rows if cols["species"][i] == sp]
+        t = [cols["time"][i] for i in idx]
+        ax.plot(t, positive([cols["T"][i] for i in idx]), lw=0.8, label=f"T, species {sp:g}")
+        rot = positive([cols["T_rot"][i] for i in idx])
+        if any(not math.isnan(v) for v in rot):
+            ax.plot(t, rot, lw=0.8, ls="--", label=f"T_rot, species {sp:g}")
+    if temps and max(temps) > 10 * min(temps):
+        ax.set_yscale("log")
+        if min(cols["time"][i] for i in rows) > 0:
+            ax.set_xscale("log")
+    ax.set_xlabel(label("time", units))
+    ax.set_ylabel(label("T", units))
+    ax.legend(fontsize=7)
+    return f", replica 0, masses in units of m = {mass:g}"
+
+
 DRAW = {"energy": draw_energy, "collision_rate": draw_collision_rate, "snapshots": draw_snapshots,
         "dissipation_places": draw_dissipation_places, "velocity": draw_velocity,
         "correlations": draw_correlations, "structure": draw_structure,
         "dissipated_energy": draw_dissipated_energy, "tracers": draw_tracers,
-        "place_windows": draw_place_windows}
+        "place_windows": draw_place_windows, "species": draw_species}
 
 
 def plot_measure(dir_, name, kind, files, summary, mass):
