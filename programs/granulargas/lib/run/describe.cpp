@@ -54,7 +54,11 @@ void Lines::energy(const MeasureSpec& m, const gg_config& c) {
     if (m.during != During::burn_in && mean) {
         char b[64];
         std::snprintf(b, sizeof b, "%g", c.mass);
-        line("steady energy per disk", "E = (1/2) m <v^2> = " + plus_minus(mean->mean, mean->error) + "  (m = " + b +
+        // Without a drive an inelastic gas cools: its mean is over a changing energy.
+        const bool free = c.drive == GG_DRIVE_NONE;
+        line(free ? "mean energy per disk" : "steady energy per disk",
+             "E = (1/2) m <v^2> = " + plus_minus(mean->mean, mean->error) + "  (" +
+                 (free ? "no drive: steady only if elastic; " : "") + "m = " + b +
                                            "; " + error_note(*mean) + (scene_.builtin ? "; paper: 1.21e-03" : "") + ")");
     }
     if (m.during == During::run && mean) return;  // a steady window: its fit is no relaxation time
@@ -114,13 +118,16 @@ std::string describe_run(const Scene& scene, const RunOutcome& out) {
     for (const MeasureSpec& m : scene.measures) s.measurement(m, c);
     double worst = 0, injected = 0;
     int64_t collisions = 0;
+    bool rough = false;
     for (const ReplicaResult& r : out.replicas) {
+        rough = rough || r.counters.rotational_energy != 0;
         worst = std::max(worst, std::fabs(r.counters.balance()));
         injected += r.counters.energy_injected;
         collisions += r.counters.collisions;
     }
     char b[256];
-    std::snprintf(b, sizeof b, "E0 + injected - dissipated - E = %.1e at worst (of %.3g injected per replica)", worst,
+    std::snprintf(b, sizeof b, "E0 + injected - dissipated - E%s = %.1e at worst (of %.3g injected per replica)",
+                  rough ? " - E_rot" : "", worst,
                   injected / static_cast<double>(std::max<size_t>(1, out.replicas.size())));
     s.line("energy balance", b);
     std::snprintf(b, sizeof b, "%.3g collisions in %.1f s of wall time (%.3g per second)", static_cast<double>(collisions),
