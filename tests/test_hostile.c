@@ -216,6 +216,33 @@ static void test_clock_that_cannot_advance(void** state) {
 }
 
 
+/* Kicks that make disks at rest so fast that moving one cell takes less
+   than the clock's resolution, in a gas that collides: the collisions pile
+   up at one instant and the run ends as a collapse, with every disk filed
+   where it is (found by fuzz_mixture: a disk 155 box lengths outside its
+   cell failed validate). It is then a state one can go on from. */
+static void test_collapse_of_disks_too_fast_for_the_clock(void** state) {
+    (void)state;
+    watchdog("test_collapse_of_disks_too_fast_for_the_clock", 30);
+    gg_config c;
+    assert_gg_ok(gg_config_default(&c, sizeof c));   /* the paper's gas, driven */
+    c.n_particles = 36;
+    c.mass = 1.56e159;
+    c.init_kT = 0.0;
+    c.kick_amplitude = 2.4e21;
+    gg_sim* sim = NULL;
+    assert_gg_ok(gg_sim_create(&c, &sim));
+    assert_int_equal(gg_sim_advance_time(sim, 1.0), GG_ERR_COLLAPSE);
+    assert_gg_ok(gg_sim_validate(sim, NULL));
+    /* At rest again, it runs until the next kick makes them as fast. */
+    double* v = calloc(72, sizeof *v);
+    assert_gg_ok(gg_sim_set_velocities(sim, v, 72));
+    free(v);
+    assert_gg_ok(gg_sim_advance_time(sim, 0.001));
+    assert_gg_ok(gg_sim_destroy(sim));
+    watchdog_off();
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_collapse_then_new_velocities),
@@ -223,6 +250,7 @@ int main(void) {
         cmocka_unit_test(test_no_relative_motion),
         cmocka_unit_test(test_disks_in_separate_lanes),
         cmocka_unit_test(test_clock_that_cannot_advance),
+        cmocka_unit_test(test_collapse_of_disks_too_fast_for_the_clock),
     };
     return run_hostile_group("hostile", tests);
 }

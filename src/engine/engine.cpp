@@ -102,7 +102,13 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
                 // collapse watch is left as it was before it.
                 const double watch_time = last_collision_time_;
                 const int64_t watch_count = same_time_collisions_;
-                if (collapsing(t_internal)) return finish(RunResult::Collapse);
+                if (collapsing(t_internal)) {
+                    // Disks too fast for the clock's resolution can have
+                    // moved past cells between same-time events: file every
+                    // disk where it is, so the state stays one to go on from.
+                    refile_all();
+                    return finish(RunResult::Collapse);
+                }
                 if (!process_collision<P>(i, t_internal, control)) {
                     last_collision_time_ = watch_time;
                     same_time_collisions_ = watch_count;
