@@ -19,6 +19,7 @@ import numpy as np
 import pytest
 
 import granulargas as gg
+import children
 from children import run_child
 
 
@@ -129,7 +130,7 @@ def test_a_pickled_sim_runs_in_another_process():
     sim.advance_time(0.1)
     ctx = multiprocessing.get_context("spawn")
     with ctx.Pool(1) as pool:
-        theirs = pool.apply_async(_advance_and_checkpoint, (sim, 0.2)).get(timeout=120)
+        theirs = pool.apply_async(_advance_and_checkpoint, (sim, 0.2)).get(timeout=children.TIMEOUT)
     sim.advance_time(0.2)
     assert theirs == sim.checkpoint()
 
