@@ -94,6 +94,17 @@ static gg_status run_bounded_observed(gg_sim* sim, int detailed) {
     for (int64_t k = 0; k < 2 * s.n_particles; ++k) v2 += vel[k] * vel[k];
     double v = sqrt(v2 / (double)s.n_particles);
     if (c.drive != GG_DRIVE_NONE && c.kick_amplitude > v) v = c.kick_amplitude;
+    /* A mixture's species have their own kick amplitudes: the fastest sets
+       the span (one of 4e6 with the configuration's 1e-3 asked for a run
+       of crossings beyond the time limit). */
+    int32_t species = 0;
+    if (gg_sim_get_species_count(sim, &species) != GG_OK) __builtin_trap();
+    for (int32_t k = 0; c.drive != GG_DRIVE_NONE && k < species; ++k) {
+        gg_species_info info;
+        if (gg_species_info_init(&info, sizeof info) != GG_OK || gg_sim_get_species_info(sim, k, &info) != GG_OK)
+            __builtin_trap();
+        if (info.kick_amplitude > v) v = info.kick_amplitude;
+    }
     if (!(v <= 1e3 * L)) return GG_OK;
     if (v < 1e-6 * L) v = 1e-6 * L;
     const double duration = 0.05 * L / v;
