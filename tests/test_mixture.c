@@ -396,25 +396,30 @@ static void test_one_mass_measurements_refuse_mixtures(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+/* Four disks at rest, undriven, two of mass 1 and two of `heavy`: the
+ * mixtures at the mass bounds. `c` may carry other settings. */
+static gg_sim* two_and_two(gg_config c, double heavy) {
+    c.n_particles = 4;
+    c.area_fraction = 0.05;
+    c.drive = GG_DRIVE_NONE;
+    c.init_velocities = GG_INIT_AT_REST;
+    int64_t counts[2] = {2, 2};
+    const double m[2] = {1.0, heavy};
+    gg_mixture mix;
+    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
+    mix.species_count = 2;
+    mix.counts = counts;
+    mix.masses = m;
+    return create_mixture(&c, &mix);
+}
+
 /* Each disk's speed is bounded by GG_MAGNITUDE_LIMIT with its own mass: a
  * light disk may move faster than a heavy one may. Set, saved and loaded
  * (the fuzzer found a mixture whose checkpoint was refused: the bound was
  * taken with the heaviest species' mass). */
 static void test_speed_limits_per_species(void** state) {
     (void)state;
-    gg_config c = test_config();
-    c.n_particles = 4;
-    c.area_fraction = 0.05;
-    c.drive = GG_DRIVE_NONE;
-    c.init_velocities = GG_INIT_AT_REST;
-    int64_t counts[2] = {2, 2};
-    const double m[2] = {1.0, 1e270};
-    gg_mixture mix;
-    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
-    mix.species_count = 2;
-    mix.counts = counts;
-    mix.masses = m;
-    gg_sim* sim = create_mixture(&c, &mix);
+    gg_sim* sim = two_and_two(test_config(), 1e270);
     /* 1e133: m N v^2 = 4e266 for the light disks, 4e536 for the heavy. */
     double v[8] = {1e133, 0, -1e133, 0, 0, 0, 0, 0};
     assert_gg_ok(gg_sim_set_velocities(sim, v, 8));
@@ -432,27 +437,16 @@ static void test_speed_limits_per_species(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
-/* Two disks of a species near the mass bound collide: their masses'
- * product overflows a double, the collision must not (fuzz_mixture: a pair
- * of 1.6e159 disks went NaN). Head on, elastic: the velocities swap. */
+/* Two disks of a species near the mass bound collide head on: their
+ * masses' product overflows a double, the collision must not (fuzz_mixture:
+ * a pair of 1.6e159 disks went NaN). */
 static void test_heavy_pair_collides_finitely(void** state) {
     (void)state;
     gg_config c = test_config();
-    c.n_particles = 4;
-    c.area_fraction = 0.05;
-    c.drive = GG_DRIVE_NONE;
     c.restitution = 1.0;
     c.rotation_max = 0.0;
     c.tangential_restitution = 0.3;   /* rough: the general rule's every term */
-    c.init_velocities = GG_INIT_AT_REST;
-    int64_t counts[2] = {2, 2};
-    const double m[2] = {1.0, 1e200};
-    gg_mixture mix;
-    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
-    mix.species_count = 2;
-    mix.counts = counts;
-    mix.masses = m;
-    gg_sim* sim = create_mixture(&c, &mix);
+    gg_sim* sim = two_and_two(c, 1e200);
     int32_t species[4];
     assert_gg_ok(gg_sim_get_species(sim, species, 4));
     int heavy[2], h = 0;
