@@ -11,13 +11,19 @@
 # exit (code objects of extension modules, interned strings): those are not
 # counted; a definite leak whose stack passes through libgranulargas or the
 # granulargas package is, as is every memory error.
+# valgrind runs one thread at a time; its default lock gives no fairness on
+# a machine with many cores (coregrind/m_scheduler/sched-lock-generic.c),
+# so a thread computing in the library can starve the one that is to stop
+# it: a Ctrl-C took 50 s to reach an advance, and a close() waited more
+# than 900 s for a hammering thread, on the CI machine. --fair-sched=yes
+# (the ticket lock) hands the CPU round robin.
 # Usage: bindings/valgrind_bindings.sh BUILD_DIR
 set -uo pipefail
 build=$(cd "$1" && pwd)
 src=$(cd "$(dirname "$0")/.." && pwd)
 logs=$(mktemp -d)
 failed=0
-vg=(valgrind -q --error-exitcode=99 --leak-check=full)
+vg=(valgrind -q --fair-sched=yes --error-exitcode=99 --leak-check=full)
 
 report() {  # name, status
   if [ "$2" -eq 0 ]; then echo "valgrind: $1 clean"; else echo "valgrind: $1 FAILED (see $logs)"; failed=1; fi
