@@ -37,6 +37,8 @@ add_library(granulargas_program_lib STATIC
   lib/base/state_file.cpp
   lib/base/toml_input.cpp
   lib/base/trajectory.cpp
+  lib/base/trajectory_h5md.cpp
+  lib/base/trajectory_xyz.cpp
   lib/scene/measure_keys.cpp
   lib/scene/scene_check.cpp
   lib/scene/scene_keys.cpp

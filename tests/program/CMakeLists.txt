@@ -30,6 +30,8 @@ gg_program_test(program_mixtures ${GG_PY} ${here}/check_mixtures.py ${GG_EXE} ${
                 ${PROJECT_SOURCE_DIR}/programs/granulargas/examples)
 gg_program_test(program_signals ${GG_PY} ${here}/check_signals.py ${GG_EXE})
 gg_program_test(program_trajectory ${GG_PY} ${here}/check_trajectory.py ${GG_EXE} ${here}/scenes/trajectory.toml)
+gg_program_test(program_trajectory_mixture ${GG_PY} ${here}/check_trajectory.py ${GG_EXE}
+                ${here}/scenes/trajectory_mixture.toml)
 gg_program_test(program_sweep ${GG_PY} ${here}/check_sweep.py ${GG_EXE} ${here}/scenes/sweep.toml)
 gg_program_test(program_cli ${GG_PY} ${here}/check_cli.py ${GG_EXE} ${PROJECT_SOURCE_DIR}/docs/program.md
                 ${here}/scenes/trajectory.toml)

@@ -78,7 +78,6 @@ BAD = [
     (TWO.replace("count = 2\n[[", "count = 2\nrestitution = [0.8, 0.7]\n[[", 1) + "restitution = [0.6, 0.9]\n",
      ["bad.toml:8:15: species[1].restitution[0]: 0.6 differs from species[0].restitution[1] = 0.7", "symmetric"]),
     (TWO.replace("count = 2\n[[", "count = 2\nrestitution = [0.8, 0.7]\n[[", 1), ["species[1].restitution: missing"]),
-    ("[trajectory]\nformats = [\"xyz\"]\n[[species]]\nfraction = 1.0\n", ["species: trajectory.formats is not available for a mixture"]),
     ("[[species]]\nfraction = 0.5\n[[species]]\nfraction = 0.5\nmass = 2.0\n[[measure]]\nkind = \"velocity\"\n",
      ["bad.toml:7:8: measure[0].kind: kind \"velocity\" weighs every disk with one mass"]),
     ("[[measure]]\nkind = \"species\"\nbins = 0\n", ["bad.toml:3:", "measure[0].bins"]),
@@ -163,11 +162,30 @@ for label, at in (("burn_in", "1.0"), ("run", "5.2")):
     if label == "run" and not any(t > 0 for t in replayed):
         failures.append("interrupted in the run: the resume re-ran nothing, but the species measurement was recording")
 
-# 5. The example scenes of mixtures, rough disks and free cooling are valid.
+# 5. initial.file with a spin column: four rough disks at rest keep the
+# spins the file gives (no drive, no collision), I = q m r^2.
+with open(os.path.join(work, "spins.csv"), "w") as f:
+    f.write("x,y,vx,vy,w [1/time]\n0.25,0.25,0,0,1\n0.75,0.25,0,0,-2\n0.25,0.75,0,0,3\n0.75,0.75,0,0,0.5\n")
+with open(os.path.join(work, "spins.toml"), "w") as f:
+    f.write("[system]\nn_particles = 4\ndiameter = 0.1\nmass = 1.0\n[drive]\nkind = \"none\"\n"
+            "[collision]\ntangential_restitution = 0.5\ninertia = 0.5\n"
+            "[initial]\npositions = \"file\"\nvelocities = \"file\"\nfile = \"spins.csv\"\n"
+            "[run]\nreplicas = 1\nburn_in = 0.0\nduration = 1.0\n")
+run("run", "spins.toml", "-o", "spins", "-q", "--no-figures")
+want = 0.5 * 0.5 * 1.0 * 0.05 ** 2 * (1 + 4 + 9 + 0.25)
+try:
+    with open(os.path.join(work, "spins", "run.json")) as f:
+        got = json.load(f)["replicas"][0]["energy_balance"]["final_rotational"]
+except (OSError, KeyError, IndexError) as e:
+    got = repr(e)
+if not (isinstance(got, float) and abs(got - want) <= 1e-12 * want):
+    failures.append(f"initial.file spins: final rotational energy {got}, expected sum I w^2 / 2 = {want}")
+
+# 6. The example scenes of mixtures, rough disks and free cooling are valid.
 for name in ("binary_mixture.toml", "rough_cooling.toml", "cooling_clusters.toml"):
     run("run", os.path.join(examples, name), "--check")
 
 for f in failures:
     print("FAIL " + f)
-print(f"{len(BAD)} bad scenes, a mixture run and 2 resumes checked; {len(failures)} failed")
+print(f"{len(BAD)} bad scenes, a mixture run, 2 resumes and a file of spins checked; {len(failures)} failed")
 sys.exit(1 if failures else 0)

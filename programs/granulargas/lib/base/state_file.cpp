@@ -47,7 +47,7 @@ bool number(std::string_view cell, double& x) {
 std::uint64_t max_state_file_bytes(std::int64_t n) { return static_cast<std::uint64_t>(n) * 1024 + 65536; }
 
 void read_state_file(const std::string& path, std::int64_t n, bool want_v, std::vector<double>& xy,
-                     std::vector<double>& v) {
+                     std::vector<double>& v, std::vector<double>& w) {
     std::vector<unsigned char> bytes;
     const std::string problem = gg::read_regular_file(path, max_state_file_bytes(n), bytes);
     if (!problem.empty()) throw Bad(path, problem);
@@ -75,8 +75,11 @@ void read_state_file(const std::string& path, std::int64_t n, bool want_v, std::
     };
     const size_t cx = col("x"), cy = col("y");
     const size_t cvx = want_v ? col("vx") : 0, cvy = want_v ? col("vy") : 0;
+    const bool want_w = want_v && std::find(names.begin(), names.end(), "w") != names.end();
+    const size_t cw = want_w ? col("w") : 0;
     xy.clear();
     v.clear();
+    w.clear();
     std::int64_t row = 0;
     while (next_line(line)) {
         if (trim(line).empty()) continue;
@@ -98,6 +101,7 @@ void read_state_file(const std::string& path, std::int64_t n, bool want_v, std::
             v.push_back(get(cvx));
             v.push_back(get(cvy));
         }
+        if (want_w) w.push_back(get(cw));
     }
     if (row != n)
         throw Bad(path, std::to_string(row) + " disks, but system.n_particles = " + std::to_string(n));

@@ -158,8 +158,8 @@ private:
         // Frames before the checkpoint are in the files already; a replay
         // delivers them again and they are skipped.
         const int64_t skip = replay_ ? replay_to_.frames : 0;
-        traj_ = std::make_unique<TrajectoryRecorder>(sc_.trajectory, out_.config, job_.dir, xyz_keep, h5md_keep,
-                                                     frames_seen_at_open, skip);
+        traj_ = std::make_unique<TrajectoryRecorder>(sc_.trajectory, out_.config, sc_.species, sim_.p, job_.dir,
+                                                     xyz_keep, h5md_keep, frames_seen_at_open, skip);
     }
 
     void attach(Phase p) {

@@ -100,11 +100,12 @@ gg_sim* create_initial(const Scene& sc, uint64_t seed) {
     SimPtr guard;
     guard.p = sim;
     if (sc.positions == "file" || sc.velocities == "file") {
-        std::vector<double> xy, v;
-        read_state_file(sc.resolve(sc.state_file), c.n_particles, sc.velocities == "file", xy, v);
+        std::vector<double> xy, v, w;
+        read_state_file(sc.resolve(sc.state_file), c.n_particles, sc.velocities == "file", xy, v, w);
         const int64_t len = 2 * c.n_particles;
         if (sc.positions == "file") check(gg_sim_set_positions(sim, xy.data(), len), "initial.file positions", sim);
         if (sc.velocities == "file") check(gg_sim_set_velocities(sim, v.data(), len), "initial.file velocities", sim);
+        if (!w.empty()) check(gg_sim_set_angular_velocities(sim, w.data(), c.n_particles), "initial.file spins", sim);
     }
     guard.p = nullptr;
     return sim;

@@ -2,6 +2,7 @@
 #include "replica/trajectory_recorder.hpp"
 
 #include <cstring>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
@@ -47,21 +48,44 @@ extern "C" int32_t on_frame(void* user, const gg_sim* sim, const gg_sample_event
     }
 }
 
+// The kinds of sim's disks, named as the scene names its species.
+DiskKinds kinds_of(const gg_sim* sim, const gg_config& config, const std::vector<SpeciesSpec>& species) {
+    int32_t count = 1;
+    check(gg_sim_get_species_count(sim, &count), "species count", sim);
+    if (count <= 1) return one_kind(config);
+    DiskKinds k;
+    for (int32_t s = 0; s < count; ++s) {
+        gg_species_info info;
+        gg_species_info_init(&info, sizeof info);
+        check(gg_sim_get_species_info(sim, s, &info), "species", sim);
+        const size_t i = static_cast<size_t>(s);
+        k.names.push_back(i < species.size() ? species[i].name : "species" + std::to_string(s));
+        k.radius.push_back(0.5 * info.diameter);
+        k.mass.push_back(info.mass);
+    }
+    k.species.resize(static_cast<size_t>(config.n_particles));
+    check(gg_sim_get_species(sim, k.species.data(), config.n_particles), "species", sim);
+    return k;
+}
+
 }  // namespace
 
-TrajectoryRecorder::TrajectoryRecorder(const TrajectorySpec& spec, const gg_config& config, const std::string& dir,
-                                       int64_t xyz_keep, int64_t h5md_keep, int64_t frames_seen, int64_t skip)
+TrajectoryRecorder::TrajectoryRecorder(const TrajectorySpec& spec, const gg_config& config,
+                                       const std::vector<SpeciesSpec>& species, const gg_sim* sim,
+                                       const std::string& dir, int64_t xyz_keep, int64_t h5md_keep,
+                                       int64_t frames_seen, int64_t skip)
     : spec_(spec), f_(std::make_unique<Frames>()) {
+    const DiskKinds kinds = kinds_of(sim, config, species);
     f_->n = config.n_particles;
     f_->velocities = spec.velocities;
     f_->seen = frames_seen;
     f_->skip = skip;
     if (spec.xyz) {
-        f_->writers.push_back(open_xyz(dir + "/trajectory.xyz", config, spec.velocities, xyz_keep));
+        f_->writers.push_back(open_xyz(dir + "/trajectory.xyz", config, kinds, spec.velocities, xyz_keep));
         f_->xyz.push_back(true);
     }
     if (spec.h5md) {
-        f_->writers.push_back(open_h5md(dir + "/trajectory.h5", config, spec.velocities, h5md_keep));
+        f_->writers.push_back(open_h5md(dir + "/trajectory.h5", config, kinds, spec.velocities, h5md_keep));
         f_->xyz.push_back(false);
     }
 }

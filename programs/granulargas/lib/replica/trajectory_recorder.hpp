@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "replica/position.hpp"
 #include "scene/scene.hpp"
@@ -15,12 +16,14 @@ namespace ggp {
 
 class TrajectoryRecorder {
 public:
-    // Opens the files in dir. keep >= 0: the files hold a trajectory of
+    // Opens the files in dir for sim's disks (the scene's `species` name
+    // them; sim is only read here). keep >= 0: the files hold a trajectory of
     // which that much (XYZ bytes, H5MD frames) is kept; frames_seen: frames
     // delivered before (the next frame's index); skip: frames a replay
     // delivers again, already in the files.
-    TrajectoryRecorder(const TrajectorySpec& spec, const gg_config& config, const std::string& dir, int64_t xyz_keep,
-                       int64_t h5md_keep, int64_t frames_seen, int64_t skip);
+    TrajectoryRecorder(const TrajectorySpec& spec, const gg_config& config, const std::vector<SpeciesSpec>& species,
+                       const gg_sim* sim, const std::string& dir, int64_t xyz_keep, int64_t h5md_keep,
+                       int64_t frames_seen, int64_t skip);
     ~TrajectoryRecorder();
     TrajectoryRecorder(const TrajectoryRecorder&) = delete;
     TrajectoryRecorder& operator=(const TrajectoryRecorder&) = delete;

@@ -170,7 +170,7 @@ void initial_keys(KeyAdder& add) {
     add("initial.kT", "float", "energy", "kT of the initial Maxwellian (kinetic energy per disk); the paper's E(0) = 1.65e-3.",
         [](Scene& s, const toml::node& n, const std::string& key) { s.config.init_kT = real_in(n, key, 0, kInf, false, true); },
         [](const Scene& s) { return nlohmann::ordered_json(s.config.init_kT); });
-    add("initial.file", "string", "", "CSV file with a header and N rows: columns x, y (length) and, for velocities = \"file\", vx, vy (length/time). Relative to the scene file.",
+    add("initial.file", "string", "", "CSV file with a header and N rows: columns x, y (length) and, for velocities = \"file\", vx, vy (length/time) and optionally w (spin, 1/time). Relative to the scene file.",
         [](Scene& s, const toml::node& n, const std::string& key) { s.state_file = read_string(n, key); },
         [](const Scene& s) { return nlohmann::ordered_json(s.state_file); });
     add("initial.checkpoint", "string", "", "Start from this checkpoint (gg_sim_save_file, or a run's checkpoint.ggck): it defines the system, the drive, the state and the random streams. Relative to the scene file.",

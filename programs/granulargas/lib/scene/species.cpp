@@ -192,10 +192,6 @@ void read_species(const toml::table& table, Scene& s) {
         fail_at(node->source(), "species", std::to_string(a->size()) + " species; at most " + std::to_string(GG_MAX_SPECIES));
     if (!s.checkpoint_file.empty() && !a->empty())
         fail_at(node->source(), "species", "not allowed with initial.checkpoint, which carries its mixture");
-    if (!a->empty() && (s.trajectory.xyz || s.trajectory.h5md))
-        fail_at(node->source(), "species",
-                "trajectory.formats is not available for a mixture yet: its files carry one radius and one mass "
-                "for every disk (the snapshots measurement records a mixture's positions)");
     std::set<std::string> names;
     for (size_t i = 0; i < a->size(); ++i) s.species.push_back(read_one(*(*a)[i].as_table(), i, a->size(), names));
     if (s.species.empty()) return;

@@ -63,15 +63,54 @@ def draw_collision_rate(ax, dir_, name, summary, mass):
     lines(ax, os.path.join(dir_, name + ".csv"), "time", ["count"])
 
 
+# From this many disks on, snapshots are drawn as density fields.
+DENSITY_FIELD_DISKS = 2000
+
+
 def draw_snapshots(ax, dir_, name, summary, mass):
     cols, units = read_table(os.path.join(dir_, name + ".csv"))
-    last = max(c for c in cols["snapshot"])
-    idx = [i for i, (r, s) in enumerate(zip(cols["replica"], cols["snapshot"])) if r == 0 and s == last]
+    snaps = sorted({s for r, s in zip(cols["replica"], cols["snapshot"]) if r == 0})
+    pick = {s: [i for i, (r, t) in enumerate(zip(cols["replica"], cols["snapshot"])) if r == 0 and t == s]
+            for s in snaps}
+    if len(snaps) >= 2 and len(pick[snaps[-1]]) >= DENSITY_FIELD_DISKS:
+        return draw_density_fields(ax, dir_, name, cols, snaps, pick)
+    idx = pick[snaps[-1]]
     ax.scatter([cols["x"][i] for i in idx], [cols["y"][i] for i in idx], s=2)
     ax.set_aspect("equal")
     ax.set_xlabel(label("x", units))
     ax.set_ylabel(label("y", units))
     return ", last snapshot of replica 0"
+
+
+def draw_density_fields(ax, dir_, name, cols, snaps, pick):
+    """Up to four snapshots of replica 0, first to last, as the number of
+    disks per cell over its mean (cells of about 4 disks on average), each
+    titled with its time and the index of dispersion var(n)/<n> of the
+    counts (1 for an ideal gas; it grows as clusters form)."""
+    import numpy as np
+
+    with open(os.path.join(dir_, "run.json")) as f:
+        L = json.load(f)["scene"]["system"].get("box_length", 1.0)
+    chosen = [snaps[round(k * (len(snaps) - 1) / 3)] for k in range(4)] if len(snaps) >= 4 else snaps
+    chosen = sorted(set(chosen))
+    fig = ax.figure
+    ax.remove()
+    fig.set_size_inches(2.6 * len(chosen) + 1.0, 3.1)
+    axes = fig.subplots(1, len(chosen), squeeze=False)[0]
+    fig.subplots_adjust(left=0.02, right=0.88, bottom=0.03, top=0.82, wspace=0.06)
+    bins = max(8, min(96, int(math.sqrt(len(pick[chosen[0]]) / 4))))
+    for a, s in zip(axes, chosen):
+        idx = pick[s]
+        h, _, _ = np.histogram2d([cols["x"][i] for i in idx], [cols["y"][i] for i in idx], bins=bins,
+                                 range=[[0, L], [0, L]])
+        mean = h.mean()
+        im = a.imshow(h.T / mean, origin="lower", extent=(0, L, 0, L), cmap="magma", vmin=0, vmax=4)
+        a.set_title(f"t = {cols['time'][idx[0]]:.3g}, var(n)/<n> = {h.var() / mean:.3g}", fontsize=8)
+        a.set_xticks([])
+        a.set_yticks([])
+    fig.colorbar(im, ax=list(axes), fraction=0.03, pad=0.02, label="n / <n>")
+    fig.suptitle(f"{name} (snapshots): density field of replica 0, {bins} x {bins} cells", fontsize=9)
+    return None
 
 
 def draw_dissipation_places(ax, dir_, name, summary, mass):
@@ -180,8 +219,9 @@ def plot_measure(dir_, name, kind, files, summary, mass):
         return None
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     title = f"{name} ({kind})" + (DRAW[kind](ax, dir_, name, summary, mass) or "")
-    ax.set_title(title, fontsize=9)
-    fig.tight_layout()
+    if ax in fig.axes:  # a drawing that makes its own panels titles them itself
+        ax.set_title(title, fontsize=9)
+        fig.tight_layout()
     os.makedirs(os.path.join(dir_, "figures"), exist_ok=True)
     out = os.path.join("figures", name + ".png")
     fig.savefig(os.path.join(dir_, out), dpi=110)
