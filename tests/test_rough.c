@@ -103,6 +103,40 @@ static int32_t check_records(void* user, const gg_sim* sim, const gg_collision_r
     return GG_CONTINUE;
 }
 
+static int32_t check_smooth_records(void* user, const gg_sim* sim, const gg_collision_record* ev, int64_t count) {
+    int64_t* seen = user;
+    (void)sim;
+    for (int64_t k = 0; k < count; ++k) {
+        const gg_collision_record* e = &ev[k];
+        assert_true(e->species_i == 0 && e->species_j == 0 && e->tangential_restitution == -1.0);
+        assert_true(e->wi_before == 0.0 && e->wj_before == 0.0 && e->wi_after == 0.0 && e->wj_after == 0.0);
+        assert_true(e->detail.tangential_speed != 0.0);
+        assert_true(e->contact_tangential_speed == e->detail.tangential_speed);
+        ++*seen;
+    }
+    return GG_CONTINUE;
+}
+
+/* The records of the paper's gas (equal smooth disks, its own event loop):
+ * species 0, no spin, beta = -1, and the contact points' tangential speed
+ * that of the centres, as the header says (it was left 0). */
+static void test_smooth_records_of_the_paper_gas(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 200;
+    gg_sim* sim = create_sim(&c);
+    int64_t seen = 0;
+    gg_observer_def def;
+    assert_gg_ok(gg_observer_def_default(&def, sizeof def));
+    def.user_data = &seen;
+    def.batch_size = 16;
+    gg_observer_id id = 0;
+    assert_gg_ok(gg_sim_observe_collision_records(sim, &def, sizeof(gg_collision_record), check_smooth_records, &id));
+    assert_gg_ok(gg_sim_advance_collisions(sim, 500));
+    assert_true(seen == 500);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
 /* Every record of a rough binary: g_t' = -beta g_t at the contact points,
  * the spin changes' torques balance, and the energy lost is the record's. */
 static void test_records_obey_the_rule(void** state) {
@@ -190,6 +224,7 @@ int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_elastic_rough_conserves_energy),
         cmocka_unit_test(test_records_obey_the_rule),
+        cmocka_unit_test(test_smooth_records_of_the_paper_gas),
         cmocka_unit_test(test_spins_set_and_read),
         cmocka_unit_test(test_cooling_ratio),
     };

@@ -345,8 +345,10 @@ GG_ALWAYS_INLINE CollisionDetail Engine::detail_of(const Vec (&before)[2], const
                                general.contact_tangential_speed};
     } else {
         (void)general;
-        return CollisionDetail{before[0], before[1], vi, vj, n, out.angle, R, repeat, !out.separating,
-                               R != rule_.restitution, out.redrawn};
+        CollisionDetail d{before[0], before[1], vi, vj, n, out.angle, R, repeat, !out.separating,
+                          R != rule_.restitution, out.redrawn};
+        d.contact_tangential_speed = d.tangential_speed();  // smooth disks: the contact points' is the centres'
+        return d;
     }
 }
 
