@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The Python bindings (bindings/python, ctypes + numpy), tested with
 # Debian's python3 against this build's shared library: pytest (the layouts
-# checked against the C compiler's, the API), the reference scenario
-# compared with the C program's output, and an offline pip install into a
+# checked against the C compiler's, the API), the two reference scenarios
+# compared with the C programs' output, and an offline pip install into a
 # temporary venv.
 # Not in sanitizer builds: Debian's python3 is not instrumented and cannot
 # load an ASan library (it would need LD_PRELOAD of the ASan runtime, and
@@ -38,5 +38,12 @@ if(TARGET gg_reference_scenario)
                    -- $<TARGET_FILE:gg_reference_scenario>
                    -- ${GG_PY_ENV} ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/reference.py)
   list(APPEND GG_PY_TESTS python_reference)
+endif()
+if(TARGET gg_reference_mixture)
+  add_test(NAME python_reference_mixture
+           COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
+                   -- $<TARGET_FILE:gg_reference_mixture>
+                   -- ${GG_PY_ENV} ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/reference_mixture.py)
+  list(APPEND GG_PY_TESTS python_reference_mixture)
 endif()
 set_tests_properties(${GG_PY_TESTS} PROPERTIES LABELS "packaging;bindings" TIMEOUT 300)

@@ -16,7 +16,8 @@ Every failure is a GranularGasError that is also the standard exception
 `granulargas._capi` is the raw layer: every C function with its argtypes and
 restype, the structs, and numpy dtypes of the event records.
 """
-from ._capi import collision_detail_dtype, collision_dtype, kick_dtype, library_path, sample_dtype
+from ._capi import (collision_detail_dtype, collision_dtype, collision_record_dtype, kick_dtype, library_path,
+                    sample_dtype)
 from ._config import (CollisionFlags, CollisionModel, ComPolicy, Config, Drive, Fit, Frame, InitPositions,
                       InitVelocities, KickDistribution, Kind, RestitutionLaw, RotationPolicy, Sample, Stats,
                       Window)
@@ -48,7 +49,7 @@ __all__ = [
     "CONTINUE", "STOP", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit", "Frame",
     "Impact", "InitPositions", "InitVelocities", "KickDistribution", "Kind", "Measure", "Recorder", "Results",
     "RestitutionLaw", "RotationPolicy", "Sample", "Sim", "Species", "Stats", "Status", "Window",
-    "collision_detail_dtype", "collision_dtype", "error_for", "fit_collision_rate", "fit_power_law", "kick_dtype",
+    "collision_detail_dtype", "collision_dtype", "collision_record_dtype", "error_for", "fit_collision_rate", "fit_power_law", "kick_dtype",
     "library_path", "sample_dtype", "set_interrupt_handling", "status_string", "version",
     "GranularGasError", "ArgumentTypeError", "ArrayLengthError", "BusyError", "CallbackFailedError",
     "CheckpointError", "ClosedError", "CollapseError", "FieldError", "FileError", "FitFailedError",

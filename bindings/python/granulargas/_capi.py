@@ -187,6 +187,13 @@ collision_detail_dtype = np.dtype({
     "formats": [collision_dtype, ("<f8", (2,)), ("<f8", (2,)), ("<f8", (2,)), ("<f8", (2,)),
                 ("<f8", (2,)), "<f8", "<f8", "<f8", "<u4", "<u4"],
     "offsets": [0, 56, 72, 88, 104, 120, 136, 144, 152, 160, 164], "itemsize": 168})
+# gg_collision_record as this layer knows it (0.3): its itemsize is the
+# record_size the observers register with, the stride of what they receive.
+collision_record_dtype = np.dtype({
+    "names": ["detail", "species_i", "species_j", "wi_before", "wj_before", "wi_after", "wj_after",
+              "tangential_restitution", "contact_tangential_speed"],
+    "formats": [collision_detail_dtype, "<i4", "<i4", "<f8", "<f8", "<f8", "<f8", "<f8", "<f8"],
+    "offsets": [0, 168, 172, 176, 184, 192, 200, 208, 216], "itemsize": 224})
 
 # ---- callbacks ------------------------------------------------------------------
 # The record pointers are declared void*: the same ABI, and ctypes then

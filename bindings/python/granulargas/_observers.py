@@ -6,12 +6,12 @@ A trampoline holds the simulation's Core, never the Sim object itself, so a
 Sim with observers is no reference cycle: `del sim` frees it at once (the
 Core's own links to the trampolines are cut when it closes)."""
 import ctypes
-from typing import TYPE_CHECKING, Any, Callable, List, Optional
+from typing import TYPE_CHECKING, Any, Callable, Dict, List, Optional
 
 import numpy as np
 
 from . import _capi as C
-from ._capi import collision_detail_dtype, collision_dtype, kick_dtype
+from ._capi import collision_detail_dtype, collision_dtype, collision_record_dtype, kick_dtype
 from ._config import Sample
 
 if TYPE_CHECKING:
@@ -54,9 +54,10 @@ def sample_trampoline(core: "Core", fn: Callable[[Sample], Any]) -> Callable[...
 
 
 class Recorder:
-    """Collects the records of collisions, detailed collisions and kicks
-    while it is recording, as numpy structured arrays (collision_dtype,
-    collision_detail_dtype, kick_dtype):
+    """Collects the records of collisions, detailed collisions, kicks and
+    collision records while it is recording, as numpy structured arrays
+    (collision_dtype, collision_detail_dtype, kick_dtype,
+    collision_record_dtype):
 
         with sim.record(collisions=True, kicks=True) as rec:
             sim.advance_time(1.0)
@@ -66,14 +67,16 @@ class Recorder:
     block) removes its observers; the arrays stay. Each record arrives
     once, in time order, exactly as an observer would see it."""
 
-    def __init__(self, sim: "Sim", collisions: bool, details: bool, kicks: bool, batch_size: int) -> None:
+    def __init__(self, sim: "Sim", collisions: bool, details: bool, kicks: bool, batch_size: int,
+                 records: bool = False) -> None:
         self._sim: Optional["Sim"] = sim
         self._ids: List[int] = []
-        self._chunks = {"collisions": [], "details": [], "kicks": []}
-        self._dtypes = {"collisions": collision_dtype, "details": collision_detail_dtype, "kicks": kick_dtype}
-        self._wanted = {"collisions": collisions, "details": details, "kicks": kicks}
+        self._chunks: Dict[str, List[np.ndarray]] = {"collisions": [], "details": [], "kicks": [], "records": []}
+        self._dtypes = {"collisions": collision_dtype, "details": collision_detail_dtype, "kicks": kick_dtype,
+                        "records": collision_record_dtype}
+        self._wanted = {"collisions": collisions, "details": details, "kicks": kicks, "records": records}
         register = {"collisions": sim.observe_collisions, "details": sim.observe_collision_details,
-                    "kicks": sim.observe_kicks}
+                    "kicks": sim.observe_kicks, "records": sim.observe_collision_records}
         try:
             for stream, want in self._wanted.items():
                 if want:
@@ -116,6 +119,11 @@ class Recorder:
     def kicks(self) -> np.ndarray:
         """The kicks recorded (kick_dtype)."""
         return self._array("kicks")
+
+    @property
+    def records(self) -> np.ndarray:
+        """The collision records (collision_record_dtype): species and spins."""
+        return self._array("records")
 
     def clear(self) -> None:
         """Forgets what was recorded so far (recording goes on)."""

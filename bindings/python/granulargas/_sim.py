@@ -9,7 +9,7 @@ import numpy as np
 
 from . import _args
 from . import _capi as C
-from ._capi import collision_detail_dtype, collision_dtype, kick_dtype, lib
+from ._capi import collision_detail_dtype, collision_dtype, collision_record_dtype, kick_dtype, lib
 from ._config import CollisionModel, Config, Frame, Kind, RestitutionLaw, RotationPolicy, Sample, Stats, as_config
 from ._errors import ArgumentTypeError, OutOfRangeError, Status, check
 from ._handle import Handle
@@ -425,6 +425,16 @@ class Sim(SpeciesMethods, LawMethods):
         return self._batch(fn, batch_size, collision_detail_dtype, "gg_sim_observe_collision_details",
                            lib.gg_sim_observe_collision_details, C.gg_collision_detail_callback)
 
+    def observe_collision_records(self, fn: ObserverFn, batch_size: int = 64) -> int:
+        """Calls fn(records) with collision records (a structured array of
+        collision_record_dtype: the detailed record, the species, the spins
+        before and after, the tangential restitution applied); returns the
+        observer id."""
+        def register(ptr: int, d: Any, thunk: Any, oid: Any) -> int:
+            return lib.gg_sim_observe_collision_records(ptr, d, collision_record_dtype.itemsize, thunk, oid)
+        return self._batch(fn, batch_size, collision_record_dtype, "gg_sim_observe_collision_records", register,
+                           C.gg_collision_record_callback)
+
     def observe_kicks(self, fn: ObserverFn, batch_size: int = 64) -> int:
         """Calls fn(events) with kicks (a structured array of kick_dtype);
         returns the observer id."""
@@ -451,10 +461,11 @@ class Sim(SpeciesMethods, LawMethods):
             self._core.retired.append(thunk)  # it may be running right now
 
     def record(self, collisions: bool = True, details: bool = False, kicks: bool = False,
-               batch_size: int = 4096) -> Recorder:
+               batch_size: int = 4096, records: bool = False) -> Recorder:
         """A Recorder, started, collecting the chosen records as structured
-        arrays until it is stopped (use it as a context manager)."""
-        return Recorder(self, bool(collisions), bool(details), bool(kicks), batch_size)
+        arrays until it is stopped (use it as a context manager): collisions,
+        detailed collisions, kicks, collision records (species and spins)."""
+        return Recorder(self, bool(collisions), bool(details), bool(kicks), batch_size, bool(records))
 
     # -- measurements
     def measure(self, kind: Kind, **params: Any) -> "Measure":

@@ -16,7 +16,8 @@ STRUCTS = {name: getattr(C, name) for name in
             "gg_kick_event", "gg_sample_event", "gg_collision_detail", "gg_measure_def", "gg_fit",
             "gg_mixture", "gg_species_info", "gg_impact", "gg_collision_record"]}
 DTYPES = {"gg_collision_event": gg.collision_dtype, "gg_kick_event": gg.kick_dtype,
-          "gg_sample_event": gg.sample_dtype, "gg_collision_detail": gg.collision_detail_dtype}
+          "gg_sample_event": gg.sample_dtype, "gg_collision_detail": gg.collision_detail_dtype,
+          "gg_collision_record": gg.collision_record_dtype}
 
 
 @pytest.fixture(scope="module")
