@@ -2,7 +2,7 @@
 # The Rust bindings (no third-party crates) build with cargo offline against
 # this build's shared library: their tests (doc tests with the compile-fail
 # checks of the thread rules included), clippy with warnings as errors, and
-# the reference scenario compared with the C program's output.
+# the two reference scenarios compared with the C programs' output.
 # Not in sanitizer builds: cargo's test programs are not instrumented and
 # cannot load an ASan library.
 find_program(GG_CARGO cargo HINTS $ENV{HOME}/.cargo/bin)
@@ -40,6 +40,13 @@ if(TARGET gg_reference_scenario)
                  -- $<TARGET_FILE:gg_reference_scenario>
                  -- ${GG_CARGO_ENV} ${GG_CARGO} run ${GG_CARGO_ARGS} --example reference)
   list(APPEND GG_RUST_TESTS rust_reference)
+endif()
+if(TARGET gg_reference_mixture)
+  add_test(NAME rust_reference_mixture
+         COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
+                 -- $<TARGET_FILE:gg_reference_mixture>
+                 -- ${GG_CARGO_ENV} ${GG_CARGO} run ${GG_CARGO_ARGS} --example reference_mixture)
+  list(APPEND GG_RUST_TESTS rust_reference_mixture)
 endif()
 set_tests_properties(${GG_RUST_TESTS} PROPERTIES
                      LABELS "packaging;bindings" TIMEOUT 600 RESOURCE_LOCK cargo_target_rust)

@@ -53,7 +53,8 @@
 //! # Observers
 //!
 //! An observer is a closure (or a type implementing [`CollisionObserver`],
-//! [`CollisionDetailObserver`], [`KickObserver`] or [`SampleObserver`]). It
+//! [`CollisionDetailObserver`], [`CollisionRecordObserver`], [`KickObserver`]
+//! or [`SampleObserver`]). It
 //! runs inside the advance call and receives a [`SimView`]: the read-only
 //! calls the C interface allows from a callback (time, counters, state,
 //! validation), and nothing else. The registration returns a typed
@@ -124,7 +125,8 @@ pub use error::{status_string, version, version_number, Error, Result, Status};
 pub use fit::{fit_collision_rate, fit_power_law, Fit};
 pub use measure::{Measure, MeasureDef, MeasureId};
 pub use observer::{
-    CollisionDetailObserver, CollisionObserver, Control, KickObserver, ObserverId, SampleObserver,
+    CollisionDetailObserver, CollisionObserver, CollisionRecordObserver, Control, KickObserver, ObserverId,
+    SampleObserver,
 };
 pub use sim::Sim;
 pub use species::{Mixture, SpeciesInfo};
@@ -132,6 +134,7 @@ pub use view::SimView;
 
 pub use sys::gg_collision_detail as CollisionDetail;
 pub use sys::gg_collision_event as CollisionEvent;
+pub use sys::gg_collision_record as CollisionRecord;
 pub use sys::gg_impact as Impact;
 pub use sys::gg_kick_event as KickEvent;
 pub use sys::gg_sample_event as SampleEvent;

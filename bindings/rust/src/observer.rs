@@ -3,7 +3,7 @@
 
 use crate::sys;
 use crate::view::SimView;
-use crate::{CollisionDetail, CollisionEvent, KickEvent, SampleEvent};
+use crate::{CollisionDetail, CollisionEvent, CollisionRecord, KickEvent, SampleEvent};
 use std::any::{Any, TypeId};
 use std::cell::RefCell;
 use std::fmt;
@@ -46,6 +46,11 @@ observer_trait!(
 observer_trait!(
     /// Receives detailed collision records (velocities, normal, rotation).
     CollisionDetailObserver, on_collision_details, &[CollisionDetail]
+);
+observer_trait!(
+    /// Receives collision records: the detailed record plus the species,
+    /// the spins before and after and the tangential restitution applied.
+    CollisionRecordObserver, on_collision_records, &[CollisionRecord]
 );
 observer_trait!(
     /// Receives kicks, one or a batch at a time.
@@ -153,6 +158,7 @@ macro_rules! batch_trampoline {
 }
 batch_trampoline!(collision_trampoline, CollisionObserver, on_collisions, sys::gg_collision_event);
 batch_trampoline!(detail_trampoline, CollisionDetailObserver, on_collision_details, sys::gg_collision_detail);
+batch_trampoline!(record_trampoline, CollisionRecordObserver, on_collision_records, sys::gg_collision_record);
 batch_trampoline!(kick_trampoline, KickObserver, on_kicks, sys::gg_kick_event);
 
 pub(crate) extern "C" fn sample_trampoline<O: SampleObserver>(

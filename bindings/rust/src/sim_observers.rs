@@ -7,7 +7,7 @@ use crate::observer::*;
 use crate::sim::Sim;
 use crate::sys;
 use crate::view::SimView;
-use crate::{CollisionDetail, CollisionEvent, KickEvent, SampleEvent};
+use crate::{CollisionDetail, CollisionEvent, CollisionRecord, KickEvent, SampleEvent};
 use std::any::TypeId;
 use std::marker::PhantomData;
 use std::os::raw::c_void;
@@ -77,6 +77,32 @@ impl Sim {
             let def = Self::observer_def(batch, user)?;
             let mut id = 0;
             check(unsafe { sys::gg_sim_observe_collision_details(sim, &def, detail_trampoline::<O>, &mut id) })?;
+            Ok(id)
+        })
+    }
+
+    /// Observes collision records ([`CollisionRecord`]: species and spins
+    /// too) with a closure, `batch` per call.
+    pub fn observe_collision_records<F>(&mut self, batch: i64, f: F) -> Result<ObserverId<F>>
+    where
+        F: FnMut(&SimView<'_>, &[CollisionRecord]) -> Control + Send + 'static,
+    {
+        self.observe_collision_records_with(batch, f)
+    }
+
+    /// Observes collision records with any [`CollisionRecordObserver`]. The
+    /// records are registered with this crate's `size_of::<CollisionRecord>()`
+    /// as `record_size`, the stride of the slices the observer receives.
+    pub fn observe_collision_records_with<O: CollisionRecordObserver>(
+        &mut self,
+        batch: i64,
+        obs: O,
+    ) -> Result<ObserverId<O>> {
+        self.register(obs, |sim, user| {
+            let def = Self::observer_def(batch, user)?;
+            let size = size_of_u32::<CollisionRecord>();
+            let mut id = 0;
+            check(unsafe { sys::gg_sim_observe_collision_records(sim, &def, size, record_trampoline::<O>, &mut id) })?;
             Ok(id)
         })
     }

@@ -4,8 +4,12 @@
 // message, spins carrying (1/2) q m r^2 w^2, elastic perfectly rough disks
 // conserving translational + rotational energy, the collision model's 0.3
 // fields, and the species measurement: an elastic 1:2 mass mixture started
-// at T_1 / T_0 = 4 reaches equipartition.
-use granulargas::{Config, Drive, Frame, Impact, Kind, MeasureDef, Mixture, RestitutionLaw, Sim, Status};
+// at T_1 / T_0 = 4 reaches equipartition; collision records (species,
+// spins obeying the rough rule, the disks' own spins).
+use granulargas::{
+    CollisionDetail, CollisionRecord, CollisionRecordObserver, Config, Control, Drive, Frame, Impact, Kind, MeasureDef,
+    Mixture, RestitutionLaw, Sim, SimView, Status,
+};
 use std::sync::{Arc, Mutex};
 
 fn refused(cfg: &Config, mix: &Mixture) -> granulargas::Error {
@@ -207,4 +211,117 @@ fn a_host_law_gives_rough_disks_their_tangential_restitution() {
     let st = sim.stats().unwrap();
     assert!(st.rotational_energy > 1e-3 * total);
     assert!((st.kinetic_energy + st.rotational_energy - total).abs() < 1e-12 * total);
+}
+
+// Keeps every record it receives.
+#[derive(Default)]
+struct Keep(Vec<CollisionRecord>);
+
+impl CollisionRecordObserver for Keep {
+    fn on_collision_records(&mut self, _sim: &SimView<'_>, records: &[CollisionRecord]) -> Control {
+        self.0.extend_from_slice(records);
+        Control::Continue
+    }
+}
+
+const BETA: f64 = 0.5;
+
+fn rough_binary() -> Sim {
+    let cfg = Config::default()
+        .particles(64)
+        .area_fraction(0.2)
+        .rotation_max(0.0)
+        .tangential_restitution(BETA)
+        .seed(3);
+    let mix = Mixture::counts(&[40, 24])
+        .diameters(&[1.0, 1.4])
+        .masses(&[1.0, 2.0])
+        .inertia(&[0.4, 0.5])
+        .kick_amplitudes(&[0.01, 0.008])
+        .restitution(&[0.9, 0.8, 0.8, 0.7]);
+    Sim::new_mixture(&cfg, &mix).unwrap()
+}
+
+#[test]
+fn collision_records_carry_the_detail_species_and_spins() {
+    let mut sim = rough_binary();
+    let w0 = sim.angular_velocities().unwrap();
+    let details = Arc::new(Mutex::new(Vec::new()));
+    let d = details.clone();
+    sim.observe_collision_details(5, move |_, ev: &[CollisionDetail]| {
+        d.lock().unwrap().extend_from_slice(ev);
+        Control::Continue
+    })
+    .unwrap();
+    let keep = sim.observe_collision_records_with(7, Keep::default()).unwrap();
+    assert!(sim.advance_collisions(400).unwrap());
+    assert!(sim.stats().unwrap().kicks > 0);
+    let records = sim.remove_observer(keep).unwrap().0;
+    assert_eq!(records.len(), 400);
+    assert!(records.iter().map(|r| r.detail).eq(details.lock().unwrap().iter().copied()));
+    let species = sim.species().unwrap();
+    let info = [sim.species_info(0).unwrap(), sim.species_info(1).unwrap()];
+    let (mut first, mut last) = (vec![None; 64], vec![None; 64]);
+    for r in &records {
+        let ev = r.detail.event;
+        let (si, sj) = (r.species_i as usize, r.species_j as usize);
+        assert_eq!((species[ev.i as usize], species[ev.j as usize]), (r.species_i, r.species_j));
+        assert_eq!(r.tangential_restitution, BETA);
+        assert_eq!(r.detail.restitution, [[0.9, 0.8], [0.8, 0.7]][si][sj]);
+        // The tangential impulse's torques balance: q m r dw is the same for both disks.
+        let lever = |s: usize| info[s].inertia * info[s].mass * info[s].diameter / 2.0;
+        let (li, lj) = (lever(si) * (r.wi_after - r.wi_before), lever(sj) * (r.wj_after - r.wj_before));
+        assert!((li - lj).abs() <= 1e-9 * (li.abs() + lj.abs()) + 1e-15, "{li} {lj}");
+        // The contact points' tangential speed becomes -beta times itself.
+        let n = r.detail.normal;
+        let g = [r.detail.vi_after[0] - r.detail.vj_after[0], r.detail.vi_after[1] - r.detail.vj_after[1]];
+        let gt = -n[1] * g[0] + n[0] * g[1] + info[si].diameter / 2.0 * r.wi_after + info[sj].diameter / 2.0 * r.wj_after;
+        assert!((gt + BETA * r.contact_tangential_speed).abs() <= 1e-9 * r.contact_tangential_speed.abs() + 1e-14);
+        for (k, before, after) in [(ev.i, r.wi_before, r.wi_after), (ev.j, r.wj_before, r.wj_after)] {
+            first[k as usize].get_or_insert(before);
+            last[k as usize] = Some(after);
+        }
+    }
+    assert!(records.iter().any(|r| r.wi_after != r.wi_before));
+    // Spins change in collisions only (kicks leave them): each disk's first
+    // record starts from its initial spin, its last leaves the one it has.
+    let w = sim.angular_velocities().unwrap();
+    assert!(last.iter().filter(|x| x.is_some()).count() > 32);
+    for k in 0..64 {
+        assert!(first[k].is_none_or(|x| x == w0[k]) && last[k].is_none_or(|x| x == w[k]), "disk {k}");
+    }
+}
+
+#[test]
+fn smooth_equal_disks_give_species_zero_and_no_spin() {
+    let mut sim = Sim::new(&Config::default().particles(64).seed(2)).unwrap();
+    let keep = sim.observe_collision_records_with(16, Keep::default()).unwrap();
+    assert!(sim.advance_collisions(100).unwrap());
+    let records = &sim.observer(keep).unwrap().0;
+    assert_eq!(records.len(), 100);
+    for r in records {
+        assert_eq!((r.species_i, r.species_j, r.tangential_restitution), (0, 0, -1.0));
+        assert_eq!([r.wi_before, r.wj_before, r.wi_after, r.wj_after], [0.0; 4]);
+        assert_eq!(r.contact_tangential_speed, r.detail.tangential_speed);
+    }
+}
+
+#[test]
+fn a_record_observer_stops_fails_and_is_handed_back() {
+    let mut sim = rough_binary();
+    let stop = sim.observe_collision_records(1, |_, _| Control::Stop).unwrap();
+    let before = sim.stats().unwrap().collisions;
+    assert!(!sim.advance_collisions(50).unwrap());
+    assert_eq!(sim.stats().unwrap().collisions, before + 1);
+    let _handed_back = sim.remove_observer(stop).unwrap();
+    assert_eq!(sim.observe_collision_records(0, |_, _| Control::Continue).unwrap_err().status, Status::OutOfRange);
+    let bad = sim.observe_collision_records(1, |_, _| panic!("record observer bug")).unwrap();
+    let prev = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let err = sim.advance_collisions(10).unwrap_err();
+    std::panic::set_hook(prev);
+    assert_eq!(err.status, Status::CallbackFailed);
+    assert!(err.message.contains("record observer bug"), "{}", err.message);
+    let _handed_back = sim.remove_observer(bad).unwrap();
+    assert!(sim.advance_collisions(10).unwrap());
 }
