@@ -32,18 +32,17 @@ add_test(NAME python_install
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE_DIR:granulargas>)
 set(GG_PY_TESTS python_bindings python_install)
-if(TARGET gg_reference_scenario)
-  add_test(NAME python_reference
-           COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
-                   -- $<TARGET_FILE:gg_reference_scenario>
-                   -- ${GG_PY_ENV} ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/reference.py)
-  list(APPEND GG_PY_TESTS python_reference)
-endif()
-if(TARGET gg_reference_mixture)
-  add_test(NAME python_reference_mixture
-           COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
-                   -- $<TARGET_FILE:gg_reference_mixture>
-                   -- ${GG_PY_ENV} ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/reference_mixture.py)
-  list(APPEND GG_PY_TESTS python_reference_mixture)
-endif()
+# The reference scenarios (bindings/reference): each C program against
+# examples/NAME.py, test python_NAME.
+set(GG_PY_REFERENCES reference reference_mixture)
+set(GG_PY_REFERENCE_TARGETS gg_reference_scenario gg_reference_mixture)
+foreach(name target IN ZIP_LISTS GG_PY_REFERENCES GG_PY_REFERENCE_TARGETS)
+  if(TARGET ${target})
+    add_test(NAME python_${name}
+             COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
+                     -- $<TARGET_FILE:${target}>
+                     -- ${GG_PY_ENV} ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/${name}.py)
+    list(APPEND GG_PY_TESTS python_${name})
+  endif()
+endforeach()
 set_tests_properties(${GG_PY_TESTS} PROPERTIES LABELS "packaging;bindings" TIMEOUT 300)

@@ -34,19 +34,18 @@ add_test(NAME rust_docs_example
          COMMAND ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs_example.py ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE_DIR:granulargas> ${PROJECT_BINARY_DIR}/rust-docs-example ${GG_CARGO})
 set(GG_RUST_TESTS rust_bindings rust_clippy rust_docs_example)
-if(TARGET gg_reference_scenario)
-  add_test(NAME rust_reference
-         COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
-                 -- $<TARGET_FILE:gg_reference_scenario>
-                 -- ${GG_CARGO_ENV} ${GG_CARGO} run ${GG_CARGO_ARGS} --example reference)
-  list(APPEND GG_RUST_TESTS rust_reference)
-endif()
-if(TARGET gg_reference_mixture)
-  add_test(NAME rust_reference_mixture
-         COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
-                 -- $<TARGET_FILE:gg_reference_mixture>
-                 -- ${GG_CARGO_ENV} ${GG_CARGO} run ${GG_CARGO_ARGS} --example reference_mixture)
-  list(APPEND GG_RUST_TESTS rust_reference_mixture)
-endif()
+# The reference scenarios (bindings/reference): each C program against
+# `cargo run --example NAME`, test rust_NAME.
+set(GG_RUST_REFERENCES reference reference_mixture)
+set(GG_RUST_REFERENCE_TARGETS gg_reference_scenario gg_reference_mixture)
+foreach(name target IN ZIP_LISTS GG_RUST_REFERENCES GG_RUST_REFERENCE_TARGETS)
+  if(TARGET ${target})
+    add_test(NAME rust_${name}
+             COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
+                     -- $<TARGET_FILE:${target}>
+                     -- ${GG_CARGO_ENV} ${GG_CARGO} run ${GG_CARGO_ARGS} --example ${name})
+    list(APPEND GG_RUST_TESTS rust_${name})
+  endif()
+endforeach()
 set_tests_properties(${GG_RUST_TESTS} PROPERTIES
                      LABELS "packaging;bindings" TIMEOUT 600 RESOURCE_LOCK cargo_target_rust)

@@ -41,6 +41,22 @@ impl Sim {
         }
     }
 
+    // Registers a batch observer: `call` is the C registration with the
+    // observer's trampoline, given the handle, the definition and the id.
+    fn observe_batch<O: Send + 'static>(
+        &mut self,
+        batch: i64,
+        obs: O,
+        call: impl FnOnce(*mut sys::gg_sim, &sys::gg_observer_def, &mut i64) -> sys::gg_status,
+    ) -> Result<ObserverId<O>> {
+        self.register(obs, |sim, user| {
+            let def = Self::observer_def(batch, user)?;
+            let mut id = 0;
+            check(call(sim, &def, &mut id))?;
+            Ok(id)
+        })
+    }
+
     /// Observes collisions, `batch` per call (1 = each) with a closure.
     pub fn observe_collisions<F>(&mut self, batch: i64, f: F) -> Result<ObserverId<F>>
     where
@@ -51,11 +67,9 @@ impl Sim {
 
     /// Observes collisions with any [`CollisionObserver`].
     pub fn observe_collisions_with<O: CollisionObserver>(&mut self, batch: i64, obs: O) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_collisions(sim, &def, collision_trampoline::<O>, &mut id) })?;
-            Ok(id)
+        // SAFETY: the trampoline is instantiated for O, the registered type.
+        self.observe_batch(batch, obs, |sim, def, id| unsafe {
+            sys::gg_sim_observe_collisions(sim, def, collision_trampoline::<O>, id)
         })
     }
 
@@ -73,11 +87,9 @@ impl Sim {
         batch: i64,
         obs: O,
     ) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_collision_details(sim, &def, detail_trampoline::<O>, &mut id) })?;
-            Ok(id)
+        // SAFETY: as for observe_collisions_with.
+        self.observe_batch(batch, obs, |sim, def, id| unsafe {
+            sys::gg_sim_observe_collision_details(sim, def, detail_trampoline::<O>, id)
         })
     }
 
@@ -98,12 +110,11 @@ impl Sim {
         batch: i64,
         obs: O,
     ) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let size = size_of_u32::<CollisionRecord>();
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_collision_records(sim, &def, size, record_trampoline::<O>, &mut id) })?;
-            Ok(id)
+        let size = size_of_u32::<CollisionRecord>();
+        // SAFETY: as for observe_collisions_with; `size` is the stride of the
+        // records the trampoline reads.
+        self.observe_batch(batch, obs, |sim, def, id| unsafe {
+            sys::gg_sim_observe_collision_records(sim, def, size, record_trampoline::<O>, id)
         })
     }
 
@@ -117,11 +128,9 @@ impl Sim {
 
     /// Observes kicks with any [`KickObserver`].
     pub fn observe_kicks_with<O: KickObserver>(&mut self, batch: i64, obs: O) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_kicks(sim, &def, kick_trampoline::<O>, &mut id) })?;
-            Ok(id)
+        // SAFETY: as for observe_collisions_with.
+        self.observe_batch(batch, obs, |sim, def, id| unsafe {
+            sys::gg_sim_observe_kicks(sim, def, kick_trampoline::<O>, id)
         })
     }
 
