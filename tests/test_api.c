@@ -96,6 +96,12 @@ static void test_released_values_are_pinned(void** state) {
     assert_int_equal(offsetof(gg_impact, wj), 112);
     assert_int_equal(sizeof(gg_collision_record), 224);
     assert_int_equal(offsetof(gg_collision_record, species_i), 168);
+    assert_int_equal(offsetof(gg_collision_record, species_j), 172);
+    assert_int_equal(offsetof(gg_collision_record, wi_before), 176);
+    assert_int_equal(offsetof(gg_collision_record, wj_before), 184);
+    assert_int_equal(offsetof(gg_collision_record, wi_after), 192);
+    assert_int_equal(offsetof(gg_collision_record, wj_after), 200);
+    assert_int_equal(offsetof(gg_collision_record, tangential_restitution), 208);
     assert_int_equal(offsetof(gg_collision_record, contact_tangential_speed), 216);
     /* Measurements (granulargas/measure.h). */
     assert_int_equal(GG_MEASURE_ENERGY, 1);

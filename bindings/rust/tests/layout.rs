@@ -36,6 +36,14 @@ fn struct_layouts_match_the_c_header() {
     assert_eq!(offset_of!(gg_impact, wj), 112);
     assert_eq!(size_of::<gg_collision_record>(), 224);
     assert_eq!(offset_of!(gg_collision_record, contact_tangential_speed), 216);
+    assert_eq!(offset_of!(gg_collision_record, species_i), 168);
+    assert_eq!(offset_of!(gg_collision_record, species_j), 172);
+    assert_eq!(offset_of!(gg_collision_record, wi_before), 176);
+    assert_eq!(offset_of!(gg_collision_record, wj_before), 184);
+    assert_eq!(offset_of!(gg_collision_record, wi_after), 192);
+    assert_eq!(offset_of!(gg_collision_record, wj_after), 200);
+    assert_eq!(offset_of!(gg_collision_record, tangential_restitution), 208);
+    assert_eq!(size_of::<granulargas::CollisionRecord>(), 224); // the record_size the safe layer registers
     assert_eq!(offset_of!(gg_collision_model, rotation_policy), 24);
     assert_eq!(offset_of!(gg_collision_model, tc_time), 32);
     assert_eq!(size_of::<gg_measure_def>(), 152);
