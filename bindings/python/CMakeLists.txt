@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The Python bindings (bindings/python, ctypes + numpy), tested with
 # Debian's python3 against this build's shared library: pytest (the layouts
-# checked against the C compiler's, the API), the reference scenario
-# compared with the C program's output, and an offline pip install into a
+# checked against the C compiler's, the API), the two reference scenarios
+# compared with the C programs' output, and an offline pip install into a
 # temporary venv.
 # Not in sanitizer builds: Debian's python3 is not instrumented and cannot
 # load an ASan library (it would need LD_PRELOAD of the ASan runtime, and
@@ -32,11 +32,17 @@ add_test(NAME python_install
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_SOURCE_DIR}
                  $<TARGET_FILE_DIR:granulargas>)
 set(GG_PY_TESTS python_bindings python_install)
-if(TARGET gg_reference_scenario)
-  add_test(NAME python_reference
-           COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
-                   -- $<TARGET_FILE:gg_reference_scenario>
-                   -- ${GG_PY_ENV} ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/reference.py)
-  list(APPEND GG_PY_TESTS python_reference)
-endif()
+# The reference scenarios (bindings/reference): each C program against
+# examples/NAME.py, test python_NAME.
+set(GG_PY_REFERENCES reference reference_mixture)
+set(GG_PY_REFERENCE_TARGETS gg_reference_scenario gg_reference_mixture)
+foreach(name target IN ZIP_LISTS GG_PY_REFERENCES GG_PY_REFERENCE_TARGETS)
+  if(TARGET ${target})
+    add_test(NAME python_${name}
+             COMMAND ${GG_SYSTEM_PYTHON} ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py
+                     -- $<TARGET_FILE:${target}>
+                     -- ${GG_PY_ENV} ${GG_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/${name}.py)
+    list(APPEND GG_PY_TESTS python_${name})
+  endif()
+endforeach()
 set_tests_properties(${GG_PY_TESTS} PROPERTIES LABELS "packaging;bindings" TIMEOUT 300)

@@ -7,7 +7,7 @@ use crate::observer::*;
 use crate::sim::Sim;
 use crate::sys;
 use crate::view::SimView;
-use crate::{CollisionDetail, CollisionEvent, KickEvent, SampleEvent};
+use crate::{CollisionDetail, CollisionEvent, CollisionRecord, KickEvent, SampleEvent};
 use std::any::TypeId;
 use std::marker::PhantomData;
 use std::os::raw::c_void;
@@ -41,6 +41,22 @@ impl Sim {
         }
     }
 
+    // Registers a batch observer: `call` is the C registration with the
+    // observer's trampoline, given the handle, the definition and the id.
+    fn observe_batch<O: Send + 'static>(
+        &mut self,
+        batch: i64,
+        obs: O,
+        call: impl FnOnce(*mut sys::gg_sim, &sys::gg_observer_def, &mut i64) -> sys::gg_status,
+    ) -> Result<ObserverId<O>> {
+        self.register(obs, |sim, user| {
+            let def = Self::observer_def(batch, user)?;
+            let mut id = 0;
+            check(call(sim, &def, &mut id))?;
+            Ok(id)
+        })
+    }
+
     /// Observes collisions, `batch` per call (1 = each) with a closure.
     pub fn observe_collisions<F>(&mut self, batch: i64, f: F) -> Result<ObserverId<F>>
     where
@@ -51,11 +67,9 @@ impl Sim {
 
     /// Observes collisions with any [`CollisionObserver`].
     pub fn observe_collisions_with<O: CollisionObserver>(&mut self, batch: i64, obs: O) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_collisions(sim, &def, collision_trampoline::<O>, &mut id) })?;
-            Ok(id)
+        // SAFETY: the trampoline is instantiated for O, the registered type.
+        self.observe_batch(batch, obs, |sim, def, id| unsafe {
+            sys::gg_sim_observe_collisions(sim, def, collision_trampoline::<O>, id)
         })
     }
 
@@ -73,11 +87,34 @@ impl Sim {
         batch: i64,
         obs: O,
     ) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_collision_details(sim, &def, detail_trampoline::<O>, &mut id) })?;
-            Ok(id)
+        // SAFETY: as for observe_collisions_with.
+        self.observe_batch(batch, obs, |sim, def, id| unsafe {
+            sys::gg_sim_observe_collision_details(sim, def, detail_trampoline::<O>, id)
+        })
+    }
+
+    /// Observes collision records ([`CollisionRecord`]: species and spins
+    /// too) with a closure, `batch` per call.
+    pub fn observe_collision_records<F>(&mut self, batch: i64, f: F) -> Result<ObserverId<F>>
+    where
+        F: FnMut(&SimView<'_>, &[CollisionRecord]) -> Control + Send + 'static,
+    {
+        self.observe_collision_records_with(batch, f)
+    }
+
+    /// Observes collision records with any [`CollisionRecordObserver`]. The
+    /// records are registered with this crate's `size_of::<CollisionRecord>()`
+    /// as `record_size`, the stride of the slices the observer receives.
+    pub fn observe_collision_records_with<O: CollisionRecordObserver>(
+        &mut self,
+        batch: i64,
+        obs: O,
+    ) -> Result<ObserverId<O>> {
+        let size = size_of_u32::<CollisionRecord>();
+        // SAFETY: as for observe_collisions_with; `size` is the stride of the
+        // records the trampoline reads.
+        self.observe_batch(batch, obs, |sim, def, id| unsafe {
+            sys::gg_sim_observe_collision_records(sim, def, size, record_trampoline::<O>, id)
         })
     }
 
@@ -91,11 +128,9 @@ impl Sim {
 
     /// Observes kicks with any [`KickObserver`].
     pub fn observe_kicks_with<O: KickObserver>(&mut self, batch: i64, obs: O) -> Result<ObserverId<O>> {
-        self.register(obs, |sim, user| {
-            let def = Self::observer_def(batch, user)?;
-            let mut id = 0;
-            check(unsafe { sys::gg_sim_observe_kicks(sim, &def, kick_trampoline::<O>, &mut id) })?;
-            Ok(id)
+        // SAFETY: as for observe_collisions_with.
+        self.observe_batch(batch, obs, |sim, def, id| unsafe {
+            sys::gg_sim_observe_kicks(sim, def, kick_trampoline::<O>, id)
         })
     }
 
