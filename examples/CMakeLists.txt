@@ -14,6 +14,9 @@ gg_add_example(gg_fig6 fig6_temperature_scaling.c)        # Fig. 6: T_g against 
 gg_add_example(gg_tracer_diffusion tracer_diffusion.c)    # Fig. 11: tracers, COM drift
 gg_add_example(gg_paper_figures paper_figures.c)        # data behind docs/figures
 
-# The scenario every binding reproduces (bindings/reference): its output is
+# The scenarios every binding reproduces (bindings/reference): their output is
 # what the bindings' tests compare their own with.
 gg_add_example(gg_reference_scenario ${PROJECT_SOURCE_DIR}/bindings/reference/reference_scenario.c)
+# The second one: a driven binary mixture of rough disks, collision records
+# and the species measurement (bindings/reference/reference_mixture.c).
+gg_add_example(gg_reference_mixture ${PROJECT_SOURCE_DIR}/bindings/reference/reference_mixture.c)

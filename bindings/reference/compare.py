@@ -2,7 +2,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Run the C reference scenario and a binding's version of it and compare
 their "name value" lines: the same names in the same order, integers
-exactly, other numbers to a relative tolerance (default 1e-12). Prints how
+exactly, other numbers to a relative tolerance (default 1e-12). A floating
+value that happens to be integral ("%.17g" prints 1.0 as "1") may be
+spelled as a float by the binding ("1.0", "1e0"): where only one side is
+an integer literal, the two must be equal in value, exactly. Prints how
 many values agree bit for bit.
 
 Usage: compare.py [--rtol R] -- C_COMMAND... -- BINDING_COMMAND...
@@ -20,6 +23,10 @@ def run(cmd):
     return lines
 
 
+def is_integer(word):
+    return word.lstrip("-").isdigit()
+
+
 def main(argv):
     rtol = 1e-12
     if argv[:1] == ["--rtol"]:
@@ -33,8 +40,11 @@ def main(argv):
         sys.exit(f"names differ:\n C: {[n for n, _ in ref]}\n binding: {[n for n, _ in got]}")
     failures, bitwise, worst = [], 0, 0.0
     for (name, a), (_, b) in zip(ref, got):
-        if a.lstrip("-").isdigit() or b.lstrip("-").isdigit():
+        if is_integer(a) and is_integer(b):
             ok = a == b
+            rel = 0.0 if ok else float("inf")
+        elif is_integer(a) or is_integer(b):
+            ok = float(a) == float(b)
             rel = 0.0 if ok else float("inf")
         else:
             x, y = float(a), float(b)
