@@ -3,8 +3,9 @@
 # compiler exists (gfortran on Debian). Installs
 #   lib/libgranulargas_fortran.a                (the modules' code and the table of handles)
 #   include/granulargas/fortran/granulargas.mod, granulargas_c.mod (compiler-specific, gfortran's)
-#   include/granulargas/fortran/granulargas_c.f90, granulargas.f90, granulargas_species.inc, handle_table.c
-#                                               (to rebuild it with another compiler)
+#   include/granulargas/fortran/granulargas_c.f90, granulargas_table.f90, granulargas.f90, their
+#                                               *.inc files and handle_table.c (to rebuild it with
+#                                               another compiler)
 #   lib/pkgconfig/granulargas-fortran.pc, and granulargas::fortran for find_package.
 include(CheckLanguage)
 check_language(Fortran)
@@ -19,7 +20,12 @@ set(GG_FORTRAN_FLAGS -std=f2008 -Wall -Wextra -Werror
     -Wno-unused-dummy-argument)
 set(GG_FORTRAN_MODDIR ${CMAKE_INSTALL_INCLUDEDIR}/granulargas/fortran)
 
-add_library(granulargas_fortran STATIC granulargas_c.f90 granulargas.f90 handle_table.c)
+# The two modules' sources, split by concept into include files (one
+# module each, so that hosts' code `use granulargas` as before).
+set(GG_FORTRAN_C_INCLUDES granulargas_c_sim.inc granulargas_c_mixture.inc granulargas_c_measure.inc)
+set(GG_FORTRAN_INCLUDES granulargas_errors.inc granulargas_handle.inc granulargas_state.inc
+    granulargas_observers.inc granulargas_species.inc granulargas_measurement.inc)
+add_library(granulargas_fortran STATIC granulargas_c.f90 granulargas_table.f90 granulargas.f90 handle_table.c)
 set_target_properties(granulargas_fortran PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME fortran
@@ -40,7 +46,8 @@ install(TARGETS granulargas_fortran EXPORT granulargasFortranTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas.mod ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas_c.mod
               ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas_table.mod
-              granulargas_c.f90 granulargas.f90 granulargas_species.inc handle_table.c
+              granulargas_c.f90 ${GG_FORTRAN_C_INCLUDES} granulargas_table.f90 granulargas.f90
+              ${GG_FORTRAN_INCLUDES} handle_table.c
         DESTINATION ${GG_FORTRAN_MODDIR})
 install(EXPORT granulargasFortranTargets NAMESPACE granulargas:: DESTINATION ${GG_CMAKE_DIR})
 configure_file(granulargas-fortran.pc.in ${PROJECT_BINARY_DIR}/granulargas-fortran.pc @ONLY)

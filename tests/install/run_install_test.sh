@@ -3,7 +3,7 @@
 # Installs granulargas into a temporary prefix and builds a host program
 # against it seven ways: pkg-config shared, pkg-config static, find_package
 # shared, find_package static (GSL and FFTW found as imported targets), a
-# static Fortran host compiling the module's source, a shared Fortran host
+# static Fortran host compiling the binding's installed sources, a shared Fortran host
 # through granulargas-fortran.pc and the installed module, and a Fortran
 # host through find_package(granulargas COMPONENTS fortran). Each must link and
 # run; the shared ones must resolve against the installed SONAME.
@@ -65,19 +65,20 @@ for kind in shared static; do
   "$work/fp_$kind/consumer"
 done
 
-echo "== Fortran host, static, pkg-config"
-( cd "$work" && gfortran -std=f2008 -Wall -Werror -c "$src/bindings/fortran/granulargas_c.f90" \
-    "$src/bindings/fortran/granulargas.f90" "$src/tests/install/consumer.f90" \
-  && cc -std=c99 -Wall -Werror -c $(pkg-config --cflags granulargas) "$src/bindings/fortran/handle_table.c" )
-gfortran -o "$work/fortran_static" "$work/granulargas_c.o" "$work/granulargas.o" "$work/handle_table.o" \
-    "$work/consumer.o" $(static_libs) -pthread
+moddir=$(pkg-config --variable=moddir granulargas-fortran)
+for f in granulargas.mod granulargas_c.mod granulargas_table.mod granulargas.f90 granulargas_c.f90 \
+         granulargas_table.f90 handle_table.c; do
+  [ -f "$moddir/$f" ] || { echo "$f not installed in $moddir"; exit 1; }
+done
+echo "== Fortran host, static, pkg-config (the installed sources, rebuilt: every include file is there)"
+( cd "$work" && gfortran -std=f2008 -Wall -Werror -c "$moddir/granulargas_c.f90" "$moddir/granulargas_table.f90" \
+    "$moddir/granulargas.f90" "$src/tests/install/consumer.f90" \
+  && cc -std=c99 -Wall -Werror -c $(pkg-config --cflags granulargas) "$moddir/handle_table.c" )
+gfortran -o "$work/fortran_static" "$work/granulargas_c.o" "$work/granulargas_table.o" "$work/granulargas.o" \
+    "$work/handle_table.o" "$work/consumer.o" $(static_libs) -pthread
 expect_static "$work/fortran_static"
 "$work/fortran_static"
 echo "== Fortran host, shared, pkg-config granulargas-fortran (the installed module)"
-moddir=$(pkg-config --variable=moddir granulargas-fortran)
-for f in granulargas.mod granulargas_c.mod granulargas_table.mod granulargas.f90 granulargas_c.f90 granulargas_species.inc handle_table.c; do
-  [ -f "$moddir/$f" ] || { echo "$f not installed in $moddir"; exit 1; }
-done
 ( cd "$work" && gfortran -std=f2008 -o fortran_reference "$src/bindings/fortran/examples/reference.f90" \
     $(pkg-config --cflags --libs granulargas-fortran) -Wl,-rpath,"$libdir" )
 expect_shared "$work/fortran_reference"
