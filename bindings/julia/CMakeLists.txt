@@ -2,7 +2,8 @@
 # The Julia binding cannot be run here (no Julia); it is checked mechanically:
 #   julia_binding_check  every C function, struct, enum value, callback type and
 #                        observer registration of the headers (read by clang)
-#                        against the Julia source (parsed by tree-sitter-julia);
+#                        against the Julia source (src/GranularGas.jl and the
+#                        files it includes, parsed by tree-sitter-julia);
 #   julia_binding_mutations  the checker itself, on mutated copies of the source
 #                        that must fail (and two that must pass);
 #   julia_parse          tree-sitter-julia parses every Julia file without an
@@ -14,9 +15,10 @@
 if(NOT GG_BUILD_TESTS)
   return()
 endif()
-set(GG_JULIA_FILES ${CMAKE_CURRENT_SOURCE_DIR}/src/GranularGas.jl
-                   ${CMAKE_CURRENT_SOURCE_DIR}/test/runtests.jl
-                   ${CMAKE_CURRENT_SOURCE_DIR}/examples/reference.jl)
+# The module is src/GranularGas.jl and the files it includes (src/*.jl).
+file(GLOB GG_JULIA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.jl)
+file(GLOB GG_JULIA_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/*.jl)
+set(GG_JULIA_FILES ${GG_JULIA_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test/runtests.jl ${GG_JULIA_EXAMPLES})
 
 option(GG_JULIA_NPM "Install tree-sitter-julia from npm into the build tree for the Julia parse check" ON)
 find_program(GG_NODE node)

@@ -31,6 +31,10 @@ The rule for Int: Julia's Int is Int64 on a 64-bit Julia and Int32 on a
 32-bit one, so Int (and UInt) pass int64_t (uint64_t) only when the module
 refuses a 32-bit Julia (`Sys.WORD_SIZE == 64 || error(...)` in its source);
 without that guard, and anywhere for a 32-bit C type, Int is an error.
+The module's source is JULIA_SOURCE and every file it includes
+(include("file.jl") with a literal path, followed recursively; a missing
+file or a computed path is an error), checked as one text: places are
+named "file:line".
 Usage: check_binding.py CLANG INCLUDE_DIR BUILD_INCLUDE_DIR JULIA_SOURCE NODE NODE_MODULES
 Exit 77 (skipped) when node or tree-sitter-julia is missing."""
 import json
@@ -121,6 +125,35 @@ def julia_ast(node, modules, source):
     if r.returncode != 0:
         raise SystemExit(f"julia_ast.js failed: {r.stderr}")
     return json.loads(r.stdout)
+
+
+def julia_module(node, modules, source):
+    """The parse of `source` and of every file it includes, merged: each
+    item's line becomes "file:line"; an include the checker cannot follow
+    is an error of the result."""
+    merged, seen, todo = None, set(), [os.path.abspath(source)]
+    while todo:
+        path = todo.pop(0)
+        if path in seen:
+            continue
+        seen.add(path)
+        jl = julia_ast(node, modules, path)
+        name = os.path.basename(path)
+        for items in jl.values():
+            for item in items:
+                item["line"] = f"{name}:{item['line']}"
+        for inc in jl["includes"]:
+            target = os.path.join(os.path.dirname(path), inc["path"]) if inc["path"] else None
+            if target is None or not os.path.isfile(target):
+                jl["errors"].append({"line": inc["line"], "text": f"include({inc['text']}): no such file to check"})
+            else:
+                todo.append(os.path.abspath(target))
+        if merged is None:
+            merged = jl
+        else:
+            for key, items in jl.items():
+                merged[key].extend(items)
+    return merged
 
 
 def c_declarations(ast):
@@ -293,9 +326,10 @@ def check_registrations(jl, functions, wrappers, typedefs, word64, errors):
 
 def main():
     clang, include, build_include, source, node, modules = sys.argv[1:7]
-    jl = julia_ast(node, modules, source)
+    jl = julia_module(node, modules, source)
     functions, records, enums, typedefs = c_declarations(c_ast(clang, include, build_include))
-    errors = [f"line {e['line']}: syntax error: {e['text']!r}" for e in jl["errors"]]
+    errors = [f"line {e['line']}: syntax error: {e['text']!r}" if "no such file" not in e["text"]
+              else f"line {e['line']}: {e['text']}" for e in jl["errors"]]
     word64 = any(g["condition"] == "Sys.WORD_SIZE==64" and g["enclosing"] in (None, "__init__")
                  for g in jl["guards"])
     wrappers = check_functions(jl, functions, word64, errors)
@@ -307,7 +341,8 @@ def main():
         print("ERROR:", e)
     print(f"{len(functions)} functions ({len(jl['ccalls'])} ccalls), {len(records)} structs, "
           f"{len(enums)} enum constants, {len(typedefs)} callback types, {len(jl['calls'])} registrations "
-          f"checked (Int {'accepted' if word64 else 'refused'} for int64_t): {len(errors)} errors")
+          f"checked in {1 + len(jl['includes'])} files (Int {'accepted' if word64 else 'refused'} for int64_t): "
+          f"{len(errors)} errors")
     return 1 if errors or len(functions) < 50 else 0
 
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Parses a Julia file with tree-sitter-julia and prints, as JSON, what
 // check_binding.py checks against the C headers: every ccall, struct,
-// const, @cfunction, method signature and call of `register`, each with its
-// line. Comments (`#` and `#= ... =#`) are comment nodes of the tree and
+// const, @cfunction, method signature, call of `register` and include("file"),
+// each with its line. Comments (`#` and `#= ... =#`) are comment nodes of the tree and
 // never reach the output; texts are the tokens of a node without comments
 // and whitespace. Exit 77 when the node modules are absent.
 // Usage: node julia_ast.js NODE_MODULES_DIR FILE.jl
@@ -33,7 +33,8 @@ const args = (call) => {
 const tupleItems = (n) => (n.type === 'tuple_expression' || n.type === 'parenthesized_expression'
   ? named(n).map(flat) : null);
 
-const out = { errors: [], ccalls: [], structs: [], consts: [], cfunctions: [], methods: [], calls: [], guards: [] };
+const out = { errors: [], ccalls: [], structs: [], consts: [], cfunctions: [], methods: [], calls: [], guards: [],
+              includes: [] };
 
 // A method's name, parameter types and return type, from a call signature
 // (possibly `f(...)::R`).
@@ -69,6 +70,12 @@ function visit(n, enclosing) {
       if (name === 'ccall') {
         const a = args(n);
         out.ccalls.push({ line: line(n), enclosing, args: a.map(flat), types: a.length > 2 ? tupleItems(a[2]) : null });
+      } else if (name === 'include') {
+        // include("file.jl"): a file the checker reads too (a literal path only).
+        const a = args(n);
+        const lit = a.length === 1 && a[0].type === 'string_literal' &&
+          named(a[0]).every((c) => c.type === 'content') ? a[0].text : null;
+        out.includes.push({ line: line(n), enclosing, path: lit ? lit.slice(1, -1) : null, text: a.map((x) => x.text).join(',') });
       } else if (name && (name === 'register' || name.startsWith('gg_sim_observe') || name === 'gg_sim_set_restitution_callback')) {
         out.calls.push({ line: line(n), enclosing, callee: name, args: args(n).filter((a) => a.type !== 'named_argument').map(flat) });
       }

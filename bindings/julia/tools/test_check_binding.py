@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The Julia checker is the only guard of a binding that cannot be run here,
-so it is tested on mutated copies of src/GranularGas.jl: each mutation that
+so it is tested on mutated copies of src/ (GranularGas.jl and the files it
+includes; a mutation changes the file holding its anchor): each mutation that
 would break the binding must make check_binding.py fail, naming the place;
 the ones that keep it correct (Int for int64_t on a 64-bit Julia) must pass.
 Usage: test_check_binding.py CLANG INCLUDE_DIR BUILD_INCLUDE_DIR JULIA_SOURCE NODE NODE_MODULES"""
@@ -12,7 +13,9 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 clang, include, build_include, source, node, modules = sys.argv[1:7]
-original = open(source).read()
+SRC = os.path.dirname(os.path.abspath(source))
+MAIN = os.path.basename(source)
+original = {name: open(os.path.join(SRC, name)).read() for name in sorted(os.listdir(SRC)) if name.endswith(".jl")}
 
 KICK = """struct KickEvent
     time::Float64
@@ -27,24 +30,25 @@ GUARD = 'Sys.WORD_SIZE == 64 || error("GranularGas needs a 64-bit Julia")'
 
 
 def replace(old, new, count=1):
-    def mutate(text):
-        if old not in text:
+    def mutate(files):
+        holders = [name for name, text in files.items() if old in text]
+        if not holders:
             raise SystemExit(f"the mutation's anchor is gone from the source: {old!r}")
-        return text.replace(old, new, count)
+        return {**files, holders[0]: files[holders[0]].replace(old, new, count)}
     return mutate
 
 
 def chain(*steps):
-    def mutate(text):
+    def mutate(files):
         for step in steps:
-            text = step(text)
-        return text
+            files = step(files)
+        return files
     return mutate
 
 
 # (name, mutation, should it pass?, a word the failure must name)
 CASES = [
-    ("the source as it is", lambda t: t, True, None),
+    ("the source as it is", lambda files: files, True, None),
     ("a wrong struct behind a correct copy in a #= =# block comment",
      replace(KICK, "#=\n" + KICK + "=#\n" + KICK.replace("index::Int64", "index::Int32")), False, "KickEvent.index"),
     ("a correct struct only inside a block comment",
@@ -92,6 +96,15 @@ CASES = [
      False, "KickEvent: fields"),
     ("a wrong enum value", replace("const GG_FRAME_COM = Int32(1)", "const GG_FRAME_COM = Int32(2)"), False,
      "GG_FRAME_COM"),
+    ("a ccall of the raw layer's file left out (its include dropped)",
+     replace('include("capi.jl")\n', ""), False, "gg_sim_advance_events is not bound"),
+    ("an include of a file that does not exist",
+     replace('include("species.jl")', 'include("species.jl")\ninclude("no_such_file.jl")'), False, "no_such_file.jl"),
+    ("an include with a computed path", replace('include("species.jl")', 'include(joinpath(@__DIR__, "species.jl"))'),
+     False, "no such file to check"),
+    ("a wrong argument type of gg_sim_set_pair_restitution",
+     replace("(Ptr{Cvoid}, Int32, Int32, Float64), sim, a, b, restitution)",
+             "(Ptr{Cvoid}, Int32, Int32, Float32), sim, a, b, restitution)"), False, "gg_sim_set_pair_restitution"),
     ("a syntax error", replace("function remove_observer!(s::Sim, id::Integer)",
                                "function remove_observer!(s::Sim, id::Integer"), False, "syntax error"),
 ]
@@ -99,9 +112,12 @@ CASES = [
 failures = 0
 with tempfile.TemporaryDirectory() as tmp:
     for name, mutate, should_pass, word in CASES:
-        path = os.path.join(tmp, "GranularGas.jl")
-        with open(path, "w") as f:
-            f.write(mutate(original))
+        case = os.path.join(tmp, str(CASES.index((name, mutate, should_pass, word))))
+        os.mkdir(case)
+        for file, text in mutate(original).items():
+            with open(os.path.join(case, file), "w") as f:
+                f.write(text)
+        path = os.path.join(case, MAIN)
         r = subprocess.run([sys.executable, os.path.join(HERE, "check_binding.py"), clang, include, build_include,
                             path, node, modules], capture_output=True, text=True)
         if r.returncode == 77:
