@@ -24,7 +24,7 @@ set(GG_FORTRAN_MODDIR ${CMAKE_INSTALL_INCLUDEDIR}/granulargas/fortran)
 # module each, so that hosts' code `use granulargas` as before).
 set(GG_FORTRAN_C_INCLUDES granulargas_c_sim.inc granulargas_c_mixture.inc granulargas_c_measure.inc)
 set(GG_FORTRAN_INCLUDES granulargas_errors.inc granulargas_handle.inc granulargas_state.inc
-    granulargas_observers.inc granulargas_species.inc granulargas_measurement.inc)
+    granulargas_observers.inc granulargas_species.inc granulargas_restitution.inc granulargas_measurement.inc)
 add_library(granulargas_fortran STATIC granulargas_c.f90 granulargas_table.f90 granulargas.f90 handle_table.c)
 set_target_properties(granulargas_fortran PROPERTIES
   POSITION_INDEPENDENT_CODE ON
@@ -80,6 +80,9 @@ if(GG_BUILD_TESTS)
   add_test(NAME fortran_misuse COMMAND fortran_misuse)
   gg_fortran_program(fortran_mixture tests/mixture.f90)
   add_test(NAME fortran_mixture COMMAND fortran_mixture)
+  # Collision records, pair restitutions and the host's restitution law.
+  gg_fortran_program(fortran_restitution tests/restitution.f90)
+  add_test(NAME fortran_restitution COMMAND fortran_restitution)
   gg_fortran_program(fortran_error_stop tests/error_stop.f90)
   # ERROR STOP exits non-zero (WILL_FAIL) after printing the message (checked by a
   # second test on the output, as CTest cannot require both of one run).
@@ -89,7 +92,8 @@ if(GG_BUILD_TESTS)
   set_tests_properties(fortran_error_stop_message PROPERTIES
     PASS_REGULAR_EXPRESSION "granulargas: gg_sim_create: [^\n]*: [^\n]*restitution"
     FAIL_REGULAR_EXPRESSION "not reached")
-  set_tests_properties(fortran_layout fortran_api fortran_misuse fortran_mixture fortran_error_stop fortran_error_stop_message
+  set_tests_properties(fortran_layout fortran_api fortran_misuse fortran_mixture fortran_restitution
+                       fortran_error_stop fortran_error_stop_message
                        PROPERTIES LABELS "api;fortran" TIMEOUT 120)
   if(GG_BUILD_EXAMPLES)
     add_test(NAME fortran_reference

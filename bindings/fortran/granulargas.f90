@@ -16,12 +16,14 @@
 module granulargas
   use, intrinsic :: iso_c_binding
   use, intrinsic :: iso_fortran_env, only: error_unit, int8
+  use, intrinsic :: ieee_arithmetic, only: ieee_value, ieee_quiet_nan
   use granulargas_c
   use granulargas_table
   implicit none
   ! Everything of granulargas_c is public here too; the procedures behind
   ! the type-bound ones, and the helpers, are not.
   private :: cstr, check_sim, check_thread, events_collision, events_detail, events_kick, events_sample
+  private :: events_record, ieee_value, ieee_quiet_nan
   private :: sim_view, sim_alive, sim_owns, sim_handle, sim_assign, sim_final, adopt, sim_create
   private :: table_take, handover
   private :: sim_destroy, sim_load_file, sim_load_buffer, sim_save_file, sim_save_buffer, sim_config
@@ -31,7 +33,8 @@ module granulargas
   private :: sim_set_collision_model, observer_def, sim_observe_collisions, sim_observe_collision_details
   private :: sim_observe_kicks, sim_observe_samples, sim_remove_observer, sim_request_stop
   private :: sim_create_mixture, sim_species, sim_species_info, sim_angular_velocities
-  private :: sim_set_angular_velocities
+  private :: sim_set_angular_velocities, sim_species_count, sim_pair_restitution, sim_set_pair_restitution
+  private :: sim_set_restitution_law, sim_remove_restitution_law, sim_observe_collision_records
   private :: sim_withdraw_stop_request, meas_view, meas_alive, meas_owns, meas_handle, meas_assign
   private :: meas_final, meas_adopt, meas_create, meas_create_detached, meas_destroy, meas_detach
   private :: meas_reset, meas_result_count, meas_result_name, meas_get, meas_scalar, meas_feed_collisions
@@ -54,10 +57,24 @@ module granulargas
   public :: gg_string, gg_error_message, gg_status_message, gg_version_text, gg_events
   public :: gg_measure_scalar, gg_measure_array, gg_simulation_view, gg_check
 
+  !> A host restitution law (sim%set_restitution_law): the C callback
+  !> gg_restitution_callback with the impact as a type(gg_impact) argument.
+  !> Set `normal` (and, for rough disks, `tangential`); return GG_CONTINUE.
+  abstract interface
+    function gg_restitution_law(user_data, impact, normal, tangential) bind(c) result(r)
+      import :: c_ptr, c_double, c_int32_t, gg_impact
+      type(c_ptr), value :: user_data
+      type(gg_impact), intent(in) :: impact
+      real(c_double), intent(inout) :: normal, tangential
+      integer(c_int32_t) :: r
+    end function
+  end interface
+  public :: gg_restitution_law
+
   !> Views of an event batch (a callback's `events`, `count`) as Fortran
   !> array pointers, valid only during the callback: copy what must outlive it.
   interface gg_events
-    module procedure events_collision, events_detail, events_kick, events_sample
+    module procedure events_collision, events_detail, events_record, events_kick, events_sample
   end interface
 
   !> One simulation. Created with sim%create(config) or sim%load_file(path);
@@ -105,6 +122,7 @@ module granulargas
     procedure :: set_collision_model => sim_set_collision_model
     procedure :: observe_collisions => sim_observe_collisions
     procedure :: observe_collision_details => sim_observe_collision_details
+    procedure :: observe_collision_records => sim_observe_collision_records
     procedure :: observe_kicks => sim_observe_kicks
     procedure :: observe_samples => sim_observe_samples
     procedure :: remove_observer => sim_remove_observer
@@ -115,6 +133,11 @@ module granulargas
     procedure :: species_info => sim_species_info
     procedure :: angular_velocities => sim_angular_velocities
     procedure :: set_angular_velocities => sim_set_angular_velocities
+    procedure :: species_count => sim_species_count
+    procedure :: pair_restitution => sim_pair_restitution
+    procedure :: set_pair_restitution => sim_set_pair_restitution
+    procedure :: set_restitution_law => sim_set_restitution_law
+    procedure :: remove_restitution_law => sim_remove_restitution_law
     procedure :: view => sim_view
     procedure :: alive => sim_alive
     procedure :: owns => sim_owns
@@ -165,6 +188,7 @@ contains
   include 'granulargas_state.inc'
   include 'granulargas_observers.inc'
   include 'granulargas_species.inc'
+  include 'granulargas_restitution.inc'
   include 'granulargas_measurement.inc'
 
 end module granulargas

@@ -19,6 +19,13 @@
     call c_f_pointer(events, array, [count])
   end subroutine
 
+  subroutine events_record(events, count, array)
+    type(c_ptr), intent(in) :: events
+    integer(c_int64_t), intent(in) :: count
+    type(gg_collision_record), pointer, intent(out) :: array(:)
+    call c_f_pointer(events, array, [count])
+  end subroutine
+
   subroutine events_kick(events, count, array)
     type(c_ptr), intent(in) :: events
     integer(c_int64_t), intent(in) :: count
@@ -80,6 +87,26 @@
     call check_sim(h, gg_sim_observe_collision_details(h, &
                    observer_def(user_data, batch_size), c_funloc(callback), id), &
                    "gg_sim_observe_collision_details", stat, errmsg)
+  end subroutine
+
+  !> As observe_collisions, with gg_collision_record records (the detail,
+  !> the species, the spins before and after, beta and the contact points'
+  !> tangential speed), delivered at this module's record size.
+  subroutine sim_observe_collision_records(self, callback, id, user_data, batch_size, stat, errmsg)
+    class(gg_simulation), intent(inout) :: self
+    procedure(gg_collision_record_callback) :: callback
+    integer(c_int64_t), intent(out) :: id
+    type(c_ptr), intent(in), optional :: user_data
+    integer(c_int64_t), intent(in), optional :: batch_size
+    integer, intent(out), optional :: stat
+    character(len=*), intent(inout), optional :: errmsg
+    type(c_ptr) :: h
+    type(gg_collision_record) :: record
+    h = sim_handle(self, "gg_sim_observe_collision_records", stat, errmsg)
+    if (.not. c_associated(h)) return
+    call check_sim(h, gg_sim_observe_collision_records(h, observer_def(user_data, batch_size), &
+                   int(c_sizeof(record), c_int32_t), c_funloc(callback), id), &
+                   "gg_sim_observe_collision_records", stat, errmsg)
   end subroutine
 
   subroutine sim_observe_kicks(self, callback, id, user_data, batch_size, stat, errmsg)
