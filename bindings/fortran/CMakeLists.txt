@@ -63,6 +63,7 @@ endfunction()
 
 if(GG_BUILD_EXAMPLES)
   gg_fortran_program(gg_fortran_reference examples/reference.f90)
+  gg_fortran_program(gg_fortran_reference_mixture examples/reference_mixture.f90)
   # Cost per collision event of per-event and batched callbacks (not a test).
   gg_fortran_program(gg_fortran_bench_observer bench/cost_per_event.f90)
   add_executable(gg_c_bench_observer bench/cost_per_event.c)
@@ -100,5 +101,10 @@ if(GG_BUILD_TESTS)
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/compare_reference.py
                      $<TARGET_FILE:gg_reference_scenario> $<TARGET_FILE:gg_fortran_reference>)
     set_tests_properties(fortran_reference PROPERTIES LABELS "api;fortran" TIMEOUT 300)
+    # The mixture of rough disks with collision records: bit for bit (rtol 0).
+    add_test(NAME fortran_reference_mixture
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py --rtol 0
+                     -- $<TARGET_FILE:gg_reference_mixture> -- $<TARGET_FILE:gg_fortran_reference_mixture>)
+    set_tests_properties(fortran_reference_mixture PROPERTIES LABELS "api;fortran" TIMEOUT 300)
   endif()
 endif()

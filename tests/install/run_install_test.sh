@@ -85,6 +85,12 @@ expect_shared "$work/fortran_reference"
 "$work/fortran_reference" > "$work/fortran_reference.txt"
 grep "^observed_collisions 20000$" "$work/fortran_reference.txt" > /dev/null \
   || { cat "$work/fortran_reference.txt"; echo "the installed Fortran reference scenario misbehaved"; exit 1; }
+# The mixture scenario: collision records and the 0.3 procedures of the installed module.
+( cd "$work" && gfortran -std=f2008 -o fortran_reference_mixture "$src/bindings/fortran/examples/reference_mixture.f90" \
+    $(pkg-config --cflags --libs granulargas-fortran) -Wl,-rpath,"$libdir" )
+"$work/fortran_reference_mixture" > "$work/fortran_reference_mixture.txt"
+grep "^collisions 10000$" "$work/fortran_reference_mixture.txt" > /dev/null \
+  || { cat "$work/fortran_reference_mixture.txt"; echo "the installed Fortran mixture scenario misbehaved"; exit 1; }
 
 echo "== Fortran host, find_package(granulargas COMPONENTS fortran)"
 cmake -S "$src/tests/install/fortran" -B "$work/fp_fortran" -DCMAKE_PREFIX_PATH="$prefix" > /dev/null
