@@ -35,18 +35,22 @@ kick_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, ev::Ptr{KickEvent}, n::Int64)::I
 record_trampoline(user::Ptr{Cvoid}, ::Ptr{Cvoid}, ev::Ptr{CollisionRecord}, n::Int64)::Int32 =
     deliver(user, ev, n)
 
-# A restitution law given as a Julia function f(impact, e, beta) -> (e, beta);
-# user_data is a Ref{Any} holding it (set_restitution_law!). An exception is
-# the law's failure (non-zero): the advance reports GG_ERR_CALLBACK_FAILED.
+# The host's restitution law (set_restitution_law!): user_data is its Law.
+# The answer is e, or (e, beta). An exception is the law's failure: it is
+# kept on the Sim, the C library fails the advance (any non-zero status),
+# and the advance rethrows it as a CallbackError; an answer out of range is
+# the library's to refuse (GG_ERR_CALLBACK_FAILED, a GranularGasError).
 function restitution_trampoline(user::Ptr{Cvoid}, impact::Ptr{Impact}, normal::Ptr{Float64},
                                 tangential::Ptr{Float64})::Int32
+    law = unsafe_pointer_to_objref(user)::Law
     try
-        f = (unsafe_pointer_to_objref(user)::Base.RefValue{Any})[]
-        e, beta = f(unsafe_load(impact), unsafe_load(normal), unsafe_load(tangential))
+        answer = law.f(unsafe_load(impact), unsafe_load(normal), unsafe_load(tangential))
+        e, beta = answer isa Real ? (answer, unsafe_load(tangential)) : answer
         unsafe_store!(normal, Float64(e))
         unsafe_store!(tangential, Float64(beta))
         return GG_CONTINUE
-    catch
+    catch err
+        law.sim.pending = CallbackError(err, catch_backtrace())
         return Int32(-1)
     end
 end

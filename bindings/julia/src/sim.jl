@@ -46,6 +46,16 @@ mutable struct Observer
 end
 
 """
+The host's restitution law (set_restitution_law!): the user's function and
+the simulation. Its address is the C callback's user_data; the Sim keeps it
+alive while it is set.
+"""
+mutable struct Law
+    f::Any
+    sim::Any          # the Sim
+end
+
+"""
     Sim(config = Config())
 
 A simulation; destroyed by `close(sim)` or by the garbage collector.
@@ -54,7 +64,7 @@ mutable struct Sim
     ptr::Ptr{Cvoid}
     observers::Dict{Int64,Observer}   # keep user_data objects alive while registered
     pending::Union{Nothing,CallbackError}
-    law::Union{Nothing,Base.RefValue{Any}}  # the host restitution law's user_data, kept alive
+    law::Union{Nothing,Law}  # the host restitution law's user_data, kept alive while set
     function Sim(ptr::Ptr{Cvoid})
         s = new(ptr, Dict{Int64,Observer}(), nothing, nothing)
         finalizer(destroy_quietly, s)

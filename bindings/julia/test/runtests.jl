@@ -95,3 +95,73 @@ end
     f = fit_collision_rate(eps, 2 .+ 3 ./ (1 .- eps) .^ 0.5)
     @test abs(f.params[3] - 0.5) < 1e-6
 end
+
+@testset "mixtures, pair restitutions, records and the host law" begin
+    c = Config(n_particles = 200, area_fraction = 0.15, restitution = 0.9, tangential_restitution = 0.5, seed = 11)
+    s = mixture(c; counts = [150, 50], diameters = [1.0, 1.5], masses = [1.0, 3.0])
+    @test species_count(s) == 2
+    sp = species(s)
+    @test sp == vcat(zeros(Int32, 150), ones(Int32, 50))
+    @test_throws GranularGasError mixture(c; counts = [150, 50], masses = [1.0])
+    @test_throws GranularGasError mixture(c; species = zeros(Int32, 10))
+    @test pair_restitution(s, 0, 1) == 0.9
+    set_pair_restitution!(s, 1, 0, 0.6)
+    @test pair_restitution(s, 0, 1) == pair_restitution(s, 1, 0) == 0.6
+    err = try
+        set_pair_restitution!(s, 0, 1, 1.5); nothing
+    catch e
+        e
+    end
+    @test err isa GranularGasError && err.status == GG.GG_ERR_OUT_OF_RANGE && pair_restitution(s, 0, 1) == 0.6
+    @test_throws GranularGasError pair_restitution(s, 0, 2)
+    r = [species_info(s, k).diameter / 2 for k in 0:1]
+    bad = Ref(0); cross = Ref(0)
+    observe_collision_records!(s; batch = 16) do records
+        for x in records
+            d = x.detail
+            a, b = x.species_i + 1, x.species_j + 1
+            (x.species_i == sp[d.event.i+1] && x.species_j == sp[d.event.j+1]) || (bad[] += 1; continue)
+            a != b && (cross[] += 1)
+            e = d.flags & UInt32(GG.GG_COLLISION_TC_ELASTIC) != 0 ? 1.0 : (a == b ? 0.9 : 0.6)
+            (d.restitution == e && x.tangential_restitution == 0.5) || (bad[] += 1)
+            gt = -d.normal[2] * (d.vi_before[1] - d.vj_before[1]) + d.normal[1] * (d.vi_before[2] - d.vj_before[2]) +
+                 r[a] * x.wi_before + r[b] * x.wj_before
+            abs(gt - x.contact_tangential_speed) <= 1e-9 * abs(gt) || (bad[] += 1)
+        end
+    end
+    advance_collisions!(s, 3000)
+    @test bad[] == 0 && cross[] > 100
+    close(s)
+
+    # The host's law: e and beta from Julia; bad answers and exceptions refused.
+    hc = deepcopy(c)
+    hc.restitution_law = GG.GG_RESTITUTION_HOST
+    h = mixture(hc; counts = [150, 50], diameters = [1.0, 1.5])
+    @test_throws GranularGasError advance_collisions!(h, 10)
+    answer = Ref{Any}((0.7, 0.2))
+    calls = Ref(0)
+    set_restitution_law!(h) do impact, e, beta
+        calls[] += 1
+        answer[] isa Exception && throw(answer[])
+        return answer[]
+    end
+    advance_collisions!(h, 2000)
+    @test calls[] == 2000
+    for bad_answer in (NaN, 1.5, (0.7, 2.0))
+        answer[] = bad_answer
+        n = stats(h).collisions
+        err = try
+            advance_collisions!(h, 100); nothing
+        catch e
+            e
+        end
+        @test err isa GranularGasError && err.status == GG.GG_ERR_CALLBACK_FAILED && stats(h).collisions == n
+    end
+    answer[] = ErrorException("law")
+    @test_throws CallbackError advance_collisions!(h, 100)
+    answer[] = (0.7, 0.2)
+    advance_collisions!(h, 1000)
+    set_restitution_law!(nothing, h)
+    @test_throws GranularGasError advance_collisions!(h, 10)
+    close(h)
+end
