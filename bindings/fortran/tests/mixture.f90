@@ -77,11 +77,5 @@ program mixture
   deallocate(sp, w)
   print '(a)', "fortran_mixture: all checks passed"
 contains
-  subroutine check(ok, what)
-    logical, intent(in) :: ok
-    character(len=*), intent(in) :: what
-    if (ok) return
-    print '(2a)', "FAILED: ", what
-    error stop 1
-  end subroutine
+  include 'check_or_stop.inc'
 end program

@@ -218,12 +218,5 @@ contains
     call s%create_mixture([150_c_int64_t, 50_c_int64_t], c, diameters=[1.0_c_double, 1.5_c_double], &
                           masses=[1.0_c_double, 3.0_c_double])
   end subroutine
-
-  subroutine check(ok, what)
-    logical, intent(in) :: ok
-    character(len=*), intent(in) :: what
-    if (ok) return
-    print '(2a)', "FAILED: ", what
-    error stop 1
-  end subroutine
+  include 'check_or_stop.inc'
 end program
