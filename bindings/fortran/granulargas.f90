@@ -13,6 +13,10 @@
 !>   errors through optional `stat` and `errmsg` arguments: without `stat`,
 !>   a failing call writes its message to error_unit and stops with ERROR
 !>   STOP, as Fortran's intrinsic statements do.
+!>
+!> This file declares the module (its types and what is private); the
+!> procedures are in the include files named at its end, one concept each.
+!> The table of handles' module is granulargas_table.f90.
 module granulargas
   use, intrinsic :: iso_c_binding
   use, intrinsic :: iso_fortran_env, only: error_unit, int8

@@ -3,7 +3,7 @@
 !> function of include/granulargas/granulargas.h and measure.h as a bind(c)
 !> interface under its C name, every C struct as a bind(c) derived type field
 !> for field, every enum value as a named constant, and abstract interfaces
-!> for the four observer callbacks. Handles are type(c_ptr). Arguments C
+!> for the six callbacks (observers and the restitution law). Handles are type(c_ptr). Arguments C
 !> allows to be NULL are type(c_ptr), value (pass c_null_ptr or c_loc(x)).
 !> gg_sim_destroy and gg_measure_destroy reach the library through the
 !> Fortran layer's table of handles (handle_table.c), which notes the
@@ -12,7 +12,10 @@
 !>
 !> Module granulargas (granulargas.f90) uses this one and makes all of it
 !> public: hosts `use granulargas` only. Layouts are checked against the C
-!> compiler's sizeof/offsetof by bindings/fortran/tests/layout.f90.
+!> compiler's sizeof/offsetof by bindings/fortran/tests/layout.f90. The
+!> constants, structs and callbacks are here; the functions' interfaces in
+!> the include files named at the end (library and simulation, mixtures,
+!> measurements).
 module granulargas_c
   use, intrinsic :: iso_c_binding
   implicit none
