@@ -29,6 +29,7 @@
 
 #include "granulargas/granulargas.h"
 #include "granulargas/measure.h"
+#include "reference.h"
 
 #define S 2
 
@@ -51,15 +52,6 @@ static int32_t on_records(void* user, const gg_sim* sim, const gg_collision_reco
     }
     return GG_CONTINUE;
 }
-
-#define CHECK(call)                                                                       \
-    do {                                                                                  \
-        gg_status st_ = (call);                                                           \
-        if (st_ != GG_OK) {                                                               \
-            fprintf(stderr, "%s: %s (%s)\n", #call, gg_status_string(st_), gg_last_error()); \
-            return 1;                                                                     \
-        }                                                                                 \
-    } while (0)
 
 /* Prints the species measurement's result `name` (at most S * S values) as
  * name_0, name_1, ... */
@@ -98,9 +90,7 @@ int main(void) {
 
     struct tally t = {0};
     gg_observer_def def;
-    CHECK(gg_observer_def_default(&def, sizeof def));
-    def.user_data = &t;
-    def.batch_size = 64;
+    CHECK(reference_observer_def(&def, &t));
     gg_observer_id id;
     CHECK(gg_sim_observe_collision_records(sim, &def, sizeof(gg_collision_record), on_records, &id));
 

@@ -23,6 +23,7 @@
 
 #include "granulargas/granulargas.h"
 #include "granulargas/measure.h"
+#include "reference.h"
 
 #define BINS 40
 #define BIN_WIDTH 0.005
@@ -46,15 +47,6 @@ static int32_t on_collisions(void* user, const gg_sim* sim, const gg_collision_e
     return GG_CONTINUE;
 }
 
-#define CHECK(call)                                                                       \
-    do {                                                                                  \
-        gg_status st_ = (call);                                                           \
-        if (st_ != GG_OK) {                                                               \
-            fprintf(stderr, "%s: %s (%s)\n", #call, gg_status_string(st_), gg_last_error()); \
-            return 1;                                                                     \
-        }                                                                                 \
-    } while (0)
-
 int main(void) {
     gg_config cfg;
     CHECK(gg_config_default(&cfg, sizeof cfg));
@@ -66,9 +58,7 @@ int main(void) {
 
     struct tally t = {0};
     gg_observer_def def;
-    CHECK(gg_observer_def_default(&def, sizeof def));
-    def.user_data = &t;
-    def.batch_size = 64;
+    CHECK(reference_observer_def(&def, &t));
     gg_observer_id id;
     CHECK(gg_sim_observe_collisions(sim, &def, on_collisions, &id));
 
