@@ -3,8 +3,9 @@
 # compiler exists (gfortran on Debian). Installs
 #   lib/libgranulargas_fortran.a                (the modules' code and the table of handles)
 #   include/granulargas/fortran/granulargas.mod, granulargas_c.mod (compiler-specific, gfortran's)
-#   include/granulargas/fortran/granulargas_c.f90, granulargas.f90, granulargas_species.inc, handle_table.c
-#                                               (to rebuild it with another compiler)
+#   include/granulargas/fortran/granulargas_c.f90, granulargas_table.f90, granulargas.f90, their
+#                                               *.inc files and handle_table.c (to rebuild it with
+#                                               another compiler)
 #   lib/pkgconfig/granulargas-fortran.pc, and granulargas::fortran for find_package.
 include(CheckLanguage)
 check_language(Fortran)
@@ -19,7 +20,12 @@ set(GG_FORTRAN_FLAGS -std=f2008 -Wall -Wextra -Werror
     -Wno-unused-dummy-argument)
 set(GG_FORTRAN_MODDIR ${CMAKE_INSTALL_INCLUDEDIR}/granulargas/fortran)
 
-add_library(granulargas_fortran STATIC granulargas_c.f90 granulargas.f90 handle_table.c)
+# The two modules' sources, split by concept into include files (one
+# module each, so that hosts' code `use granulargas` as before).
+set(GG_FORTRAN_C_INCLUDES granulargas_c_sim.inc granulargas_c_mixture.inc granulargas_c_measure.inc)
+set(GG_FORTRAN_INCLUDES granulargas_errors.inc granulargas_handle.inc granulargas_state.inc
+    granulargas_observers.inc granulargas_species.inc granulargas_restitution.inc granulargas_measurement.inc)
+add_library(granulargas_fortran STATIC granulargas_c.f90 granulargas_table.f90 granulargas.f90 handle_table.c)
 set_target_properties(granulargas_fortran PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME fortran
@@ -40,7 +46,8 @@ install(TARGETS granulargas_fortran EXPORT granulargasFortranTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas.mod ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas_c.mod
               ${CMAKE_CURRENT_BINARY_DIR}/modules/granulargas_table.mod
-              granulargas_c.f90 granulargas.f90 granulargas_species.inc handle_table.c
+              granulargas_c.f90 ${GG_FORTRAN_C_INCLUDES} granulargas_table.f90 granulargas.f90
+              ${GG_FORTRAN_INCLUDES} handle_table.c
         DESTINATION ${GG_FORTRAN_MODDIR})
 install(EXPORT granulargasFortranTargets NAMESPACE granulargas:: DESTINATION ${GG_CMAKE_DIR})
 configure_file(granulargas-fortran.pc.in ${PROJECT_BINARY_DIR}/granulargas-fortran.pc @ONLY)
@@ -56,6 +63,7 @@ endfunction()
 
 if(GG_BUILD_EXAMPLES)
   gg_fortran_program(gg_fortran_reference examples/reference.f90)
+  gg_fortran_program(gg_fortran_reference_mixture examples/reference_mixture.f90)
   # Cost per collision event of per-event and batched callbacks (not a test).
   gg_fortran_program(gg_fortran_bench_observer bench/cost_per_event.f90)
   add_executable(gg_c_bench_observer bench/cost_per_event.c)
@@ -73,6 +81,9 @@ if(GG_BUILD_TESTS)
   add_test(NAME fortran_misuse COMMAND fortran_misuse)
   gg_fortran_program(fortran_mixture tests/mixture.f90)
   add_test(NAME fortran_mixture COMMAND fortran_mixture)
+  # Collision records, pair restitutions and the host's restitution law.
+  gg_fortran_program(fortran_restitution tests/restitution.f90)
+  add_test(NAME fortran_restitution COMMAND fortran_restitution)
   gg_fortran_program(fortran_error_stop tests/error_stop.f90)
   # ERROR STOP exits non-zero (WILL_FAIL) after printing the message (checked by a
   # second test on the output, as CTest cannot require both of one run).
@@ -82,12 +93,18 @@ if(GG_BUILD_TESTS)
   set_tests_properties(fortran_error_stop_message PROPERTIES
     PASS_REGULAR_EXPRESSION "granulargas: gg_sim_create: [^\n]*: [^\n]*restitution"
     FAIL_REGULAR_EXPRESSION "not reached")
-  set_tests_properties(fortran_layout fortran_api fortran_misuse fortran_mixture fortran_error_stop fortran_error_stop_message
+  set_tests_properties(fortran_layout fortran_api fortran_misuse fortran_mixture fortran_restitution
+                       fortran_error_stop fortran_error_stop_message
                        PROPERTIES LABELS "api;fortran" TIMEOUT 120)
   if(GG_BUILD_EXAMPLES)
     add_test(NAME fortran_reference
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/compare_reference.py
                      $<TARGET_FILE:gg_reference_scenario> $<TARGET_FILE:gg_fortran_reference>)
     set_tests_properties(fortran_reference PROPERTIES LABELS "api;fortran" TIMEOUT 300)
+    # The mixture of rough disks with collision records: bit for bit (rtol 0).
+    add_test(NAME fortran_reference_mixture
+             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bindings/reference/compare.py --rtol 0
+                     -- $<TARGET_FILE:gg_reference_mixture> -- $<TARGET_FILE:gg_fortran_reference_mixture>)
+    set_tests_properties(fortran_reference_mixture PROPERTIES LABELS "api;fortran" TIMEOUT 300)
   endif()
 endif()
