@@ -962,9 +962,9 @@ typedef int32_t (*gg_restitution_callback)(void* user_data, const gg_impact* imp
  *
  * A callback that fails, or answers NaN or a value outside its range, fails
  * the advance with GG_ERR_CALLBACK_FAILED and a message naming the value and
- * the collision; that collision has not happened, the state is valid, and
- * the next advance asks again (after the host mended its law, or set
- * another). Not saved in checkpoints (a loaded simulation has none).
+ * the collision; that collision has not happened (the simulation's time is
+ * that of the contact), the state is valid, and the next advance asks again
+ * (after the host mended its law, or set another). Not saved in checkpoints (a loaded simulation has none).
  * @param sim       A handle.
  * @param callback  The law, or NULL; must stay valid while set.
  * @param user_data Passed back to it; not owned.
