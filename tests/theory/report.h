@@ -21,7 +21,7 @@ typedef struct scale {
  * "within the approximation" when the relative deviation is at most
  * `tolerance` (the accuracy the row states for the theory's approximation);
  * otherwise "disagrees". "marginal" marks a statistical agreement between
- * 2 and 3 errors, and a deviation within 1.5 x tolerance. */
+ * 2 and 3 errors, and a deviation above two thirds of the tolerance. */
 const char* verdict(estimate ours, double theory, double tolerance, char* buf, size_t size);
 
 /* One table row: quantity | ours +- error (seeds) | theory | tolerance | verdict. */
