@@ -59,11 +59,14 @@ static void test_limits(void** state) {
     const kt_mixture heavy = binary(4.0, 1.0, 0.8);
     kt_driven_binary(&heavy, power, Td);
     assert_true(Td[1] > Td[0] && kt_cooling_ratio(&heavy) > 1.0);
-    /* van Noije-Ernst: 0 at a = 1 and at a = 1/sqrt(2); its 3D form. */
+    /* van Noije-Ernst: 0 at a = 1 and at a = 1/sqrt(2); its 3D and 2D forms. */
     assert_close(kt_hcs_a2(1.0, 2), 0.0, 1e-15);
     assert_close(kt_hcs_a2(sqrt(0.5), 2), 0.0, 1e-15);
-    for (double a = 0.0; a <= 1.0; a += 0.1)
+    for (double a = 0.0; a <= 1.0; a += 0.1) {
         assert_close(kt_hcs_a2(a, 3), 16.0 * (1 - a) * (1 - 2 * a * a) / (81.0 - 17.0 * a + 30.0 * a * a * (1 - a)), 1e-14);
+        /* The 2D form tests/theory/sonine_2d.py derives exactly. */
+        assert_close(kt_hcs_a2(a, 2), 16.0 * (1 - a) * (1 - 2 * a * a) / (57.0 - 25.0 * a + 30.0 * a * a * (1 - a)), 1e-14);
+    }
     assert_close(kt_cooling_per_collision(0.9, 0.0), 0.5 * 0.19, 1e-15);
     /* Rough disks: beta = 1, e = 1 conserves the energy T_tr + T_rot / 2 of
      * the closure (A = B = C) and has equipartition as its fixed point, for
