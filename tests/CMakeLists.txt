@@ -164,6 +164,11 @@ target_compile_options(gg_kinetic_theory PRIVATE ${GG_WARNINGS})
 add_test(NAME kinetic_theory_quick
          COMMAND gg_kinetic_theory --quick ${CMAKE_CURRENT_BINARY_DIR}/kinetic_theory_quick.md)
 set_tests_properties(kinetic_theory_quick PROPERTIES LABELS "physics" TIMEOUT 300)
+# The probes behind docs/mixtures.md's readings of the disagreements (a tool, not a test).
+add_executable(gg_theory_probes theory/probes.c theory/runs.c)
+target_link_libraries(gg_theory_probes PRIVATE granulargas m)
+target_compile_options(gg_theory_probes PRIVATE ${GG_WARNINGS})
+
 # The first-Sonine cooling state of 2D disks derived exactly (sympy) against
 # kinetic_theory.h's a2 and Sonine factors.
 add_test(NAME sonine_2d COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/theory/sonine_2d.py)
