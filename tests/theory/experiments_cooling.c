@@ -47,6 +47,19 @@ static samples* scratch(void) {
     return &s;
 }
 
+/* -d ln T / d tau of one free-cooling run of n disks (phi = 0.05) over the window. */
+static double cooling_slope(int64_t n, double alpha, uint64_t seed, double tau_from, double tau_to) {
+    gg_config c = free_config(n, 0.05, alpha, seed);
+    gg_sim* sim = NULL;
+    run_check(gg_sim_create(&c, &sim), "gg_sim_create");
+    samples* sm = scratch();
+    sample_cooling(sim, tau_from, tau_to, sm);
+    double lnT[MAX_SAMPLES];
+    for (int k = 0; k < sm->n; ++k) lnT[k] = log(sm->st[k].T[0]);
+    gg_sim_destroy(sim);
+    return -slope_of(sm->tau, lnT, sm->n, NULL);
+}
+
 /* One species: per seed, the cooling per collision -d ln T / d tau, a2, and
  * Haff's coefficient d T^(-1/2) / dt over a window of the cooling state. */
 static void hcs_point(FILE* out, const scale* sc, double alpha) {
@@ -58,22 +71,21 @@ static void hcs_point(FILE* out, const scale* sc, double alpha) {
        and 4000 showed the rate per collision drifting down after that, more
        in the larger box). */
     const double tau_from = 3.0, tau_to = tau_from + fmin(12.0, 1.0 / rate0) * (sc->quick ? 0.5 : 1.0);
-    double cool[64], cool_small[64], a2[64], haff[64];
+    double cool[64], cool_small[64], a2[64], haff[64], cool_tiny[256];
+    /* A box of N / 16 disks (250 of 4000, 11 mean free paths wide): about
+       the shear instability's critical wavelength at R <= 0.8 (some 12 to
+       17 mean free paths), so that it holds few or no growing vortex modes.
+       Four times the seeds, the runs being short. */
+    const int tiny_seeds = 4 * seeds <= 256 ? 4 * seeds : 256;
+    const int64_t tiny_n = sc->n / 16 >= 16 ? sc->n / 16 : 16;
+    for (int s = 0; s < tiny_seeds; ++s)
+        cool_tiny[s] = cooling_slope(tiny_n, alpha, 3700 + (uint64_t)s, tau_from, tau_to);
     const double a2_theory = kt_hcs_a2(alpha, 2);
     double haff_theory = 0.0;
     for (int s = 0; s < seeds; ++s) {
-        /* The same window in a box of a quarter of the disks: the rate
-           should not depend on N if the gas is homogeneous. */
-        const scale small = {sc->seeds, sc->n / 4, sc->length, sc->quick};
-        gg_config c4 = cooling_config(&small, alpha, 3500 + (uint64_t)s);
-        gg_sim* sim4 = NULL;
-        run_check(gg_sim_create(&c4, &sim4), "gg_sim_create");
-        samples* sm4 = scratch();
-        sample_cooling(sim4, tau_from, tau_to, sm4);
-        double lnT4[MAX_SAMPLES];
-        for (int k = 0; k < sm4->n; ++k) lnT4[k] = log(sm4->st[k].T[0]);
-        cool_small[s] = -slope_of(sm4->tau, lnT4, sm4->n, NULL);
-        gg_sim_destroy(sim4);
+        /* The same window in a box of a quarter of the disks: the same rate
+           while both boxes hold many vortex modes (docs/mixtures.md). */
+        cool_small[s] = cooling_slope(sc->n / 4, alpha, 3500 + (uint64_t)s, tau_from, tau_to);
         gg_config c = cooling_config(sc, alpha, 3000 + (uint64_t)s);
         gg_sim* sim = NULL;
         run_check(gg_sim_create(&c, &sim), "gg_sim_create");
@@ -103,6 +115,9 @@ static void hcs_point(FILE* out, const scale* sc, double alpha) {
     row(out, q, estimate_of(cool, seeds), kt_cooling_per_collision(alpha, a2_theory), 0.01, note);
     snprintf(q, sizeof q, "the same, N = %lld", (long long)(sc->n / 4));
     row(out, q, estimate_of(cool_small, seeds), kt_cooling_per_collision(alpha, a2_theory), 0.01, "");
+    snprintf(q, sizeof q, "the same, N = %lld", (long long)tiny_n);
+    row(out, q, estimate_of(cool_tiny, tiny_seeds), kt_cooling_per_collision(alpha, a2_theory), 0.01,
+        "a box of about the vortex instability's length");
     snprintf(q, sizeof q, "a2 of the cooling state, R = %.2g", alpha);
     /* a2 is small: its tolerance is absolute, 0.01 (the first Sonine order's error at moderate R). */
     row_abs(out, q, estimate_of(a2, seeds), a2_theory, 0.01, "");
@@ -141,10 +156,14 @@ void section_cooling(FILE* out, const scale* sc) {
             "and the slope of T^(-1/2) against t (Haff's law T = T0 / (1 + t / t0)^2 makes it a constant, "
             "zeta / (2 sqrt T), with Enskog's frequency and Henderson's contact value). The window starts at "
             "3 collisions per disk (a2 has relaxed from 0) and ends where T has fallen e-fold (at most 12 "
-            "more): later, the rate per collision drifts down, faster in the larger box, as velocity "
-            "correlations and the clustering instability grow. Theory: zeta / omega = (1 - R^2)/2 "
-            "(1 + 3 a2/16) / (1 - a2/16) with van Noije and Ernst's first-Sonine a2 (formula from memory, "
-            "see kinetic_theory.h); both assume molecular chaos.\n\n",
+            "more). Theory: zeta / omega = (1 - R^2)/2 (1 + 3 a2/16) / (1 - a2/16) with van Noije and "
+            "Ernst's first-Sonine a2 in d = 2 (both re-derived here exactly, kinetic_theory.h; the a2^2 "
+            "terms and a3 change the rate by less than 0.1 %% at R >= 0.5); both assume molecular chaos and "
+            "a homogeneous gas. Where the rate falls below the theory (R <= 0.8), the missing energy loss "
+            "is energy held in growing shear (vortex) flows, the onset of the clustering instability: the "
+            "deficit does not depend on N once the box is larger than the instability's critical length "
+            "(N = 1000 and 4000), and shrinks in a box of N / 16 disks, at about that length "
+            "(docs/mixtures.md).\n\n",
             (long long)sc->n);
     fprintf(out, "| quantity | ours | theory | tolerance | verdict |\n|---|---|---|---|---|\n");
     const double alphas[5] = {0.95, 0.9, 0.8, 0.7, 0.5};

@@ -135,7 +135,7 @@ void section_driven(FILE* out, const scale* sc) {
             "rotation; kicks every T_k = 0.001 (a few hundred per collision time, each a few per cent of the "
             "thermal speed: close to the white noise of the theories), species 0 with dV_0 = 0.002. The "
             "theory is that of Barrat and Trizac and of Pagnani, Marconi and Puglisi at its Gaussian order, "
-            "as derived in tests/theory/kinetic_theory.h (not checked against their text here): each species "
+            "as derived in tests/theory/kinetic_theory.h (their text could not be read here): each species "
             "gains P_i per disk and per unit time from the noise and loses what Enskog's collisions with "
             "Gaussian velocities take, P_i = loss_i(T_0, T_1). Their white noise and our kicks put in the "
             "same mean energy per unit time, P_i = m_i dV_i^2 / (3 T_k), exactly (a kick is independent of "

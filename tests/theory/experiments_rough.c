@@ -80,10 +80,12 @@ void section_rough(FILE* out, const scale* sc) {
             "Theory: the Gaussian (Huthmann-Zippelius) closure written for 2D in kinetic_theory.h, "
             "dR/dtau = 2B - (2C - A) R - B R^2 with A = (1 - e^2)/2 + eta (1 - eta), B = eta^2 / q, "
             "C = (eta / q)(1 - eta / q), eta = q (1 + beta) / (2 (1 + q)): its value at the same tau from R = 1, "
-            "and, where the run has reached it, its fixed point and the cooling rate A - B R there. Not "
-            "checked against the 2D formulas of Luding et al. (the text is not here); the closure's "
-            "coefficients satisfy equipartition for beta = 1, R = 1 (test_kinetic_theory). Tolerance 5 %%: "
-            "the Gaussian closure neglects the velocity-spin correlations those papers report.\n\n",
+            "and, where the run has reached it, its fixed point and the cooling rate A - B R there. The "
+            "coefficients are derived here in 2D (Luding et al.'s text could not be read here), checked by "
+            "Monte Carlo of the rough collision and by equipartition for beta = 1, e = 1 (test_kinetic_theory). "
+            "Tolerance 5 %%: the Gaussian closure neglects the correlation of spins with velocities and the "
+            "spins' non-Gaussianity; both were measured largest at beta = 0, where the ratio deviates most "
+            "(docs/mixtures.md).\n\n",
             (long long)sc->n);
     fprintf(out, "| quantity | ours | theory | tolerance | verdict |\n|---|---|---|---|---|\n");
     const double betas[6] = {-0.8, -0.5, 0.0, 0.5, 0.8, 1.0};
@@ -161,7 +163,8 @@ void section_viscoelastic(FILE* out, const scale* sc) {
             "with delta = %g (e of about 0.9 at the initial thermal speed, kT = 1e-3); the exponent of "
             "T(t) fitted on the last decade of the run (t from %g to %g, about 1000 initial cooling times), "
             "against Schwager and Poeschel's late-time T ~ t^(-5/3) (with 1 - e proportional to g^(1/5), "
-            "d T / dt proportional to -T^(8/5) in any dimension; their prefactors were not checked here). "
+            "d T / dt proportional to -T^(8/5) in any dimension, derived here; their prefactors were not "
+            "checked against their text). "
             "Tolerance 3 %%: at the end of a finite run the exponent still approaches -5/3 (the second-order "
             "term of e(g) and t0 / t), so the second row compares with the Gaussian (Enskog) theory's own "
             "T(t), integrated with the same law over the same times.\n\n",

@@ -28,11 +28,12 @@ static void header(FILE* out, const scale* sc) {
             "states for the theory's approximation (*marginal* above two thirds of it); otherwise "
             "*disagrees*. A tolerance is our allowance for what the theory neglects (its closure, the "
             "contact value), stated with each table; it is not from the papers.\n"
-            "- **The theory was not checked against the original papers here**: the literature is not on "
-            "this machine. Each formula is in tests/theory/kinetic_theory.h, derived there in the Gaussian "
-            "(Maxwellian) approximation or quoted from memory (marked so), and its limits that can be "
-            "checked without the papers (one species, equal species, the elastic limit, equipartition, "
-            "energy conservation, the 3D form where known) are tested in test_kinetic_theory.\n",
+            "- **The theory's formulas** are in tests/theory/kinetic_theory.h, each with its source and how it "
+            "was checked: the papers' full texts could not be read here (only abstracts), so every formula "
+            "was re-derived here in d = 2 (the Gaussian, Maxwellian, closure; the first-Sonine a2 exactly, "
+            "tests/theory/sonine_2d.py), and the collision moments behind them are checked by Monte Carlo "
+            "in test_kinetic_theory, beside the limits (one species, equal species, the elastic limit, "
+            "equipartition, energy conservation).\n",
             sc->quick ? " --quick" : "", sc->seeds, (long long)sc->n);
 }
 
