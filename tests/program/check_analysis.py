@@ -62,6 +62,27 @@ p, c2 = stats.collision_rate_fit(R, g, ge)
 q, d2 = gauss_newton(R, g, ge)
 if not (np.allclose(p, q, rtol=1e-6) and abs(c2 - d2) <= 1e-6 * d2):
     failures.append(f"eq. (8): library {p}, {c2}; Gauss-Newton {q}, {d2}")
+# The relaxation fit recovers a known E_inf + A exp(-b t) from a noisy series.
+t = np.arange(0, 40.0001, 0.05)
+E = 1.2e-3 + 4.4e-4 * np.exp(-0.5 * t) + 1e-6 * rng.standard_normal(len(t))
+Ei, A, b = stats.relaxation_fit(t, E, 0, 20)
+if not (abs(b / 0.5 - 1) < 0.02 and abs(Ei / 1.2e-3 - 1) < 1e-3 and abs(A / 4.4e-4 - 1) < 0.02):
+    failures.append(f"relaxation fit: E_inf {Ei}, A {A}, b {b} (wanted 1.2e-3, 4.4e-4, 0.5)")
+# The verdict rule (verdicts.py): the rounding allowance, the threshold, the marginal band, the seeds.
+from granulargas_analysis import verdicts  # noqa: E402
+
+if abs(verdicts.rounding("1.21e-3") - 0.005 / 1.21) > 1e-12 or abs(verdicts.rounding("2438") - 0.5 / 2438) > 1e-15:
+    failures.append("verdicts: rounding of the printed value")
+v = verdicts.Verdict("x", [1.0, 1.2, 0.8, 1.1], 1.0, rel=0.0, why="test")
+if not (v.agrees and not v.marginal and v.short().startswith("agrees")):
+    failures.append(f"verdicts: a value on its reference: {v.short()}")
+e = np.std([1.0, 1.2, 0.8, 1.1], ddof=1) / 2
+w = verdicts.Verdict("x", [1.0, 1.2, 0.8, 1.1], 1.025 - 2 * e, rel=0.0, why="test")  # 1.0 of the threshold
+if not (w.marginal and abs(w.q - 1) < 1e-9 and w.decide and w.decide > 4 and "marginal" in w.short()):
+    failures.append(f"verdicts: a deviation at the threshold is marginal with seeds to decide: {w.short()}")
+far = verdicts.Verdict("x", [1.0, 1.2, 0.8, 1.1], 3.0, rel=0.0, why="test")
+if far.agrees or far.marginal:
+    failures.append(f"verdicts: a deviation of many errors: {far.short()}")
 # The findings' sections share these statistics: every module imports, and each section is named.
 from granulargas_analysis.findings import report  # noqa: E402
 

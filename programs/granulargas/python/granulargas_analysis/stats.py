@@ -38,16 +38,6 @@ def pm(v, digits=3, scale=1.0):
     return f"{m:.{digits}g} +- {e:.2g} ({n})"
 
 
-def cmp(m, e, ref, ref_err=0.0, rel=0.0):
-    """'agrees' or 'disagrees', from the numbers: |ours - ref| against 2 x the combined error
-    (ours over seeds, the paper's stated error, and a stated relative tolerance for the paper's
-    precision), with the deviation."""
-    e = e if np.isfinite(e) else 0.0
-    tol = 2 * math.sqrt(e * e + ref_err * ref_err + (rel * ref) ** 2)
-    word = "agrees" if abs(m - ref) <= tol else "disagrees"
-    return f"{word} ({(m / ref - 1) * 100:+.1f} %)"
-
-
 def power_law(x, y, e=None):
     """The library's fit y = c x^p (gg_fit_power_law) on the points with x, y > 0 (and e > 0):
     (c, p, error of p, chi2/dof, n). The error of a weighted fit is scaled by sqrt(chi2/dof)
@@ -112,3 +102,32 @@ def periodogram(x, dt):
     F = np.fft.rfft((x - x.mean()) * w)
     P = 2 * dt * np.abs(F[1:m // 2 + 1]) ** 2 / (w * w).sum()
     return np.arange(1, m // 2 + 1) / (m * dt), P
+
+
+def relaxation_fit(t, E, lo=0.0, hi=np.inf):
+    """Least-squares fit E = E_inf + A exp(-b t) on lo <= t <= hi (the paper's eq. (7)): (E_inf, A, b).
+    For each b the best (E_inf, A) is linear; b minimises the residual, on a log grid then by golden
+    section. (The library fits the same form inside its energy measurement; the binding does not
+    expose that fit for a series.)"""
+    t, E = np.asarray(t, float), np.asarray(E, float)
+    m = (t >= lo) & (t <= hi) & np.isfinite(E)
+    t, E = t[m], E[m]
+
+    def resid(b):
+        X = np.vstack([np.ones_like(t), np.exp(-b * t)]).T
+        p, res, *_ = np.linalg.lstsq(X, E, rcond=None)
+        return float(((X @ p - E) ** 2).sum()), p
+
+    grid = np.logspace(-2, 1.5, 141)
+    i = int(np.argmin([resid(b)[0] for b in grid]))
+    a, c = math.log(grid[max(i - 1, 0)]), math.log(grid[min(i + 1, len(grid) - 1)])
+    g = (math.sqrt(5) - 1) / 2
+    for _ in range(60):
+        x1, x2 = c - g * (c - a), a + g * (c - a)
+        if resid(math.exp(x1))[0] < resid(math.exp(x2))[0]:
+            c = x2
+        else:
+            a = x1
+    b = math.exp(0.5 * (a + c))
+    p = resid(b)[1]
+    return float(p[0]), float(p[1]), b

@@ -6,6 +6,7 @@ import os
 
 import numpy as np
 
+from ..verdicts import Verdict
 from .campaigns import campaign_runs
 
 N0, PHI = 1024, 0.16
@@ -18,7 +19,7 @@ FINDINGS = "reproduction/findings.md"
 class Ctx:
     def __init__(self, d, quick):
         self.dir, self.quick = d, quick
-        self.rows, self.checks, self.sections, self.figures = [], [], [], {}
+        self.rows, self.checks, self.sections, self.figures, self.verdicts = [], [], [], {}, []
         self.figdir = os.path.join(d, "figures")
 
     def runs(self, campaign, **params):
@@ -35,6 +36,13 @@ class Ctx:
 
     def row(self, quantity, paper, ours, theory_, length, verdict):
         self.rows.append((quantity, paper, ours, theory_, length, verdict))
+
+    def verdict(self, what, ours, ref, **kw):
+        """A verdict under the report's rule (verdicts.py): ours the per-seed values (or, with fit=True,
+        one fit's (value, error)) against ref; its summary text, and the verdict kept for the rule's table."""
+        v = Verdict(what, ours, ref, **kw)
+        self.verdicts.append(v)
+        return v.short()
 
     def check(self, what, value, lo, hi, basis):
         """A --quick band: value must lie in [lo, hi]."""

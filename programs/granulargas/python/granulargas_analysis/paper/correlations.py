@@ -3,8 +3,10 @@
 correlations, against N."""
 import numpy as np
 
-from ..stats import cmp, mean_err, pm
+from ..stats import pm
 from .context import plt
+
+READ_OFF = "'about 20 sigma', 'above 15 sigma': read off the paper's figure"
 
 
 def first_zero(r, c, rmin=0.5):
@@ -45,8 +47,8 @@ def fig7(ctx):
         extra = f"; N = 4096: {pm(rows[1][2], 3)} and {pm(rows[1][3], 3)} sigma"
     ctx.row("zero crossings of C_rhorho and C_perp (R = 0.4, N = 1024, cells of 5 sigma)", "about 20 and 15 sigma",
             f"{pm(zr, 3)} and {pm(zp, 3)} sigma" + extra, "-", f"{runs[0]['measure']:g} time units",
-            f"C_rhorho {cmp(np.mean(zr), mean_err(zr)[1], 20, rel=0.1)}, C_perp "
-            f"{cmp(np.mean(zp), mean_err(zp)[1], 15, rel=0.1)} (10 %: read off the paper's figure); "
+            "C_rhorho " + ctx.verdict(f"C_rhorho zero crossing, N = {N}", zr, 20, rel=0.1, why=READ_OFF) +
+            ", C_perp " + ctx.verdict(f"C_perp zero crossing, N = {N}", zp, 15, rel=0.1, why=READ_OFF) + "; "
             "they scale with the box")
     if ctx.quick:
         ctx.check("C_rhorho zero crossing (sigma)", np.mean(zr), 16, 24, "FINDINGS §10")

@@ -7,7 +7,9 @@ the longest to regenerate."""
 import json
 import os
 
+from ..verdicts import rule_section
 from .context import FINDINGS
+from .quotes import quotes_section
 
 
 def cost_line(record):
@@ -74,6 +76,9 @@ def write_doc(ctx, doc, input_hash, record):
     for r in ctx.rows:
         L.append("| " + " | ".join(x.replace("|", "/") for x in r) + " |")
     L.append("")
+    L += ["## The verdicts: the rule, each row's allowance, the marginal ones", ""]
+    for p in rule_section(ctx.verdicts, ctx.rows):
+        L += [p, ""]
     for title, paras, fig, caption in ctx.sections:
         L += [f"## {title}", ""]
         if caption:
@@ -82,6 +87,9 @@ def write_doc(ctx, doc, input_hash, record):
             L += [f"![{title}]({rel}/{fig})", ""]
         for p in paras:
             L += [p, ""]
+    L += ["## The paper's values, as quoted", ""]
+    for p in quotes_section():
+        L += [p, ""]
     os.makedirs(os.path.dirname(os.path.abspath(doc)), exist_ok=True)
     with open(doc, "w") as f:
         f.write("\n".join(L))

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from ..stats import cmp, mean_err, pm, wfit
+from ..stats import mean_err, pm, wfit
 from .context import PAPER, plt
 
 MU_RULE = (1e-5, 1.0)  # FINDINGS §6: dE / <dE> in [1e-5, 1]
@@ -93,8 +93,10 @@ def fig3_4(ctx):
     ctx.row("alpha (Fig. 4, R = 0.1): spectrum of collision places, 20480-place windows, full range",
             "0.49 +- 0.01", f"{pm(aw, 3)} rotate anyway ({nwin} windows)", "-",
             f"{A[0]['measure']:g} time units" if A else "-",
-            f"{cmp(np.mean(aw), mean_err(aw)[1], PAPER['alpha'], 0.01)} with the repeats; without them "
-            f"{cmp(np.mean(nw), mean_err(nw)[1], PAPER['alpha'], 0.01)}")
+            ctx.verdict("alpha, R = 0.1, with the repeats", aw, PAPER["alpha"], ref_err=0.01) +
+            " with the repeats; without them " +
+            ctx.verdict("alpha, R = 0.1, repeats left out", nw, PAPER["alpha"], ref_err=0.01))
+    v_with = "marginal" if ctx.verdicts[-2].marginal else ctx.verdicts[-2].word()
     ctx.row("alpha without the repeats (same windows)", "-", f"{pm(nw, 3)}" + (f"; {other}" if other else ""), "-",
             "same runs", "no single power law: white above 1/20 cycle per collision")
     ctx.row("alpha without the repeats, low f (f <= 1/20 cycle per collision, whole record)", "-", pm(low, 3), "-",
@@ -111,13 +113,17 @@ def fig3_4(ctx):
             f"the disks' own {pm(dd[:, 0], 2)}", "1 for independent uniform places; 5.5 for the elastic gas "
             "(FINDINGS §1)", "same runs", "agrees in every policy; not an artefact of the repeats")
     paras = [
-        f"alpha = {pm(aw, 3)} rotating anyway reproduces the paper's 0.49, but only with the immediate repeats "
-        f"counted: without them it is {pm(nw, 3)}" + (f" (other policies: {other})" if other else "") +
+        f"alpha = {pm(aw, 3)} rotating anyway, with the immediate repeats counted, is "
+        f"{(np.mean(aw) / PAPER['alpha'] - 1) * 100:+.1f} % from the paper's 0.49 ({v_with}); without them it is "
+        f"{pm(nw, 3)}" + (f" (other policies: {other})" if other else "") +
         f". Without repeats the spectrum is not one power law: slope {pm(low, 3)} below 1/20 cycle per collision, "
         f"white above; the repeats put a place twice or more in a row, which rolls the high-frequency half off "
         f"(FINDINGS §1 has the duplication model that reproduces the roll-off from the measured chain lengths). "
         f"The clustering of Fig. 3 is real in every policy: the places' index of dispersion on 7 x 7 cells is "
-        f"{pm(d_all[:, 0], 3)} with and {pm(d_nr[:, 0], 3)} without repeats, against 1 for independent places.",
+        f"{pm(d_all[:, 0], 3)} with and {pm(d_nr[:, 0], 3)} without repeats, against 1 for independent places. That "
+        f"the paper's alpha includes the repeats is the same inference as for its rate (Fig. 2's section): with them "
+        f"ours is {(np.mean(aw) / PAPER['alpha'] - 1) * 100:+.0f} % from 0.49, without them "
+        f"{(np.mean(nw) / PAPER['alpha'] - 1) * 100:+.0f} %; the paper does not say.",
         policy_table(pol)]
     fig = spectrum_figure(ctx, A, pol) if not ctx.quick and A else None
     ctx.text("Figs. 3 and 4: places of dissipation and their spectrum", paras, fig,
@@ -166,8 +172,9 @@ def fig10(ctx):
     ctx.row("mu (Fig. 10, R = 0.1): P(dE) ~ dE^-mu, fitted on dE/<dE> in [1e-5, 1]", "0.91 +- 0.02",
             f"{pm(mu, 3)} +- {rng:.2f} (range) rotate anyway; {pm(munr, 3)} repeats left out; the library's "
             f"automatic range {pm(auto, 3)}", "-", f"{runs[0]['measure']:g} time units",
-            f"{cmp(np.mean(mu), math.hypot(mean_err(mu)[1], rng), PAPER['mu'], 0.02)} within the range error; "
-            f"without it {cmp(np.mean(mu), mean_err(mu)[1], PAPER['mu'], 0.02)}")
+            ctx.verdict("mu, R = 0.1, with the range error", mu, PAPER["mu"], ref_err=0.02, sys_err=rng) +
+            " within the range error; without it " +
+            ctx.verdict("mu, R = 0.1, seed error alone", mu, PAPER["mu"], ref_err=0.02))
     if ctx.quick:
         ctx.check("mu, rule [1e-5, 1] <dE>, R = 0.1", np.mean(mu), 0.96, 1.00, "FINDINGS §10")
     paras = ["Rule (FINDINGS §6): fit P(dE) on dE/<dE> in [1e-5, 1], <dE> the run's mean dissipated energy per "

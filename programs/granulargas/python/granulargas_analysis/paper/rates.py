@@ -5,8 +5,11 @@ against Enskog, and the Fig. 2 fit over R."""
 import numpy as np
 
 from .. import theory
-from ..stats import cmp, collision_rate_fit, mean_err, pm
+from ..stats import collision_rate_fit, mean_err, pm
 from .context import N0, PAPER, PHI, paper_fit, plt
+
+FIT_WHY = ("the paper's fit evaluated at R = 0.1, not a measured point: a fit of that form misses single points "
+           "by a few per cent (see the refit of Fig. 2)")
 
 
 def steady_rows(ctx):
@@ -24,15 +27,30 @@ def steady_rows(ctx):
     ctx.row("collision rate gamma at R = 0.1, steady (whole system, per unit time)", "2927 (its Fig. 2 fit)",
             f"{pm(g, 4)} rotate anyway; {pm(gn, 4)} with the repeats left out" + (f"; {oth}" if oth else ""),
             f"{theory.gamma_enskog(N0, PHI, np.mean([r['T_g'] for r in pol])):.0f} (Enskog-Henderson at the measured T_g)",
-            f"{meas:g} time units after 30", cmp(np.mean(g), mean_err(g)[1], 2927, rel=0.03) +
-            " rotating anyway (allowing 3 % for a value read off a fit); " +
-            cmp(np.mean(gn), mean_err(gn)[1], 2927, rel=0.03) + " without the repeats")
+            f"{meas:g} time units after 30", ctx.verdict("gamma, R = 0.1, rotate anyway, against the paper's fit", g, 2927, rel=0.03, why=FIT_WHY) +
+            " rotating anyway; " + ctx.verdict("gamma, R = 0.1, repeats left out, against the paper's fit", gn,
+                                              2927, rel=0.03, why=FIT_WHY) + " without the repeats")
     ctx.row("gamma at R = 0.1, the first 7 time units after a random start (E0 = 1.652e-3, m = 2)",
             "2438 (text, Fig. 4)", pm(g7, 4) + " rotate anyway", "-", "7 time units",
-            cmp(np.mean(g7), mean_err(g7)[1], 2438))
+            ctx.verdict("gamma, R = 0.1, first 7 time units, against the text's 2438", g7, 2438))
     ctx.row("immediate same-pair repeats / collisions, R = 0.1 rotate anyway", "- (not mentioned)", pm(rep, 3), "0",
-            f"{meas:g} time units", "an artefact of rotating inward; the paper's rate and alpha include them")
+            f"{meas:g} time units", "an artefact of rotating inward; the paper's rate and alpha match ours with them "
+            "and not without (an inference: the paper does not mention them; see the text)")
     return g, gn, rep, g7, oth, miss
+
+
+def repeats_inference(g, gn, g7, miss):
+    """Why the report says the paper's rate includes the repeats: an inference from the numbers."""
+    return ("That the paper's collision rate counts the immediate repeats is an inference, not the paper's word: it "
+            "does not mention them, nor how its 5-degree rotation treats a pair it turns inward. The evidence is "
+            f"numerical: with the repeats our steady rate is {np.mean(g):.0f}, {(np.mean(g) / 2927 - 1) * 100:+.0f} % "
+            f"from the paper's fit at R = 0.1, and {np.mean(g7):.0f} over the first 7 time units, "
+            f"{(np.mean(g7) / 2438 - 1) * 100:+.1f} % from its text's 2438; without them {np.mean(gn):.0f}, "
+            f"{(np.mean(gn) / 2927 - 1) * 100:+.0f} % from the fit" +
+            (f", and the policies that make no repeats miss it by {min(miss):.0f}-{max(miss):.0f} %" if miss else "") +
+            ". alpha says the same (Figs. 3 and 4). A simulation that dropped the repeats and "
+            "differed otherwise (another rotation, a denser start) could match too; the paper gives nothing to "
+            "rule that out.")
 
 
 def enskog_rows(ctx):
@@ -44,8 +62,11 @@ def enskog_rows(ctx):
             f"{pm(g8, 4)}; / Enskog {pm(ratio8, 3)}",
             f"{theory.gamma_enskog(N0, PHI, PAPER['E_inf']):.1f} (Enskog at the paper's own T_g = E_inf = 1.21e-3)",
             f"{r8[0]['measure']:g} time units" if r8 else "-",
-            f"with the paper's fit: {cmp(np.mean(g8), mean_err(g8)[1], paper_fit(0.8))}; with Enskog: "
-            f"{cmp(np.mean(ratio8), mean_err(ratio8)[1], 1.0, rel=0.005)} (0.5 %: T_g's error)")
+            "with the paper's fit: " + ctx.verdict("gamma, R = 0.8, against the paper's fit extrapolated", g8,
+                                                   paper_fit(0.8), printed=f"{paper_fit(0.8):.1f}", rel=0.03,
+                                                   why=FIT_WHY.replace("R = 0.1", "R = 0.8, extrapolated from R <= 0.5"))
+            + "; with Enskog: " + ctx.verdict("gamma / Enskog, R = 0.8", ratio8, 1.0, rel=0.005,
+                                              why="Enskog-Henderson is an approximation (allowed 0.5 %)"))
     return r8, g8, ratio8
 
 
@@ -104,7 +125,9 @@ def fig2(ctx):
         f"(same pair as both disks' previous collision, less than 1e-9 time units later); without them the rate is "
         f"{pm(gn, 4)}, that of resample. At R = 0.8 the paper's fit gives {paper_fit(0.8):.1f}, 20 % below Enskog at "
         f"the paper's own T_g and below us ({pm(g8, 4)}, {pm(ratio8, 3)} of Enskog)."]
+    paras.append(repeats_inference(g, gn, g7, miss))
     fig = None if ctx.quick else fit_over_r(ctx, r8, g8, paras)
     ctx.text("Fig. 2 and the default policy: collision rates", paras, fig,
              "Paper (Fig. 2 and text): gamma = gamma0 + gamma1/(1 - eps)^c, gamma0 = 505.045, gamma1 = 130.064, "
-             "c = 0.635 on R <= 0.5; gamma = 2438 at R = 0.1.")
+             "c = 0.635 (its Fig. 2(a) shows R = 0.2 .. 0.5; the range of the fit is not stated); gamma = 2438 at R = 0.1 "
+             "(text, Fig. 4).")

@@ -6,16 +6,14 @@ import math
 import numpy as np
 
 from .. import theory
-from ..stats import cmp, mean_err, pm
+from ..stats import mean_err, pm
 from .context import N0, PAPER, PHI, plt
+from .relaxation_rate import row_and_text
 
 
-def relaxation_rates(ctx):
-    bs = {}
-    for tag in ["above", "below"]:
-        runs = ctx.runs(f"fig1_{tag}")
-        bs[tag] = [1 / r["fit_tau"][0] for r in runs if r["fit_tau"] and r["fit_tau"][0]]
-    return mean_err(bs["above"]), mean_err(bs["below"])
+def library_rates(ctx, tag):
+    """Each run's b' from the library's own fit (the --quick bands use these)."""
+    return mean_err([1 / r["fit_tau"][0] for r in ctx.runs(f"fig1_{tag}") if r["fit_tau"] and r["fit_tau"][0]])
 
 
 def figure(ctx, Em):
@@ -45,30 +43,22 @@ def fig1(ctx):
     L = st[0]["t_total"] - st[0]["t_steady"] if st else 0
     ctx.row("E_inf, steady energy per disk (R = 0.8, m = 2)", "1.21e-3", pm(einf, 5), "-", f"{L:g} time units after "
             f"{st[0]['t_steady']:g}" if st else "-",
-            cmp(Em, Ee, PAPER["E_inf"], rel=0.005) + " (paper's precision 0.5 %)")
+            ctx.verdict("E_inf, R = 0.8", einf, PAPER["E_inf"], printed="1.21e-3"))
     if ctx.quick:
         ctx.check("E_inf (m = 2)", Em, 1.204e-3 - 3.6e-5, 1.204e-3 + 3.6e-5, "FINDINGS §10: 4 sd of 200-unit means")
     I = theory.input_rate_v2(0.001, 0.002, N0)
     K_E = 0.5 * (1 - 0.8 ** 2) * N0 * theory.sigma_of(N0, PHI) * theory.g_henderson(PHI) * math.sqrt(2 * math.pi)
     b_lin, b_ens = 1.5 * I / Em, 1.5 * K_E * math.sqrt(Em)
-    ba, bb = relaxation_rates(ctx)
-    ctx.row("b', relaxation rate of E(t) (fit E_inf + A exp(-b' t) on [0, 20])", "0.38",
-            f"{pm(ba)} from E0 = E_inf + A = 1.652e-3; {pm(bb)} from E0 = 0.768e-3 = E_inf - A (m = 2)",
-            f"{b_lin:.3f} (linearised energy balance), {b_ens:.3f} (Enskog)", "40 time units",
-            f"from above (the caption's start): {cmp(ba[0], ba[1], PAPER['b'])}; from below: "
-            f"{cmp(bb[0], bb[1], PAPER['b'])}")
+    b_text = row_and_text(ctx, b_lin, b_ens)
+    ba, bb = library_rates(ctx, "above"), library_rates(ctx, "below")
     if ctx.quick:
         ctx.check("b' from E_inf + A", ba[0], 0.47 - 0.13, 0.47 + 0.13, "FINDINGS §10: per-run sd 0.124 / sqrt(8), 3 sd")
         ctx.check("b' from E_inf - A", bb[0], 0.37 - 0.08, 0.37 + 0.08, "FINDINGS §10: per-run sd 0.072 / sqrt(8), 3 sd")
     paras = [
         f"Steady energy per disk E_inf = {pm(einf, 5)} (m = 2; E = (m/2) T_g = T_g for the paper's m) against the "
         f"paper's 1.21e-3.",
-        f"b' disagrees with the paper's 0.38 by {(ba[0] / PAPER['b'] - 1) * 100:+.0f} % when E(t) starts at the "
-        f"caption's E_inf + A: {pm(ba)} (one library fit per seed, window [0, 20]). Kinetic theory puts b' at "
-        f"{b_lin:.3f} (the energy balance dE/dt = I - K E^(3/2) linearised about the measured E_inf, I = (2 dV^2/3T)"
-        f"(1 - 1/N) = {I:.4g} per unit time for m = 2) or {b_ens:.3f} (the same with Enskog's K). Starting the same "
-        f"distance below E_inf gives {pm(bb)}, which agrees with 0.38: the nonlinear E^(3/2) loss relaxes a hot "
-        f"start faster than a cold one, and the linearised value lies between the two. The paper's 0.38 is what "
-        f"a start below E_inf gives (FINDINGS §7 has the windows and starts)."]
+        f"Kinetic theory puts b' at {b_lin:.3f} (the energy balance dE/dt = I - K E^(3/2) linearised about the "
+        f"measured E_inf, I = (2 dV^2/3T)(1 - 1/N) = {I:.4g} per unit time for m = 2) or {b_ens:.3f} (the same with "
+        "Enskog's K)."] + ([b_text] if b_text else [])
     ctx.text("Fig. 1: relaxation and the steady energy", paras, figure(ctx, Em),
              "Paper (Fig. 1): E(t) fitted by E_inf + A exp(-b't), E_inf = 1.21e-3, A = 4.42e-4, b' = 0.38.")

@@ -31,6 +31,9 @@ def report(d, quick, doc, input_hash):
     print("|---|---|---|---|---|---|")
     for r in ctx.rows:
         print("| " + " | ".join(r) + " |")
+    marg = [v for v in ctx.verdicts if v.marginal]
+    print(f"\n{len(ctx.verdicts)} verdicts, {len(marg)} marginal" + "".join(
+        f"\n  marginal: {v.what}: {v.word()}, {v.q:.2f} of the threshold; {v.seeds_text()}" for v in marg))
     print(f"\n{runs} runs, {cpu:.0f} CPU s (user + system, each run's own thread)")
     for f in failed:
         print(f"analysis failed: {f}", file=sys.stderr)

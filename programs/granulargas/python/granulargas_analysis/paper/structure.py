@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from .. import theory
-from ..stats import cmp, lin_fit, mean_err, pm, wfit
+from ..stats import lin_fit, mean_err, pm, wfit
 from .context import PAPER, PHI, plt
 
 FIG89_DROP = [(1024, 1), (4096, 2), (16384, 3)]  # N, segments of 50 time units dropped
@@ -39,9 +39,23 @@ def structure(ctx, N, R, drop):
     return out
 
 
-def seed_fits(inel, el, S, Se, lo, hi):
-    """Each seed's exponent of S (minus the elastic one) over lo <= k <= hi."""
-    return [wfit(inel["k"], s - el[S], Se * math.sqrt(inel["n"]), lo, hi)[0] for s in inel[S + "_seeds"]]
+def paired(inel, el):
+    """Whether every inelastic seed has an elastic run of its own to subtract (independent baselines)."""
+    return el["n"] >= inel["n"]
+
+
+def seed_fits(inel, el, S, Se, lo, hi, errors=False):
+    """Each seed's exponent of S minus an elastic S over lo <= k <= hi: seed i's own elastic run i where
+    there are enough (paired), so that the seeds' spread contains the baseline's noise; else the
+    elastic mean, shared. With errors, (exponents, each fit's own error)."""
+    n = inel["n"]
+    if paired(inel, el):
+        base = el[S + "_seeds"][:n]
+        err = np.hypot(inel[S + "_err"] * math.sqrt(n), el[S + "_err"] * math.sqrt(el["n"]))
+    else:
+        base, err = [el[S]] * n, Se * math.sqrt(n)
+    fits = [wfit(inel["k"], s - b, err, lo, hi) for s, b in zip(inel[S + "_seeds"], base)]
+    return ([f[0] for f in fits], [f[1] for f in fits]) if errors else [f[0] for f in fits]
 
 
 def exponents(inel, el):
@@ -59,7 +73,9 @@ def exponents(inel, el):
             loc.append((a, b, wfit(k, Sr, Sre, a / sig, b / sig)[0], wfit(k, Sv, Sve, a / sig, b / sig)[0]))
             loc_seeds.append((seed_fits(inel, el, "S_rho", Sre, a / sig, b / sig),
                               seed_fits(inel, el, "S_v", Sve, a / sig, b / sig)))
+    e1, e2 = seed_fits(inel, el, "S_rho", Sre, lo, hi, True)[1], seed_fits(inel, el, "S_v", Sve, lo, hi, True)[1]
     return dict(b1=seed_fits(inel, el, "S_rho", Sre, lo, hi), b2=seed_fits(inel, el, "S_v", Sve, lo, hi),
+                fit_err=(float(np.median(e1)), float(np.median(e2))), paired=paired(inel, el), n_el=el["n"],
                 f1=seed_fits(inel, el, "S_rho", Sre, klo, khi), f2=seed_fits(inel, el, "S_v", Sve, klo, khi),
                 s0=ps[0], s0e=math.sqrt(cs[0, 0] * max(1, chs)), k=k, sig=sig, Sr=Sr, Sv=Sv, loc=loc,
                 loc_seeds=loc_seeds, n=inel["n"], measure=inel["measure"], kmin=k[0] * sig)
@@ -80,11 +96,33 @@ def figure(ctx, res):
     return ctx.save(f, "fig8")
 
 
+def independence(v):
+    """How independent the per-seed exponents are, and one run's own fit error beside their scatter."""
+    sd1, sd2 = (float(np.std(v[q], ddof=1)) if len(v[q]) > 1 else float("nan") for q in ("b1", "b2"))
+    base = (f"each seed minus its own elastic run ({v['n_el']} elastic runs: independent baselines)" if v["paired"]
+            else f"every seed minus the mean of {v['n_el']} elastic runs (a shared baseline: the seeds' spread "
+                 "leaves out its noise)")
+    few = (f"; {v['n']} seeds: their standard error is itself uncertain by about "
+           f"{100 / math.sqrt(2 * (v['n'] - 1)):.0f} %" if 1 < v["n"] < 4 else "; one seed: no scatter" if v["n"] < 2
+           else "")
+    fit = f"one run's own fit error (median, chi2-scaled) is {v['fit_err'][0]:.2g} (beta1) and " \
+          f"{v['fit_err'][1]:.2g} (beta2)"
+    if v["n"] < 2:
+        return f"Per-seed fits: {base}; {fit}{few}."
+    big = v["fit_err"][0] > 2 * sd1 or v["fit_err"][1] > 2 * sd2
+    return (f"Per-seed fits: {base}; {fit} against the seeds' standard deviation {sd1:.2g} and {sd2:.2g}" +
+            (": the fit error is more than twice the scatter, so either one run's k bins are not independent "
+             "(which the fit's weights assume) or the seeds agree by chance; the +- quoted is the seeds' scatter, "
+             "and the fit error bounds how wrong it could be" if big else ": the two agree within a factor 2") +
+            f"{few}.")
+
+
 def paragraphs(res):
     paras = [f"N = {N} (k sigma from {v['kmin']:.3f}): over the paper's k range beta1 = {pm(v['b1'], 3)}, "
              f"beta2 = {pm(v['b2'], 3)} (per-seed fits); at fixed k sigma: " +
              "; ".join(f"[{a}, {b}]: {x:.2f}, {y:.2f}" for a, b, x, y in v["loc"]) +
-             f"; the elastic baseline's s0 = {v['s0']:.4f} +- {v['s0e']:.4f} (fit)." for N, v in res.items()]
+             f"; the elastic baseline's s0 = {v['s0']:.4f} +- {v['s0e']:.4f} (fit). " + independence(v)
+             for N, v in res.items()]
     allloc = [x for v in res.values() for a, b, x, y in v["loc"]] + [y for v in res.values() for a, b, x, y in v["loc"]]
     Ns = sorted(res)
     paras.append(f"At one k sigma range for every N, [{KSIG_FIXED[0]}, {KSIG_FIXED[1]}] (per-seed fits): beta1 = " +
@@ -122,12 +160,17 @@ def fig8_9(ctx):
     ctx.row(f"beta1, beta2: S_rho ~ k^-beta1, S_v ~ k^-beta2 (R = 0.1, N = {Nr}, k in [2 pi, 100]/L)",
             "1.39 +- 0.02, 1.40 +- 0.04", f"{pm(r['b1'], 3)}, {pm(r['b2'], 3)}" + (f" ({others})" if others else ""),
             "k^-2 asymptote (van Noije et al. 1999) at small k sigma", f"{r['measure']:g} time units",
-            f"beta1 {cmp(np.mean(r['b1']), mean_err(r['b1'])[1], PAPER['beta1'], 0.02)}, beta2 "
-            f"{cmp(np.mean(r['b2']), mean_err(r['b2'])[1], PAPER['beta2'], 0.04)}; the exponent depends on N "
+            "beta1 " + ctx.verdict(f"beta1, R = 0.1, N = {Nr}", r["b1"], PAPER["beta1"], printed="1.39",
+                                   ref_err=0.02) + ", beta2 " +
+            ctx.verdict(f"beta2, R = 0.1, N = {Nr}", r["b2"], PAPER["beta2"], printed="1.40", ref_err=0.04) +
+            "; the exponent depends on N "
             "and on k sigma: not universal")
     ctx.row(f"s0, elastic S_rho(k) = -s0 + s1 k^2 (N = {Nr})", "0.55", f"{r['s0']:.4f} +- {r['s0e']:.4f} (fit)",
             f"{h:.4f} (1 - Henderson's S(0))", "200 time units x 2 seeds",
-            f"with the paper: {cmp(r['s0'], r['s0e'], PAPER['s0'])}; with Henderson: {cmp(r['s0'], r['s0e'], h)}")
+            "with the paper: " + ctx.verdict(f"s0, elastic, N = {Nr}, against the paper", (r["s0"], r["s0e"]),
+                                             PAPER["s0"], printed="0.55", fit=True) + "; with Henderson: " +
+            ctx.verdict(f"s0, elastic, N = {Nr}, against Henderson", (r["s0"], r["s0e"]), h, fit=True, rel=0.0,
+                        why="theory, computed"))
     if ctx.quick:
         # One run's own fit error over the paper's range is 0.06-0.07 (chi2-scaled); FINDINGS §10's band
         # (seed sd 0.009, from 4 seeds that happened to agree) is narrower than that and is not used.

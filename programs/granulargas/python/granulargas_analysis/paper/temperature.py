@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from .. import theory
-from ..stats import cmp, lin_fit, mean_err, pm, power_law
+from ..stats import lin_fit, mean_err, pm, power_law
 from .context import PAPER, plt
 
 
@@ -42,7 +42,8 @@ def fig5(ctx):
     ctx.row(f"a2 = <v^4>/(2<v^2>^2) - 1 and kurtosis of v_x, R = 0.6, N = {N}", "Gaussian (qualitative)",
             f"a2 {pm(a2, 3)}, kurtosis {pm(ku, 4)}", f"{vne:.4f} (van Noije-Ernst first Sonine)",
             "200 + 400 collisions per disk", f"kurtosis within {abs(np.mean(ku) / 3 - 1) * 100:.0f} % of "
-            f"Gaussian, as the paper says; a2 against first-Sonine: {cmp(np.mean(a2), mean_err(a2)[1], vne)}")
+            "Gaussian, as the paper says; a2 against first-Sonine: " +
+            ctx.verdict(f"a2, R = 0.6, N = {N}, against first-Sonine", a2, vne, rel=0.0, why="theory, computed"))
     if ctx.quick:
         ctx.check("a2, R = 0.6, N = 1024", np.mean(a2), 0.029, 0.059, "FINDINGS §10: seed sd 0.0054")
     paras = ["a2 against N at R = 0.6: " + "; ".join(f"N = {N}: {pm([r['a2'] for r in rs], 3)}" for N, rs in rows)
@@ -75,10 +76,13 @@ def fig6_quick(ctx, pts, glen):
     ctx.check("p (T_g against dV^2/T) at R = 0.89", p89, 0.647, 0.687, "FINDINGS §10")
     ctx.row("T_g / zeta^(2/3), R = 0.1 over R = 0.89 (1 if T_g depended on zeta alone)", "1 (implied)",
             f"{r01 / r89:.3f} (1 run each)", "1.00 (Enskog)", f"{glen} collisions per disk",
-            cmp(r01 / r89, r01 / r89 * 0.028, 1.0) + " (2 % per system, FINDINGS §3): T_g is not a function "
+            ctx.verdict("T_g/zeta^(2/3), R = 0.1 over 0.89", (r01 / r89, r01 / r89 * 0.028), 1.0, fit=True,
+                        rel=0.0, why="exactly 1 if T_g depended on zeta alone") +
+            " (2 % per system, FINDINGS §3): T_g is not a function "
             "of zeta alone")
     ctx.row("p, T_g ~ (dV^2/T)^p at R = 0.89", "-", f"{p89:.3f} (2 systems)", "2/3 (dimensional analysis)",
-            f"{glen} collisions per disk", cmp(p89, 0, 2 / 3, rel=0.015) + " (1.5 %: the spread of p over R)")
+            f"{glen} collisions per disk", ctx.verdict("p at R = 0.89", (p89, 0.0), 2 / 3, printed="2/3", fit=True,
+                                                 rel=0.015, why="the spread of p over R"))
     ctx.text("Fig. 6: T_g against zeta", ["(--quick: 6 of the 75 systems.)"])
 
 
@@ -161,13 +165,18 @@ def fig6(ctx):
     ctx.row("lambda, T_g = c0 zeta^lambda over the 75 systems (unweighted, as the paper)", "0.65 +- 0.01",
             f"{lam:.4f} +- {lam_e:.4f} (fit error; weighted by the seed errors {lam_w:.4f}, chi2/dof {chw:.0f})",
             "2/3 at fixed R (dimensional analysis)", f"{glen} collisions per disk, {ns} seeds per system",
-            f"{cmp(lam, lam_e, PAPER['lambda'], 0.01)}; the form itself is rejected (chi2/dof {chw:.0f})")
+            ctx.verdict("lambda over the 75 systems", (lam, lam_e), PAPER["lambda"], printed="0.65", ref_err=0.01,
+                        fit=True) + f"; the form itself is rejected (chi2/dof {chw:.0f})")
     ctx.row("T_g / zeta^(2/3) at R = 0.1 over R = 0.89 (1 if T_g depended on zeta alone)", "1 (implied)",
             f"{fall:.3f} (each the mean over 15 systems)", "1.00 (Enskog, a function of zeta alone)",
-            "same runs", f"{cmp(fall, fall * math.hypot(*sp), 1.0)}: T_g is not a function of zeta alone")
+            "same runs", ctx.verdict("T_g/zeta^(2/3), R = 0.1 over 0.89, 15 systems each",
+                                     (fall, fall * math.hypot(*sp)), 1.0, fit=True, rel=0.0,
+                                     why="exactly 1 if T_g depended on zeta alone") +
+            ": T_g is not a function of zeta alone")
     ctx.row("c0", "4.97e-3", f"{c0:.4f}; at the Fig. 1 system (zeta = 1.389e-3) it gives T_g = "
             f"{c0 * 1.389e-3 ** lam:.4g}", "-", "same runs",
-            f"{cmp(c0, 0, PAPER['c0'])}: the paper's c0 predicts T_g = "
+            ctx.verdict("c0 over the 75 systems", (c0, 0.0), PAPER["c0"], printed="4.97e-3", fit=True) +
+            ": the paper's c0 predicts T_g = "
             f"{PAPER['c0'] * 1.389e-3 ** 0.65:.2g} for its own Fig. 1, whose E_inf (m = 2) is 1.21e-3")
     ctx.text("Fig. 6: T_g against zeta over the 75 systems", fig6_text(ctx, tg, te, zeta, D, Rv, lam, per_R, fall),
              fig6_figure(ctx, zeta, tg, te, Rv, c0, lam, per_R),

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from ..stats import cmp, mean_err, periodogram, pm, slope
+from ..stats import mean_err, periodogram, pm, slope
 from .context import N0, plt
 
 BANDS = [(0.01, 0.1), (0.1, 1), (1, 10)]
@@ -39,19 +39,25 @@ def lab_frame_rows(ctx, runs):
                 "and [1, 10]", "-4.17 (low f), -1.97 (high f)", f"free {pm(lf, 3)} and {pm(hf, 3)}; subtracted "
                 f"{pm(ls, 3)} and {pm(hs, 3)}", "-2 diffusive (low f), -4 ballistic (high f)", "same length",
                 f"the free walk moves the low-f slope by {d:+.3f} +- {de:.2g}; low f with COM subtracted "
-                f"{cmp(np.mean(ls), mean_err(ls)[1], -4.17)}, COM free {cmp(np.mean(lf), mean_err(lf)[1], -4.17)}")
+                + ctx.verdict("tracer S(f) low-f slope, R = 0.1, COM subtracted", ls, -4.17) + ", COM free " +
+                ctx.verdict("tracer S(f) low-f slope, R = 0.1, COM free (lab frame)", lf, -4.17))
     r8 = {c: [[slope(r["frequency"], r["S"], a, b) for r in rs] for a, b in BANDS]
           for c in ["free", "subtract"] if (rs := ctx.runs("tracers_R0.8", com=c))}
     if r8:
         ours8 = "; ".join(f"{c}: " + ", ".join(pm(v, 3) for v in sl) for c, sl in r8.items())
         first = next(iter(r8.values()))
         r8len = ctx.runs("tracers_R0.8")[0]
+        sub = r8.get("subtract", first)
+        order = ("the same order as at R = 0.1 (f^-4 at high f, flatter below)"
+                 if np.mean(first[2]) < np.mean(first[0]) else "not the order seen at R = 0.1")
         ctx.row("tracer S(f) slopes at R = 0.8 (Fig. 11(c)), lab frame: f in [0.01, 0.1], [0.1, 1], [1, 10]",
-                "a shorter low-f region than at R = 0.1 (no exponent given)", ours8,
-                "-2 diffusive (low f), -4 ballistic (high f)", f"{r8len['record']:g} time units = "
+                "-4.16 (low f) and -1.93 (high f) (Fig. 11(c)'s caption); a shorter low-f region than at R = 0.1 "
+                "(text)", ours8, "-2 diffusive (low f), -4 ballistic (high f)", f"{r8len['record']:g} time units = "
                 f"{r8len['collisions_per_particle_C_over_N']:.0f} collisions per disk (C/N)",
-                "the same order as at R = 0.1 (f^-4 at high f, flatter below)" if np.mean(first[2]) < np.mean(first[0])
-                else "not the order seen at R = 0.1")
+                "COM subtracted: low f " + ctx.verdict("tracer S(f) low-f slope, R = 0.8, COM subtracted", sub[0],
+                                                        -4.16) +
+                ", high f " + ctx.verdict("tracer S(f) high-f slope, R = 0.8, COM subtracted", sub[2], -1.93) +
+                "; " + order)
     return lab, r8
 
 
@@ -96,7 +102,7 @@ def paragraphs(runs, w, hi, lo, cpp, lab, r8):
                                ", ".join(pm(v, 3) for v in sl) for c, sl in r8.items()) +
                      "; at R = 0.1 (centre of mass free) the same bands give " +
                      ", ".join(pm([slope(r["frequency"], r["S"], a, b) for r in runs], 3) for a, b in BANDS) +
-                     ". Neither R has a steep low-frequency region below a flatter one, the paper's Fig. 11 shape.")
+                     ". Neither R has a steep low-frequency region below a flatter one, the paper's Fig. 11 shape (its caption: -4.17 and -1.97 at R = 0.1, -4.16 and -1.93 at R = 0.8).")
     return paras
 
 
@@ -111,8 +117,9 @@ def fig11(ctx):
     ctx.row("tracer spectrum S(f) slopes (R = 0.1): f in [1, 10] and [0.01, 0.1] per unit time",
             "-1.97 (high f), -4.17 (low f), crossover at 60 T", f"{pm(hi, 3)} (high), {pm(lo, 3)} (low)",
             "-4 ballistic (high f), -2 diffusive (low f)", f"{runs[0]['record']:g} time units = {cpp:.0f} "
-            "collisions per disk (C/N; paper 512)", f"high f {cmp(np.mean(hi), mean_err(hi)[1], -1.97)}, low f "
-            f"{cmp(np.mean(lo), mean_err(lo)[1], -4.17)}: the order is the reverse of the paper's")
+            "collisions per disk (C/N; paper 512)", "high f " +
+            ctx.verdict("tracer S(f) high-f slope, R = 0.1", hi, -1.97) + ", low f " +
+            ctx.verdict("tracer S(f) low-f slope, R = 0.1", lo, -4.17) + ": the order is the reverse of the paper's")
     ctx.row("centre-of-mass walk S_X / tracer S at the paper's crossover f = 1/(60 T) (COM free)", "- (proposed as "
             "the origin of f^-4.17)", f"{w['rc']:.2g}", f"D_V = dV^2/(3 N T) = {w['D_V']:.3g}: the walk would need D_V "
             f"{w['need']:.2g} times larger", "same runs", "the walk cannot make the paper's f^-4.17")
