@@ -21,6 +21,7 @@ class Ctx:
         self.dir, self.quick = d, quick
         self.rows, self.checks, self.sections, self.figures, self.verdicts = [], [], [], {}, []
         self.figdir = os.path.join(d, "figures")
+        self.shared = {}  # what one figure's analysis hands a later one (Fig. 11's delta takes Fig. 9's beta2)
 
     def runs(self, campaign, **params):
         """The finished runs of a campaign, as views (campaigns.py), those with the given values."""
@@ -44,9 +45,12 @@ class Ctx:
         self.verdicts.append(v)
         return v.short()
 
-    def check(self, what, value, lo, hi, basis):
-        """A --quick band: value must lie in [lo, hi]."""
+    def check(self, what, value, lo, hi, basis, sanity=None):
+        """A --quick band: value must lie in [lo, hi]. sanity: why the band is a sanity check (something
+        that fixes the value whatever the model's physics does), not a test of the physics."""
         ok = bool(np.isfinite(value) and lo <= value <= hi)
+        if sanity:
+            basis += f"; a sanity check, not a test: {sanity}"
         self.checks.append((what, value, lo, hi, basis, ok))
 
     def text(self, title, paragraphs, fig=None, caption=None):

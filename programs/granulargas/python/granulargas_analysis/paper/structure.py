@@ -156,6 +156,7 @@ def fig8_9(ctx):
         raise RuntimeError("no structure-factor runs")
     Nr = 4096 if 4096 in res else 1024
     r = res[Nr]
+    ctx.shared["beta2"] = (Nr, r["b2"])
     others = "; ".join(f"N = {N}: {pm(v['b1'], 3)}, {pm(v['b2'], 3)}" for N, v in res.items() if N != Nr)
     ctx.row(f"beta1, beta2: S_rho ~ k^-beta1, S_v ~ k^-beta2 (R = 0.1, N = {Nr}, k in [2 pi, 100]/L)",
             "1.39 +- 0.02, 1.40 +- 0.04", f"{pm(r['b1'], 3)}, {pm(r['b2'], 3)}" + (f" ({others})" if others else ""),

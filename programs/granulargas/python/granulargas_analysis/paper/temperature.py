@@ -73,7 +73,8 @@ def fig6_quick(ctx, pts, glen):
     r89 = by[(0.002, 0.89)]["tg"] / by[(0.002, 0.89)]["zeta"] ** (2 / 3)
     p89 = math.log(by[(0.008, 0.89)]["tg"] / by[(0.002, 0.89)]["tg"]) / math.log(16)
     ctx.check("T_g/zeta^(2/3), R = 0.1 over R = 0.89", r01 / r89, 1.12, 1.20, "FINDINGS §10")
-    ctx.check("p (T_g against dV^2/T) at R = 0.89", p89, 0.647, 0.687, "FINDINGS §10")
+    ctx.check("p (T_g against dV^2/T) at R = 0.89", p89, 0.647, 0.687, "FINDINGS §10",
+              sanity="2/3 by dimensional analysis")
     ctx.row("T_g / zeta^(2/3), R = 0.1 over R = 0.89 (1 if T_g depended on zeta alone)", "1 (implied)",
             f"{r01 / r89:.3f} (1 run each)", "1.00 (Enskog)", f"{glen} collisions per disk",
             ctx.verdict("T_g/zeta^(2/3), R = 0.1 over 0.89", (r01 / r89, r01 / r89 * 0.028), 1.0, fit=True,

@@ -61,6 +61,24 @@ def lab_frame_rows(ctx, runs):
     return lab, r8
 
 
+def delta_row(ctx, lo):
+    """The paper's dimensional argument, delta = (3 beta - 1)/(beta + 1) with S(f) ~ f^-(2 + beta) at low f, against
+    the exponent of S_v ~ k^-delta (Fig. 9's beta2), which the paper finds near 1.4 against the 5/3 of beta = 2."""
+    if "beta2" not in ctx.shared:
+        return
+    N, b2 = ctx.shared["beta2"]
+    beta = [-s - 2 for s in lo]
+    delta = [(3 * b - 1) / (b + 1) for b in beta]
+    m2, e2, n2 = mean_err(b2)
+    ctx.row("delta = (3 beta - 1)/(beta + 1) (Sec. III H) from the tracer's low-f S(f) ~ f^-(2 + beta), R = 0.1, "
+            f"against S_v ~ k^-delta (beta2, N = {N})", "beta close to 2, so 5/3; its Fig. 9 gives delta of about "
+            "1.4 (the paper leaves the discrepancy open)", f"beta {pm(beta, 3)}, so delta {pm(delta, 3)}; beta2 "
+            f"{pm(b2, 3)}", "-", "same runs", "the relation: " +
+            ctx.verdict("delta from the tracer's beta against beta2", delta, m2, printed=f"{m2:.3f}", ref_err=e2,
+                        rel=0.0, why="the reference is ours (beta2), with its seed error") +
+            "; in the paper it fails too (5/3 against 1.4)")
+
+
 def figure(ctx, w):
     p = plt()
     fg, ax = p.subplots(figsize=(6, 4))
@@ -124,8 +142,10 @@ def fig11(ctx):
             "the origin of f^-4.17)", f"{w['rc']:.2g}", f"D_V = dV^2/(3 N T) = {w['D_V']:.3g}: the walk would need D_V "
             f"{w['need']:.2g} times larger", "same runs", "the walk cannot make the paper's f^-4.17")
     lab, r8 = lab_frame_rows(ctx, runs)
+    delta_row(ctx, lo)
     if ctx.quick:
-        ctx.check("S(f) slope at high f, R = 0.1", np.mean(hi), -4.04, -3.94, "FINDINGS §10")
+        ctx.check("S(f) slope at high f, R = 0.1", np.mean(hi), -4.04, -3.94, "FINDINGS §10",
+                  sanity="-4 for any ballistic flight")
         ctx.check("S_X / S_com at f = 1", w["ratio1"], 0, 1e-2, "FINDINGS §4")
     fig = None if ctx.quick else figure(ctx, w)
     ctx.text("Fig. 11: tracer diffusion", paragraphs(runs, w, hi, lo, cpp, lab, r8), fig,
