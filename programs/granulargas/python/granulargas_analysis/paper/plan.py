@@ -12,7 +12,7 @@ import tomllib
 
 ANALYSIS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # The modules the report's numbers come from (not the figures of a run, not the findings).
-REPORT_MODULES = ["stats.py", "theory.py", "folders.py", "tables.py", "paper"]
+REPORT_MODULES = ["stats.py", "theory.py", "folders.py", "tables.py", "verdicts.py", "paper"]
 
 
 def load(path):
