@@ -28,7 +28,8 @@ MARGIN = 0.25
 RULE = ("A verdict compares ours, the mean over independent seeds with its standard error e, with the reference "
         "value ref (the paper's or theory's): it is *agrees* when |ours - ref| <= 2 sqrt(e^2 + e_sys^2 + e_ref^2 + "
         "(rel ref)^2), else *disagrees*. Where the paper's value is one run's (b'), ours is also compared as one run: "
-        "e is then a single run's spread about our mean, s sqrt(1 + 1/n) with s the per-seed standard deviation. e_sys is an error of ours that more seeds do not reduce (only the fit range "
+        "e is then a single run's spread about our mean, s sqrt(1 + 1/n) with s the per-seed standard deviation. "
+        "e_sys is an error of ours that more seeds do not reduce (only the fit range "
         "of mu), e_ref the reference's own stated error (the paper's +-), rel an allowance for how precisely the "
         "reference is known, with its reason; where a row states neither, rel is the rounding of the value as the "
         "paper prints it (half a unit of its last digit). Where ours is one fit (lambda, c0, s0) e is that fit's "
@@ -125,7 +126,7 @@ class Verdict:
         if self.single:
             ours += ", one run's spread"
 
-        ref = self.printed + (f" +- {self.ref_err:g}" if self.ref_err else "")
+        ref = self.printed + (f" +- {self.ref_err:.2g}" if self.ref_err else "")
         allow = f"{self.rel * 100:.2g} %: {self.why}" if self.rel else "none" + (f": {self.why}" if self.why else "")
         if self.sys_err:
             allow += f"; e_sys {self.sys_err:.2g}"

@@ -8,6 +8,7 @@ from .. import theory
 from ..stats import collision_rate_fit, mean_err, pm
 from .context import N0, PAPER, PHI, paper_fit, plt
 
+FIT_08 = "R = 0.8, beyond the R = 0.2 .. 0.5 of its Fig. 2(a)"
 FIT_WHY = ("the paper's fit evaluated at R = 0.1, not a measured point: a fit of that form misses single points "
            "by a few per cent (see the refit of Fig. 2)")
 
@@ -27,7 +28,8 @@ def steady_rows(ctx):
     ctx.row("collision rate gamma at R = 0.1, steady (whole system, per unit time)", "2927 (its Fig. 2 fit)",
             f"{pm(g, 4)} rotate anyway; {pm(gn, 4)} with the repeats left out" + (f"; {oth}" if oth else ""),
             f"{theory.gamma_enskog(N0, PHI, np.mean([r['T_g'] for r in pol])):.0f} (Enskog-Henderson at the measured T_g)",
-            f"{meas:g} time units after 30", ctx.verdict("gamma, R = 0.1, rotate anyway, against the paper's fit", g, 2927, rel=0.03, why=FIT_WHY) +
+            f"{meas:g} time units after 30",
+            ctx.verdict("gamma, R = 0.1, rotate anyway, against the paper's fit", g, 2927, rel=0.03, why=FIT_WHY) +
             " rotating anyway; " + ctx.verdict("gamma, R = 0.1, repeats left out, against the paper's fit", gn,
                                               2927, rel=0.03, why=FIT_WHY) + " without the repeats")
     ctx.row("gamma at R = 0.1, the first 7 time units after a random start (E0 = 1.652e-3, m = 2)",
@@ -64,7 +66,7 @@ def enskog_rows(ctx):
             f"{r8[0]['measure']:g} time units" if r8 else "-",
             "with the paper's fit: " + ctx.verdict("gamma, R = 0.8, against the paper's fit extrapolated", g8,
                                                    paper_fit(0.8), printed=f"{paper_fit(0.8):.1f}", rel=0.03,
-                                                   why=FIT_WHY.replace("R = 0.1", "R = 0.8, extrapolated from R <= 0.5"))
+                                                   why=FIT_WHY.replace("R = 0.1", FIT_08))
             + "; with Enskog: " + ctx.verdict("gamma / Enskog, R = 0.8", ratio8, 1.0, rel=0.005,
                                               why="Enskog-Henderson is an approximation (allowed 0.5 %)"))
     return r8, g8, ratio8

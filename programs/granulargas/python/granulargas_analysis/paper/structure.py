@@ -55,7 +55,7 @@ def seed_fits(inel, el, S, Se, lo, hi, errors=False):
     else:
         base, err = [el[S]] * n, Se * math.sqrt(n)
     fits = [wfit(inel["k"], s - b, err, lo, hi) for s, b in zip(inel[S + "_seeds"], base)]
-    return ([f[0] for f in fits], [f[1] for f in fits]) if errors else [f[0] for f in fits]
+    return ([f[0] for f in fits], [f[1] for f in fits], [f[2] for f in fits]) if errors else [f[0] for f in fits]
 
 
 def exponents(inel, el):
@@ -73,9 +73,10 @@ def exponents(inel, el):
             loc.append((a, b, wfit(k, Sr, Sre, a / sig, b / sig)[0], wfit(k, Sv, Sve, a / sig, b / sig)[0]))
             loc_seeds.append((seed_fits(inel, el, "S_rho", Sre, a / sig, b / sig),
                               seed_fits(inel, el, "S_v", Sve, a / sig, b / sig)))
-    e1, e2 = seed_fits(inel, el, "S_rho", Sre, lo, hi, True)[1], seed_fits(inel, el, "S_v", Sve, lo, hi, True)[1]
+    _, e1, c1 = seed_fits(inel, el, "S_rho", Sre, lo, hi, True)
+    e2 = seed_fits(inel, el, "S_v", Sve, lo, hi, True)[1]
     return dict(b1=seed_fits(inel, el, "S_rho", Sre, lo, hi), b2=seed_fits(inel, el, "S_v", Sve, lo, hi),
-                fit_err=(float(np.median(e1)), float(np.median(e2))), paired=paired(inel, el), n_el=el["n"],
+                fit_err=(float(np.median(e1)), float(np.median(e2))), fit_chi2=float(np.median(c1)), paired=paired(inel, el), n_el=el["n"],
                 f1=seed_fits(inel, el, "S_rho", Sre, klo, khi), f2=seed_fits(inel, el, "S_v", Sve, klo, khi),
                 s0=ps[0], s0e=math.sqrt(cs[0, 0] * max(1, chs)), k=k, sig=sig, Sr=Sr, Sv=Sv, loc=loc,
                 loc_seeds=loc_seeds, n=inel["n"], measure=inel["measure"], kmin=k[0] * sig)
@@ -111,9 +112,12 @@ def independence(v):
         return f"Per-seed fits: {base}; {fit}{few}."
     big = v["fit_err"][0] > 2 * sd1 or v["fit_err"][1] > 2 * sd2
     return (f"Per-seed fits: {base}; {fit} against the seeds' standard deviation {sd1:.2g} and {sd2:.2g}" +
-            (": the fit error is more than twice the scatter, so either one run's k bins are not independent "
-             "(which the fit's weights assume) or the seeds agree by chance; the +- quoted is the seeds' scatter, "
-             "and the fit error bounds how wrong it could be" if big else ": the two agree within a factor 2") +
+            (f": the fit error is more than twice the scatter. It is scaled by sqrt(chi2/dof), and one run's chi2/dof "
+             f"(median, beta1) is {v['fit_chi2']:.1f}" + (": chi2 measures how far S is from one power law over the range "
+             "(a curvature every seed shares), not noise, so the seeds' scatter is the statistical error quoted and "
+             "the fit error says how ill-defined a single exponent over this range is" if v["fit_chi2"] > 3 else
+             ": not a misfit, so the seeds may agree by chance and the fit error is the safer error") if big else
+             ": the two agree within a factor 2") +
             f"{few}.")
 
 
