@@ -6,6 +6,7 @@ import os
 
 import numpy as np
 
+from ..verdicts import Verdict
 from .campaigns import campaign_runs
 
 N0, PHI = 1024, 0.16
@@ -18,8 +19,9 @@ FINDINGS = "reproduction/findings.md"
 class Ctx:
     def __init__(self, d, quick):
         self.dir, self.quick = d, quick
-        self.rows, self.checks, self.sections, self.figures = [], [], [], {}
+        self.rows, self.checks, self.sections, self.figures, self.verdicts = [], [], [], {}, []
         self.figdir = os.path.join(d, "figures")
+        self.shared = {}  # what one figure's analysis hands a later one (Fig. 11's delta takes Fig. 9's beta2)
 
     def runs(self, campaign, **params):
         """The finished runs of a campaign, as views (campaigns.py), those with the given values."""
@@ -36,9 +38,19 @@ class Ctx:
     def row(self, quantity, paper, ours, theory_, length, verdict):
         self.rows.append((quantity, paper, ours, theory_, length, verdict))
 
-    def check(self, what, value, lo, hi, basis):
-        """A --quick band: value must lie in [lo, hi]."""
+    def verdict(self, what, ours, ref, **kw):
+        """A verdict under the report's rule (verdicts.py): ours the per-seed values (or, with fit=True,
+        one fit's (value, error)) against ref; its summary text, and the verdict kept for the rule's table."""
+        v = Verdict(what, ours, ref, **kw)
+        self.verdicts.append(v)
+        return v.short()
+
+    def check(self, what, value, lo, hi, basis, sanity=None):
+        """A --quick band: value must lie in [lo, hi]. sanity: why the band is a sanity check (something
+        that fixes the value whatever the model's physics does), not a test of the physics."""
         ok = bool(np.isfinite(value) and lo <= value <= hi)
+        if sanity:
+            basis += f"; a sanity check, not a test: {sanity}"
         self.checks.append((what, value, lo, hi, basis, ok))
 
     def text(self, title, paragraphs, fig=None, caption=None):
