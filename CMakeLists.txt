@@ -65,6 +65,7 @@ set(GG_SOURCES
   src/engine/disk_kinds.cpp
   src/engine/engine_general.cpp
   src/engine/engine_kick.cpp
+  src/engine/speed_guard.cpp
   src/engine/engine_predict.cpp
   src/engine/engine_state.cpp
   src/engine/near_list.cpp

@@ -6,6 +6,7 @@
    Part of the hostile suite (support/hostile.h): 0.1.0 functions only, so
    that it also runs against the 0.1.0 library, where each test failed. */
 #include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -73,6 +74,81 @@ static void test_overflowing_velocities(void** state) {
    system's time scale sigma / u, u = max(dV, sqrt(2 kT / m)):
    GG_MIN_KICK_PERIOD_FRACTION (1e-7, spelled out: 0.1.0's header has no
    such name) of it. */
+/* What a run reaches, a checkpoint reads: dV may be as large as the speed
+   limit itself, and kicks accumulate (the centre of mass's removal adds to
+   them at once). A gas of 16 disks kicked at its limit would pass it within
+   a few kicks; the advance stops before the kick that would, with
+   GG_ERR_OUT_OF_RANGE naming the limit, and the state it stops in saves,
+   loads and stops again there. The library once ran on past the limit and
+   wrote checkpoints it then refused to load. */
+static void test_kicks_stop_at_the_speed_limit(void** state) {
+    (void)state;
+    watchdog("test_kicks_stop_at_the_speed_limit", 20);
+    const int64_t n = 16;
+    gg_config c = test_config();
+    c.n_particles = n;
+    c.box_length = 1.0;
+    c.area_fraction = 0.05;
+    c.restitution = 1.0;   /* elastic: a driven gas that only heats up */
+    c.init_velocities = GG_INIT_AT_REST;
+    /* The limit of m N v^2 (mass 1, N = 16), below that of (v L)^2. */
+    const double vmax = sqrt(GG_MAGNITUDE_LIMIT / (double)n);
+    c.kick_amplitude = vmax;
+    c.kick_period = 1e-3 / vmax;
+    gg_sim* sim = create_sim(&c);
+    gg_status st = GG_OK;
+    for (int k = 0; k < 1000 && st == GG_OK; ++k) st = gg_sim_advance_events(sim, 1);
+    assert_int_equal(st, GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_sim_last_error(sim), "GG_MAGNITUDE_LIMIT"));
+    assert_non_null(strstr(gg_sim_last_error(sim), "kick"));
+    double v[32];
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 32));
+    for (int k = 0; k < 32; ++k) assert_true(fabs(v[k]) <= vmax);
+    const gg_stats s = read_stats(sim);
+    assert_true(isfinite(s.kinetic_energy) && isfinite(s.energy_injected));
+    assert_gg_ok(gg_sim_validate(sim, NULL));
+    assert_round_trip_stops_again(sim);
+    assert_gg_ok(gg_sim_destroy(sim));
+    watchdog_off();
+}
+
+/* A collision can take a disk past the limit too: two equal disks, each
+   with components 0.9 of it, (a, a) and (-a, a), meeting along (1, 1) leave
+   one at rest and the other at (0, 2a). The advance stops before it, and
+   the state saves and loads. */
+static void test_collision_stops_at_the_speed_limit(void** state) {
+    (void)state;
+    watchdog("test_collision_stops_at_the_speed_limit", 20);
+    gg_config c = test_config();
+    c.n_particles = 2;
+    c.box_length = 1.0;
+    c.area_fraction = 0.05;
+    c.restitution = 1.0;
+    c.rotation_max = 0.0;
+    c.drive = GG_DRIVE_NONE;
+    c.init_velocities = GG_INIT_AT_REST;
+    gg_sim* sim = create_sim(&c);
+    const double sigma = sim_diameter(sim);
+    const double a = 0.9 * sqrt(GG_MAGNITUDE_LIMIT / 2.0);
+    /* In contact along (1, 1) / sqrt 2 after closing a gap of 0.01 along x
+       at the relative speed 2a. */
+    const double x[4] = {0.3, 0.3, 0.3 + sigma / sqrt(2.0) + 0.01, 0.3 + sigma / sqrt(2.0)};
+    const double v[4] = {a, a, -a, a};
+    assert_gg_ok(gg_sim_set_positions(sim, x, 4));
+    assert_gg_ok(gg_sim_set_velocities(sim, v, 4));
+    assert_int_equal(gg_sim_advance_time(sim, 0.02 / a), GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_sim_last_error(sim), "collision of disks"));
+    assert_non_null(strstr(gg_sim_last_error(sim), "GG_MAGNITUDE_LIMIT"));
+    double after[4];
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, after, 4));
+    assert_memory_equal(v, after, sizeof v);
+    assert_int_equal(read_stats(sim).collisions, 0);
+    assert_gg_ok(gg_sim_validate(sim, NULL));
+    assert_round_trip_stops_again(sim);
+    assert_gg_ok(gg_sim_destroy(sim));
+    watchdog_off();
+}
+
 static void test_kick_period_too_small(void** state) {
     (void)state;
     watchdog("test_kick_period_too_small", 30);
@@ -224,6 +300,8 @@ int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_overflowing_configs),
         cmocka_unit_test(test_overflowing_velocities),
+        cmocka_unit_test(test_kicks_stop_at_the_speed_limit),
+        cmocka_unit_test(test_collision_stops_at_the_speed_limit),
         cmocka_unit_test(test_kick_period_too_small),
         cmocka_unit_test(test_reserved_field_must_be_zero),
         cmocka_unit_test(test_tiny_sample_intervals),

@@ -437,6 +437,44 @@ static void test_speed_limits_per_species(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+/* fuzz_mixture: 36 disks, a species of mass 2 kicked at 1.09e139, just
+ * within its limit sqrt(GG_MAGNITUDE_LIMIT / (m N)) = 1.18e139: the kicks
+ * added up past it and the run wrote a checkpoint the loader refused. The
+ * advance now stops before the kick that would pass a species' limit, and
+ * what it stops at saves and loads. */
+static void test_mixture_kicks_stop_at_the_speed_limit(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 36;
+    c.box_length = 1.0;
+    c.area_fraction = 0.05;
+    c.init_velocities = GG_INIT_AT_REST;
+    int64_t counts[2] = {18, 18};
+    const double m[2] = {1.0, 2.0};
+    const double limit[2] = {sqrt(GG_MAGNITUDE_LIMIT / 36.0), sqrt(GG_MAGNITUDE_LIMIT / 72.0)};
+    const double dv[2] = {0.5 * limit[0], 1.09e139};
+    c.kick_period = 1e-3 / dv[1];
+    gg_mixture mix;
+    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
+    mix.species_count = 2;
+    mix.counts = counts;
+    mix.masses = m;
+    mix.kick_amplitudes = dv;
+    gg_sim* sim = create_mixture(&c, &mix);
+    gg_status st = GG_OK;
+    for (int k = 0; k < 1000 && st == GG_OK; ++k) st = gg_sim_advance_events(sim, 1);
+    assert_int_equal(st, GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_sim_last_error(sim), "GG_MAGNITUDE_LIMIT"));
+    double v[72];
+    int32_t species[36];
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 72));
+    assert_gg_ok(gg_sim_get_species(sim, species, 36));
+    for (int k = 0; k < 72; ++k) assert_true(fabs(v[k]) <= limit[species[k / 2]]);
+    assert_gg_ok(gg_sim_validate(sim, NULL));
+    assert_round_trip_stops_again(sim);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
 /* Two disks of a species near the mass bound collide head on: their
  * masses' product overflows a double, the collision must not (fuzz_mixture:
  * a pair of 1.6e159 disks went NaN). */
@@ -523,6 +561,7 @@ int main(void) {
         cmocka_unit_test(test_elastic_equipartition_and_rates),
         cmocka_unit_test(test_one_mass_measurements_refuse_mixtures),
         cmocka_unit_test(test_speed_limits_per_species),
+        cmocka_unit_test(test_mixture_kicks_stop_at_the_speed_limit),
         cmocka_unit_test(test_species_measure_fed_foreign_disks),
         cmocka_unit_test(test_heavy_pair_collides_finitely),
     };

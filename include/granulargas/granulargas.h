@@ -171,15 +171,37 @@ GG_API const char* gg_version_string(void);
 /**
  * @brief Largest magnitude the library lets its arithmetic reach, so that no
  *        energy, squared speed or sum of them overflows double precision
- *        (DBL_MAX is 1.8e308; the margin leaves room for 10^28 kicks of an
- *        elastic driven gas heating up).
+ *        (DBL_MAX is 1.8e308; the margin of 10^28 covers the sums over N
+ *        disks and the products of the collision rule).
  *
- * Refused with GG_ERR_OUT_OF_RANGE, naming the value, wherever it enters
- * (gg_sim_create(), gg_sim_set_velocities(), loading a checkpoint,
- * gg_measure_feed_sample()): a mass with m N > GG_MAGNITUDE_LIMIT or
- * m < 1 / GG_MAGNITUDE_LIMIT, and any velocity component, kick amplitude dV
- * or initial thermal speed v with m N v^2 > GG_MAGNITUDE_LIMIT or
- * (v L)^2 > GG_MAGNITUDE_LIMIT.
+ * One rule, for what enters and for what the library computes: every disk
+ * of every state a simulation holds has each velocity component v within
+ * m N v^2 <= GG_MAGNITUDE_LIMIT and (v L)^2 <= GG_MAGNITUDE_LIMIT (m its
+ * own mass, N disks, box side L), and each spin w within
+ * I w^2 N <= GG_MAGNITUDE_LIMIT (I its moment of inertia).
+ *
+ * - Where values enter they are refused with GG_ERR_OUT_OF_RANGE, naming
+ *   the value: gg_sim_create() and gg_sim_create_mixture() (also a mass
+ *   with m N > GG_MAGNITUDE_LIMIT or m < 1 / GG_MAGNITUDE_LIMIT, a kick
+ *   amplitude dV or initial thermal speed beyond the speed above),
+ *   gg_sim_set_velocities(), gg_sim_set_angular_velocities(), loading a
+ *   checkpoint (GG_ERR_CHECKPOINT), gg_measure_feed_sample().
+ * - A run never passes it: an advance stops with GG_ERR_OUT_OF_RANGE, its
+ *   message naming GG_MAGNITUDE_LIMIT, the event and the disk, before a kick
+ *   or collision that would take a disk past it. That event is not made and
+ *   the state is the one before it (time, velocities, random streams,
+ *   counters), valid, readable and savable, and its checkpoint loads. Every
+ *   further advance stops there again until gg_sim_set_velocities() (or
+ *   gg_sim_set_angular_velocities()) gives new values. A kick amplitude may
+ *   be as large as the limit itself, so a gas kicked near it stops within
+ *   a few kicks; one that heats up stops once its speeds reach it.
+ * - What the library writes it reads: a checkpoint holds a state within the
+ *   limit, which the loader accepts.
+ *
+ * The cost is nil in practice: kicks and collisions are checked one by one
+ * only while the kinetic energy (injected less dissipated since the state
+ * was set) is within a factor of about N of what the limit allows; a kick
+ * otherwise costs one comparison.
  */
 #define GG_MAGNITUDE_LIMIT 1e280
 
@@ -318,7 +340,8 @@ typedef struct gg_config {
     double kick_period;     /**< T > 0 (required when drive != NONE), and at least
                                  ::GG_MIN_KICK_PERIOD_FRACTION of the system's time scale.
                                  Default 0.002. */
-    double kick_amplitude;  /**< dV >= 0, in velocity units, within ::GG_MAGNITUDE_LIMIT. Default 0.001. */
+    double kick_amplitude;  /**< dV >= 0, in velocity units, within ::GG_MAGNITUDE_LIMIT (a run
+                                 stops before a kick would take a disk past the limit). Default 0.001. */
     int32_t kick_distribution; /**< A ::gg_kick_distribution. Default GG_KICK_UNIFORM. */
     int32_t com_policy;     /**< A ::gg_com_policy. Default GG_COM_SUBTRACT. */
     int32_t init_positions; /**< A ::gg_init_positions. Default GG_INIT_RANDOM. */
@@ -438,6 +461,11 @@ GG_API gg_status gg_sim_get_config(const gg_sim* sim, gg_config* out);
  *         there (about 10^13 box lengths per time unit at t = 1); the disks
  *         are then filed afresh where they are, and slower velocities
  *         resume the run;
+ *         GG_ERR_OUT_OF_RANGE, the message naming ::GG_MAGNITUDE_LIMIT,
+ *         before a kick or collision that would take a disk past that
+ *         limit: the event is not made, the state is the one before it
+ *         (valid, readable, savable) and every further advance stops there
+ *         again until new velocities are set (see ::GG_MAGNITUDE_LIMIT);
  *         GG_ERR_NOT_FINITE if the state has become non-finite (a guard
  *         that the limits of ::GG_MAGNITUDE_LIMIT keep from firing);
  *         GG_ERR_BUSY.

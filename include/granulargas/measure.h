@@ -329,7 +329,9 @@ GG_API gg_status gg_measure_feed_kicks(gg_measure* measure, const gg_kick_event*
  * @param velocities 2 N values, already in the frame the measurement wants.
  * @param length     2 N.
  * @return As gg_measure_feed_collisions(); GG_ERR_ARRAY_LENGTH;
- *         GG_ERR_NOT_FINITE; GG_ERR_OUTSIDE_BOX.
+ *         GG_ERR_NOT_FINITE; GG_ERR_OUTSIDE_BOX; GG_ERR_OUT_OF_RANGE for a
+ *         velocity component beyond ::GG_MAGNITUDE_LIMIT (the rule every
+ *         state of a simulation keeps, so its lab-frame samples pass).
  */
 GG_API gg_status gg_measure_feed_sample(gg_measure* measure, double time, const double* positions,
                                         const double* velocities, int64_t length);

@@ -43,13 +43,8 @@ size_t encoded_size(const gg_sim* sim) { return gg::checkpoint_size(saved_config
 
 // What the archive cannot see: values the interface would have refused.
 std::string loaded_values_problem(const gg::Engine& e) {
-    const gg::EngineParams& p = e.params();
-    for (int32_t i = 0; i < e.size(); ++i) {
-        const double vmax = gg::speed_limit(gg::mass_of(p, i), p.n, p.box_length);
-        const gg::Vec& v = e.velocity(i);
-        if (!(std::fabs(v[0]) <= vmax && std::fabs(v[1]) <= vmax))
-            return "disk " + std::to_string(i) + " has a velocity beyond the limit of GG_MAGNITUDE_LIMIT";
-    }
+    // The rule the engine keeps every state within (engine/speed_guard.cpp).
+    if (const std::string why = e.first_past_limit(); !why.empty()) return "beyond the speed limit: " + why;
     if (!std::isfinite(e.kinetic_energy()) || !std::isfinite(e.rotational_energy()) || !std::isfinite(e.energy_injected()) ||
         !std::isfinite(e.energy_dissipated()) || !std::isfinite(e.initial_kinetic_energy()))
         return "an energy is not finite";

@@ -101,6 +101,7 @@ Failure map_run(gg_sim* sim, gg::RunResult r) {
                                              "cells faster than the clock's resolution there); set slower "
                                              "velocities");
         case gg::RunResult::LawFailed: return fail(GG_ERR_CALLBACK_FAILED, sim->engine.law_failure());
+        case gg::RunResult::SpeedLimit: return fail(GG_ERR_OUT_OF_RANGE, sim->engine.limit_failure());
         case gg::RunResult::NoLaw: return fail(GG_ERR_INVALID_ARGUMENT, sim->engine.law_failure(), "restitution_law");
         case gg::RunResult::NotFinite:
             return fail(GG_ERR_NOT_FINITE, "the state has become non-finite at t = " +

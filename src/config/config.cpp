@@ -250,11 +250,6 @@ double largest_mass(const EngineParams& p) {
     return m;
 }
 
-double speed_limit(double mass, int64_t n, double box_length) {
-    return std::min(std::sqrt(GG_MAGNITUDE_LIMIT / (mass * static_cast<double>(n))),
-                    std::sqrt(GG_MAGNITUDE_LIMIT) / box_length);
-}
-
 Failure check_speeds(const EngineParams& p, const double* v, int64_t length, const std::string& fn) {
     for (int64_t k = 0; k < length; ++k)
         if (const double vmax = speed_limit(mass_of(p, k / 2), p.n, p.box_length); !(std::fabs(v[k]) <= vmax))

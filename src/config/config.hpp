@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/failure.hpp"
+#include "common/magnitude_limit.hpp"
 #include "engine/engine.hpp"
 #include "granulargas/granulargas.h"
 
@@ -64,9 +65,6 @@ void put_collision_model(const CollisionModel& m, gg_collision_model& c);
 // ("config." or "model->").
 Failure check_collision_model(const CollisionModel& m, const char* prefix);
 
-// The largest velocity component GG_MAGNITUDE_LIMIT allows for disks of
-// mass m, n of them, in a box of side L: m n v^2 and (v L)^2 stay below it.
-double speed_limit(double mass, int64_t n, double box_length);
 // The heaviest disk's mass, and disk `id`'s.
 double largest_mass(const EngineParams& p);
 inline double mass_of(const EngineParams& p, int64_t id) {
@@ -74,7 +72,8 @@ inline double mass_of(const EngineParams& p, int64_t id) {
 }
 
 // GG_ERR_OUT_OF_RANGE naming `what` if a component of v (2 n values,
-// interleaved) exceeds speed_limit() for its disk's mass; `fn` prefixes the
+// interleaved) exceeds speed_limit() (common/magnitude_limit.hpp) for its
+// disk's mass; `fn` prefixes the
 // message.
 Failure check_speeds(const EngineParams& p, const double* v, int64_t length, const std::string& fn);
 

@@ -38,7 +38,7 @@ RunResult Engine::start_run(int64_t collision_target, int64_t event_target) {
     progress_time_ = now_;
     progress_crossings_ = counters_.cell_crossings;
     collision_extras_ = (approaching_partner_.empty() ? 0u : kTrackRepeats) |
-                        (sink_ && sink_->wants_collision_details() ? kBuildDetails : 0u);
+                        (sink_ && sink_->wants_collision_details() ? kBuildDetails : 0u) | (guarded_ ? kGuard : 0u);
     return non_finite_ ? RunResult::NotFinite : RunResult::Done;
 }
 
@@ -109,18 +109,18 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
                     refile_all();
                     return finish(RunResult::Collapse);
                 }
-                if (!process_collision<P>(i, t_internal, control)) {
+                const RunResult c = process_collision<P>(i, t_internal, control);
+                if (c != RunResult::Done) {
                     last_collision_time_ = watch_time;
                     same_time_collisions_ = watch_count;
-                    return finish(RunResult::LawFailed);
+                    return finish(c);
                 }
             }
             r = after_event(control);
-        } else if (process_kick(control)) {
-            r = after_kick(control);
         } else {
-            non_finite_ = true;
-            r = RunResult::NotFinite;
+            r = process_kick(control);
+            if (r == RunResult::NotFinite) non_finite_ = true;
+            if (r == RunResult::Done) r = after_kick(control);
         }
         if (r != RunResult::Done) return finish(r);
         if (control != Control::Continue) break;
@@ -249,12 +249,12 @@ inline void Engine::note_repeat(int32_t i, int32_t j, bool separating, bool repe
 }
 
 template <class P>
-GG_ALWAYS_INLINE bool Engine::process_collision(int32_t i, double t, Control& control) {
+GG_ALWAYS_INLINE RunResult Engine::process_collision(int32_t i, double t, Control& control) {
     const int32_t j = pending_[i].partner;
     if (pending_[j].counter != pending_[i].partner_counter) {
         ++counters_.stale_events;
         predict<P::kSized>(i, t);
-        return true;
+        return RunResult::Done;
     }
     // The partner's prediction comes after i's: start loading what it will
     // touch (its cell and its calendar entry; its pending event has just
@@ -270,10 +270,9 @@ GG_ALWAYS_INLINE bool Engine::process_collision(int32_t i, double t, Control& co
     const Vec n = dr * (1.0 / std::sqrt(norm2(dr)));
     if (!(dot(n, a.v - b.v) > 0.0)) {
         resting_contact<P::kSized>(i, j, t);
-        return true;
+        return RunResult::Done;
     }
     double R = 0.0;
-    if constexpr (!P::kGeneral) R = restitution_now(i, j, t);
     // Repeat tracking and detailed records, when the run needs either
     // (collision_extras_, one test per collision otherwise). An immediate
     // repeat: the last collision of both disks was this pair's, and it left
@@ -288,18 +287,25 @@ GG_ALWAYS_INLINE bool Engine::process_collision(int32_t i, double t, Control& co
             before[0] = a.v;
             before[1] = b.v;
         }
+        // Near the speed limit: what the collision changes, to undo it
+        // (engine/speed_guard.cpp).
+        if (extras & kGuard) save_undo(i, j);
     }
+    if constexpr (!P::kGeneral) R = restitution_now(i, j, t);
     CollisionRule::Outcome out;
     // General scenes: the rule's part of the detailed record (restitutions,
     // spins, species), filled whether or not a record is built.
     GeneralCollision general;
     if constexpr (P::kGeneral) {
-        if (!collide_general(i, j, t, n, out, general)) return false;
+        if (!collide_general(i, j, t, n, out, general)) return RunResult::LawFailed;
         R = general.restitution;
     } else {
         out = rule_.rotation_max > 0.0 ? rule_.apply(a.v, b.v, n, rng_.rotation, R) : rule_.reflect(a.v, b.v, n, R);
     }
-    if (extras & kTrackRepeats) note_repeat(i, j, out.separating, repeat);
+    if (extras) {
+        if ((extras & kGuard) && !pair_within_limit(i, j, t)) return RunResult::SpeedLimit;
+        if (extras & kTrackRepeats) note_repeat(i, j, out.separating, repeat);
+    }
     // The new velocities' positions at the epoch, so that both disks are at
     // ri, rj at time t.
     a.r = ri - a.v * dt;
@@ -326,7 +332,7 @@ GG_ALWAYS_INLINE bool Engine::process_collision(int32_t i, double t, Control& co
         if (extras & kBuildDetails) detail = detail_of<P>(before, a.v, b.v, n, out, R, repeat, general);
         control = report_collision(i, j, t, ri + 0.5 * dr, out, extras & kBuildDetails ? &detail : nullptr);
     }
-    return true;
+    return RunResult::Done;
 }
 
 // The detailed record of a collision: velocities before and after, the

@@ -188,8 +188,21 @@ struct Counters {
 // Why a run returned.
 // LawFailed: the host's restitution law refused a collision (law_failure()
 // says why), which was then not processed; NoLaw: the law is the host's
-// and none is set (nothing was processed).
-enum class RunResult { Done, Stopped, CallbackFailed, NoEvents, Collapse, NotFinite, Stalled, LawFailed, NoLaw };
+// and none is set (nothing was processed); SpeedLimit: the next kick or
+// collision would take a disk past the speed limit (limit_failure() says
+// which; engine/speed_guard.cpp) and was not processed.
+enum class RunResult {
+    Done,
+    Stopped,
+    CallbackFailed,
+    NoEvents,
+    Collapse,
+    NotFinite,
+    Stalled,
+    LawFailed,
+    NoLaw,
+    SpeedLimit
+};
 
 // A count of collisions (or of events without kicks) that nothing can bring
 // any closer is given up (RunResult::NoEvents): exactly when every disk
@@ -271,6 +284,11 @@ public:
     // The host's restitution law (RestitutionLaw::Callback), or null.
     void set_restitution_hook(RestitutionHook* hook) { restitution_hook_ = hook; }
     const std::string& law_failure() const { return law_failure_; }
+    // Why the last run stopped with RunResult::SpeedLimit.
+    const std::string& limit_failure() const { return limit_failure_; }
+    // "" if every disk is within the speed limit (engine/speed_guard.cpp),
+    // else what the first one passed ("disk 3 a velocity component of ...").
+    std::string first_past_limit() const;
     // A pair of species' own restitution (the caller validates), or NaN to
     // follow the model's.
     void set_pair_restitution(int32_t a, int32_t b, double r);
@@ -310,8 +328,10 @@ private:
     void prefetch_disk(int32_t k) const;
     template <bool Sized>
     void process_crossing(int32_t i, double t);
+    // Done, or LawFailed (the host's law refused it) or SpeedLimit (it would
+    // pass the speed limit): then nothing changed.
     template <class P>
-    bool process_collision(int32_t i, double t, Control& control);  // false: the host's law refused it
+    RunResult process_collision(int32_t i, double t, Control& control);
     template <bool Sized>
     void resting_contact(int32_t i, int32_t j, double t);
     double restitution_now(int32_t i, int32_t j, double t);
@@ -361,7 +381,10 @@ private:
     bool law_restitution(int32_t i, int32_t j, double t, const Vec& n, double& e, double& beta);
     double kick_all_general(Vec& momentum, double& fastest2);
     // engine_kick.cpp: kicks and the choice between the list and the grid.
-    bool process_kick(Control& control);  // false: the kick left a non-finite energy
+    // Done; NotFinite (the kick left a non-finite energy); SpeedLimit (it
+    // would pass the speed limit, and was not made: nothing changed).
+    RunResult process_kick(Control& control);
+    double apply_kick(double& speed);
     double kick_all(Vec& vsum, double& fastest2);
     void plan_window(double speed, double span);
     void start_list(double skin);
@@ -375,6 +398,16 @@ private:
     void reset_collapse_watch();
     RunResult check_progress();
     RunResult bookkeeping();
+    // speed_guard.cpp: the speed limit (RunResult::SpeedLimit).
+    void init_speed_guard();
+    void note_new_energy(double energy);
+    double energy_bound() const;
+    void update_guard();
+    bool kick_may_pass_limit() const;
+    bool kick_within_limit(double& injected, double& speed);
+    void save_undo(int32_t i, int32_t j);
+    bool pair_within_limit(int32_t i, int32_t j, double t);
+    std::string past_limit(int32_t k) const;
     // saved_state.cpp: what a restored state does not keep.
     void rebuild_derived(const SavedState& s);
     // renumber.cpp: the storage order.
@@ -474,8 +507,33 @@ private:
     bool non_finite_ = false;
     // What process_collision does beyond the rule in this run: track
     // repeats (approaching_partner_ kept) and build detailed records.
-    static constexpr uint32_t kTrackRepeats = 1, kBuildDetails = 2;
+    // kGuard: check each collision against the speed limit.
+    static constexpr uint32_t kTrackRepeats = 1, kBuildDetails = 2, kGuard = 4;
     uint32_t collision_extras_ = 0;
+    // The speed limit (engine/speed_guard.cpp): each kind's largest velocity
+    // component, and the least of them; the energy up to which no collision
+    // can reach a limit; how far one kick can move a component; the energy
+    // at the last new state, and injected less dissipated energy then;
+    // whether collisions are checked; what a refused event would have
+    // done; what a checked collision changes, to undo it.
+    // A kick is checked when sqrt(E speed2_per_energy_) + kick_reach_ may
+    // pass kick_room_.
+    std::vector<double> kind_limit_;
+    double guard_energy_ = 0.0;
+    double speed2_per_energy_ = 0.0;
+    double kick_reach_ = 0.0;
+    double kick_room_ = 0.0;
+    double energy_ref_ = 0.0;
+    double balance_ref_ = 0.0;
+    bool guarded_ = false;
+    std::string limit_failure_;
+    struct Undo {
+        Vec vi, vj;
+        double wi = 0.0, wj = 0.0;
+        double ti = 0.0, tj = 0.0;
+        Xoshiro256pp rotation;
+    };
+    Undo undo_;
     CompensatedSum injected_;
     CompensatedSum dissipated_;
     double initial_energy_ = 0.0;

@@ -5,21 +5,13 @@
 // amplitude on disks of per-species mass; the energies with those masses.
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "collision/restitution_law.hpp"
+#include "common/number_text.hpp"
 #include "engine/engine.hpp"
 
 namespace gg {
 
-namespace {
-std::string num(double x) {
-    std::ostringstream s;
-    s.precision(17);
-    s << x;
-    return s.str();
-}
-}  // namespace
 
 // The normal restitution of slots i and j meeting at time t along n (and the
 // tangential one, which holds the model's on entry), before the TC model:
@@ -69,14 +61,14 @@ bool Engine::law_restitution(int32_t i, int32_t j, double t, const Vec& n, doubl
         return true;
     }
     const std::string where = " for the collision of disks " + std::to_string(im.i) + " and " + std::to_string(im.j) +
-                              " at t = " + num(t) + " (normal speed " + num(gn) + "); the collision was not processed";
+                              " at t = " + number_text(t) + " (normal speed " + number_text(gn) + "); the collision was not processed";
     if (!answered)
         law_failure_ = "the restitution callback failed" + (why.empty() ? std::string() : ": " + why) + where;
     else if (!(e_host >= 0.0 && e_host <= 1.0))
-        law_failure_ = "the restitution callback returned the normal restitution " + num(e_host) +
+        law_failure_ = "the restitution callback returned the normal restitution " + number_text(e_host) +
                        ", which is not in [0, 1]" + where;
     else
-        law_failure_ = "the restitution callback returned the tangential restitution " + num(beta_host) +
+        law_failure_ = "the restitution callback returned the tangential restitution " + number_text(beta_host) +
                        ", which is not in [-1, 1]" + where;
     return false;
 }
@@ -186,6 +178,7 @@ void Engine::set_spins(const std::vector<double>& w) {
     injected_.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy() + rotational_energy();
+    note_new_energy(initial_energy_);
 }
 
 }  // namespace gg

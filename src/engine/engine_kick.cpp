@@ -40,7 +40,10 @@ double Engine::kick_all(Vec& vsum, double& fastest2) {
     return sums.gain[0] + sums.gain[1];
 }
 
-bool Engine::process_kick(Control& control) {
+// The kick's velocities, at next_kick_ (now_ follows): every disk's
+// increment and, if so set, the centre of mass's velocity removed. Returns
+// the energy injected; `speed` gets a bound on every speed after the kick.
+double Engine::apply_kick(double& speed) {
     now_ = next_kick_;
     const double m = params_.mass;
     // Disks of one kind (the paper's gas, and rough disks or a law alone)
@@ -50,7 +53,7 @@ bool Engine::process_kick(Control& control) {
     Vec vsum;
     double fastest2 = 0.0;
     double injected = plain ? m * kick_all(vsum, fastest2) : kick_all_general(vsum, fastest2);
-    double speed = std::sqrt(fastest2);  // a bound on every speed after the kick
+    speed = std::sqrt(fastest2);
     if (params_.com == ComPolicy::Subtract) {
         const double total = plain ? 0.0 : total_mass();
         const Vec mean = plain ? vsum * (1.0 / params_.n) : vsum * (1.0 / total);
@@ -59,7 +62,20 @@ bool Engine::process_kick(Control& control) {
         for (Motion& d : motion_) d.v -= mean;
         speed += std::sqrt(norm2(mean));
     }
+    return injected;
+}
+
+RunResult Engine::process_kick(Control& control) {
+    double speed = 0.0, injected = 0.0;
+    // Near the speed limit only (engine/speed_guard.cpp): a kick that would
+    // pass it is not made.
+    if (kick_may_pass_limit()) {
+        if (!kick_within_limit(injected, speed)) return RunResult::SpeedLimit;
+    } else {
+        injected = apply_kick(speed);
+    }
     injected_.add(injected);
+    update_guard();
     ++counters_.kicks;
     for (const int32_t k : approaching_set_) approaching_partner_[static_cast<size_t>(k)] = -1;
     approaching_set_.clear();
@@ -75,9 +91,9 @@ bool Engine::process_kick(Control& control) {
     }
     if (sink_ && sink_->wants_kicks())
         control = sink_->on_kick(KickRecord{now_, counters_.kicks, injected});
-    // Speeds the interface accepts cannot overflow here (GG_MAGNITUDE_LIMIT);
-    // this is the guard of last resort against running on a non-finite state.
-    return std::isfinite(injected);
+    // The speed limit keeps every energy finite; this is the guard of last
+    // resort against running on a non-finite state.
+    return std::isfinite(injected) ? RunResult::Done : RunResult::NotFinite;
 }
 
 // Listed for the coming window while the list covers it for disks up to

@@ -52,6 +52,8 @@ Engine::Engine(const EngineParams& p)
     for (int32_t k = 0; k < p.n; ++k) id_of_[k] = k;
     derive_slots();
     kinds_.build(p.n, p.mixture, p.mass, p.diameter, p.inertia, p.drive.amplitude, p.model, slot_of_);
+    init_speed_guard();
+    note_new_energy(0.0);
 }
 
 Vec Engine::mean_velocity() const {
@@ -93,6 +95,7 @@ void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
     injected_.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy() + rotational_energy();
+    note_new_energy(initial_energy_);
     set_positions(r);
 }
 
@@ -105,6 +108,7 @@ void Engine::set_velocities(const std::vector<Vec>& v) {
     injected_.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy() + rotational_energy();
+    note_new_energy(initial_energy_);
     predict_all();
 }
 

@@ -274,6 +274,8 @@ std::string Engine::restore(const SavedState& s) {
     const Check c = check();
     if (!c.finite || !c.inside) return c.message;
     if (c.worst_overlap > 1e-9) return "disks overlap by " + std::to_string(c.worst_overlap);
+    // The speed guard from the state itself, not from the energies the file claims.
+    note_new_energy(kinetic_energy() + rotational_energy());
     file_all();
     return "";
 }

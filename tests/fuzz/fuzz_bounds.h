@@ -8,6 +8,7 @@
 #define GG_FUZZ_BOUNDS_H
 
 #include <math.h>
+#include <string.h>
 
 #include "granulargas/granulargas.h"
 
@@ -125,5 +126,12 @@ static gg_status run_bounded_observed(gg_sim* sim, int detailed) {
 }
 
 static inline gg_status run_bounded(gg_sim* sim) { return run_bounded_observed(sim, 0); }
+/* How a bounded run may end: done, a count never reached, a collapse, or
+   before a kick or collision that would pass the speed limit (the message
+   names GG_MAGNITUDE_LIMIT). */
+static inline int gg_fuzz_run_ended_well(const gg_sim* sim, gg_status st) {
+    if (st == GG_ERR_OUT_OF_RANGE) return strstr(gg_sim_last_error(sim), "GG_MAGNITUDE_LIMIT") != NULL;
+    return st == GG_OK || st == GG_ERR_NO_EVENTS || st == GG_ERR_COLLAPSE;
+}
 
 #endif

@@ -34,7 +34,7 @@ static void load_and_run(const uint8_t* data, size_t size) {
     }
     if (gg_sim_validate(sim, NULL) != GG_OK) __builtin_trap();
     const gg_status st = run_bounded_observed(sim, size % 2);
-    if (st != GG_OK && st != GG_ERR_NO_EVENTS && st != GG_ERR_COLLAPSE) __builtin_trap();
+    if (!gg_fuzz_run_ended_well(sim, st)) __builtin_trap();
     gg_sim_destroy(sim);
 }
 

@@ -18,7 +18,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         return 0;
     }
     const gg_status st = run_bounded(sim);
-    if (st != GG_OK && st != GG_ERR_NO_EVENTS && st != GG_ERR_COLLAPSE) __builtin_trap();
+    if (!gg_fuzz_run_ended_well(sim, st)) __builtin_trap();
     double overlap = 0.0;
     if (gg_sim_validate(sim, &overlap) != GG_OK) __builtin_trap();
     gg_sim_destroy(sim);

@@ -108,7 +108,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const gg_status st = run_bounded(sim);
     if (st == GG_ERR_CALLBACK_FAILED) {
         if (gg_sim_last_error(sim)[0] == '\0') __builtin_trap();
-    } else if (st != GG_OK && st != GG_ERR_NO_EVENTS && st != GG_ERR_COLLAPSE) {
+    } else if (!gg_fuzz_run_ended_well(sim, st)) {
         __builtin_trap();
     }
     if (gg_sim_validate(sim, NULL) != GG_OK) __builtin_trap();

@@ -53,7 +53,7 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const int in_range = first >= 0 && count >= 0 && first <= 16 && count <= 16 - first;
     if (in_range ? sr != GG_OK : sr == GG_OK) __builtin_trap();
     const gg_status st = run_bounded_observed(copy, (int)(size % 2));
-    if (st != GG_OK && st != GG_ERR_NO_EVENTS && st != GG_ERR_COLLAPSE) __builtin_trap();
+    if (!gg_fuzz_run_ended_well(copy, st)) __builtin_trap();
     if (gg_sim_validate(copy, NULL) != GG_OK) __builtin_trap();
     gg_sim_destroy(copy);
     return 0;

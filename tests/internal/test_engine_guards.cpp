@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The engine's guards of last resort, fed states the C interface refuses
-// (so they cannot be reached through it): a run on a state whose kicks
-// overflow, or whose velocities are NaN, stops with RunResult::NotFinite
-// instead of looping. Internal unit test.
+// The engine's guards, fed states the C interface refuses (so they cannot
+// be reached through it): a run whose kicks would overflow stops before the
+// first with RunResult::SpeedLimit; one whose velocities are NaN stops with
+// RunResult::NotFinite instead of looping. Internal unit test.
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -13,6 +13,7 @@ extern "C" {  // Debian's cmocka.h has no C++ guard
 
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "engine/engine.hpp"
@@ -41,15 +42,20 @@ std::vector<gg::Vec> lattice(int32_t n) {
     return r;
 }
 
+// The speed limit (engine/speed_guard.cpp) refuses the first kick, before
+// it is made: nothing overflows.
 void overflowing_kicks_stop_the_run(void**) {
     gg::Engine e(driven(64));
     e.set_state(lattice(64), std::vector<gg::Vec>(64));
     constexpr int64_t none = std::numeric_limits<int64_t>::max();
     const double inf = std::numeric_limits<double>::infinity();
-    assert_true(e.run(inf, 1000, none) == gg::RunResult::NotFinite);
-    assert_true(e.counters().kicks >= 1 && e.counters().kicks <= 2);
+    assert_true(e.run(inf, 1000, none) == gg::RunResult::SpeedLimit);
+    assert_true(e.counters().kicks == 0);
+    assert_true(e.velocity(5)[0] == 0.0 && e.time() == 0.0);
+    assert_true(e.limit_failure().find("GG_MAGNITUDE_LIMIT") != std::string::npos);
     // And again, at once, on the next call.
-    assert_true(e.run(inf, 1000, none) == gg::RunResult::NotFinite);
+    assert_true(e.run(inf, 1000, none) == gg::RunResult::SpeedLimit);
+    assert_true(e.counters().kicks == 0);
 }
 
 void nan_velocities_stop_the_run(void**) {

@@ -10,6 +10,8 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <cmocka.h>
 
 #include "granulargas/granulargas.h"
@@ -86,5 +88,32 @@ static inline void total_momentum(const gg_sim* sim, double p[2]) {
             fail_msg("%s = %.17g differs from %s = %.17g by %.3e relative (> %.1e)", \
                      #a, a_, #b, b_, fabs(a_ - b_) / fabs(b_), t_);                 \
     } while (0)
+
+/* A simulation that an advance stopped at the speed limit
+   (GG_MAGNITUDE_LIMIT): its checkpoint loads and saves again byte for byte,
+   and the loaded copy stops at the same event, unchanged. */
+static inline void assert_round_trip_stops_again(gg_sim* sim) {
+    int64_t size = 0;
+    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
+    unsigned char* a = malloc((size_t)size);
+    unsigned char* b = malloc((size_t)size);
+    assert_gg_ok(gg_sim_save_buffer(sim, a, size, NULL));
+    gg_sim* loaded = NULL;
+    assert_gg_ok(gg_sim_create_from_buffer(a, size, &loaded));
+    assert_gg_ok(gg_sim_save_buffer(loaded, b, size, NULL));
+    assert_memory_equal(a, b, (size_t)size);
+    /* The loaded gas stops at the same event, unchanged. */
+    const gg_stats before = read_stats(loaded);
+    assert_int_equal(gg_sim_advance_events(loaded, 10), GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_sim_last_error(loaded), "GG_MAGNITUDE_LIMIT"));
+    const gg_stats after = read_stats(loaded);
+    assert_int_equal(before.kicks, after.kicks);
+    assert_int_equal(before.collisions, after.collisions);
+    assert_gg_ok(gg_sim_save_buffer(loaded, b, size, NULL));
+    assert_memory_equal(a, b, (size_t)size);
+    assert_gg_ok(gg_sim_destroy(loaded));
+    free(a);
+    free(b);
+}
 
 #endif

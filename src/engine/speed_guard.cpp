@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The speed limit (GG_MAGNITUDE_LIMIT; common/magnitude_limit.hpp). Every
+// state the engine holds keeps each disk's velocity components within
+// speed_limit() of its mass and its spin within I w^2 N <= the limit: what
+// gg_sim_create, gg_sim_set_velocities, gg_sim_set_angular_velocities and
+// the checkpoint loader accept, so that whatever the library writes it
+// reads, and no energy can overflow. A kick or collision that would take a
+// disk past it is not made: the run stops before it (RunResult::SpeedLimit)
+// with the state as it was, and stops there again until the state changes.
+//
+// What it costs. Collisions never raise the kinetic energy E (translational
+// and rotational: restitutions in [0, 1], the rotation keeps |g|), so while
+// E stays within guard_energy_ no collision can reach the limit: every disk
+// has m v^2 <= 2E and I w^2 <= 2E, hence m N v_x^2 <= 2 N E, I w^2 N <= 2 N E
+// and (v_x L)^2 <= 2 E L^2 / m, all within a quarter of the limit (the
+// quarter leaves the tracked energy's round-off, some events x eps of it,
+// far behind). E is the energy at the last new state plus the energy kicks
+// injected less the energy collisions dissipated since: O(1) at each kick.
+// Above guard_energy_ (within a factor of about N of the limit; never in the
+// paper's regime) every collision saves what it changes and is checked. A
+// kick is checked when the speeds E allows, plus the largest increment
+// (doubled by the removal of the centre of mass's velocity), could reach
+// half the least limit: it is then made on a saved state and undone if a
+// disk passed its limit.
+#include <cmath>
+#include <string>
+
+#include "common/magnitude_limit.hpp"
+#include "common/number_text.hpp"
+#include "engine/engine.hpp"
+
+namespace gg {
+
+namespace {
+// |u| sqrt(-2 ln s / s) of the polar method (Xoshiro256pp::normal) is at
+// most sqrt(-2 ln s) = 12.01 for s >= 2^-104, its least value above 0 (u
+// and v in steps of 2^-52).
+constexpr double kLargestNormal = 13.0;
+}  // namespace
+
+// The limits of the scene's kinds; called once the kinds are built.
+void Engine::init_speed_guard() {
+    const int32_t kinds = kinds_.count();
+    const double L = params_.box_length;
+    kind_limit_.assign(static_cast<size_t>(kinds), 0.0);
+    double m_min = kinds_.kind(0).mass, least = 0.0, amplitude = 0.0;
+    for (int32_t s = 0; s < kinds; ++s) {
+        const DiskKinds::Kind& k = kinds_.kind(s);
+        kind_limit_[static_cast<size_t>(s)] = speed_limit(k.mass, params_.n, L);
+        least = s == 0 ? kind_limit_[0] : std::min(least, kind_limit_[static_cast<size_t>(s)]);
+        m_min = std::min(m_min, k.mass);
+        amplitude = std::max(amplitude, k.amplitude);
+    }
+    const double n = static_cast<double>(params_.n);
+    guard_energy_ = 0.25 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * m_min / (L * L));
+    speed2_per_energy_ = 2.0 / m_min;
+    if (params_.drive.distribution == KickDistribution::Gaussian) amplitude *= kLargestNormal / std::sqrt(3.0);
+    kick_reach_ = amplitude;
+    kick_room_ = 0.5 * least / (params_.com == ComPolicy::Subtract ? 2.0 : 1.0);
+}
+
+// A new state of kinetic energy `energy` (translational and rotational).
+void Engine::note_new_energy(double energy) {
+    energy_ref_ = energy;
+    balance_ref_ = injected_.value() - dissipated_.value();
+    update_guard();
+}
+
+double Engine::energy_bound() const { return energy_ref_ + (injected_.value() - dissipated_.value()) - balance_ref_; }
+
+// Collisions are checked while the energy may let one reach a limit (and
+// while it is not finite: then the check refuses every collision).
+void Engine::update_guard() {
+    guarded_ = !(energy_bound() <= guard_energy_);
+    collision_extras_ = (collision_extras_ & ~kGuard) | (guarded_ ? kGuard : 0u);
+}
+
+bool Engine::kick_may_pass_limit() const {
+    const double speed = std::sqrt(std::max(energy_bound(), 0.0) * speed2_per_energy_);
+    return !(speed + kick_reach_ <= kick_room_);
+}
+
+// "" if slot k is within its limits, else what it passed.
+std::string Engine::past_limit(int32_t k) const {
+    const DiskKinds::Kind& kind = kinds_.of(k);
+    const double vmax = kind_limit_[static_cast<size_t>(kinds_.species(k))];
+    const Vec& v = motion_[static_cast<size_t>(k)].v;
+    const std::string disk = "disk " + std::to_string(id_of_[static_cast<size_t>(k)]);
+    for (int c = 0; c < kDim; ++c)
+        if (!(std::fabs(v[c]) <= vmax))
+            return disk + " a velocity component of " + number_text(v[c]) + ", beyond " + number_text(vmax) +
+                   ", the largest for which m N v^2 and (v L)^2 stay within GG_MAGNITUDE_LIMIT";
+    const double w = spin(id_of_[static_cast<size_t>(k)]);
+    if (!spin_within_limit(kind.inertia * kind.mass * kind.radius * kind.radius, w, params_.n))
+        return disk + " the spin " + number_text(w) + ", for which I w^2 N exceeds GG_MAGNITUDE_LIMIT";
+    return "";
+}
+
+std::string Engine::first_past_limit() const {
+    for (int32_t k = 0; k < params_.n; ++k)
+        if (std::string why = past_limit(k); !why.empty()) return why;
+    return "";
+}
+
+// The kick made on a saved state, kept if every disk stays within its limit;
+// else undone (false, limit_failure_ set).
+bool Engine::kick_within_limit(double& injected, double& speed) {
+    const std::vector<Motion> motion = motion_;
+    const RandomStreams streams = rng_;
+    const double now = now_, epoch = epoch_;
+    injected = apply_kick(speed);
+    const std::string why = first_past_limit();
+    if (why.empty()) return true;
+    limit_failure_ = "the kick at t = " + number_text(now_) + " would give " + why + "; the run stopped before it";
+    motion_ = motion;
+    rng_ = streams;
+    now_ = now;
+    epoch_ = epoch;
+    return false;
+}
+
+// What the collision of slots i and j may change: velocities, spins, the
+// TC model's times and the rotation's stream.
+void Engine::save_undo(int32_t i, int32_t j) {
+    undo_.vi = motion_[static_cast<size_t>(i)].v;
+    undo_.vj = motion_[static_cast<size_t>(j)].v;
+    if (kinds_.has_spin()) {
+        undo_.wi = kinds_.spins()[static_cast<size_t>(i)];
+        undo_.wj = kinds_.spins()[static_cast<size_t>(j)];
+    }
+    if (!last_collision_.empty()) {
+        undo_.ti = last_collision_[static_cast<size_t>(i)];
+        undo_.tj = last_collision_[static_cast<size_t>(j)];
+    }
+    undo_.rotation = rng_.rotation;
+}
+
+// After the collision of slots i and j at t: true if both stay within their
+// limits; else the collision is undone (false, limit_failure_ set).
+bool Engine::pair_within_limit(int32_t i, int32_t j, double t) {
+    std::string why = past_limit(i);
+    if (why.empty()) why = past_limit(j);
+    if (why.empty()) return true;
+    limit_failure_ = "the collision of disks " + std::to_string(id_of_[static_cast<size_t>(i)]) + " and " +
+                     std::to_string(id_of_[static_cast<size_t>(j)]) + " at t = " + number_text(t) +
+                     " would give " + why + "; the run stopped before it";
+    motion_[static_cast<size_t>(i)].v = undo_.vi;
+    motion_[static_cast<size_t>(j)].v = undo_.vj;
+    if (kinds_.has_spin()) {
+        kinds_.spins()[static_cast<size_t>(i)] = undo_.wi;
+        kinds_.spins()[static_cast<size_t>(j)] = undo_.wj;
+    }
+    if (!last_collision_.empty()) {
+        last_collision_[static_cast<size_t>(i)] = undo_.ti;
+        last_collision_[static_cast<size_t>(j)] = undo_.tj;
+    }
+    rng_.rotation = undo_.rotation;
+    return false;
+}
+
+}  // namespace gg
