@@ -38,7 +38,7 @@ RunResult Engine::start_run(int64_t collision_target, int64_t event_target) {
     progress_time_ = now_;
     progress_crossings_ = counters_.cell_crossings;
     collision_extras_ = (approaching_partner_.empty() ? 0u : kTrackRepeats) |
-                        (sink_ && sink_->wants_collision_details() ? kBuildDetails : 0u) | (guarded_ ? kGuard : 0u);
+                        (sink_ && sink_->wants_collision_details() ? kBuildDetails : 0u) | (collision_extras_ & kGuard);
     return non_finite_ ? RunResult::NotFinite : RunResult::Done;
 }
 

@@ -401,10 +401,23 @@ private:
     // speed_guard.cpp: the speed limit (RunResult::SpeedLimit).
     void init_speed_guard();
     void note_new_energy(double energy);
-    double energy_bound() const;
+    // The kinetic energy as the kicks and collisions since the last new
+    // state left it (up to round-off).
+    double energy_bound() const { return energy_ref_ + (injected_.value() - dissipated_.value()) - balance_ref_; }
     void update_guard();
-    bool kick_may_pass_limit() const;
-    bool kick_within_limit(double& injected, double& speed);
+    // Per kick, before it: whether it is to be checked; after it, with the
+    // energy it injected: whether the collisions until the next are.
+    bool kick_may_pass_limit() {
+        if (energy_ceiling_ <= quiet_energy_) return false;
+        update_guard();
+        return !(energy_ceiling_ <= kick_energy_);
+    }
+    void after_kick_energy(double injected) {
+        energy_ceiling_ += injected;
+        if (!(energy_ceiling_ <= quiet_energy_)) update_guard();
+    }
+    void save_before_kick();
+    bool kick_within_limit();
     void save_undo(int32_t i, int32_t j);
     bool pair_within_limit(int32_t i, int32_t j, double t);
     std::string past_limit(int32_t k) const;
@@ -513,19 +526,19 @@ private:
     // The speed limit (engine/speed_guard.cpp): each kind's largest velocity
     // component, and the least of them; the energy up to which no collision
     // can reach a limit; how far one kick can move a component; the energy
-    // at the last new state, and injected less dissipated energy then;
-    // whether collisions are checked; what a refused event would have
+    // at the last new state, and injected less dissipated energy then; what a refused event would have
     // done; what a checked collision changes, to undo it.
-    // A kick is checked when sqrt(E speed2_per_energy_) + kick_reach_ may
-    // pass kick_room_.
+    // kick_energy_: the energy up to which no kick can take a disk past a
+    // limit; quiet_energy_ the less of it and guard_energy_; energy_ceiling_
+    // a bound on the energy, the kicks' injected energy added to it, made
+    // energy_bound() again where it passes quiet_energy_.
     std::vector<double> kind_limit_;
     double guard_energy_ = 0.0;
-    double speed2_per_energy_ = 0.0;
-    double kick_reach_ = 0.0;
-    double kick_room_ = 0.0;
+    double kick_energy_ = 0.0;
+    double quiet_energy_ = 0.0;
+    double energy_ceiling_ = 0.0;
     double energy_ref_ = 0.0;
     double balance_ref_ = 0.0;
-    bool guarded_ = false;
     std::string limit_failure_;
     struct Undo {
         Vec vi, vj;
@@ -534,6 +547,12 @@ private:
         Xoshiro256pp rotation;
     };
     Undo undo_;
+    struct BeforeKick {
+        std::vector<Motion> motion;
+        RandomStreams streams{1};
+        double now = 0.0, epoch = 0.0;
+    };
+    BeforeKick before_kick_;
     CompensatedSum injected_;
     CompensatedSum dissipated_;
     double initial_energy_ = 0.0;

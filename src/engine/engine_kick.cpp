@@ -4,6 +4,7 @@
 // the cell grid.
 #include <cmath>
 
+#include "common/inline.hpp"
 #include "engine/engine.hpp"
 #include "engine/kick_pass.hpp"
 
@@ -43,7 +44,7 @@ double Engine::kick_all(Vec& vsum, double& fastest2) {
 // The kick's velocities, at next_kick_ (now_ follows): every disk's
 // increment and, if so set, the centre of mass's velocity removed. Returns
 // the energy injected; `speed` gets a bound on every speed after the kick.
-double Engine::apply_kick(double& speed) {
+GG_ALWAYS_INLINE double Engine::apply_kick(double& speed) {
     now_ = next_kick_;
     const double m = params_.mass;
     // Disks of one kind (the paper's gas, and rough disks or a law alone)
@@ -66,16 +67,15 @@ double Engine::apply_kick(double& speed) {
 }
 
 RunResult Engine::process_kick(Control& control) {
-    double speed = 0.0, injected = 0.0;
-    // Near the speed limit only (engine/speed_guard.cpp): a kick that would
-    // pass it is not made.
-    if (kick_may_pass_limit()) {
-        if (!kick_within_limit(injected, speed)) return RunResult::SpeedLimit;
-    } else {
-        injected = apply_kick(speed);
-    }
+    // Near the speed limit only (engine/speed_guard.cpp): the state before
+    // the kick is kept, and restored if the kick took a disk past its limit.
+    const bool checked = kick_may_pass_limit();
+    if (checked) save_before_kick();
+    double speed = 0.0;
+    const double injected = apply_kick(speed);
+    if (checked && !kick_within_limit()) return RunResult::SpeedLimit;
     injected_.add(injected);
-    update_guard();
+    after_kick_energy(injected);
     ++counters_.kicks;
     for (const int32_t k : approaching_set_) approaching_partner_[static_cast<size_t>(k)] = -1;
     approaching_set_.clear();

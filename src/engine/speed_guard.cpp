@@ -15,14 +15,16 @@
 // and (v_x L)^2 <= 2 E L^2 / m, all within a quarter of the limit (the
 // quarter leaves the tracked energy's round-off, some events x eps of it,
 // far behind). E is the energy at the last new state plus the energy kicks
-// injected less the energy collisions dissipated since: O(1) at each kick.
-// Above guard_energy_ (within a factor of about N of the limit; never in the
+// injected less the energy collisions dissipated since; a kick compares a
+// ceiling of it (the kicks' injected energy added up) with the lesser of
+// the two thresholds, and only past that takes E itself. Above guard_energy_ (within a factor of about N of the limit; never in the
 // paper's regime) every collision saves what it changes and is checked. A
 // kick is checked when the speeds E allows, plus the largest increment
 // (doubled by the removal of the centre of mass's velocity), could reach
 // half the least limit: it is then made on a saved state and undone if a
 // disk passed its limit.
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "common/magnitude_limit.hpp"
@@ -53,10 +55,21 @@ void Engine::init_speed_guard() {
     }
     const double n = static_cast<double>(params_.n);
     guard_energy_ = 0.25 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * m_min / (L * L));
-    speed2_per_energy_ = 2.0 / m_min;
+    // Before a kick every component is at most sqrt(2 E / m_min); the kick
+    // adds at most the largest increment, the centre of mass's removal at
+    // most as much again; within half the least limit, no check.
     if (params_.drive.distribution == KickDistribution::Gaussian) amplitude *= kLargestNormal / std::sqrt(3.0);
-    kick_reach_ = amplitude;
-    kick_room_ = 0.5 * least / (params_.com == ComPolicy::Subtract ? 2.0 : 1.0);
+    const double room = 0.5 * least / (params_.com == ComPolicy::Subtract ? 2.0 : 1.0) - amplitude;
+    kick_energy_ = room > 0.0 ? 0.5 * m_min * room * room : -std::numeric_limits<double>::infinity();
+    quiet_energy_ = std::min(guard_energy_, kick_energy_);
+}
+
+// Collisions are checked while the energy may let one pass a limit (and
+// while it is not finite: then every collision is refused).
+void Engine::update_guard() {
+    energy_ceiling_ = energy_bound();
+    const bool guarded = !(energy_ceiling_ <= guard_energy_);
+    collision_extras_ = (collision_extras_ & ~kGuard) | (guarded ? kGuard : 0u);
 }
 
 // A new state of kinetic energy `energy` (translational and rotational).
@@ -64,20 +77,6 @@ void Engine::note_new_energy(double energy) {
     energy_ref_ = energy;
     balance_ref_ = injected_.value() - dissipated_.value();
     update_guard();
-}
-
-double Engine::energy_bound() const { return energy_ref_ + (injected_.value() - dissipated_.value()) - balance_ref_; }
-
-// Collisions are checked while the energy may let one reach a limit (and
-// while it is not finite: then the check refuses every collision).
-void Engine::update_guard() {
-    guarded_ = !(energy_bound() <= guard_energy_);
-    collision_extras_ = (collision_extras_ & ~kGuard) | (guarded_ ? kGuard : 0u);
-}
-
-bool Engine::kick_may_pass_limit() const {
-    const double speed = std::sqrt(std::max(energy_bound(), 0.0) * speed2_per_energy_);
-    return !(speed + kick_reach_ <= kick_room_);
 }
 
 // "" if slot k is within its limits, else what it passed.
@@ -102,20 +101,25 @@ std::string Engine::first_past_limit() const {
     return "";
 }
 
-// The kick made on a saved state, kept if every disk stays within its limit;
-// else undone (false, limit_failure_ set).
-bool Engine::kick_within_limit(double& injected, double& speed) {
-    const std::vector<Motion> motion = motion_;
-    const RandomStreams streams = rng_;
-    const double now = now_, epoch = epoch_;
-    injected = apply_kick(speed);
+// The state a kick changes: positions, velocities, the kicks' random
+// streams, the clock and the epoch.
+void Engine::save_before_kick() {
+    before_kick_.motion = motion_;
+    before_kick_.streams = rng_;
+    before_kick_.now = now_;
+    before_kick_.epoch = epoch_;
+}
+
+// After a kick from save_before_kick(): true if every disk stays within its
+// limit; else the kick is undone (false, limit_failure_ set).
+bool Engine::kick_within_limit() {
     const std::string why = first_past_limit();
     if (why.empty()) return true;
     limit_failure_ = "the kick at t = " + number_text(now_) + " would give " + why + "; the run stopped before it";
-    motion_ = motion;
-    rng_ = streams;
-    now_ = now;
-    epoch_ = epoch;
+    motion_ = before_kick_.motion;
+    rng_ = before_kick_.streams;
+    now_ = before_kick_.now;
+    epoch_ = before_kick_.epoch;
     return false;
 }
 
