@@ -475,6 +475,48 @@ static void test_mixture_kicks_stop_at_the_speed_limit(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+/* The general collision rule's refusal: two species of equal mass, their
+ * spins kept (set to 0), the TC model on, meet as in test_hostile_values'
+ * collision at the limit: the collision that would leave one disk at twice
+ * a component of 0.9 of the limit is not made, velocities, spins and the
+ * collision count stay, and the state saves and loads. */
+static void test_general_collision_stops_at_the_speed_limit(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 2;
+    c.box_length = 1.0;
+    c.area_fraction = 0.05;
+    c.restitution = 0.9;
+    c.rotation_max = 0.0;
+    c.tc_time = 1e-300;
+    c.drive = GG_DRIVE_NONE;
+    c.init_velocities = GG_INIT_AT_REST;
+    int64_t counts[2] = {1, 1};
+    const double m[2] = {1.0, 1.0};
+    gg_mixture mix;
+    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
+    mix.species_count = 2;
+    mix.counts = counts;
+    mix.masses = m;
+    gg_sim* sim = create_mixture(&c, &mix);
+    const double sigma = sim_diameter(sim);
+    const double a = 0.9 * sqrt(GG_MAGNITUDE_LIMIT / 2.0);
+    const double x[4] = {0.3, 0.3, 0.3 + sigma / sqrt(2.0) + 0.01, 0.3 + sigma / sqrt(2.0)};
+    const double v[4] = {a, a, -a, a};
+    const double w[2] = {0.0, 0.0};
+    assert_gg_ok(gg_sim_set_positions(sim, x, 4));
+    assert_gg_ok(gg_sim_set_velocities(sim, v, 4));
+    assert_gg_ok(gg_sim_set_angular_velocities(sim, w, 2));
+    assert_int_equal(gg_sim_advance_time(sim, 0.02 / a), GG_ERR_OUT_OF_RANGE);
+    assert_non_null(strstr(gg_sim_last_error(sim), "collision of disks"));
+    double after[4];
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, after, 4));
+    assert_memory_equal(v, after, sizeof v);
+    assert_int_equal(read_stats(sim).collisions, 0);
+    assert_round_trip_stops_again(sim);
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
 /* Two disks of a species near the mass bound collide head on: their
  * masses' product overflows a double, the collision must not (fuzz_mixture:
  * a pair of 1.6e159 disks went NaN). */
@@ -562,6 +604,7 @@ int main(void) {
         cmocka_unit_test(test_one_mass_measurements_refuse_mixtures),
         cmocka_unit_test(test_speed_limits_per_species),
         cmocka_unit_test(test_mixture_kicks_stop_at_the_speed_limit),
+        cmocka_unit_test(test_general_collision_stops_at_the_speed_limit),
         cmocka_unit_test(test_species_measure_fed_foreign_disks),
         cmocka_unit_test(test_heavy_pair_collides_finitely),
     };
