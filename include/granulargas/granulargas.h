@@ -189,8 +189,11 @@ GG_API const char* gg_version_string(void);
  * - A run never passes it: an advance stops with GG_ERR_OUT_OF_RANGE, its
  *   message naming GG_MAGNITUDE_LIMIT, the event and the disk, before a kick
  *   or collision that would take a disk past it. That event is not made and
- *   the state is the one before it (time, velocities, random streams,
- *   counters), valid, readable and savable, and its checkpoint loads. Every
+ *   the state is the one before it (velocities, spins, random streams,
+ *   counters; the time is that of the last event before a refused kick, and
+ *   that of the contact for a refused collision, as for a collision a host's
+ *   restitution law refuses), valid, readable and savable, and its
+ *   checkpoint loads. Every
  *   further advance stops there again until gg_sim_set_velocities() (or
  *   gg_sim_set_angular_velocities()) gives new values. A kick amplitude may
  *   be as large as the limit itself, so a gas kicked near it stops within
