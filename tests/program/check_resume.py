@@ -104,6 +104,15 @@ run("twice", "--resume")
 n = same_outputs("whole", "twice", "interrupted twice")
 if not any(r["replayed_time"] > 0 for r in execution("twice")["replicas"]):
     failures.append("interrupted twice: the resume re-ran nothing, but measurements were recording")
+# Twice at a checkpoint's time (1.0): the resume re-runs to that checkpoint,
+# whose trajectory frames are all in the files already, and checkpoints
+# again there before writing a frame; the files' resume positions it
+# records must be where they end, not 0 (a file reopened for appending had
+# not been positioned yet, so the last resume cut the XYZ file to nothing).
+run("same_time", "--interrupt-at", "1.0", expect=3)
+run("same_time", "--resume", "--interrupt-at", "1.0", expect=3)
+run("same_time", "--resume")
+same_outputs("whole", "same_time", "interrupted twice at a checkpoint's time")
 
 # 2. A real SIGTERM, at whatever moment it lands, on a run long enough (a
 #    second or two) that it lands while the run is simulating: the signal is

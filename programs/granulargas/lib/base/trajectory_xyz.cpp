@@ -48,6 +48,15 @@ public:
             ::close(fd);
             throw std::runtime_error(path + ": " + why);
         }
+        // A stream opened for appending is positioned at the end only by its
+        // first write: until then ftell() says 0, and a checkpoint taken
+        // before the next frame (a resume that re-ran to a checkpoint whose
+        // frames are all in the file) would record 0 bytes to keep.
+        if (keep >= 0 && std::fseek(f_, 0, SEEK_END) != 0) {
+            const std::string why = std::strerror(errno);
+            std::fclose(f_);
+            throw std::runtime_error(path + ": " + why);
+        }
         const std::string L = shortest(c.box_length);
         header_ = "Lattice=\"" + L + " 0 0 0 " + L + " 0 0 0 1\" Properties=species:S:1:pos:R:3" +
                   std::string(velocities ? ":velo:R:3" : "") + ":radius:R:1" +
