@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Mixtures: creation and every bound refused by name, dense placement, the
  * species getters, checkpoints, and the physics of an elastic binary
- * (equipartition, Enskog's collision rates per pair). */
+ * (equipartition, Enskog's collision rates per pair); the bounds of magnitude
+ * are test_mixture_limits.c's. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -396,173 +397,6 @@ static void test_one_mass_measurements_refuse_mixtures(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
-/* Four disks at rest, undriven, two of mass 1 and two of `heavy`: the
- * mixtures at the mass bounds. `c` may carry other settings. */
-static gg_sim* two_and_two(gg_config c, double heavy) {
-    c.n_particles = 4;
-    c.area_fraction = 0.05;
-    c.drive = GG_DRIVE_NONE;
-    c.init_velocities = GG_INIT_AT_REST;
-    int64_t counts[2] = {2, 2};
-    const double m[2] = {1.0, heavy};
-    gg_mixture mix;
-    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
-    mix.species_count = 2;
-    mix.counts = counts;
-    mix.masses = m;
-    return create_mixture(&c, &mix);
-}
-
-/* Each disk's speed is bounded by GG_MAGNITUDE_LIMIT with its own mass: a
- * light disk may move faster than a heavy one may. Set, saved and loaded
- * (the fuzzer found a mixture whose checkpoint was refused: the bound was
- * taken with the heaviest species' mass). */
-static void test_speed_limits_per_species(void** state) {
-    (void)state;
-    gg_sim* sim = two_and_two(test_config(), 1e270);
-    /* 1e133: m N v^2 = 4e266 for the light disks, 4e536 for the heavy. */
-    double v[8] = {1e133, 0, -1e133, 0, 0, 0, 0, 0};
-    assert_gg_ok(gg_sim_set_velocities(sim, v, 8));
-    v[4] = 1e133;
-    assert_int_equal(gg_sim_set_velocities(sim, v, 8), GG_ERR_OUT_OF_RANGE);
-    assert_non_null(strstr(gg_last_error(), "disk 2"));
-    int64_t size = 0;
-    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
-    unsigned char* buf = malloc((size_t)size);
-    assert_gg_ok(gg_sim_save_buffer(sim, buf, size, NULL));
-    gg_sim* loaded = NULL;
-    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &loaded));
-    free(buf);
-    assert_gg_ok(gg_sim_destroy(loaded));
-    assert_gg_ok(gg_sim_destroy(sim));
-}
-
-/* fuzz_mixture: 36 disks, a species of mass 2 kicked at 1.09e139, just
- * within its limit sqrt(GG_MAGNITUDE_LIMIT / (m N)) = 1.18e139: the kicks
- * added up past it and the run wrote a checkpoint the loader refused. The
- * advance now stops before the kick that would pass a species' limit, and
- * what it stops at saves and loads. */
-static void test_mixture_kicks_stop_at_the_speed_limit(void** state) {
-    (void)state;
-    gg_config c = test_config();
-    c.n_particles = 36;
-    c.box_length = 1.0;
-    c.area_fraction = 0.05;
-    c.init_velocities = GG_INIT_AT_REST;
-    int64_t counts[2] = {18, 18};
-    const double m[2] = {1.0, 2.0};
-    const double limit[2] = {sqrt(GG_MAGNITUDE_LIMIT / 36.0), sqrt(GG_MAGNITUDE_LIMIT / 72.0)};
-    const double dv[2] = {0.5 * limit[0], 1.09e139};
-    c.kick_period = 1e-3 / dv[1];
-    gg_mixture mix;
-    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
-    mix.species_count = 2;
-    mix.counts = counts;
-    mix.masses = m;
-    mix.kick_amplitudes = dv;
-    gg_sim* sim = create_mixture(&c, &mix);
-    gg_status st = GG_OK;
-    for (int k = 0; k < 1000 && st == GG_OK; ++k) st = gg_sim_advance_events(sim, 1);
-    assert_int_equal(st, GG_ERR_OUT_OF_RANGE);
-    assert_non_null(strstr(gg_sim_last_error(sim), "GG_MAGNITUDE_LIMIT"));
-    double v[72];
-    int32_t species[36];
-    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 72));
-    assert_gg_ok(gg_sim_get_species(sim, species, 36));
-    for (int k = 0; k < 72; ++k) assert_true(fabs(v[k]) <= limit[species[k / 2]]);
-    assert_gg_ok(gg_sim_validate(sim, NULL));
-    assert_round_trip_stops_again(sim);
-    assert_gg_ok(gg_sim_destroy(sim));
-}
-
-/* The general collision rule's refusal: two species of equal mass, their
- * spins kept (set to 0), the TC model on, meet as in test_hostile_values'
- * collision at the limit: the collision that would leave one disk at twice
- * a component of 0.9 of the limit is not made, velocities, spins and the
- * collision count stay, and the state saves and loads. */
-static void test_general_collision_stops_at_the_speed_limit(void** state) {
-    (void)state;
-    gg_config c = test_config();
-    c.n_particles = 2;
-    c.box_length = 1.0;
-    c.area_fraction = 0.05;
-    c.restitution = 0.9;
-    c.rotation_max = 0.0;
-    c.tc_time = 1e-300;
-    c.drive = GG_DRIVE_NONE;
-    c.init_velocities = GG_INIT_AT_REST;
-    int64_t counts[2] = {1, 1};
-    const double m[2] = {1.0, 1.0};
-    gg_mixture mix;
-    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
-    mix.species_count = 2;
-    mix.counts = counts;
-    mix.masses = m;
-    gg_sim* sim = create_mixture(&c, &mix);
-    const double sigma = sim_diameter(sim);
-    const double a = 0.9 * sqrt(GG_MAGNITUDE_LIMIT / 2.0);
-    const double x[4] = {0.3, 0.3, 0.3 + sigma / sqrt(2.0) + 0.01, 0.3 + sigma / sqrt(2.0)};
-    const double v[4] = {a, a, -a, a};
-    const double w[2] = {0.0, 0.0};
-    assert_gg_ok(gg_sim_set_positions(sim, x, 4));
-    assert_gg_ok(gg_sim_set_velocities(sim, v, 4));
-    assert_gg_ok(gg_sim_set_angular_velocities(sim, w, 2));
-    assert_int_equal(gg_sim_advance_time(sim, 0.02 / a), GG_ERR_OUT_OF_RANGE);
-    assert_non_null(strstr(gg_sim_last_error(sim), "collision of disks"));
-    double after[4];
-    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, after, 4));
-    assert_memory_equal(v, after, sizeof v);
-    assert_int_equal(read_stats(sim).collisions, 0);
-    assert_round_trip_stops_again(sim);
-    assert_gg_ok(gg_sim_destroy(sim));
-}
-
-/* Two disks of a species near the mass bound collide head on: their
- * masses' product overflows a double, the collision must not (fuzz_mixture:
- * a pair of 1.6e159 disks went NaN). */
-static void test_heavy_pair_collides_finitely(void** state) {
-    (void)state;
-    gg_config c = test_config();
-    c.restitution = 1.0;
-    c.rotation_max = 0.0;
-    c.tangential_restitution = 0.3;   /* rough: the general rule's every term */
-    gg_sim* sim = two_and_two(c, 1e200);
-    int32_t species[4];
-    assert_gg_ok(gg_sim_get_species(sim, species, 4));
-    int heavy[2], h = 0;
-    for (int k = 0; k < 4; ++k)
-        if (species[k] == 1) heavy[h++] = k;
-    assert_int_equal(h, 2);
-    double x[8], v[8] = {0};
-    assert_gg_ok(gg_sim_get_positions(sim, x, 8));
-    /* The heavy pair on one horizontal line, moving toward each other; the
-     * light disks far away on another line, at rest. */
-    const double y = 0.25, gap = 0.2;
-    int light = 0;
-    for (int k = 0; k < 4; ++k) {
-        if (species[k] == 1) {
-            x[2 * k] = k == heavy[0] ? 0.5 - gap / 2 : 0.5 + gap / 2;
-            x[2 * k + 1] = y;
-        } else {
-            x[2 * k] = 0.25 + 0.5 * light++;
-            x[2 * k + 1] = 0.75;
-        }
-    }
-    assert_gg_ok(gg_sim_set_positions(sim, x, 8));
-    v[2 * heavy[0]] = 1e-3;
-    v[2 * heavy[1]] = -1e-3;
-    assert_gg_ok(gg_sim_set_velocities(sim, v, 8));
-    assert_gg_ok(gg_sim_advance_time(sim, 150.0));   /* they meet after < 100 */
-    gg_stats st;
-    gg_stats_init(&st, sizeof st);
-    assert_gg_ok(gg_sim_get_stats(sim, &st));
-    assert_true(st.collisions >= 1);
-    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 8));
-    for (int k = 0; k < 8; ++k) assert_true(isfinite(v[k]));
-    assert_gg_ok(gg_sim_validate(sim, NULL));
-    assert_gg_ok(gg_sim_destroy(sim));
-}
-
 /* A detached species measurement fed collisions of disks it does not have
  * (indices outside [0, N)) counts only those it has (fuzz_measure found it
  * reading out of bounds). */
@@ -602,11 +436,7 @@ int main(void) {
         cmocka_unit_test(test_checkpoint_bitwise),
         cmocka_unit_test(test_elastic_equipartition_and_rates),
         cmocka_unit_test(test_one_mass_measurements_refuse_mixtures),
-        cmocka_unit_test(test_speed_limits_per_species),
-        cmocka_unit_test(test_mixture_kicks_stop_at_the_speed_limit),
-        cmocka_unit_test(test_general_collision_stops_at_the_speed_limit),
         cmocka_unit_test(test_species_measure_fed_foreign_disks),
-        cmocka_unit_test(test_heavy_pair_collides_finitely),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

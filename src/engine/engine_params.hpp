@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the engine is given (engine.hpp): the system, the collision model,
+// the drive, the mixture and the algorithm's tuning, and the choices they
+// imply (which event loop, whether TC times and repeat partners are kept).
+#pragma once
+
+#include <cstdint>
+
+#include "collision/collision_rule.hpp"
+#include "drive/drive.hpp"
+#include "geometry/vec.hpp"
+#include "species/species.hpp"
+
+namespace gg {
+
+enum class ComPolicy : int32_t { Subtract = 0, Free = 1 };
+
+// Choices of the algorithm that the internal tests vary; the C interface
+// always takes these defaults.
+struct EngineTuning {
+    // Driven scenes may predict from a near list (else from the grid alone:
+    // the same collisions, predicted at other times, so other last bits).
+    bool near_list = true;
+    // Scales the speed a listed window allows: below 1, collisions leave the
+    // list where they need not.
+    double near_cap_scale = 1.0;
+    // Scales the number of bins a near list's build sorts the disks into:
+    // the order of its pairs, never which, so never the trajectory.
+    double near_bin_scale = 1.0;
+    // A calendar queue in driven scenes too (else a heap there): the same
+    // order of events, so never the trajectory.
+    bool calendar_queue = false;
+};
+
+struct EngineParams {
+    int32_t n = 0;
+    double box_length = 1.0;
+    double diameter = 0.0;  // of every disk; in a mixture the largest species' (cells, near lists)
+    double mass = 1.0;      // of every disk (a mixture's are its species')
+    CollisionModel model;
+    Drive drive;
+    ComPolicy com = ComPolicy::Subtract;
+    uint64_t seed = 1;
+    EngineTuning tuning;
+    double inertia = 0.5;   // q = I / (m r^2) of every disk (a mixture's are its species')
+    SpeciesTable mixture;   // empty: every disk alike
+};
+
+// The TC model changes a collision only if some collisions are inelastic;
+// only then are per-disk last-collision times kept.
+inline bool uses_tc_model(const EngineParams& p) {
+    return p.model.tc_time > 0.0 &&
+           (p.model.restitution != 1.0 || p.model.law != RestitutionLaw::Constant || p.mixture.any_inelastic_pair());
+}
+
+// Which version of the event loop a scene runs (Engine::run): the paper's
+// gas of equal smooth disks of constant restitution (Plain) pays for
+// nothing else. General: masses, species, rough disks or a restitution law,
+// each paid per collision; Sized: also contact distances per pair (paid per
+// pair a prediction tests).
+enum class Physics : uint8_t { Plain, General, Sized };
+struct PlainPhysics {
+    static constexpr bool kSized = false, kGeneral = false;
+};
+struct GeneralPhysics {
+    static constexpr bool kSized = false, kGeneral = true;
+};
+struct SizedPhysics {
+    static constexpr bool kSized = true, kGeneral = true;
+};
+inline Physics physics_of(const EngineParams& p) {
+    if (!p.mixture.empty() && p.mixture.sized()) return Physics::Sized;
+    if (!p.mixture.empty() || is_rough(p.model) || p.model.law != RestitutionLaw::Constant) return Physics::General;
+    return Physics::Plain;
+}
+
+// Only "rotate anyway" leaves pairs approaching after a collision, so only
+// then are immediate repeats possible and the partner each disk left
+// approaching is kept.
+inline bool tracks_repeats(const EngineParams& p) {
+    return p.model.rotation_max > 0.0 && p.model.policy == RotationPolicy::RotateAnyway;
+}
+
+// phi = pi N sigma^2 / (4 L^2); a mixture's, the sum of its disks' areas over L^2.
+inline double area_fraction(const EngineParams& p) {
+    if (!p.mixture.empty()) return p.mixture.disk_area() / (p.box_length * p.box_length);
+    return kPi * p.n * p.diameter * p.diameter / (4.0 * p.box_length * p.box_length);
+}
+
+}  // namespace gg
