@@ -100,6 +100,8 @@ program reference_mixture
       call line(trim(names(k)) // "_" // itoa(v - 1), values(v))
     end do
   end do
+  ! The main program's variables live to its end, which frees nothing.
+  deallocate(values)
   call species%destroy()
   call sim%destroy()
 contains
