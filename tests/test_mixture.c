@@ -39,12 +39,6 @@ static void binary_of(binary_arrays* b, int64_t n) {
     b->mix.masses = b->m;
 }
 
-static gg_sim* create_mixture(const gg_config* c, const gg_mixture* m) {
-    gg_sim* sim = NULL;
-    assert_gg_ok(gg_sim_create_mixture(c, m, &sim));
-    return sim;
-}
-
 /* Each bad field is refused with its status and its name, and no handle. */
 static void refused(const gg_config* c, const gg_mixture* m, gg_status want, const char* field) {
     gg_sim* sim = (gg_sim*)&sim;

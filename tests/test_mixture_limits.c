@@ -8,12 +8,6 @@
 
 #include "support/test_support.h"
 
-static gg_sim* create_mixture(const gg_config* c, const gg_mixture* m) {
-    gg_sim* sim = NULL;
-    assert_gg_ok(gg_sim_create_mixture(c, m, &sim));
-    return sim;
-}
-
 /* Four disks at rest, undriven, two of mass 1 and two of `heavy`: the
  * mixtures at the mass bounds. `c` may carry other settings. */
 static gg_sim* two_and_two(gg_config c, double heavy) {

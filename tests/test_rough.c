@@ -31,9 +31,7 @@ static gg_sim* rough_mixture(const gg_config* c) {
     mix.diameters = d;
     mix.masses = m;
     mix.inertia = q;
-    gg_sim* sim = NULL;
-    assert_gg_ok(gg_sim_create_mixture(c, &mix, &sim));
-    return sim;
+    return create_mixture(c, &mix);
 }
 
 static double total_energy(const gg_sim* sim) {

@@ -53,6 +53,13 @@ static inline gg_sim* create_sim(const gg_config* c) {
     return sim;
 }
 
+static inline gg_sim* create_mixture(const gg_config* c, const gg_mixture* m) {
+    gg_sim* sim = NULL;
+    assert_gg_ok(gg_sim_create_mixture(c, m, &sim));
+    assert_non_null(sim);
+    return sim;
+}
+
 static inline gg_stats read_stats(const gg_sim* sim) {
     gg_stats s;
     s.struct_size = sizeof s;
