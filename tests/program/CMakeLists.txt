@@ -52,7 +52,13 @@ set(GG_SHARE_BUILD $<TARGET_FILE_DIR:granulargas_program>/share/granulargas)
 add_test(NAME paper_input_hash COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${GG_SHARE_BUILD}/python
          PYTHONDONTWRITEBYTECODE=1 ${GG_PY} -m granulargas_analysis.paper input-hash --plan ${GG_SHARE_BUILD}/paper/plan.toml
          --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
-set_tests_properties(paper_quick paper_input_hash PROPERTIES LABELS "paper" TIMEOUT 600
+# The same for the findings (docs/reproduction/findings/results.md, which
+# findings.md quotes): their plan lives in the source tree.
+add_test(NAME findings_input_hash COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${GG_SHARE_BUILD}/python
+         PYTHONDONTWRITEBYTECODE=1 ${GG_PY} -m granulargas_analysis.findings input-hash
+         --plan ${PROJECT_SOURCE_DIR}/docs/reproduction/findings/plan.toml
+         --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction/findings/results.md)
+set_tests_properties(paper_quick paper_input_hash findings_input_hash PROPERTIES LABELS "paper" TIMEOUT 600
                      ENVIRONMENT "GRANULARGAS_PYTHON=${GG_PY}")
 gg_program_test(program_paper_plan ${GG_PY} ${here}/check_paper_plan.py ${GG_EXE} ${PROJECT_SOURCE_DIR})
 # The analysis's fits are the library's, through the binding (which a
