@@ -65,6 +65,7 @@ gg_add_unit_test(test_calendar_queue ${PROJECT_SOURCE_DIR}/src/calendar/calendar
                  ${PROJECT_SOURCE_DIR}/src/calendar/indexed_heap.cpp)
 gg_add_unit_test(test_cell_grid ${PROJECT_SOURCE_DIR}/src/geometry/cell_grid.cpp)
 gg_add_unit_test(test_wall_contact)  # collision/wall_contact.hpp: header only
+gg_add_unit_test(test_window_groups ${PROJECT_SOURCE_DIR}/src/parallel/window_groups.cpp)
 # The engine with the whole library's objects (static): its guards, and its
 # near list against the grid.
 function(gg_add_engine_test name labels timeout)

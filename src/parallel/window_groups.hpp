@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The independent groups of one window (docs/parallel.md): a partition of
+// the disks such that, over a window of length tau with no kick inside it,
+// no disk of one group can touch a disk of another, whatever the collisions
+// inside the groups do. The groups' events then commute: each group can be
+// run on its own, in its own time order, and the union of the runs is the
+// serial run. Groundwork for a threaded engine: nothing runs threads yet.
+//
+// The bound (docs/parallel.md, "The bound", proves it). For a set G of disks
+// let M, V = P / M be its mass and centre-of-mass velocity, E_int its
+// kinetic energy in its own centre-of-mass frame and E_lab in the lab frame
+// (rotational energy included in both when |G| > 1). While G is closed (no
+// contact with a disk outside it), P is conserved and E_int, E_lab cannot
+// grow (restitution e <= 1, |beta| <= 1, the Deltour-Barrat rotation keeps
+// |g|), so every disk i of G keeps
+//
+//   |v_i(t) - V| <= w_i = sqrt(2 E_int / m_i)      (0 if G = {i})
+//   |v_i(t)|     <= s_i = min(|V| + w_i, sqrt(2 E_lab / m_i)).
+//
+// The separation of i in G and j in another group H then changes over the
+// window by at most tau b_ij, b_ij = min(|V_G - V_H| + w_i + w_j, s_i + s_j).
+// A partition is valid when every pair in different groups has a gap (its
+// nearest-image distance less sigma_ij) larger than its reach
+// tau (b_ij + eps (s_i + s_j)) + eps sigma_ij: then the first contact between
+// two groups cannot happen within the window, because up to it every group
+// is closed. eps = kReachSlack covers round-off in the engine's trajectory
+// and in these sums. Forming the groups is a fixed point: start from single
+// disks, join every pair within its reach, recompute the groups' bounds
+// (joining raises them), and repeat until a pass joins nothing.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geometry/vec.hpp"
+
+namespace gg::parallel {
+
+// Relative and absolute slack of a reach (see above).
+inline constexpr double kReachSlack = 1e-6;
+// Beyond this many disks a candidate search that would have to test every
+// pair (a reach of a third of the box or more) gives one group instead.
+inline constexpr int32_t kAllPairsMaxDisks = 4096;
+
+// The disks at the start of a window, by index 0 .. n-1. Positions inside
+// [0, L)^2 (any image will do: distances are taken to the nearest image).
+// Null arrays take the uniform value.
+struct WindowDisks {
+    int32_t n = 0;
+    double box_length = 1.0;
+    const Vec* r = nullptr;
+    const Vec* v = nullptr;
+    const double* mass = nullptr;
+    double uniform_mass = 1.0;
+    const double* radius = nullptr;
+    double uniform_radius = 0.0;
+    const double* rotational_energy = nullptr;  // (1/2) I w^2 per disk, rough disks
+    double m(int32_t i) const { return mass ? mass[i] : uniform_mass; }
+    double a(int32_t i) const { return radius ? radius[i] : uniform_radius; }
+    double erot(int32_t i) const { return rotational_energy ? rotational_energy[i] : 0.0; }
+};
+
+// How the candidate pairs are found: a cell search (the default), or every
+// pair (tests compare the two).
+enum class PairSearch { Cells, AllPairs };
+
+struct WindowGroups {
+    std::vector<int32_t> group_of;    // each disk's group, groups numbered in order of their lowest disk
+    std::vector<int32_t> group_size;  // disks per group
+    int32_t passes = 0;               // passes over the candidate pairs (the last one joins nothing)
+    int32_t searches = 0;             // candidate searches (a new one when the bounds outgrow the last)
+    int64_t candidate_pairs = 0;      // pairs the last search found
+    bool whole = false;               // one group by kAllPairsMaxDisks, not by the bound
+    int32_t groups() const { return static_cast<int32_t>(group_size.size()); }
+    int32_t largest() const;
+};
+
+// The groups' motion bounds of a partition (above), per disk: w_i, s_i, and
+// its group's V.
+struct GroupBounds {
+    std::vector<double> w, s;
+    std::vector<Vec> centre_velocity;  // per disk: V of its group
+};
+// group_of: any labelling 0 .. groups-1 (sums are taken in disk order).
+GroupBounds group_bounds(const WindowDisks& d, const std::vector<int32_t>& group_of, int32_t groups);
+// The reach of pair (i, j) in different groups over a window tau.
+double pair_reach(const GroupBounds& b, const WindowDisks& d, int32_t i, int32_t j, double tau);
+// Nearest-image gap |r_i - r_j| - (a_i + a_j).
+double pair_gap(const WindowDisks& d, int32_t i, int32_t j);
+
+// The valid partition the fixed point above reaches for a window tau >= 0.
+WindowGroups form_window_groups(const WindowDisks& d, double tau, PairSearch search = PairSearch::Cells);
+
+}  // namespace gg::parallel
