@@ -33,3 +33,11 @@ gg_add_bench(gg_bench_binding_cost bench_binding_cost.c)
 # The steady state over independent seeds, for comparing two builds
 # statistically (bench/stats_check.sh).
 gg_add_bench(gg_stats_check stats_check.c)
+
+# The groups of a window (src/parallel, not in the library yet) in the
+# driven scenes: sizes, cost, the threaded engine's predicted speed-up.
+gg_add_bench(gg_bench_groups bench_groups.cpp)
+target_sources(gg_bench_groups PRIVATE ${PROJECT_SOURCE_DIR}/src/parallel/window_groups.cpp
+               ${PROJECT_SOURCE_DIR}/src/parallel/pair_search.cpp ${PROJECT_SOURCE_DIR}/src/parallel/active_set.cpp
+               ${PROJECT_SOURCE_DIR}/src/parallel/seeded_groups.cpp)
+target_include_directories(gg_bench_groups PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests/support)

@@ -65,7 +65,10 @@ gg_add_unit_test(test_calendar_queue ${PROJECT_SOURCE_DIR}/src/calendar/calendar
                  ${PROJECT_SOURCE_DIR}/src/calendar/indexed_heap.cpp)
 gg_add_unit_test(test_cell_grid ${PROJECT_SOURCE_DIR}/src/geometry/cell_grid.cpp)
 gg_add_unit_test(test_wall_contact)  # collision/wall_contact.hpp: header only
-gg_add_unit_test(test_window_groups ${PROJECT_SOURCE_DIR}/src/parallel/window_groups.cpp)
+set(GG_PARALLEL_SOURCES ${PROJECT_SOURCE_DIR}/src/parallel/window_groups.cpp
+    ${PROJECT_SOURCE_DIR}/src/parallel/pair_search.cpp ${PROJECT_SOURCE_DIR}/src/parallel/active_set.cpp
+    ${PROJECT_SOURCE_DIR}/src/parallel/seeded_groups.cpp)
+gg_add_unit_test(test_window_groups ${GG_PARALLEL_SOURCES})
 # The engine with the whole library's objects (static): its guards, and its
 # near list against the grid.
 function(gg_add_engine_test name labels timeout)
@@ -82,7 +85,7 @@ gg_add_engine_test(test_near_list "unit;physics" 120)
 # The groups of a window (src/parallel, not in the library yet) against the
 # engine's collisions, through the C API.
 gg_add_engine_test(test_window_groups_engine "unit;physics" 120)
-target_sources(test_window_groups_engine PRIVATE ${PROJECT_SOURCE_DIR}/src/parallel/window_groups.cpp)
+target_sources(test_window_groups_engine PRIVATE ${GG_PARALLEL_SOURCES})
 target_include_directories(test_window_groups_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 gg_add_engine_test(test_kick_pass "unit" 60)
 gg_add_engine_test(test_saved_state "unit;api" 120)

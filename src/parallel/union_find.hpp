@@ -6,6 +6,7 @@
 // which sets were joined, never on the order of the joins.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <numeric>
 #include <utility>
@@ -26,6 +27,8 @@ public:
         }
         return a;
     }
+    // Disks in a's set.
+    int32_t size_of(int32_t a) { return size_[static_cast<size_t>(find(a))]; }
     // Joins the sets of a and b; false if they were one already.
     bool unite(int32_t a, int32_t b) {
         a = find(a);
@@ -36,6 +39,16 @@ public:
         size_[static_cast<size_t>(a)] += size_[static_cast<size_t>(b)];
         return true;
     }
+
+    // Makes each of `disks` a set of its own again; O(disks.size()). Only
+    // valid when no other element was joined to them.
+    void reset(const std::vector<int32_t>& disks) {
+        for (int32_t i : disks) {
+            parent_[static_cast<size_t>(i)] = i;
+            size_[static_cast<size_t>(i)] = 1;
+        }
+    }
+    int32_t elements() const { return static_cast<int32_t>(parent_.size()); }
 
 private:
     std::vector<int32_t> parent_;

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "collision/contact_time.hpp"
+#include "parallel/active_set.hpp"
+#include "parallel/pair_search.hpp"
 #include "parallel/union_find.hpp"
 
 namespace gg::parallel {
@@ -11,97 +14,8 @@ namespace {
 
 size_t at(int32_t i) { return static_cast<size_t>(i); }
 
-// A pair that may have to join: its gap, found once (positions are fixed).
-struct Candidate {
-    int32_t i, j;
-    double gap;
-};
-
-struct Search {
-    std::vector<Candidate> pairs;
-    double limit = -1.0;  // every pair with gap <= limit is in `pairs`
-    bool whole = false;   // no search could be made: one group
-};
-
-// The largest diameter, and the largest reach any pair can have under b.
-double largest_diameter(const WindowDisks& d) {
-    if (!d.radius) return 2.0 * d.uniform_radius;
-    double a = 0.0;
-    for (int32_t i = 0; i < d.n; ++i) a = std::max(a, d.radius[i]);
-    return 2.0 * a;
-}
-double reach_limit(const GroupBounds& b, double tau, double diameter) {
-    double s = 0.0;
-    for (double x : b.s) s = std::max(s, x);
-    return tau * 2.0 * s * (1.0 + kReachSlack) + kReachSlack * diameter;
-}
-
-void add_if_near(const WindowDisks& d, int32_t i, int32_t j, double limit, std::vector<Candidate>& out) {
-    const double gap = pair_gap(d, i, j);
-    if (gap <= limit) out.push_back(Candidate{std::min(i, j), std::max(i, j), gap});
-}
-
-void all_pairs(const WindowDisks& d, double limit, std::vector<Candidate>& out) {
-    for (int32_t i = 0; i < d.n; ++i)
-        for (int32_t j = i + 1; j < d.n; ++j) add_if_near(d, i, j, limit, out);
-}
-
-int32_t cell_index(double x, double L, int32_t cells) {
-    const auto c = static_cast<int32_t>(x / L * cells);
-    return std::min(std::max(c, 0), cells - 1);
-}
-
-// Cells of side >= diameter + limit, at least 3 per side: every pair within
-// the limit sits in the same or adjacent cells, and no cell is its own
-// neighbour across the box. Each pair of cells is visited once (half stencil).
-void cell_pairs(const WindowDisks& d, int32_t cells, double limit, std::vector<Candidate>& out) {
-    const double L = d.box_length;
-    std::vector<int32_t> start(at(cells * cells + 1), 0), cell_of(at(d.n)), sorted(at(d.n));
-    for (int32_t i = 0; i < d.n; ++i) {
-        const int32_t c = cell_index(d.r[i][0], L, cells) + cells * cell_index(d.r[i][1], L, cells);
-        cell_of[at(i)] = c;
-        ++start[at(c + 1)];
-    }
-    for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    std::vector<int32_t> fill(start.begin(), start.end() - 1);
-    for (int32_t i = 0; i < d.n; ++i) sorted[at(fill[at(cell_of[at(i)])]++)] = i;
-    static constexpr int kOffsets[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-    for (int32_t cy = 0; cy < cells; ++cy) {
-        for (int32_t cx = 0; cx < cells; ++cx) {
-            const int32_t c = cx + cells * cy;
-            for (int32_t p = start[at(c)]; p < start[at(c + 1)]; ++p) {
-                for (int32_t q = p + 1; q < start[at(c + 1)]; ++q) add_if_near(d, sorted[at(p)], sorted[at(q)], limit, out);
-                for (const auto& o : kOffsets) {
-                    const int32_t nx = (cx + o[0] + cells) % cells, ny = (cy + o[1] + cells) % cells;
-                    const int32_t e = nx + cells * ny;
-                    for (int32_t q = start[at(e)]; q < start[at(e + 1)]; ++q)
-                        add_if_near(d, sorted[at(p)], sorted[at(q)], limit, out);
-                }
-            }
-        }
-    }
-}
-
-// Every pair whose gap is at most `limit`, in no particular order: the joins
-// of a pass do not depend on it.
-Search search_pairs(const WindowDisks& d, double limit, PairSearch how) {
-    Search s;
-    s.limit = limit;
-    const double cut = largest_diameter(d) + limit;
-    const double per_side = std::floor(d.box_length / cut);
-    if (how == PairSearch::AllPairs || !(per_side >= 3.0)) {
-        if (how == PairSearch::AllPairs || d.n <= kAllPairsMaxDisks) all_pairs(d, limit, s.pairs);
-        else s.whole = true;
-        return s;
-    }
-    // At most ~4 cells per disk: beyond that, cells only cost memory.
-    const double most = std::max(3.0, std::floor(std::sqrt(4.0 * d.n)) + 1.0);
-    cell_pairs(d, static_cast<int32_t>(std::min(per_side, most)), limit, s.pairs);
-    return s;
-}
-
 // Groups numbered in order of their lowest disk.
-int32_t label(UnionFind& uf, int32_t n, std::vector<int32_t>& group_of, std::vector<int32_t>& size) {
+void label(UnionFind& uf, int32_t n, std::vector<int32_t>& group_of, std::vector<int32_t>& size) {
     std::vector<int32_t> of_root(at(n), -1);
     group_of.assign(at(n), 0);
     size.clear();
@@ -114,15 +28,15 @@ int32_t label(UnionFind& uf, int32_t n, std::vector<int32_t>& group_of, std::vec
         group_of[at(i)] = g;
         ++size[at(g)];
     }
-    return static_cast<int32_t>(size.size());
 }
 
-// One pass: joins every candidate in different groups within its reach and
+// One pass: joins every candidate in different groups that may touch and
 // drops the candidates whose disks are then in one group. True if it joined any.
-bool join_pass(const WindowDisks& d, const GroupBounds& b, double tau, UnionFind& uf, std::vector<Candidate>& pairs) {
+bool join_pass(const WindowDisks& d, const ActiveSet& a, double tau, UnionFind& uf, std::vector<Candidate>& pairs) {
     bool joined = false;
     for (const Candidate& c : pairs)
-        if (uf.find(c.i) != uf.find(c.j) && c.gap <= pair_reach(b, d, c.i, c.j, tau)) joined |= uf.unite(c.i, c.j);
+        if (uf.find(c.i) != uf.find(c.j) && may_touch(d, a.of(d, c.i), a.of(d, c.j), c.i, c.j, c.gap, tau))
+            joined |= uf.unite(c.i, c.j);
     pairs.erase(std::remove_if(pairs.begin(), pairs.end(), [&](const Candidate& c) { return uf.find(c.i) == uf.find(c.j); }),
                 pairs.end());
     return joined;
@@ -136,71 +50,78 @@ int32_t WindowGroups::largest() const {
     return m;
 }
 
-double pair_gap(const WindowDisks& d, int32_t i, int32_t j) {
+Vec nearest_difference(const WindowDisks& d, int32_t i, int32_t j) {
     const double L = d.box_length, half = 0.5 * L;
-    Vec dr = d.r[i] - d.r[j];
+    Vec dr = d.r[j] - d.r[i];
     for (int k = 0; k < kDim; ++k) {
         if (dr[k] > half) dr[k] -= L;
         else if (dr[k] < -half) dr[k] += L;
     }
-    return std::sqrt(norm2(dr)) - (d.a(i) + d.a(j));
+    return dr;
 }
 
-GroupBounds group_bounds(const WindowDisks& d, const std::vector<int32_t>& group_of, int32_t groups) {
-    const size_t G = at(groups);
-    std::vector<double> mass(G, 0.0), e_int(G, 0.0), e_lab(G, 0.0);
-    std::vector<int32_t> count(G, 0);
-    std::vector<Vec> momentum(G, Vec{});
-    for (int32_t i = 0; i < d.n; ++i) {
-        const size_t g = at(group_of[at(i)]);
-        mass[g] += d.m(i);
-        momentum[g] += d.m(i) * d.v[i];
-        ++count[g];
+double pair_gap(const WindowDisks& d, int32_t i, int32_t j) {
+    return std::sqrt(norm2(nearest_difference(d, i, j))) - (d.a(i) + d.a(j));
+}
+
+DiskBound disk_bound(const WindowDisks& d, int32_t i, int32_t count, const Vec& V, double e_int, double e_lab) {
+    DiskBound b;
+    if (count == 1) {  // a lone disk keeps its velocity
+        b.s = std::sqrt(norm2(d.v[i]));
+        b.centre_velocity = d.v[i];
+        return b;
     }
-    std::vector<Vec> V(G);
-    for (size_t g = 0; g < G; ++g) V[g] = momentum[g] * (1.0 / mass[g]);
-    // Second pass about V: E_int as a sum of squares, never a difference.
-    for (int32_t i = 0; i < d.n; ++i) {
-        const size_t g = at(group_of[at(i)]);
-        const double rot = count[g] > 1 ? d.erot(i) : 0.0;
-        e_int[g] += 0.5 * d.m(i) * norm2(d.v[i] - V[g]) + rot;
-        e_lab[g] += 0.5 * d.m(i) * norm2(d.v[i]) + rot;
-    }
-    GroupBounds b;
-    b.w.resize(at(d.n));
-    b.s.resize(at(d.n));
-    b.centre_velocity.resize(at(d.n));
-    for (int32_t i = 0; i < d.n; ++i) {
-        const size_t g = at(group_of[at(i)]);
-        if (count[g] == 1) {  // a lone disk keeps its velocity
-            b.w[at(i)] = 0.0;
-            b.s[at(i)] = std::sqrt(norm2(d.v[i]));
-            b.centre_velocity[at(i)] = d.v[i];
-            continue;
-        }
-        b.w[at(i)] = std::sqrt(2.0 * e_int[g] / d.m(i));
-        b.s[at(i)] = std::min(std::sqrt(norm2(V[g])) + b.w[at(i)], std::sqrt(2.0 * e_lab[g] / d.m(i)));
-        b.centre_velocity[at(i)] = V[g];
-    }
+    b.alone = false;
+    b.w = std::sqrt(2.0 * e_int / d.m(i));
+    b.s = std::min(std::sqrt(norm2(V)) + b.w, std::sqrt(2.0 * e_lab / d.m(i)));
+    b.centre_velocity = V;
     return b;
 }
 
-double pair_reach(const GroupBounds& b, const WindowDisks& d, int32_t i, int32_t j, double tau) {
-    const double si = b.s[at(i)], sj = b.s[at(j)];
-    const double relative = std::sqrt(norm2(b.centre_velocity[at(i)] - b.centre_velocity[at(j)]));
-    const double bij = std::min(relative + b.w[at(i)] + b.w[at(j)], si + sj);
-    return tau * (bij + kReachSlack * (si + sj)) + kReachSlack * (d.a(i) + d.a(j));
+std::vector<DiskBound> group_bounds(const WindowDisks& d, const std::vector<int32_t>& group_of, int32_t groups) {
+    UnionFind uf(d.n);
+    std::vector<int32_t> first(at(groups), -1);
+    ActiveSet a;
+    a.reset(d.n);
+    for (int32_t i = 0; i < d.n; ++i) {
+        int32_t& f = first[at(group_of[at(i)])];
+        if (f < 0) f = i;
+        uf.unite(f, i);
+        a.add(i);
+    }
+    a.update_bounds(d, uf);
+    std::vector<DiskBound> b(at(d.n));
+    for (int32_t i = 0; i < d.n; ++i) b[at(i)] = a.of(d, i);
+    return b;
+}
+
+double pair_reach(const DiskBound& bi, const DiskBound& bj, double sigma_ij, double tau) {
+    const double relative = std::sqrt(norm2(bi.centre_velocity - bj.centre_velocity));
+    const double bij = std::min(relative + bi.w + bj.w, bi.s + bj.s);
+    return tau * (bij + kReachSlack * (bi.s + bj.s)) + kReachSlack * sigma_ij;
+}
+
+bool may_touch(const WindowDisks& d, const DiskBound& bi, const DiskBound& bj, int32_t i, int32_t j, double gap,
+               double tau) {
+    const double sigma = d.a(i) + d.a(j);
+    if (!(gap <= pair_reach(bi, bj, sigma, tau))) return false;
+    if (!bi.alone || !bj.alone) return true;
+    const double grown = sigma * (1.0 + kReachSlack);
+    return contact_time(nearest_difference(d, i, j), d.v[i], d.v[j], grown * grown) <= tau * (1.0 + kReachSlack);
 }
 
 WindowGroups form_window_groups(const WindowDisks& d, double tau, PairSearch how) {
     WindowGroups out;
     UnionFind uf(d.n);
-    int32_t groups = label(uf, d.n, out.group_of, out.group_size);
-    GroupBounds b = group_bounds(d, out.group_of, groups);
+    ActiveSet a;
+    a.reset(d.n);
+    double lone_fastest = 0.0;
+    for (int32_t i = 0; i < d.n; ++i) lone_fastest = std::max(lone_fastest, norm2(d.v[i]));
+    lone_fastest = std::sqrt(lone_fastest);
     const double diameter = largest_diameter(d);
     Search s;
     for (;;) {
-        const double need = reach_limit(b, tau, diameter);
+        const double need = tau * 2.0 * std::max(a.fastest(), lone_fastest) * (1.0 + kReachSlack) + kReachSlack * diameter;
         if (!(need <= s.limit)) {
             // Some headroom, so that a few joins do not force a new search.
             s = search_pairs(d, 1.5 * need, how);
@@ -211,11 +132,15 @@ WindowGroups form_window_groups(const WindowDisks& d, double tau, PairSearch how
                 out.whole = true;
                 break;
             }
+            for (const Candidate& c : s.pairs) {
+                a.add(c.i);
+                a.add(c.j);
+            }
+            a.update_bounds(d, uf);
         }
         ++out.passes;
-        if (!join_pass(d, b, tau, uf, s.pairs)) break;
-        groups = label(uf, d.n, out.group_of, out.group_size);
-        b = group_bounds(d, out.group_of, groups);
+        if (!join_pass(d, a, tau, uf, s.pairs)) break;
+        a.update_bounds(d, uf);
     }
     label(uf, d.n, out.group_of, out.group_size);
     return out;

@@ -19,14 +19,17 @@
 //
 // The separation of i in G and j in another group H then changes over the
 // window by at most tau b_ij, b_ij = min(|V_G - V_H| + w_i + w_j, s_i + s_j).
-// A partition is valid when every pair in different groups has a gap (its
+// A partition is valid when every pair in different groups either is two
+// lone disks that do not meet in free flight within the window (both keep
+// their velocities until some contact between groups), or has a gap (its
 // nearest-image distance less sigma_ij) larger than its reach
 // tau (b_ij + eps (s_i + s_j)) + eps sigma_ij: then the first contact between
 // two groups cannot happen within the window, because up to it every group
 // is closed. eps = kReachSlack covers round-off in the engine's trajectory
-// and in these sums. Forming the groups is a fixed point: start from single
-// disks, join every pair within its reach, recompute the groups' bounds
-// (joining raises them), and repeat until a pass joins nothing.
+// and in these sums (free flights are tested with sigma and tau enlarged by
+// it). Forming the groups is a fixed point: start from single disks, join
+// every pair that may touch, recompute the groups' bounds (joining raises
+// them), and repeat until a pass joins nothing.
 #pragma once
 
 #include <cstdint>
@@ -75,18 +78,28 @@ struct WindowGroups {
     int32_t largest() const;
 };
 
-// The groups' motion bounds of a partition (above), per disk: w_i, s_i, and
-// its group's V.
-struct GroupBounds {
-    std::vector<double> w, s;
-    std::vector<Vec> centre_velocity;  // per disk: V of its group
+// A disk's motion bounds over the window (above): w_i, s_i, its group's V,
+// and whether it is alone in its group (then w = 0, s = |v|, V = v).
+struct DiskBound {
+    double w = 0.0, s = 0.0;
+    Vec centre_velocity;
+    bool alone = true;
 };
-// group_of: any labelling 0 .. groups-1 (sums are taken in disk order).
-GroupBounds group_bounds(const WindowDisks& d, const std::vector<int32_t>& group_of, int32_t groups);
-// The reach of pair (i, j) in different groups over a window tau.
-double pair_reach(const GroupBounds& b, const WindowDisks& d, int32_t i, int32_t j, double tau);
-// Nearest-image gap |r_i - r_j| - (a_i + a_j).
+// Disk i's bounds in a group of `count` disks with centre-of-mass velocity V
+// and kinetic energies e_int (about V) and e_lab, rotation included.
+DiskBound disk_bound(const WindowDisks& d, int32_t i, int32_t count, const Vec& V, double e_int, double e_lab);
+// Every disk's bounds under a partition; group_of: any labelling
+// 0 .. groups-1 (sums are taken in disk order).
+std::vector<DiskBound> group_bounds(const WindowDisks& d, const std::vector<int32_t>& group_of, int32_t groups);
+// The reach of i and j in different groups over a window tau.
+double pair_reach(const DiskBound& bi, const DiskBound& bj, double sigma_ij, double tau);
+// Nearest-image gap |r_i - r_j| - (a_i + a_j), and the difference r_j - r_i.
 double pair_gap(const WindowDisks& d, int32_t i, int32_t j);
+Vec nearest_difference(const WindowDisks& d, int32_t i, int32_t j);
+// Whether i and j, in different groups, may touch within tau (above): the
+// partition is valid if no such pair is left.
+bool may_touch(const WindowDisks& d, const DiskBound& bi, const DiskBound& bj, int32_t i, int32_t j, double gap,
+               double tau);
 
 // The valid partition the fixed point above reaches for a window tau >= 0.
 WindowGroups form_window_groups(const WindowDisks& d, double tau, PairSearch search = PairSearch::Cells);

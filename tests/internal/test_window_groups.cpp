@@ -17,6 +17,9 @@ extern "C" {  // Debian's cmocka.h has no C++ guard
 #include <cmath>
 #include <vector>
 
+#include "collision/contact_time.hpp"
+#include "parallel/pair_search.hpp"
+#include "parallel/seeded_groups.hpp"
 #include "parallel/window_groups.hpp"
 #include "rng/xoshiro256pp.hpp"
 
@@ -78,6 +81,20 @@ void a_chain_is_one_group(void**) {
     assert_int_equal(g.groups(), 1);
     g = gg::parallel::form_window_groups(s.disks(), 0.01);  // 0.1 x 0.01 < gap
     assert_int_equal(g.groups(), 6);
+}
+
+// Two lone disks within each other's reach join only if they meet in free
+// flight: apart when they separate, together when they approach.
+void lone_pairs_join_only_if_they_meet(void**) {
+    Scene s;
+    s.add(0.5, 0.5, -0.1, 0.0);
+    s.add(0.5 + 2 * s.a + 0.001, 0.5, 0.1, 0.0);
+    assert_int_equal(gg::parallel::form_window_groups(s.disks(), 0.02).groups(), 2);
+    s.v[0][0] = 0.1;
+    s.v[1][0] = -0.1;
+    assert_int_equal(gg::parallel::form_window_groups(s.disks(), 0.02).groups(), 1);
+    s.v[1][0] = 0.1;  // the same velocity: never meet
+    assert_int_equal(gg::parallel::form_window_groups(s.disks(), 0.02).groups(), 2);
 }
 
 // Newton's cradle: A runs at B, B and C at rest, D further on. Alone, B and C
@@ -147,13 +164,21 @@ Scene random_scene(uint64_t seed, int n, double L, double a, double vmax, bool m
 }
 
 // The defining property, checked pair by pair over all n^2 / 2 pairs with
-// the bounds recomputed from the partition itself.
+// the bounds recomputed from the partition itself: two lone disks do not
+// meet in free flight, any other pair in two groups has a gap beyond its reach.
 void assert_valid(const Scene& s, const WindowGroups& g, double tau) {
     const WindowDisks d = s.disks();
-    const gg::parallel::GroupBounds b = gg::parallel::group_bounds(d, g.group_of, g.groups());
-    for (int32_t i = 0; i < d.n; ++i)
-        for (int32_t j = i + 1; j < d.n; ++j)
-            if (!together(g, i, j)) assert_true(gg::parallel::pair_gap(d, i, j) > gg::parallel::pair_reach(b, d, i, j, tau));
+    const std::vector<gg::parallel::DiskBound> b = gg::parallel::group_bounds(d, g.group_of, g.groups());
+    for (int32_t i = 0; i < d.n; ++i) {
+        for (int32_t j = i + 1; j < d.n; ++j) {
+            if (together(g, i, j)) continue;
+            const double sigma = d.a(i) + d.a(j);
+            if (b[i].alone && b[j].alone)
+                assert_true(gg::contact_time(gg::parallel::nearest_difference(d, i, j), d.v[i], d.v[j], sigma * sigma) > tau);
+            else
+                assert_true(gg::parallel::pair_gap(d, i, j) > gg::parallel::pair_reach(b[i], b[j], sigma, tau));
+        }
+    }
     int64_t total = 0;
     for (int32_t size : g.group_size) total += size;
     assert_int_equal(total, d.n);
@@ -163,14 +188,45 @@ void assert_valid(const Scene& s, const WindowGroups& g, double tau) {
 // |v_i - V| <= w_i, with V the mass-weighted mean.
 void assert_bounds_hold(const Scene& s, const WindowGroups& g) {
     const WindowDisks d = s.disks();
-    const gg::parallel::GroupBounds b = gg::parallel::group_bounds(d, g.group_of, g.groups());
+    const std::vector<gg::parallel::DiskBound> b = gg::parallel::group_bounds(d, g.group_of, g.groups());
     for (int32_t i = 0; i < d.n; ++i) {
-        assert_true(std::sqrt(norm2(d.v[i])) <= b.s[i] * (1 + 1e-12));
-        assert_true(std::sqrt(norm2(d.v[i] - b.centre_velocity[i])) <= b.w[i] * (1 + 1e-12));
+        assert_true(std::sqrt(norm2(d.v[i])) <= b[i].s * (1 + 1e-12));
+        assert_true(std::sqrt(norm2(d.v[i] - b[i].centre_velocity)) <= b[i].w * (1 + 1e-12));
     }
 }
 
+// The groups of two or more disks of a full partition, each in disk order.
+std::vector<std::vector<int32_t>> multi_groups(const WindowGroups& g) {
+    std::vector<std::vector<int32_t>> out(g.group_size.size());
+    for (size_t i = 0; i < g.group_of.size(); ++i) out[static_cast<size_t>(g.group_of[i])].push_back(static_cast<int32_t>(i));
+    out.erase(std::remove_if(out.begin(), out.end(), [](const std::vector<int32_t>& m) { return m.size() < 2; }), out.end());
+    return out;
+}
+std::vector<std::vector<int32_t>> multi_groups(const gg::parallel::SparseGroups& g) {
+    std::vector<std::vector<int32_t>> out;
+    for (int32_t k = 0; k < g.groups(); ++k)
+        out.emplace_back(g.members.begin() + g.start[k], g.members.begin() + g.start[k + 1]);
+    return out;
+}
+
+// Seeded from free flight over a neighbour list, the groups are the full
+// formation's; with too short a list the grouper says it is not covered.
+void assert_seeded_alike(const Scene& s, const WindowGroups& full, double tau, gg::parallel::SeededGrouper& grouper) {
+    const WindowDisks d = s.disks();
+    double fastest = 0.0;
+    for (const Vec& v : s.v) fastest = std::max(fastest, std::sqrt(norm2(v)));
+    const gg::parallel::NeighbourList near = gg::parallel::neighbours_within(d, 8.0 * fastest * tau + 1e-3 * s.a);
+    const gg::parallel::SparseGroups g =
+        grouper.form(d, tau, gg::parallel::free_flight_seeds(d, tau, near), near, fastest);
+    assert_true(g.covered);  // a group faster than 7 x the fastest disk: not expected here
+    assert_true(multi_groups(g) == multi_groups(full));
+    const gg::parallel::NeighbourList short_list = gg::parallel::neighbours_within(d, fastest * tau);
+    if (full.largest() > 1)
+        assert_false(grouper.form(d, tau, gg::parallel::free_flight_seeds(d, tau, short_list), short_list, fastest).covered);
+}
+
 void random_scenes_against_every_pair(void**) {
+    gg::parallel::SeededGrouper grouper;  // reused: each window empties it
     int multi_pass = 0, re_searched = 0, joined = 0;
     for (uint64_t seed = 1; seed <= 24; ++seed) {
         const bool mixture = seed % 3 == 0;
@@ -185,6 +241,7 @@ void random_scenes_against_every_pair(void**) {
         assert_false(cells.whole);
         assert_valid(s, cells, tau);
         assert_bounds_hold(s, cells);
+        assert_seeded_alike(s, cells, tau, grouper);
         multi_pass += cells.passes > 2;
         re_searched += cells.searches > 1;
         joined += cells.groups() < n;
@@ -214,6 +271,7 @@ int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(lone_disks_stay_alone),
         cmocka_unit_test(a_chain_is_one_group),
+        cmocka_unit_test(lone_pairs_join_only_if_they_meet),
         cmocka_unit_test(the_cradle_needs_the_energy_bound),
         cmocka_unit_test(pairs_join_across_the_box_edges),
         cmocka_unit_test(random_scenes_against_every_pair),

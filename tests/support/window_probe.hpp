@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -75,13 +76,17 @@ inline bool read_state(const gg_sim* sim, State& s) {
     return true;
 }
 
-// The collisions of a span, by disk pair.
+// The collisions of a span, by disk pair, and their times.
 struct Log {
     std::vector<std::pair<int64_t, int64_t>> pairs;
+    std::vector<double> times;
 };
 inline int32_t log_collisions(void* user, const gg_sim*, const gg_collision_event* e, int64_t count) {
     auto* log = static_cast<Log*>(user);
-    for (int64_t k = 0; k < count; ++k) log->pairs.emplace_back(e[k].i, e[k].j);
+    for (int64_t k = 0; k < count; ++k) {
+        log->pairs.emplace_back(e[k].i, e[k].j);
+        log->times.push_back(e[k].time);
+    }
     return GG_CONTINUE;
 }
 // Registers log_collisions, batched (the cost of a call per event left out).
@@ -104,10 +109,14 @@ struct Attribution {
         return m;
     }
 };
-inline Attribution attribute(const Log& log, const gg::parallel::WindowGroups& g) {
+// Only the collisions before `until`, if given.
+inline Attribution attribute(const Log& log, const gg::parallel::WindowGroups& g,
+                             double until = std::numeric_limits<double>::infinity()) {
     Attribution a;
     a.per_group.assign(g.group_size.size(), 0);
-    for (const auto& p : log.pairs) {
+    for (size_t k = 0; k < log.pairs.size(); ++k) {
+        if (!(log.times[k] < until)) continue;
+        const auto& p = log.pairs[k];
         const int32_t gi = g.group_of[static_cast<size_t>(p.first)], gj = g.group_of[static_cast<size_t>(p.second)];
         ++a.collisions;
         if (gi != gj) ++a.across;
