@@ -99,6 +99,7 @@ void cell_pairs(const WindowDisks& d, int32_t cells, double limit, std::vector<C
 
 double largest_diameter(const WindowDisks& d) {
     if (!d.radius) return 2.0 * d.uniform_radius;
+    if (d.largest_radius > 0.0) return 2.0 * d.largest_radius;
     double a = 0.0;
     for (int32_t i = 0; i < d.n; ++i) a = std::max(a, d.radius[i]);
     return 2.0 * a;

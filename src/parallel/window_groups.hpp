@@ -57,6 +57,7 @@ struct WindowDisks {
     double uniform_mass = 1.0;
     const double* radius = nullptr;
     double uniform_radius = 0.0;
+    double largest_radius = 0.0;  // with `radius`: its largest value if known (else found, O(n))
     const double* rotational_energy = nullptr;  // (1/2) I w^2 per disk, rough disks
     double m(int32_t i) const { return mass ? mass[i] : uniform_mass; }
     double a(int32_t i) const { return radius ? radius[i] : uniform_radius; }

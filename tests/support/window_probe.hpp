@@ -7,6 +7,7 @@
 // and shares). C++; no engine internals.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -23,6 +24,7 @@ struct State {
     double L = 1.0;
     std::vector<gg::Vec> r, v;
     std::vector<double> mass, radius, erot;  // per disk
+    double largest_radius = 0.0;
     gg::parallel::WindowDisks disks() const {
         gg::parallel::WindowDisks d;
         d.n = n;
@@ -32,6 +34,7 @@ struct State {
         d.mass = mass.data();
         d.radius = radius.data();
         d.rotational_energy = erot.data();
+        d.largest_radius = largest_radius;
         return d;
     }
 };
@@ -71,6 +74,7 @@ inline bool read_state(const gg_sim* sim, State& s) {
         s.v[i][1] = vxy[2 * i + 1];
         s.mass[i] = k.mass;
         s.radius[i] = 0.5 * k.diameter;
+        s.largest_radius = std::max(s.largest_radius, s.radius[i]);
         s.erot[i] = 0.5 * k.inertia * k.mass * s.radius[i] * s.radius[i] * w[i] * w[i];
     }
     return true;
