@@ -16,13 +16,13 @@
 #   4  config checkpoint observers      around the engine: in, saved, out
 #   3  engine                           state and event loop
 #   2  calendar collision drive init    what the engine is made of
-#      species
+#      species parallel
 #   1  geometry rng analysis            plain tools
 #   0  common                           failures, prefetch, inlining
 set -euo pipefail
 src=${1:-$(cd "$(dirname "$0")/../../src" && pwd)}
 declare -A layer=([common]=0 [geometry]=1 [rng]=1 [analysis]=1 [calendar]=2 [collision]=2 [drive]=2
-                  [init]=2 [species]=2 [engine]=3 [config]=4 [checkpoint]=4 [observers]=4 [measure]=5 [capi]=6)
+                  [init]=2 [species]=2 [parallel]=2 [engine]=3 [config]=4 [checkpoint]=4 [observers]=4 [measure]=5 [capi]=6)
 if [ -n "${2:-}" ]; then
     layer=()
     for pair in $2; do layer[${pair%%=*}]=${pair#*=}; done
