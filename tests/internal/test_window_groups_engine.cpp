@@ -111,9 +111,10 @@ void run_scene(const Scene& s) {
     assert_int_equal(gg_sim_advance_until(sim, 40 * T + delta), GG_OK);
     Tally t;
     for (int k = 41; k < 141; ++k) {
-        one_window(sim, 0.5 * T - 2 * delta, s.n <= 1024, t);  // from just after a kick
+        const bool naive = s.n <= 1024 && k < 81;  // an O(N^2) check: some windows only
+        one_window(sim, 0.5 * T - 2 * delta, naive, t);  // from just after a kick
         assert_int_equal(gg_sim_advance_until(sim, (k - 0.5) * T + delta), GG_OK);
-        one_window(sim, 0.5 * T - 2 * delta, s.n <= 1024, t);  // from halfway
+        one_window(sim, 0.5 * T - 2 * delta, naive, t);  // from halfway
         assert_int_equal(gg_sim_advance_until(sim, k * T + delta), GG_OK);
     }
     for (int k = 141; k < 241; ++k) {  // whole windows, kick to kick
