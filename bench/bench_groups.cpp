@@ -26,7 +26,7 @@
 // Usage: gg_bench_groups [--large] [--scene NAME]
 //   scenes: wide-N (Fig. 1 system, L^2 = N / 1024, phi = 0.16, m = 2,
 //   R = 0.8, T = 0.002, dV = 0.001), unit-N (the same drive in the unit
-//   box), dense-N (wide, phi = 0.5), hard-N-DV (wide, kick amplitude DV),
+//   box), dense-N[-PHI] (wide, phi = 0.5 or PHI), hard-N-DV (wide, kick amplitude DV),
 //   sticky-N (wide, phi = 0.3, R = 0.1). Default: the lot at N = 10^4 and
 //   10^5; --large adds N = 10^6.
 #include <time.h>
@@ -234,6 +234,7 @@ Scene scene_named(const std::string& name) {
     double x = 0.0;
     if (std::sscanf(name.c_str(), "wide-%lld", &n) == 1) return {name, n, true, 0.16, 0.001, 0.8};
     if (std::sscanf(name.c_str(), "unit-%lld", &n) == 1) return {name, n, false, 0.16, 0.001, 0.8};
+    if (std::sscanf(name.c_str(), "dense-%lld-%lf", &n, &x) == 2) return {name, n, true, x, 0.001, 0.8};
     if (std::sscanf(name.c_str(), "dense-%lld", &n) == 1) return {name, n, true, 0.5, 0.001, 0.8};
     if (std::sscanf(name.c_str(), "hard-%lld-%lf", &n, &x) == 2) return {name, n, true, 0.16, x, 0.8};
     if (std::sscanf(name.c_str(), "sticky-%lld", &n) == 1) return {name, n, true, 0.3, 0.001, 0.1};
