@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The groups of a window hold on the real engine: in driven scenes of every
 // kind (the Fig. 1 system, its box grown, dense, kicked hard, nearly
-// sticky, a binary mixture, rough disks), groups formed from the state at
+// sticky, a binary mixture, rough disks, kicked so hard that the groups
+// percolate), groups formed from the state at
 // a window's start (just after a kick, or halfway to the next) contain
 // every collision of that window: no collision joins two groups. The cradle
 // of test_window_groups.cpp run by the engine: the collision that only the
@@ -137,6 +138,8 @@ void every_collision_within_one_group(void**) {
         {"dense", 1024, 1.0, 0.5, 0.8, 0.001, -1.0, false},    {"kicked-hard", 1024, 1.0, 0.16, 0.8, 0.02, -1.0, false},
         {"sticky", 1024, 1.0, 0.3, 0.1, 0.001, -1.0, false},   {"mixture", 1024, 1.0, 0.16, 0.8, 0.001, -1.0, true},
         {"rough", 1024, 1.0, 0.16, 0.8, 0.001, 0.5, false},
+        // Kicked so hard that whole windows' groups percolate (docs/parallel.md).
+        {"percolating", 1024, 1.0, 0.16, 0.8, 0.3, -1.0, false},
     };
     for (const Scene& s : scenes) run_scene(s);
 }
