@@ -74,10 +74,22 @@ def policy():
     """policy_*, fig2_*, r08, mu: scenes/policy.toml, rates.toml, dissipation.toml."""
     t = common()
     t.update({"rate_all": scalar("repeats.rate"), "rate_norep": scalar("repeats.rate_without_repeats"),
-              "repeat_fraction": scalar("repeats.repeat_fraction"), "T_g": scalar("velocity.T_g")})
+              "repeat_fraction": scalar("repeats.repeat_fraction"),
+              "repeat_dissipated": scalar("repeats.repeat_dissipated_fraction"), "T_g": scalar("velocity.T_g")})
     t.update(stream("all", "places_all", "windows_all", "de_all"))
     t.update(stream("norep", "places_norep", "windows_norep", "de_norep"))
+    t.update(balance("de_all"))
+    t.update({"phi": lambda r: r.config["area_fraction"], "drive": lambda r: r.scene["drive"].get("kind", "periodic"),
+              "count_t": col("collision_rate", "time"), "count_C": col("collision_rate", "count")})
     return t
+
+
+def balance(energy):
+    """Fig. 10(a)'s series and the totals behind the paper's cutoff Delta (scenes/policy.toml, dissipation.toml)."""
+    return {"series_t": col(energy, "series_time", "series"), "series_dE": col(energy, "series_dE", "series"),
+            "de_density": col(energy, "density"), "de_density_err": col(energy, "density_error"),
+            "de_rate": scalar(energy + ".rate"), "de_input_rate": scalar(energy + ".input_rate"),
+            "de_total_injected": scalar(energy + ".total_injected"), "de_cutoff": scalar(energy + ".cutoff")}
 
 
 def transient():
@@ -108,7 +120,9 @@ def correlations():
     """correl_*: scenes/correlations.toml."""
     t = common()
     t.update({"r": col("correlations", "r"), "C_rhorho": col("correlations", "C_rhorho"),
-              "C_perp": col("correlations", "C_perp"),
+              "C_perp": col("correlations", "C_perp"), "C_par": col("correlations", "C_par"),
+              "C_ee": col("correlations", "C_ee"), "C_ee_err": col("correlations", "C_ee_error"),
+              "C_par_err": col("correlations", "C_par_error"), "cell": scalar("correlations.cell_size"),
               "L_over_sigma": lambda r: r.config["box_length"] / r.config["diameter"]})
     return t
 
@@ -131,18 +145,33 @@ def tracers():
               "y_comdisp": col("tracers", "com_y", "com"), "record": lambda r: r.duration,
               "interval": lambda r: next(m["interval"] for m in r.scene["measure"] if m["kind"] == "tracers"),
               "com": lambda r: r.scene["drive"]["com"],
+              "traj_t": col("trajectory", "time"), "traj_x": col("trajectory", "x"),
+              "traj_y": col("trajectory", "y"),
               "collisions_per_particle_C_over_N":
                   lambda r: r.column("collision_rate", "count")[-1] / r.config["n_particles"]})
     return t
 
 
+def pictures():
+    """fig3: the places of 20480 collisions, one snapshot, the places' dispersion (scenes/pictures.toml)."""
+    t = common()
+    t.update({"x": col("places", "x"), "y": col("places", "y"), "place_t": col("places", "time"),
+              "snap_x": col("snapshot", "x"), "snap_y": col("snapshot", "y"), "snap_vx": col("snapshot", "vx"),
+              "snap_vy": col("snapshot", "vy"), "disp": scalar("windows.dispersion"),
+              "disk_disp": scalar("windows.disk_dispersion"), "windows": scalar("windows.windows"),
+              "cells": scalar("windows.cells"), "drive": lambda r: r.scene["drive"].get("kind", "periodic")})
+    return t
+
+
 KINDS = {"fig1": relaxation, "policy": policy, "fig2": policy, "r08": policy, "mu": policy,
          "transient": transient, "fig5": temperature, "grid": temperature, "kickperiod": temperature,
-         "correl": correlations, "structure": structure, "elastic": structure, "tracers": tracers}
+         "correl": correlations, "structure": structure, "elastic": structure, "tracers": tracers,
+         "fig3": pictures, "robust": policy}
+CAMPAIGNS = {"robust_structure": structure}  # a campaign whose table is not its name's first word's
 
 
 def view_table(campaign):
-    return KINDS[campaign.split("_")[0]]()
+    return CAMPAIGNS.get(campaign, KINDS[campaign.split("_")[0]])()
 
 
 def matches(value, want):

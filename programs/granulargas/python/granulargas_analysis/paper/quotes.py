@@ -36,23 +36,42 @@ QUOTES = [
      "5 sigma'; L about 70 sigma; C_ee: 'no correlation (too weak to detect, if any)'", "10 % allowed: read off "
      "a figure"),
     ("s0 = 0.55", "Fig. 8 caption", "elastic S_rho = -s0 + s1 k^2, N = 4096, rho = 0.16, s1 = 1.35e-6",
-     "s1 not compared (its units depend on the paper's normalisation)"),
+     "s1 compared in units of L^2 (L = 1, k in units of 1/L as in Fig. 9), and with the exclusion model the paper "
+     "derives eq. (18) from"),
     ("beta1 = 1.39 +- 0.02, beta2 = 1.40 +- 0.04", "Fig. 9 caption", "R = 0.1, N = 4096, 'fits ... in the range "
      "of k from 2 pi to 100'", "the same k range, in units of 1/L"),
     ("beta1 = 1.42 +- 0.06 for every R", "Sec. III F", "'keep at a constant value irrespective of R'; beta2 'is "
      "dependent of the inelasticity'; 'the power-law scaling region becomes shorter as R increases'",
      "tested against R at N = 1024 and 4096"),
     ("mu = 0.91 +- 0.02", "Sec. III G", "P(dE) ~ dE^-mu at R = 0.1; the cutoff Delta from gamma int_0^Delta dE "
-     "P(dE) d(dE) = dV^2/T", "our fit range is FINDINGS §6's rule, not the paper's cutoff"),
+     "P(dE) d(dE) = dV^2/T; mu and Delta both fall as R rises; Fig. 10(a) a series at R = 0.1", "our fit range is "
+     "FINDINGS §6's rule; Delta from that power law with the measured input rate (the paper's dV^2/T is, by its own "
+     "Sec. II, only proportional to it)"),
     ("512 collisions per particle; crossover f ~ 100, about 60 T", "Sec. III H", "S(f) ~ f^-2 'in the high "
-     "frequency regime', f^-(2 + beta) with beta close to 2 below", "the record length; the 60 T and f ~ 100 are "
-     "quoted as the paper gives them"),
+     "frequency regime', f^-(2 + beta) with beta close to 2 below; the regimes 'separated by f ~ 100 which "
+     "corresponds to a time period of about 60 T'", "the record length; the period f = 100 means under each "
+     "reading of f, against 60 T and against our own crossover"),
     ("slopes -4.17 and -1.97 (R = 0.1); -4.16 and -1.93 (R = 0.8)", "Fig. 11 caption (b), (c)",
      "'The two lines have slopes of -4.17 and -1.97 respectively'; (c) 'Same as (b) but for R = 0.8. The two "
      "lines have slopes of -4.16 and -1.93 respectively'", "low f -4.17 / -4.16, high f -1.97 / -1.93, from the "
      "text's order"),
     ("delta of about 1.4", "Sec. III H", "<v_k v_-k> ~ k^-delta, delta = (3 beta - 1)/(beta + 1); 'the velocity "
-     "correlation displayed in Fig. 9 for R = 0.1 shows that delta of about 1.4'", "not a row yet"),
+     "correlation displayed in Fig. 9 for R = 0.1 shows that delta of about 1.4'", "the delta row: the relation "
+     "with our tracer's beta against our beta2"),
+    ("C(t) linear in t", "Sec. III B, Fig. 2(a) caption", "the total number of collisions is linear with time for "
+     "every R < 1; Fig. 2(a): N = 1024, rho = 0.16, R = 0.5, 0.4, 0.3, 0.2 from top to bottom, real time against C",
+     "the rate over each half of the record"),
+    ("20 collisions per particle, 20,480 points", "Sec. III B, Fig. 3 caption", "(a) a configuration at R = 0.2 "
+     "with velocity arrows; (b) the middle point of each colliding pair over 20 collisions per particle, R = 0.1; "
+     "no such clustering for the elastic system (R = 1)", "the first 20480 places after the burn-in; the elastic "
+     "comparison is the undriven gas"),
+    ("no negative minimum in C_par", "Sec. III E", "no negative minimum in C_par for r below half the system size "
+     "(L about 70 sigma); both components long-ranged", "an interior minimum looked for in every run"),
+    ("a typical trajectory", "Fig. 11(a) caption", "one marked particle, N = 1024, rho = 0.16, R = 0.1",
+     "no number: a figure only"),
+    ("robust to the input and the density", "Sec. IV", "the scaling results hold for other dV and T, for a "
+     "non-periodic energy input, and at any density in the low-density regime", "the exponents at R = 0.1 with "
+     "Poisson kicks and at phi = 0.08 and 0.32, against the paper's system"),
 ]
 
 

@@ -5,12 +5,14 @@ import json
 import os
 import sys
 
-from . import correlations, places, rates, relaxation, structure, structure_r, temperature, tracers
+from . import (collision_counts, correlations, cutoff, elastic, pictures, places, rates, relaxation, robustness,
+               structure, structure_r, temperature, tracers, trajectory, velocity_correlations)
 from .context import Ctx
 from .document import write_doc
 
-FIGURES = [relaxation.fig1, rates.fig2, places.fig3_4, temperature.fig5, temperature.fig6, correlations.fig7,
-           structure.fig8_9, structure_r.fig9c, places.fig10, tracers.fig11]
+FIGURES = [relaxation.fig1, rates.fig2, collision_counts.fig2a, pictures.fig3, places.fig3_4, temperature.fig5,
+           temperature.fig6, correlations.fig7, velocity_correlations.fig7bc, structure.fig8_9, elastic.fig8,
+           structure_r.fig9c, places.fig10, cutoff.fig10a, tracers.fig11, trajectory.fig11a, robustness.robust]
 
 
 def report(d, quick, doc, input_hash):

@@ -22,10 +22,10 @@ def structure_runs(ctx, N, R):
     return ctx.first([f"structure_N{N}", f"structure_N{N}_R"], R=float(R))
 
 
-def structure(ctx, N, R, drop):
-    """S_rho and S_v at (N, R): the mean over seeds x segments (the first `drop` segments left out),
-    its error over those blocks, and each seed's mean."""
-    runs = structure_runs(ctx, N, R)
+def structure(ctx, N, R, drop, runs=None):
+    """S_rho and S_v at (N, R) (or of the given runs): the mean over seeds x segments (the first `drop`
+    segments left out), its error over those blocks, and each seed's mean."""
+    runs = structure_runs(ctx, N, R) if runs is None else runs
     if not runs:
         return None
     k = np.array(runs[0]["k"])
