@@ -80,6 +80,7 @@ def policy():
     t.update(stream("norep", "places_norep", "windows_norep", "de_norep"))
     t.update(balance("de_all"))
     t.update({"phi": lambda r: r.config["area_fraction"], "drive": lambda r: r.scene["drive"].get("kind", "periodic"),
+              "dV": lambda r: r.config["kick_amplitude"], "T": lambda r: r.config["kick_period"],
               "count_t": col("collision_rate", "time"), "count_C": col("collision_rate", "count")})
     return t
 
@@ -163,7 +164,7 @@ def pictures():
     return t
 
 
-KINDS = {"fig1": relaxation, "policy": policy, "fig2": policy, "r08": policy, "mu": policy,
+KINDS = {"fig1": relaxation, "policy": policy, "fig2": policy, "fig2a": policy, "r08": policy, "mu": policy,
          "transient": transient, "fig5": temperature, "grid": temperature, "kickperiod": temperature,
          "correl": correlations, "structure": structure, "elastic": structure, "tracers": tracers,
          "fig3": pictures, "robust": policy}

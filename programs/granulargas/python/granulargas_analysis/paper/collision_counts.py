@@ -36,15 +36,18 @@ def figure(ctx, per_R):
 
 
 def fig2a(ctx):
-    per_R = [(R, rs) for R in FIG2A_R if (rs := [r for r in ctx.runs("fig2_anyway", R=R) if r["count_t"]])]
+    per_R = [(R, rs) for R in FIG2A_R
+             if (rs := [r for c in ("fig2_anyway", "fig2a") for r in ctx.runs(c, R=R) if r["count_t"]])]
     if not per_R:
         if ctx.quick:  # the quick plan does not run it
             return
         raise RuntimeError("no collision counts in fig2_anyway")
-    drift, devs, slopes = [], [], []
+    drift, devs, slopes, by_R = [], [], [], []
     for R, rs in per_R:
         h = [halves(r) for r in rs]
-        drift += [(g2 - g1) / (0.5 * (g1 + g2)) for g1, g2, _ in h]
+        d = [(g2 - g1) / (0.5 * (g1 + g2)) for g1, g2, _ in h]
+        drift += d
+        by_R.append((R, d))
         devs += [d for _, _, d in h]
         slopes.append((R, [0.5 * (g1 + g2) for g1, g2, _ in h]))
     order = all(mean_err(a[1])[0] > mean_err(b[1])[0] for a, b in zip(slopes, slopes[1:]))
@@ -57,12 +60,19 @@ def fig2a(ctx):
             "0 in a steady state", f"{r0['measure']:g} time units after {r0['relax']:g}",
             ctx.verdict("Fig. 2(a): the rate's relative change between the halves", drift, 0.0, rel=0.0,
                         why="exactly 0 in a steady state") +
+            (f" (C(t) straight to {max(devs) * 100:.2g} %, but the rate still drifts by {np.mean(drift) * 100:+.1f} % "
+             "between the halves)" if not ctx.verdicts[-1].agrees else "") +
             ("; the slopes fall as R rises, as the paper's curves" if order else "; the slopes are not ordered in R"))
     paras = [f"C(t) is read every time unit from a steady configuration (after a burn-in of {r0['relax']:g} time "
-             f"units; the fig2_anyway runs, rotating anyway, {len(devs)} runs over R = " +
+             f"units; the fig2_anyway and fig2a runs, rotating anyway, {len(devs)} runs over R = " +
              ", ".join(f"{R:g}" for R, _ in per_R) + "). Its largest distance from a straight line is "
              f"{max(devs) * 100:.2g} % of the final count, and the rate over the second half differs from the first "
-             f"half's by {pm(drift, 2)} (relative; the paper's 'linear' is this difference being zero). The paper's "
+             f"half's by {pm(drift, 2)} (relative; the paper's 'linear' is this difference being zero; per R: " +
+             ", ".join(f"{R:g}: {pm(d, 2)}" for R, d in by_R) + ")" + ("" if ctx.verdicts[-1].agrees else
+                   ": C(t) is as straight as the paper's lines, but after a burn-in of "
+                   f"{r0['relax']:g} time units the rate is still rising slowly, by about "
+                   f"{np.mean(drift) * 100:.1f} % over {r0['measure']:g} time units, which the seeds resolve; the "
+                   "structure's slow growth (FINDINGS §5) is the likely cause, not shown here") + ". The paper's "
              "Fig. 2(a) plots real time against C, so its lines are steeper for the slower (larger-R) gases; ours "
              "are drawn the same way."]
     fig = None if ctx.quick else figure(ctx, per_R)
