@@ -60,7 +60,8 @@ def figure(ctx, res):
 def fig8(ctx):
     res = {}
     for N in (1024, 4096, 16384):
-        el = structure(ctx, N, "1", 0)
+        extra = ctx.runs(f"elastic_N{N}_s1")  # more runs for s1 alone (not Figs. 8-9's baseline)
+        el = structure(ctx, N, "1", 0, runs=ctx.runs(f"elastic_N{N}") + extra if extra else None)
         if el is not None:
             res[N] = (el, *seed_fits(el))
     if 4096 not in res:

@@ -171,7 +171,7 @@ def fig8_9(ctx):
             "; the exponent depends on N "
             "and on k sigma: not universal")
     ctx.row(f"s0, elastic S_rho(k) = -s0 + s1 k^2 (N = {Nr})", "0.55", f"{r['s0']:.4f} +- {r['s0e']:.4f} (fit)",
-            f"{h:.4f} (1 - Henderson's S(0))", "200 time units x 2 seeds",
+            f"{h:.4f} (1 - Henderson's S(0))", f"200 time units x {r['n_el']} elastic runs",
             "with the paper: " + ctx.verdict(f"s0, elastic, N = {Nr}, against the paper", (r["s0"], r["s0e"]),
                                              PAPER["s0"], printed="0.55", fit=True) + "; with Henderson: " +
             ctx.verdict(f"s0, elastic, N = {Nr}, against Henderson", (r["s0"], r["s0e"]), h, fit=True, rel=0.0,
