@@ -22,10 +22,10 @@ def structure_runs(ctx, N, R):
     return ctx.first([f"structure_N{N}", f"structure_N{N}_R"], R=float(R))
 
 
-def structure(ctx, N, R, drop):
-    """S_rho and S_v at (N, R): the mean over seeds x segments (the first `drop` segments left out),
-    its error over those blocks, and each seed's mean."""
-    runs = structure_runs(ctx, N, R)
+def structure(ctx, N, R, drop, runs=None):
+    """S_rho and S_v at (N, R) (or of the given runs): the mean over seeds x segments (the first `drop`
+    segments left out), its error over those blocks, and each seed's mean."""
+    runs = structure_runs(ctx, N, R) if runs is None else runs
     if not runs:
         return None
     k = np.array(runs[0]["k"])
@@ -171,7 +171,7 @@ def fig8_9(ctx):
             "; the exponent depends on N "
             "and on k sigma: not universal")
     ctx.row(f"s0, elastic S_rho(k) = -s0 + s1 k^2 (N = {Nr})", "0.55", f"{r['s0']:.4f} +- {r['s0e']:.4f} (fit)",
-            f"{h:.4f} (1 - Henderson's S(0))", "200 time units x 2 seeds",
+            f"{h:.4f} (1 - Henderson's S(0))", f"200 time units x {r['n_el']} elastic runs",
             "with the paper: " + ctx.verdict(f"s0, elastic, N = {Nr}, against the paper", (r["s0"], r["s0e"]),
                                              PAPER["s0"], printed="0.55", fit=True) + "; with Henderson: " +
             ctx.verdict(f"s0, elastic, N = {Nr}, against Henderson", (r["s0"], r["s0e"]), h, fit=True, rel=0.0,
