@@ -84,6 +84,13 @@ far = verdicts.Verdict("x", [1.0, 1.2, 0.8, 1.1], 3.0, rel=0.0, why="test")
 if far.agrees or far.marginal:
     failures.append(f"verdicts: a deviation of many errors: {far.short()}")
 # The findings' sections share these statistics: every module imports, and each section is named.
+# The --quick bands' k: Student's t quantiles at two-sided P = 1e-4 (scipy.stats.t.ppf(1 - 5e-5, dof)).
+for dof, want in [(1, 6366.197671315), (3, 28.000129986), (15, 5.239088212), (31, 4.460989139), (159, 3.991572473)]:
+    if abs(stats.t_quantile(1e-4, dof) / want - 1) > 1e-8:
+        failures.append(f"stats.t_quantile(1e-4, {dof}) = {stats.t_quantile(1e-4, dof)}, not {want}")
+if abs(stats.t_two_sided(1.959963985, 10 ** 7) - 0.05) > 1e-6:
+    failures.append("stats.t_two_sided: not the normal limit")
+
 from granulargas_analysis.findings import report  # noqa: E402
 
 if sorted(report.SECTIONS) != sorted(report.TITLES):
