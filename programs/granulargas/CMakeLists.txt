@@ -89,6 +89,8 @@ add_custom_target(granulargas_share ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/bindings/python/granulargas
           ${GG_SHARE}/python/granulargas
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/paper ${GG_SHARE}/paper
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${PROJECT_SOURCE_DIR}/docs/reproduction/bands.json
+          ${GG_SHARE}/paper/bands.json
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_CURRENT_SOURCE_DIR}/examples ${GG_SHARE}/examples
   COMMENT "granulargas: the share folder in the build tree")
 
@@ -106,6 +108,8 @@ target_compile_options(granulargas_program PRIVATE ${GG_WARNINGS})
 
 install(TARGETS granulargas_program RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY paper/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/paper)
+# The --quick bands, derived by the last full run (docs/reproduction.md) from its own runs.
+install(FILES ${PROJECT_SOURCE_DIR}/docs/reproduction/bands.json DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/paper)
 install(DIRECTORY python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/python PATTERN __pycache__ EXCLUDE)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/python/granulargas DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/python
         PATTERN __pycache__ EXCLUDE)

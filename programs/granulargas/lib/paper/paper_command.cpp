@@ -34,14 +34,16 @@ all cores (and MPI ranks under mpirun), costliest first, into DIR/CAMPAIGN/ with
 the outputs of `granulargas sweep`; then the report: a table of every headline
 quantity (the paper's value, ours +- the error over independent seeds, kinetic
 theory where it exists, a verdict), its figures, and with --quick each headline
-number checked against its stated band. An interrupted or extended run
+number checked against its band (bands.json beside the plan, derived by the
+full run from the scatter of its own seeds of the same configuration). An interrupted or extended run
 continues: runs finished with the same scene are kept.
 
 Options:
   -o, --output DIR   folder (default: paper, or paper-quick with --quick)
   -j, --threads N    runs at a time per rank (default: all cores)
-      --quick        the short plan (CI, about a minute of CPU), with the bands;
-                     exit status 5 if a headline number is outside its band
+      --quick        the short plan (CI, about 12 s of CPU), with the bands;
+                     exit status 5 if a headline number is outside its band,
+                     1 if a band is not of its runs' configuration
       --plan FILE    another plan (a copy of plan.toml with other campaigns; its
                      report = "MODULE" names the analysis that writes its report)
       --doc FILE     write the report to FILE (its figures beside it, in

@@ -31,6 +31,9 @@ def main():
     r.add_argument("--quick", action="store_true")
     r.add_argument("--doc")
     r.add_argument("--exe", help="the granulargas program, for its and the library's version")
+    r.add_argument("--bands", help="--quick: the bands (default: bands.json beside the plan)")
+    r.add_argument("--perturbed", action="store_true",
+                   help="--quick: the runs are deliberately not the bands' configuration (the perturbation test)")
     h = sub.add_parser("input-hash")
     h.add_argument("--plan", required=True)
     h.add_argument("--doc")
@@ -43,7 +46,7 @@ def main():
             return 0
         return check_hash(a.doc, ours)
     from .report import report
-    return report(a.dir, a.quick, a.doc, input_hash(a.plan, a.exe))
+    return report(a.dir, a.quick, a.doc, input_hash(a.plan, a.exe), a.plan, a.bands, a.perturbed)
 
 
 if __name__ == "__main__":

@@ -43,7 +43,7 @@ def scalar(key):
 def common():
     return {"R": lambda r: r.config["restitution"], "N": lambda r: r.config["n_particles"],
             "seed": lambda r: r.seed, "measure": lambda r: r.duration, "relax": lambda r: r.burn_in,
-            "sigma": lambda r: r.config["diameter"]}
+            "sigma": lambda r: r.config["diameter"], "mass": lambda r: r.config["mass"]}
 
 
 def relaxation():

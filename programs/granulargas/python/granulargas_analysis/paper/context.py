@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """What every figure of the report shares: the paper's numbers, the runs of
-the plan's campaigns, the table of headline quantities, the --quick bands and
+the plan's campaigns, the table of headline quantities, the numbers --quick checks and
 the report's sections and figures."""
 import os
 
@@ -21,6 +21,7 @@ class Ctx:
         self.dir, self.quick = d, quick
         self.rows, self.checks, self.sections, self.figures, self.verdicts = [], [], [], {}, []
         self.figdir = os.path.join(d, "figures")
+        self.bands = None  # the full run's --quick bands (bands.py), for the document
         self.shared = {}  # what one figure's analysis hands a later one (Fig. 11's delta takes Fig. 9's beta2)
 
     def runs(self, campaign, **params):
@@ -45,13 +46,11 @@ class Ctx:
         self.verdicts.append(v)
         return v.short()
 
-    def check(self, what, value, lo, hi, basis, sanity=None):
-        """A --quick band: value must lie in [lo, hi]. sanity: why the band is a sanity check (something
-        that fixes the value whatever the model's physics does), not a test of the physics."""
-        ok = bool(np.isfinite(value) and lo <= value <= hi)
-        if sanity:
-            basis += f"; a sanity check, not a test: {sanity}"
-        self.checks.append((what, value, lo, hi, basis, ok))
+    def check(self, what, value, campaigns, sanity=None):
+        """A number --quick checks: value, the mean of per-seed values from the runs of these (quick)
+        campaigns. Its band is the full run's (bands.py, bands.json). sanity: why the band is a sanity
+        check (something other than the model's physics fixes the value), not a test of the physics."""
+        self.checks.append({"what": what, "value": float(value), "campaigns": list(campaigns), "sanity": sanity})
 
     def text(self, title, paragraphs, fig=None, caption=None):
         self.sections.append((title, paragraphs, fig, caption))

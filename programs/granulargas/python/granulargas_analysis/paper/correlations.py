@@ -51,10 +51,9 @@ def fig7(ctx):
             ", C_perp " + ctx.verdict(f"C_perp zero crossing, N = {N}", zp, 15, rel=0.1, why=READ_OFF) + "; "
             "they scale with the box")
     if ctx.quick:
-        ctx.check("C_rhorho zero crossing (sigma)", np.mean(zr), 16, 24, "FINDINGS §10",
-                  sanity="the box sets it (a fixed fraction of L)")
-        ctx.check("C_perp zero crossing (sigma)", np.mean(zp), 9, 17, "FINDINGS §10",
-                  sanity="the box sets it (a fixed fraction of L)")
+        box = "the box sets it: a field with its mean removed correlates to zero over the box, a fixed fraction of L"
+        ctx.check("C_rhorho zero crossing (sigma)", np.mean(zr), ["correl_N1024"], sanity=box)
+        ctx.check("C_perp zero crossing (sigma)", np.mean(zp), ["correl_N1024"], sanity=box)
     paras = ["Zero crossings: " + "; ".join(
         f"N = {N} (L = {rs[0]['L_over_sigma']:.1f} sigma): C_rhorho {pm(a, 3)} sigma ({np.nanmean(a) / rs[0]['L_over_sigma']:.3f} L), "
         f"C_perp {pm(b, 3)} sigma" for N, rs, a, b in rows) +

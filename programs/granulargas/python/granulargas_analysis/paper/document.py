@@ -8,6 +8,7 @@ import json
 import os
 
 from ..verdicts import rule_section
+from .bands import RULE as BANDS_RULE, table as bands_table
 from .context import FINDINGS
 from .quotes import quotes_section
 
@@ -79,6 +80,13 @@ def write_doc(ctx, doc, input_hash, record):
     L += ["## The verdicts: the rule, each row's allowance, the marginal ones", ""]
     for p in rule_section(ctx.verdicts, ctx.rows):
         L += [p, ""]
+    if ctx.bands:
+        L += ["## The --quick bands", "", BANDS_RULE, "",
+              f"Written to [{rel}/bands.json]({rel}/bands.json), which `granulargas paper --quick` reads (installed "
+              "as share/granulargas/paper/bands.json). The test `paper_perturb` (tests/program/check_paper_perturb.py) "
+              "runs the quick plan with the model perturbed (kick amplitude, restitution, rotation angle and policy, "
+              "mass, Poisson kicks) and requires the bands physics moves to fail and those it cannot move to pass; "
+              "its docstring gives the physics of each.", "", bands_table(ctx.bands), ""]
     for title, paras, fig, caption in ctx.sections:
         L += [f"## {title}", ""]
         if caption:

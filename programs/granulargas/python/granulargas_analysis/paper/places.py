@@ -102,9 +102,9 @@ def fig3_4(ctx):
     ctx.row("alpha without the repeats, low f (f <= 1/20 cycle per collision, whole record)", "-", pm(low, 3), "-",
             "same runs", "the correlated part, present in every policy")
     if ctx.quick:
-        ctx.check("alpha with repeats", np.mean(aw), 0.455, 0.495, "FINDINGS §10")
-        ctx.check("alpha without repeats", np.mean(nw), 0.125, 0.165, "FINDINGS §10")
-        ctx.check("alpha low f without repeats", np.mean(low), 0.38, 0.48, "FINDINGS §10")
+        ctx.check("alpha with repeats", np.mean(aw), ["policy_anyway"])
+        ctx.check("alpha without repeats", np.mean(nw), ["policy_anyway"])
+        ctx.check("alpha low f without repeats", np.mean(low), ["policy_anyway"])
     d_all = np.array([r["all_disp"] for r in A])
     d_nr = np.array([r["norep_disp"] for r in A])
     dd = np.array([r["all_disk_disp"] for r in A])
@@ -176,7 +176,7 @@ def fig10(ctx):
             " within the range error; without it " +
             ctx.verdict("mu, R = 0.1, seed error alone", mu, PAPER["mu"], ref_err=0.02))
     if ctx.quick:
-        ctx.check("mu, rule [1e-5, 1] <dE>, R = 0.1", np.mean(mu), 0.96, 1.00, "FINDINGS §10")
+        ctx.check("mu, fitted on dE / mean dE in [1e-5, 1], R = 0.1", np.mean(mu), ["policy_anyway"])
     paras = ["Rule (FINDINGS §6): fit P(dE) on dE/<dE> in [1e-5, 1], <dE> the run's mean dissipated energy per "
              "collision; the range error is half the spread of mu when either end moves by a decade (the upper "
              "end down by half a decade). Under this rule mu does not drift with the run length, unlike the "

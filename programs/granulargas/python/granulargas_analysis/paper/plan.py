@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The plan of `granulargas paper` (share/granulargas/paper/plan.toml) and the
 hash of the report's inputs: the plan, every sweep file it names and every
-base scene those name (by content and by their names relative to the plan's
+base scene those name, the same of the quick plan beside it (quick.toml: the
+full run derives its bands) (by content and by their names relative to the plan's
 folder, so that the source tree, a build tree and an installed program give
 the same hash), the analysis that writes the report, and the program's and
 library's versions."""
@@ -23,8 +24,11 @@ def load(path):
 def input_files(plan_path):
     """(name relative to the plan's folder, absolute path) of the plan, its sweeps and their scenes."""
     root = os.path.dirname(os.path.abspath(plan_path))
-    files = [os.path.abspath(plan_path)]
-    for c in load(plan_path):
+    quick = os.path.join(root, "quick.toml")
+    plans = [os.path.abspath(plan_path)] + ([quick] if os.path.exists(quick) and quick != os.path.abspath(plan_path)
+                                            else [])
+    files = list(plans)
+    for c in [c for p in plans for c in load(p)]:
         sweep = os.path.normpath(os.path.join(root, c["sweep"]))
         files.append(sweep)
         with open(sweep, "rb") as f:

@@ -114,11 +114,10 @@ def fig2(ctx):
     g, gn, rep, g7, oth, miss = steady_rows(ctx)
     r8, g8, ratio8 = enskog_rows(ctx)
     if ctx.quick:
-        ctx.check("gamma(R = 0.1), steady", np.mean(g), 2500, 3100, "FINDINGS §10: per-run sd 55 at 200 units, 4 sd")
-        ctx.check("gamma(R = 0.1), first 7 units", np.mean(g7), 2438 - 150, 2438 + 150,
-                  "per-seed sd 107 (60 seeds of 7 units, two kick stream designs), mean of 8: 4 sd")
-        ctx.check("gamma(R = 0.8) / Enskog", np.mean(ratio8), 0.994 - 0.015, 0.994 + 0.015, "FINDINGS §10")
-        ctx.check("repeat fraction, R = 0.1", np.mean(rep), 0.284, 0.304, "FINDINGS §10: seed sd 0.0015")
+        ctx.check("gamma(R = 0.1), steady", np.mean(g), ["policy_anyway"])
+        ctx.check("gamma(R = 0.1), first 7 units", np.mean(g7), ["transient"])
+        ctx.check("gamma(R = 0.8) / Enskog", np.mean(ratio8), ["r08"])
+        ctx.check("repeat fraction, R = 0.1", np.mean(rep), ["policy_anyway"])
     paras = [
         f"The default rotation policy is decided on the paper's own numbers (docs/model.md): rotating anyway gives "
         f"{pm(g, 4)} at R = 0.1 against its fit's 2927, and {pm(g7, 4)} over the first 7 time units after a random "

@@ -45,15 +45,17 @@ def fig1(ctx):
             f"{st[0]['t_steady']:g}" if st else "-",
             ctx.verdict("E_inf, R = 0.8", einf, PAPER["E_inf"], printed="1.21e-3"))
     if ctx.quick:
-        ctx.check("E_inf (m = 2)", Em, 1.204e-3 - 3.6e-5, 1.204e-3 + 3.6e-5, "FINDINGS §10: 4 sd of 200-unit means")
+        # T_g = 2 E / m: the mass cannot change the velocities (the kicks are velocity increments), so the
+        # band is on T_g, which a change of mass leaves alone, not on the energy, which scales with it.
+        ctx.check("E_inf as T_g = 2 E_inf / m (R = 0.8)", Em * 2 / st[0]["mass"], ["fig1_steady"])
     I = theory.input_rate_v2(0.001, 0.002, N0)
     K_E = 0.5 * (1 - 0.8 ** 2) * N0 * theory.sigma_of(N0, PHI) * theory.g_henderson(PHI) * math.sqrt(2 * math.pi)
     b_lin, b_ens = 1.5 * I / Em, 1.5 * K_E * math.sqrt(Em)
     b_text = row_and_text(ctx, b_lin, b_ens)
     ba, bb = library_rates(ctx, "above"), library_rates(ctx, "below")
     if ctx.quick:
-        ctx.check("b' from E_inf + A", ba[0], 0.47 - 0.13, 0.47 + 0.13, "FINDINGS §10: per-run sd 0.124 / sqrt(8), 3 sd")
-        ctx.check("b' from E_inf - A", bb[0], 0.37 - 0.08, 0.37 + 0.08, "FINDINGS §10: per-run sd 0.072 / sqrt(8), 3 sd")
+        ctx.check("b' from E_inf + A (library's fit, mean of runs)", ba[0], ["fig1_above"])
+        ctx.check("b' from E_inf - A (library's fit, mean of runs)", bb[0], ["fig1_below"])
     paras = [
         f"Steady energy per disk E_inf = {pm(einf, 5)} (m = 2; E = (m/2) T_g = T_g for the paper's m) against the "
         f"paper's 1.21e-3.",

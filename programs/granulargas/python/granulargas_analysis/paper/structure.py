@@ -19,6 +19,8 @@ def structure_runs(ctx, N, R):
     """The runs at N and R: the elastic baseline for R = 1, else the structure campaigns."""
     if float(R) >= 1:
         return ctx.runs(f"elastic_N{N}")
+    if ctx.quick:  # one R (0.1, or what the perturbation test makes of it): its runs whatever R they have
+        return ctx.runs(f"structure_N{N}")
     return ctx.first([f"structure_N{N}", f"structure_N{N}_R"], R=float(R))
 
 
@@ -177,11 +179,8 @@ def fig8_9(ctx):
             ctx.verdict(f"s0, elastic, N = {Nr}, against Henderson", (r["s0"], r["s0e"]), h, fit=True, rel=0.0,
                         why="theory, computed"))
     if ctx.quick:
-        # One run's own fit error over the paper's range is 0.06-0.07 (chi2-scaled); FINDINGS §10's band
-        # (seed sd 0.009, from 4 seeds that happened to agree) is narrower than that and is not used.
-        ctx.check("beta1 (paper's k range), N = 1024", np.mean(res[1024]["b1"]), 1.55 - 0.2, 1.55 + 0.2,
-                  "1.55 (FINDINGS §5, 4 seeds) +- 3 x the one-run fit error 0.065")
-        ctx.check("s0, elastic, N = 1024", res[1024]["s0"], 0.47, 0.51, "FINDINGS §10")
+        ctx.check("beta1 (paper's k range), N = 1024", np.mean(res[1024]["b1"]), ["structure_N1024", "elastic_N1024"])
+        ctx.check("s0, elastic, N = 1024", res[1024]["s0"], ["elastic_N1024"])
     fig = None if ctx.quick else figure(ctx, res)
     ctx.text("Figs. 8 and 9: structure factors", paragraphs(res), fig,
              "Paper (Figs. 8-9): S_rho ~ k^-beta1, S_v ~ k^-beta2, beta1 = 1.39 +- 0.02, beta2 = 1.40 +- 0.04 at "

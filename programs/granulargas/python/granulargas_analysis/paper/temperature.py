@@ -45,7 +45,7 @@ def fig5(ctx):
             "Gaussian, as the paper says; a2 against first-Sonine: " +
             ctx.verdict(f"a2, R = 0.6, N = {N}, against first-Sonine", a2, vne, rel=0.0, why="theory, computed"))
     if ctx.quick:
-        ctx.check("a2, R = 0.6, N = 1024", np.mean(a2), 0.029, 0.059, "FINDINGS §10: seed sd 0.0054")
+        ctx.check("a2, R = 0.6, N = 1024", np.mean(a2), ["fig5"])
     paras = ["a2 against N at R = 0.6: " + "; ".join(f"N = {N}: {pm([r['a2'] for r in rs], 3)}" for N, rs in rows)
              + f"; van Noije-Ernst's first-Sonine value is {vne:.4f}. The kurtosis is 3.1-3.2, so the paper's "
              "'Gaussian' holds to a few per cent, but a2 is resolved and above kinetic theory; its growth with N "
@@ -72,9 +72,9 @@ def fig6_quick(ctx, pts, glen):
     r01 = by[(0.002, 0.1)]["tg"] / by[(0.002, 0.1)]["zeta"] ** (2 / 3)
     r89 = by[(0.002, 0.89)]["tg"] / by[(0.002, 0.89)]["zeta"] ** (2 / 3)
     p89 = math.log(by[(0.008, 0.89)]["tg"] / by[(0.002, 0.89)]["tg"]) / math.log(16)
-    ctx.check("T_g/zeta^(2/3), R = 0.1 over R = 0.89", r01 / r89, 1.12, 1.20, "FINDINGS §10")
-    ctx.check("p (T_g against dV^2/T) at R = 0.89", p89, 0.647, 0.687, "FINDINGS §10",
-              sanity="2/3 by dimensional analysis")
+    ctx.check("T_g/zeta^(2/3), R = 0.1 over R = 0.89", r01 / r89, ["grid"])
+    ctx.check("p (T_g against dV^2/T) at R = 0.89", p89, ["grid"],
+              sanity="2/3 by dimensional analysis (white noise: T_g depends on dV and T through dV^2/T only)")
     ctx.row("T_g / zeta^(2/3), R = 0.1 over R = 0.89 (1 if T_g depended on zeta alone)", "1 (implied)",
             f"{r01 / r89:.3f} (1 run each)", "1.00 (Enskog)", f"{glen} collisions per disk",
             ctx.verdict("T_g/zeta^(2/3), R = 0.1 over 0.89", (r01 / r89, r01 / r89 * 0.028), 1.0, fit=True,

@@ -144,9 +144,9 @@ def fig11(ctx):
     lab, r8 = lab_frame_rows(ctx, runs)
     delta_row(ctx, lo)
     if ctx.quick:
-        ctx.check("S(f) slope at high f, R = 0.1", np.mean(hi), -4.04, -3.94, "FINDINGS §10",
-                  sanity="-4 for any ballistic flight")
-        ctx.check("S_X / S_com at f = 1", w["ratio1"], 0, 1e-2, "FINDINGS §4")
+        ctx.check("S(f) slope at high f, R = 0.1", np.mean(hi), ["tracers_R0.1"],
+                  sanity="-4 for any ballistic flight between collisions")
+        ctx.check("S_X / S_com at f = 1", w["ratio1"], ["tracers_R0.1"])
     fig = None if ctx.quick else figure(ctx, w)
     ctx.text("Fig. 11: tracer diffusion", paragraphs(runs, w, hi, lo, cpp, lab, r8), fig,
              "Paper (Fig. 11): S(f) ~ f^-4.17 below and f^-1.97 above a crossover near 60 T, over 512 collisions "
