@@ -42,7 +42,7 @@ if(GG_PROGRAM_MPI)
                   --mpi ${MPIEXEC_EXECUTABLE})
 endif()
 
-# `granulargas paper`: the --quick reproduction with its bands (about ten
+# `granulargas paper`: the --quick reproduction with its bands (about twelve
 # seconds of CPU), the check that docs/reproduction.md is what the last full
 # run wrote (its recorded input hash against the inputs now: the installed
 # plan, the analysis, the versions), and the plans (the paper's and the
@@ -52,7 +52,12 @@ set(GG_SHARE_BUILD $<TARGET_FILE_DIR:granulargas_program>/share/granulargas)
 add_test(NAME paper_input_hash COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${GG_SHARE_BUILD}/python
          PYTHONDONTWRITEBYTECODE=1 ${GG_PY} -m granulargas_analysis.paper input-hash --plan ${GG_SHARE_BUILD}/paper/plan.toml
          --exe ${GG_EXE} --doc ${PROJECT_SOURCE_DIR}/docs/reproduction.md)
-set_tests_properties(paper_quick paper_input_hash PROPERTIES LABELS "paper" TIMEOUT 600
+# The quick plan with the model perturbed (amplitude, restitution, rotation
+# angle and policy, mass, Poisson kicks; about 75 s of CPU): the bands physics
+# moves must fail, those it cannot move must pass.
+add_test(NAME paper_perturb COMMAND ${GG_PY} ${here}/check_paper_perturb.py ${GG_EXE} ${GG_SHARE_BUILD}
+         ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(paper_quick paper_input_hash paper_perturb PROPERTIES LABELS "paper" TIMEOUT 600
                      ENVIRONMENT "GRANULARGAS_PYTHON=${GG_PY}")
 gg_program_test(program_paper_plan ${GG_PY} ${here}/check_paper_plan.py ${GG_EXE} ${PROJECT_SOURCE_DIR})
 # The analysis's fits are the library's, through the binding (which a

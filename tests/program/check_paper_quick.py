@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """`granulargas paper --quick` from an empty folder: every run of the quick
-plan's sweeps, the report checking each headline number against its band
-(exit 5 if one is outside), the document and its figures; then the same
-command again, which finds every run done and only writes the report.
+plan's sweeps, the report checking each headline number against the band the
+full run derived (bands.json; exit 5 if one is outside), the document and its
+figures; then the same command again, which finds every run done and only
+writes the report.
 
     check_paper_quick.py GRANULARGAS WORKDIR
 """
@@ -26,6 +27,12 @@ if p.returncode != 0:
 bands = [l for l in p.stdout.splitlines() if l.startswith("  ok ") or l.startswith("  FAIL ")]
 if len(bands) < 15 or any(l.startswith("  FAIL") for l in bands):
     sys.exit(f"expected at least 15 bands, all ok; got {len(bands)}")
+# Each band is the full run's (bands.json), of these runs' configuration, and says whether it tests physics.
+judged = json.load(open(os.path.join(out, "quick_bands.json")))
+kinds = [r["kind"] for r in judged]
+if len(judged) != len(bands) or any("lo" not in r or r.get("problem") for r in judged) or \
+        kinds.count("sanity") < 4 or kinds.count("test") < 12:
+    sys.exit(f"quick_bands.json: {judged}")
 text = open(doc).read()
 for piece in ["| quantity | paper | ours |", "alpha", "m = 2", "input hash `"]:
     if piece not in text:
