@@ -17,8 +17,8 @@ import tempfile
 
 exe, source = sys.argv[1], sys.argv[2]
 findings = os.path.join(source, "docs", "reproduction", "findings", "plan.toml")
-for args, campaigns, runs, report in [([], 26, 732, "granulargas_analysis.paper"),
-                                      (["--quick"], 12, 40, "granulargas_analysis.paper"),
+for args, campaigns, runs, report in [([], 28, 1076, "granulargas_analysis.paper"),
+                                      (["--quick"], 12, 38, "granulargas_analysis.paper"),
                                       (["--plan", findings], 26, 688, "granulargas_analysis.findings")]:
     p = subprocess.run([exe, "paper", "--check"] + args, capture_output=True, text=True, timeout=120)
     last = p.stdout.strip().splitlines()[-1] if p.stdout.strip() else ""
