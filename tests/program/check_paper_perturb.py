@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The --quick bands have teeth: the quick plan run with the model perturbed
 (a copy of the installed plan with the sweeps edited), each band checked
-against the full run's bands (bands.json), and for each perturbation the
+against the full run's bands (bands.json; without --perturbed the report
+refuses them, being of another configuration), and for each perturbation the
 bands physics says must move required to FAIL and those it says cannot move
 required to pass (the others are printed, not required). Then the same
 judgement with the bands made wide, and narrow, must find a violation: the
@@ -207,6 +208,14 @@ def main():
             bad.append(f"with the bands made {what} the {n} judgement found nothing: the test cannot fail")
         else:
             print(f"bands made {what}: the {n} judgement fails, as it must ({len(violations(n, res))} violations)")
+    # Without --perturbed the report refuses bands of another configuration than its runs'.
+    env = dict(os.environ, PYTHONPATH=os.path.join(share, "python"), PYTHONDONTWRITEBYTECODE="1")
+    n = names[0]
+    p = subprocess.run([sys.executable, "-m", "granulargas_analysis.paper", "report", os.path.join(work, f"perturb-{n}"),
+                        "--plan", os.path.join(work, f"perturb-{n}-plan", "quick.toml"), "--quick"],
+                       capture_output=True, text=True, env=env)
+    if p.returncode != 1 or "not the configuration the band came from" not in p.stderr:
+        bad.append(f"the report of the {n} runs without --perturbed: exit {p.returncode}, {p.stderr[-500:]}")
     if bad:
         sys.exit("\n".join(bad))
     print("paper --quick perturbed: every band that must move fails, every band that cannot move passes")
