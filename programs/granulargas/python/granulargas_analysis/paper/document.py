@@ -56,8 +56,12 @@ def header(ctx, input_hash, record, rel):
 
 
 def structure_record(ctx, dest):
-    """Each structure-factor run's S_rho and S_v per segment, with what they were run with."""
+    """Each structure-factor run's S_rho and S_v per segment, with what they were run with (and no other: the
+    record of an earlier plan's runs is removed)."""
     os.makedirs(os.path.join(dest, "structure"), exist_ok=True)
+    for old in os.listdir(os.path.join(dest, "structure")):
+        if old.endswith(".json"):
+            os.remove(os.path.join(dest, "structure", old))
     for camp in sorted(os.listdir(ctx.dir)):
         if not (camp.startswith("structure_") or camp.startswith("elastic_")):
             continue
