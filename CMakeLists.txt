@@ -68,6 +68,7 @@ set(GG_SOURCES
   src/engine/speed_guard.cpp
   src/engine/engine_predict.cpp
   src/engine/engine_state.cpp
+  src/engine/engine_walls.cpp
   src/engine/near_list.cpp
   src/engine/saved_state.cpp
   src/engine/kick_pass.cpp

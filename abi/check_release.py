@@ -4,11 +4,13 @@
 
   check_release.py SOURCE_DIR BUILD_DIR
 
-CHANGELOG.md's top entry and the four bindings' package versions must
-name the version in CMakeLists.txt; the
+CHANGELOG.md's top versioned entry and the four bindings' package versions
+must name the version in CMakeLists.txt; the
 functions its entries list as added since 0.1.0 must be exactly the
 functions the built library exports beyond the 0.1.0 baseline
 (abi/granulargas.abi), each added once; the top entry's struct sizes must be
+(an '## Unreleased' entry above the versioned ones, when there is one, is the
+top entry: what main adds after the last release)
 those src/capi/struct_sizes.hpp accepts; its checkpoint formats those
 src/checkpoint/checkpoint_format.hpp writes and reads. Exit status 1 with
 every disagreement listed, 0 when all agree.
@@ -24,8 +26,8 @@ def read(path):
 
 
 def entries(changelog):
-    """[(version, text)] in file order, from '## X.Y.Z' headings."""
-    parts = re.split(r"^## (\d+\.\d+\.\d+)\b.*$", changelog, flags=re.M)
+    """[(version, text)] in file order, from '## X.Y.Z' headings (and '## Unreleased')."""
+    parts = re.split(r"^## (\d+\.\d+\.\d+|Unreleased)\b.*$", changelog, flags=re.M)
     return [(parts[k], parts[k + 1]) for k in range(1, len(parts), 2)]
 
 
@@ -42,8 +44,10 @@ def main(src, build):
     if not releases:
         return ["CHANGELOG.md has no '## X.Y.Z' entry"]
     top_version, top = releases[0]
-    if top_version != version:
-        problems.append(f"CHANGELOG.md's top entry is {top_version}, CMakeLists.txt says {version}")
+    versioned = [v for v, _ in releases if v != "Unreleased"]
+    if not versioned or versioned[0] != version:
+        problems.append(f"CHANGELOG.md's top versioned entry is {versioned[0] if versioned else '(none)'}, "
+                        f"CMakeLists.txt says {version}")
     for path, pattern in (("bindings/python/pyproject.toml", r'^version = "([^"]+)"'),
                           ("bindings/python/granulargas/__init__.py", r'^__version__ = "([^"]+)"'),
                           ("bindings/rust/Cargo.toml", r'^version = "([^"]+)"'),

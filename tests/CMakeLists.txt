@@ -50,6 +50,8 @@ gg_add_test(test_mixture_limits "api")
 gg_add_test(test_rough "api;physics")
 gg_add_test(test_restitution_law "api;physics")
 gg_add_test(test_kinetic_theory "physics")
+gg_add_test(test_walls "api;physics")
+gg_add_test(test_gravity "api;physics")
 # Internal units, compiled from their sources (not part of the C API): data
 # structures whose correctness the physics tests can only see indirectly.
 function(gg_add_unit_test name)

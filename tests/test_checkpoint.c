@@ -145,8 +145,8 @@ static void test_damage_is_refused(void** state) {
 
     /* Another format version, with a consistent checksum: unknown ones, 1
        (written by 0.1.0 and the development builds after it, no longer
-       read), and 2 to 5, whose payloads are laid out otherwise. */
-    const unsigned char versions[] = {7, 0, 1, 2, 3, 4, 5};
+       read), and 2 to 6, whose payloads are laid out otherwise. */
+    const unsigned char versions[] = {8, 0, 1, 2, 3, 4, 5, 6};
     for (size_t k = 0; k < sizeof versions; ++k) {
         memcpy(bad, buf, (size_t)size);
         bad[8] = versions[k];
@@ -154,7 +154,7 @@ static void test_damage_is_refused(void** state) {
         memcpy(bad + 32, &hv, sizeof hv);
         assert_int_equal(gg_sim_load_buffer(bad, size, &b), GG_ERR_CHECKPOINT);
         assert_null(b);
-        if (versions[k] < 2 || versions[k] > 5) assert_non_null(strstr(gg_last_error(), "version"));
+        if (versions[k] < 2 || versions[k] > 6) assert_non_null(strstr(gg_last_error(), "version"));
     }
 
     /* Crafted payloads (damage with a recomputed checksum): refused or, if
@@ -305,11 +305,11 @@ static void test_reads_format_4_and_continues_as_its_writer(void** state) {
         assert_int_equal(version, 4);
         gg_sim* sim = NULL;
         assert_gg_ok(gg_sim_create_from_buffer(buf, size, &sim));
-        /* Saved again: format 6, the same state. */
+        /* Saved again: format 7, the same state. */
         int64_t size5;
         unsigned char* buf5 = save(sim, &size5);
         memcpy(&version, buf5 + 8, 4);
-        assert_int_equal(version, 6);
+        assert_int_equal(version, 7);
         gg_sim* again = NULL;
         assert_gg_ok(gg_sim_create_from_buffer(buf5, size5, &again));
         assert_true(same_state(sim, again));

@@ -322,6 +322,19 @@ enum gg_init_velocities {
     GG_INIT_AT_REST = 1
 };
 
+/** What bounds the box along one axis (gg_config::boundary_x, boundary_y).
+ *  Since 0.4. See docs/walls.md. */
+enum gg_boundary {
+    /** Periodic: a disk leaving at one side enters at the other (the paper's box). */
+    GG_BOUNDARY_PERIODIC = 0,
+    /** A flat hard wall at each end, the lines x = 0 and x = L (y for the y axis):
+     *  a disk's centre stays at least its radius from each, and a disk meeting
+     *  one reverses its normal velocity times gg_config::wall_restitution. A wall
+     *  on one side only is not offered (the other side would be periodic into a
+     *  wall). */
+    GG_BOUNDARY_WALLS = 1
+};
+
 /**
  * @brief Everything that defines a simulation. Fill with gg_config_default().
  *
@@ -366,6 +379,27 @@ typedef struct gg_config {
     double inertia;         /**< q = I / (m r^2) in (0, 1] of every disk (1/2 for a uniform disk,
                                  1 for a ring); matters only for rough disks. A mixture's species
                                  have their own (gg_mixture::inertia). Default 0.5. Since 0.3. */
+    int32_t boundary_x;     /**< A ::gg_boundary for the x axis. Default GG_BOUNDARY_PERIODIC.
+                                 With walls on an axis only GG_INIT_RANDOM places disks clear of
+                                 them (a start that puts a disk into a wall fails with
+                                 GG_ERR_PLACEMENT_FAILED), and gg_sim_set_positions() refuses a disk
+                                 closer than its radius to a wall (GG_ERR_OVERLAP). Since 0.4. */
+    int32_t boundary_y;     /**< A ::gg_boundary for the y axis. Default GG_BOUNDARY_PERIODIC. Since 0.4. */
+    double wall_restitution; /**< e_w in [0, 1]: a disk meeting a wall at normal speed u leaves
+                                 it at e_w u (smooth walls: the tangential velocity and the spin
+                                 are kept, also for rough disks). Default 1. Since 0.4. */
+    double wall_elastic_speed; /**< u_e >= 0, velocity units: impacts on a wall slower than u_e
+                                 are elastic (as the TC model makes disk collisions), so that a
+                                 disk bouncing under gravity on an inelastic wall makes finitely
+                                 many bounces per unit time. 0 = off: such a disk then ends in an
+                                 inelastic collapse at the wall (GG_ERR_COLLAPSE). Default 0.
+                                 Since 0.4. */
+    double gravity_x;       /**< g_x, acceleration (length / time^2), finite; nonzero only along
+                                 an axis with walls (along a periodic axis the disks would
+                                 accelerate without bound), and N m |g| L within
+                                 GG_MAGNITUDE_LIMIT's energy bound (GG_ERR_OUT_OF_RANGE).
+                                 Default 0. Since 0.4. */
+    double gravity_y;       /**< g_y, as gravity_x. Default 0. Since 0.4. */
 } gg_config;
 
 /**
@@ -571,8 +605,8 @@ GG_API gg_status gg_sim_withdraw_stop_request(gg_sim* sim, int32_t* pending);
  * @brief Counters and energies of a simulation. Fill struct_size with
  *        gg_stats_init() (or set it) before reading.
  *
- * Sizes accepted: 112 (0.1), 120 (0.2, repeat_collisions) and 128 (0.3,
- * rotational_energy).
+ * Sizes accepted: 112 (0.1), 120 (0.2, repeat_collisions), 128 (0.3,
+ * rotational_energy) and 152 (0.4, wall_collisions .. potential_energy).
  */
 typedef struct gg_stats {
     uint32_t struct_size;      /**< sizeof(gg_stats) of the caller; set by gg_stats_init(). */
@@ -606,6 +640,13 @@ typedef struct gg_stats {
                                     not in kinetic_energy. The energy balance is
                                     kinetic_energy + rotational_energy - initial_kinetic_energy =
                                     energy_injected - energy_dissipated. */
+    int64_t wall_collisions; /**< Since 0.4. Collisions with walls (not in `collisions`). */
+    double energy_dissipated_walls; /**< Since 0.4. Energy lost at walls; also in energy_dissipated. */
+    double potential_energy; /**< Since 0.4. -sum m g . r over the disks (0 without gravity). With
+                                  gravity the energy balance between two reads of the stats is:
+                                  the change of kinetic_energy + rotational_energy +
+                                  potential_energy = the change of energy_injected -
+                                  energy_dissipated. */
 } gg_stats;
 
 /**

@@ -58,6 +58,18 @@ Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r,
                                                     " coordinate " + std::to_string(d) + " = " +
                                                     std::to_string(r[i][d]) + " is outside [0, " +
                                                     std::to_string(p.box_length) + ")");
+    if (p.boundary.any_wall()) {
+        const std::vector<double> d = !p.mixture.empty()
+                                          ? p.mixture.by_disk([](const gg::Species& s) { return s.diameter; })
+                                          : std::vector<double>(r.size(), p.diameter);
+        const int32_t k = gg::find_wall_overlap(p.box_length, d, r, {p.boundary.walled(0), p.boundary.walled(1)},
+                                                GG_OVERLAP_TOLERANCE);
+        if (k >= 0)
+            return fail(GG_ERR_OVERLAP, std::string(fn) + ": disk " + std::to_string(k) + " at (" +
+                                            std::to_string(r[static_cast<size_t>(k)][0]) + ", " +
+                                            std::to_string(r[static_cast<size_t>(k)][1]) +
+                                            ") overlaps a wall (its centre must be a radius from each wall)");
+    }
     if (!p.mixture.empty()) {
         const std::vector<double> d = p.mixture.by_disk([](const gg::Species& s) { return s.diameter; });
         const gg::OverlapPair o = gg::find_overlap_sized(p.box_length, d, r, GG_OVERLAP_TOLERANCE);
@@ -323,6 +335,9 @@ GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
         s.roundoff_contacts = c.roundoff_contacts;
         s.repeat_collisions = e.repeat_collisions();
         s.rotational_energy = e.rotational_energy();
+        s.wall_collisions = e.wall_collisions();
+        s.energy_dissipated_walls = e.wall_energy_dissipated();
+        s.potential_energy = e.potential_energy();
         gg::narrow(out, out->struct_size, s);
         return ok();
     });

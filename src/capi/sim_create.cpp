@@ -23,6 +23,7 @@ bool place(const EngineParams& p, int32_t how, Xoshiro256pp& rng, std::vector<Ve
         return mixed ? p.mixture.by_disk([](const Species& s) { return s.diameter; })
                      : std::vector<double>(static_cast<size_t>(p.n), p.diameter);
     };
+    const WallAxes walled{p.boundary.walled(0), p.boundary.walled(1)};
     switch (how) {
         case GG_INIT_SQUARE_LATTICE:
             return place_square_lattice(p.box_length, p.diameter, p.n, r, why);
@@ -31,9 +32,22 @@ bool place(const EngineParams& p, int32_t how, Xoshiro256pp& rng, std::vector<Ve
         case GG_INIT_COMPRESSED:
             return place_compressed(p.box_length, diameters(), rng, r, why);
         default:
-            return mixed ? place_random_sized(p.box_length, diameters(), rng, r, why)
-                         : place_random(p.box_length, p.diameter, p.n, rng, r, why);
+            return mixed ? place_random_sized(p.box_length, diameters(), rng, r, why, walled)
+                         : place_random(p.box_length, p.diameter, p.n, rng, r, why, walled);
     }
+}
+
+// The lattices and the compression know no walls: a start that puts a disk
+// into one is refused.
+bool clear_of_walls(const EngineParams& p, int32_t how, const std::vector<Vec>& r, std::string& why) {
+    if (!p.boundary.any_wall()) return true;
+    const std::vector<double> d = !p.mixture.empty() ? p.mixture.by_disk([](const Species& s) { return s.diameter; })
+                                                     : std::vector<double>(static_cast<size_t>(p.n), p.diameter);
+    const int32_t k = find_wall_overlap(p.box_length, d, r, {p.boundary.walled(0), p.boundary.walled(1)}, 0.0);
+    if (k < 0) return true;
+    why = "init_positions = " + std::to_string(how) + " puts disk " + std::to_string(k) +
+          " into a wall (only GG_INIT_RANDOM places disks clear of walls)";
+    return false;
 }
 
 }  // namespace
@@ -53,7 +67,7 @@ Failure build_sim(const gg_config& c, const gg_mixture* mixture, std::unique_ptr
     RandomStreams& streams = sim->engine.streams();
     std::vector<Vec> r;
     std::string why;
-    if (!place(p, init.positions, streams.placement, r, why))
+    if (!place(p, init.positions, streams.placement, r, why) || !clear_of_walls(p, init.positions, r, why))
         return fail(GG_ERR_PLACEMENT_FAILED, "gg_sim_create: " + why);
     const bool maxwell = init.velocities == GG_INIT_MAXWELL;
     std::vector<Vec> v(static_cast<size_t>(p.n));

@@ -22,13 +22,13 @@ struct Released;
 // the last is this library's sizeof. `fill` names the call that sets it.
 template <>
 struct Released<gg_config> {
-    static constexpr uint32_t sizes[] = {128, 160};  // 0.3: tangential_restitution .. inertia
+    static constexpr uint32_t sizes[] = {128, 160, 200};  // 0.3: tangential_restitution .. inertia; 0.4: boundary_x .. gravity_y
     static constexpr const char* name = "gg_config";
     static constexpr const char* fill = "gg_config_default()";
 };
 template <>
 struct Released<gg_stats> {
-    static constexpr uint32_t sizes[] = {112, 120, 128};  // 0.2: repeat_collisions; 0.3: rotational_energy
+    static constexpr uint32_t sizes[] = {112, 120, 128, 152};  // 0.2: repeat_collisions; 0.3: rotational_energy; 0.4: wall_collisions .. potential_energy
     static constexpr const char* name = "gg_stats";
     static constexpr const char* fill = "gg_stats_init()";
 };
@@ -79,6 +79,8 @@ struct Released<gg_fit> {
 static_assert(offsetof(gg_stats, repeat_collisions) == 112, "gg_stats of 0.1 ends at roundoff_contacts");
 static_assert(offsetof(gg_stats, rotational_energy) == 120, "gg_stats of 0.2 ends at repeat_collisions");
 static_assert(offsetof(gg_config, tangential_restitution) == 128, "gg_config of 0.1 ends at tc_time");
+static_assert(offsetof(gg_config, boundary_x) == 160, "gg_config of 0.3 ends at inertia");
+static_assert(offsetof(gg_stats, wall_collisions) == 128, "gg_stats of 0.3 ends at rotational_energy");
 static_assert(offsetof(gg_collision_model, tangential_restitution) == 40, "gg_collision_model of 0.2 ends at tc_time");
 static_assert(offsetof(gg_measure_def, repeat_window) == 144, "gg_measure_def of 0.2 ends at fit2_max");
 

@@ -3,7 +3,8 @@
 // SavedState (engine/saved_state.hpp) in the order of the payload, listed
 // once for both directions (A = ArchiveWriter or ArchiveSizer with a const
 // S, or ArchiveReader; checkpoint/archive.hpp). A vector is its length
-// (uint64) and its elements; a bool one byte. Format 6 appends the spins;
+// (uint64) and its elements; a bool one byte. Format 6 appends the spins,
+// format 7 the wall collisions and their dissipation;
 // it also stores the mixture's species before the state (mixture_fields).
 #pragma once
 
@@ -40,6 +41,10 @@ void saved_state_fields(A& a, S& s, uint32_t version) {
     a.field(s.listed);
     a.field(s.near);
     if (version >= 6) a.field(s.spins);
+    if (version >= 7) {
+        a.field(s.wall_collisions);
+        a.field(s.wall_dissipated);
+    }
 }
 
 // A mixture's species as the caller gave them (format 6): relative

@@ -35,6 +35,12 @@ void fill_default_config(gg_config& c) {
     c.init_velocities = GG_INIT_MAXWELL;
     c.init_kT = 1e-3;
     c.seed = 1;
+    c.boundary_x = GG_BOUNDARY_PERIODIC;
+    c.boundary_y = GG_BOUNDARY_PERIODIC;
+    c.wall_restitution = 1.0;
+    c.wall_elastic_speed = 0.0;
+    c.gravity_x = 0.0;
+    c.gravity_y = 0.0;
 }
 
 namespace {
@@ -201,6 +207,42 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
     return ok();
 }
 
+// Walls and gravity (engine/boundary.hpp). The fall across the box, the
+// most energy gravity can give, must stay within half the energy below
+// which the speed limit needs no checks (engine/speed_guard.cpp).
+Failure check_boundary(const gg_config& c, const MixtureShape& shape) {
+    Failure f = ok();
+    const FieldCheck check{"config.", f};
+    if (check.bad_enum("boundary_x", c.boundary_x, 2) || check.bad_enum("boundary_y", c.boundary_y, 2) ||
+        check.not_finite("wall_restitution", c.wall_restitution) ||
+        check.not_finite("wall_elastic_speed", c.wall_elastic_speed) || check.not_finite("gravity_x", c.gravity_x) ||
+        check.not_finite("gravity_y", c.gravity_y))
+        return f;
+    if (check.out_of_range("wall_restitution", c.wall_restitution,
+                           c.wall_restitution >= 0.0 && c.wall_restitution <= 1.0, "[0, 1]") ||
+        check.out_of_range("wall_elastic_speed", c.wall_elastic_speed, c.wall_elastic_speed >= 0.0, "[0, inf)"))
+        return f;
+    const double g[2] = {c.gravity_x, c.gravity_y};
+    const int32_t kind[2] = {c.boundary_x, c.boundary_y};
+    const char* names[2] = {"gravity_x", "gravity_y"};
+    for (int k = 0; k < 2; ++k)
+        if (g[k] != 0.0 && kind[k] != GG_BOUNDARY_WALLS)
+            return fail(GG_ERR_INVALID_ARGUMENT,
+                        std::string("config.") + names[k] + " = " + num(g[k]) +
+                            " is along a periodic axis, where the disks would accelerate without bound; set " +
+                            (k == 0 ? "boundary_x" : "boundary_y") + " = GG_BOUNDARY_WALLS or the component to 0",
+                        names[k]);
+    const double n = static_cast<double>(c.n_particles), L = c.box_length;
+    const double fall = n * c.mass * shape.m_max * (std::fabs(g[0]) + std::fabs(g[1])) * L;
+    const double bound = 0.125 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * c.mass * shape.m_min / (L * L));
+    if (!(fall <= bound))
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "config.gravity_x, gravity_y: N m |g| L = " + num(fall) + " exceeds " + num(bound) +
+                        ", beyond which a fall across the box could take energies past GG_MAGNITUDE_LIMIT",
+                    g[0] != 0.0 ? "gravity_x" : "gravity_y");
+    return ok();
+}
+
 }  // namespace
 
 CollisionModel collision_model_of(const gg_config& c) {
@@ -273,6 +315,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     if (!f.failed()) f = check_enums(c);
     if (!f.failed()) f = derive_diameter(c, shape, sigma);
     if (!f.failed()) f = check_drive_and_start(c, shape, sigma);
+    if (!f.failed()) f = check_boundary(c, shape);
     if (f.failed()) return f;
     p.n = static_cast<int32_t>(c.n_particles);
     p.box_length = c.box_length;
@@ -286,6 +329,12 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     p.com = static_cast<ComPolicy>(c.com_policy);
     p.seed = c.seed;
     p.inertia = c.inertia;
+    p.boundary.kind[0] = static_cast<BoundaryKind>(c.boundary_x);
+    p.boundary.kind[1] = static_cast<BoundaryKind>(c.boundary_y);
+    p.boundary.wall_restitution = c.wall_restitution;
+    p.boundary.elastic_speed = c.wall_elastic_speed;
+    p.boundary.gravity[0] = c.gravity_x;
+    p.boundary.gravity[1] = c.gravity_y;
     init.positions = c.init_positions;
     init.velocities = c.init_velocities;
     init.kT = c.init_kT;
@@ -310,6 +359,12 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.init_velocities = init.velocities;
     out.init_kT = init.kT;
     out.seed = p.seed;
+    out.boundary_x = static_cast<int32_t>(p.boundary.kind[0]);
+    out.boundary_y = static_cast<int32_t>(p.boundary.kind[1]);
+    out.wall_restitution = p.boundary.wall_restitution;
+    out.wall_elastic_speed = p.boundary.elastic_speed;
+    out.gravity_x = p.boundary.gravity[0];
+    out.gravity_y = p.boundary.gravity[1];
 }
 
 }  // namespace gg

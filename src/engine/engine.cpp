@@ -150,18 +150,6 @@ RunResult Engine::after_kick(Control control) {
     return r == RunResult::NoEvents || r == RunResult::NotFinite ? r : RunResult::Done;
 }
 
-// True when the collision about to happen would be one too many at a time
-// value that has not moved: an inelastic collapse, whose collisions converge
-// geometrically in time until they all land on one double.
-inline bool Engine::collapsing(double t) {
-    if (t != last_collision_time_) {
-        last_collision_time_ = t;
-        same_time_collisions_ = 0;
-        return false;
-    }
-    return ++same_time_collisions_ >= collapse_limit_;
-}
-
 // ---- events ----
 
 // Starts loading the records the event of disk k reads first, so that they
@@ -194,10 +182,15 @@ void Engine::process_crossing(int32_t i, double t) {
     CellGrid::Coord c = grid_.coord(i);
     const int32_t m = grid_.cells_per_side();
     c[axis] += step;
+    // Past the last cell of an axis: a periodic wrap, or on a walled axis
+    // the disk's contact with the wall (earliest_crossing_bounded).
+    const bool wall = bounded_ && params_.boundary.walled(axis);
     if (c[axis] >= m) {
+        if (wall) return process_wall(i, t, axis, step);
         c[axis] = 0;
         motion_[i].r[axis] -= params_.box_length;
     } else if (c[axis] < 0) {
+        if (wall) return process_wall(i, t, axis, step);
         c[axis] = m - 1;
         motion_[i].r[axis] += params_.box_length;
     }
@@ -329,7 +322,13 @@ GG_ALWAYS_INLINE RunResult Engine::process_collision(int32_t i, double t, Contro
     }
     if (sink_ && sink_->wants_collisions()) {
         CollisionDetail detail{};
-        if (extras & kBuildDetails) detail = detail_of<P>(before, a.v, b.v, n, out, R, repeat, general);
+        if (extras & kBuildDetails) {
+            detail = detail_of<P>(before, a.v, b.v, n, out, R, repeat, general);
+            if (gravity_) {  // the records hold the epoch's velocities (engine_walls.cpp)
+                const Vec drift = dt * params_.boundary.gravity;
+                for (Vec* w : {&detail.vi_before, &detail.vj_before, &detail.vi_after, &detail.vj_after}) *w += drift;
+            }
+        }
         control = report_collision(i, j, t, ri + 0.5 * dr, out, extras & kBuildDetails ? &detail : nullptr);
     }
     return RunResult::Done;
@@ -363,11 +362,13 @@ GG_ALWAYS_INLINE CollisionDetail Engine::detail_of(const Vec (&before)[2], const
 Control Engine::report_collision(int32_t i, int32_t j, double t, const Vec& mid, const CollisionRule::Outcome& out,
                                  const CollisionDetail* detail) {
     const double L = params_.box_length;
+    const double dt = t - epoch_;
+    const Vec at = gravity_ ? mid + (0.5 * dt * dt) * params_.boundary.gravity : mid;
     const CollisionRecord rec{t,
                               id_of_[i],
                               id_of_[j],
-                              wrap_coordinate(mid[0], L),
-                              wrap_coordinate(mid[1], L),
+                              wrap_coordinate(at[0], L),
+                              wrap_coordinate(at[1], L),
                               out.normal_speed,
                               out.energy_dissipated,
                               detail};
@@ -426,6 +427,7 @@ void Engine::earliest_crossing(int32_t i, double t, Pending& ev) const {
     // first are coin flips, which branches would mispredict half the time.
     // A zero velocity component never crosses; the result is the one the
     // first-wins loop over the axes would give, ties to axis 0.
+    if (bounded_) return earliest_crossing_bounded(i, t, ev);
     constexpr double inf = std::numeric_limits<double>::infinity();
     const CellGrid::Coord& c = grid_.coord(i);
     const double cs = grid_.cell_size();

@@ -74,6 +74,8 @@
 #include "engine/disk_kinds.hpp"
 #include "engine/engine_params.hpp"
 #include "engine/event_sink.hpp"
+#include "engine/impact.hpp"
+#include "engine/run_control.hpp"
 #include "engine/motion.hpp"
 #include "engine/near_list.hpp"
 #include "geometry/cell_grid.hpp"
@@ -85,75 +87,6 @@ namespace gg {
 
 struct SavedState;
 
-// What a restitution law given by the host sees of one impact, and what it
-// answers (capi/restitution_api.cpp implements it over the C callback).
-struct Impact {
-    double time;
-    int32_t i, j;                  // ids
-    int32_t species_i, species_j;  // 0 without a mixture
-    double normal_speed;           // n . (v_i - v_j) > 0
-    double tangential_speed;       // g_t of the contact points (general_rule.hpp)
-    Vec normal, vi, vj;
-    double wi, wj;                 // spins (0 for smooth disks)
-};
-class RestitutionHook {
-public:
-    virtual ~RestitutionHook() = default;
-    // Sets e (and, for rough disks, beta, which holds the model's value on
-    // entry); false with `why` when the host's answer is unusable.
-    virtual bool restitution(const Impact& impact, double& e, double& beta, std::string& why) = 0;
-};
-
-struct Counters {
-    int64_t collisions = 0;
-    int64_t kicks = 0;
-    int64_t cell_crossings = 0;
-    int64_t stale_events = 0;
-    int64_t roundoff_contacts = 0;  // predicted contacts found not approaching (no velocity change)
-};
-
-// Why a run returned.
-// LawFailed: the host's restitution law refused a collision (law_failure()
-// says why), which was then not processed; NoLaw: the law is the host's
-// and none is set (nothing was processed); SpeedLimit: the next kick or
-// collision would take a disk past the speed limit (limit_failure() says
-// which; engine/speed_guard.cpp) and was not processed.
-enum class RunResult {
-    Done,
-    Stopped,
-    CallbackFailed,
-    NoEvents,
-    Collapse,
-    NotFinite,
-    Stalled,
-    LawFailed,
-    NoLaw,
-    SpeedLimit
-};
-
-// A count of collisions (or of events without kicks) that nothing can bring
-// any closer is given up (RunResult::NoEvents): exactly when every disk
-// moves alike, else after the disks have moved, at their rms speed relative
-// to the centre of mass, kQuietSpan L^2 / sigma without one collision (a
-// pair whose relative orbit on the torus closes without a contact has
-// covered it after about L^2 / sigma). Checked every kQuietCheck events
-// (collisions and crossings, at least 8 N), on the test that schedules the
-// renumbering (no cost per event). The same check finds a clock that has
-// not moved over kQuietCheck crossings (RunResult::Stalled): a disk so
-// fast that crossing a cell takes less than the clock's resolution.
-inline constexpr double kQuietSpan = 100.0;
-inline constexpr int64_t kQuietCheck = 65536;
-
-// Storage order (engine/renumber.cpp): systems from this size on keep their
-// disks in cell order, refreshed every kRenumberEvents x N collisions and
-// crossings (free scenes) or every kRenumberKicks kicks (driven scenes).
-inline constexpr int32_t kRenumberMinDisks = 16384;
-inline constexpr int64_t kRenumberEvents = 8;
-inline constexpr int64_t kRenumberKicks = 64;
-// The epoch of the positions also moves when a disk has travelled this many
-// box lengths along an axis since the last move (Engine::process_crossing).
-inline constexpr double kEpochSpan = 16.0;
-
 class Engine {
 public:
     explicit Engine(const EngineParams& p);
@@ -163,7 +96,12 @@ public:
     double time() const { return now_; }
     const Counters& counters() const { return counters_; }
     double energy_injected() const { return injected_.value(); }
-    double energy_dissipated() const { return dissipated_.value(); }
+    double energy_dissipated() const { return dissipated_.value(); }  // at walls too
+    // Walls (engine_walls.cpp): the collisions with them and the energy they
+    // took (also in energy_dissipated()); the potential energy -sum m g . r.
+    int64_t wall_collisions() const { return wall_collisions_; }
+    double wall_energy_dissipated() const { return wall_dissipated_.value(); }
+    double potential_energy() const;
     double initial_kinetic_energy() const { return initial_energy_; }
     // Collisions that were immediate repeats (docs/model.md): also counted in
     // counters().collisions.
@@ -180,7 +118,7 @@ public:
 
     // Position of disk `id` at the current time (not wrapped) and velocity.
     Vec position_now(int32_t id) const { return position_at_slot(slot_of_[id]); }
-    const Vec& velocity(int32_t id) const { return motion_[slot_of_[id]].v; }
+    Vec velocity(int32_t id) const { return velocity_at_slot(slot_of_[id]); }
     // Angular velocity (0 where spins are not kept), species and its kind.
     double spin(int32_t id) const { return kinds_.has_spin() ? kinds_.spins()[static_cast<size_t>(slot_of_[id])] : 0.0; }
     bool has_spin() const { return kinds_.has_spin(); }
@@ -244,7 +182,16 @@ public:
 private:
     struct Pending;
     // engine.cpp: the event loop, collisions, crossings, predictions.
-    Vec position_at_slot(int32_t k) const { return motion_[k].r + motion_[k].v * (now_ - epoch_); }
+    // Under gravity motion_[k].v is the velocity at the epoch, and the
+    // position gains g (t - e)^2 / 2 (engine_walls.cpp).
+    Vec position_at_slot(int32_t k) const {
+        const double dt = now_ - epoch_;
+        const Vec r = motion_[k].r + motion_[k].v * dt;
+        return gravity_ ? r + (0.5 * dt * dt) * params_.boundary.gravity : r;
+    }
+    Vec velocity_at_slot(int32_t k) const {
+        return gravity_ ? motion_[k].v + (now_ - epoch_) * params_.boundary.gravity : motion_[k].v;
+    }
     Vec min_image(Vec d) const;
     RunResult start_run(int64_t collision_target, int64_t event_target);
     template <class P>
@@ -269,7 +216,18 @@ private:
                               const GeneralCollision& general) const;
     Control report_collision(int32_t i, int32_t j, double t, const Vec& mid, const CollisionRule::Outcome& out,
                              const CollisionDetail* detail);
-    bool collapsing(double t);
+    // True when the collision (or wall contact) about to happen would be one
+    // too many at a time value that has not moved: an inelastic collapse,
+    // whose collisions converge geometrically in time until they all land
+    // on one double.
+    bool collapsing(double t) {
+        if (t != last_collision_time_) {
+            last_collision_time_ = t;
+            same_time_collisions_ = 0;
+            return false;
+        }
+        return ++same_time_collisions_ >= collapse_limit_;
+    }
     // sigma_ij^2 of slots i and j.
     template <bool Sized>
     double contact2(int32_t i, int32_t j) const {
@@ -297,6 +255,12 @@ private:
     template <bool Sized>
     void consider_pair(int32_t i, int32_t j, const Vec& dr, double t, double horizon);
     void earliest_crossing(int32_t i, double t, Pending& ev) const;
+    // engine_walls.cpp: walls and gravity (bounded_ scenes only).
+    void earliest_crossing_bounded(int32_t i, double t, Pending& ev) const;
+    void process_wall(int32_t i, double t, int axis, int32_t step);
+    double radius_of_slot(int32_t i) const;
+    void move_epoch_with_gravity();
+    bool wall_check(Check& out) const;
     template <bool Sized, class Block>
     void earliest_collision(int32_t i, double t, Pending& ev, Block&& block) const;
     bool may_cross(int32_t i, double span) const;
@@ -330,7 +294,9 @@ private:
     void note_new_energy(double energy);
     // The kinetic energy as the kicks and collisions since the last new
     // state left it (up to round-off).
-    double energy_bound() const { return energy_ref_ + (injected_.value() - dissipated_.value()) - balance_ref_; }
+    double energy_bound() const {
+        return energy_ref_ + (injected_.value() - dissipated_.value()) - balance_ref_ + gravity_allowance_;
+    }
     void update_guard();
     // Per kick, before it: whether it is to be checked; after it, with the
     // energy it injected: whether the collisions until the next are.
@@ -482,6 +448,18 @@ private:
     BeforeKick before_kick_;
     CompensatedSum injected_;
     CompensatedSum dissipated_;
+    // Walls or gravity (params_.boundary.bounded()), gravity alone; the wall
+    // collisions and their dissipation; a collapse at a wall (the collapse
+    // watch, seen by bookkeeping()); a progress check due by wall events; the
+    // most kinetic energy gravity can add (the speed guard's energy bound).
+    bool bounded_ = false;
+    bool gravity_ = false;
+    int64_t wall_collisions_ = 0;
+    CompensatedSum wall_dissipated_;
+    bool wall_collapse_ = false;
+    bool progress_due_ = false;
+    int64_t wall_events_since_check_ = 0;
+    double gravity_allowance_ = 0.0;
     double initial_energy_ = 0.0;
     RandomStreams rng_;
     EventSink* sink_ = nullptr;

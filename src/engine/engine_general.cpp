@@ -40,8 +40,8 @@ bool Engine::law_restitution(int32_t i, int32_t j, double t, const Vec& n, doubl
     im.species_j = kinds_.species(j);
     im.normal_speed = gn;
     im.normal = n;
-    im.vi = a.v;
-    im.vj = b.v;
+    im.vi = velocity_at_slot(i);
+    im.vj = velocity_at_slot(j);
     Vec tangent;
     tangent[0] = -n[1];
     tangent[1] = n[0];

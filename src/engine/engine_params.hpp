@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "collision/collision_rule.hpp"
+#include "engine/boundary.hpp"
 #include "drive/drive.hpp"
 #include "geometry/vec.hpp"
 #include "species/species.hpp"
@@ -44,6 +45,7 @@ struct EngineParams {
     EngineTuning tuning;
     double inertia = 0.5;   // q = I / (m r^2) of every disk (a mixture's are its species')
     SpeciesTable mixture;   // empty: every disk alike
+    Boundary boundary;      // periodic, g = 0 by default (engine/boundary.hpp)
 };
 
 // The TC model changes a collision only if some collisions are inelastic;

@@ -129,8 +129,11 @@ void Engine::predict_window_listed_of() {
 // (positions at the epoch now_): along each axis its distance to the wall
 // it moves toward exceeds what it travels, with a margin for the round-off
 // of earliest_crossing's division and of the clock. Saves the division of
-// earliest_crossing for almost every disk at a kick.
+// earliest_crossing for almost every disk at a kick. Bounded scenes
+// (walls stop a disk short of its cell's end, gravity bends its path)
+// always compute it.
 inline bool Engine::may_cross(int32_t i, double span) const {
+    if (bounded_) return true;
     const CellGrid::Coord& c = grid_.coord(i);
     const double cs = grid_.cell_size();
     const Motion& d = motion_[i];

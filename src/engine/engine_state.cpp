@@ -38,7 +38,10 @@ Engine::Engine(const EngineParams& p)
       contact_guard2_(p.diameter * p.diameter * (1.0 + 1e-8)),
       grid_(p.box_length, p.diameter, p.n, engine_cell_size(p)),
       calendar_(p.n, p.drive.kind == DriveKind::None || p.tuning.calendar_queue),
-      near_(p.n, p.box_length, p.diameter, p.tuning.near_list && p.drive.kind != DriveKind::None,
+      // Bounded scenes predict from the grid alone: the near list knows
+      // neither walls nor curved paths.
+      near_(p.n, p.box_length, p.diameter,
+            p.tuning.near_list && p.drive.kind != DriveKind::None && !p.boundary.bounded(),
             p.tuning.near_cap_scale, p.tuning.near_bin_scale),
       motion_(static_cast<size_t>(p.n)),
       pending_(static_cast<size_t>(p.n)),
@@ -46,29 +49,43 @@ Engine::Engine(const EngineParams& p)
       last_collision_(uses_tc_model(p) ? static_cast<size_t>(p.n) : 0, -std::numeric_limits<double>::infinity()),
       approaching_partner_(tracks_repeats(p) ? static_cast<size_t>(p.n) : 0, -1),
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
+      bounded_(p.boundary.bounded()),
+      gravity_(p.boundary.has_gravity()),
       rng_(p.seed) {
+    grid_.set_walls(p.boundary.walled(0), p.boundary.walled(1));
     next_kick_ = params_.drive.next_kick_time(0, 0.0, rng_.kick_times);
     id_of_.resize(static_cast<size_t>(p.n));
     for (int32_t k = 0; k < p.n; ++k) id_of_[k] = k;
     derive_slots();
     kinds_.build(p.n, p.mixture, p.mass, p.diameter, p.inertia, p.drive.amplitude, p.model, slot_of_);
     init_speed_guard();
+    // Gravity can add at most the fall across the box to the kinetic
+    // energy (g lies along walled axes: config.cpp).
+    const double fall = (std::fabs(p.boundary.gravity[0]) + std::fabs(p.boundary.gravity[1])) * p.box_length;
+    gravity_allowance_ = fall > 0.0 ? fall * (kinds_.count() == 1 ? p.n * kinds_.kind(0).mass : total_mass()) : 0.0;
     note_new_energy(0.0);
 }
 
+// Under gravity the stored velocities are the epoch's (engine_walls.cpp):
+// every disk's present one is g (t - e) more.
 Vec Engine::mean_velocity() const {
+    const Vec drift = gravity_ ? (now_ - epoch_) * params_.boundary.gravity : Vec{};
     if (kinds_.equal_masses()) {
         Vec s;
         for (const Motion& d : motion_) s += d.v;
-        return s * (1.0 / params_.n);
+        return gravity_ ? s * (1.0 / params_.n) + drift : s * (1.0 / params_.n);
     }
     Vec p;
     for (int32_t k = 0; k < params_.n; ++k) p += kinds_.of(k).mass * motion_[static_cast<size_t>(k)].v;
-    return p * (1.0 / total_mass());
+    return gravity_ ? p * (1.0 / total_mass()) + drift : p * (1.0 / total_mass());
 }
 
 double Engine::kinetic_energy() const {
     CompensatedSum s;
+    if (gravity_) {
+        for (int32_t k = 0; k < params_.n; ++k) s.add(0.5 * kinds_.of(k).mass * norm2(velocity_at_slot(k)));
+        return s.value();
+    }
     if (kinds_.count() == 1) {
         for (const Motion& d : motion_) s.add(norm2(d.v));
         return 0.5 * kinds_.kind(0).mass * s.value();
@@ -141,8 +158,9 @@ void Engine::set_collision_model(const CollisionModel& model) {
 // the caller moves the epoch there once every disk is.
 inline void Engine::resync(int32_t i) {
     const double L = params_.box_length;
-    Vec r = motion_[i].r + motion_[i].v * (now_ - epoch_);
+    Vec r = position_at_slot(i);
     for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
+    if (gravity_) motion_[i].v = velocity_at_slot(i);
     motion_[i].r = r;
     const CellGrid::Coord c = grid_.coord_of(r);
     // Compared per component: one 8-byte load of the two 4-byte components
@@ -162,6 +180,7 @@ void Engine::resync_all() {
 // scenes, between events): every position is extrapolated, none wrapped, so
 // each disk stays exactly where its cell and its predicted crossing say.
 void Engine::move_epoch() {
+    if (gravity_) return move_epoch_with_gravity();
     const double dt = now_ - epoch_;
     if (dt == 0.0) return;
     for (Motion& d : motion_) d.r += d.v * dt;
@@ -213,7 +232,7 @@ RunResult Engine::check_progress() {
     if (alike) return RunResult::NoEvents;
     const Vec mean = mean_velocity();
     CompensatedSum s;
-    for (const Motion& d : motion_) s.add(norm2(d.v - mean));
+    for (int32_t k = 0; k < params_.n; ++k) s.add(norm2(velocity_at_slot(k) - mean));
     const double rms = std::sqrt(s.value() / params_.n);
     if (!std::isfinite(rms)) return RunResult::NotFinite;
     const double L = params_.box_length;
@@ -223,11 +242,20 @@ RunResult Engine::check_progress() {
 
 // The event-count bookkeeping of the loop: renumbering (free scenes) and the
 // progress check, whichever is due.
+// Walls (engine_walls.cpp) call it at once for a collapse at a wall and
+// for a progress check due by wall events.
 RunResult Engine::bookkeeping() {
+    if (wall_collapse_) {
+        wall_collapse_ = false;
+        next_bookkeeping_ = std::min(next_renumber_, next_progress_check_);
+        refile_all();
+        return RunResult::Collapse;
+    }
     const int64_t events = counters_.collisions + counters_.cell_crossings;
     if (events >= next_renumber_) renumber(true);
     RunResult r = RunResult::Done;
-    if (events >= next_progress_check_) {
+    if (events >= next_progress_check_ || progress_due_) {
+        progress_due_ = false;
         r = check_progress();
         if (r == RunResult::Stalled) refile_all();
     }
@@ -241,6 +269,7 @@ Engine::Check Engine::check() const {
     // round-off), and that cell lies in the box. Listed, the cells are not
     // kept (so not checked), and every pair closer than sigma is listed.
     Check out;
+    if (params_.boundary.any_wall() && !wall_check(out)) return out;
     const bool listed = near_.in_use();
     const double tol = 1e-9 * params_.box_length;
     const double cs = grid_.cell_size();

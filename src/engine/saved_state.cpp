@@ -91,7 +91,8 @@ std::string check_clock(const SavedState& s, const EngineParams& p) {
 // times between 0 and the clock.
 std::string check_collisions(const SavedState& s) {
     const Counters& c = s.counters;
-    for (const int64_t k : {c.collisions, c.kicks, c.cell_crossings, c.stale_events, c.roundoff_contacts, s.collapse_count})
+    for (const int64_t k : {c.collisions, c.kicks, c.cell_crossings, c.stale_events, c.roundoff_contacts, s.collapse_count,
+                            s.wall_collisions})
         if (k < 0 || k >= kMaxCount) return "a counter is negative or beyond 2^62";
     if (s.repeat_collisions < 0 || s.repeat_collisions > c.collisions) return "repeat count outside [0, collisions]";
     if (s.collapse_time != -1.0 && !(s.collapse_time >= 0.0 && s.collapse_time <= s.time))
@@ -222,6 +223,8 @@ SavedState Engine::save() const {
     for (int k = 0; k < SavedState::kStreams; ++k) s.streams[k] = streams[k]->state();
     if (s.listed) s.near = near_.bounds();
     s.spins = kinds_.spins();
+    s.wall_collisions = wall_collisions_;
+    s.wall_dissipated = wall_dissipated_.parts();
     return s;
 }
 
@@ -263,6 +266,8 @@ std::string Engine::restore(const SavedState& s) {
     injected_.set_parts(s.injected);
     dissipated_.set_parts(s.dissipated);
     initial_energy_ = s.initial_energy;
+    wall_collisions_ = s.wall_collisions;
+    wall_dissipated_.set_parts(s.wall_dissipated);
     last_collision_time_ = s.collapse_time;
     same_time_collisions_ = s.collapse_count;
     Xoshiro256pp* streams[SavedState::kStreams] = {&rng_.placement,     &rng_.velocities,    &rng_.kicks,

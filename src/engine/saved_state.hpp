@@ -88,6 +88,9 @@ struct SavedState {
     NearList::Bounds near;  // zero unless listed
     // Format 6: each slot's angular velocity (empty where no spin is kept).
     std::vector<double> spins;
+    // Format 7: the collisions with walls and the energy they dissipated.
+    int64_t wall_collisions = 0;
+    CompensatedSum::Parts wall_dissipated{0.0, 0.0};
 };
 
 }  // namespace gg

@@ -99,7 +99,7 @@ public:
         for (int32_t oy = y0; oy <= y1; ++oy) {
             int32_t cy = c[1] + oy;
             double sy = 0.0;
-            wrap(cy, sy);
+            if (!wrap(cy, sy, 1)) continue;
             const int32_t* row = head_.data() + static_cast<int64_t>(cy) * m_;
             const int32_t xa = c[0] + x0, xb = c[0] + x1;
             if (xa >= 0 && xb < m_) {
@@ -114,7 +114,7 @@ public:
             for (int32_t ox = x0; ox <= x1; ++ox) {
                 int32_t cx = c[0] + ox;
                 double sx = 0.0;
-                wrap(cx, sx);
+                if (!wrap(cx, sx, 0)) continue;
                 Vec shift;
                 shift[0] = sx;
                 shift[1] = sy;
@@ -174,8 +174,7 @@ public:
                 for (int32_t ox = oy == 0 ? 1 : -k; ox <= k; ++ox) {
                     int32_t ny = c[1] + oy, nx = c[0] + ox;
                     double sy = 0.0, sx = 0.0;
-                    wrap(ny, sy);
-                    wrap(nx, sx);
+                    if (!wrap(ny, sy, 1) || !wrap(nx, sx, 0)) continue;
                     Vec shift;
                     shift[0] = sx;
                     shift[1] = sy;
@@ -186,8 +185,19 @@ public:
         }
     }
 
+    // A walled axis (engine/boundary.hpp) has no periodic images: the walks
+    // above skip the cells past its ends. Only the walks' wrapping paths
+    // test it, so a periodic grid pays nothing in its usual case.
+    void set_walls(bool x, bool y) {
+        walled_[0] = x;
+        walled_[1] = y;
+    }
+
 private:
-    void wrap(int32_t& c, double& shift) const {
+    // Brings cell index c of `axis` into the grid, adding the image's offset
+    // to shift; false for a cell past a wall.
+    bool wrap(int32_t& c, double& shift, int axis) const {
+        if ((c < 0 || c >= m_) && walled_[axis]) return false;
         while (c < 0) {
             c += m_;
             shift -= length_;
@@ -196,9 +206,11 @@ private:
             c -= m_;
             shift += length_;
         }
+        return true;
     }
 
     double length_ = 0.0;
+    bool walled_[kDim] = {false, false};
     int32_t m_ = 1;
     int32_t k_ = 1;
     double cell_size_ = 0.0;

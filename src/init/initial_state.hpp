@@ -2,6 +2,7 @@
 // Initial configurations and the overlap test shared with state validation.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,10 +15,13 @@ namespace gg {
 // Random sequential addition. Returns false (and says why) if some disk found
 // no free place within a fixed number of attempts. Of disks of diameters d
 // (by id): the largest first.
+// On an axis with walls (walled[k]) each centre is drawn a radius clear of
+// both walls.
+using WallAxes = std::array<bool, kDim>;
 bool place_random(double L, double sigma, int32_t n, Xoshiro256pp& rng, std::vector<Vec>& out,
-                  std::string& why);
+                  std::string& why, WallAxes walled = {false, false});
 bool place_random_sized(double L, const std::vector<double>& d, Xoshiro256pp& rng, std::vector<Vec>& out,
-                        std::string& why);
+                        std::string& why, WallAxes walled = {false, false});
 
 // Square lattice with ceil(sqrt(n)) sites a side, filled row by row.
 bool place_square_lattice(double L, double sigma, int32_t n, std::vector<Vec>& out,
@@ -38,6 +42,11 @@ std::vector<Vec> maxwell_velocities_mixed(const std::vector<double>& m, double k
 
 // Gaussian angular velocities of temperature kT: disk i's of variance kT / I_i.
 std::vector<double> maxwell_spins(const std::vector<double>& inertia, double kT, Xoshiro256pp& rng);
+
+// The first disk (by id) of diameter d whose centre is closer than
+// d (1 - tolerance) / 2 to a wall of a walled axis, or -1.
+int32_t find_wall_overlap(double L, const std::vector<double>& d, const std::vector<Vec>& r, WallAxes walled,
+                          double tolerance);
 
 // The first pair (i < j) closer than sigma (1 - tolerance), or {-1, -1}.
 struct OverlapPair {

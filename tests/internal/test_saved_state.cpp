@@ -81,7 +81,8 @@ bool same_trajectory(const gg::Engine& a, const gg::Engine& b) {
     if (std::memcmp(&a.counters(), &b.counters(), sizeof(gg::Counters)) != 0 || a.time() != b.time()) return false;
     for (int32_t i = 0; i < a.size(); ++i) {
         const gg::Vec ra = a.position_now(i), rb = b.position_now(i);
-        if (std::memcmp(&ra, &rb, sizeof ra) != 0 || std::memcmp(&a.velocity(i), &b.velocity(i), sizeof(gg::Vec)) != 0)
+        const gg::Vec va = a.velocity(i), vb = b.velocity(i);
+        if (std::memcmp(&ra, &rb, sizeof ra) != 0 || std::memcmp(&va, &vb, sizeof va) != 0)
             return false;
     }
     return true;

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The box's boundary and the external field (docs/walls.md): per axis
+// periodic or a flat hard wall at each end, the walls' restitution, and a
+// uniform acceleration g. The paper's box is periodic on both axes with
+// g = 0 and pays for none of it (Boundary::bounded() is false there).
+//
+// A walled axis k keeps disk centres in [a, L - a] (a a disk's radius):
+// the walls are the lines x_k = 0 and x_k = L. A disk reaching one reverses
+// its normal velocity times the wall restitution e_w; impacts slower than
+// elastic_speed are elastic (the TC model's idea at the wall: under gravity
+// a bouncing disk otherwise makes infinitely many bounces in a finite time).
+#pragma once
+
+#include <cstdint>
+
+#include "geometry/vec.hpp"
+
+namespace gg {
+
+// Values match gg_boundary.
+enum class BoundaryKind : int32_t { Periodic = 0, Walls = 1 };
+
+struct Boundary {
+    BoundaryKind kind[kDim] = {BoundaryKind::Periodic, BoundaryKind::Periodic};
+    double wall_restitution = 1.0;  // e_w in [0, 1]
+    double elastic_speed = 0.0;     // impacts of normal speed below this are elastic
+    Vec gravity;                    // g, acceleration
+
+    bool walled(int axis) const { return kind[axis] == BoundaryKind::Walls; }
+    bool any_wall() const { return walled(0) || walled(1); }
+    bool has_gravity() const { return gravity[0] != 0.0 || gravity[1] != 0.0; }
+    // Whether the scene needs the engine's bounded path (walls or gravity).
+    bool bounded() const { return any_wall() || has_gravity(); }
+};
+
+// The normal speed a disk leaves a wall with, having met it at normal speed
+// u >= 0.
+inline double wall_rebound_speed(const Boundary& b, double u) {
+    return u < b.elastic_speed ? u : b.wall_restitution * u;
+}
+
+}  // namespace gg

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Walls and gravity (engine/boundary.hpp, docs/walls.md): the events of a
+// bounded scene's free flight and its collisions with the walls. Periodic
+// scenes without gravity never come here (Engine::bounded_).
+//
+// A wall contact is filed as a crossing out of the last cell of a walled
+// axis: earliest_crossing_bounded puts the end of that cell at the contact
+// (a radius from the wall), and process_crossing, finding no cell past it,
+// calls process_wall. So the calendar, the saved events and the event loop
+// are the periodic scenes' own.
+//
+// Gravity. motion_[k].v is a disk's velocity at the epoch e, and its
+// position at time t is r(e) + v (t - e) + g (t - e)^2 / 2, its velocity
+// v + g (t - e). Two disks share the g terms, so their relative motion, and
+// with it every contact time and the collision rule (which sees only
+// relative velocities), are the straight-line ones of a scene without
+// gravity; only a disk's own crossings and wall contacts become quadratic,
+// solved by wall_contact_time (collision/wall_contact.hpp) without
+// cancellation near the apex. Kicks move the epoch to the present first,
+// so that the kick pass sees present velocities.
+#include <cmath>
+#include <limits>
+
+#include "collision/wall_contact.hpp"
+#include "engine/engine.hpp"
+
+namespace gg {
+
+double Engine::radius_of_slot(int32_t i) const {
+    return physics_ == Physics::Sized ? kinds_.radii()[i] : 0.5 * params_.diameter;
+}
+
+// earliest_crossing's rule in a bounded scene: per axis, the time disk i
+// leaves its cell, where the cell at each end of a walled axis ends a
+// radius short of the wall (its contact); along g, the first root of the
+// quadratic flight to either end of the cell.
+void Engine::earliest_crossing_bounded(int32_t i, double t, Pending& ev) const {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const Boundary& b = params_.boundary;
+    const CellGrid::Coord& c = grid_.coord(i);
+    const double cs = grid_.cell_size();
+    const int32_t m = grid_.cells_per_side();
+    const double a = radius_of_slot(i);
+    const double L = params_.box_length;
+    const Motion& d = motion_[i];
+    const double dt = t - epoch_;
+    double tc[kDim];
+    int8_t step[kDim];
+    for (int k = 0; k < kDim; ++k) {
+        const bool wall = b.walled(k);
+        const double lo = wall && c[k] == 0 ? a : c[k] * cs;
+        const double hi = wall && c[k] == m - 1 ? L - a : (c[k] + 1) * cs;
+        const double g = b.gravity[k];
+        if (g == 0.0) {
+            // As in periodic scenes: from the record at the epoch.
+            step[k] = d.v[k] > 0.0 ? 1 : -1;
+            const double x = epoch_ + ((d.v[k] > 0.0 ? hi : lo) - d.r[k]) / d.v[k];
+            tc[k] = d.v[k] == 0.0 ? inf : (x < t ? t : x);
+            continue;
+        }
+        const double z = d.r[k] + d.v[k] * dt + 0.5 * g * dt * dt;
+        const double u = d.v[k] + g * dt;
+        const double up = wall_contact_time(hi - z, -u, -g);
+        const double down = wall_contact_time(z - lo, u, g);
+        step[k] = up < down ? 1 : -1;
+        tc[k] = t + std::min(up, down);
+    }
+    static_assert(kDim == 2, "written for 2D");
+    const bool any0 = tc[0] < next_kick_;
+    const bool take1 = tc[1] < (any0 ? tc[0] : next_kick_);
+    const int axis = take1 ? 1 : 0;
+    ev.crossing_time = any0 || take1 ? tc[axis] : inf;
+    if (any0 || take1) {
+        ev.axis = static_cast<int8_t>(axis);
+        ev.step = step[axis];
+    }
+}
+
+// Disk i meets the wall at the `step` end of `axis` at time t: its normal
+// velocity v_n becomes -e_w v_n (elastic below the elastic speed), the
+// energy lost is counted as dissipation (at walls and in total), and the
+// disk is predicted afresh. Wall contacts join the collapse watch, so that
+// a disk pressed onto a wall (an inelastic collapse there) ends the run
+// with RunResult::Collapse instead of taking events at one instant for
+// ever; every kQuietCheck wall events the progress check runs, so that a
+// count of collisions that bouncing alone never meets is given up.
+void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
+    if (collapsing(t)) {
+        wall_collapse_ = true;  // seen by bookkeeping(), at once
+        next_bookkeeping_ = 0;
+        return;
+    }
+    Motion& d = motion_[i];
+    const double dt = t - epoch_;
+    const double g = params_.boundary.gravity[axis];
+    const double u = (d.v[axis] + g * dt) * step;  // towards the wall
+    if (u > 0.0) {
+        const double out = wall_rebound_speed(params_.boundary, u);
+        const double p = d.r[axis] + d.v[axis] * dt;  // the position, but for the g term
+        d.v[axis] = -step * out - g * dt;
+        d.r[axis] = p - d.v[axis] * dt;
+        const double lost = 0.5 * kinds_.of(i).mass * (u * u - out * out);
+        if (lost != 0.0) {
+            dissipated_.add(lost);
+            wall_dissipated_.add(lost);
+        }
+        ++pending_[i].counter;
+        ++wall_collisions_;
+        // The velocity changed: no partner is known to be separating.
+        separated_from_[i] = -1;
+        if (!approaching_partner_.empty()) approaching_partner_[i] = -1;
+    }
+    if (++wall_events_since_check_ >= kQuietCheck) {
+        wall_events_since_check_ = 0;
+        progress_due_ = true;
+        next_bookkeeping_ = 0;
+    }
+    predict_one(i, t);
+}
+
+// move_epoch under gravity: the velocities move with it.
+void Engine::move_epoch_with_gravity() {
+    const double dt = now_ - epoch_;
+    if (dt == 0.0) return;
+    const Vec& g = params_.boundary.gravity;
+    const Vec half = (0.5 * dt * dt) * g;
+    const Vec dv = dt * g;
+    for (Motion& d : motion_) {
+        d.r += d.v * dt + half;
+        d.v += dv;
+    }
+    epoch_ = now_;
+}
+
+double Engine::potential_energy() const {
+    if (!gravity_) return 0.0;
+    CompensatedSum s;
+    const Vec& g = params_.boundary.gravity;
+    for (int32_t k = 0; k < params_.n; ++k) s.add(-kinds_.of(k).mass * dot(g, position_at_slot(k)));
+    return s.value();
+}
+
+// Engine::check's part for walls: every centre at least its radius from
+// each wall (up to round-off). False, with the message, for one that is not.
+bool Engine::wall_check(Check& out) const {
+    const double L = params_.box_length;
+    const double tol = 1e-9 * L;
+    for (int32_t i = 0; i < params_.n; ++i) {
+        const Vec r = position_at_slot(i);
+        const double a = radius_of_slot(i);
+        for (int k = 0; k < kDim; ++k) {
+            if (!params_.boundary.walled(k) || (r[k] >= a - tol && r[k] <= L - a + tol)) continue;
+            out.inside = false;
+            out.message = "disk " + std::to_string(id_of_[i]) + " is behind a wall (coordinate " + std::to_string(k) +
+                          " = " + std::to_string(r[k]) + ", radius " + std::to_string(a) + ")";
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace gg

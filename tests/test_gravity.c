@@ -1,0 +1,269 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Gravity (gg_config::gravity_x, gravity_y; docs/walls.md): free flight
+   on the parabola, the energy E_kin + m g z of an elastic gas conserved,
+   the barometric density profile of a dilute gas, the energy balance with
+   inelastic walls, a checkpoint continuing bit for bit, and a disk
+   bouncing to rest on an inelastic floor ending in bounded time. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "granulargas/granulargas.h"
+#include "support/test_support.h"
+
+/* A channel: periodic in x, walls in y, gravity -g along y. */
+static gg_config gravity_config(int64_t n, double phi, double g, uint64_t seed) {
+    gg_config c = elastic_config(n, phi, seed);
+    c.boundary_y = GG_BOUNDARY_WALLS;
+    c.gravity_y = -g;
+    return c;
+}
+
+static gg_sim* single_disk(double g, double e_w, double elastic_speed, const double r0[2], const double v0[2]) {
+    gg_config c = gravity_config(1, 0.0, g, 1);
+    c.diameter = 0.1;
+    c.area_fraction = 0.0;
+    c.init_velocities = GG_INIT_AT_REST;
+    c.wall_restitution = e_w;
+    c.wall_elastic_speed = elastic_speed;
+    gg_sim* sim = create_sim(&c);
+    assert_gg_ok(gg_sim_set_positions(sim, r0, 2));
+    assert_gg_ok(gg_sim_set_velocities(sim, v0, 2));
+    return sim;
+}
+
+/* A disk thrown up from z0 = 0.3 at (0.2, 0.9) under g = 2: on the
+   parabola before it lands (1e-14), and after an elastic bounce on the
+   floor (a = 0.05) it rises with the speed it landed with (1e-13). */
+static void test_free_flight(void** state) {
+    (void)state;
+    const double g = 2.0, r0[2] = {0.5, 0.3}, v0[2] = {0.2, 0.9};
+    gg_sim* sim = single_disk(g, 1.0, 0.0, r0, v0);
+    double r[2], v[2];
+    assert_gg_ok(gg_sim_advance_until(sim, 0.5));
+    assert_gg_ok(gg_sim_get_positions(sim, r, 2));
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 2));
+    assert_true(fabs(r[1] - (0.3 + 0.9 * 0.5 - 0.5 * g * 0.25)) < 1e-14);
+    assert_true(fabs(r[0] - 0.6) < 1e-14 && fabs(v[1] - (0.9 - g * 0.5)) < 1e-14);
+    /* Lands when 0.3 + 0.9 t - t^2 = 0.05. */
+    const double t_land = (0.9 + sqrt(0.81 + 4.0 * 0.25)) / 2.0;
+    const double u_land = 0.9 - g * t_land;
+    assert_gg_ok(gg_sim_advance_until(sim, t_land + 0.1));
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 2));
+    assert_int_equal(read_stats(sim).wall_collisions, 1);
+    assert_true(fabs(v[1] - (-u_land - g * 0.1)) < 1e-13);
+    gg_sim_destroy(sim);
+}
+
+/* (b) An elastic gas in a closed box under gravity (g at 30 degrees to
+   the walls, both components nonzero): E_kin + sum m g z is conserved to
+   1e-11 relative over 10^5 collisions (round-off: positions are
+   extrapolated over up to kEpochSpan boxes, some 16 L eps per event), and
+   no disk is ever behind a wall. */
+static void test_energy_conserved_closed_box(void** state) {
+    (void)state;
+    gg_config c = gravity_config(300, 0.2, 0.0, 7);
+    c.boundary_x = GG_BOUNDARY_WALLS;
+    c.gravity_x = -0.5;
+    c.gravity_y = -0.866;
+    gg_sim* sim = create_sim(&c);
+    gg_stats s = read_stats(sim);
+    const double e0 = s.kinetic_energy + s.potential_energy;
+    assert_true(s.potential_energy != 0.0);
+    for (int k = 0; k < 100; ++k) {
+        assert_gg_ok(gg_sim_advance_collisions(sim, 1000));
+        double overlap = 0.0;
+        assert_gg_ok(gg_sim_validate(sim, &overlap)); /* also: every centre a radius from each wall */
+    }
+    s = read_stats(sim);
+    assert_true(s.wall_collisions > 1000);
+    assert_rel_close(s.kinetic_energy + s.potential_energy, e0, 1e-11);
+    gg_sim_destroy(sim);
+}
+
+/* The time-averaged profile of one run: counts of disk centres in `bins`
+   slices of [a, L - a], sampled every `dt` after `settle`. */
+typedef struct {
+    int bins;
+    double a, L;
+    double counts[32];
+    double kinetic;
+    int64_t samples;
+} Profile;
+
+static int32_t on_sample(void* user, const gg_sim* sim, const gg_sample_event* e) {
+    (void)e;
+    Profile* p = (Profile*)user;
+    const gg_stats s = read_stats(sim);
+    double* r = malloc(sizeof(double) * 2 * (size_t)s.n_particles);
+    gg_sim_get_positions(sim, r, 2 * s.n_particles);
+    for (int64_t i = 0; i < s.n_particles; ++i) {
+        int b = (int)((r[2 * i + 1] - p->a) / (p->L - 2.0 * p->a) * p->bins);
+        if (b < 0) b = 0;
+        if (b >= p->bins) b = p->bins - 1;
+        p->counts[b] += 1.0;
+    }
+    p->kinetic += s.kinetic_energy / (double)s.n_particles;
+    ++p->samples;
+    free(r);
+    return 0;
+}
+
+/* Least-squares slope of ln(counts) against height (weights: the counts,
+   the inverse variance of a log of Poisson counts). */
+static double decay_length(const Profile* p) {
+    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const double width = (p->L - 2.0 * p->a) / p->bins;
+    for (int b = 0; b < p->bins; ++b) {
+        if (p->counts[b] <= 0.0) continue;
+        const double w = p->counts[b], x = p->a + (b + 0.5) * width, y = log(p->counts[b]);
+        sw += w;
+        sx += w * x;
+        sy += w * y;
+        sxx += w * x * x;
+        sxy += w * x * y;
+    }
+    const double slope = (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
+    return -1.0 / slope;
+}
+
+/* (b) At low density (phi = 0.002, N = 400, elastic) the time-averaged
+   density follows n(z) ~ exp(-m g z / T), T the time-averaged kinetic
+   energy per disk (2D: kT). The decay length fitted in each of 4
+   independent seeds against T / (m g): their mean agrees within 3 standard
+   errors of the seeds' scatter plus 2 % (the finite-density and finite-N
+   corrections: the second virial coefficient changes the local slope by
+   4 phi_local, about 1 % at the floor here, and the microcanonical
+   ensemble of N = 400 by O(1 / N) over the fitted range); the seeds' error
+   itself must be below 2 %, or the test would say nothing. */
+static void test_barometric_profile(void** state) {
+    (void)state;
+    enum { kSeeds = 4 };
+    const double m = 1.0, g = 2.5;
+    double ratio[kSeeds];
+    for (int seed = 0; seed < kSeeds; ++seed) {
+        gg_config c = gravity_config(400, 0.002, g, 100 + (uint64_t)seed);
+        gg_sim* sim = create_sim(&c);
+        Profile p = {.bins = 16, .a = 0.5 * sim_diameter(sim), .L = c.box_length};
+        assert_gg_ok(gg_sim_advance_time(sim, 30.0)); /* settle from the uniform start */
+        gg_observer_def def;
+        assert_gg_ok(gg_observer_def_default(&def, sizeof def));
+        def.user_data = &p;
+        def.sample_interval = 0.25;
+        gg_observer_id id;
+        assert_gg_ok(gg_sim_observe_samples(sim, &def, on_sample, &id));
+        assert_gg_ok(gg_sim_advance_time(sim, 400.0));
+        const double T = p.kinetic / (double)p.samples;
+        ratio[seed] = decay_length(&p) / (T / (m * g));
+        gg_sim_destroy(sim);
+    }
+    double mean = 0.0, var = 0.0;
+    for (int k = 0; k < kSeeds; ++k) mean += ratio[k] / kSeeds;
+    for (int k = 0; k < kSeeds; ++k) var += (ratio[k] - mean) * (ratio[k] - mean) / (kSeeds - 1);
+    const double se = sqrt(var / kSeeds);
+    print_message("barometric: fitted / theory decay length %.4f +- %.4f (4 seeds: %.4f %.4f %.4f %.4f)\n", mean, se,
+                  ratio[0], ratio[1], ratio[2], ratio[3]);
+    assert_true(se < 0.02);
+    if (!(fabs(mean - 1.0) <= 3.0 * se + 0.02)) fail_msg("decay length off by %.4f (3 SE + 2 %% allowed)", mean - 1.0);
+}
+
+/* (c) Driven, inelastic disks and walls under gravity: the change of
+   E_kin + m g z equals injected less dissipated (disks and walls) to 1e-9
+   of the injected energy. The elastic speed keeps slow impacts on the
+   floor elastic. */
+static void test_energy_balance_driven(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 300;
+    c.boundary_y = GG_BOUNDARY_WALLS;
+    c.gravity_y = -0.004;
+    c.wall_restitution = 0.7;
+    c.wall_elastic_speed = 1e-4;
+    gg_sim* sim = create_sim(&c);
+    gg_stats s = read_stats(sim);
+    const double e0 = s.kinetic_energy + s.potential_energy;
+    assert_gg_ok(gg_sim_advance_time(sim, 10.0));
+    s = read_stats(sim);
+    assert_true(s.wall_collisions > 100 && s.energy_dissipated_walls > 0.0);
+    const double balance = s.energy_injected - s.energy_dissipated - (s.kinetic_energy + s.potential_energy - e0);
+    if (!(fabs(balance) <= 1e-9 * s.energy_injected))
+        fail_msg("energy balance off by %.3e of %.3e injected", balance, s.energy_injected);
+    gg_sim_destroy(sim);
+}
+
+/* (d) A checkpoint under gravity continues bit for bit. */
+static void test_checkpoint_round_trip(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 200;
+    c.boundary_y = GG_BOUNDARY_WALLS;
+    c.gravity_y = -0.004;
+    c.wall_restitution = 0.9;
+    c.wall_elastic_speed = 1e-4;
+    gg_sim* sim = create_sim(&c);
+    assert_gg_ok(gg_sim_advance_time(sim, 1.01));
+    int64_t size = 0;
+    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
+    unsigned char* buf = malloc((size_t)size);
+    assert_gg_ok(gg_sim_save_buffer(sim, buf, size, NULL));
+    gg_sim* copy = NULL;
+    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &copy));
+    free(buf);
+    assert_gg_ok(gg_sim_advance_time(sim, 1.0));
+    assert_gg_ok(gg_sim_advance_time(copy, 1.0));
+    const gg_stats a = read_stats(sim), b = read_stats(copy);
+    assert_true(a.collisions == b.collisions && a.wall_collisions == b.wall_collisions && a.wall_collisions > 0);
+    assert_true(a.kinetic_energy == b.kinetic_energy && a.potential_energy == b.potential_energy);
+    double ra[400], rb[400], va[400], vb[400];
+    assert_gg_ok(gg_sim_get_positions(sim, ra, 400));
+    assert_gg_ok(gg_sim_get_positions(copy, rb, 400));
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, va, 400));
+    assert_gg_ok(gg_sim_get_velocities(copy, GG_FRAME_LAB, vb, 400));
+    assert_memory_equal(ra, rb, sizeof ra);
+    assert_memory_equal(va, vb, sizeof va);
+    gg_sim_destroy(sim);
+    gg_sim_destroy(copy);
+}
+
+/* A disk dropped on a floor of e_w = 0.5: without an elastic speed its
+   bounces converge in time (inelastic collapse at the wall) and the
+   advance ends with GG_ERR_COLLAPSE; with one (0.01) it ends at the time
+   asked, bouncing elastically at most at the elastic speed, having made
+   no more bounces than that speed's flights allow. */
+static void test_rest_on_inelastic_floor(void** state) {
+    (void)state;
+    const double g = 1.0, r0[2] = {0.5, 0.5}, v0[2] = {0.0, 0.0};
+    gg_sim* sim = single_disk(g, 0.5, 0.0, r0, v0);
+    assert_int_equal(gg_sim_advance_time(sim, 10.0), GG_ERR_COLLAPSE);
+    gg_sim_destroy(sim);
+    const double ue = 0.01;
+    sim = single_disk(g, 0.5, ue, r0, v0);
+    assert_gg_ok(gg_sim_advance_time(sim, 10.0));
+    const gg_stats s = read_stats(sim);
+    double v[2];
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 2));
+    assert_true(fabs(v[1]) <= ue + 1e-12);
+    /* Above the elastic speed the flights shrink by 2 each; below it each
+       takes 2 u / g >= the first elastic one's, u >= ue e_w. */
+    assert_true(s.wall_collisions < 20 + (int64_t)(10.0 / (2.0 * ue * 0.5 / g)));
+    assert_true(s.time == 10.0);
+    gg_sim_destroy(sim);
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_free_flight),
+        cmocka_unit_test(test_energy_conserved_closed_box),
+        cmocka_unit_test(test_barometric_profile),
+        cmocka_unit_test(test_energy_balance_driven),
+        cmocka_unit_test(test_checkpoint_round_trip),
+        cmocka_unit_test(test_rest_on_inelastic_floor),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

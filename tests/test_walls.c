@@ -1,0 +1,294 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Hard walls (gg_config::boundary_x, boundary_y; docs/walls.md): an elastic
+   gas between walls keeps its energy and stays inside, an inelastic wall's
+   dissipation closes the energy balance, a checkpoint continues bit for
+   bit, and what cannot be simulated is refused by name. Gravity:
+   test_gravity.c. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "granulargas/granulargas.h"
+#include "support/test_support.h"
+
+/* Every centre at least its radius (less round-off, 1e-9 L) from each wall
+   of a walled axis; the worst margin (negative: behind a wall) is returned. */
+static double worst_wall_margin(const gg_sim* sim, int walled_x, int walled_y) {
+    const gg_stats s = read_stats(sim);
+    gg_config c;
+    c.struct_size = sizeof c;
+    assert_gg_ok(gg_sim_get_config(sim, &c));
+    const double a = 0.5 * c.diameter, L = c.box_length;
+    double* r = (double*)test_malloc(sizeof(double) * 2 * (size_t)s.n_particles);
+    assert_gg_ok(gg_sim_get_positions(sim, r, 2 * s.n_particles));
+    double worst = INFINITY;
+    for (int64_t i = 0; i < s.n_particles; ++i)
+        for (int k = 0; k < 2; ++k) {
+            if (!(k == 0 ? walled_x : walled_y)) continue;
+            const double z = r[2 * i + k];
+            worst = fmin(worst, fmin(z - a, L - a - z));
+        }
+    test_free(r);
+    return worst;
+}
+
+static gg_config walled_config(int walled_x, int walled_y, uint64_t seed) {
+    gg_config c = elastic_config(300, 0.2, seed);
+    c.boundary_x = walled_x ? GG_BOUNDARY_WALLS : GG_BOUNDARY_PERIODIC;
+    c.boundary_y = walled_y ? GG_BOUNDARY_WALLS : GG_BOUNDARY_PERIODIC;
+    return c;
+}
+
+/* (a) R = 1, e_w = 1, no drive: the kinetic energy is conserved to
+   round-off (1e-12 relative, about 10^5 collisions of eps each, random
+   signs) over 10^5 collisions, and after every collision of the first
+   2 x 10^4 (then every 100th) no disk is behind a wall; a channel (walls in
+   y) and a closed box. */
+static void elastic_gas_between_walls(int walled_x) {
+    const gg_config c = walled_config(walled_x, 1, 11);
+    gg_sim* sim = create_sim(&c);
+    const double L = c.box_length;
+    const double e0 = read_stats(sim).kinetic_energy;
+    double worst = INFINITY;
+    for (int k = 0; k < 20000; ++k) {
+        assert_gg_ok(gg_sim_advance_collisions(sim, 1));
+        worst = fmin(worst, worst_wall_margin(sim, walled_x, 1));
+    }
+    for (int k = 0; k < 800; ++k) {
+        assert_gg_ok(gg_sim_advance_collisions(sim, 100));
+        worst = fmin(worst, worst_wall_margin(sim, walled_x, 1));
+    }
+    const gg_stats s = read_stats(sim);
+    assert_true(s.collisions >= 100000);
+    assert_true(s.wall_collisions > 1000);
+    assert_true(s.energy_dissipated == 0.0 && s.energy_dissipated_walls == 0.0);
+    assert_rel_close(s.kinetic_energy, e0, 1e-12);
+    if (!(worst >= -1e-9 * L)) fail_msg("a disk was %.3e behind a wall", -worst);
+    double overlap = 0.0;
+    assert_gg_ok(gg_sim_validate(sim, &overlap));
+    assert_true(overlap < 1e-9);
+    gg_sim_destroy(sim);
+}
+
+static void test_elastic_channel(void** state) {
+    (void)state;
+    elastic_gas_between_walls(0);
+}
+
+static void test_elastic_closed_box(void** state) {
+    (void)state;
+    elastic_gas_between_walls(1);
+}
+
+/* A disk alone bounces between the walls of a closed box: its speed's
+   components keep their magnitudes exactly (e_w = 1 reverses a sign), and
+   after its first contacts it is where the unfolded straight path says
+   (1e-12 L). */
+static void test_single_disk_path(void** state) {
+    (void)state;
+    gg_config c = walled_config(1, 1, 3);
+    c.n_particles = 1;
+    c.area_fraction = 0.0;
+    c.diameter = 0.1;
+    c.init_velocities = GG_INIT_AT_REST;
+    gg_sim* sim = create_sim(&c);
+    const double r0[2] = {0.5, 0.5}, v0[2] = {0.37, -0.61};
+    assert_gg_ok(gg_sim_set_positions(sim, r0, 2));
+    assert_gg_ok(gg_sim_set_velocities(sim, v0, 2));
+    const double t = 7.3;
+    assert_gg_ok(gg_sim_advance_until(sim, t));
+    double r[2], v[2];
+    assert_gg_ok(gg_sim_get_positions(sim, r, 2));
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 2));
+    /* The centre moves in [a, L - a]: fold the free path into it. */
+    const double a = 0.05, span = 1.0 - 2.0 * a;
+    for (int k = 0; k < 2; ++k) {
+        double u = fmod(r0[k] - a + v0[k] * t, 2.0 * span);
+        if (u < 0.0) u += 2.0 * span;
+        const double expect = a + (u <= span ? u : 2.0 * span - u);
+        assert_true(fabs(r[k] - expect) < 1e-12);
+        assert_true(fabs(v[k]) == fabs(v0[k]));
+    }
+    assert_true(read_stats(sim).wall_collisions == (int64_t)(floor((0.45 + 0.37 * t) / 0.9) + floor((0.45 + 0.61 * t) / 0.9)));
+    gg_sim_destroy(sim);
+}
+
+/* (c) Inelastic walls in a driven gas: injected by kicks = dissipated at
+   disks and walls + the change of the kinetic energy, to 1e-9 of the
+   injected energy (the balance's sums are compensated; the kinetic energy
+   is summed afresh at each read, some N eps). */
+static void test_energy_balance_inelastic_walls(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 400;
+    c.boundary_y = GG_BOUNDARY_WALLS;
+    c.wall_restitution = 0.6;
+    gg_sim* sim = create_sim(&c);
+    const double e0 = read_stats(sim).kinetic_energy;
+    assert_gg_ok(gg_sim_advance_time(sim, 10.0));
+    const gg_stats s = read_stats(sim);
+    assert_true(s.wall_collisions > 100 && s.energy_dissipated_walls > 0.0);
+    assert_true(s.energy_dissipated_walls < s.energy_dissipated);
+    const double balance = s.energy_injected - s.energy_dissipated - (s.kinetic_energy - e0);
+    if (!(fabs(balance) <= 1e-9 * s.energy_injected))
+        fail_msg("energy balance off by %.3e of %.3e injected", balance, s.energy_injected);
+    gg_sim_destroy(sim);
+}
+
+/* e_w = 0: a disk meeting a wall keeps only its tangential velocity, and
+   loses exactly its normal kinetic energy (m = 2 here). */
+static void test_perfectly_inelastic_wall(void** state) {
+    (void)state;
+    gg_config c = walled_config(0, 1, 5);
+    c.n_particles = 1;
+    c.area_fraction = 0.0;
+    c.diameter = 0.1;
+    c.mass = 2.0;
+    c.wall_restitution = 0.0;
+    c.init_velocities = GG_INIT_AT_REST;
+    gg_sim* sim = create_sim(&c);
+    const double r0[2] = {0.5, 0.5}, v0[2] = {0.25, -0.5};
+    assert_gg_ok(gg_sim_set_positions(sim, r0, 2));
+    assert_gg_ok(gg_sim_set_velocities(sim, v0, 2));
+    assert_gg_ok(gg_sim_advance_until(sim, 2.0));
+    double v[2];
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 2));
+    const gg_stats s = read_stats(sim);
+    assert_true(v[0] == 0.25 && v[1] == 0.0);
+    assert_int_equal(s.wall_collisions, 1);
+    assert_true(fabs(s.energy_dissipated_walls - 0.5 * 2.0 * 0.25) < 1e-15);
+    gg_sim_destroy(sim);
+}
+
+/* (d) A checkpoint of a walled, driven, inelastic scene continues bit for
+   bit: the loaded copy and the original reach the same positions,
+   velocities and counters. */
+static void test_checkpoint_round_trip(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 200;
+    c.boundary_x = GG_BOUNDARY_WALLS;
+    c.boundary_y = GG_BOUNDARY_WALLS;
+    c.wall_restitution = 0.8;
+    gg_sim* sim = create_sim(&c);
+    assert_gg_ok(gg_sim_advance_time(sim, 1.0));
+    int64_t size = 0;
+    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
+    unsigned char* buf = malloc((size_t)size);
+    assert_gg_ok(gg_sim_save_buffer(sim, buf, size, NULL));
+    gg_sim* copy = NULL;
+    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &copy));
+    free(buf);
+    gg_config back;
+    back.struct_size = sizeof back;
+    assert_gg_ok(gg_sim_get_config(copy, &back));
+    assert_true(back.boundary_x == GG_BOUNDARY_WALLS && back.wall_restitution == 0.8);
+    assert_gg_ok(gg_sim_advance_time(sim, 1.0));
+    assert_gg_ok(gg_sim_advance_time(copy, 1.0));
+    const gg_stats a = read_stats(sim), b = read_stats(copy);
+    assert_true(a.collisions == b.collisions && a.wall_collisions == b.wall_collisions && a.wall_collisions > 0);
+    assert_true(a.energy_dissipated_walls == b.energy_dissipated_walls && a.kinetic_energy == b.kinetic_energy);
+    double ra[400], rb[400];
+    assert_gg_ok(gg_sim_get_positions(sim, ra, 400));
+    assert_gg_ok(gg_sim_get_positions(copy, rb, 400));
+    assert_memory_equal(ra, rb, sizeof ra);
+    gg_sim_destroy(sim);
+    gg_sim_destroy(copy);
+}
+
+static void expect_refused(const gg_config* c, gg_status status, const char* field) {
+    gg_sim* sim = NULL;
+    const gg_status st = gg_sim_create(c, &sim);
+    if (st != status) fail_msg("expected %s, got %s: %s", gg_status_string(status), gg_status_string(st), gg_last_error());
+    assert_null(sim);
+    if (field && strcmp(gg_last_error_field(), field) != 0)
+        fail_msg("field %s named, expected %s (%s)", gg_last_error_field(), field, gg_last_error());
+}
+
+/* (e) Values no scene can have are refused by name. */
+static void test_refused(void** state) {
+    (void)state;
+    gg_config c = walled_config(0, 1, 1);
+    c.boundary_x = 2;
+    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "boundary_x");
+    c = walled_config(0, 1, 1);
+    c.wall_restitution = 1.5;
+    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "wall_restitution");
+    c.wall_restitution = -0.1;
+    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "wall_restitution");
+    c.wall_restitution = NAN;
+    expect_refused(&c, GG_ERR_NOT_FINITE, "wall_restitution");
+    c = walled_config(0, 1, 1);
+    c.wall_elastic_speed = -1.0;
+    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "wall_elastic_speed");
+    c = walled_config(0, 1, 1);
+    c.gravity_y = NAN;
+    expect_refused(&c, GG_ERR_NOT_FINITE, "gravity_y");
+    c.gravity_y = -INFINITY;
+    expect_refused(&c, GG_ERR_NOT_FINITE, "gravity_y");
+    c.gravity_y = -1e300;
+    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "gravity_y");
+    c = walled_config(0, 1, 1);
+    c.gravity_x = -1.0;  /* x is periodic */
+    expect_refused(&c, GG_ERR_INVALID_ARGUMENT, "gravity_x");
+    c = walled_config(1, 1, 1);  /* the lattice's first column is a quarter spacing from x = 0 */
+    c.init_positions = GG_INIT_HEX_LATTICE;
+    c.area_fraction = 0.6;
+    expect_refused(&c, GG_ERR_PLACEMENT_FAILED, NULL);
+}
+
+/* A disk set into a wall is refused; one touching it is not. */
+static void test_positions_in_wall_refused(void** state) {
+    (void)state;
+    gg_config c = walled_config(0, 1, 1);
+    c.n_particles = 2;
+    c.area_fraction = 0.0;
+    c.diameter = 0.1;
+    gg_sim* sim = create_sim(&c);
+    const double into[4] = {0.2, 0.5, 0.6, 0.04};
+    assert_int_equal(gg_sim_set_positions(sim, into, 4), GG_ERR_OVERLAP);
+    const double touching[4] = {0.2, 0.5, 0.6, 0.95};
+    assert_gg_ok(gg_sim_set_positions(sim, touching, 4));
+    /* A periodic axis takes any coordinate in [0, L). */
+    const double across[4] = {0.01, 0.5, 0.99, 0.3};
+    assert_gg_ok(gg_sim_set_positions(sim, across, 4));
+    gg_sim_destroy(sim);
+}
+
+/* A caller of 0.3's gg_config (160 bytes) gets the periodic box. */
+static void test_older_config_size(void** state) {
+    (void)state;
+    gg_config c;
+    memset(&c, 0xff, sizeof c);
+    assert_gg_ok(gg_config_default(&c, 160));
+    assert_int_equal(c.struct_size, 160);
+    gg_sim* sim = NULL;
+    assert_gg_ok(gg_sim_create(&c, &sim));
+    gg_config back;
+    back.struct_size = sizeof back;
+    assert_gg_ok(gg_sim_get_config(sim, &back));
+    assert_true(back.boundary_x == GG_BOUNDARY_PERIODIC && back.boundary_y == GG_BOUNDARY_PERIODIC);
+    assert_true(back.gravity_x == 0.0 && back.gravity_y == 0.0 && back.wall_restitution == 1.0);
+    gg_sim_destroy(sim);
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_elastic_channel),
+        cmocka_unit_test(test_elastic_closed_box),
+        cmocka_unit_test(test_single_disk_path),
+        cmocka_unit_test(test_energy_balance_inelastic_walls),
+        cmocka_unit_test(test_perfectly_inelastic_wall),
+        cmocka_unit_test(test_checkpoint_round_trip),
+        cmocka_unit_test(test_refused),
+        cmocka_unit_test(test_positions_in_wall_refused),
+        cmocka_unit_test(test_older_config_size),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
