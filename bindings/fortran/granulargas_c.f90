@@ -46,6 +46,7 @@ module granulargas_c
   integer(c_int32_t), parameter, public :: GG_RESTITUTION_CONSTANT = 0, GG_RESTITUTION_VISCOELASTIC = 1, &
     GG_RESTITUTION_HOST = 2
   integer(c_int32_t), parameter, public :: GG_MAX_SPECIES = 64
+  integer(c_int32_t), parameter, public :: GG_BOUNDARY_PERIODIC = 0, GG_BOUNDARY_WALLS = 1
   integer(c_int32_t), parameter, public :: GG_INIT_MAXWELL = 0, GG_INIT_AT_REST = 1
   integer(c_int32_t), parameter, public :: GG_FRAME_LAB = 0, GG_FRAME_COM = 1
   ! ---- observers --------------------------------------------------------------
@@ -77,9 +78,11 @@ module granulargas_c
     real(c_double) :: tangential_restitution = 0
     integer(c_int32_t) :: restitution_law = 0, reserved1 = 0
     real(c_double) :: viscoelastic_delta = 0, inertia = 0
+    integer(c_int32_t) :: boundary_x = 0, boundary_y = 0
+    real(c_double) :: wall_restitution = 0, wall_elastic_speed = 0, gravity_x = 0, gravity_y = 0
   end type
 
-  !> gg_stats (0.3 layout, 128 bytes): prepare with gg_stats_init().
+  !> gg_stats (0.4 layout, 152 bytes): prepare with gg_stats_init().
   type, bind(c), public :: gg_stats
     integer(c_int32_t) :: struct_size = 0, reserved0 = 0
     real(c_double) :: time = 0
@@ -91,6 +94,8 @@ module granulargas_c
     integer(c_int64_t) :: roundoff_contacts = 0
     integer(c_int64_t) :: repeat_collisions = 0
     real(c_double) :: rotational_energy = 0
+    integer(c_int64_t) :: wall_collisions = 0
+    real(c_double) :: energy_dissipated_walls = 0, potential_energy = 0
   end type
 
   !> gg_collision_model: fill with gg_collision_model_default().

@@ -79,6 +79,18 @@ program layout
     offset(c_loc(v_gg_config%viscoelastic_delta), c_loc(v_gg_config)))
   call expect("gg_config.inertia", &
     offset(c_loc(v_gg_config%inertia), c_loc(v_gg_config)))
+  call expect("gg_config.boundary_x", &
+    offset(c_loc(v_gg_config%boundary_x), c_loc(v_gg_config)))
+  call expect("gg_config.boundary_y", &
+    offset(c_loc(v_gg_config%boundary_y), c_loc(v_gg_config)))
+  call expect("gg_config.wall_restitution", &
+    offset(c_loc(v_gg_config%wall_restitution), c_loc(v_gg_config)))
+  call expect("gg_config.wall_elastic_speed", &
+    offset(c_loc(v_gg_config%wall_elastic_speed), c_loc(v_gg_config)))
+  call expect("gg_config.gravity_x", &
+    offset(c_loc(v_gg_config%gravity_x), c_loc(v_gg_config)))
+  call expect("gg_config.gravity_y", &
+    offset(c_loc(v_gg_config%gravity_y), c_loc(v_gg_config)))
   call expect("gg_stats", int(c_sizeof(v_gg_stats), c_int64_t))
   call expect("gg_stats.struct_size", &
     offset(c_loc(v_gg_stats%struct_size), c_loc(v_gg_stats)))
@@ -114,6 +126,12 @@ program layout
     offset(c_loc(v_gg_stats%repeat_collisions), c_loc(v_gg_stats)))
   call expect("gg_stats.rotational_energy", &
     offset(c_loc(v_gg_stats%rotational_energy), c_loc(v_gg_stats)))
+  call expect("gg_stats.wall_collisions", &
+    offset(c_loc(v_gg_stats%wall_collisions), c_loc(v_gg_stats)))
+  call expect("gg_stats.energy_dissipated_walls", &
+    offset(c_loc(v_gg_stats%energy_dissipated_walls), c_loc(v_gg_stats)))
+  call expect("gg_stats.potential_energy", &
+    offset(c_loc(v_gg_stats%potential_energy), c_loc(v_gg_stats)))
   call expect("gg_collision_model", int(c_sizeof(v_gg_collision_model), c_int64_t))
   call expect("gg_collision_model.struct_size", &
     offset(c_loc(v_gg_collision_model%struct_size), c_loc(v_gg_collision_model)))

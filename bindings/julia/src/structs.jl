@@ -32,9 +32,15 @@ mutable struct Config
     reserved1::Int32
     viscoelastic_delta::Float64
     inertia::Float64
+    boundary_x::Int32
+    boundary_y::Int32
+    wall_restitution::Float64
+    wall_elastic_speed::Float64
+    gravity_x::Float64
+    gravity_y::Float64
 end
 
-"gg_stats: counters and energies (0.3 layout)."
+"gg_stats: counters and energies (0.4 layout)."
 mutable struct Stats
     struct_size::UInt32
     reserved0::UInt32
@@ -53,6 +59,9 @@ mutable struct Stats
     roundoff_contacts::Int64
     repeat_collisions::Int64
     rotational_energy::Float64
+    wall_collisions::Int64
+    energy_dissipated_walls::Float64
+    potential_energy::Float64
 end
 
 "gg_collision_model: the collision rule, changeable during a run."

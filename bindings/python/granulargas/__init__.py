@@ -18,7 +18,7 @@ restype, the structs, and numpy dtypes of the event records.
 """
 from ._capi import (collision_detail_dtype, collision_dtype, collision_record_dtype, kick_dtype, library_path,
                     sample_dtype)
-from ._config import (CollisionFlags, CollisionModel, ComPolicy, Config, Drive, Fit, Frame, InitPositions,
+from ._config import (Boundary, CollisionFlags, CollisionModel, ComPolicy, Config, Drive, Fit, Frame, InitPositions,
                       InitVelocities, KickDistribution, Kind, RestitutionLaw, RotationPolicy, Sample, Stats,
                       Window)
 from ._errors import (ArgumentTypeError, ArrayLengthError, BusyError, CallbackFailedError, CheckpointError,
@@ -46,7 +46,7 @@ def version() -> str:
 
 __version__ = "0.3.0"
 __all__ = [
-    "CONTINUE", "STOP", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit", "Frame",
+    "CONTINUE", "STOP", "Boundary", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit", "Frame",
     "Impact", "InitPositions", "InitVelocities", "KickDistribution", "Kind", "Measure", "Recorder", "Results",
     "RestitutionLaw", "RotationPolicy", "Sample", "Sim", "Species", "Stats", "Status", "Window",
     "collision_detail_dtype", "collision_dtype", "collision_record_dtype", "error_for", "fit_collision_rate", "fit_power_law", "kick_dtype",

@@ -87,7 +87,9 @@ class gg_config(Structure):
                 ("init_positions", c_int32), ("init_velocities", c_int32), ("init_kT", c_double),
                 ("seed", c_uint64), ("tc_time", c_double), ("tangential_restitution", c_double),
                 ("restitution_law", c_int32), ("reserved1", c_int32), ("viscoelastic_delta", c_double),
-                ("inertia", c_double)]
+                ("inertia", c_double), ("boundary_x", c_int32), ("boundary_y", c_int32),
+                ("wall_restitution", c_double), ("wall_elastic_speed", c_double), ("gravity_x", c_double),
+                ("gravity_y", c_double)]
 
 
 class gg_stats(Structure):
@@ -97,7 +99,9 @@ class gg_stats(Structure):
                 ("kinetic_energy", c_double), ("kinetic_energy_com", c_double),
                 ("energy_injected", c_double), ("energy_dissipated", c_double),
                 ("initial_kinetic_energy", c_double), ("roundoff_contacts", c_int64),
-                ("repeat_collisions", c_int64), ("rotational_energy", c_double)]
+                ("repeat_collisions", c_int64), ("rotational_energy", c_double),
+                ("wall_collisions", c_int64), ("energy_dissipated_walls", c_double),
+                ("potential_energy", c_double)]
 
 
 class gg_collision_model(Structure):

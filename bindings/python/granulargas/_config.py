@@ -63,6 +63,12 @@ class InitVelocities(enum.IntEnum):
     AT_REST = 1
 
 
+class Boundary(enum.IntEnum):
+    """gg_boundary: what bounds the box along one axis (docs/walls.md)."""
+    PERIODIC = 0
+    WALLS = 1
+
+
 class Frame(enum.IntEnum):
     """gg_frame: the frame velocities are reported in."""
     LAB = 0
@@ -188,6 +194,13 @@ class Config:
                                               "Default 0.")
     inertia = Field[float]("real", "q = I / (m r^2) in (0, 1] of every disk; matters only for rough disks. "
                                    "Default 0.5.")
+    boundary_x = Field[Boundary]("enum", "A Boundary for the x axis. Default PERIODIC.", Boundary)
+    boundary_y = Field[Boundary]("enum", "A Boundary for the y axis. Default PERIODIC.", Boundary)
+    wall_restitution = Field[float]("real", "e_w in [0, 1], the walls' normal restitution. Default 1.")
+    wall_elastic_speed = Field[float]("real", "Impacts on a wall slower than this are elastic; 0 = off. "
+                                              "Default 0.")
+    gravity_x = Field[float]("real", "g_x, nonzero only along an axis with walls. Default 0.")
+    gravity_y = Field[float]("real", "g_y, nonzero only along an axis with walls. Default 0.")
 
     def __init__(self, **fields: Any) -> None:
         raw = C.gg_config()
@@ -286,6 +299,9 @@ class Stats(NamedTuple):
     roundoff_contacts: int
     repeat_collisions: int
     rotational_energy: float
+    wall_collisions: int = 0
+    energy_dissipated_walls: float = 0.0
+    potential_energy: float = 0.0
 
 
 class Sample(NamedTuple):

@@ -62,6 +62,8 @@ pub const GG_RESTITUTION_CONSTANT: i32 = 0;
 pub const GG_RESTITUTION_VISCOELASTIC: i32 = 1;
 pub const GG_RESTITUTION_HOST: i32 = 2;
 pub const GG_MAX_SPECIES: i32 = 64;
+pub const GG_BOUNDARY_PERIODIC: i32 = 0;
+pub const GG_BOUNDARY_WALLS: i32 = 1;
 pub const GG_INIT_MAXWELL: i32 = 0;
 pub const GG_INIT_AT_REST: i32 = 1;
 pub const GG_FRAME_LAB: i32 = 0;
@@ -113,6 +115,12 @@ pub struct gg_config {
     pub reserved1: i32,
     pub viscoelastic_delta: f64,
     pub inertia: f64,
+    pub boundary_x: i32,
+    pub boundary_y: i32,
+    pub wall_restitution: f64,
+    pub wall_elastic_speed: f64,
+    pub gravity_x: f64,
+    pub gravity_y: f64,
 }
 
 #[repr(C)]
@@ -135,6 +143,9 @@ pub struct gg_stats {
     pub roundoff_contacts: i64,
     pub repeat_collisions: i64,
     pub rotational_energy: f64,
+    pub wall_collisions: i64,
+    pub energy_dissipated_walls: f64,
+    pub potential_energy: f64,
 }
 
 #[repr(C)]
