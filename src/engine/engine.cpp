@@ -184,13 +184,12 @@ void Engine::process_crossing(int32_t i, double t) {
     c[axis] += step;
     // Past the last cell of an axis: a periodic wrap, or on a walled axis
     // the disk's contact with the wall (earliest_crossing_bounded).
-    const bool wall = bounded_ && params_.boundary.walled(axis);
     if (c[axis] >= m) {
-        if (wall) return process_wall(i, t, axis, step);
+        if (bounded_ && params_.boundary.walled(axis)) return process_wall(i, t, axis, step);
         c[axis] = 0;
         motion_[i].r[axis] -= params_.box_length;
     } else if (c[axis] < 0) {
-        if (wall) return process_wall(i, t, axis, step);
+        if (bounded_ && params_.boundary.walled(axis)) return process_wall(i, t, axis, step);
         c[axis] = m - 1;
         motion_[i].r[axis] += params_.box_length;
     }
