@@ -270,12 +270,13 @@ static void test_reads_formats_2_and_3(void** state) {
    did next with each: the counters and a hash of the state after it. Each
    loads, continues exactly so, and is saved again in format 5, which
    loads as the same state. */
-static const struct {
+typedef struct {
     const char* name;
     long long collisions, kicks, crossings, stale, roundoff, repeats;
     double kinetic_energy;
     uint64_t state;
-} kFormat4[] = {
+} Continuation;
+static const Continuation kFormat4[] = {
     {"driven", 1318, 2000, 0, 2, 0, 365, 0x1.091e9f5ed96ffp-2, 0x806ac1caefdd806dULL},
     {"free", 50001, 0, 65224, 6514, 0, 0, 0x1.000000000000cp+6, 0xf94fd72c873bf28cULL},
     {"poisson", 1402, 178, 114, 115, 0, 0, 0x1.44ea13c5dd94cp-1, 0x59f3f9e6e59492f1ULL},
@@ -291,6 +292,21 @@ static uint64_t state_hash(const gg_sim* sim) {
     for (size_t k = 0; k < sizeof(double) * (size_t)len; ++k) h = (h ^ ((unsigned char*)a)[k]) * 0x100000001b3ULL;
     test_free(a);
     return h;
+}
+
+/* The continuation `c` of a checkpoint of `format`, reached. */
+static void continues_as(const gg_sim* sim, const Continuation* c, int format) {
+    const gg_stats s = read_stats(sim);
+    print_message("%s: %lld collisions, %lld kicks after the format-%d checkpoint's continuation\n", c->name,
+                  (long long)s.collisions, (long long)s.kicks, format);
+    assert_int_equal(s.collisions, c->collisions);
+    assert_int_equal(s.kicks, c->kicks);
+    assert_int_equal(s.cell_crossings, c->crossings);
+    assert_int_equal(s.stale_events, c->stale);
+    assert_int_equal(s.roundoff_contacts, c->roundoff);
+    assert_int_equal(s.repeat_collisions, c->repeats);
+    assert_true(s.kinetic_energy == c->kinetic_energy);
+    assert_true(state_hash(sim) == c->state);
 }
 
 static void test_reads_format_4_and_continues_as_its_writer(void** state) {
@@ -317,17 +333,7 @@ static void test_reads_format_4_and_continues_as_its_writer(void** state) {
             assert_gg_ok(gg_sim_advance_until(sim, strcmp(kFormat4[k].name, "driven") == 0 ? 4.0 : 8.0));
         else
             assert_gg_ok(gg_sim_advance_collisions(sim, 30000));
-        const gg_stats s = read_stats(sim);
-        print_message("%s: %lld collisions, %lld kicks after the format-4 checkpoint's continuation\n",
-                      kFormat4[k].name, (long long)s.collisions, (long long)s.kicks);
-        assert_int_equal(s.collisions, kFormat4[k].collisions);
-        assert_int_equal(s.kicks, kFormat4[k].kicks);
-        assert_int_equal(s.cell_crossings, kFormat4[k].crossings);
-        assert_int_equal(s.stale_events, kFormat4[k].stale);
-        assert_int_equal(s.roundoff_contacts, kFormat4[k].roundoff);
-        assert_int_equal(s.repeat_collisions, kFormat4[k].repeats);
-        assert_true(s.kinetic_energy == kFormat4[k].kinetic_energy);
-        assert_true(state_hash(sim) == kFormat4[k].state);
+        continues_as(sim, &kFormat4[k], 4);
         test_free(buf);
         test_free(buf5);
         assert_gg_ok(gg_sim_destroy(sim));
@@ -335,8 +341,49 @@ static void test_reads_format_4_and_continues_as_its_writer(void** state) {
     }
 }
 
+/* Checkpoints of format 6, the last before walls and gravity, written by
+   the library of 47d4355 (tests/data/make_checkpoints_format_6.c, which
+   printed this table): each loads, is saved again in format 7 as the same
+   state, and continues as its writer did, bit for bit. */
+static const Continuation kFormat6[] = {
+    {"driven", 1318, 2000, 0, 2, 0, 365, 0x1.091e9f5ed96ffp-2, 0x806ac1caefdd806dULL},
+    {"rough", 247, 1500, 0, 0, 0, 0, 0x1.97256b7354de6p-4, 0xbef63b813ce887b3ULL},
+};
+
+static void test_reads_format_6_and_continues_as_its_writer(void** state) {
+    (void)state;
+    for (size_t k = 0; k < sizeof kFormat6 / sizeof kFormat6[0]; ++k) {
+        char path[512];
+        snprintf(path, sizeof path, GG_TEST_DATA_DIR "/checkpoint_format_6_%s.ggckpt", kFormat6[k].name);
+        int64_t size, size7;
+        unsigned char* buf = read_file(path, &size);
+        uint32_t version;
+        memcpy(&version, buf + 8, 4);
+        assert_int_equal(version, 6);
+        gg_sim* sim = NULL;
+        assert_gg_ok(gg_sim_create_from_buffer(buf, size, &sim));
+        gg_config c;
+        c.struct_size = sizeof c;
+        assert_gg_ok(gg_sim_get_config(sim, &c));
+        assert_true(c.boundary_x == GG_BOUNDARY_PERIODIC && c.boundary_y == GG_BOUNDARY_PERIODIC && c.gravity_y == 0.0);
+        unsigned char* buf7 = save(sim, &size7);
+        memcpy(&version, buf7 + 8, 4);
+        assert_int_equal(version, 7);
+        gg_sim* again = NULL;
+        assert_gg_ok(gg_sim_create_from_buffer(buf7, size7, &again));
+        assert_true(same_state(sim, again));
+        assert_gg_ok(gg_sim_advance_until(sim, strcmp(kFormat6[k].name, "driven") == 0 ? 4.0 : 3.0));
+        continues_as(sim, &kFormat6[k], 6);
+        test_free(buf);
+        test_free(buf7);
+        assert_gg_ok(gg_sim_destroy(sim));
+        assert_gg_ok(gg_sim_destroy(again));
+    }
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_reads_format_6_and_continues_as_its_writer),
         cmocka_unit_test(test_refuses_what_0_1_0_wrote),
         cmocka_unit_test(test_reads_formats_2_and_3),
         cmocka_unit_test(test_reads_format_4_and_continues_as_its_writer),
