@@ -47,6 +47,8 @@ module granulargas_c
     GG_RESTITUTION_HOST = 2
   integer(c_int32_t), parameter, public :: GG_MAX_SPECIES = 64
   integer(c_int32_t), parameter, public :: GG_BOUNDARY_PERIODIC = 0, GG_BOUNDARY_WALLS = 1
+  integer(c_int32_t), parameter, public :: GG_WALL_NONE = 0, GG_WALL_X_LOW = 1, GG_WALL_X_HIGH = 2, &
+    GG_WALL_Y_LOW = 3, GG_WALL_Y_HIGH = 4
   integer(c_int32_t), parameter, public :: GG_INIT_MAXWELL = 0, GG_INIT_AT_REST = 1
   integer(c_int32_t), parameter, public :: GG_FRAME_LAB = 0, GG_FRAME_COM = 1
   ! ---- observers --------------------------------------------------------------
@@ -80,9 +82,11 @@ module granulargas_c
     real(c_double) :: viscoelastic_delta = 0, inertia = 0
     integer(c_int32_t) :: boundary_x = 0, boundary_y = 0
     real(c_double) :: wall_restitution = 0, wall_elastic_speed = 0, gravity_x = 0, gravity_y = 0
+    integer(c_int32_t) :: vibrating_wall = 0, reserved2 = 0
+    real(c_double) :: vibration_amplitude = 0, vibration_frequency = 0, vibration_phase = 0
   end type
 
-  !> gg_stats (0.4 layout, 152 bytes): prepare with gg_stats_init().
+  !> gg_stats (0.4 layout, 160 bytes): prepare with gg_stats_init().
   type, bind(c), public :: gg_stats
     integer(c_int32_t) :: struct_size = 0, reserved0 = 0
     real(c_double) :: time = 0
@@ -95,7 +99,7 @@ module granulargas_c
     integer(c_int64_t) :: repeat_collisions = 0
     real(c_double) :: rotational_energy = 0
     integer(c_int64_t) :: wall_collisions = 0
-    real(c_double) :: energy_dissipated_walls = 0, potential_energy = 0
+    real(c_double) :: energy_dissipated_walls = 0, energy_injected_walls = 0, potential_energy = 0
   end type
 
   !> gg_collision_model: fill with gg_collision_model_default().

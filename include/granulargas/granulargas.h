@@ -335,6 +335,16 @@ enum gg_boundary {
     GG_BOUNDARY_WALLS = 1
 };
 
+/** Which wall vibrates (gg_config::vibrating_wall). The wall must be one of
+ *  a walled axis. Since 0.4. See docs/walls.md. */
+enum gg_wall {
+    GG_WALL_NONE = 0,   /**< No wall moves. */
+    GG_WALL_X_LOW = 1,  /**< The wall at x = 0. */
+    GG_WALL_X_HIGH = 2, /**< The wall at x = L. */
+    GG_WALL_Y_LOW = 3,  /**< The wall at y = 0 (a vibrated bed's floor, with gravity -y). */
+    GG_WALL_Y_HIGH = 4  /**< The wall at y = L. */
+};
+
 /**
  * @brief Everything that defines a simulation. Fill with gg_config_default().
  *
@@ -400,6 +410,20 @@ typedef struct gg_config {
                                  GG_MAGNITUDE_LIMIT's energy bound (GG_ERR_OUT_OF_RANGE).
                                  Default 0. Since 0.4. */
     double gravity_y;       /**< g_y, as gravity_x. Default 0. Since 0.4. */
+    int32_t vibrating_wall; /**< A ::gg_wall: the wall that moves, inward from its place by
+                                 A (1 + sin(phase + omega t)) (so it never leaves the box). It
+                                 must bound a walled axis (GG_ERR_INVALID_ARGUMENT). A disk meeting
+                                 it leaves at the wall's velocity plus wall_restitution times the
+                                 relative normal velocity, reversed; the work the wall does is
+                                 gg_stats::energy_injected_walls. Default GG_WALL_NONE. Since 0.4. */
+    int32_t reserved2;      /**< Must be 0. Since 0.4. */
+    double vibration_amplitude; /**< A >= 0, length, with 2 A + the largest diameter below L / 2
+                                 (GG_ERR_OUT_OF_RANGE). 0: the wall stays put (the fixed wall's
+                                 trajectory, bit for bit). Default 0. Since 0.4. */
+    double vibration_frequency; /**< omega >= 0, radians per time unit, with A omega within a
+                                 quarter of the speed limit (GG_ERR_OUT_OF_RANGE). 0: the wall
+                                 stays put at its place, as for A = 0. Default 0. Since 0.4. */
+    double vibration_phase; /**< The phase at t = 0, radians, finite. Default 0. Since 0.4. */
 } gg_config;
 
 /**
@@ -606,7 +630,7 @@ GG_API gg_status gg_sim_withdraw_stop_request(gg_sim* sim, int32_t* pending);
  *        gg_stats_init() (or set it) before reading.
  *
  * Sizes accepted: 112 (0.1), 120 (0.2, repeat_collisions), 128 (0.3,
- * rotational_energy) and 152 (0.4, wall_collisions .. potential_energy).
+ * rotational_energy) and 160 (0.4, wall_collisions .. potential_energy).
  */
 typedef struct gg_stats {
     uint32_t struct_size;      /**< sizeof(gg_stats) of the caller; set by gg_stats_init(). */
@@ -642,6 +666,10 @@ typedef struct gg_stats {
                                     energy_injected - energy_dissipated. */
     int64_t wall_collisions; /**< Since 0.4. Collisions with walls (not in `collisions`). */
     double energy_dissipated_walls; /**< Since 0.4. Energy lost at walls; also in energy_dissipated. */
+    double energy_injected_walls; /**< Since 0.4. Work done on the disks by the vibrating wall (the
+                                  kinetic energy it gave, before the dissipation of the same
+                                  impacts, which is in energy_dissipated_walls); also in
+                                  energy_injected. */
     double potential_energy; /**< Since 0.4. -sum m g . r over the disks (0 without gravity). With
                                   gravity the energy balance between two reads of the stats is:
                                   the change of kinetic_energy + rotational_energy +

@@ -50,7 +50,7 @@ Failure read_vectors(const double* a, int64_t length, std::vector<Vec>& out, con
     return ok();
 }
 
-Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r, const char* fn) {
+Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r, const char* fn, double t) {
     for (size_t i = 0; i < r.size(); ++i)
         for (int d = 0; d < gg::kDim; ++d)
             if (!(r[i][d] >= 0.0 && r[i][d] < p.box_length))
@@ -62,8 +62,7 @@ Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r,
         const std::vector<double> d = !p.mixture.empty()
                                           ? p.mixture.by_disk([](const gg::Species& s) { return s.diameter; })
                                           : std::vector<double>(r.size(), p.diameter);
-        const int32_t k = gg::find_wall_overlap(p.box_length, d, r, {p.boundary.walled(0), p.boundary.walled(1)},
-                                                GG_OVERLAP_TOLERANCE);
+        const int32_t k = gg::find_wall_overlap(p.box_length, d, r, gg::wall_band(p.boundary, t), GG_OVERLAP_TOLERANCE);
         if (k >= 0)
             return fail(GG_ERR_OVERLAP, std::string(fn) + ": disk " + std::to_string(k) + " at (" +
                                             std::to_string(r[static_cast<size_t>(k)][0]) + ", " +
@@ -99,7 +98,10 @@ Failure map_run(gg_sim* sim, gg::RunResult r) {
             return fail(GG_ERR_COLLAPSE,
                         "inelastic collapse: " + std::to_string(std::max<int64_t>(100000, 100 * int64_t{sim->engine.size()})) +
                             " collisions in a row at t = " + std::to_string(sim->engine.time()) +
-                            " without the clock advancing; use a rotation (rotation_max > 0) or R > 0");
+                            " without the clock advancing; use a rotation (rotation_max > 0) or R > 0" +
+                            (sim->engine.params().boundary.any_wall()
+                                 ? std::string(" (wall contacts count too: wall_elastic_speed > 0 ends a collapse at a wall)")
+                                 : std::string()));
         case gg::RunResult::NoEvents:
             return fail(GG_ERR_NO_EVENTS,
                         "no collision can happen any more, or none came while the disks moved " +
@@ -337,6 +339,7 @@ GG_API gg_status gg_sim_get_stats(const gg_sim* sim, gg_stats* out) {
         s.rotational_energy = e.rotational_energy();
         s.wall_collisions = e.wall_collisions();
         s.energy_dissipated_walls = e.wall_energy_dissipated();
+        s.energy_injected_walls = e.wall_energy_injected();
         s.potential_energy = e.potential_energy();
         gg::narrow(out, out->struct_size, s);
         return ok();
@@ -421,7 +424,7 @@ GG_API gg_status gg_sim_set_positions(gg_sim* sim, const double* xy, int64_t len
         std::vector<Vec> r;
         f = read_vectors(xy, length, r, fn, "xy");
         if (f.status != GG_OK) return f;
-        f = validate_positions(sim->engine.params(), r, fn);
+        f = validate_positions(sim->engine.params(), r, fn, sim->engine.time());
         if (f.status != GG_OK) return f;
         sim->engine.set_positions(r);
         return ok();

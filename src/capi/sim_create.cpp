@@ -23,7 +23,7 @@ bool place(const EngineParams& p, int32_t how, Xoshiro256pp& rng, std::vector<Ve
         return mixed ? p.mixture.by_disk([](const Species& s) { return s.diameter; })
                      : std::vector<double>(static_cast<size_t>(p.n), p.diameter);
     };
-    const WallAxes walled{p.boundary.walled(0), p.boundary.walled(1)};
+    const WallBand walled = wall_band(p.boundary, 0.0);
     switch (how) {
         case GG_INIT_SQUARE_LATTICE:
             return place_square_lattice(p.box_length, p.diameter, p.n, r, why);
@@ -43,7 +43,7 @@ bool clear_of_walls(const EngineParams& p, int32_t how, const std::vector<Vec>& 
     if (!p.boundary.any_wall()) return true;
     const std::vector<double> d = !p.mixture.empty() ? p.mixture.by_disk([](const Species& s) { return s.diameter; })
                                                      : std::vector<double>(static_cast<size_t>(p.n), p.diameter);
-    const int32_t k = find_wall_overlap(p.box_length, d, r, {p.boundary.walled(0), p.boundary.walled(1)}, 0.0);
+    const int32_t k = find_wall_overlap(p.box_length, d, r, wall_band(p.boundary, 0.0), 0.0);
     if (k < 0) return true;
     why = "init_positions = " + std::to_string(how) + " puts disk " + std::to_string(k) +
           " into a wall (only GG_INIT_RANDOM places disks clear of walls)";

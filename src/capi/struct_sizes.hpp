@@ -22,13 +22,13 @@ struct Released;
 // the last is this library's sizeof. `fill` names the call that sets it.
 template <>
 struct Released<gg_config> {
-    static constexpr uint32_t sizes[] = {128, 160, 200};  // 0.3: tangential_restitution .. inertia; 0.4: boundary_x .. gravity_y
+    static constexpr uint32_t sizes[] = {128, 160, 232};  // 0.3: tangential_restitution .. inertia; 0.4: boundary_x .. gravity_y
     static constexpr const char* name = "gg_config";
     static constexpr const char* fill = "gg_config_default()";
 };
 template <>
 struct Released<gg_stats> {
-    static constexpr uint32_t sizes[] = {112, 120, 128, 152};  // 0.2: repeat_collisions; 0.3: rotational_energy; 0.4: wall_collisions .. potential_energy
+    static constexpr uint32_t sizes[] = {112, 120, 128, 160};  // 0.2: repeat_collisions; 0.3: rotational_energy; 0.4: wall_collisions .. potential_energy
     static constexpr const char* name = "gg_stats";
     static constexpr const char* fill = "gg_stats_init()";
 };

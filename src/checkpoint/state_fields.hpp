@@ -44,6 +44,7 @@ void saved_state_fields(A& a, S& s, uint32_t version) {
     if (version >= 7) {
         a.field(s.wall_collisions);
         a.field(s.wall_dissipated);
+        a.field(s.wall_injected);
     }
 }
 

@@ -41,6 +41,10 @@ void fill_default_config(gg_config& c) {
     c.wall_elastic_speed = 0.0;
     c.gravity_x = 0.0;
     c.gravity_y = 0.0;
+    c.vibrating_wall = GG_WALL_NONE;
+    c.vibration_amplitude = 0.0;
+    c.vibration_frequency = 0.0;
+    c.vibration_phase = 0.0;
 }
 
 namespace {
@@ -207,10 +211,41 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
     return ok();
 }
 
+// The vibrating wall: one of a walled axis, never reaching the middle of
+// the box, never moving faster than a quarter of the speed limit.
+Failure check_vibration(const gg_config& c, const MixtureShape& shape, double sigma) {
+    Failure f = ok();
+    const FieldCheck check{"config.", f};
+    if (c.reserved2 != 0) return fail(GG_ERR_INVALID_ARGUMENT, "config.reserved2 must be 0", "reserved2");
+    if (check.bad_enum("vibrating_wall", c.vibrating_wall, 5) ||
+        check.not_finite("vibration_amplitude", c.vibration_amplitude) ||
+        check.not_finite("vibration_frequency", c.vibration_frequency) ||
+        check.not_finite("vibration_phase", c.vibration_phase))
+        return f;
+    const double A = c.vibration_amplitude, L = c.box_length;
+    const double vmax = speed_limit(c.mass * shape.m_max, c.n_particles, L);
+    if (check.out_of_range("vibration_amplitude", A, A >= 0.0 && 2.0 * A + sigma * shape.d_max < 0.5 * L,
+                           "[0, (L / 2 - the largest diameter) / 2)") ||
+        check.out_of_range("vibration_frequency", c.vibration_frequency,
+                           c.vibration_frequency >= 0.0 && A * c.vibration_frequency <= 0.25 * vmax,
+                           "[0, inf) with A omega within a quarter of the speed limit " + num(vmax)))
+        return f;
+    if (c.vibrating_wall != GG_WALL_NONE) {
+        const bool x = c.vibrating_wall == GG_WALL_X_LOW || c.vibrating_wall == GG_WALL_X_HIGH;
+        if ((x ? c.boundary_x : c.boundary_y) != GG_BOUNDARY_WALLS)
+            return fail(GG_ERR_INVALID_ARGUMENT,
+                        std::string("config.vibrating_wall names a wall of the ") + (x ? "x" : "y") +
+                            " axis, which is periodic; set " + (x ? "boundary_x" : "boundary_y") +
+                            " = GG_BOUNDARY_WALLS",
+                        "vibrating_wall");
+    }
+    return ok();
+}
+
 // Walls and gravity (engine/boundary.hpp). The fall across the box, the
 // most energy gravity can give, must stay within half the energy below
 // which the speed limit needs no checks (engine/speed_guard.cpp).
-Failure check_boundary(const gg_config& c, const MixtureShape& shape) {
+Failure check_boundary(const gg_config& c, const MixtureShape& shape, double sigma) {
     Failure f = ok();
     const FieldCheck check{"config.", f};
     if (check.bad_enum("boundary_x", c.boundary_x, 2) || check.bad_enum("boundary_y", c.boundary_y, 2) ||
@@ -232,6 +267,7 @@ Failure check_boundary(const gg_config& c, const MixtureShape& shape) {
                             " is along a periodic axis, where the disks would accelerate without bound; set " +
                             (k == 0 ? "boundary_x" : "boundary_y") + " = GG_BOUNDARY_WALLS or the component to 0",
                         names[k]);
+    if (Failure v = check_vibration(c, shape, sigma); v.failed()) return v;
     const double n = static_cast<double>(c.n_particles), L = c.box_length;
     const double fall = n * c.mass * shape.m_max * (std::fabs(g[0]) + std::fabs(g[1])) * L;
     const double bound = 0.125 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * c.mass * shape.m_min / (L * L));
@@ -315,7 +351,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     if (!f.failed()) f = check_enums(c);
     if (!f.failed()) f = derive_diameter(c, shape, sigma);
     if (!f.failed()) f = check_drive_and_start(c, shape, sigma);
-    if (!f.failed()) f = check_boundary(c, shape);
+    if (!f.failed()) f = check_boundary(c, shape, sigma);
     if (f.failed()) return f;
     p.n = static_cast<int32_t>(c.n_particles);
     p.box_length = c.box_length;
@@ -335,6 +371,13 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     p.boundary.elastic_speed = c.wall_elastic_speed;
     p.boundary.gravity[0] = c.gravity_x;
     p.boundary.gravity[1] = c.gravity_y;
+    if (c.vibrating_wall != GG_WALL_NONE) {
+        p.boundary.vibrating_axis = c.vibrating_wall <= GG_WALL_X_HIGH ? 0 : 1;
+        p.boundary.vibrating_side = c.vibrating_wall == GG_WALL_X_LOW || c.vibrating_wall == GG_WALL_Y_LOW ? -1 : 1;
+    }
+    p.boundary.amplitude = c.vibration_amplitude;
+    p.boundary.omega = c.vibration_frequency;
+    p.boundary.phase = c.vibration_phase;
     init.positions = c.init_positions;
     init.velocities = c.init_velocities;
     init.kT = c.init_kT;
@@ -365,6 +408,12 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.wall_elastic_speed = p.boundary.elastic_speed;
     out.gravity_x = p.boundary.gravity[0];
     out.gravity_y = p.boundary.gravity[1];
+    const Boundary& b = p.boundary;
+    out.vibrating_wall = b.vibrating_axis < 0 ? GG_WALL_NONE
+                                              : 1 + 2 * b.vibrating_axis + (b.vibrating_side > 0 ? 1 : 0);
+    out.vibration_amplitude = b.amplitude;
+    out.vibration_frequency = b.omega;
+    out.vibration_phase = b.phase;
 }
 
 }  // namespace gg

@@ -11,6 +11,7 @@
 // a bouncing disk otherwise makes infinitely many bounces in a finite time).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "geometry/vec.hpp"
@@ -25,9 +26,23 @@ struct Boundary {
     double wall_restitution = 1.0;  // e_w in [0, 1]
     double elastic_speed = 0.0;     // impacts of normal speed below this are elastic
     Vec gravity;                    // g, acceleration
+    // The vibrating wall: on axis vibrating_axis (-1: none), the wall at the
+    // low (side -1) or high (+1) end, displaced inward by
+    // A (1 + sin(phase + omega t)).
+    int vibrating_axis = -1;
+    int vibrating_side = -1;
+    double amplitude = 0.0, omega = 0.0, phase = 0.0;
 
     bool walled(int axis) const { return kind[axis] == BoundaryKind::Walls; }
     bool any_wall() const { return walled(0) || walled(1); }
+    // A wall that moves: A = 0 or omega = 0 keep it put (the fixed wall's path).
+    bool vibrates() const { return vibrating_axis >= 0 && amplitude > 0.0 && omega > 0.0; }
+    bool vibrating(int axis, int side) const { return vibrates() && axis == vibrating_axis && side == vibrating_side; }
+    // How far the wall's face is inward of its place, and how fast it moves inward, at time t.
+    double wall_offset(double t) const { return amplitude * (1.0 + std::sin(phase + omega * t)); }
+    double wall_speed(double t) const { return amplitude * omega * std::cos(phase + omega * t); }
+    // The inward offset of the wall at the `side` end of `axis` at time t (0 for a fixed wall).
+    double offset(int axis, int side, double t) const { return vibrating(axis, side) ? wall_offset(t) : 0.0; }
     bool has_gravity() const { return gravity[0] != 0.0 || gravity[1] != 0.0; }
     // Whether the scene needs the engine's bounded path (walls or gravity).
     bool bounded() const { return any_wall() || has_gravity(); }

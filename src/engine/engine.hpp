@@ -101,6 +101,7 @@ public:
     // took (also in energy_dissipated()); the potential energy -sum m g . r.
     int64_t wall_collisions() const { return wall_collisions_; }
     double wall_energy_dissipated() const { return wall_dissipated_.value(); }
+    double wall_energy_injected() const { return wall_injected_.value(); }  // by the vibrating wall
     double potential_energy() const;
     double initial_kinetic_energy() const { return initial_energy_; }
     // Collisions that were immediate repeats (docs/model.md): also counted in
@@ -259,6 +260,8 @@ private:
     void earliest_crossing_bounded(int32_t i, double t, Pending& ev) const;
     void process_wall(int32_t i, double t, int axis, int32_t step);
     double radius_of_slot(int32_t i) const;
+    double wall_time(bool moving, int side, double lo, double hi, double z, double u, double g, double a, double t,
+                     bool& contact) const;
     void move_epoch_with_gravity();
     bool wall_check(Check& out) const;
     template <bool Sized, class Block>
@@ -456,6 +459,7 @@ private:
     bool gravity_ = false;
     int64_t wall_collisions_ = 0;
     CompensatedSum wall_dissipated_;
+    CompensatedSum wall_injected_;
     bool wall_collapse_ = false;
     bool progress_due_ = false;
     int64_t wall_events_since_check_ = 0;

@@ -20,11 +20,14 @@ namespace {
 // at q = n s^2 disks per cell proportional to n^(-1/3), i.e. to phi^(-1/3);
 // the prefactor is measured (docs/performance.md, "Memory"). From
 // phi = 0.15 up the grid's floor of one diameter decides.
+// A vibrating wall reaches 2 A into the box: its end cell must hold every
+// disk it can touch (engine_walls.cpp).
 double engine_cell_size(const EngineParams& p) {
-    if (p.drive.kind != DriveKind::None) return p.diameter;
+    const double reach = p.boundary.vibrates() ? 2.0 * p.boundary.amplitude + 0.5 * p.diameter : 0.0;
+    if (p.drive.kind != DriveKind::None) return std::max(p.diameter, reach);
     const double density = p.n / (p.box_length * p.box_length);
     const double per_cell = 0.2 * std::cbrt(0.16 / area_fraction(p));
-    return std::sqrt(per_cell / density);
+    return std::max(std::sqrt(per_cell / density), reach);
 }
 
 }  // namespace

@@ -30,10 +30,32 @@ double Engine::radius_of_slot(int32_t i) const {
     return physics_ == Physics::Sized ? kinds_.radii()[i] : 0.5 * params_.diameter;
 }
 
+// The time from t until a disk at z moving at u (along the axis, g its
+// acceleration) leaves [lo, hi] at the `side` end (-1: lo, +1: hi); where
+// that end is the vibrating wall (`moving`), until it meets the wall
+// (contact) or until the wall's search gave up (not contact: search again
+// then).
+double Engine::wall_time(bool moving, int side, double lo, double hi, double z, double u, double g, double a, double t,
+                         bool& contact) const {
+    contact = true;
+    const Boundary& b = params_.boundary;
+    if (!moving) return side < 0 ? wall_contact_time(z - lo, u, g) : wall_contact_time(hi - z, -u, -g);
+    // In the wall's normal coordinate (the disk's side positive), from its place.
+    const double L = params_.box_length;
+    const WallPath path{b.amplitude, b.amplitude, b.omega, b.phase + b.omega * t};
+    const WallSearch w = side < 0 ? moving_wall_contact(z, u, g, a, path, next_kick_ - t)
+                                  : moving_wall_contact(L - z, -u, -g, a, path, next_kick_ - t);
+    contact = w.contact;
+    return w.time;
+}
+
 // earliest_crossing's rule in a bounded scene: per axis, the time disk i
 // leaves its cell, where the cell at each end of a walled axis ends a
-// radius short of the wall (its contact); along g, the first root of the
-// quadratic flight to either end of the cell.
+// radius short of the wall (its contact); along g or at the vibrating
+// wall, the first root of the quadratic flight (or of the flight against
+// the wall's path) to either end of the cell. A search of the vibrating
+// wall that gave up is filed with step +-2: the disk is predicted again
+// then (process_wall).
 void Engine::earliest_crossing_bounded(int32_t i, double t, Pending& ev) const {
     constexpr double inf = std::numeric_limits<double>::infinity();
     const Boundary& b = params_.boundary;
@@ -51,7 +73,8 @@ void Engine::earliest_crossing_bounded(int32_t i, double t, Pending& ev) const {
         const double lo = wall && c[k] == 0 ? a : c[k] * cs;
         const double hi = wall && c[k] == m - 1 ? L - a : (c[k] + 1) * cs;
         const double g = b.gravity[k];
-        if (g == 0.0) {
+        const bool moving_lo = b.vibrating(k, -1) && c[k] == 0, moving_hi = b.vibrating(k, 1) && c[k] == m - 1;
+        if (g == 0.0 && !moving_lo && !moving_hi) {
             // As in periodic scenes: from the record at the epoch.
             step[k] = d.v[k] > 0.0 ? 1 : -1;
             const double x = epoch_ + ((d.v[k] > 0.0 ? hi : lo) - d.r[k]) / d.v[k];
@@ -60,9 +83,11 @@ void Engine::earliest_crossing_bounded(int32_t i, double t, Pending& ev) const {
         }
         const double z = d.r[k] + d.v[k] * dt + 0.5 * g * dt * dt;
         const double u = d.v[k] + g * dt;
-        const double up = wall_contact_time(hi - z, -u, -g);
-        const double down = wall_contact_time(z - lo, u, g);
-        step[k] = up < down ? 1 : -1;
+        bool contact_up = true, contact_down = true;
+        const double up = wall_time(moving_hi, 1, lo, hi, z, u, g, a, t, contact_up);
+        const double down = wall_time(moving_lo, -1, lo, hi, z, u, g, a, t, contact_down);
+        const bool take_up = up < down;
+        step[k] = static_cast<int8_t>(take_up ? (contact_up ? 1 : 2) : (contact_down ? -1 : -2));
         tc[k] = t + std::min(up, down);
     }
     static_assert(kDim == 2, "written for 2D");
@@ -76,44 +101,61 @@ void Engine::earliest_crossing_bounded(int32_t i, double t, Pending& ev) const {
     }
 }
 
-// Disk i meets the wall at the `step` end of `axis` at time t: its normal
-// velocity v_n becomes -e_w v_n (elastic below the elastic speed), the
-// energy lost is counted as dissipation (at walls and in total), and the
-// disk is predicted afresh. Wall contacts join the collapse watch, so that
+// Disk i meets the wall at the `step` end of `axis` at time t (step +-2:
+// the vibrating wall's search reached t without a contact; the disk is
+// only predicted again). In the wall's frame its normal velocity u is
+// reversed times e_w (elastic below the elastic speed): it leaves at the
+// wall's velocity w plus e_w u. The energy the impact dissipates in the
+// wall's frame, m (u^2 - (e_w u)^2) / 2, is counted as dissipation (at
+// walls and in total), the work of a moving wall as injected energy (by
+// the walls and in total). Wall contacts join the collapse watch, so that
 // a disk pressed onto a wall (an inelastic collapse there) ends the run
 // with RunResult::Collapse instead of taking events at one instant for
 // ever; every kQuietCheck wall events the progress check runs, so that a
 // count of collisions that bouncing alone never meets is given up.
 void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
+    if (++wall_events_since_check_ >= kQuietCheck) {
+        wall_events_since_check_ = 0;
+        progress_due_ = true;
+        next_bookkeeping_ = 0;
+    }
+    if (step == 2 || step == -2) return predict_one(i, t);
     if (collapsing(t)) {
         wall_collapse_ = true;  // seen by bookkeeping(), at once
         next_bookkeeping_ = 0;
         return;
     }
+    const Boundary& b = params_.boundary;
     Motion& d = motion_[i];
     const double dt = t - epoch_;
-    const double g = params_.boundary.gravity[axis];
-    const double u = (d.v[axis] + g * dt) * step;  // towards the wall
+    const double g = b.gravity[axis];
+    const double inward = -step;  // the wall's normal, into the box
+    const bool moving = b.vibrating(axis, step);
+    const double w = moving ? b.wall_speed(t) : 0.0;  // inward
+    const double vn = (d.v[axis] + g * dt) * inward;
+    const double u = w - vn;  // approach speed in the wall's frame
     if (u > 0.0) {
-        const double out = wall_rebound_speed(params_.boundary, u);
+        const double out = wall_rebound_speed(b, u);
+        const double vn_after = w + out;
         const double p = d.r[axis] + d.v[axis] * dt;  // the position, but for the g term
-        d.v[axis] = -step * out - g * dt;
+        d.v[axis] = inward * vn_after - g * dt;
         d.r[axis] = p - d.v[axis] * dt;
-        const double lost = 0.5 * kinds_.of(i).mass * (u * u - out * out);
+        const double m = kinds_.of(i).mass;
+        const double lost = 0.5 * m * (u * u - out * out);
         if (lost != 0.0) {
             dissipated_.add(lost);
             wall_dissipated_.add(lost);
+        }
+        if (moving) {
+            const double work = 0.5 * m * (vn_after * vn_after - vn * vn) + lost;
+            injected_.add(work);
+            wall_injected_.add(work);
         }
         ++pending_[i].counter;
         ++wall_collisions_;
         // The velocity changed: no partner is known to be separating.
         separated_from_[i] = -1;
         if (!approaching_partner_.empty()) approaching_partner_[i] = -1;
-    }
-    if (++wall_events_since_check_ >= kQuietCheck) {
-        wall_events_since_check_ = 0;
-        progress_due_ = true;
-        next_bookkeeping_ = 0;
     }
     predict_one(i, t);
 }
@@ -149,7 +191,10 @@ bool Engine::wall_check(Check& out) const {
         const Vec r = position_at_slot(i);
         const double a = radius_of_slot(i);
         for (int k = 0; k < kDim; ++k) {
-            if (!params_.boundary.walled(k) || (r[k] >= a - tol && r[k] <= L - a + tol)) continue;
+            const Boundary& b = params_.boundary;
+            const double lo = a + (b.vibrating(k, -1) ? b.wall_offset(now_) : 0.0);
+            const double hi = L - a - (b.vibrating(k, 1) ? b.wall_offset(now_) : 0.0);
+            if (!b.walled(k) || (r[k] >= lo - tol && r[k] <= hi + tol)) continue;
             out.inside = false;
             out.message = "disk " + std::to_string(id_of_[i]) + " is behind a wall (coordinate " + std::to_string(k) +
                           " = " + std::to_string(r[k]) + ", radius " + std::to_string(a) + ")";

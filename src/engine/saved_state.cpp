@@ -134,14 +134,17 @@ std::string check_disks(const SavedState& s, int32_t cells_per_side) {
 // Pending events: times from the present to the next kick, partners in
 // range, crossings along an axis, none while listed; nothing set for an
 // event that is not there.
-std::string check_events(const SavedState& s) {
+// Step +-2 (a search of the vibrating wall to be resumed) only where a
+// wall vibrates.
+std::string check_events(const SavedState& s, bool vibrating) {
     const size_t n = s.events.size();
     for (size_t k = 0; k < n; ++k) {
         const SavedEvent& e = s.events[k];
         const bool collision = e.collision_time != kInf, crossing = e.crossing_time != kInf;
         const bool collision_ok = collision ? e.partner >= 0 && partner_ok(e.partner, k, n)
                                             : e.partner == -1 && e.partner_changes == 0;
-        const bool crossing_ok = crossing ? !s.listed && e.axis >= 0 && e.axis < kDim && (e.step == 1 || e.step == -1)
+        const bool crossing_ok = crossing ? !s.listed && e.axis >= 0 && e.axis < kDim && (e.step == 1 || e.step == -1 ||
+                                                                            (vibrating && (e.step == 2 || e.step == -2)))
                                           : e.axis == 0 && e.step == 0;
         if (!valid_event_time(e.collision_time, s.time, s.next_kick) ||
             !valid_event_time(e.crossing_time, s.time, s.next_kick) || !collision_ok || !crossing_ok ||
@@ -225,6 +228,7 @@ SavedState Engine::save() const {
     s.spins = kinds_.spins();
     s.wall_collisions = wall_collisions_;
     s.wall_dissipated = wall_dissipated_.parts();
+    s.wall_injected = wall_injected_.parts();
     return s;
 }
 
@@ -234,7 +238,7 @@ std::string Engine::restore(const SavedState& s) {
     if (why.empty()) why = check_clock(s, params_);
     if (why.empty()) why = check_collisions(s);
     if (why.empty()) why = check_disks(s, grid_.cells_per_side());
-    if (why.empty()) why = check_events(s);
+    if (why.empty()) why = check_events(s, params_.boundary.vibrates());
     if (why.empty()) why = check_algorithm(s, params_, near_.enabled());
     if (!why.empty()) return why;
     now_ = s.time;
@@ -268,6 +272,7 @@ std::string Engine::restore(const SavedState& s) {
     initial_energy_ = s.initial_energy;
     wall_collisions_ = s.wall_collisions;
     wall_dissipated_.set_parts(s.wall_dissipated);
+    wall_injected_.set_parts(s.wall_injected);
     last_collision_time_ = s.collapse_time;
     same_time_collisions_ = s.collapse_count;
     Xoshiro256pp* streams[SavedState::kStreams] = {&rng_.placement,     &rng_.velocities,    &rng_.kicks,

@@ -88,9 +88,11 @@ struct SavedState {
     NearList::Bounds near;  // zero unless listed
     // Format 6: each slot's angular velocity (empty where no spin is kept).
     std::vector<double> spins;
-    // Format 7: the collisions with walls and the energy they dissipated.
+    // Format 7: the collisions with walls, the energy they dissipated and
+    // the work of the vibrating wall.
     int64_t wall_collisions = 0;
     CompensatedSum::Parts wall_dissipated{0.0, 0.0};
+    CompensatedSum::Parts wall_injected{0.0, 0.0};
 };
 
 }  // namespace gg

@@ -10,22 +10,23 @@
 namespace gg {
 
 bool place_random(double L, double sigma, int32_t n, Xoshiro256pp& rng, std::vector<Vec>& out,
-                  std::string& why, WallAxes walled) {
-    return place_random_sized(L, std::vector<double>(static_cast<size_t>(n), sigma), rng, out, why, walled);
+                  std::string& why, const WallBand& walls) {
+    return place_random_sized(L, std::vector<double>(static_cast<size_t>(n), sigma), rng, out, why, walls);
 }
 
-int32_t find_wall_overlap(double L, const std::vector<double>& d, const std::vector<Vec>& r, WallAxes walled,
+int32_t find_wall_overlap(double L, const std::vector<double>& d, const std::vector<Vec>& r, const WallBand& walls,
                           double tolerance) {
     for (size_t i = 0; i < r.size(); ++i) {
         const double a = 0.5 * d[i] * (1.0 - tolerance);
-        for (int k = 0; k < kDim; ++k)
-            if (walled[static_cast<size_t>(k)] && !(r[i][k] >= a && r[i][k] <= L - a)) return static_cast<int32_t>(i);
+        for (size_t k = 0; k < kDim; ++k)
+            if (walls.walled[k] && !(r[i][k] >= a + walls.low[k] && r[i][k] <= L - a - walls.high[k]))
+                return static_cast<int32_t>(i);
     }
     return -1;
 }
 
 bool place_random_sized(double L, const std::vector<double>& d, Xoshiro256pp& rng, std::vector<Vec>& out,
-                        std::string& why, WallAxes walled) {
+                        std::string& why, const WallBand& walls) {
     constexpr int kAttempts = 100000;
     const int32_t n = static_cast<int32_t>(d.size());
     const double largest = *std::max_element(d.begin(), d.end());
@@ -38,9 +39,10 @@ bool place_random_sized(double L, const std::vector<double>& d, Xoshiro256pp& rn
         bool placed = false;
         for (int attempt = 0; attempt < kAttempts && !placed; ++attempt) {
             Vec r;
-            for (int k = 0; k < kDim; ++k)
-                r[k] = walled[static_cast<size_t>(k)] ? 0.5 * d[i] + (L - d[i]) * rng.uniform()
-                                                     : wrap_coordinate(L * rng.uniform(), L);
+            for (size_t k = 0; k < kDim; ++k) {
+                const double lo = 0.5 * d[i] + walls.low[k], span = L - d[i] - walls.low[k] - walls.high[k];
+                r[k] = walls.walled[k] ? lo + span * rng.uniform() : wrap_coordinate(L * rng.uniform(), L);
+            }
             const CellGrid::Coord c = grid.coord_of(r);
             bool free = true;
             grid.for_each_neighbour(c, [&](int32_t j, const Vec& shift) {

@@ -15,13 +15,17 @@ namespace gg {
 // Random sequential addition. Returns false (and says why) if some disk found
 // no free place within a fixed number of attempts. Of disks of diameters d
 // (by id): the largest first.
-// On an axis with walls (walled[k]) each centre is drawn a radius clear of
-// both walls.
-using WallAxes = std::array<bool, kDim>;
+// The walls of the box: on an axis with walls (walled[k]) each centre lies
+// a radius, and low[k] (high[k]) more, clear of the wall at 0 (at L):
+// random placement draws it there.
+struct WallBand {
+    std::array<bool, kDim> walled{false, false};
+    std::array<double, kDim> low{0.0, 0.0}, high{0.0, 0.0};
+};
 bool place_random(double L, double sigma, int32_t n, Xoshiro256pp& rng, std::vector<Vec>& out,
-                  std::string& why, WallAxes walled = {false, false});
+                  std::string& why, const WallBand& walls = {});
 bool place_random_sized(double L, const std::vector<double>& d, Xoshiro256pp& rng, std::vector<Vec>& out,
-                        std::string& why, WallAxes walled = {false, false});
+                        std::string& why, const WallBand& walls = {});
 
 // Square lattice with ceil(sqrt(n)) sites a side, filled row by row.
 bool place_square_lattice(double L, double sigma, int32_t n, std::vector<Vec>& out,
@@ -44,8 +48,8 @@ std::vector<Vec> maxwell_velocities_mixed(const std::vector<double>& m, double k
 std::vector<double> maxwell_spins(const std::vector<double>& inertia, double kT, Xoshiro256pp& rng);
 
 // The first disk (by id) of diameter d whose centre is closer than
-// d (1 - tolerance) / 2 to a wall of a walled axis, or -1.
-int32_t find_wall_overlap(double L, const std::vector<double>& d, const std::vector<Vec>& r, WallAxes walled,
+// d (1 - tolerance) / 2 to a wall of a walled axis (its band), or -1.
+int32_t find_wall_overlap(double L, const std::vector<double>& d, const std::vector<Vec>& r, const WallBand& walls,
                           double tolerance);
 
 // The first pair (i < j) closer than sigma (1 - tolerance), or {-1, -1}.

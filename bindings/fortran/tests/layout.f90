@@ -91,6 +91,18 @@ program layout
     offset(c_loc(v_gg_config%gravity_x), c_loc(v_gg_config)))
   call expect("gg_config.gravity_y", &
     offset(c_loc(v_gg_config%gravity_y), c_loc(v_gg_config)))
+  call expect("gg_config.vibrating_wall", &
+    offset(c_loc(v_gg_config%vibrating_wall), c_loc(v_gg_config)))
+  call expect("gg_config.reserved2", &
+    offset(c_loc(v_gg_config%reserved2), c_loc(v_gg_config)))
+  call expect("gg_config.vibration_amplitude", &
+    offset(c_loc(v_gg_config%vibration_amplitude), c_loc(v_gg_config)))
+  call expect("gg_config.vibration_frequency", &
+    offset(c_loc(v_gg_config%vibration_frequency), c_loc(v_gg_config)))
+  call expect("gg_config.vibration_phase", &
+    offset(c_loc(v_gg_config%vibration_phase), c_loc(v_gg_config)))
+  call expect("gg_stats.energy_injected_walls", &
+    offset(c_loc(v_gg_stats%energy_injected_walls), c_loc(v_gg_stats)))
   call expect("gg_stats", int(c_sizeof(v_gg_stats), c_int64_t))
   call expect("gg_stats.struct_size", &
     offset(c_loc(v_gg_stats%struct_size), c_loc(v_gg_stats)))

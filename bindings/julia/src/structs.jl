@@ -38,6 +38,11 @@ mutable struct Config
     wall_elastic_speed::Float64
     gravity_x::Float64
     gravity_y::Float64
+    vibrating_wall::Int32
+    reserved2::Int32
+    vibration_amplitude::Float64
+    vibration_frequency::Float64
+    vibration_phase::Float64
 end
 
 "gg_stats: counters and energies (0.4 layout)."
@@ -61,6 +66,7 @@ mutable struct Stats
     rotational_energy::Float64
     wall_collisions::Int64
     energy_dissipated_walls::Float64
+    energy_injected_walls::Float64
     potential_energy::Float64
 end
 

@@ -20,7 +20,7 @@ from ._capi import (collision_detail_dtype, collision_dtype, collision_record_dt
                     sample_dtype)
 from ._config import (Boundary, CollisionFlags, CollisionModel, ComPolicy, Config, Drive, Fit, Frame, InitPositions,
                       InitVelocities, KickDistribution, Kind, RestitutionLaw, RotationPolicy, Sample, Stats,
-                      Window)
+                      Wall, Window)
 from ._errors import (ArgumentTypeError, ArrayLengthError, BusyError, CallbackFailedError, CheckpointError,
                       ClosedError, CollapseError, FieldError, FileError, FitFailedError, GranularGasError,
                       InCallbackError, InternalError, InvalidArgumentError, NoEventsError, NotEnoughDataError,
@@ -48,7 +48,7 @@ __version__ = "0.3.0"
 __all__ = [
     "CONTINUE", "STOP", "Boundary", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit", "Frame",
     "Impact", "InitPositions", "InitVelocities", "KickDistribution", "Kind", "Measure", "Recorder", "Results",
-    "RestitutionLaw", "RotationPolicy", "Sample", "Sim", "Species", "Stats", "Status", "Window",
+    "RestitutionLaw", "RotationPolicy", "Sample", "Sim", "Species", "Stats", "Status", "Wall", "Window",
     "collision_detail_dtype", "collision_dtype", "collision_record_dtype", "error_for", "fit_collision_rate", "fit_power_law", "kick_dtype",
     "library_path", "sample_dtype", "set_interrupt_handling", "status_string", "version",
     "GranularGasError", "ArgumentTypeError", "ArrayLengthError", "BusyError", "CallbackFailedError",

@@ -89,7 +89,8 @@ class gg_config(Structure):
                 ("restitution_law", c_int32), ("reserved1", c_int32), ("viscoelastic_delta", c_double),
                 ("inertia", c_double), ("boundary_x", c_int32), ("boundary_y", c_int32),
                 ("wall_restitution", c_double), ("wall_elastic_speed", c_double), ("gravity_x", c_double),
-                ("gravity_y", c_double)]
+                ("gravity_y", c_double), ("vibrating_wall", c_int32), ("reserved2", c_int32),
+                ("vibration_amplitude", c_double), ("vibration_frequency", c_double), ("vibration_phase", c_double)]
 
 
 class gg_stats(Structure):
@@ -100,7 +101,7 @@ class gg_stats(Structure):
                 ("energy_injected", c_double), ("energy_dissipated", c_double),
                 ("initial_kinetic_energy", c_double), ("roundoff_contacts", c_int64),
                 ("repeat_collisions", c_int64), ("rotational_energy", c_double),
-                ("wall_collisions", c_int64), ("energy_dissipated_walls", c_double),
+                ("wall_collisions", c_int64), ("energy_dissipated_walls", c_double), ("energy_injected_walls", c_double),
                 ("potential_energy", c_double)]
 
 

@@ -69,6 +69,15 @@ class Boundary(enum.IntEnum):
     WALLS = 1
 
 
+class Wall(enum.IntEnum):
+    """gg_wall: which wall vibrates (docs/walls.md)."""
+    NONE = 0
+    X_LOW = 1
+    X_HIGH = 2
+    Y_LOW = 3
+    Y_HIGH = 4
+
+
 class Frame(enum.IntEnum):
     """gg_frame: the frame velocities are reported in."""
     LAB = 0
@@ -201,6 +210,11 @@ class Config:
                                               "Default 0.")
     gravity_x = Field[float]("real", "g_x, nonzero only along an axis with walls. Default 0.")
     gravity_y = Field[float]("real", "g_y, nonzero only along an axis with walls. Default 0.")
+    vibrating_wall = Field[Wall]("enum", "The Wall that vibrates, inward by A (1 + sin(phase + omega t)). "
+                                         "Default NONE.", Wall)
+    vibration_amplitude = Field[float]("real", "A >= 0 of the vibrating wall (length). Default 0.")
+    vibration_frequency = Field[float]("real", "omega >= 0 of the vibrating wall (radians / time). Default 0.")
+    vibration_phase = Field[float]("real", "The vibrating wall's phase at t = 0 (radians). Default 0.")
 
     def __init__(self, **fields: Any) -> None:
         raw = C.gg_config()
@@ -212,7 +226,7 @@ class Config:
     @classmethod
     def fields(cls) -> List[str]:
         """The field names, in the order of the C struct."""
-        return [f for f, _ in C.gg_config._fields_ if f not in ("struct_size", "reserved0", "reserved1")]
+        return [f for f, _ in C.gg_config._fields_ if f not in ("struct_size", "reserved0", "reserved1", "reserved2")]
 
     @classmethod
     def _field(cls, name: str) -> Field:
@@ -301,6 +315,7 @@ class Stats(NamedTuple):
     rotational_energy: float
     wall_collisions: int = 0
     energy_dissipated_walls: float = 0.0
+    energy_injected_walls: float = 0.0
     potential_energy: float = 0.0
 
 

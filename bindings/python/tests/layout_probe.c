@@ -24,7 +24,8 @@ int main(void) {
     FIELD(gg_config, restitution_law); FIELD(gg_config, reserved1); FIELD(gg_config, viscoelastic_delta);
     FIELD(gg_config, inertia); FIELD(gg_config, boundary_x); FIELD(gg_config, boundary_y);
     FIELD(gg_config, wall_restitution); FIELD(gg_config, wall_elastic_speed); FIELD(gg_config, gravity_x);
-    FIELD(gg_config, gravity_y);
+    FIELD(gg_config, gravity_y); FIELD(gg_config, vibrating_wall); FIELD(gg_config, reserved2);
+    FIELD(gg_config, vibration_amplitude); FIELD(gg_config, vibration_frequency); FIELD(gg_config, vibration_phase);
     SIZE(gg_stats);
     FIELD(gg_stats, struct_size); FIELD(gg_stats, reserved0); FIELD(gg_stats, time);
     FIELD(gg_stats, n_particles); FIELD(gg_stats, collisions); FIELD(gg_stats, kicks);
@@ -32,7 +33,7 @@ int main(void) {
     FIELD(gg_stats, kinetic_energy); FIELD(gg_stats, kinetic_energy_com); FIELD(gg_stats, energy_injected);
     FIELD(gg_stats, energy_dissipated); FIELD(gg_stats, initial_kinetic_energy);
     FIELD(gg_stats, roundoff_contacts); FIELD(gg_stats, repeat_collisions); FIELD(gg_stats, rotational_energy);
-    FIELD(gg_stats, wall_collisions); FIELD(gg_stats, energy_dissipated_walls); FIELD(gg_stats, potential_energy);
+    FIELD(gg_stats, wall_collisions); FIELD(gg_stats, energy_dissipated_walls); FIELD(gg_stats, energy_injected_walls); FIELD(gg_stats, potential_energy);
     SIZE(gg_collision_model);
     FIELD(gg_collision_model, struct_size); FIELD(gg_collision_model, reserved0);
     FIELD(gg_collision_model, restitution); FIELD(gg_collision_model, rotation_max);

@@ -64,6 +64,11 @@ pub const GG_RESTITUTION_HOST: i32 = 2;
 pub const GG_MAX_SPECIES: i32 = 64;
 pub const GG_BOUNDARY_PERIODIC: i32 = 0;
 pub const GG_BOUNDARY_WALLS: i32 = 1;
+pub const GG_WALL_NONE: i32 = 0;
+pub const GG_WALL_X_LOW: i32 = 1;
+pub const GG_WALL_X_HIGH: i32 = 2;
+pub const GG_WALL_Y_LOW: i32 = 3;
+pub const GG_WALL_Y_HIGH: i32 = 4;
 pub const GG_INIT_MAXWELL: i32 = 0;
 pub const GG_INIT_AT_REST: i32 = 1;
 pub const GG_FRAME_LAB: i32 = 0;
@@ -121,6 +126,11 @@ pub struct gg_config {
     pub wall_elastic_speed: f64,
     pub gravity_x: f64,
     pub gravity_y: f64,
+    pub vibrating_wall: i32,
+    pub reserved2: i32,
+    pub vibration_amplitude: f64,
+    pub vibration_frequency: f64,
+    pub vibration_phase: f64,
 }
 
 #[repr(C)]
@@ -145,6 +155,7 @@ pub struct gg_stats {
     pub rotational_energy: f64,
     pub wall_collisions: i64,
     pub energy_dissipated_walls: f64,
+    pub energy_injected_walls: f64,
     pub potential_energy: f64,
 }
 

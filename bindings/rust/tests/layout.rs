@@ -5,7 +5,8 @@ use std::mem::{offset_of, size_of};
 
 #[test]
 fn struct_layouts_match_the_c_header() {
-    assert_eq!(size_of::<gg_config>(), 200);
+    assert_eq!(size_of::<gg_config>(), 232);
+    assert_eq!(offset_of!(gg_config, vibration_phase), 224);
     assert_eq!(offset_of!(gg_config, boundary_x), 160);
     assert_eq!(offset_of!(gg_config, gravity_y), 192);
     assert_eq!(offset_of!(gg_config, tangential_restitution), 128);
@@ -15,9 +16,9 @@ fn struct_layouts_match_the_c_header() {
     assert_eq!(offset_of!(gg_config, kick_distribution), 88);
     assert_eq!(offset_of!(gg_config, seed), 112);
     assert_eq!(offset_of!(gg_config, tc_time), 120);
-    assert_eq!(size_of::<gg_stats>(), 152);
+    assert_eq!(size_of::<gg_stats>(), 160);
     assert_eq!(offset_of!(gg_stats, wall_collisions), 128);
-    assert_eq!(offset_of!(gg_stats, potential_energy), 144);
+    assert_eq!(offset_of!(gg_stats, potential_energy), 152);
     assert_eq!(offset_of!(gg_stats, rotational_energy), 120);
     assert_eq!(offset_of!(gg_stats, kinetic_energy), 64);
     assert_eq!(offset_of!(gg_stats, roundoff_contacts), 104);

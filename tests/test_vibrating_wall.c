@@ -1,0 +1,217 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The vibrating wall (gg_config::vibrating_wall; docs/walls.md): no disk
+   is ever behind it, also at high frequency and small amplitude; at A = 0
+   it is the fixed wall bit for bit; the work it does closes the energy
+   balance; a checkpoint continues bit for bit; and what cannot be
+   simulated is refused by name. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "granulargas/granulargas.h"
+#include "support/test_support.h"
+
+/* An elastic gas in a channel whose floor (y = 0) vibrates, under gravity. */
+static gg_config bed_config(double A, double omega, uint64_t seed) {
+    gg_config c = elastic_config(100, 0.1, seed);
+    c.boundary_y = GG_BOUNDARY_WALLS;
+    c.gravity_y = -1.0;
+    c.vibrating_wall = GG_WALL_Y_LOW;
+    c.vibration_amplitude = A;
+    c.vibration_frequency = omega;
+    c.vibration_phase = 0.3;
+    return c;
+}
+
+typedef struct {
+    double a, A, omega, phase;
+    double worst;  /* least (y - a - wall) seen: negative is behind the wall */
+    int64_t samples;
+} Watch;
+
+static double margin(const gg_sim* sim, const Watch* w) {
+    const gg_stats s = read_stats(sim);
+    double r[200];
+    assert_gg_ok(gg_sim_get_positions(sim, r, 2 * s.n_particles));
+    const double wall = w->A * (1.0 + sin(w->phase + w->omega * s.time));
+    double worst = INFINITY;
+    for (int64_t i = 0; i < s.n_particles; ++i) worst = fmin(worst, r[2 * i + 1] - w->a - wall);
+    return worst;
+}
+
+static int32_t on_sample(void* user, const gg_sim* sim, const gg_sample_event* e) {
+    (void)e;
+    Watch* w = (Watch*)user;
+    w->worst = fmin(w->worst, margin(sim, w));
+    ++w->samples;
+    return 0;
+}
+
+/* The stress test: omega = 2000 (a period of 3e-3, against a flight time
+   of about a second), A = 1e-4 (a two-hundredth of a diameter). After every
+   one of 2 x 10^4 collisions and at 10 samples per wall period, no centre
+   is closer than its radius to the wall, less round-off (1e-12), and
+   gg_sim_validate finds every disk clear of it; the wall did work. */
+static void test_no_disk_behind_a_fast_wall(void** state) {
+    (void)state;
+    const gg_config c = bed_config(1e-4, 2000.0, 3);
+    gg_sim* sim = create_sim(&c);
+    Watch w = {0.5 * sim_diameter(sim), c.vibration_amplitude, c.vibration_frequency, c.vibration_phase, INFINITY, 0};
+    gg_observer_def def;
+    assert_gg_ok(gg_observer_def_default(&def, sizeof def));
+    def.user_data = &w;
+    def.sample_interval = 0.1 * 2.0 * GG_PI / c.vibration_frequency;
+    gg_observer_id id;
+    assert_gg_ok(gg_sim_observe_samples(sim, &def, on_sample, &id));
+    for (int k = 0; k < 20000; ++k) {
+        assert_gg_ok(gg_sim_advance_collisions(sim, 1));
+        w.worst = fmin(w.worst, margin(sim, &w));
+        if (k % 100 == 0) {
+            double overlap = 0.0;
+            assert_gg_ok(gg_sim_validate(sim, &overlap));
+        }
+    }
+    const gg_stats s = read_stats(sim);
+    print_message("fast wall: %lld wall collisions, %lld samples, least margin %.3e\n", (long long)s.wall_collisions,
+                  (long long)w.samples, w.worst);
+    assert_true(s.wall_collisions > 1000 && w.samples > 10000);
+    assert_true(s.energy_injected_walls != 0.0);
+    if (!(w.worst >= -1e-12)) fail_msg("a disk was %.3e behind the vibrating wall", -w.worst);
+    gg_sim_destroy(sim);
+}
+
+/* A = 0 (at any frequency) is the fixed wall: the same trajectory, bit for
+   bit, as without a vibrating wall. */
+static void test_zero_amplitude_is_the_fixed_wall(void** state) {
+    (void)state;
+    gg_config c = bed_config(0.0, 50.0, 9);
+    gg_sim* moving = create_sim(&c);
+    c.vibrating_wall = GG_WALL_NONE;
+    gg_sim* fixed = create_sim(&c);
+    assert_gg_ok(gg_sim_advance_collisions(moving, 20000));
+    assert_gg_ok(gg_sim_advance_collisions(fixed, 20000));
+    const gg_stats a = read_stats(moving), b = read_stats(fixed);
+    assert_true(a.time == b.time && a.wall_collisions == b.wall_collisions && a.wall_collisions > 100);
+    double ra[200], rb[200];
+    assert_gg_ok(gg_sim_get_positions(moving, ra, 200));
+    assert_gg_ok(gg_sim_get_positions(fixed, rb, 200));
+    assert_memory_equal(ra, rb, sizeof ra);
+    gg_sim_destroy(moving);
+    gg_sim_destroy(fixed);
+}
+
+/* A vibrated bed (inelastic disks R = 0.9 and walls e_w = 0.8, no kicks,
+   A omega = 0.5): the change of E_kin + m g z equals the wall's work less
+   the dissipation (disks and walls) to 1e-9 of the work, and the wall's
+   work is what energy_injected counts. */
+static void test_energy_balance_vibrated_bed(void** state) {
+    (void)state;
+    gg_config c = bed_config(0.005, 100.0, 4);
+    c.restitution = 0.9;
+    c.wall_restitution = 0.8;
+    c.wall_elastic_speed = 1e-3;
+    gg_sim* sim = create_sim(&c);
+    gg_stats s = read_stats(sim);
+    const double e0 = s.kinetic_energy + s.potential_energy;
+    assert_gg_ok(gg_sim_advance_time(sim, 20.0));
+    s = read_stats(sim);
+    assert_true(s.energy_injected_walls > 0.0 && s.energy_injected == s.energy_injected_walls);
+    const double balance = s.energy_injected - s.energy_dissipated - (s.kinetic_energy + s.potential_energy - e0);
+    if (!(fabs(balance) <= 1e-9 * s.energy_injected))
+        fail_msg("energy balance off by %.3e of %.3e injected", balance, s.energy_injected);
+    gg_sim_destroy(sim);
+}
+
+/* A checkpoint of a vibrated bed continues bit for bit. */
+static void test_checkpoint_round_trip(void** state) {
+    (void)state;
+    gg_config c = bed_config(0.005, 100.0, 5);
+    c.restitution = 0.9;
+    gg_sim* sim = create_sim(&c);
+    assert_gg_ok(gg_sim_advance_time(sim, 1.3));
+    int64_t size = 0;
+    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
+    unsigned char* buf = malloc((size_t)size);
+    assert_gg_ok(gg_sim_save_buffer(sim, buf, size, NULL));
+    gg_sim* copy = NULL;
+    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &copy));
+    free(buf);
+    assert_gg_ok(gg_sim_advance_time(sim, 1.0));
+    assert_gg_ok(gg_sim_advance_time(copy, 1.0));
+    const gg_stats a = read_stats(sim), b = read_stats(copy);
+    assert_true(a.wall_collisions == b.wall_collisions && a.energy_injected_walls == b.energy_injected_walls);
+    double ra[200], rb[200];
+    assert_gg_ok(gg_sim_get_positions(sim, ra, 200));
+    assert_gg_ok(gg_sim_get_positions(copy, rb, 200));
+    assert_memory_equal(ra, rb, sizeof ra);
+    gg_sim_destroy(sim);
+    gg_sim_destroy(copy);
+}
+
+static void expect_refused(const gg_config* c, gg_status status, const char* field) {
+    gg_sim* sim = NULL;
+    const gg_status st = gg_sim_create(c, &sim);
+    if (st != status) fail_msg("expected %s, got %s: %s", gg_status_string(status), gg_status_string(st), gg_last_error());
+    assert_null(sim);
+    if (strcmp(gg_last_error_field(), field) != 0)
+        fail_msg("field %s named, expected %s (%s)", gg_last_error_field(), field, gg_last_error());
+}
+
+static void test_refused(void** state) {
+    (void)state;
+    gg_config c = bed_config(1e-3, 10.0, 1);
+    c.vibrating_wall = GG_WALL_X_LOW;  /* x is periodic */
+    expect_refused(&c, GG_ERR_INVALID_ARGUMENT, "vibrating_wall");
+    c = bed_config(1e-3, 10.0, 1);
+    c.vibrating_wall = 5;
+    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "vibrating_wall");
+    c = bed_config(0.3, 10.0, 1);
+    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_amplitude");
+    c = bed_config(-1e-3, 10.0, 1);
+    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_amplitude");
+    c = bed_config(1e-3, 1e300, 1);
+    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_frequency");
+    c = bed_config(1e-3, INFINITY, 1);
+    expect_refused(&c, GG_ERR_NOT_FINITE, "vibration_frequency");
+    c = bed_config(1e-3, 10.0, 1);
+    c.vibration_phase = NAN;
+    expect_refused(&c, GG_ERR_NOT_FINITE, "vibration_phase");
+    c = bed_config(1e-3, 10.0, 1);
+    c.reserved2 = 1;
+    expect_refused(&c, GG_ERR_INVALID_ARGUMENT, "reserved2");
+}
+
+/* Positions set where the wall is now are refused; just above it they are
+   not. */
+static void test_positions_in_the_wall_refused(void** state) {
+    (void)state;
+    gg_config c = bed_config(0.05, 10.0, 1);
+    c.n_particles = 1;
+    c.area_fraction = 0.0;
+    c.diameter = 0.1;
+    c.vibration_phase = 0.5 * GG_PI;  /* the wall at 2 A = 0.1 at t = 0 */
+    gg_sim* sim = create_sim(&c);
+    const double inside[2] = {0.5, 0.12};
+    assert_int_equal(gg_sim_set_positions(sim, inside, 2), GG_ERR_OVERLAP);
+    const double above[2] = {0.5, 0.151};
+    assert_gg_ok(gg_sim_set_positions(sim, above, 2));
+    gg_sim_destroy(sim);
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_no_disk_behind_a_fast_wall),
+        cmocka_unit_test(test_zero_amplitude_is_the_fixed_wall),
+        cmocka_unit_test(test_energy_balance_vibrated_bed),
+        cmocka_unit_test(test_checkpoint_round_trip),
+        cmocka_unit_test(test_refused),
+        cmocka_unit_test(test_positions_in_the_wall_refused),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
