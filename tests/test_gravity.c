@@ -61,6 +61,26 @@ static void test_free_flight(void** state) {
     gg_sim_destroy(sim);
 }
 
+/* Positions set in mid-flight keep every disk's present velocity (the
+   engine's records hold the velocities of an earlier epoch under gravity). */
+static void test_set_positions_keeps_velocities(void** state) {
+    (void)state;
+    const double g = 2.0, r0[2] = {0.5, 0.8}, v0[2] = {0.1, 0.0};
+    gg_sim* sim = single_disk(g, 1.0, 0.0, r0, v0);
+    assert_gg_ok(gg_sim_advance_until(sim, 0.25));
+    double v[2], w[2];
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 2));
+    const double r1[2] = {0.3, 0.9};
+    assert_gg_ok(gg_sim_set_positions(sim, r1, 2));
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, w, 2));
+    assert_true(v[0] == w[0] && v[1] == w[1] && fabs(v[1] + g * 0.25) < 1e-15);
+    assert_gg_ok(gg_sim_advance_until(sim, 0.35));
+    double r[2];
+    assert_gg_ok(gg_sim_get_positions(sim, r, 2));
+    assert_true(fabs(r[1] - (0.9 + v[1] * 0.1 - 0.5 * g * 0.01)) < 1e-14);
+    gg_sim_destroy(sim);
+}
+
 /* (b) An elastic gas in a closed box under gravity (g at 30 degrees to
    the walls, both components nonzero): E_kin + sum m g z is conserved to
    1e-11 relative over 10^5 collisions (round-off: positions are
@@ -259,6 +279,7 @@ static void test_rest_on_inelastic_floor(void** state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_free_flight),
+        cmocka_unit_test(test_set_positions_keeps_velocities),
         cmocka_unit_test(test_energy_conserved_closed_box),
         cmocka_unit_test(test_barometric_profile),
         cmocka_unit_test(test_energy_balance_driven),

@@ -99,6 +99,10 @@ double Engine::kinetic_energy() const {
 
 void Engine::set_positions(const std::vector<Vec>& r) {
     for (size_t k = 0; k < motion_.size(); ++k) motion_[k].r = r[static_cast<size_t>(id_of_[k])];
+    // Under gravity the records' velocities are the old epoch's: made the
+    // present ones, where the new epoch is.
+    if (gravity_)
+        for (Motion& d : motion_) d.v += (now_ - epoch_) * params_.boundary.gravity;
     epoch_ = now_;
     near_.leave();
     grid_.clear();
@@ -111,6 +115,7 @@ void Engine::set_positions(const std::vector<Vec>& r) {
 
 void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
     for (size_t k = 0; k < motion_.size(); ++k) motion_[k].v = v[static_cast<size_t>(id_of_[k])];
+    epoch_ = now_;  // every record is replaced: v are the present velocities
     non_finite_ = false;
     injected_.reset();
     dissipated_.reset();
