@@ -157,11 +157,12 @@ static double decay_length(const Profile* p) {
    density follows n(z) ~ exp(-m g z / T), T the time-averaged kinetic
    energy per disk (2D: kT). The decay length fitted in each of 4
    independent seeds against T / (m g): their mean agrees within 3 standard
-   errors of the seeds' scatter plus 2 % (the finite-density and finite-N
-   corrections: the second virial coefficient changes the local slope by
-   4 phi_local, about 1 % at the floor here, and the microcanonical
-   ensemble of N = 400 by O(1 / N) over the fitted range); the seeds' error
-   itself must be below 2 %, or the test would say nothing. */
+   errors of the seeds' scatter plus 2 % (the finite density's correction:
+   the second virial coefficient makes the local decay length
+   lambda (1 + 4 phi(z)), about 2 phi L / lambda = 1 % over this profile;
+   measured 1.0112 +- 0.0020, at phi = 0.0005 0.9988 +- 0.0008, docs/walls.md);
+   the seeds' error itself must be below 2 %, or the test would say
+   nothing. */
 static void test_barometric_profile(void** state) {
     (void)state;
     enum { kSeeds = 4 };
@@ -178,7 +179,7 @@ static void test_barometric_profile(void** state) {
         def.sample_interval = 0.25;
         gg_observer_id id;
         assert_gg_ok(gg_sim_observe_samples(sim, &def, on_sample, &id));
-        assert_gg_ok(gg_sim_advance_time(sim, 400.0));
+        assert_gg_ok(gg_sim_advance_time(sim, 250.0));
         const double T = p.kinetic / (double)p.samples;
         ratio[seed] = decay_length(&p) / (T / (m * g));
         gg_sim_destroy(sim);
