@@ -119,12 +119,14 @@ void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
         progress_due_ = true;
         next_bookkeeping_ = 0;
     }
-    if (step == 2 || step == -2) return predict_one(i, t);
+    // Searches resumed at one time value (a grazing approach whose steps
+    // fall below the clock's resolution) count like contacts there.
     if (collapsing(t)) {
         wall_collapse_ = true;  // seen by bookkeeping(), at once
         next_bookkeeping_ = 0;
         return;
     }
+    if (step == 2 || step == -2) return predict_one(i, t);
     const Boundary& b = params_.boundary;
     Motion& d = motion_[i];
     const double dt = t - epoch_;
