@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -147,8 +148,13 @@ Failure derive_diameter(const gg_config& c, const MixtureShape& shape, double& s
         return fail(GG_ERR_INVALID_ARGUMENT,
                     "set config.diameter or config.area_fraction to a positive value (both are 0)", given);
     if (c.area_fraction > 0.0) sigma = std::sqrt(4.0 * c.area_fraction * L * L / (kPi * n));
-    // Both given (as gg_sim_get_config returns them): they must agree.
-    if (c.diameter > 0.0 && c.area_fraction > 0.0 && std::fabs(sigma - c.diameter) > 1e-9 * c.diameter)
+    // Both given (as gg_sim_get_config returns them): they must agree. An
+    // area fraction below the normal range (a diameter of 1e-160 L) keeps
+    // too few bits to say the diameter: two such agree.
+    const double phi_given = kPi * n * c.diameter * c.diameter / (4.0 * L * L);
+    const bool subnormal = phi_given < 2.0 * std::numeric_limits<double>::min() &&
+                           c.area_fraction < 2.0 * std::numeric_limits<double>::min();
+    if (c.diameter > 0.0 && c.area_fraction > 0.0 && std::fabs(sigma - c.diameter) > 1e-9 * c.diameter && !subnormal)
         return fail(GG_ERR_INVALID_ARGUMENT,
                     "config.diameter = " + num(c.diameter) + " and config.area_fraction = " + num(c.area_fraction) +
                         " disagree (phi = pi N sigma^2 / (4 L^2) gives sigma = " + num(sigma) +
