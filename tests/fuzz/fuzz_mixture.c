@@ -6,7 +6,7 @@
    answers with GG_ERR_CALLBACK_FAILED and a message, nothing changed),
    validates, and survives a checkpoint round trip byte for byte.
 
-   Input: a gg_config (160 bytes), the species count (1 byte, mod 8), per
+   Input: a gg_config (sizeof(gg_config) bytes), the species count (1 byte, mod 8), per
    species diameter, mass, inertia and kick amplitude (4 doubles), the S x S
    restitutions (doubles), a flag byte (bit 0: species per disk, 1 byte
    each, follows; bit 1: no inertia array; bit 2: no kick amplitudes), then

@@ -7,7 +7,8 @@
    with its times forged (the checksum recomputed): the next kick at 1e10 and
    at DBL_MAX, the clock past the next kick, the epoch before the last kick.
    Mixtures (fuzz_mixture's input, and checkpoints of them and of rough
-   disks): a binary and a ternary, rough, viscoelastic, a host law.
+   disks): a binary and a ternary, rough, viscoelastic, a host law. Walls:
+   a channel, a closed box under gravity, a vibrating floor.
    Usage: make_seeds CORPUS_DIR (writes CORPUS_DIR/{config,checkpoint,state,
    mixture}/seed_NN and CORPUS_DIR/checkpoint/time_NN_F). */
 #include <float.h>
@@ -37,9 +38,9 @@ static void reseal(unsigned char* p, size_t size) {
     memcpy(p + 32, &h, sizeof h);
 }
 
-/* Where format 6's engine state begins in a checkpoint of a gas of one
-   kind: the header, the configuration, the mixture's six empty tables. */
-enum { kState = 40 + 160 + 6 * 8 };
+/* Where the engine state begins in a checkpoint of a gas of one kind: the
+   header, the configuration, the mixture's six empty tables. */
+enum { kState = 40 + (int)sizeof(gg_config) + 6 * 8 };
 
 /* Checkpoint k with one of its times (the clock, the next kick, the epoch at
    kState, + 8, + 16) forged. */
@@ -129,7 +130,7 @@ static void write_mixture_seeds(const char* dir) {
 
 int main(int argc, char** argv) {
     if (argc != 2) return 2;
-    for (int k = 0; k < 9; ++k) {
+    for (int k = 0; k < 12; ++k) {
         gg_config c;
         gg_config_default(&c, sizeof c);
         c.n_particles = 8 << (k % 4); /* up to 64 disks: small corpus entries */
@@ -141,6 +142,17 @@ int main(int argc, char** argv) {
         if (k == 6) c.tc_time = 1e-4;                /* the TC model */
         if (k == 7) c.kick_distribution = GG_KICK_GAUSSIAN;
         if (k == 8) c.com_policy = GG_COM_FREE;
+        if (k >= 9) { /* walls (a channel, a closed box), gravity, a vibrating floor */
+            c.init_positions = GG_INIT_RANDOM;
+            c.boundary_y = GG_BOUNDARY_WALLS;
+            c.boundary_x = k == 10 ? GG_BOUNDARY_WALLS : GG_BOUNDARY_PERIODIC;
+            c.wall_restitution = 0.7;
+            c.wall_elastic_speed = 1e-4;
+            c.gravity_y = k >= 10 ? -0.01 : 0.0;
+            c.vibrating_wall = k == 11 ? GG_WALL_Y_LOW : GG_WALL_NONE;
+            c.vibration_amplitude = 0.005;
+            c.vibration_frequency = 20.0;
+        }
         if (c.drive == GG_DRIVE_NONE) c.init_kT = 0.1;
         write_file(argv[1], "config", k, &c, sizeof c);
         gg_sim* sim = NULL;
