@@ -212,9 +212,7 @@ static void test_energy_balance_driven(void** state) {
     assert_gg_ok(gg_sim_advance_time(sim, 10.0));
     s = read_stats(sim);
     assert_true(s.wall_collisions > 100 && s.energy_dissipated_walls > 0.0);
-    const double balance = s.energy_injected - s.energy_dissipated - (s.kinetic_energy + s.potential_energy - e0);
-    if (!(fabs(balance) <= 1e-9 * s.energy_injected))
-        fail_msg("energy balance off by %.3e of %.3e injected", balance, s.energy_injected);
+    assert_energy_balance(&s, e0, 1e-9);
     gg_sim_destroy(sim);
 }
 
@@ -229,25 +227,11 @@ static void test_checkpoint_round_trip(void** state) {
     c.wall_elastic_speed = 1e-4;
     gg_sim* sim = create_sim(&c);
     assert_gg_ok(gg_sim_advance_time(sim, 1.01));
-    int64_t size = 0;
-    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
-    unsigned char* buf = malloc((size_t)size);
-    assert_gg_ok(gg_sim_save_buffer(sim, buf, size, NULL));
-    gg_sim* copy = NULL;
-    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &copy));
-    free(buf);
+    gg_sim* copy = checkpoint_copy(sim);
     assert_gg_ok(gg_sim_advance_time(sim, 1.0));
     assert_gg_ok(gg_sim_advance_time(copy, 1.0));
-    const gg_stats a = read_stats(sim), b = read_stats(copy);
-    assert_true(a.collisions == b.collisions && a.wall_collisions == b.wall_collisions && a.wall_collisions > 0);
-    assert_true(a.kinetic_energy == b.kinetic_energy && a.potential_energy == b.potential_energy);
-    double ra[400], rb[400], va[400], vb[400];
-    assert_gg_ok(gg_sim_get_positions(sim, ra, 400));
-    assert_gg_ok(gg_sim_get_positions(copy, rb, 400));
-    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, va, 400));
-    assert_gg_ok(gg_sim_get_velocities(copy, GG_FRAME_LAB, vb, 400));
-    assert_memory_equal(ra, rb, sizeof ra);
-    assert_memory_equal(va, vb, sizeof va);
+    assert_true(read_stats(sim).wall_collisions > 0);
+    assert_same_trajectory(sim, copy);
     gg_sim_destroy(sim);
     gg_sim_destroy(copy);
 }

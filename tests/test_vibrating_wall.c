@@ -96,12 +96,8 @@ static void test_zero_amplitude_is_the_fixed_wall(void** state) {
     gg_sim* fixed = create_sim(&c);
     assert_gg_ok(gg_sim_advance_collisions(moving, 20000));
     assert_gg_ok(gg_sim_advance_collisions(fixed, 20000));
-    const gg_stats a = read_stats(moving), b = read_stats(fixed);
-    assert_true(a.time == b.time && a.wall_collisions == b.wall_collisions && a.wall_collisions > 100);
-    double ra[200], rb[200];
-    assert_gg_ok(gg_sim_get_positions(moving, ra, 200));
-    assert_gg_ok(gg_sim_get_positions(fixed, rb, 200));
-    assert_memory_equal(ra, rb, sizeof ra);
+    assert_true(read_stats(moving).wall_collisions > 100);
+    assert_same_trajectory(moving, fixed);
     gg_sim_destroy(moving);
     gg_sim_destroy(fixed);
 }
@@ -122,9 +118,7 @@ static void test_energy_balance_vibrated_bed(void** state) {
     assert_gg_ok(gg_sim_advance_time(sim, 20.0));
     s = read_stats(sim);
     assert_true(s.energy_injected_walls > 0.0 && s.energy_injected == s.energy_injected_walls);
-    const double balance = s.energy_injected - s.energy_dissipated - (s.kinetic_energy + s.potential_energy - e0);
-    if (!(fabs(balance) <= 1e-9 * s.energy_injected))
-        fail_msg("energy balance off by %.3e of %.3e injected", balance, s.energy_injected);
+    assert_energy_balance(&s, e0, 1e-9);
     gg_sim_destroy(sim);
 }
 
@@ -135,56 +129,37 @@ static void test_checkpoint_round_trip(void** state) {
     c.restitution = 0.9;
     gg_sim* sim = create_sim(&c);
     assert_gg_ok(gg_sim_advance_time(sim, 1.3));
-    int64_t size = 0;
-    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
-    unsigned char* buf = malloc((size_t)size);
-    assert_gg_ok(gg_sim_save_buffer(sim, buf, size, NULL));
-    gg_sim* copy = NULL;
-    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &copy));
-    free(buf);
+    gg_sim* copy = checkpoint_copy(sim);
     assert_gg_ok(gg_sim_advance_time(sim, 1.0));
     assert_gg_ok(gg_sim_advance_time(copy, 1.0));
-    const gg_stats a = read_stats(sim), b = read_stats(copy);
-    assert_true(a.wall_collisions == b.wall_collisions && a.energy_injected_walls == b.energy_injected_walls);
-    double ra[200], rb[200];
-    assert_gg_ok(gg_sim_get_positions(sim, ra, 200));
-    assert_gg_ok(gg_sim_get_positions(copy, rb, 200));
-    assert_memory_equal(ra, rb, sizeof ra);
+    assert_true(read_stats(sim).energy_injected_walls > 0.0);
+    assert_same_trajectory(sim, copy);
     gg_sim_destroy(sim);
     gg_sim_destroy(copy);
-}
-
-static void expect_refused(const gg_config* c, gg_status status, const char* field) {
-    gg_sim* sim = NULL;
-    const gg_status st = gg_sim_create(c, &sim);
-    if (st != status) fail_msg("expected %s, got %s: %s", gg_status_string(status), gg_status_string(st), gg_last_error());
-    assert_null(sim);
-    if (strcmp(gg_last_error_field(), field) != 0)
-        fail_msg("field %s named, expected %s (%s)", gg_last_error_field(), field, gg_last_error());
 }
 
 static void test_refused(void** state) {
     (void)state;
     gg_config c = bed_config(1e-3, 10.0, 1);
     c.vibrating_wall = GG_WALL_X_LOW;  /* x is periodic */
-    expect_refused(&c, GG_ERR_INVALID_ARGUMENT, "vibrating_wall");
+    assert_create_refused(&c, GG_ERR_INVALID_ARGUMENT, "vibrating_wall");
     c = bed_config(1e-3, 10.0, 1);
     c.vibrating_wall = 5;
-    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "vibrating_wall");
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "vibrating_wall");
     c = bed_config(0.3, 10.0, 1);
-    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_amplitude");
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_amplitude");
     c = bed_config(-1e-3, 10.0, 1);
-    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_amplitude");
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_amplitude");
     c = bed_config(1e-3, 1e300, 1);
-    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_frequency");
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_frequency");
     c = bed_config(1e-3, INFINITY, 1);
-    expect_refused(&c, GG_ERR_NOT_FINITE, "vibration_frequency");
+    assert_create_refused(&c, GG_ERR_NOT_FINITE, "vibration_frequency");
     c = bed_config(1e-3, 10.0, 1);
     c.vibration_phase = NAN;
-    expect_refused(&c, GG_ERR_NOT_FINITE, "vibration_phase");
+    assert_create_refused(&c, GG_ERR_NOT_FINITE, "vibration_phase");
     c = bed_config(1e-3, 10.0, 1);
     c.reserved2 = 1;
-    expect_refused(&c, GG_ERR_INVALID_ARGUMENT, "reserved2");
+    assert_create_refused(&c, GG_ERR_INVALID_ARGUMENT, "reserved2");
 }
 
 /* Positions set where the wall is now are refused; just above it they are

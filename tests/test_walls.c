@@ -135,9 +135,7 @@ static void test_energy_balance_inelastic_walls(void** state) {
     const gg_stats s = read_stats(sim);
     assert_true(s.wall_collisions > 100 && s.energy_dissipated_walls > 0.0);
     assert_true(s.energy_dissipated_walls < s.energy_dissipated);
-    const double balance = s.energy_injected - s.energy_dissipated - (s.kinetic_energy - e0);
-    if (!(fabs(balance) <= 1e-9 * s.energy_injected))
-        fail_msg("energy balance off by %.3e of %.3e injected", balance, s.energy_injected);
+    assert_energy_balance(&s, e0, 1e-9);
     gg_sim_destroy(sim);
 }
 
@@ -178,37 +176,17 @@ static void test_checkpoint_round_trip(void** state) {
     c.wall_restitution = 0.8;
     gg_sim* sim = create_sim(&c);
     assert_gg_ok(gg_sim_advance_time(sim, 1.0));
-    int64_t size = 0;
-    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
-    unsigned char* buf = malloc((size_t)size);
-    assert_gg_ok(gg_sim_save_buffer(sim, buf, size, NULL));
-    gg_sim* copy = NULL;
-    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &copy));
-    free(buf);
+    gg_sim* copy = checkpoint_copy(sim);
     gg_config back;
     back.struct_size = sizeof back;
     assert_gg_ok(gg_sim_get_config(copy, &back));
     assert_true(back.boundary_x == GG_BOUNDARY_WALLS && back.wall_restitution == 0.8);
     assert_gg_ok(gg_sim_advance_time(sim, 1.0));
     assert_gg_ok(gg_sim_advance_time(copy, 1.0));
-    const gg_stats a = read_stats(sim), b = read_stats(copy);
-    assert_true(a.collisions == b.collisions && a.wall_collisions == b.wall_collisions && a.wall_collisions > 0);
-    assert_true(a.energy_dissipated_walls == b.energy_dissipated_walls && a.kinetic_energy == b.kinetic_energy);
-    double ra[400], rb[400];
-    assert_gg_ok(gg_sim_get_positions(sim, ra, 400));
-    assert_gg_ok(gg_sim_get_positions(copy, rb, 400));
-    assert_memory_equal(ra, rb, sizeof ra);
+    assert_true(read_stats(sim).wall_collisions > 0);
+    assert_same_trajectory(sim, copy);
     gg_sim_destroy(sim);
     gg_sim_destroy(copy);
-}
-
-static void expect_refused(const gg_config* c, gg_status status, const char* field) {
-    gg_sim* sim = NULL;
-    const gg_status st = gg_sim_create(c, &sim);
-    if (st != status) fail_msg("expected %s, got %s: %s", gg_status_string(status), gg_status_string(st), gg_last_error());
-    assert_null(sim);
-    if (field && strcmp(gg_last_error_field(), field) != 0)
-        fail_msg("field %s named, expected %s (%s)", gg_last_error_field(), field, gg_last_error());
 }
 
 /* (e) Values no scene can have are refused by name. */
@@ -216,31 +194,31 @@ static void test_refused(void** state) {
     (void)state;
     gg_config c = walled_config(0, 1, 1);
     c.boundary_x = 2;
-    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "boundary_x");
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "boundary_x");
     c = walled_config(0, 1, 1);
     c.wall_restitution = 1.5;
-    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "wall_restitution");
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "wall_restitution");
     c.wall_restitution = -0.1;
-    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "wall_restitution");
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "wall_restitution");
     c.wall_restitution = NAN;
-    expect_refused(&c, GG_ERR_NOT_FINITE, "wall_restitution");
+    assert_create_refused(&c, GG_ERR_NOT_FINITE, "wall_restitution");
     c = walled_config(0, 1, 1);
     c.wall_elastic_speed = -1.0;
-    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "wall_elastic_speed");
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "wall_elastic_speed");
     c = walled_config(0, 1, 1);
     c.gravity_y = NAN;
-    expect_refused(&c, GG_ERR_NOT_FINITE, "gravity_y");
+    assert_create_refused(&c, GG_ERR_NOT_FINITE, "gravity_y");
     c.gravity_y = -INFINITY;
-    expect_refused(&c, GG_ERR_NOT_FINITE, "gravity_y");
+    assert_create_refused(&c, GG_ERR_NOT_FINITE, "gravity_y");
     c.gravity_y = -1e300;
-    expect_refused(&c, GG_ERR_OUT_OF_RANGE, "gravity_y");
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "gravity_y");
     c = walled_config(0, 1, 1);
     c.gravity_x = -1.0;  /* x is periodic */
-    expect_refused(&c, GG_ERR_INVALID_ARGUMENT, "gravity_x");
+    assert_create_refused(&c, GG_ERR_INVALID_ARGUMENT, "gravity_x");
     c = walled_config(1, 1, 1);  /* the lattice's first column is a quarter spacing from x = 0 */
     c.init_positions = GG_INIT_HEX_LATTICE;
     c.area_fraction = 0.6;
-    expect_refused(&c, GG_ERR_PLACEMENT_FAILED, NULL);
+    assert_create_refused(&c, GG_ERR_PLACEMENT_FAILED, NULL);
 }
 
 /* A disk set into a wall is refused; one touching it is not. */

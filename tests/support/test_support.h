@@ -123,4 +123,57 @@ static inline void assert_round_trip_stops_again(gg_sim* sim) {
     free(b);
 }
 
+/* gg_sim_create refuses c with `status`, creating nothing, and (unless
+   NULL) names `field` (gg_last_error_field()). */
+static inline void assert_create_refused(const gg_config* c, gg_status status, const char* field) {
+    gg_sim* sim = NULL;
+    const gg_status st = gg_sim_create(c, &sim);
+    if (st != status) fail_msg("expected %s, got %s: %s", gg_status_string(status), gg_status_string(st), gg_last_error());
+    assert_null(sim);
+    if (field && strcmp(gg_last_error_field(), field) != 0)
+        fail_msg("field %s named, expected %s (%s)", gg_last_error_field(), field, gg_last_error());
+}
+
+/* A new simulation from sim's checkpoint (in memory). */
+static inline gg_sim* checkpoint_copy(const gg_sim* sim) {
+    int64_t size = 0;
+    assert_gg_ok(gg_sim_checkpoint_size(sim, &size));
+    unsigned char* buf = malloc((size_t)size);
+    assert_gg_ok(gg_sim_save_buffer(sim, buf, size, NULL));
+    gg_sim* copy = NULL;
+    assert_gg_ok(gg_sim_create_from_buffer(buf, size, &copy));
+    free(buf);
+    return copy;
+}
+
+/* Two simulations at the same state, bit for bit: clock, counters (wall
+   collisions included), energies, positions and velocities. */
+static inline void assert_same_trajectory(const gg_sim* a, const gg_sim* b) {
+    const gg_stats x = read_stats(a), y = read_stats(b);
+    assert_true(x.time == y.time && x.collisions == y.collisions && x.wall_collisions == y.wall_collisions);
+    assert_true(x.kinetic_energy == y.kinetic_energy && x.potential_energy == y.potential_energy);
+    assert_true(x.energy_dissipated_walls == y.energy_dissipated_walls &&
+                x.energy_injected_walls == y.energy_injected_walls);
+    const size_t n = 2 * (size_t)x.n_particles;
+    double* ra = malloc(sizeof(double) * n);
+    double* rb = malloc(sizeof(double) * n);
+    assert_gg_ok(gg_sim_get_positions(a, ra, (int64_t)n));
+    assert_gg_ok(gg_sim_get_positions(b, rb, (int64_t)n));
+    assert_memory_equal(ra, rb, sizeof(double) * n);
+    assert_gg_ok(gg_sim_get_velocities(a, GG_FRAME_LAB, ra, (int64_t)n));
+    assert_gg_ok(gg_sim_get_velocities(b, GG_FRAME_LAB, rb, (int64_t)n));
+    assert_memory_equal(ra, rb, sizeof(double) * n);
+    free(ra);
+    free(rb);
+}
+
+/* The energy balance since a state of total energy e0 (kinetic +
+   potential, smooth disks): injected - dissipated = the change of
+   E_kin + E_pot, to `tol` of the injected energy. */
+static inline void assert_energy_balance(const gg_stats* s, double e0, double tol) {
+    const double balance = s->energy_injected - s->energy_dissipated - (s->kinetic_energy + s->potential_energy - e0);
+    if (!(fabs(balance) <= tol * s->energy_injected))
+        fail_msg("energy balance off by %.3e of %.3e injected", balance, s->energy_injected);
+}
+
 #endif
