@@ -644,8 +644,10 @@ typedef struct gg_stats {
     int64_t stale_events;      /**< Predictions found invalid when they came due. */
     double kinetic_energy;     /**< Sum of (1/2) m v^2, lab frame. */
     double kinetic_energy_com; /**< The same in the centre-of-mass frame. */
-    double energy_injected;    /**< Total energy injected by kicks (after centre-of-mass removal). */
-    double energy_dissipated;  /**< Total energy lost in collisions. */
+    double energy_injected;    /**< Total energy injected by kicks (after centre-of-mass removal) and,
+                                    since 0.4, by a vibrating wall (energy_injected_walls). */
+    double energy_dissipated;  /**< Total energy lost in collisions (since 0.4, with walls too:
+                                    energy_dissipated_walls). */
     double initial_kinetic_energy; /**< Kinetic energy when the velocities were last set (create,
                                         gg_sim_set_velocities() or gg_sim_set_angular_velocities()),
                                         rotational energy included; 0 for a single disk created with
