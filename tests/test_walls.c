@@ -119,6 +119,46 @@ static void test_single_disk_path(void** state) {
     gg_sim_destroy(sim);
 }
 
+/* A bidisperse mixture (diameters 1 : 1.4, masses 1 : 4, elastic) in a
+   closed box under gravity: each species keeps its own radius from the
+   walls (gg_sim_validate after every 1000 of 3 x 10^4 collisions, and the
+   positions against each disk's radius at the end), and E_kin + m g z is
+   conserved to 1e-11. */
+static void test_mixture_in_a_box(void** state) {
+    (void)state;
+    gg_config c = walled_config(1, 1, 21);
+    c.n_particles = 200;
+    c.gravity_y = -0.5;
+    const int64_t counts[2] = {100, 100};
+    const double d[2] = {1.0, 1.4}, m[2] = {1.0, 4.0};
+    gg_mixture mix;
+    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
+    mix.species_count = 2;
+    mix.counts = counts;
+    mix.diameters = d;
+    mix.masses = m;
+    gg_sim* sim = create_mixture(&c, &mix);
+    gg_stats s = read_stats(sim);
+    const double e0 = s.kinetic_energy + s.potential_energy;
+    for (int k = 0; k < 30; ++k) {
+        assert_gg_ok(gg_sim_advance_collisions(sim, 1000));
+        assert_gg_ok(gg_sim_validate(sim, NULL));
+    }
+    s = read_stats(sim);
+    assert_true(s.wall_collisions > 1000);
+    assert_rel_close(s.kinetic_energy + s.potential_energy, e0, 1e-11);
+    double r[400];
+    int32_t species[200];
+    assert_gg_ok(gg_sim_get_positions(sim, r, 400));
+    assert_gg_ok(gg_sim_get_species(sim, species, 200));
+    const double unit = sim_diameter(sim);
+    for (int i = 0; i < 200; ++i) {
+        const double a = 0.5 * unit * d[species[i]];
+        for (int k = 0; k < 2; ++k) assert_true(r[2 * i + k] >= a - 1e-9 && r[2 * i + k] <= 1.0 - a + 1e-9);
+    }
+    gg_sim_destroy(sim);
+}
+
 /* (c) Inelastic walls in a driven gas: injected by kicks = dissipated at
    disks and walls + the change of the kinetic energy, to 1e-9 of the
    injected energy (the balance's sums are compensated; the kinetic energy
@@ -261,6 +301,7 @@ int main(void) {
         cmocka_unit_test(test_elastic_channel),
         cmocka_unit_test(test_elastic_closed_box),
         cmocka_unit_test(test_single_disk_path),
+        cmocka_unit_test(test_mixture_in_a_box),
         cmocka_unit_test(test_energy_balance_inelastic_walls),
         cmocka_unit_test(test_perfectly_inelastic_wall),
         cmocka_unit_test(test_checkpoint_round_trip),
