@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -35,6 +36,16 @@ void fill_default_config(gg_config& c) {
     c.init_velocities = GG_INIT_MAXWELL;
     c.init_kT = 1e-3;
     c.seed = 1;
+    c.boundary_x = GG_BOUNDARY_PERIODIC;
+    c.boundary_y = GG_BOUNDARY_PERIODIC;
+    c.wall_restitution = 1.0;
+    c.wall_elastic_speed = 0.0;
+    c.gravity_x = 0.0;
+    c.gravity_y = 0.0;
+    c.vibrating_wall = GG_WALL_NONE;
+    c.vibration_amplitude = 0.0;
+    c.vibration_frequency = 0.0;
+    c.vibration_phase = 0.0;
 }
 
 namespace {
@@ -137,8 +148,13 @@ Failure derive_diameter(const gg_config& c, const MixtureShape& shape, double& s
         return fail(GG_ERR_INVALID_ARGUMENT,
                     "set config.diameter or config.area_fraction to a positive value (both are 0)", given);
     if (c.area_fraction > 0.0) sigma = std::sqrt(4.0 * c.area_fraction * L * L / (kPi * n));
-    // Both given (as gg_sim_get_config returns them): they must agree.
-    if (c.diameter > 0.0 && c.area_fraction > 0.0 && std::fabs(sigma - c.diameter) > 1e-9 * c.diameter)
+    // Both given (as gg_sim_get_config returns them): they must agree. An
+    // area fraction below the normal range (a diameter of 1e-160 L) keeps
+    // too few bits to say the diameter: two such agree.
+    const double phi_given = kPi * n * c.diameter * c.diameter / (4.0 * L * L);
+    const bool subnormal = phi_given < 2.0 * std::numeric_limits<double>::min() &&
+                           c.area_fraction < 2.0 * std::numeric_limits<double>::min();
+    if (c.diameter > 0.0 && c.area_fraction > 0.0 && std::fabs(sigma - c.diameter) > 1e-9 * c.diameter && !subnormal)
         return fail(GG_ERR_INVALID_ARGUMENT,
                     "config.diameter = " + num(c.diameter) + " and config.area_fraction = " + num(c.area_fraction) +
                         " disagree (phi = pi N sigma^2 / (4 L^2) gives sigma = " + num(sigma) +
@@ -198,6 +214,74 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
                            "[0, " + num(0.5 * m_min * vmax * vmax / n) +
                                "], for which no speed can exceed the limit of GG_MAGNITUDE_LIMIT"))
         return f;
+    return ok();
+}
+
+// The vibrating wall: one of a walled axis, never reaching the middle of
+// the box, never moving faster than a quarter of the speed limit.
+Failure check_vibration(const gg_config& c, const MixtureShape& shape, double sigma) {
+    Failure f = ok();
+    const FieldCheck check{"config.", f};
+    if (c.reserved2 != 0) return fail(GG_ERR_INVALID_ARGUMENT, "config.reserved2 must be 0", "reserved2");
+    if (check.bad_enum("vibrating_wall", c.vibrating_wall, 5) ||
+        check.not_finite("vibration_amplitude", c.vibration_amplitude) ||
+        check.not_finite("vibration_frequency", c.vibration_frequency) ||
+        check.not_finite("vibration_phase", c.vibration_phase))
+        return f;
+    const double A = c.vibration_amplitude, L = c.box_length;
+    const double vmax = speed_limit(c.mass * shape.m_max, c.n_particles, L);
+    if (check.out_of_range("vibration_amplitude", A, A >= 0.0 && 2.0 * A + sigma * shape.d_max < 0.5 * L,
+                           "[0, (L / 2 - the largest diameter) / 2)") ||
+        check.out_of_range("vibration_frequency", c.vibration_frequency,
+                           c.vibration_frequency >= 0.0 && A * c.vibration_frequency <= 0.25 * vmax,
+                           "[0, inf) with A omega within a quarter of the speed limit " + num(vmax)))
+        return f;
+    if (c.vibrating_wall != GG_WALL_NONE) {
+        const bool x = c.vibrating_wall == GG_WALL_X_LOW || c.vibrating_wall == GG_WALL_X_HIGH;
+        if ((x ? c.boundary_x : c.boundary_y) != GG_BOUNDARY_WALLS)
+            return fail(GG_ERR_INVALID_ARGUMENT,
+                        std::string("config.vibrating_wall names a wall of the ") + (x ? "x" : "y") +
+                            " axis, which is periodic; set " + (x ? "boundary_x" : "boundary_y") +
+                            " = GG_BOUNDARY_WALLS",
+                        "vibrating_wall");
+    }
+    return ok();
+}
+
+// Walls and gravity (engine/boundary.hpp). The fall across the box, the
+// most energy gravity can give, must stay within half the energy below
+// which the speed limit needs no checks (engine/speed_guard.cpp).
+Failure check_boundary(const gg_config& c, const MixtureShape& shape, double sigma) {
+    Failure f = ok();
+    const FieldCheck check{"config.", f};
+    if (check.bad_enum("boundary_x", c.boundary_x, 2) || check.bad_enum("boundary_y", c.boundary_y, 2) ||
+        check.not_finite("wall_restitution", c.wall_restitution) ||
+        check.not_finite("wall_elastic_speed", c.wall_elastic_speed) || check.not_finite("gravity_x", c.gravity_x) ||
+        check.not_finite("gravity_y", c.gravity_y))
+        return f;
+    if (check.out_of_range("wall_restitution", c.wall_restitution,
+                           c.wall_restitution >= 0.0 && c.wall_restitution <= 1.0, "[0, 1]") ||
+        check.out_of_range("wall_elastic_speed", c.wall_elastic_speed, c.wall_elastic_speed >= 0.0, "[0, inf)"))
+        return f;
+    const double g[2] = {c.gravity_x, c.gravity_y};
+    const int32_t kind[2] = {c.boundary_x, c.boundary_y};
+    const char* names[2] = {"gravity_x", "gravity_y"};
+    for (int k = 0; k < 2; ++k)
+        if (g[k] != 0.0 && kind[k] != GG_BOUNDARY_WALLS)
+            return fail(GG_ERR_INVALID_ARGUMENT,
+                        std::string("config.") + names[k] + " = " + num(g[k]) +
+                            " is along a periodic axis, where the disks would accelerate without bound; set " +
+                            (k == 0 ? "boundary_x" : "boundary_y") + " = GG_BOUNDARY_WALLS or the component to 0",
+                        names[k]);
+    if (Failure v = check_vibration(c, shape, sigma); v.failed()) return v;
+    const double n = static_cast<double>(c.n_particles), L = c.box_length;
+    const double fall = n * c.mass * shape.m_max * (std::fabs(g[0]) + std::fabs(g[1])) * L;
+    const double bound = 0.125 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * c.mass * shape.m_min / (L * L));
+    if (!(fall <= bound))
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "config.gravity_x, gravity_y: N m |g| L = " + num(fall) + " exceeds " + num(bound) +
+                        ", beyond which a fall across the box could take energies past GG_MAGNITUDE_LIMIT",
+                    g[0] != 0.0 ? "gravity_x" : "gravity_y");
     return ok();
 }
 
@@ -273,6 +357,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     if (!f.failed()) f = check_enums(c);
     if (!f.failed()) f = derive_diameter(c, shape, sigma);
     if (!f.failed()) f = check_drive_and_start(c, shape, sigma);
+    if (!f.failed()) f = check_boundary(c, shape, sigma);
     if (f.failed()) return f;
     p.n = static_cast<int32_t>(c.n_particles);
     p.box_length = c.box_length;
@@ -286,6 +371,19 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     p.com = static_cast<ComPolicy>(c.com_policy);
     p.seed = c.seed;
     p.inertia = c.inertia;
+    p.boundary.kind[0] = static_cast<BoundaryKind>(c.boundary_x);
+    p.boundary.kind[1] = static_cast<BoundaryKind>(c.boundary_y);
+    p.boundary.wall_restitution = c.wall_restitution;
+    p.boundary.elastic_speed = c.wall_elastic_speed;
+    p.boundary.gravity[0] = c.gravity_x;
+    p.boundary.gravity[1] = c.gravity_y;
+    if (c.vibrating_wall != GG_WALL_NONE) {
+        p.boundary.vibrating_axis = c.vibrating_wall <= GG_WALL_X_HIGH ? 0 : 1;
+        p.boundary.vibrating_side = c.vibrating_wall == GG_WALL_X_LOW || c.vibrating_wall == GG_WALL_Y_LOW ? -1 : 1;
+    }
+    p.boundary.amplitude = c.vibration_amplitude;
+    p.boundary.omega = c.vibration_frequency;
+    p.boundary.phase = c.vibration_phase;
     init.positions = c.init_positions;
     init.velocities = c.init_velocities;
     init.kT = c.init_kT;
@@ -310,6 +408,18 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.init_velocities = init.velocities;
     out.init_kT = init.kT;
     out.seed = p.seed;
+    out.boundary_x = static_cast<int32_t>(p.boundary.kind[0]);
+    out.boundary_y = static_cast<int32_t>(p.boundary.kind[1]);
+    out.wall_restitution = p.boundary.wall_restitution;
+    out.wall_elastic_speed = p.boundary.elastic_speed;
+    out.gravity_x = p.boundary.gravity[0];
+    out.gravity_y = p.boundary.gravity[1];
+    const Boundary& b = p.boundary;
+    out.vibrating_wall = b.vibrating_axis < 0 ? GG_WALL_NONE
+                                              : 1 + 2 * b.vibrating_axis + (b.vibrating_side > 0 ? 1 : 0);
+    out.vibration_amplitude = b.amplitude;
+    out.vibration_frequency = b.omega;
+    out.vibration_phase = b.phase;
 }
 
 }  // namespace gg

@@ -32,9 +32,20 @@ mutable struct Config
     reserved1::Int32
     viscoelastic_delta::Float64
     inertia::Float64
+    boundary_x::Int32
+    boundary_y::Int32
+    wall_restitution::Float64
+    wall_elastic_speed::Float64
+    gravity_x::Float64
+    gravity_y::Float64
+    vibrating_wall::Int32
+    reserved2::Int32
+    vibration_amplitude::Float64
+    vibration_frequency::Float64
+    vibration_phase::Float64
 end
 
-"gg_stats: counters and energies (0.3 layout)."
+"gg_stats: counters and energies (0.4 layout)."
 mutable struct Stats
     struct_size::UInt32
     reserved0::UInt32
@@ -53,6 +64,10 @@ mutable struct Stats
     roundoff_contacts::Int64
     repeat_collisions::Int64
     rotational_energy::Float64
+    wall_collisions::Int64
+    energy_dissipated_walls::Float64
+    energy_injected_walls::Float64
+    potential_energy::Float64
 end
 
 "gg_collision_model: the collision rule, changeable during a run."
