@@ -9,10 +9,10 @@ must name the version in CMakeLists.txt; the
 functions its entries list as added since 0.1.0 must be exactly the
 functions the built library exports beyond the 0.1.0 baseline
 (abi/granulargas.abi), each added once; the top entry's struct sizes must be
-(an '## Unreleased' entry above the versioned ones, when there is one, is the
-top entry: what main adds after the last release)
 those src/capi/struct_sizes.hpp accepts; its checkpoint formats those
-src/checkpoint/checkpoint_format.hpp writes and reads. Exit status 1 with
+src/checkpoint/checkpoint_format.hpp writes and reads. An '## Unreleased'
+entry above the versioned ones, when there is one, is the top entry: what
+main adds after the last release. Exit status 1 with
 every disagreement listed, 0 when all agree.
 """
 import re

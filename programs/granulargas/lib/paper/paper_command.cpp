@@ -35,8 +35,9 @@ the outputs of `granulargas sweep`; then the report: a table of every headline
 quantity (the paper's value, ours +- the error over independent seeds, kinetic
 theory where it exists, a verdict), its figures, and with --quick each headline
 number checked against its band (bands.json beside the plan, derived by the
-full run from the scatter of its own seeds of the same configuration). An interrupted or extended run
-continues: runs finished with the same scene are kept.
+full run from the scatter of its own seeds of the same configuration). An
+interrupted or extended run continues: runs finished with the same scene are
+kept.
 
 Options:
   -o, --output DIR   folder (default: paper, or paper-quick with --quick)
