@@ -57,6 +57,14 @@ nlohmann::ordered_json counters_to_json(const Counters& c) {
             {"energy_dissipated", c.energy_dissipated}};
     // Smooth disks have none: their records stay as they were.
     if (c.rotational_energy != 0) j["rotational_energy"] = c.rotational_energy;
+    // Nor have periodic scenes walls or gravity.
+    if (c.wall_collisions != 0 || c.potential_energy != 0 || c.initial_potential_energy != 0) {
+        j["wall_collisions"] = c.wall_collisions;
+        j["energy_dissipated_walls"] = c.energy_dissipated_walls;
+        j["energy_injected_walls"] = c.energy_injected_walls;
+        j["potential_energy"] = c.potential_energy;
+        j["initial_potential_energy"] = c.initial_potential_energy;
+    }
     return j;
 }
 
@@ -76,11 +84,16 @@ Counters counters_from_json(const nlohmann::ordered_json& j) {
     c.energy_injected = j.at("energy_injected").get<double>();
     c.energy_dissipated = j.at("energy_dissipated").get<double>();
     c.rotational_energy = j.value("rotational_energy", 0.0);
+    c.wall_collisions = j.value("wall_collisions", int64_t{0});
+    c.energy_dissipated_walls = j.value("energy_dissipated_walls", 0.0);
+    c.energy_injected_walls = j.value("energy_injected_walls", 0.0);
+    c.potential_energy = j.value("potential_energy", 0.0);
+    c.initial_potential_energy = j.value("initial_potential_energy", 0.0);
     return c;
 }
 
 nlohmann::ordered_json config_to_json(const gg_config& c) {
-    return {{"n_particles", c.n_particles},         {"box_length", c.box_length},
+    nlohmann::ordered_json j = {{"n_particles", c.n_particles},         {"box_length", c.box_length},
             {"diameter", c.diameter},               {"area_fraction", c.area_fraction},
             {"mass", c.mass},                       {"restitution", c.restitution},
             {"rotation_max", c.rotation_max},       {"rotation_policy", c.rotation_policy},
@@ -89,6 +102,20 @@ nlohmann::ordered_json config_to_json(const gg_config& c) {
             {"com_policy", c.com_policy},           {"init_positions", c.init_positions},
             {"init_velocities", c.init_velocities}, {"init_kT", c.init_kT},
             {"seed", c.seed},                       {"tc_time", c.tc_time}};
+    // Periodic scenes' records stay as they were.
+    if (has_walls_or_gravity(c)) {
+        j["boundary_x"] = c.boundary_x;
+        j["boundary_y"] = c.boundary_y;
+        j["wall_restitution"] = c.wall_restitution;
+        j["wall_elastic_speed"] = c.wall_elastic_speed;
+        j["gravity_x"] = c.gravity_x;
+        j["gravity_y"] = c.gravity_y;
+        j["vibrating_wall"] = c.vibrating_wall;
+        j["vibration_amplitude"] = c.vibration_amplitude;
+        j["vibration_frequency"] = c.vibration_frequency;
+        j["vibration_phase"] = c.vibration_phase;
+    }
+    return j;
 }
 
 gg_config config_from_json(const nlohmann::ordered_json& j) {
@@ -112,6 +139,16 @@ gg_config config_from_json(const nlohmann::ordered_json& j) {
     c.init_kT = j.at("init_kT").get<double>();
     c.seed = j.at("seed").get<uint64_t>();
     c.tc_time = j.at("tc_time").get<double>();
+    c.boundary_x = j.value("boundary_x", c.boundary_x);
+    c.boundary_y = j.value("boundary_y", c.boundary_y);
+    c.wall_restitution = j.value("wall_restitution", c.wall_restitution);
+    c.wall_elastic_speed = j.value("wall_elastic_speed", c.wall_elastic_speed);
+    c.gravity_x = j.value("gravity_x", c.gravity_x);
+    c.gravity_y = j.value("gravity_y", c.gravity_y);
+    c.vibrating_wall = j.value("vibrating_wall", c.vibrating_wall);
+    c.vibration_amplitude = j.value("vibration_amplitude", c.vibration_amplitude);
+    c.vibration_frequency = j.value("vibration_frequency", c.vibration_frequency);
+    c.vibration_phase = j.value("vibration_phase", c.vibration_phase);
     return c;
 }
 

@@ -85,6 +85,7 @@ private:
         const Counters c = read_counters(sim_.p, 0);
         t0_ = c.time;
         n0_ = c.collisions;
+        u0_ = c.potential_energy;
         target_time_ = t0_;
         total_ = phase_length(sc_.burn_in) + phase_length(sc_.duration);
     }
@@ -101,6 +102,7 @@ private:
         out_.resumed = true;
         t0_ = state.at("t0").get<double>();
         n0_ = state.at("n0").get<int64_t>();
+        u0_ = state.value("u0", 0.0);
         const Position at = position_from(state.at("position"));
         const std::string ckpt = cdir_ + "/" + state.at("checkpoint").get<std::string>();
         total_ = phase_length(sc_.burn_in) + phase_length(sc_.duration);
@@ -324,6 +326,7 @@ private:
         stopped_ = true;
         out_.status = Status::interrupted;
         out_.counters = read_counters(sim_.p, t0_);
+        out_.counters.initial_potential_energy = u0_;
     }
 
     // Whether a resume from a checkpoint in phase p re-runs that phase's
@@ -388,6 +391,7 @@ private:
         s["checkpoint"] = name;
         s["t0"] = t0_;
         s["n0"] = n0_;
+        if (u0_ != 0) s["u0"] = u0_;
         s["position"] = position_json(p);
         s["burn_in_end_time"] = burn_end_time_;
         s["burn_in_end_collisions"] = burn_end_collisions_;
@@ -405,10 +409,12 @@ private:
         stopped_ = true;
         out_.status = Status::interrupted;
         out_.counters = read_counters(sim_.p, t0_);
+        out_.counters.initial_potential_energy = u0_;
     }
 
     void finish() {
         out_.counters = read_counters(sim_.p, t0_);
+        out_.counters.initial_potential_energy = u0_;
         out_.measures = measures_.finish(burn_results_);
         if (traj_) traj_->close();
         // The final state, to start other runs from (initial.checkpoint).
@@ -433,6 +439,7 @@ private:
     std::unique_ptr<TrajectoryRecorder> traj_;
     double t0_ = 0;
     int64_t n0_ = 0;
+    double u0_ = 0;  // potential energy at t0 (gravity), for the energy balance
     double total_ = 0;
     double target_time_ = 0;  // the last advance_until() target (time mode)
     double burn_end_time_ = 0;

@@ -30,12 +30,26 @@ struct Counters {
     double kinetic_energy = 0, kinetic_energy_com = 0;
     double initial_kinetic_energy = 0, energy_injected = 0, energy_dissipated = 0;
     double rotational_energy = 0;  // sum (1/2) I w^2 of rough disks; not in kinetic_energy
-    // E0 + injected - dissipated - E - E_rot: zero up to round-off (E0
-    // includes the initial rotational energy).
+    // Walls and gravity (0 in a periodic box): wall collisions (not in
+    // `collisions`), the energy lost at walls and given by a vibrating wall
+    // (also in energy_dissipated / energy_injected), -sum m g . r now and
+    // at the replica's start.
+    int64_t wall_collisions = 0;
+    double energy_dissipated_walls = 0, energy_injected_walls = 0;
+    double potential_energy = 0, initial_potential_energy = 0;
+    // E0 + U0 + injected - dissipated - E - E_rot - U: zero up to round-off
+    // (E0 includes the initial rotational energy).
     double balance() const {
-        return initial_kinetic_energy + energy_injected - energy_dissipated - kinetic_energy - rotational_energy;
+        return initial_kinetic_energy + initial_potential_energy + energy_injected - energy_dissipated - kinetic_energy -
+               rotational_energy - potential_energy;
     }
 };
+
+// Whether a configuration has walls or gravity: its outputs then carry the
+// wall counters and the potential energy (a periodic scene's do not).
+inline bool has_walls_or_gravity(const gg_config& c) {
+    return c.boundary_x == GG_BOUNDARY_WALLS || c.boundary_y == GG_BOUNDARY_WALLS || c.gravity_x != 0 || c.gravity_y != 0;
+}
 
 enum class Status { finished, interrupted, failed };
 const char* status_name(Status s);

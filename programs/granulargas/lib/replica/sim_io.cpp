@@ -33,6 +33,10 @@ Counters read_counters(const gg_sim* sim, double t0) {
     c.energy_injected = s.energy_injected;
     c.energy_dissipated = s.energy_dissipated;
     c.rotational_energy = s.rotational_energy;
+    c.wall_collisions = s.wall_collisions;
+    c.energy_dissipated_walls = s.energy_dissipated_walls;
+    c.energy_injected_walls = s.energy_injected_walls;
+    c.potential_energy = s.potential_energy;
     return c;
 }
 

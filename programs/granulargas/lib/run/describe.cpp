@@ -55,7 +55,9 @@ void Lines::energy(const MeasureSpec& m, const gg_config& c) {
         char b[64];
         std::snprintf(b, sizeof b, "%g", c.mass);
         // Without a drive an inelastic gas cools: its mean is over a changing energy.
-        const bool free = c.drive == GG_DRIVE_NONE;
+        // A vibrating wall drives the gas as kicks do.
+        const bool free = c.drive == GG_DRIVE_NONE &&
+                          !(c.vibrating_wall != GG_WALL_NONE && c.vibration_amplitude > 0 && c.vibration_frequency > 0);
         line(free ? "mean energy per disk" : "steady energy per disk",
              "E = (1/2) m <v^2> = " + plus_minus(mean->mean, mean->error) + "  (" +
                  (free ? "no drive: steady only if elastic; " : "") + "m = " + b +
@@ -118,18 +120,32 @@ std::string describe_run(const Scene& scene, const RunOutcome& out) {
     for (const MeasureSpec& m : scene.measures) s.measurement(m, c);
     double worst = 0, injected = 0;
     int64_t collisions = 0;
-    bool rough = false;
+    bool rough = false, walls = false;
+    int64_t wall_collisions = 0;
+    double wall_lost = 0, wall_given = 0, potential = 0;
     for (const ReplicaResult& r : out.replicas) {
         rough = rough || r.counters.rotational_energy != 0;
+        walls = walls || has_walls_or_gravity(r.config);
+        wall_collisions += r.counters.wall_collisions;
+        wall_lost += r.counters.energy_dissipated_walls;
+        wall_given += r.counters.energy_injected_walls;
+        potential += r.counters.potential_energy;
         worst = std::max(worst, std::fabs(r.counters.balance()));
         injected += r.counters.energy_injected;
         collisions += r.counters.collisions;
     }
     char b[256];
-    std::snprintf(b, sizeof b, "E0 + injected - dissipated - E%s = %.1e at worst (of %.3g injected per replica)",
-                  rough ? " - E_rot" : "", worst,
-                  injected / static_cast<double>(std::max<size_t>(1, out.replicas.size())));
+    const double per = 1.0 / static_cast<double>(std::max<size_t>(1, out.replicas.size()));
+    std::snprintf(b, sizeof b, "E0 %s+ injected - dissipated - E%s%s = %.1e at worst (of %.3g injected per replica)",
+                  walls ? "+ U0 " : "", rough ? " - E_rot" : "", walls ? " - U" : "", worst, injected * per);
     s.line("energy balance", b);
+    if (walls) {
+        std::snprintf(b, sizeof b,
+                      "%.3g wall collisions per replica; at the walls %.4g dissipated, %.4g injected by the vibrating "
+                      "wall; potential energy U = -sum m g.r %.4g (means per replica)",
+                      static_cast<double>(wall_collisions) * per, wall_lost * per, wall_given * per, potential * per);
+        s.line("walls", b);
+    }
     std::snprintf(b, sizeof b, "%.3g collisions in %.1f s of wall time (%.3g per second)", static_cast<double>(collisions),
                   out.wall_seconds, static_cast<double>(collisions) / std::max(out.wall_seconds, 1e-9));
     s.line("run", b);

@@ -77,6 +77,11 @@ std::string results_csv(const Scene& scene, const std::vector<ReplicaResult>& re
     bool rough = false;
     for (const ReplicaResult& r : reps) rough = rough || r.config.tangential_restitution > -1 || r.counters.rotational_energy != 0;
     if (rough) results += ",rotational_energy [mass*length^2/time^2]";
+    bool walls = false;
+    for (const ReplicaResult& r : reps) walls = walls || has_walls_or_gravity(r.config);
+    if (walls)
+        results += ",wall_collisions [count],energy_dissipated_walls [mass*length^2/time^2],"
+                   "energy_injected_walls [mass*length^2/time^2],potential_energy [mass*length^2/time^2]";
     for (const std::string& k : keys) {
         const std::string mname = k.substr(0, k.find('.'));
         std::string unit;
@@ -91,6 +96,9 @@ std::string results_csv(const Scene& scene, const std::vector<ReplicaResult>& re
                    std::to_string(c.collisions) + "," + std::to_string(c.kicks) + "," + std::to_string(c.events) + "," +
                    shortest(c.energy_injected) + "," + shortest(c.energy_dissipated) + "," + shortest(c.balance());
         if (rough) results += "," + shortest(c.rotational_energy);
+        if (walls)
+            results += "," + std::to_string(c.wall_collisions) + "," + shortest(c.energy_dissipated_walls) + "," +
+                       shortest(c.energy_injected_walls) + "," + shortest(c.potential_energy);
         const auto s = r.scalars();
         for (const std::string& k : keys) {
             auto it = s.find(k);
@@ -134,6 +142,13 @@ Json replicas_json(const std::vector<ReplicaResult>& reps) {
                                 {"balance", c.balance()},
                                 {"relative", number(c.energy_injected > 0 ? std::fabs(c.balance()) / c.energy_injected : NAN)}};
         if (c.rotational_energy != 0) rj["energy_balance"]["final_rotational"] = c.rotational_energy;
+        if (has_walls_or_gravity(r.config)) {
+            rj["energy_balance"]["initial_potential"] = c.initial_potential_energy;
+            rj["energy_balance"]["final_potential"] = c.potential_energy;
+            rj["energy_balance"]["dissipated_walls"] = c.energy_dissipated_walls;
+            rj["energy_balance"]["injected_walls"] = c.energy_injected_walls;
+            rj["wall_collisions"] = c.wall_collisions;
+        }
         replicas.push_back(rj);
     }
     return replicas;

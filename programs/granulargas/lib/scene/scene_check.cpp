@@ -42,6 +42,16 @@ std::string config_key(const std::string& field) {
         {"inertia", "collision.inertia"},
         {"restitution_law", "collision.restitution_law"},
         {"viscoelastic_delta", "collision.viscoelastic_delta"},
+        {"boundary_x", "walls.x"},
+        {"boundary_y", "walls.y"},
+        {"wall_restitution", "walls.restitution"},
+        {"wall_elastic_speed", "walls.elastic_speed"},
+        {"vibrating_wall", "walls.vibrating"},
+        {"vibration_amplitude", "walls.vibration_amplitude"},
+        {"vibration_frequency", "walls.vibration_frequency"},
+        {"vibration_phase", "walls.vibration_phase"},
+        {"gravity_x", "gravity.x"},
+        {"gravity_y", "gravity.y"},
     };
     for (const auto& [f, key] : keys)
         if (field == f) return key;

@@ -26,6 +26,8 @@ const std::vector<std::string> kPositions{"random", "square_lattice", "hex_latti
 const std::vector<std::string> kLaws{"constant", "viscoelastic"};
 const std::vector<std::string> kVelocities{"maxwell", "at_rest", "file"};
 const std::vector<std::string> kUnits{"time", "collisions"};
+const std::vector<std::string> kBoundaries{"periodic", "walls"};  // index = gg_boundary
+const std::vector<std::string> kWalls{"none", "x_low", "x_high", "y_low", "y_high"};  // index = gg_wall
 
 nlohmann::ordered_json span_value(const Span& s) {
     if (s.collisions) return static_cast<int64_t>(s.value);
@@ -251,18 +253,69 @@ void trajectory_keys(KeyAdder& add) {
         [](const Scene& s) { return nlohmann::ordered_json(s.trajectory.replica); });
 }
 
+void wall_keys(KeyAdder& add) {
+    auto boundary = [&](const std::string& path, int32_t gg_config::*field, const char* axis) {
+        add(path, "choice: periodic, walls", "",
+            std::string("What bounds the box along ") + axis + ": periodic (the paper's), or a flat hard wall at " + axis +
+                " = 0 and " + axis + " = L (docs/walls.md).",
+            [field](Scene& s, const toml::node& n, const std::string& key) {
+                const std::string c = read_choice(n, key, kBoundaries);
+                s.config.*field = static_cast<int32_t>(std::find(kBoundaries.begin(), kBoundaries.end(), c) - kBoundaries.begin());
+            },
+            [field](const Scene& s) { return nlohmann::ordered_json(kBoundaries.at(static_cast<size_t>(s.config.*field))); });
+    };
+    auto real = [&](const std::string& path, double gg_config::*field, const std::string& unit, double lo, double hi,
+                    bool lo_open, bool hi_open, const std::string& doc) {
+        add(path, "float", unit, doc,
+            [=](Scene& s, const toml::node& n, const std::string& key) { s.config.*field = real_in(n, key, lo, hi, lo_open, hi_open); },
+            [field](const Scene& s) { return nlohmann::ordered_json(s.config.*field); });
+    };
+    boundary("walls.x", &gg_config::boundary_x, "x");
+    boundary("walls.y", &gg_config::boundary_y, "y");
+    real("walls.restitution", &gg_config::wall_restitution, "", 0, 1, false, false,
+         "Normal restitution e_w of the walls, in [0, 1]; tangential velocity and spin are kept.");
+    real("walls.elastic_speed", &gg_config::wall_elastic_speed, "length/time", 0, kInf, false, true,
+         "Impacts on a wall slower than this are elastic (against a disk's collapse on an inelastic floor); 0 = off.");
+    add("walls.vibrating", "choice: none, x_low, x_high, y_low, y_high", "",
+        "The wall that vibrates, displaced inward by A (1 + sin(phase + omega t)); y_low is a vibrated bed's floor.",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            const std::string c = read_choice(n, key, kWalls);
+            s.config.vibrating_wall = static_cast<int32_t>(std::find(kWalls.begin(), kWalls.end(), c) - kWalls.begin());
+        },
+        [](const Scene& s) { return nlohmann::ordered_json(kWalls.at(static_cast<size_t>(s.config.vibrating_wall))); });
+    real("walls.vibration_amplitude", &gg_config::vibration_amplitude, "length", 0, kInf, false, true,
+         "Amplitude A >= 0 of the vibrating wall (2 A + the largest diameter below L / 2).");
+    real("walls.vibration_frequency", &gg_config::vibration_frequency, "radian/time", 0, kInf, false, true,
+         "Angular frequency omega >= 0 of the vibrating wall.");
+    real("walls.vibration_phase", &gg_config::vibration_phase, "radian", -kInf, kInf, true, true,
+         "Phase of the vibrating wall at t = 0.");
+    real("gravity.x", &gg_config::gravity_x, "length/time^2", -kInf, kInf, true, true,
+         "x component of the uniform acceleration g; nonzero only when walls.x = \"walls\".");
+    real("gravity.y", &gg_config::gravity_y, "length/time^2", -kInf, kInf, true, true,
+         "y component of g (e.g. -1 for a bed on its floor); nonzero only when walls.y = \"walls\".");
+}
+
 }  // namespace
+
+bool default_when_periodic(const std::string& path) {
+    return path.rfind("walls.", 0) == 0 || path.rfind("gravity.", 0) == 0;
+}
 
 const std::vector<Key>& keys() {
     static const std::vector<Key> k = [] {
         std::vector<Key> v;
         KeyAdder add{v};
-        for (void (*section)(KeyAdder&) : {identity_keys, system_keys, collision_keys, drive_keys, initial_keys, run_keys,
-                                           output_keys, trajectory_keys})
+        for (void (*section)(KeyAdder&) : {identity_keys, system_keys, collision_keys, drive_keys, wall_keys, initial_keys,
+                                           run_keys, output_keys, trajectory_keys})
             section(add);
         return v;
     }();
     return k;
+}
+
+bool left_out(const Key& k, const Scene& s) {
+    static const Scene defaults;
+    return default_when_periodic(k.path) && k.write(s) == k.write(defaults);
 }
 
 const Key* find_key(const std::string& path) {

@@ -22,7 +22,7 @@ using Given = std::map<std::string, const toml::node*>;
 
 // Every key of the table but `measure`, into s; `given` records which.
 void read_keys(const toml::table& table, Scene& s, Given& given) {
-    const std::set<std::string> sections{"system", "collision", "drive", "initial", "run", "output", "checkpoint", "trajectory"};
+    const std::set<std::string> sections{"system", "collision", "drive", "walls", "gravity", "initial", "run", "output", "checkpoint", "trajectory"};
     for (const auto& [k, node] : table) {
         const std::string key(k.str());
         if (key == "measure" || key == "species") continue;
@@ -46,7 +46,8 @@ void read_keys(const toml::table& table, Scene& s, Given& given) {
         const Key* def = find_key(key);
         if (!def || key.find('.') != std::string::npos)
             fail_at(k.source(), key,
-                    "unknown key; a scene has name, seed, [system], [collision], [drive], [initial], [run], [output], "
+                    "unknown key; a scene has name, seed, [system], [collision], [drive], [walls], [gravity], [initial], [run], "
+                    "[output], "
                     "[checkpoint], [trajectory], [[species]] and [[measure]]");
         def->read(s, node, key);
         given[key] = &node;
@@ -101,7 +102,7 @@ void check_rules(const toml::table& table, Scene& s, Given& given) {
     if (!s.checkpoint_file.empty()) {
         for (const auto& [path, node] : given) {
             const bool system = path.rfind("system.", 0) == 0 || path.rfind("drive.", 0) == 0 ||
-                                path.rfind("collision.", 0) == 0;
+                                path.rfind("collision.", 0) == 0 || default_when_periodic(path);
             const bool init = path == "initial.positions" || path == "initial.velocities" || path == "initial.kT" ||
                               path == "initial.file" || path == "seed";
             if (system || init)

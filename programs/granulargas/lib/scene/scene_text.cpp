@@ -15,6 +15,7 @@ namespace ggp {
 nlohmann::ordered_json scene_to_json(const Scene& s) {
     nlohmann::ordered_json j = nlohmann::ordered_json::object();
     for (const Key& k : keys()) {
+        if (left_out(k, s)) continue;
         const size_t dot = k.path.find('.');
         if (dot == std::string::npos)
             j[k.path] = k.write(s);
@@ -117,6 +118,7 @@ std::string emit_toml(const toml::table& root) {
 std::string scene_to_toml(const Scene& s) {
     toml::table root;
     for (const Key& k : keys()) {
+        if (left_out(k, s)) continue;
         const nlohmann::ordered_json v = k.write(s);
         const bool is_float = k.type == "float";
         const size_t dot = k.path.find('.');
@@ -127,7 +129,7 @@ std::string scene_to_toml(const Scene& s) {
             if (!root.contains(sec)) root.insert(sec, toml::table{});
             // A checkpoint start must not repeat the system it carries.
             if (!s.checkpoint_file.empty() &&
-                (sec == "system" || sec == "drive" || sec == "collision" ||
+                (sec == "system" || sec == "drive" || sec == "collision" || default_when_periodic(k.path) ||
                  (sec == "initial" && k.path != "initial.checkpoint")))
                 continue;
             if (k.path == "system.diameter" && s.config.diameter <= 0) continue;
