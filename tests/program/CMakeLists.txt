@@ -28,6 +28,8 @@ set_tests_properties(program_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 gg_program_test(program_resume ${GG_PY} ${here}/check_resume.py ${GG_EXE} ${here}/scenes/resume.toml)
 gg_program_test(program_mixtures ${GG_PY} ${here}/check_mixtures.py ${GG_EXE} ${here}/scenes/mixture.toml
                 ${PROJECT_SOURCE_DIR}/programs/granulargas/examples)
+gg_program_test(program_walls ${GG_PY} ${here}/check_walls.py ${GG_EXE}
+                ${PROJECT_SOURCE_DIR}/programs/granulargas/examples)
 gg_program_test(program_signals ${GG_PY} ${here}/check_signals.py ${GG_EXE})
 gg_program_test(program_trajectory ${GG_PY} ${here}/check_trajectory.py ${GG_EXE} ${here}/scenes/trajectory.toml)
 gg_program_test(program_trajectory_mixture ${GG_PY} ${here}/check_trajectory.py ${GG_EXE}

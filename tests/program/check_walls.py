@@ -1,0 +1,134 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Walls, gravity and the vibrating wall in scene files: the keys accepted
+and the resolved scene read back to itself; the example vibrated bed run,
+its results.csv and run.json carrying the wall counters and the potential
+energy, and its energy balance (with the potential energy) closing; a
+periodic scene's outputs without any of them; each bad value refused by
+name with FILE:LINE:COL, also those only the library refuses.
+Usage: check_walls.py GRANULARGAS EXAMPLES_DIR"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+program, examples = (os.path.abspath(a) for a in sys.argv[1:3])
+work = tempfile.mkdtemp()
+failures = []
+
+
+def run(*args, expect=0):
+    p = subprocess.run([program, *args], capture_output=True, text=True, timeout=300, cwd=work)
+    if p.returncode != expect:
+        failures.append(f"{args}: exit {p.returncode}, expected {expect}: {p.stderr.strip()}")
+    return p
+
+
+def write(name, text):
+    path = os.path.join(work, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+# 1. The example bed: accepted, and its resolved scene reads back to itself.
+bed = os.path.join(examples, "vibrated_bed.toml")
+first = run("run", bed, "--check").stdout
+if run("run", write("resolved.toml", first), "--check").stdout != first:
+    failures.append("the resolved vibrated bed does not read back to itself")
+for piece in ("[walls]", 'x = "walls"', 'vibrating = "y_low"', "vibration_amplitude = 0.2", "[gravity]", "y = -1.0"):
+    if piece not in first:
+        failures.append(f"the resolved bed lacks {piece}")
+
+# 2. It runs; its outputs have the walls' fields, and they add up.
+p = run("run", bed, "-o", "bed")
+for piece in ("walls", "wall collisions per replica", "injected by the vibrating wall", "E0 + U0 + injected"):
+    if piece not in p.stdout:
+        failures.append(f"the printed summary lacks {piece!r}")
+with open(os.path.join(work, "bed", "results.csv")) as f:
+    rows = list(csv.DictReader(f))
+cols = {c.split(" [")[0]: c for c in rows[0]} if rows else {}
+for c in ("wall_collisions", "energy_dissipated_walls", "energy_injected_walls", "potential_energy"):
+    if c not in cols:
+        failures.append(f"results.csv of the bed lacks {c}")
+with open(os.path.join(work, "bed", "run.json")) as f:
+    rj = json.load(f)
+scene = rj["scene"]
+m, g, n, box = scene["system"]["mass"], scene["gravity"]["y"], scene["system"]["n_particles"], scene["system"]["box_length"]
+for r in rj["replicas"]:
+    eb = r["energy_balance"]
+    for k in ("initial_potential", "final_potential", "dissipated_walls", "injected_walls"):
+        if k not in eb:
+            failures.append(f"replica {r['replica']}: run.json energy_balance lacks {k}")
+    if not r.get("wall_collisions", 0) > 0:
+        failures.append(f"replica {r['replica']}: no wall collisions")
+    if not eb.get("injected_walls", 0) > 0 or abs(eb["injected_walls"] - eb["injected"]) > 1e-9 * eb["injected"]:
+        failures.append(f"replica {r['replica']}: the floor's work {eb.get('injected_walls')} is not all the injected energy {eb['injected']} (no kicks)")
+    if not 0 < eb.get("dissipated_walls", -1) < eb["dissipated"]:
+        failures.append(f"replica {r['replica']}: wall dissipation {eb.get('dissipated_walls')} not in (0, {eb['dissipated']})")
+    # U = -sum m g y: the mean height U / (N m |g|) lies inside the box.
+    h = eb.get("final_potential", 0) / (n * m * abs(g))
+    if not 0.5 < h < box - 0.5:
+        failures.append(f"replica {r['replica']}: mean height {h} from U is outside the box")
+    # Without the potential energy the balance would be off by U - U0 (hundreds here).
+    if abs(eb["balance"]) > 1e-9 * eb["injected"]:
+        failures.append(f"replica {r['replica']}: energy balance {eb['balance']} of {eb['injected']} injected")
+    if abs(eb["final_potential"] - eb["initial_potential"]) < 1e-3:
+        failures.append(f"replica {r['replica']}: the potential energy did not change: the balance test would not see it")
+for row in rows:
+    if int(row[cols["wall_collisions"]]) != next(r["wall_collisions"] for r in rj["replicas"] if r["replica"] == int(row["replica"])):
+        failures.append("results.csv and run.json disagree on wall_collisions")
+
+# 3. A periodic scene: none of it.
+per = run("run", write("periodic.toml", "[system]\nn_particles = 64\n[run]\nburn_in = 0.5\nduration = 0.5\nreplicas = 1\n"),
+          "-o", "periodic")
+with open(os.path.join(work, "periodic", "results.csv")) as f:
+    header = f.readline()
+with open(os.path.join(work, "periodic", "scene.toml")) as f:
+    ptoml = f.read()
+with open(os.path.join(work, "periodic", "run.json")) as f:
+    pj = json.load(f)
+if "wall" in header or "potential" in header:
+    failures.append("a periodic scene's results.csv has wall columns: " + header)
+if "[walls]" in ptoml or "[gravity]" in ptoml or "walls" in pj["scene"] or "gravity" in pj["scene"]:
+    failures.append("a periodic scene's scene.toml or run.json has walls or gravity keys")
+if "initial_potential" in pj["replicas"][0]["energy_balance"] or "walls" in per.stdout.split("energy balance")[1].split("\n")[1]:
+    failures.append("a periodic scene reports walls")
+
+# 4. Refused by name, with the position.
+WALLED = "[walls]\ny = \"walls\"\n"
+BAD = [
+    ("[walls]\nx = \"wall\"\n", ["bad.toml:2:5: walls.x: \"wall\" is not one of periodic, walls"]),
+    ("[walls]\nrestitution = 1.5\n", ["bad.toml:2:15: walls.restitution: 1.5 is outside [0, 1]"]),
+    ("[walls]\nelastic_speed = -1.0\n", ["bad.toml:2:17: walls.elastic_speed: -1 is outside [0, inf)"]),
+    ("[walls]\nvibrating = \"floor\"\n", ["bad.toml:2:13: walls.vibrating: \"floor\" is not one of none, x_low"]),
+    ("[walls]\nvibration_amplitude = -0.1\n", ["walls.vibration_amplitude: -0.1 is outside [0, inf)"]),
+    ("[walls]\nvibration_frequency = inf\n", ["walls.vibration_frequency: inf is outside [0, inf)"]),
+    ("[walls]\nvibration_phase = nan\n", ["walls.vibration_phase: nan is not allowed here"]),
+    ("[walls]\nfloor = 1\n", ["bad.toml:2:1: walls.floor: unknown key; [walls] has: x, y, restitution"]),
+    ("[gravity]\ny = inf\n", ["bad.toml:2:5: gravity.y: inf is outside (-inf, inf)"]),
+    ("[gravity]\nz = 1.0\n", ["bad.toml:2:1: gravity.z: unknown key; [gravity] has: x, y"]),
+    # The library's refusals, named by their scene key.
+    ("[gravity]\ny = -1.0\n", ["bad.toml:2:5: gravity.y:", "periodic axis"]),
+    (WALLED + "[gravity]\nx = 1.0\n", ["bad.toml:4:5: gravity.x:", "periodic axis"]),
+    (WALLED + "vibrating = \"x_low\"\n", ["bad.toml:3:13: walls.vibrating:", "periodic"]),
+    (WALLED + "vibrating = \"y_low\"\nvibration_amplitude = 0.4\nvibration_frequency = 1.0\n",
+     ["bad.toml:4:23: walls.vibration_amplitude:"]),
+    (WALLED + "vibrating = \"y_low\"\nvibration_amplitude = 0.01\nvibration_frequency = 1e300\n",
+     ["bad.toml:5:23: walls.vibration_frequency:"]),
+    ("[initial]\ncheckpoint = \"x.ggck\"\n[run]\nreplicas = 1\n[walls]\ny = \"walls\"\n",
+     ["bad.toml:6:5: walls.y: not allowed with initial.checkpoint"]),
+]
+for text, pieces in BAD:
+    path = write("bad.toml", text)
+    p = run("run", path, "--check", expect=2)
+    for piece in pieces:
+        if piece not in p.stderr:
+            failures.append(f"{text!r}: {piece!r} not in: {p.stderr.strip()}")
+
+for f in failures:
+    print("FAIL:", f)
+print(f"{len(failures)} failures")
+sys.exit(1 if failures else 0)
