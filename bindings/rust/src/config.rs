@@ -53,6 +53,14 @@ c_enum!(
     InitVelocities { Maxwell = 0, AtRest = 1 }
 );
 c_enum!(
+    /// `gg_boundary`: what bounds the box along one axis (docs/walls.md).
+    Boundary { Periodic = 0, Walls = 1 }
+);
+c_enum!(
+    /// `gg_wall`: which wall vibrates.
+    Wall { None = 0, XLow = 1, XHigh = 2, YLow = 3, YHigh = 4 }
+);
+c_enum!(
     /// `gg_frame`: the frame velocities are reported in.
     Frame { Lab = 0, Com = 1 }
 );
@@ -153,6 +161,20 @@ impl Config {
         viscoelastic_delta, get_viscoelastic_delta, viscoelastic_delta: f64;
         /// q = I / (m r^2) in (0, 1] of every disk (rough disks).
         inertia, get_inertia, inertia: f64;
+        /// e_w in [0, 1], the walls' normal restitution (docs/walls.md).
+        wall_restitution, get_wall_restitution, wall_restitution: f64;
+        /// u_e >= 0 (velocity): impacts on a wall slower than u_e are elastic; 0 = off.
+        wall_elastic_speed, get_wall_elastic_speed, wall_elastic_speed: f64;
+        /// g_x (length / time^2), nonzero only along a walled axis.
+        gravity_x, get_gravity_x, gravity_x: f64;
+        /// g_y (length / time^2), nonzero only along a walled axis.
+        gravity_y, get_gravity_y, gravity_y: f64;
+        /// A >= 0 (length) of the vibrating wall.
+        vibration_amplitude, get_vibration_amplitude, vibration_amplitude: f64;
+        /// omega >= 0 (radians / time) of the vibrating wall.
+        vibration_frequency, get_vibration_frequency, vibration_frequency: f64;
+        /// The vibrating wall's phase at t = 0 (radians).
+        vibration_phase, get_vibration_phase, vibration_phase: f64;
     }
     enum_setters! {
         /// The rotation policy.
@@ -169,6 +191,12 @@ impl Config {
         init_velocities, get_init_velocities, init_velocities: InitVelocities;
         /// The restitution law (Host needs a law set on the C handle).
         restitution_law, get_restitution_law, restitution_law: RestitutionLaw;
+        /// What bounds the box along x.
+        boundary_x, get_boundary_x, boundary_x: Boundary;
+        /// What bounds the box along y.
+        boundary_y, get_boundary_y, boundary_y: Boundary;
+        /// The wall that vibrates (on a walled axis).
+        vibrating_wall, get_vibrating_wall, vibrating_wall: Wall;
     }
 
     /// The disk diameter sigma > 0 (the area fraction is then derived).

@@ -118,8 +118,8 @@ pub use lifetime::leaked_simulations;
 pub use sim_measures::AttachedMeasure;
 
 pub use config::{
-    CollisionModel, ComPolicy, Config, Drive, Frame, InitPositions, InitVelocities, KickDistribution, Kind,
-    RestitutionLaw, RotationPolicy, Window,
+    Boundary, CollisionModel, ComPolicy, Config, Drive, Frame, InitPositions, InitVelocities, KickDistribution, Kind,
+    RestitutionLaw, RotationPolicy, Wall, Window,
 };
 pub use error::{status_string, version, version_number, Error, Result, Status};
 pub use fit::{fit_collision_rate, fit_power_law, Fit};

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Walls, gravity and the vibrating wall through the safe layer (0.4
+// fields): the configuration's setters reach the library and come back
+// from a live simulation; a vibrated bed counts wall collisions, the
+// floor's work and the walls' dissipation, and its energy balance closes
+// with the potential energy; bad values are refused with the library's
+// status.
+use granulargas::{Boundary, Config, Drive, Sim, Status, Wall};
+
+fn bed() -> Config {
+    Config::default()
+        .particles(100)
+        .box_length(30.0)
+        .diameter(1.0)
+        .mass(1.0)
+        .restitution(0.9)
+        .rotation_max(0.0)
+        .tc_time(1e-4)
+        .drive(Drive::None)
+        .init_kt(1.0)
+        .boundary_x(Boundary::Walls)
+        .boundary_y(Boundary::Walls)
+        .wall_restitution(0.9)
+        .wall_elastic_speed(0.01)
+        .gravity_y(-1.0)
+        .vibrating_wall(Wall::YLow)
+        .vibration_amplitude(0.2)
+        .vibration_frequency(5.0)
+        .vibration_phase(0.5)
+        .seed(7)
+}
+
+#[test]
+fn the_wall_fields_reach_the_library() {
+    let sim = Sim::new(&bed()).unwrap();
+    let c = sim.config().unwrap();
+    assert_eq!((c.get_boundary_x(), c.get_boundary_y()), (Some(Boundary::Walls), Some(Boundary::Walls)));
+    assert_eq!(c.get_vibrating_wall(), Some(Wall::YLow));
+    assert_eq!((c.get_wall_restitution(), c.get_wall_elastic_speed()), (0.9, 0.01));
+    assert_eq!((c.get_gravity_x(), c.get_gravity_y()), (0.0, -1.0));
+    assert_eq!(
+        (c.get_vibration_amplitude(), c.get_vibration_frequency(), c.get_vibration_phase()),
+        (0.2, 5.0, 0.5)
+    );
+    let d = Config::default();
+    assert_eq!((d.get_boundary_x(), d.get_vibrating_wall()), (Some(Boundary::Periodic), Some(Wall::None)));
+    assert_eq!((d.get_wall_restitution(), d.get_gravity_y()), (1.0, 0.0));
+}
+
+#[test]
+fn a_vibrated_bed_balances_with_its_potential_energy() {
+    let mut sim = Sim::new(&bed()).unwrap();
+    let s0 = sim.stats().unwrap();
+    assert!(s0.potential_energy > 0.0, "disks above the floor under g = -y");
+    assert!(sim.advance_time(20.0).unwrap());
+    let s = sim.stats().unwrap();
+    assert!(s.wall_collisions > 100, "{} wall collisions", s.wall_collisions);
+    // No kicks: the floor does all the work.
+    assert!(s.energy_injected_walls > 0.0);
+    assert!((s.energy_injected - s.energy_injected_walls).abs() <= 1e-12 * s.energy_injected);
+    assert!(s.energy_dissipated_walls > 0.0 && s.energy_dissipated_walls < s.energy_dissipated);
+    // The mean height U / (N m g) inside the box, every centre a radius from the walls.
+    let h = s.potential_energy / 100.0;
+    assert!((0.5..29.5).contains(&h), "mean height {h}");
+    for xy in sim.positions().unwrap().chunks(2) {
+        assert!(xy.iter().all(|u| (0.5 - 1e-9..=29.5 + 1e-9).contains(u)), "{xy:?}");
+    }
+    let before = s0.kinetic_energy + s0.rotational_energy + s0.potential_energy;
+    let after = s.kinetic_energy + s.rotational_energy + s.potential_energy;
+    let change = (s.energy_injected - s.energy_dissipated) - (s0.energy_injected - s0.energy_dissipated);
+    assert!((after - before - change).abs() <= 1e-9 * s.energy_injected, "{} vs {}", after - before, change);
+    // Without the potential energy it would not close: the check can fail.
+    assert!((s.potential_energy - s0.potential_energy).abs() > 1e-3 * s.energy_injected);
+}
+
+#[test]
+fn bad_wall_values_are_refused() {
+    let refused = |c: Config| Sim::new(&c).err().expect("accepted").status;
+    assert_eq!(refused(Config::default().gravity_y(-1.0)), Status::InvalidArgument);
+    assert_eq!(refused(Config::default().boundary_y(Boundary::Walls).wall_restitution(1.5)), Status::OutOfRange);
+    assert_eq!(refused(Config::default().boundary_y(Boundary::Walls).wall_elastic_speed(-1.0)), Status::OutOfRange);
+    assert_eq!(refused(Config::default().boundary_y(Boundary::Walls).gravity_y(f64::NAN)), Status::NotFinite);
+    let e = Sim::new(&bed().vibration_amplitude(20.0)).err().expect("accepted");
+    assert_eq!(e.status, Status::OutOfRange);
+    assert!(e.message.contains("vibration_amplitude"), "{}", e.message);
+    // The vibrating wall on a periodic axis.
+    assert!(Sim::new(&bed().boundary_x(Boundary::Periodic).vibrating_wall(Wall::XLow)).is_err());
+}
