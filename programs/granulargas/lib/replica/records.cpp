@@ -2,6 +2,7 @@
 #include "replica/records.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "base/atomic_file.hpp"
 
@@ -92,6 +93,18 @@ Counters counters_from_json(const nlohmann::ordered_json& j) {
     return c;
 }
 
+namespace {
+// The walls' and gravity's fields of gg_config (since 0.4), by name.
+const std::pair<const char*, int32_t gg_config::*> kWallInts[] = {
+    {"boundary_x", &gg_config::boundary_x}, {"boundary_y", &gg_config::boundary_y},
+    {"vibrating_wall", &gg_config::vibrating_wall}};
+const std::pair<const char*, double gg_config::*> kWallReals[] = {
+    {"wall_restitution", &gg_config::wall_restitution},       {"wall_elastic_speed", &gg_config::wall_elastic_speed},
+    {"gravity_x", &gg_config::gravity_x},                     {"gravity_y", &gg_config::gravity_y},
+    {"vibration_amplitude", &gg_config::vibration_amplitude}, {"vibration_frequency", &gg_config::vibration_frequency},
+    {"vibration_phase", &gg_config::vibration_phase}};
+}  // namespace
+
 nlohmann::ordered_json config_to_json(const gg_config& c) {
     nlohmann::ordered_json j = {{"n_particles", c.n_particles},         {"box_length", c.box_length},
             {"diameter", c.diameter},               {"area_fraction", c.area_fraction},
@@ -104,16 +117,8 @@ nlohmann::ordered_json config_to_json(const gg_config& c) {
             {"seed", c.seed},                       {"tc_time", c.tc_time}};
     // Periodic scenes' records stay as they were.
     if (has_walls_or_gravity(c)) {
-        j["boundary_x"] = c.boundary_x;
-        j["boundary_y"] = c.boundary_y;
-        j["wall_restitution"] = c.wall_restitution;
-        j["wall_elastic_speed"] = c.wall_elastic_speed;
-        j["gravity_x"] = c.gravity_x;
-        j["gravity_y"] = c.gravity_y;
-        j["vibrating_wall"] = c.vibrating_wall;
-        j["vibration_amplitude"] = c.vibration_amplitude;
-        j["vibration_frequency"] = c.vibration_frequency;
-        j["vibration_phase"] = c.vibration_phase;
+        for (const auto& [name, field] : kWallInts) j[name] = c.*field;
+        for (const auto& [name, field] : kWallReals) j[name] = c.*field;
     }
     return j;
 }
@@ -139,16 +144,8 @@ gg_config config_from_json(const nlohmann::ordered_json& j) {
     c.init_kT = j.at("init_kT").get<double>();
     c.seed = j.at("seed").get<uint64_t>();
     c.tc_time = j.at("tc_time").get<double>();
-    c.boundary_x = j.value("boundary_x", c.boundary_x);
-    c.boundary_y = j.value("boundary_y", c.boundary_y);
-    c.wall_restitution = j.value("wall_restitution", c.wall_restitution);
-    c.wall_elastic_speed = j.value("wall_elastic_speed", c.wall_elastic_speed);
-    c.gravity_x = j.value("gravity_x", c.gravity_x);
-    c.gravity_y = j.value("gravity_y", c.gravity_y);
-    c.vibrating_wall = j.value("vibrating_wall", c.vibrating_wall);
-    c.vibration_amplitude = j.value("vibration_amplitude", c.vibration_amplitude);
-    c.vibration_frequency = j.value("vibration_frequency", c.vibration_frequency);
-    c.vibration_phase = j.value("vibration_phase", c.vibration_phase);
+    for (const auto& [name, field] : kWallInts) c.*field = j.value(name, c.*field);
+    for (const auto& [name, field] : kWallReals) c.*field = j.value(name, c.*field);
     return c;
 }
 
