@@ -2,6 +2,7 @@
 #include "replica/records.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "base/atomic_file.hpp"
 
@@ -57,6 +58,14 @@ nlohmann::ordered_json counters_to_json(const Counters& c) {
             {"energy_dissipated", c.energy_dissipated}};
     // Smooth disks have none: their records stay as they were.
     if (c.rotational_energy != 0) j["rotational_energy"] = c.rotational_energy;
+    // Nor have periodic scenes walls or gravity.
+    if (c.wall_collisions != 0 || c.potential_energy != 0 || c.initial_potential_energy != 0) {
+        j["wall_collisions"] = c.wall_collisions;
+        j["energy_dissipated_walls"] = c.energy_dissipated_walls;
+        j["energy_injected_walls"] = c.energy_injected_walls;
+        j["potential_energy"] = c.potential_energy;
+        j["initial_potential_energy"] = c.initial_potential_energy;
+    }
     return j;
 }
 
@@ -76,11 +85,28 @@ Counters counters_from_json(const nlohmann::ordered_json& j) {
     c.energy_injected = j.at("energy_injected").get<double>();
     c.energy_dissipated = j.at("energy_dissipated").get<double>();
     c.rotational_energy = j.value("rotational_energy", 0.0);
+    c.wall_collisions = j.value("wall_collisions", int64_t{0});
+    c.energy_dissipated_walls = j.value("energy_dissipated_walls", 0.0);
+    c.energy_injected_walls = j.value("energy_injected_walls", 0.0);
+    c.potential_energy = j.value("potential_energy", 0.0);
+    c.initial_potential_energy = j.value("initial_potential_energy", 0.0);
     return c;
 }
 
+namespace {
+// The walls' and gravity's fields of gg_config (since 0.4), by name.
+const std::pair<const char*, int32_t gg_config::*> kWallInts[] = {
+    {"boundary_x", &gg_config::boundary_x}, {"boundary_y", &gg_config::boundary_y},
+    {"vibrating_wall", &gg_config::vibrating_wall}};
+const std::pair<const char*, double gg_config::*> kWallReals[] = {
+    {"wall_restitution", &gg_config::wall_restitution},       {"wall_elastic_speed", &gg_config::wall_elastic_speed},
+    {"gravity_x", &gg_config::gravity_x},                     {"gravity_y", &gg_config::gravity_y},
+    {"vibration_amplitude", &gg_config::vibration_amplitude}, {"vibration_frequency", &gg_config::vibration_frequency},
+    {"vibration_phase", &gg_config::vibration_phase}};
+}  // namespace
+
 nlohmann::ordered_json config_to_json(const gg_config& c) {
-    return {{"n_particles", c.n_particles},         {"box_length", c.box_length},
+    nlohmann::ordered_json j = {{"n_particles", c.n_particles},         {"box_length", c.box_length},
             {"diameter", c.diameter},               {"area_fraction", c.area_fraction},
             {"mass", c.mass},                       {"restitution", c.restitution},
             {"rotation_max", c.rotation_max},       {"rotation_policy", c.rotation_policy},
@@ -89,6 +115,12 @@ nlohmann::ordered_json config_to_json(const gg_config& c) {
             {"com_policy", c.com_policy},           {"init_positions", c.init_positions},
             {"init_velocities", c.init_velocities}, {"init_kT", c.init_kT},
             {"seed", c.seed},                       {"tc_time", c.tc_time}};
+    // Periodic scenes' records stay as they were.
+    if (has_walls_or_gravity(c)) {
+        for (const auto& [name, field] : kWallInts) j[name] = c.*field;
+        for (const auto& [name, field] : kWallReals) j[name] = c.*field;
+    }
+    return j;
 }
 
 gg_config config_from_json(const nlohmann::ordered_json& j) {
@@ -112,6 +144,8 @@ gg_config config_from_json(const nlohmann::ordered_json& j) {
     c.init_kT = j.at("init_kT").get<double>();
     c.seed = j.at("seed").get<uint64_t>();
     c.tc_time = j.at("tc_time").get<double>();
+    for (const auto& [name, field] : kWallInts) c.*field = j.value(name, c.*field);
+    for (const auto& [name, field] : kWallReals) c.*field = j.value(name, c.*field);
     return c;
 }
 
