@@ -252,6 +252,18 @@ static void test_refused(void** state) {
     assert_create_refused(&c, GG_ERR_NOT_FINITE, "gravity_y");
     c.gravity_y = -1e300;
     assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "gravity_y");
+    /* A driven scene whose disks would fall more than the box in one kick
+       period (a fuzzed checkpoint with |g| T^2 = 4e264 L went non-finite);
+       half the box per period is a scene. */
+    c = walled_config(0, 1, 1);
+    c.drive = GG_DRIVE_PERIODIC;
+    c.kick_period = 0.002;
+    c.gravity_y = -2.0 * c.box_length / (c.kick_period * c.kick_period);
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "gravity_y");
+    c.gravity_y = -0.5 * c.box_length / (c.kick_period * c.kick_period);
+    gg_sim* driven = NULL;
+    assert_gg_ok(gg_sim_create(&c, &driven));
+    gg_sim_destroy(driven);
     c = walled_config(0, 1, 1);
     c.gravity_x = -1.0;  /* x is periodic */
     assert_create_refused(&c, GG_ERR_INVALID_ARGUMENT, "gravity_x");

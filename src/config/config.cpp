@@ -275,6 +275,16 @@ Failure check_boundary(const gg_config& c, const MixtureShape& shape, double sig
                         names[k]);
     if (Failure v = check_vibration(c, shape, sigma); v.failed()) return v;
     const double n = static_cast<double>(c.n_particles), L = c.box_length;
+    // A driven scene's positions are kept from the epoch of the last kick,
+    // r(e) = r - v (t - e) + g (t - e)^2 / 2: a drop over one period far
+    // beyond the box would leave r(e) so far away that the positions lose
+    // their bits (a fuzzed checkpoint with |g| T^2 = 1e264 L went non-finite).
+    const double drop = (std::fabs(g[0]) + std::fabs(g[1])) * c.kick_period * c.kick_period;
+    if (c.drive != GG_DRIVE_NONE && !(drop <= L))
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "config.gravity_x, gravity_y: |g| T^2 = " + num(drop) + " exceeds the box length " + num(L) +
+                        ": a disk would fall more than the box in one kick period",
+                    g[0] != 0.0 ? "gravity_x" : "gravity_y");
     const double fall = n * c.mass * shape.m_max * (std::fabs(g[0]) + std::fabs(g[1])) * L;
     const double bound = 0.125 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * c.mass * shape.m_min / (L * L));
     if (!(fall <= bound))
