@@ -52,13 +52,13 @@ RunResult Engine::finish(RunResult r) {
 
 RunResult Engine::run(double t_end, int64_t collision_target, int64_t event_target) {
     if (start_run(collision_target, event_target) != RunResult::Done) return RunResult::NotFinite;
-    if (physics_ == Physics::Plain && !sheared_) return run_loop<PlainPhysics>(t_end, collision_target, event_target);
+    if (physics_ == Physics::Plain && !shear_.on) return run_loop<PlainPhysics>(t_end, collision_target, event_target);
     if (params_.model.law == RestitutionLaw::Callback && !restitution_hook_) {
         law_failure_ = "the restitution law is GG_RESTITUTION_HOST but no restitution callback is set "
                        "(gg_sim_set_restitution_callback)";
         return RunResult::NoLaw;
     }
-    if (sheared_) {
+    if (shear_.on) {
         if (physics_ == Physics::Plain) return run_loop<Sheared<PlainPhysics>>(t_end, collision_target, event_target);
         if (physics_ == Physics::General)
             return run_loop<Sheared<GeneralPhysics>>(t_end, collision_target, event_target);
@@ -84,7 +84,7 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
         const double t_internal = next.time;
         double t_next = std::min(t_internal, next_kick_);
         // Sheared: the sliding images' offset passing a cell (engine_shear.cpp).
-        if constexpr (P::kShear) t_next = std::min(t_next, next_shift_);
+        if constexpr (P::kShear) t_next = std::min(t_next, shear_.next_shift);
         // No collision and no kick will ever come: a count cannot be met.
         if (!std::isfinite(t_next) && !std::isfinite(t_end)) return finish(RunResult::NoEvents);
         if (sink_) {
@@ -101,8 +101,8 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
             break;
         }
         RunResult r = RunResult::Done;
-        if (P::kShear && next_shift_ <= t_internal && next_shift_ < next_kick_) {
-            now_ = next_shift_;
+        if (P::kShear && shear_.next_shift <= t_internal && shear_.next_shift < next_kick_) {
+            now_ = shear_.next_shift;
             process_shift<P::kSized>();
             r = after_event(control);
         } else if (t_internal < next_kick_) {
@@ -203,11 +203,11 @@ void Engine::process_crossing(int32_t i, double t) {
         if (axis == 1 && (c[1] >= m || c[1] < 0)) return process_shear_crossing<Sized>(i, t, step);
     }
     if (c[axis] >= m) {
-        if (bounded_ && params_.boundary.walled(axis)) return process_wall(i, t, axis, step);
+        if (walls_.bounded && params_.boundary.walled(axis)) return process_wall(i, t, axis, step);
         c[axis] = 0;
         motion_[i].r[axis] -= params_.box_length;
     } else if (c[axis] < 0) {
-        if (bounded_ && params_.boundary.walled(axis)) return process_wall(i, t, axis, step);
+        if (walls_.bounded && params_.boundary.walled(axis)) return process_wall(i, t, axis, step);
         c[axis] = m - 1;
         motion_[i].r[axis] += params_.box_length;
     }
@@ -384,7 +384,7 @@ GG_ALWAYS_INLINE CollisionDetail Engine::detail_now(const Vec (&before)[2], int3
     } else {
         detail = detail_of<P>(before, motion_[i].v, motion_[j].v, n, out, R, repeat, general);
     }
-    if (gravity_) {
+    if (walls_.gravity) {
         const Vec drift = dt * params_.boundary.gravity;
         for (Vec* w : {&detail.vi_before, &detail.vj_before, &detail.vi_after, &detail.vj_after}) *w += drift;
     }
@@ -420,7 +420,7 @@ Control Engine::report_collision(int32_t i, int32_t j, double t, const Vec& mid,
                                  const CollisionDetail* detail) {
     const double L = params_.box_length;
     const double dt = t - epoch_;
-    const Vec at = gravity_ ? mid + (0.5 * dt * dt) * params_.boundary.gravity : mid;
+    const Vec at = walls_.gravity ? mid + (0.5 * dt * dt) * params_.boundary.gravity : mid;
     const CollisionRecord rec{t,
                               id_of_[i],
                               id_of_[j],
@@ -435,7 +435,7 @@ Control Engine::report_collision(int32_t i, int32_t j, double t, const Vec& mid,
 // ---- predictions ----
 
 void Engine::predict_one(int32_t i, double t) {
-    if (sheared_)
+    if (shear_.on)
         physics_ == Physics::Sized ? predict_sheared<true>(i, t) : predict_sheared<false>(i, t);
     else if (physics_ == Physics::Sized)
         predict<true>(i, t);
@@ -451,7 +451,7 @@ void Engine::earliest_crossing(int32_t i, double t, Pending& ev) const {
     // first are coin flips, which branches would mispredict half the time.
     // A zero velocity component never crosses; the result is the one the
     // first-wins loop over the axes would give, ties to axis 0.
-    if (bounded_) return earliest_crossing_bounded(i, t, ev);
+    if (walls_.bounded) return earliest_crossing_bounded(i, t, ev);
     constexpr double inf = std::numeric_limits<double>::infinity();
     const CellGrid::Coord& c = grid_.coord(i);
     const double cs = grid_.cell_size();

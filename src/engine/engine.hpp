@@ -71,10 +71,12 @@
 #include "collision/collision_rule.hpp"
 #include "collision/general_rule.hpp"
 #include "drive/drive.hpp"
+#include "engine/boundary_state.hpp"
 #include "engine/compensated_sum.hpp"
 #include "engine/disk_kinds.hpp"
 #include "engine/engine_params.hpp"
 #include "engine/event_sink.hpp"
+#include "engine/guard_state.hpp"
 #include "engine/impact.hpp"
 #include "engine/kick_phases.hpp"
 #include "engine/run_control.hpp"
@@ -110,22 +112,22 @@ public:
     double energy_dissipated() const { return dissipated_.value(); }  // at walls too
     // Walls (engine_walls.cpp): the collisions with them and the energy they
     // took (also in energy_dissipated()); the potential energy -sum m g . r.
-    int64_t wall_collisions() const { return wall_collisions_; }
-    double wall_energy_dissipated() const { return wall_dissipated_.value(); }
-    double wall_energy_injected() const { return wall_injected_.value(); }  // by the vibrating wall
+    int64_t wall_collisions() const { return walls_.collisions; }
+    double wall_energy_dissipated() const { return walls_.dissipated.value(); }
+    double wall_energy_injected() const { return walls_.injected.value(); }  // by the vibrating wall
     double potential_energy() const;
     // Lees-Edwards shear (engine_shear.cpp): the work of the sliding
     // boundary (also in energy_injected()), and the images' offset delta in
     // [0, L) now.
-    bool sheared() const { return sheared_; }
-    double shear_energy_injected() const { return shear_injected_.value(); }
-    double shear_offset() const { return sheared_ ? shear_delta(now_) : 0.0; }
+    bool sheared() const { return shear_.on; }
+    double shear_energy_injected() const { return shear_.injected.value(); }
+    double shear_offset() const { return shear_.on ? shear_delta(now_) : 0.0; }
     // The collisional virial sum over collisions of r_ij,a dp_i,b (r_ij =
     // r_i - r_j at contact, dp_i the impulse on i), components xx, xy, yx,
     // yy, since shear_virial_since(), and its collisions (sheared scenes only).
-    const double* shear_virial() const { return shear_virial_; }
-    double shear_virial_since() const { return shear_virial_since_; }
-    int64_t shear_virial_collisions() const { return shear_virial_collisions_; }
+    const double* shear_virial() const { return shear_.virial; }
+    double shear_virial_since() const { return shear_.virial_since; }
+    int64_t shear_virial_collisions() const { return shear_.virial_collisions; }
     void reset_shear_virial();
     double initial_kinetic_energy() const { return initial_energy_; }
     // Collisions that were immediate repeats (docs/model.md): also counted in
@@ -212,10 +214,10 @@ private:
     Vec position_at_slot(int32_t k) const {
         const double dt = now_ - epoch_;
         const Vec r = motion_[k].r + motion_[k].v * dt;
-        return gravity_ ? r + (0.5 * dt * dt) * params_.boundary.gravity : r;
+        return walls_.gravity ? r + (0.5 * dt * dt) * params_.boundary.gravity : r;
     }
     Vec velocity_at_slot(int32_t k) const {
-        return gravity_ ? motion_[k].v + (now_ - epoch_) * params_.boundary.gravity : motion_[k].v;
+        return walls_.gravity ? motion_[k].v + (now_ - epoch_) * params_.boundary.gravity : motion_[k].v;
     }
     Vec min_image(Vec d) const;
     RunResult start_run(int64_t collision_target, int64_t event_target);
@@ -303,8 +305,8 @@ private:
     void earliest_crossing(int32_t i, double t, Pending& ev) const;
     template <bool Sized, bool Shear>
     void predict_any(int32_t i, double t);  // predict() with or without shear
-    // engine_shear.cpp: Lees-Edwards shear (sheared_ scenes only).
-    double shear_delta(double t) const { return shear_ref_delta_ + shear_speed_ * (t - shear_ref_time_); }
+    // engine_shear.cpp: Lees-Edwards shear (shear_.on scenes only).
+    double shear_delta(double t) const { return shear_.ref_delta + shear_.speed * (t - shear_.ref_time); }
     template <class F>
     void for_each_sheared_neighbour(const CellGrid::Coord& c, double t, F&& f) const;
     template <bool Sized>
@@ -324,7 +326,7 @@ private:
     void init_shear(double ref_time, int32_t q);
     void shear_check(Check& out) const;
     void shear_wrap(int32_t i, Vec& r);
-    // engine_walls.cpp: walls and gravity (bounded_ scenes only).
+    // engine_walls.cpp: walls and gravity (walls_.bounded scenes only).
     void earliest_crossing_bounded(int32_t i, double t, Pending& ev) const;
     void process_wall(int32_t i, double t, int axis, int32_t step);
     void report_wall(int32_t i, double t, int axis, int32_t step, double w, double vn);
@@ -367,19 +369,19 @@ private:
     // The kinetic energy as the kicks and collisions since the last new
     // state left it (up to round-off).
     double energy_bound() const {
-        return energy_ref_ + (injected_.value() - dissipated_.value()) - balance_ref_ + gravity_allowance_;
+        return guard_.energy_ref + (injected_.value() - dissipated_.value()) - guard_.balance_ref + walls_.gravity_allowance;
     }
     void update_guard();
     // Per kick, before it: whether it is to be checked; after it, with the
     // energy it injected: whether the collisions until the next are.
     bool kick_may_pass_limit() {
-        if (energy_ceiling_ <= quiet_energy_) return false;
+        if (guard_.ceiling <= guard_.quiet_energy) return false;
         update_guard();
-        return !(energy_ceiling_ <= kick_energy_);
+        return !(guard_.ceiling <= guard_.kick_energy);
     }
     void after_kick_energy(double injected) {
-        energy_ceiling_ += injected;
-        if (!(energy_ceiling_ <= quiet_energy_)) update_guard();
+        guard_.ceiling += injected;
+        if (!(guard_.ceiling <= guard_.quiet_energy)) update_guard();
     }
     void save_before_kick();
     bool kick_within_limit();
@@ -461,71 +463,12 @@ private:
     // kGuard: check each collision against the speed limit.
     static constexpr uint32_t kTrackRepeats = 1, kBuildDetails = 2, kGuard = 4;
     uint32_t collision_extras_ = 0;
-    // The speed limit (engine/speed_guard.cpp): each kind's largest velocity
-    // component, and the least of them; the energy up to which no collision
-    // can reach a limit; how far one kick can move a component; the energy
-    // at the last new state, and injected less dissipated energy then; what a refused event would have
-    // done; what a checked collision changes, to undo it.
-    // kick_energy_: the energy up to which no kick can take a disk past a
-    // limit; quiet_energy_ the less of it and guard_energy_; energy_ceiling_
-    // a bound on the energy, the kicks' injected energy added to it, made
-    // energy_bound() again where it passes quiet_energy_.
-    std::vector<double> kind_limit_;
-    double guard_energy_ = 0.0;
-    double kick_energy_ = 0.0;
-    double quiet_energy_ = 0.0;
-    double energy_ceiling_ = 0.0;
-    double energy_ref_ = 0.0;
-    double balance_ref_ = 0.0;
+    SpeedGuardState guard_;  // engine/guard_state.hpp
     std::string limit_failure_;
-    struct Undo {
-        Vec vi, vj;
-        double wi = 0.0, wj = 0.0;
-        double ti = 0.0, tj = 0.0;
-        Xoshiro256pp rotation;
-    };
-    Undo undo_;
-    struct BeforeKick {
-        std::vector<Motion> motion;
-        RandomStreams streams{1};
-        double now = 0.0, epoch = 0.0;
-    };
-    BeforeKick before_kick_;
     CompensatedSum injected_;
     CompensatedSum dissipated_;
-    // Walls or gravity (params_.boundary.bounded()), gravity alone; the wall
-    // collisions and their dissipation; a collapse at a wall (the collapse
-    // watch, seen by bookkeeping()); a progress check due by wall events; the
-    // most kinetic energy gravity can add (the speed guard's energy bound).
-    bool bounded_ = false;
-    bool gravity_ = false;
-    int64_t wall_collisions_ = 0;
-    CompensatedSum wall_dissipated_;
-    CompensatedSum wall_injected_;
-    bool wall_collapse_ = false;
-    // What a wall observer answered at the last wall collision, if not
-    // Continue: seen by bookkeeping(), which ends the run with it (so that
-    // the crossing path of periodic scenes carries no observer's answer).
-    Control wall_answer_ = Control::Continue;
-    bool progress_due_ = false;
-    int64_t wall_events_since_check_ = 0;
-    double gravity_allowance_ = 0.0;
-    // Lees-Edwards shear (engine_shear.cpp): the images' relative speed
-    // gamma_dot L; their offset delta(t) = shear_ref_delta_ + gamma_dot L
-    // (t - shear_ref_time_), which is shear_q_ cells at the reference time
-    // and reaches the next cell at next_shift_; the boundary's work; a
-    // crossing refused by the speed limit (seen by bookkeeping()).
-    bool sheared_ = false;
-    double shear_speed_ = 0.0;
-    double shear_ref_time_ = 0.0;
-    double shear_ref_delta_ = 0.0;
-    int32_t shear_q_ = 0;
-    double next_shift_ = std::numeric_limits<double>::infinity();
-    CompensatedSum shear_injected_;
-    bool shear_limit_ = false;
-    double shear_virial_[4] = {0.0, 0.0, 0.0, 0.0};
-    double shear_virial_since_ = 0.0;
-    int64_t shear_virial_collisions_ = 0;
+    WallState walls_;   // engine/boundary_state.hpp
+    ShearState shear_;  // engine/boundary_state.hpp
     double initial_energy_ = 0.0;
     RandomStreams rng_;
     EventSink* sink_ = nullptr;

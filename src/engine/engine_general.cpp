@@ -176,7 +176,7 @@ void Engine::set_spins(const std::vector<double>& w) {
     if (!kinds_.has_spin()) kinds_.spins().assign(static_cast<size_t>(params_.n), 0.0);
     for (size_t k = 0; k < motion_.size(); ++k) kinds_.spins()[k] = w[static_cast<size_t>(id_of_[k])];
     injected_.reset();
-    shear_injected_.reset();
+    shear_.injected.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy() + rotational_energy();
     note_new_energy(initial_energy_);

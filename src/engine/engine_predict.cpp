@@ -19,7 +19,7 @@ namespace gg {
 // partner is forgotten (all callers change velocities or positions), so the
 // contact guard of predict() has nothing to exclude.
 void Engine::predict_all() {
-    if (sheared_)
+    if (shear_.on)
         predict_all_sheared();
     else if (physics_ == Physics::Sized)
         predict_all_of<true>();
@@ -149,7 +149,7 @@ void Engine::predict_window_listed_of() {
 // (walls stop a disk short of its cell's end, gravity bends its path)
 // always compute it.
 inline bool Engine::may_cross(int32_t i, double span) const {
-    if (bounded_) return true;
+    if (walls_.bounded) return true;
     const CellGrid::Coord& c = grid_.coord(i);
     const double cs = grid_.cell_size();
     const Motion& d = motion_[i];

@@ -2,7 +2,7 @@
 // Lees-Edwards boundaries (docs/shear.md): the uniform shear flow
 // u_x = gamma_dot (y - L/2) of a periodic box whose image above slides at
 // +gamma_dot L along x, offset by delta(t) = gamma_dot L t (mod L). Scenes
-// without shear never come here (Engine::sheared_, and the event loop's
+// without shear never come here (Engine::shear_.on, and the event loop's
 // Sheared<P> instantiation).
 //
 // - A disk leaving through y = L enters at y = 0 with x -= delta and
@@ -32,14 +32,14 @@ namespace gg {
 
 // The offset's reference: at time ref_time it is q cells (q in [0, M)).
 void Engine::init_shear(double ref_time, int32_t q) {
-    sheared_ = params_.boundary.sheared();
-    if (!sheared_) return;
+    shear_.on = params_.boundary.sheared();
+    if (!shear_.on) return;
     const double cs = grid_.cell_size();
-    shear_speed_ = params_.boundary.shear_rate * params_.box_length;
-    shear_q_ = q;
-    shear_ref_time_ = ref_time;
-    shear_ref_delta_ = q * cs;
-    next_shift_ = ref_time + cs / shear_speed_;
+    shear_.speed = params_.boundary.shear_rate * params_.box_length;
+    shear_.q = q;
+    shear_.ref_time = ref_time;
+    shear_.ref_delta = q * cs;
+    shear_.next_shift = ref_time + cs / shear_.speed;
 }
 
 // Disk i's earliest event after time t, from its whole sheared block.
@@ -79,7 +79,7 @@ Vec Engine::shear_image(Vec d, double t, double& image_vx) const {
     d[1] += w * L;
     d[0] += w * shear_delta(t);
     d[0] -= L * std::nearbyint(d[0] / L);
-    image_vx = w * shear_speed_;
+    image_vx = w * shear_.speed;
     return d;
 }
 
@@ -90,15 +90,15 @@ Vec Engine::shear_image(Vec d, double t, double& image_vx) const {
 void Engine::shear_collision(int32_t i, int32_t j, const Vec& dr, const Vec& vi_before, double image_vx,
                              double vjx_before) {
     const Vec dp = kinds_.of(i).mass * (motion_[i].v - vi_before);
-    shear_virial_[0] -= dr[0] * dp[0];
-    shear_virial_[1] -= dr[0] * dp[1];
-    shear_virial_[2] -= dr[1] * dp[0];
-    shear_virial_[3] -= dr[1] * dp[1];
-    ++shear_virial_collisions_;
+    shear_.virial[0] -= dr[0] * dp[0];
+    shear_.virial[1] -= dr[0] * dp[1];
+    shear_.virial[2] -= dr[1] * dp[0];
+    shear_.virial[3] -= dr[1] * dp[1];
+    ++shear_.virial_collisions;
     if (image_vx == 0.0) return;
     const double work = -kinds_.of(j).mass * image_vx * (motion_[j].v[0] - vjx_before);
     injected_.add(work);
-    shear_injected_.add(work);
+    shear_.injected.add(work);
 }
 
 // Disk i leaves the box through the sliding boundary at time t (step +1:
@@ -110,13 +110,13 @@ void Engine::process_shear_crossing(int32_t i, double t, int32_t step) {
     Motion& d = motion_[i];
     const double L = params_.box_length;
     const double dt = t - epoch_;
-    const double vx = d.v[0] - step * shear_speed_;
-    const double vmax = kind_limit_[static_cast<size_t>(kinds_.species(i))];
+    const double vx = d.v[0] - step * shear_.speed;
+    const double vmax = guard_.kind_limit[static_cast<size_t>(kinds_.species(i))];
     if (!(std::fabs(vx) <= vmax)) {
         limit_failure_ = "the crossing of the sheared boundary by disk " + std::to_string(id_of_[i]) +
                          " at t = " + number_text(t) + " would give it a velocity component of " + number_text(vx) +
                          ", beyond " + number_text(vmax) + "; the run stopped before it";
-        shear_limit_ = true;
+        shear_.limit = true;
         next_bookkeeping_ = 0;
         return;
     }
@@ -126,7 +126,7 @@ void Engine::process_shear_crossing(int32_t i, double t, int32_t step) {
     d.r[0] = x - vx * dt;
     d.r[1] -= step * L;
     injected_.add(work);
-    shear_injected_.add(work);
+    shear_.injected.add(work);
     // The velocity changed: predictions with i are stale, none separating.
     ++pending_[i].counter;
     separated_from_[i] = -1;
@@ -151,9 +151,9 @@ template void Engine::process_shear_crossing<true>(int32_t, double, int32_t);
 // progress check also sees a run of shift events alone.
 template <bool Sized>
 void Engine::process_shift() {
-    const double t = next_shift_;
+    const double t = shear_.next_shift;
     const int32_t m = grid_.cells_per_side(), k = grid_.layers();
-    init_shear(t, shear_q_ + 1 == m ? 0 : shear_q_ + 1);
+    init_shear(t, shear_.q + 1 == m ? 0 : shear_.q + 1);
     ++counters_.cell_crossings;
     const Vec none{};
     for (int32_t cy = 0; cy < m; ++cy) {
@@ -173,17 +173,17 @@ void Engine::shear_wrap(int32_t i, Vec& r) {
     if (w == 0.0) return;
     r[0] -= w * shear_delta(now_);
     Motion& d = motion_[i];
-    const double vx = d.v[0] - w * shear_speed_;
+    const double vx = d.v[0] - w * shear_.speed;
     const double work = 0.5 * kinds_.of(i).mass * (vx * vx - d.v[0] * d.v[0]);
     d.v[0] = vx;
     injected_.add(work);
-    shear_injected_.add(work);
+    shear_.injected.add(work);
 }
 
 void Engine::reset_shear_virial() {
-    for (double& x : shear_virial_) x = 0.0;
-    shear_virial_since_ = now_;
-    shear_virial_collisions_ = 0;
+    for (double& x : shear_.virial) x = 0.0;
+    shear_.virial_since = now_;
+    shear_.virial_collisions = 0;
 }
 
 // Engine::check's overlap test of a sheared box.

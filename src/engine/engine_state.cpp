@@ -52,9 +52,9 @@ Engine::Engine(const EngineParams& p)
       last_collision_(uses_tc_model(p) ? static_cast<size_t>(p.n) : 0, -std::numeric_limits<double>::infinity()),
       approaching_partner_(tracks_repeats(p) ? static_cast<size_t>(p.n) : 0, -1),
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
-      bounded_(p.boundary.bounded()),
-      gravity_(p.boundary.has_gravity()),
       rng_(p.seed) {
+    walls_.bounded = p.boundary.bounded();
+    walls_.gravity = p.boundary.has_gravity();
     grid_.set_walls(p.boundary.walled(0), p.boundary.walled(1));
     next_kick_ = params_.drive.next_kick_time(0, 0.0, rng_.kick_times);
     id_of_.resize(static_cast<size_t>(p.n));
@@ -66,27 +66,27 @@ Engine::Engine(const EngineParams& p)
     // Gravity can add at most the fall across the box to the kinetic
     // energy (g lies along walled axes: config.cpp).
     const double fall = (std::fabs(p.boundary.gravity[0]) + std::fabs(p.boundary.gravity[1])) * p.box_length;
-    gravity_allowance_ = fall > 0.0 ? fall * (kinds_.count() == 1 ? p.n * kinds_.kind(0).mass : total_mass()) : 0.0;
+    walls_.gravity_allowance = fall > 0.0 ? fall * (kinds_.count() == 1 ? p.n * kinds_.kind(0).mass : total_mass()) : 0.0;
     note_new_energy(0.0);
 }
 
 // Under gravity the stored velocities are the epoch's (engine_walls.cpp):
 // every disk's present one is g (t - e) more.
 Vec Engine::mean_velocity() const {
-    const Vec drift = gravity_ ? (now_ - epoch_) * params_.boundary.gravity : Vec{};
+    const Vec drift = walls_.gravity ? (now_ - epoch_) * params_.boundary.gravity : Vec{};
     if (kinds_.equal_masses()) {
         Vec s;
         for (const Motion& d : motion_) s += d.v;
-        return gravity_ ? s * (1.0 / params_.n) + drift : s * (1.0 / params_.n);
+        return walls_.gravity ? s * (1.0 / params_.n) + drift : s * (1.0 / params_.n);
     }
     Vec p;
     for (int32_t k = 0; k < params_.n; ++k) p += kinds_.of(k).mass * motion_[static_cast<size_t>(k)].v;
-    return gravity_ ? p * (1.0 / total_mass()) + drift : p * (1.0 / total_mass());
+    return walls_.gravity ? p * (1.0 / total_mass()) + drift : p * (1.0 / total_mass());
 }
 
 double Engine::kinetic_energy() const {
     CompensatedSum s;
-    if (gravity_) {
+    if (walls_.gravity) {
         for (int32_t k = 0; k < params_.n; ++k) s.add(0.5 * kinds_.of(k).mass * norm2(velocity_at_slot(k)));
         return s.value();
     }
@@ -102,7 +102,7 @@ void Engine::set_positions(const std::vector<Vec>& r) {
     for (size_t k = 0; k < motion_.size(); ++k) motion_[k].r = r[static_cast<size_t>(id_of_[k])];
     // Under gravity the records' velocities are the old epoch's: made the
     // present ones, where the new epoch is.
-    if (gravity_)
+    if (walls_.gravity)
         for (Motion& d : motion_) d.v += (now_ - epoch_) * params_.boundary.gravity;
     epoch_ = now_;
     near_.leave();
@@ -119,7 +119,7 @@ void Engine::set_state(const std::vector<Vec>& r, const std::vector<Vec>& v) {
     epoch_ = now_;  // every record is replaced: v are the present velocities
     non_finite_ = false;
     injected_.reset();
-    shear_injected_.reset();
+    shear_.injected.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy() + rotational_energy();
     note_new_energy(initial_energy_);
@@ -133,7 +133,7 @@ void Engine::set_velocities(const std::vector<Vec>& v) {
     forget_repeat_partners();
     reset_collapse_watch();
     injected_.reset();
-    shear_injected_.reset();
+    shear_.injected.reset();
     dissipated_.reset();
     initial_energy_ = kinetic_energy() + rotational_energy();
     note_new_energy(initial_energy_);
@@ -170,9 +170,9 @@ void Engine::set_collision_model(const CollisionModel& model) {
 inline void Engine::resync(int32_t i) {
     const double L = params_.box_length;
     Vec r = position_at_slot(i);
-    if (bounded_) {
-        if (gravity_) motion_[i].v = velocity_at_slot(i);
-        if (sheared_) shear_wrap(i, r);
+    if (walls_.bounded) {
+        if (walls_.gravity) motion_[i].v = velocity_at_slot(i);
+        if (shear_.on) shear_wrap(i, r);
     }
     for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
     motion_[i].r = r;
@@ -194,7 +194,7 @@ void Engine::resync_all() {
 // scenes, between events): every position is extrapolated, none wrapped, so
 // each disk stays exactly where its cell and its predicted crossing say.
 void Engine::move_epoch() {
-    if (gravity_) return move_epoch_with_gravity();
+    if (walls_.gravity) return move_epoch_with_gravity();
     const double dt = now_ - epoch_;
     if (dt == 0.0) return;
     for (Motion& d : motion_) d.r += d.v * dt;
@@ -260,13 +260,13 @@ RunResult Engine::check_progress() {
 // for a progress check due by wall events, and for a wall observer's
 // GG_STOP or failure.
 RunResult Engine::bookkeeping() {
-    if (shear_limit_) {  // a crossing of the sheared boundary refused (engine_shear.cpp)
-        shear_limit_ = false;
+    if (shear_.limit) {  // a crossing of the sheared boundary refused (engine_shear.cpp)
+        shear_.limit = false;
         next_bookkeeping_ = std::min(next_renumber_, next_progress_check_);
         return RunResult::SpeedLimit;
     }
-    if (wall_collapse_) {
-        wall_collapse_ = false;
+    if (walls_.collapse) {
+        walls_.collapse = false;
         next_bookkeeping_ = std::min(next_renumber_, next_progress_check_);
         refile_all();
         return RunResult::Collapse;
@@ -274,17 +274,17 @@ RunResult Engine::bookkeeping() {
     const int64_t events = counters_.collisions + counters_.cell_crossings;
     if (events >= next_renumber_) renumber(true);
     RunResult r = RunResult::Done;
-    if (events >= next_progress_check_ || progress_due_) {
-        progress_due_ = false;
+    if (events >= next_progress_check_ || walls_.progress_due) {
+        walls_.progress_due = false;
         r = check_progress();
         if (r == RunResult::Stalled) refile_all();
     }
     next_bookkeeping_ = std::min(next_renumber_, next_progress_check_);
     // A wall observer's answer wins over the checks', as a collision
     // observer's does in after_event().
-    if (wall_answer_ != Control::Continue) {
-        r = wall_answer_ == Control::Stop ? RunResult::Stopped : RunResult::CallbackFailed;
-        wall_answer_ = Control::Continue;
+    if (walls_.answer != Control::Continue) {
+        r = walls_.answer == Control::Stop ? RunResult::Stopped : RunResult::CallbackFailed;
+        walls_.answer = Control::Continue;
     }
     return r;
 }
@@ -331,7 +331,7 @@ Engine::Check Engine::check() const {
         }
         return out;
     }
-    if (sheared_) {
+    if (shear_.on) {
         shear_check(out);
         return out;
     }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Walls and gravity (engine/boundary.hpp, docs/walls.md): the events of a
 // bounded scene's free flight and its collisions with the walls. Periodic
-// scenes without gravity never come here (Engine::bounded_).
+// scenes without gravity never come here (Engine::walls_.bounded).
 //
 // A wall contact is filed as a crossing out of the last cell of a walled
 // axis: earliest_crossing_bounded puts the end of that cell at the contact
@@ -114,17 +114,17 @@ void Engine::earliest_crossing_bounded(int32_t i, double t, Pending& ev) const {
 // ever; every kQuietCheck wall events the progress check runs, so that a
 // count of collisions that bouncing alone never meets is given up. A wall
 // observer's GG_STOP or failure ends the run after this event, through
-// bookkeeping() (wall_answer_).
+// bookkeeping() (walls_.answer).
 void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
-    if (++wall_events_since_check_ >= kQuietCheck) {
-        wall_events_since_check_ = 0;
-        progress_due_ = true;
+    if (++walls_.events_since_check >= kQuietCheck) {
+        walls_.events_since_check = 0;
+        walls_.progress_due = true;
         next_bookkeeping_ = 0;
     }
     // Searches resumed at one time value (a grazing approach whose steps
     // fall below the clock's resolution) count like contacts there.
     if (collapsing(t)) {
-        wall_collapse_ = true;  // seen by bookkeeping(), at once
+        walls_.collapse = true;  // seen by bookkeeping(), at once
         next_bookkeeping_ = 0;
         return;
     }
@@ -148,15 +148,15 @@ void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
         const double lost = 0.5 * m * (u * u - out * out);
         if (lost != 0.0) {
             dissipated_.add(lost);
-            wall_dissipated_.add(lost);
+            walls_.dissipated.add(lost);
         }
         if (moving) {
             const double work = 0.5 * m * (vn_after * vn_after - vn * vn) + lost;
             injected_.add(work);
-            wall_injected_.add(work);
+            walls_.injected.add(work);
         }
         ++pending_[i].counter;
-        ++wall_collisions_;
+        ++walls_.collisions;
         // The velocity changed: no partner is known to be separating.
         separated_from_[i] = -1;
         if (!approaching_partner_.empty()) approaching_partner_[i] = -1;
@@ -186,8 +186,8 @@ void Engine::report_wall(int32_t i, double t, int axis, int32_t step, double w, 
     const Vec r = position_at_slot(i);
     const int32_t wall = 1 + 2 * axis + (step > 0 ? 1 : 0);  // gg_wall: X_LOW 1, X_HIGH 2, Y_LOW 3, Y_HIGH 4
     const WallRecord rec{t, id_of_[i], wall, wrap_coordinate(r[0], L), wrap_coordinate(r[1], L), impact};
-    wall_answer_ = sink_->on_wall_collision(rec);
-    if (wall_answer_ != Control::Continue) next_bookkeeping_ = 0;  // seen by bookkeeping(), at once
+    walls_.answer = sink_->on_wall_collision(rec);
+    if (walls_.answer != Control::Continue) next_bookkeeping_ = 0;  // seen by bookkeeping(), at once
 }
 
 // move_epoch under gravity: the velocities move with it.
@@ -205,7 +205,7 @@ void Engine::move_epoch_with_gravity() {
 }
 
 double Engine::potential_energy() const {
-    if (!gravity_) return 0.0;
+    if (!walls_.gravity) return 0.0;
     CompensatedSum s;
     const Vec& g = params_.boundary.gravity;
     for (int32_t k = 0; k < params_.n; ++k) s.add(-kinds_.of(k).mass * dot(g, position_at_slot(k)));

@@ -244,12 +244,12 @@ SavedState Engine::save() const {
     for (int k = 0; k < SavedState::kStreams; ++k) s.streams[k] = streams[k]->state();
     if (s.listed) s.near = near_.bounds();
     s.spins = kinds_.spins();
-    s.wall_collisions = wall_collisions_;
-    s.wall_dissipated = wall_dissipated_.parts();
-    s.wall_injected = wall_injected_.parts();
-    s.shear_ref_time = shear_ref_time_;
-    s.shear_cells = shear_q_;
-    s.shear_injected = shear_injected_.parts();
+    s.wall_collisions = walls_.collisions;
+    s.wall_dissipated = walls_.dissipated.parts();
+    s.wall_injected = walls_.injected.parts();
+    s.shear_ref_time = shear_.ref_time;
+    s.shear_cells = shear_.q;
+    s.shear_injected = shear_.injected.parts();
     return s;
 }
 
@@ -292,12 +292,12 @@ std::string Engine::restore(const SavedState& s) {
     injected_.set_parts(s.injected);
     dissipated_.set_parts(s.dissipated);
     initial_energy_ = s.initial_energy;
-    wall_collisions_ = s.wall_collisions;
-    wall_dissipated_.set_parts(s.wall_dissipated);
-    wall_injected_.set_parts(s.wall_injected);
+    walls_.collisions = s.wall_collisions;
+    walls_.dissipated.set_parts(s.wall_dissipated);
+    walls_.injected.set_parts(s.wall_injected);
     init_shear(s.shear_ref_time, static_cast<int32_t>(s.shear_cells));
     reset_shear_virial();  // a measurement of the host, not saved
-    shear_injected_.set_parts(s.shear_injected);
+    shear_.injected.set_parts(s.shear_injected);
     last_collision_time_ = s.collapse_time;
     same_time_collisions_ = s.collapse_count;
     Xoshiro256pp* streams[SavedState::kStreams] = {&rng_.placement,     &rng_.velocities,    &rng_.kicks,

@@ -14,7 +14,7 @@ namespace gg {
 // cell c at time t. Rows within the box are the periodic block's. A row
 // w boxes up (w = +-1 for one layer of cells) holds images shifted by
 // (w delta(t), w L) and moving at w gamma_dot L along x; as delta grows
-// through the current cell interval [q cs, (q + 1) cs] (until next_shift_)
+// through the current cell interval [q cs, (q + 1) cs] (until shear_.next_shift)
 // the images of a column c' lie in columns c' + w q .. c' + w (q + 1), so
 // the columns whose images can neighbour c's block over the whole interval
 // are visited, one more on each side for the round-off of delta(t). The set
@@ -31,10 +31,10 @@ void Engine::for_each_sheared_neighbour(const CellGrid::Coord& c, double t, F&& 
         Vec shift;
         shift[0] = w * delta;
         shift[1] = w * L;
-        const double image_vx = w * shear_speed_;
+        const double image_vx = w * shear_.speed;
         int32_t x0 = c[0] - k, x1 = c[0] + k;
         if (w != 0) {
-            const int32_t a = w * shear_q_, b = w * (shear_q_ + 1);
+            const int32_t a = w * shear_.q, b = w * (shear_.q + 1);
             x0 -= std::max(a, b) + 1;
             x1 -= std::min(a, b) - 1;
         }

@@ -10,14 +10,14 @@
 //
 // What it costs. Collisions never raise the kinetic energy E (translational
 // and rotational: restitutions in [0, 1], the rotation keeps |g|), so while
-// E stays within guard_energy_ no collision can reach the limit: every disk
+// E stays within guard_.collision_energy no collision can reach the limit: every disk
 // has m v^2 <= 2E and I w^2 <= 2E, hence m N v_x^2 <= 2 N E, I w^2 N <= 2 N E
 // and (v_x L)^2 <= 2 E L^2 / m, all within a quarter of the limit (the
 // quarter leaves the tracked energy's round-off, some events x eps of it,
 // far behind). E is the energy at the last new state plus the energy kicks
 // injected less the energy collisions dissipated since; a kick compares a
 // ceiling of it (the kicks' injected energy added up) with the lesser of
-// the two thresholds, and only past that takes E itself. Above guard_energy_ (within a factor of about N of the limit; never in the
+// the two thresholds, and only past that takes E itself. Above guard_.collision_energy (within a factor of about N of the limit; never in the
 // paper's regime) every collision saves what it changes and is checked. A
 // kick is checked when the speeds E allows, plus the largest increment
 // (doubled by the removal of the centre of mass's velocity), could reach
@@ -44,45 +44,45 @@ constexpr double kLargestNormal = 13.0;
 void Engine::init_speed_guard() {
     const int32_t kinds = kinds_.count();
     const double L = params_.box_length;
-    kind_limit_.assign(static_cast<size_t>(kinds), 0.0);
+    guard_.kind_limit.assign(static_cast<size_t>(kinds), 0.0);
     double m_min = kinds_.kind(0).mass, least = 0.0, amplitude = 0.0;
     for (int32_t s = 0; s < kinds; ++s) {
         const DiskKinds::Kind& k = kinds_.kind(s);
-        kind_limit_[static_cast<size_t>(s)] = speed_limit(k.mass, params_.n, L);
-        least = s == 0 ? kind_limit_[0] : std::min(least, kind_limit_[static_cast<size_t>(s)]);
+        guard_.kind_limit[static_cast<size_t>(s)] = speed_limit(k.mass, params_.n, L);
+        least = s == 0 ? guard_.kind_limit[0] : std::min(least, guard_.kind_limit[static_cast<size_t>(s)]);
         m_min = std::min(m_min, k.mass);
         amplitude = std::max(amplitude, k.amplitude);
     }
     const double n = static_cast<double>(params_.n);
-    guard_energy_ = 0.25 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * m_min / (L * L));
+    guard_.collision_energy = 0.25 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * m_min / (L * L));
     // Before a kick every component is at most sqrt(2 E / m_min); the kick
     // adds at most the largest increment, the centre of mass's removal at
     // most as much again; within half the least limit, no check.
     if (params_.drive.distribution == KickDistribution::Gaussian) amplitude *= kLargestNormal / std::sqrt(3.0);
     const double room = 0.5 * least / (params_.com == ComPolicy::Subtract ? 2.0 : 1.0) - amplitude;
-    kick_energy_ = room > 0.0 ? 0.5 * m_min * room * room : -std::numeric_limits<double>::infinity();
-    quiet_energy_ = std::min(guard_energy_, kick_energy_);
+    guard_.kick_energy = room > 0.0 ? 0.5 * m_min * room * room : -std::numeric_limits<double>::infinity();
+    guard_.quiet_energy = std::min(guard_.collision_energy, guard_.kick_energy);
 }
 
 // Collisions are checked while the energy may let one pass a limit (and
 // while it is not finite: then every collision is refused).
 void Engine::update_guard() {
-    energy_ceiling_ = energy_bound();
-    const bool guarded = !(energy_ceiling_ <= guard_energy_);
+    guard_.ceiling = energy_bound();
+    const bool guarded = !(guard_.ceiling <= guard_.collision_energy);
     collision_extras_ = (collision_extras_ & ~kGuard) | (guarded ? kGuard : 0u);
 }
 
 // A new state of kinetic energy `energy` (translational and rotational).
 void Engine::note_new_energy(double energy) {
-    energy_ref_ = energy;
-    balance_ref_ = injected_.value() - dissipated_.value();
+    guard_.energy_ref = energy;
+    guard_.balance_ref = injected_.value() - dissipated_.value();
     update_guard();
 }
 
 // "" if slot k is within its limits, else what it passed.
 std::string Engine::past_limit(int32_t k) const {
     const DiskKinds::Kind& kind = kinds_.of(k);
-    const double vmax = kind_limit_[static_cast<size_t>(kinds_.species(k))];
+    const double vmax = guard_.kind_limit[static_cast<size_t>(kinds_.species(k))];
     const Vec& v = motion_[static_cast<size_t>(k)].v;
     const std::string disk = "disk " + std::to_string(id_of_[static_cast<size_t>(k)]);
     for (int c = 0; c < kDim; ++c)
@@ -104,10 +104,10 @@ std::string Engine::first_past_limit() const {
 // The state a kick changes: positions, velocities, the kicks' random
 // streams, the clock and the epoch.
 void Engine::save_before_kick() {
-    before_kick_.motion = motion_;
-    before_kick_.streams = rng_;
-    before_kick_.now = now_;
-    before_kick_.epoch = epoch_;
+    guard_.before_kick.motion = motion_;
+    guard_.before_kick.streams = rng_;
+    guard_.before_kick.now = now_;
+    guard_.before_kick.epoch = epoch_;
 }
 
 // After a kick from save_before_kick(): true if every disk stays within its
@@ -116,27 +116,27 @@ bool Engine::kick_within_limit() {
     const std::string why = first_past_limit();
     if (why.empty()) return true;
     limit_failure_ = "the kick at t = " + number_text(now_) + " would give " + why + "; the run stopped before it";
-    motion_ = before_kick_.motion;
-    rng_ = before_kick_.streams;
-    now_ = before_kick_.now;
-    epoch_ = before_kick_.epoch;
+    motion_ = guard_.before_kick.motion;
+    rng_ = guard_.before_kick.streams;
+    now_ = guard_.before_kick.now;
+    epoch_ = guard_.before_kick.epoch;
     return false;
 }
 
 // What the collision of slots i and j may change: velocities, spins, the
 // TC model's times and the rotation's stream.
 void Engine::save_undo(int32_t i, int32_t j) {
-    undo_.vi = motion_[static_cast<size_t>(i)].v;
-    undo_.vj = motion_[static_cast<size_t>(j)].v;
+    guard_.undo.vi = motion_[static_cast<size_t>(i)].v;
+    guard_.undo.vj = motion_[static_cast<size_t>(j)].v;
     if (kinds_.has_spin()) {
-        undo_.wi = kinds_.spins()[static_cast<size_t>(i)];
-        undo_.wj = kinds_.spins()[static_cast<size_t>(j)];
+        guard_.undo.wi = kinds_.spins()[static_cast<size_t>(i)];
+        guard_.undo.wj = kinds_.spins()[static_cast<size_t>(j)];
     }
     if (!last_collision_.empty()) {
-        undo_.ti = last_collision_[static_cast<size_t>(i)];
-        undo_.tj = last_collision_[static_cast<size_t>(j)];
+        guard_.undo.ti = last_collision_[static_cast<size_t>(i)];
+        guard_.undo.tj = last_collision_[static_cast<size_t>(j)];
     }
-    undo_.rotation = rng_.rotation;
+    guard_.undo.rotation = rng_.rotation;
 }
 
 // After the collision of slots i and j at t: true if both stay within their
@@ -148,17 +148,17 @@ bool Engine::pair_within_limit(int32_t i, int32_t j, double t) {
     limit_failure_ = "the collision of disks " + std::to_string(id_of_[static_cast<size_t>(i)]) + " and " +
                      std::to_string(id_of_[static_cast<size_t>(j)]) + " at t = " + number_text(t) +
                      " would give " + why + "; the run stopped before it";
-    motion_[static_cast<size_t>(i)].v = undo_.vi;
-    motion_[static_cast<size_t>(j)].v = undo_.vj;
+    motion_[static_cast<size_t>(i)].v = guard_.undo.vi;
+    motion_[static_cast<size_t>(j)].v = guard_.undo.vj;
     if (kinds_.has_spin()) {
-        kinds_.spins()[static_cast<size_t>(i)] = undo_.wi;
-        kinds_.spins()[static_cast<size_t>(j)] = undo_.wj;
+        kinds_.spins()[static_cast<size_t>(i)] = guard_.undo.wi;
+        kinds_.spins()[static_cast<size_t>(j)] = guard_.undo.wj;
     }
     if (!last_collision_.empty()) {
-        last_collision_[static_cast<size_t>(i)] = undo_.ti;
-        last_collision_[static_cast<size_t>(j)] = undo_.tj;
+        last_collision_[static_cast<size_t>(i)] = guard_.undo.ti;
+        last_collision_[static_cast<size_t>(j)] = guard_.undo.tj;
     }
-    rng_.rotation = undo_.rotation;
+    rng_.rotation = guard_.undo.rotation;
     return false;
 }
 
