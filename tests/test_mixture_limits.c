@@ -17,11 +17,7 @@ static gg_sim* two_and_two(gg_config c, double heavy) {
     c.init_velocities = GG_INIT_AT_REST;
     int64_t counts[2] = {2, 2};
     const double m[2] = {1.0, heavy};
-    gg_mixture mix;
-    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
-    mix.species_count = 2;
-    mix.counts = counts;
-    mix.masses = m;
+    gg_mixture mix = binary_mixture(counts, NULL, m);
     return create_mixture(&c, &mix);
 }
 
@@ -66,11 +62,7 @@ static void test_mixture_kicks_stop_at_the_speed_limit(void** state) {
     const double limit[2] = {sqrt(GG_MAGNITUDE_LIMIT / 36.0), sqrt(GG_MAGNITUDE_LIMIT / 72.0)};
     const double dv[2] = {0.5 * limit[0], 1.09e139};
     c.kick_period = 1e-3 / dv[1];
-    gg_mixture mix;
-    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
-    mix.species_count = 2;
-    mix.counts = counts;
-    mix.masses = m;
+    gg_mixture mix = binary_mixture(counts, NULL, m);
     mix.kick_amplitudes = dv;
     gg_sim* sim = create_mixture(&c, &mix);
     gg_status st = GG_OK;
@@ -105,11 +97,7 @@ static void test_general_collision_stops_at_the_speed_limit(void** state) {
     c.init_velocities = GG_INIT_AT_REST;
     int64_t counts[2] = {1, 1};
     const double m[2] = {1.0, 1.0};
-    gg_mixture mix;
-    assert_gg_ok(gg_mixture_default(&mix, sizeof mix));
-    mix.species_count = 2;
-    mix.counts = counts;
-    mix.masses = m;
+    gg_mixture mix = binary_mixture(counts, NULL, m);
     gg_sim* sim = create_mixture(&c, &mix);
     const double sigma = sim_diameter(sim);
     const double a = 0.9 * sqrt(GG_MAGNITUDE_LIMIT / 2.0);
