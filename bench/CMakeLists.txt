@@ -34,8 +34,8 @@ gg_add_bench(gg_bench_binding_cost bench_binding_cost.c)
 # statistically (bench/stats_check.sh).
 gg_add_bench(gg_stats_check stats_check.c)
 
-# One vibrated bed's temperature and centre of mass (bench/vibrated_bed.py,
-# docs/vibrated_bed.md).
+# One vibrated bed's temperature and centre of mass (bench/vibrated_bed.py and
+# bench/vibrated_bed_breaks.py, docs/vibrated_bed.md).
 gg_add_bench(gg_vibrated_bed vibrated_bed.c)
 
 # The groups of a window (src/parallel, not in the library yet) in the

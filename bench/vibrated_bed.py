@@ -36,10 +36,11 @@ G = 1.0
 SEEDS = [1, 2, 3, 4]
 
 
-def run_one(exe, n, box, r, v, seed, burn, span):
-    omega = GAMMA * G / v
+def run_one(exe, n, box, r, v, seed, burn, span, gamma=GAMMA, wall_restitution=1.0):
+    omega = gamma * G / v
     a = v / omega
-    args = ["nice", "-n", "10", exe, str(n), str(box), str(r), "1.0", repr(a), repr(omega), str(G), str(seed),
+    args = ["nice", "-n", "10", exe, str(n), str(box), str(r), repr(wall_restitution), repr(a), repr(omega), str(G),
+            str(seed),
             str(burn), str(span)]
     out = subprocess.run(args, capture_output=True, text=True, check=True, timeout=1800).stdout
     rec = dict(kv.split("=") for kv in out.split())
