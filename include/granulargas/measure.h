@@ -129,9 +129,10 @@ enum gg_measure_kind {
      *  species b); "c_edges", "c_density" (S x bins: the distribution of the speed in units of
      *  its species' thermal speed sqrt(2 T_s / m_s), sample by sample). Since 0.3. */
     GG_MEASURE_SPECIES = 12,
-    /** Beyond the paper, walls and gravity: time-averaged profiles along the axis z of
-     *  gravity, else the walled axis (y if both; refused with GG_ERR_INVALID_ARGUMENT when the
-     *  scene has neither), in `bins` slices of [range_min, range_max) (default the box
+    /** Beyond the paper, walls, gravity and shear: time-averaged profiles along the axis z
+     *  of gravity, else the walled axis (y if both), else the gradient y of Lees-Edwards shear
+     *  (u_t is then the flow velocity u_x(y); since 0.4 too); refused with
+     *  GG_ERR_INVALID_ARGUMENT when the scene has none of them. In `bins` slices of [range_min, range_max) (default the box
      *  [0, L)): "axis" (0 = x, 1 = y), "z_edges" (bins + 1, length); "density" (number per
      *  unit area), "u_z", "u_t" (mean velocity along and across z, length / time, the
      *  mass-weighted mean m v / m of the slice), "T" (temperature of the motion relative to

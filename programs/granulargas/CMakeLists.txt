@@ -51,6 +51,7 @@ add_library(granulargas_program_lib STATIC
   lib/replica/records.cpp
   lib/replica/replica.cpp
   lib/replica/results.cpp
+  lib/replica/shear_record.cpp
   lib/replica/sim_io.cpp
   lib/replica/tables.cpp
   lib/replica/trajectory_recorder.cpp

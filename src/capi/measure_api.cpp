@@ -152,6 +152,7 @@ gg::measure::SimInfo sim_info(const gg_config& cfg) {
     info.boundary[1] = cfg.boundary_y;
     info.gravity[0] = cfg.gravity_x;
     info.gravity[1] = cfg.gravity_y;
+    info.shear_rate = cfg.shear_rate;
     return info;
 }
 

@@ -30,6 +30,7 @@ struct SimInfo {
     // The boundary of each axis (gg_boundary) and gravity (gg_config).
     int32_t boundary[2] = {GG_BOUNDARY_PERIODIC, GG_BOUNDARY_PERIODIC};
     double gravity[2] = {0, 0};
+    double shear_rate = 0;  // gamma_dot of Lees-Edwards shear (gg_config::shear_rate)
     double created_at = 0;  // simulation time when the measurement was created
     // The species (gg_sim_get_species and _info): each disk's, and each
     // species' mass and moment of inertia I (absolute). One species, all

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Beyond the paper: profiles along a walled axis (GG_MEASURE_PROFILE,
-// docs/measurements.md), for gases in gravity and vibrated beds. The axis
-// z is the one gravity acts along, else the walled one (y if both are).
+// docs/measurements.md), for gases in gravity and vibrated beds, and the
+// velocity profile of a sheared gas. The axis z is the one gravity acts
+// along, else the walled one (y if both are), else the gradient y of
+// Lees-Edwards shear (u_t is then the flow velocity u_x(y)).
 // At every sample each disk adds to its slice of z: a count, its mass m,
 // its momentum m v and m v^2; the centre of mass height (mass-weighted,
 // every disk) and its square are kept per sample. The slices' time
@@ -32,12 +34,13 @@ enum : size_t { kTime = 0, kSamples, kCom, kCom2, kHead };
 enum : size_t { kCount = 0, kMass, kPz, kPt, kMv2, kPer };
 
 // The profile's axis: 0 (x) or 1 (y), or -1 when the scene has no walled
-// axis and no gravity.
+// axis, no gravity and no shear.
 int profile_axis(const SimInfo& s) {
     if (s.gravity[1] != 0.0) return 1;
     if (s.gravity[0] != 0.0) return 0;
     if (s.boundary[1] == GG_BOUNDARY_WALLS) return 1;
     if (s.boundary[0] == GG_BOUNDARY_WALLS) return 0;
+    if (s.shear_rate > 0.0) return 1;
     return -1;
 }
 
@@ -199,8 +202,9 @@ void defaults(gg_measure_def& d) {
 Failure make(const gg_measure_def& d, const SimInfo& s, std::unique_ptr<Measurement>& out) {
     if (profile_axis(s) < 0)
         return fail(GG_ERR_INVALID_ARGUMENT,
-                    "the scene has no walled axis and no gravity: a profile is taken along the axis of gravity, "
-                    "else along a walled one (gg_config::boundary_x, boundary_y)",
+                    "the scene has no walled axis, no gravity and no shear: a profile is taken along the axis of "
+                    "gravity, else along a walled one (gg_config::boundary_x, boundary_y), else along the "
+                    "gradient of the shear (gg_config::shear_rate)",
                     "kind");
     if (Failure f = require_range_count(d.bins, 1, 1 << 12, "bins"); f.failed()) return f;
     if (!std::isfinite(d.range_min) || !std::isfinite(d.range_max))

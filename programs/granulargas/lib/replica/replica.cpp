@@ -15,6 +15,7 @@
 #include "replica/measure_set.hpp"
 #include "replica/position.hpp"
 #include "replica/records.hpp"
+#include "replica/shear_record.hpp"
 #include "replica/sim_io.hpp"
 #include "replica/trajectory_recorder.hpp"
 
@@ -61,6 +62,7 @@ private:
         return (sc_.trajectory.xyz || sc_.trajectory.h5md) && sc_.trajectory.replica == job_.replica;
     }
     bool recorders_in(Phase p) const {
+        if (p == Phase::run && sheared(sc_)) return true;  // the shear record
         for (const MeasureSpec& m : sc_.measures)
             if (records_in(m.during, p)) return true;
         return writes_trajectory() && records_in(sc_.trajectory.during, p);
@@ -182,6 +184,7 @@ private:
 
     void attach(Phase p) {
         measures_.attach(sim_.p, p, t0_, read_counters(sim_.p, t0_), n0_);
+        if (p == Phase::run) shear_.attach(sim_.p);
         if (traj_) traj_->attach(sim_.p, p);
     }
 
@@ -432,6 +435,7 @@ private:
         out_.counters = read_counters(sim_.p, t0_);
         out_.counters.initial_potential_energy = u0_;
         out_.measures = measures_.finish(burn_results_);
+        if (sheared(sc_)) out_.measures.push_back(shear_.finish(sim_.p, out_.config));
         if (traj_) traj_->close();
         // The final state, to start other runs from (initial.checkpoint).
         check(gg_sim_save_file(sim_.p, (cdir_ + "/" + tag_ + ".final.ggck").c_str()), "writing the final checkpoint",
@@ -451,6 +455,7 @@ private:
     std::string cdir_, tag_;
     SimPtr sim_;
     MeasureSet measures_{sc_};
+    ShearRecord shear_{sc_};
     std::vector<MeasureResult> burn_results_;
     std::unique_ptr<TrajectoryRecorder> traj_;
     double t0_ = 0;

@@ -133,6 +133,16 @@ void late_figures(std::vector<KindUnits>& v) {
                  {{"axis", k1}, {"T_mean", kE}, {"T_mean_error", kE}, {"com_height", kL}, {"com_height_error", kL},
                   {"com_fluctuation", kL}, {"com_fluctuation_error", kL}, {"samples", kCount}},
                  {}});
+    // The program's record of a sheared scene (replica/shear_record.hpp).
+    const char* kP = "mass/time^2";
+    std::vector<std::pair<std::string, std::string>> shear{{"T", kE}, {"T_star", k1}};
+    for (const char* part : {"P_", "kinetic_", "collisional_"})
+        for (const char* c : {"xx", "xy", "yx", "yy"}) shear.emplace_back(std::string(part) + c, kP);
+    for (const auto& [name, unit] : std::initializer_list<std::pair<const char*, const char*>>{
+             {"p", kP}, {"stress_ratio", k1}, {"a_star", k1}, {"eta_star", k1}, {"P_yx_from_work", kP},
+             {"span", kT}, {"collisions", kCount}, {"samples", kCount}})
+        shear.emplace_back(name, unit);
+    v.push_back({"shear_stress", {}, shear, {}});
 }
 
 const std::vector<KindUnits>& all_units() {

@@ -51,18 +51,18 @@ std::string csv_quoted(const std::string& s) {
 // the results the library could not compute (with its reason).
 Json measure_tables(const Scene& scene, const std::string& dir, const std::vector<ReplicaResult>& reps, Json& files) {
     Json by_measure = Json::object();
-    for (const MeasureSpec& m : scene.measures) {
+    for (const auto& [mname, kind] : output_measures(scene)) {
         std::vector<const MeasureResult*> per;
         for (const ReplicaResult& r : reps)
             for (const MeasureResult& mr : r.measures)
-                if (mr.name == m.name) per.push_back(&mr);
-        const std::vector<std::string> written = write_measure_tables(dir, m.name, m.kind, per);
+                if (mr.name == mname) per.push_back(&mr);
+        const std::vector<std::string> written = write_measure_tables(dir, mname, kind, per);
         for (const std::string& f : written) files["measurements"].push_back(f);
-        by_measure[m.name] = {{"kind", m.kind}, {"files", written}};
+        by_measure[mname] = {{"kind", kind}, {"files", written}};
         Json why = Json::object();
         for (const MeasureResult* mr : per)
             for (const auto& [name, reason] : mr->unavailable) why[name] = reason;
-        if (!why.empty()) by_measure[m.name]["unavailable"] = why;
+        if (!why.empty()) by_measure[mname]["unavailable"] = why;
     }
     return by_measure;
 }
@@ -85,8 +85,8 @@ std::string results_csv(const Scene& scene, const std::vector<ReplicaResult>& re
     for (const std::string& k : keys) {
         const std::string mname = k.substr(0, k.find('.'));
         std::string unit;
-        for (const MeasureSpec& m : scene.measures)
-            if (m.name == mname) unit = scalar_unit(m.kind, k.substr(k.find('.') + 1));
+        for (const auto& [name, kind] : output_measures(scene))
+            if (name == mname) unit = scalar_unit(kind, k.substr(k.find('.') + 1));
         results += "," + k + (unit.empty() ? "" : " [" + unit + "]");
     }
     results += "\n";

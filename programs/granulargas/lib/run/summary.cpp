@@ -16,12 +16,12 @@ std::vector<std::string> scalar_keys(const Scene& scene, const std::vector<Repli
     for (const ReplicaResult& r : reps) all.push_back(r.scalars());
     std::vector<std::string> keys;
     std::set<std::string> seen;
-    for (const MeasureSpec& m : scene.measures)
+    for (const auto& [mname, kind] : output_measures(scene))
         for (const ReplicaResult& r : reps)
             for (const MeasureResult& mr : r.measures) {
-                if (mr.name != m.name) continue;
+                if (mr.name != mname) continue;
                 for (const std::string& name : mr.order)
-                    for (const std::string& k : {m.name + "." + name, m.name + "." + name + "_min", m.name + "." + name + "_max"}) {
+                    for (const std::string& k : {mname + "." + name, mname + "." + name + "_min", mname + "." + name + "_max"}) {
                         bool has = false;
                         for (const auto& s : all) has = has || s.count(k);
                         if (has && seen.insert(k).second) keys.push_back(k);
@@ -88,8 +88,8 @@ std::vector<std::pair<std::string, Estimate>> summarise(const Scene& scene, cons
         Estimate e = estimate(k, all);
         const std::string mname = k.substr(0, k.find('.'));
         const std::string rname = k.substr(k.find('.') + 1);
-        for (const MeasureSpec& m : scene.measures)
-            if (m.name == mname) e.unit = scalar_unit(m.kind, rname);
+        for (const auto& [name, kind] : output_measures(scene))
+            if (name == mname) e.unit = scalar_unit(kind, rname);
         if (e.n == 0) e.note = reason_unavailable(finished, mname, rname);
         out.emplace_back(k, e);
     }

@@ -90,6 +90,7 @@ struct Scene {
     double checkpoint_interval = 0;      // simulated time; 0 = none
     double checkpoint_wall_interval = 600;  // seconds of wall time; 0 = none
     TrajectorySpec trajectory;
+    double shear_interval = 0.1;         // shear.interval: sampling of the stress of a sheared scene
     std::vector<MeasureSpec> measures;
     std::vector<SpeciesSpec> species;    // empty: one species (gg_sim_create)
     bool builtin = false;  // the default scene, unchanged (the summary then quotes the paper)
@@ -148,5 +149,14 @@ const KindInfo* find_kind(const std::string& name);
 const KindInfo* find_kind(int32_t id);
 
 const char* during_name(During d);
+
+// Whether the scene is sheared (shear.rate > 0): its replicas then add the
+// record kShearRecord (replica/shear_record.hpp) to their measurements.
+inline bool sheared(const Scene& s) { return s.config.shear_rate > 0; }
+constexpr const char* kShearRecord = "shear_stress";
+
+// The (name, kind) of every measurement whose results a run writes: the
+// scene's, then the shear record of a sheared scene.
+std::vector<std::pair<std::string, std::string>> output_measures(const Scene& s);
 
 }  // namespace ggp

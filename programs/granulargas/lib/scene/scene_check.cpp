@@ -52,6 +52,7 @@ std::string config_key(const std::string& field) {
         {"vibration_phase", "walls.vibration_phase"},
         {"gravity_x", "gravity.x"},
         {"gravity_y", "gravity.y"},
+        {"shear_rate", "shear.rate"},
     };
     for (const auto& [f, key] : keys)
         if (field == f) return key;

@@ -295,17 +295,29 @@ void wall_keys(KeyAdder& add) {
          "y component of g (e.g. -1 for a bed on its floor); nonzero only when walls.y = \"walls\".");
 }
 
+void shear_keys(KeyAdder& add) {
+    add("shear.rate", "float", "1/time",
+        "Shear rate gamma_dot >= 0 of Lees-Edwards boundaries (the uniform shear flow u_x(y) = gamma_dot (y - L/2), "
+        "docs/shear.md); 0 is the periodic box. Needs drive.kind = \"none\", periodic walls and no gravity.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.config.shear_rate = real_in(n, key, 0, kInf, false, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.config.shear_rate); });
+    add("shear.interval", "float", "time",
+        "Simulated time between the samples of the kinetic stress and the temperature of a sheared scene (> 0).",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.shear_interval = real_in(n, key, 0, kInf, true, true); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.shear_interval); });
+}
+
 }  // namespace
 
 bool default_when_periodic(const std::string& path) {
-    return path.rfind("walls.", 0) == 0 || path.rfind("gravity.", 0) == 0;
+    return path.rfind("walls.", 0) == 0 || path.rfind("gravity.", 0) == 0 || path.rfind("shear.", 0) == 0;
 }
 
 const std::vector<Key>& keys() {
     static const std::vector<Key> k = [] {
         std::vector<Key> v;
         KeyAdder add{v};
-        for (void (*section)(KeyAdder&) : {identity_keys, system_keys, collision_keys, drive_keys, wall_keys, initial_keys,
+        for (void (*section)(KeyAdder&) : {identity_keys, system_keys, collision_keys, drive_keys, wall_keys, shear_keys, initial_keys,
                                            run_keys, output_keys, trajectory_keys})
             section(add);
         return v;

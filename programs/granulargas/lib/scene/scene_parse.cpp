@@ -22,7 +22,7 @@ using Given = std::map<std::string, const toml::node*>;
 
 // Every key of the table but `measure`, into s; `given` records which.
 void read_keys(const toml::table& table, Scene& s, Given& given) {
-    const std::set<std::string> sections{"system", "collision", "drive", "walls", "gravity", "initial", "run", "output", "checkpoint", "trajectory"};
+    const std::set<std::string> sections{"system", "collision", "drive", "walls", "gravity", "shear", "initial", "run", "output", "checkpoint", "trajectory"};
     for (const auto& [k, node] : table) {
         const std::string key(k.str());
         if (key == "measure" || key == "species") continue;
@@ -46,7 +46,8 @@ void read_keys(const toml::table& table, Scene& s, Given& given) {
         const Key* def = find_key(key);
         if (!def || key.find('.') != std::string::npos)
             fail_at(k.source(), key,
-                    "unknown key; a scene has name, seed, [system], [collision], [drive], [walls], [gravity], [initial], [run], "
+                    "unknown key; a scene has name, seed, [system], [collision], [drive], [walls], [gravity], [shear], [initial], "
+                    "[run], "
                     "[output], "
                     "[checkpoint], [trajectory], [[species]] and [[measure]]");
         def->read(s, node, key);
@@ -76,9 +77,9 @@ void read_measures(const toml::table& table, Scene& s) {
             s.measures.push_back(parse_measure(*t, i, names));
             ++i;
         }
-    } else if (s.config.boundary_x == GG_BOUNDARY_WALLS || s.config.boundary_y == GG_BOUNDARY_WALLS) {
+    } else if (s.config.boundary_x == GG_BOUNDARY_WALLS || s.config.boundary_y == GG_BOUNDARY_WALLS || sheared(s)) {
         // A walled scene's default list adds its profile along gravity
-        // (else the walled axis).
+        // (else the walled axis), a sheared one its velocity profile.
         MeasureSpec p = make_measure(*find_kind("profile"), "profile", During::run);
         p.given = {"kind", "name"};
         s.measures.push_back(p);
@@ -129,6 +130,11 @@ void check_rules(const toml::table& table, Scene& s, Given& given) {
         fail_at(at("trajectory.replica"), "trajectory.replica",
                 std::to_string(s.trajectory.replica) + " is not a replica (run.replicas = " +
                     std::to_string(s.replicas) + ")");
+    if (sheared(s))
+        for (const MeasureSpec& m : s.measures)
+            if (m.name == kShearRecord)
+                fail_at(table.source(), "measure", std::string("the name \"") + kShearRecord +
+                                                      "\" is the shear record's in a sheared scene; name the measurement otherwise");
     if (s.checkpoint_interval > 0 && s.burn_in.collisions && s.duration.collisions)
         fail_at(at("checkpoint.interval"), "checkpoint.interval",
                 "is in simulated time, but the run is counted in collisions; use checkpoint.wall_interval");
@@ -189,6 +195,13 @@ std::string Scene::resolve(const std::string& path) const {
 }
 
 Scene default_scene() { return Scene(); }
+
+std::vector<std::pair<std::string, std::string>> output_measures(const Scene& s) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const MeasureSpec& m : s.measures) out.emplace_back(m.name, m.kind);
+    if (sheared(s)) out.emplace_back(kShearRecord, kShearRecord);
+    return out;
+}
 
 void record_sources(const toml::node& node, const std::string& path, SourceMap& out) {
     if (node.source().begin) out[path] = node.source();

@@ -30,9 +30,9 @@ void columns(const std::vector<SweepRun>& runs, const std::vector<RunRecord>& re
         for (const auto& kv : r.scalars)
             if (seen_s.insert(kv.first).second) all.push_back(kv.first);
     }
-    for (const MeasureSpec& m : runs.front().scene.measures)
+    for (const auto& [mname, kind] : output_measures(runs.front().scene))
         for (const std::string& k : all)
-            if (k.rfind(m.name + ".", 0) == 0) scalars.push_back(k);
+            if (k.rfind(mname + ".", 0) == 0) scalars.push_back(k);
 }
 
 std::string results_csv(const std::vector<SweepRun>& runs, const std::vector<RunRecord>& records) {
@@ -44,8 +44,8 @@ std::string results_csv(const std::vector<SweepRun>& runs, const std::vector<Run
     for (const std::string& k : scalars) {
         const std::string mname = k.substr(0, k.find('.'));
         std::string unit;
-        for (const MeasureSpec& m : runs.front().scene.measures)
-            if (m.name == mname) unit = scalar_unit(m.kind, k.substr(k.find('.') + 1));
+        for (const auto& [name, kind] : output_measures(runs.front().scene))
+            if (name == mname) unit = scalar_unit(kind, k.substr(k.find('.') + 1));
         csv += "," + k + (unit.empty() ? "" : " [" + unit + "]");
     }
     csv += "\n";
