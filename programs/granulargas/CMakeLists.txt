@@ -116,7 +116,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/python/granulargas DESTINATION 
         PATTERN __pycache__ EXCLUDE)
 install(FILES examples/fig1.toml examples/fig6_sweep.toml examples/fig2_sweep.toml examples/all_measurements.toml
         examples/binary_mixture.toml examples/rough_cooling.toml examples/cooling_clusters.toml
-        examples/vibrated_bed.toml
+        examples/vibrated_bed.toml examples/sheared_gas.toml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/examples)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/granulargas.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/program.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -31,6 +31,8 @@ gg_program_test(program_mixtures ${GG_PY} ${here}/check_mixtures.py ${GG_EXE} ${
                 ${PROJECT_SOURCE_DIR}/programs/granulargas/examples)
 gg_program_test(program_walls ${GG_PY} ${here}/check_walls.py ${GG_EXE}
                 ${PROJECT_SOURCE_DIR}/programs/granulargas/examples)
+gg_program_test(program_shear ${GG_PY} ${here}/check_shear.py ${GG_EXE}
+                ${PROJECT_SOURCE_DIR}/programs/granulargas/examples)
 gg_program_test(program_signals ${GG_PY} ${here}/check_signals.py ${GG_EXE})
 gg_program_test(program_trajectory ${GG_PY} ${here}/check_trajectory.py ${GG_EXE} ${here}/scenes/trajectory.toml)
 gg_program_test(program_trajectory_mixture ${GG_PY} ${here}/check_trajectory.py ${GG_EXE}

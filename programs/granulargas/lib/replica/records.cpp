@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "base/atomic_file.hpp"
+#include "replica/replica.hpp"
 
 namespace ggp {
 
@@ -181,6 +182,20 @@ ReplicaResult replica_from_json(const nlohmann::ordered_json& j) {
     r.resumed = j.at("resumed").get<bool>();
     for (const auto& m : j.at("measures")) r.measures.push_back(measure_from_json(m));
     return r;
+}
+
+// The replicas' files on disk: their checkpoints and finished results.
+std::string checkpoint_dir(const std::string& dir) { return dir + "/checkpoints"; }
+
+bool load_finished_replica(const std::string& dir, int64_t replica, ReplicaResult& out) {
+    nlohmann::ordered_json j;
+    if (!read_json(checkpoint_dir(dir) + "/replica-" + std::to_string(replica) + ".result.json", j)) return false;
+    try {
+        out = replica_from_json(j);
+    } catch (const std::exception&) {
+        return false;
+    }
+    return out.status == Status::finished;
 }
 
 }  // namespace ggp

@@ -475,8 +475,6 @@ private:
 
 }  // namespace
 
-std::string checkpoint_dir(const std::string& dir) { return dir + "/checkpoints"; }
-
 ReplicaResult run_replica(const ReplicaJob& job) {
     ReplicaResult out;
     if (job.progress) job.progress->running = true;
@@ -496,17 +494,6 @@ ReplicaResult run_replica(const ReplicaJob& job) {
         if (out.status == Status::finished) job.progress->fraction = 1.0;
     }
     return out;
-}
-
-bool load_finished_replica(const std::string& dir, int64_t replica, ReplicaResult& out) {
-    nlohmann::ordered_json j;
-    if (!read_json(checkpoint_dir(dir) + "/replica-" + std::to_string(replica) + ".result.json", j)) return false;
-    try {
-        out = replica_from_json(j);
-    } catch (const std::exception&) {
-        return false;
-    }
-    return out.status == Status::finished;
 }
 
 }  // namespace ggp

@@ -74,6 +74,22 @@ MeasureResult read_results(const gg_measure* m, const MeasureSpec& spec) {
     return r;
 }
 
+namespace {
+
+// Adds the imposed flow gamma_dot (y - L/2) to every x velocity: a sheared
+// scene then starts in its uniform shear flow instead of building it by
+// viscous diffusion from the boundary (a time of order L^2 / viscosity).
+void add_shear_flow(gg_sim* sim, const gg_config& c) {
+    const size_t n = 2 * static_cast<size_t>(c.n_particles);
+    std::vector<double> r(n), v(n);
+    check(gg_sim_get_positions(sim, r.data(), static_cast<int64_t>(n)), "reading the positions", sim);
+    check(gg_sim_get_velocities(sim, GG_FRAME_LAB, v.data(), static_cast<int64_t>(n)), "reading the velocities", sim);
+    for (size_t i = 0; i < n / 2; ++i) v[2 * i] += c.shear_rate * (r[2 * i + 1] - 0.5 * c.box_length);
+    check(gg_sim_set_velocities(sim, v.data(), static_cast<int64_t>(n)), "shear.initial_flow", sim);
+}
+
+}  // namespace
+
 gg_sim* create_initial(const Scene& sc, uint64_t seed) {
     gg_sim* sim = nullptr;
     if (!sc.checkpoint_file.empty()) {
@@ -111,6 +127,7 @@ gg_sim* create_initial(const Scene& sc, uint64_t seed) {
         if (sc.velocities == "file") check(gg_sim_set_velocities(sim, v.data(), len), "initial.file velocities", sim);
         if (!w.empty()) check(gg_sim_set_angular_velocities(sim, w.data(), c.n_particles), "initial.file spins", sim);
     }
+    if (sheared(sc) && sc.shear_initial_flow && sc.velocities != "file") add_shear_flow(sim, c);
     guard.p = nullptr;
     return sim;
 }

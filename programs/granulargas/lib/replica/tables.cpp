@@ -142,7 +142,10 @@ void late_figures(std::vector<KindUnits>& v) {
              {"p", kP}, {"stress_ratio", k1}, {"a_star", k1}, {"eta_star", k1}, {"P_yx_from_work", kP},
              {"span", kT}, {"collisions", kCount}, {"samples", kCount}})
         shear.emplace_back(name, unit);
-    v.push_back({"shear_stress", {}, shear, {}});
+    // shear_stress.csv: a row per replica (its values are scalars too).
+    std::vector<Column> table;
+    for (const auto& [name, unit] : shear) table.push_back(Column{name, name, unit});
+    v.push_back({"shear_stress", {{"", table}}, shear, {}});
 }
 
 const std::vector<KindUnits>& all_units() {

@@ -91,6 +91,7 @@ struct Scene {
     double checkpoint_wall_interval = 600;  // seconds of wall time; 0 = none
     TrajectorySpec trajectory;
     double shear_interval = 0.1;         // shear.interval: sampling of the stress of a sheared scene
+    bool shear_initial_flow = true;      // shear.initial_flow: start in the imposed flow
     std::vector<MeasureSpec> measures;
     std::vector<SpeciesSpec> species;    // empty: one species (gg_sim_create)
     bool builtin = false;  // the default scene, unchanged (the summary then quotes the paper)

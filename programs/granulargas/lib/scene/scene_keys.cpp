@@ -305,6 +305,11 @@ void shear_keys(KeyAdder& add) {
         "Simulated time between the samples of the kinetic stress and the temperature of a sheared scene (> 0).",
         [](Scene& s, const toml::node& n, const std::string& key) { s.shear_interval = real_in(n, key, 0, kInf, true, true); },
         [](const Scene& s) { return nlohmann::ordered_json(s.shear_interval); });
+    add("shear.initial_flow", "bool", "",
+        "Add the imposed flow gamma_dot (y - L/2) to the initial x velocities (not to initial.file's or a checkpoint's); "
+        "false builds it from the boundary by viscous diffusion.",
+        [](Scene& s, const toml::node& n, const std::string& key) { s.shear_initial_flow = read_bool(n, key); },
+        [](const Scene& s) { return nlohmann::ordered_json(s.shear_initial_flow); });
 }
 
 }  // namespace

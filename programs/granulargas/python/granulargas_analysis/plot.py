@@ -207,11 +207,43 @@ def draw_species(ax, dir_, name, summary, mass):
     return f", replica 0, masses in units of m = {mass:g}"
 
 
+def draw_profile(ax, dir_, name, summary, mass):
+    """A sheared scene's velocity profile u_x(y) against the imposed
+    gamma_dot (y - L/2), with the least-squares slope of the replicas' mean;
+    else the density against z (a bed's falling off with height)."""
+    cols, units = read_table(os.path.join(dir_, name + ".csv"))
+    with open(os.path.join(dir_, "run.json")) as f:
+        scene = json.load(f)["scene"]
+    gamma = scene.get("shear", {}).get("rate", 0.0)
+    y, err = ("u_t", "u_t_error") if gamma > 0 else ("density", "density_error")
+    mean = {}
+    for k, c in by_replica(cols):
+        z = [(a + b) / 2 for a, b in zip(c["z_low"], c["z_high"])]
+        for zi, v in zip(z, c[y]):
+            mean.setdefault(zi, []).append(v)
+        if k < 8:
+            ax.errorbar(z, c[y], yerr=c[err], fmt=".", ms=4, capsize=2, label=f"replica {k}")
+    ax.set_xlabel(("y" if gamma > 0 else "z") + " [" + units.get("z_low", "") + "]")
+    if gamma <= 0:
+        ax.set_ylabel(label(y, units))
+        ax.legend(fontsize=7)
+        return ", density against height"
+    L = scene["system"]["box_length"]
+    zs = sorted(z for z in mean if all(not math.isnan(v) for v in mean[z]))
+    us = [sum(mean[z]) / len(mean[z]) for z in zs]
+    zm, um = sum(zs) / len(zs), sum(us) / len(us)
+    slope = sum((z - zm) * (u - um) for z, u in zip(zs, us)) / sum((z - zm) ** 2 for z in zs)
+    ax.plot([0, L], [-gamma * L / 2, gamma * L / 2], "k--", lw=1, label=f"gamma_dot (y - L/2), gamma_dot = {gamma:g}")
+    ax.set_ylabel("u_x(y) [" + units.get("u_t", "") + "]")
+    ax.legend(fontsize=7)
+    return f": the velocity profile, slope {slope:.4g} (gamma_dot {gamma:g})"
+
+
 DRAW = {"energy": draw_energy, "collision_rate": draw_collision_rate, "snapshots": draw_snapshots,
         "dissipation_places": draw_dissipation_places, "velocity": draw_velocity,
         "correlations": draw_correlations, "structure": draw_structure,
         "dissipated_energy": draw_dissipated_energy, "tracers": draw_tracers,
-        "place_windows": draw_place_windows, "species": draw_species}
+        "place_windows": draw_place_windows, "species": draw_species, "profile": draw_profile}
 
 
 def plot_measure(dir_, name, kind, files, summary, mass):
