@@ -24,7 +24,8 @@ set(GG_FORTRAN_MODDIR ${CMAKE_INSTALL_INCLUDEDIR}/granulargas/fortran)
 # module each, so that hosts' code `use granulargas` as before).
 set(GG_FORTRAN_C_INCLUDES granulargas_c_sim.inc granulargas_c_mixture.inc granulargas_c_measure.inc)
 set(GG_FORTRAN_INCLUDES granulargas_errors.inc granulargas_handle.inc granulargas_state.inc
-    granulargas_observers.inc granulargas_species.inc granulargas_restitution.inc granulargas_measurement.inc)
+    granulargas_observers.inc granulargas_species.inc granulargas_restitution.inc granulargas_measurement.inc
+    granulargas_shear.inc)
 add_library(granulargas_fortran STATIC granulargas_c.f90 granulargas_table.f90 granulargas.f90 handle_table.c)
 set_target_properties(granulargas_fortran PROPERTIES
   POSITION_INDEPENDENT_CODE ON
@@ -87,6 +88,8 @@ if(GG_BUILD_TESTS)
   # Walls, gravity, the vibrating wall and the wall observer.
   gg_fortran_program(fortran_walls tests/walls.f90)
   add_test(NAME fortran_walls COMMAND fortran_walls)
+  gg_fortran_program(fortran_shear tests/shear.f90)
+  add_test(NAME fortran_shear COMMAND fortran_shear WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   gg_fortran_program(fortran_error_stop tests/error_stop.f90)
   # ERROR STOP exits non-zero (WILL_FAIL) after printing the message (checked by a
   # second test on the output, as CTest cannot require both of one run).
@@ -97,7 +100,7 @@ if(GG_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "granulargas: gg_sim_create: [^\n]*: [^\n]*restitution"
     FAIL_REGULAR_EXPRESSION "not reached")
   set_tests_properties(fortran_layout fortran_api fortran_misuse fortran_mixture fortran_restitution
-                       fortran_walls fortran_error_stop fortran_error_stop_message
+                       fortran_walls fortran_shear fortran_error_stop fortran_error_stop_message
                        PROPERTIES LABELS "api;fortran" TIMEOUT 120)
   if(GG_BUILD_EXAMPLES)
     add_test(NAME fortran_reference

@@ -39,7 +39,8 @@ module granulargas
   private :: sim_create_mixture, sim_species, sim_species_info, sim_angular_velocities
   private :: sim_set_angular_velocities, sim_species_count, sim_pair_restitution, sim_set_pair_restitution
   private :: sim_set_restitution_law, sim_remove_restitution_law, sim_observe_collision_records
-  private :: sim_observe_wall_collisions
+  private :: sim_observe_wall_collisions, sim_shear_stress, sim_reset_shear_stress, sim_velocity_profile
+  private :: sim_set_threads
   private :: sim_withdraw_stop_request, meas_view, meas_alive, meas_owns, meas_handle, meas_assign
   private :: meas_final, meas_adopt, meas_create, meas_create_detached, meas_destroy, meas_detach
   private :: meas_reset, meas_result_count, meas_result_name, meas_get, meas_scalar, meas_feed_collisions
@@ -144,6 +145,10 @@ module granulargas
     procedure :: set_pair_restitution => sim_set_pair_restitution
     procedure :: set_restitution_law => sim_set_restitution_law
     procedure :: remove_restitution_law => sim_remove_restitution_law
+    procedure :: shear_stress => sim_shear_stress
+    procedure :: reset_shear_stress => sim_reset_shear_stress
+    procedure :: velocity_profile => sim_velocity_profile
+    procedure :: set_threads => sim_set_threads
     procedure :: view => sim_view
     procedure :: alive => sim_alive
     procedure :: owns => sim_owns
@@ -196,5 +201,6 @@ contains
   include 'granulargas_species.inc'
   include 'granulargas_restitution.inc'
   include 'granulargas_measurement.inc'
+  include 'granulargas_shear.inc'
 
 end module granulargas

@@ -107,6 +107,17 @@ module granulargas_c
     real(c_double) :: energy_injected_shear = 0
   end type
 
+  !> gg_shear_stress (0.4, 128 bytes): prepare with gg_shear_stress_init().
+  !! Components xx, xy, yx, yy (x the flow, y the gradient), mass / time^2.
+  type, bind(c), public :: gg_shear_stress
+    integer(c_int32_t) :: struct_size = 0, reserved0 = 0
+    real(c_double) :: time = 0, shear_rate = 0, offset = 0, temperature = 0
+    real(c_double) :: kinetic(4) = 0, collisional(4) = 0
+    real(c_double) :: since = 0
+    integer(c_int64_t) :: collisions = 0
+    real(c_double) :: work = 0
+  end type
+
   !> gg_collision_model: fill with gg_collision_model_default().
   type, bind(c), public :: gg_collision_model
     integer(c_int32_t) :: struct_size = 0, reserved0 = 0
@@ -303,6 +314,7 @@ module granulargas_c
   public :: gg_sim_set_pair_restitution, gg_sim_get_angular_velocities, gg_sim_set_angular_velocities
   public :: gg_sim_set_restitution_callback, gg_viscoelastic_restitution, gg_sim_observe_collision_records
   public :: gg_sim_observe_wall_collisions
+  public :: gg_shear_stress_init, gg_sim_get_shear_stress, gg_sim_reset_shear_stress, gg_sim_get_velocity_profile
 
   include 'granulargas_c_sim.inc'
   include 'granulargas_c_mixture.inc'

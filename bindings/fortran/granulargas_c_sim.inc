@@ -167,6 +167,33 @@
       type(gg_collision_model), intent(in) :: model
       integer(c_int32_t) :: r
     end function
+    function gg_shear_stress_init(stress, struct_size) bind(c, name="gg_shear_stress_init") result(r)
+      import :: gg_shear_stress, c_int32_t
+      type(gg_shear_stress), intent(inout) :: stress
+      integer(c_int32_t), value :: struct_size
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_get_shear_stress(sim, out) bind(c, name="gg_sim_get_shear_stress") result(r)
+      import :: c_ptr, gg_shear_stress, c_int32_t
+      type(c_ptr), value :: sim
+      type(gg_shear_stress), intent(inout) :: out
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_reset_shear_stress(sim) bind(c, name="gg_sim_reset_shear_stress") result(r)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: sim
+      integer(c_int32_t) :: r
+    end function
+    function gg_sim_get_velocity_profile(sim, bins, u, counts, length) &
+        bind(c, name="gg_sim_get_velocity_profile") result(r)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      type(c_ptr), value :: sim
+      integer(c_int32_t), value :: bins
+      real(c_double), intent(out) :: u(*)
+      integer(c_int64_t), intent(out) :: counts(*)
+      integer(c_int64_t), value :: length
+      integer(c_int32_t) :: r
+    end function
     function gg_sim_set_threads(sim, threads) bind(c, name="gg_sim_set_threads") result(r)
       import :: c_ptr, c_int32_t
       type(c_ptr), value :: sim

@@ -28,6 +28,7 @@ program layout
   type(gg_impact), target :: v_gg_impact
   type(gg_collision_record), target :: v_gg_collision_record
   type(gg_wall_event), target :: v_gg_wall_event
+  type(gg_shear_stress), target :: v_gg_shear_stress
 
   call expect("gg_config", int(c_sizeof(v_gg_config), c_int64_t))
   call expect("gg_config.struct_size", &
@@ -375,6 +376,29 @@ program layout
     offset(c_loc(v_gg_collision_record%tangential_restitution), c_loc(v_gg_collision_record)))
   call expect("gg_collision_record.contact_tangential_speed", &
     offset(c_loc(v_gg_collision_record%contact_tangential_speed), c_loc(v_gg_collision_record)))
+  call expect("gg_shear_stress", int(c_sizeof(v_gg_shear_stress), c_int64_t))
+  call expect("gg_shear_stress.struct_size", &
+    offset(c_loc(v_gg_shear_stress%struct_size), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.reserved0", &
+    offset(c_loc(v_gg_shear_stress%reserved0), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.time", &
+    offset(c_loc(v_gg_shear_stress%time), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.shear_rate", &
+    offset(c_loc(v_gg_shear_stress%shear_rate), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.offset", &
+    offset(c_loc(v_gg_shear_stress%offset), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.temperature", &
+    offset(c_loc(v_gg_shear_stress%temperature), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.kinetic", &
+    offset(c_loc(v_gg_shear_stress%kinetic), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.collisional", &
+    offset(c_loc(v_gg_shear_stress%collisional), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.since", &
+    offset(c_loc(v_gg_shear_stress%since), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.collisions", &
+    offset(c_loc(v_gg_shear_stress%collisions), c_loc(v_gg_shear_stress)))
+  call expect("gg_shear_stress.work", &
+    offset(c_loc(v_gg_shear_stress%work), c_loc(v_gg_shear_stress)))
   call expect("gg_wall_event", int(c_sizeof(v_gg_wall_event), c_int64_t))
   call expect("gg_wall_event.time", &
     offset(c_loc(v_gg_wall_event%time), c_loc(v_gg_wall_event)))

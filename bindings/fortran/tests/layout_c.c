@@ -204,6 +204,18 @@ int64_t gg_test_c_layout(const char* name) {
         {"gg_wall_event.restitution", offsetof(gg_wall_event, restitution)},
         {"gg_wall_event.energy_dissipated", offsetof(gg_wall_event, energy_dissipated)},
         {"gg_wall_event.energy_injected", offsetof(gg_wall_event, energy_injected)},
+        {"gg_shear_stress", sizeof(gg_shear_stress)},
+        {"gg_shear_stress.struct_size", offsetof(gg_shear_stress, struct_size)},
+        {"gg_shear_stress.reserved0", offsetof(gg_shear_stress, reserved0)},
+        {"gg_shear_stress.time", offsetof(gg_shear_stress, time)},
+        {"gg_shear_stress.shear_rate", offsetof(gg_shear_stress, shear_rate)},
+        {"gg_shear_stress.offset", offsetof(gg_shear_stress, offset)},
+        {"gg_shear_stress.temperature", offsetof(gg_shear_stress, temperature)},
+        {"gg_shear_stress.kinetic", offsetof(gg_shear_stress, kinetic)},
+        {"gg_shear_stress.collisional", offsetof(gg_shear_stress, collisional)},
+        {"gg_shear_stress.since", offsetof(gg_shear_stress, since)},
+        {"gg_shear_stress.collisions", offsetof(gg_shear_stress, collisions)},
+        {"gg_shear_stress.work", offsetof(gg_shear_stress, work)},
     };
     for (size_t k = 0; k < sizeof table / sizeof table[0]; ++k)
         if (strcmp(table[k].name, name) == 0) return (int64_t)table[k].value;

@@ -30,6 +30,7 @@ export Config, Sim, Measure, Stats, CollisionModel, CollisionEvent, CollisionDet
 export observe_collision_records!, set_restitution_law!, Impact, CollisionRecord, SpeciesInfo, mixture,
        species_count, species, species_info, angular_velocities, set_angular_velocities!, pair_restitution,
        set_pair_restitution!, WallEvent, observe_wall_collisions!
+export ShearStress, shear_stress, pressure, reset_shear_stress!, velocity_profile
 export advance_until!, advance_time!, advance_collisions!, advance_events!, stats, config,
        positions, velocities, disks, set_positions!, set_velocities!, validate, collision_model,
        set_collision_model!, set_threads!, save, save_buffer, load, load_buffer, observe_collisions!,
@@ -46,5 +47,6 @@ include("sim.jl")
 include("observers.jl")
 include("species.jl")
 include("measure.jl")
+include("shear.jl")
 
 end # module

@@ -197,3 +197,48 @@ end
     end
     @test err isa GranularGasError && err.status == GG.GG_ERR_INVALID_ARGUMENT && occursin("gravity_x", err.message)
 end
+
+@testset "a sheared gas" begin
+    # An elastic gas started in the imposed flow gamma_dot (y - L/2) of the unit box gains exactly the
+    # boundary's work; its stress is symmetric with P_yx < 0; its velocity profile, averaged over 40
+    # readings, has the slope gamma_dot to 15 %.
+    gamma = 1.0
+    c = Config(n_particles = 400, area_fraction = 0.2, restitution = 1.0, rotation_max = 0.0,
+               drive = GG.GG_DRIVE_NONE, shear_rate = gamma, init_kT = 0.01, seed = 31)
+    s = Sim(c)
+    @test config(s).shear_rate == gamma
+    xy, v = positions(s), velocities(s)
+    v[1, :] .+= gamma .* (xy[2, :] .- 0.5)
+    set_velocities!(s, v)
+    e0 = stats(s).kinetic_energy
+    reset_shear_stress!(s)
+    bins = 8
+    y = ((1:bins) .- 0.5) ./ bins .- 0.5
+    slope = 0.0
+    for _ in 1:40
+        advance_time!(s, 0.05)
+        u, counts = velocity_profile(s, bins)
+        @test size(u) == (2, bins) && sum(counts) == 400
+        slope += sum(y .* u[1, :]) / sum(y .^ 2) / 40
+    end
+    p, st = shear_stress(s), stats(s)
+    @test p.shear_rate == gamma && p.work == st.energy_injected_shear > 0
+    @test abs(st.kinetic_energy - e0 - p.work) < 1e-9 * st.kinetic_energy
+    @test p.kinetic[2] == p.kinetic[3] && isapprox(p.collisional[2], p.collisional[3]; rtol = 1e-12)
+    @test pressure(p)[3] < 0
+    @test abs(slope / gamma - 1) < 0.15
+    reset_shear_stress!(s)
+    r = shear_stress(s)
+    @test r.since == r.time && r.collisions == 0
+    close(s)
+    u = Sim(Config(drive = GG.GG_DRIVE_NONE))
+    @test_throws GranularGasError shear_stress(u)
+    @test_throws GranularGasError velocity_profile(u, 0)
+    close(u)
+    err = try
+        Sim(Config(drive = GG.GG_DRIVE_NONE, shear_rate = 1.0, boundary_y = GG.GG_BOUNDARY_WALLS)); nothing
+    catch e
+        e
+    end
+    @test err isa GranularGasError && err.status == GG.GG_ERR_INVALID_ARGUMENT && occursin("shear_rate", err.message)
+end

@@ -31,6 +31,7 @@ from ._interrupt import set_interrupt_handling
 from ._measure import Measure, Results, fit_collision_rate, fit_power_law
 from ._observers import Recorder
 from ._law import Impact
+from ._shear import ShearStress
 from ._sim import Sim
 from ._species import Species
 from . import _capi
@@ -48,7 +49,7 @@ __version__ = "0.3.0"
 __all__ = [
     "CONTINUE", "STOP", "Boundary", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit", "Frame",
     "Impact", "InitPositions", "InitVelocities", "KickDistribution", "Kind", "Measure", "Recorder", "Results",
-    "RestitutionLaw", "RotationPolicy", "Sample", "Sim", "Species", "Stats", "Status", "Wall", "WallEventFlags", "Window",
+    "RestitutionLaw", "RotationPolicy", "Sample", "ShearStress", "Sim", "Species", "Stats", "Status", "Wall", "WallEventFlags", "Window",
     "collision_detail_dtype", "collision_dtype", "collision_record_dtype", "error_for", "fit_collision_rate", "fit_power_law", "kick_dtype",
     "library_path", "sample_dtype", "set_interrupt_handling", "status_string", "version", "wall_dtype",
     "GranularGasError", "ArgumentTypeError", "ArrayLengthError", "BusyError", "CallbackFailedError",

@@ -107,6 +107,7 @@ mod law;
 mod lifetime;
 mod measure;
 mod observer;
+mod shear;
 mod sim;
 mod sim_measures;
 mod sim_observers;
@@ -128,6 +129,7 @@ pub use observer::{
     CollisionDetailObserver, CollisionObserver, CollisionRecordObserver, Control, KickObserver, ObserverId,
     SampleObserver, WallObserver,
 };
+pub use shear::ShearStress;
 pub use sim::Sim;
 pub use species::{Mixture, SpeciesInfo};
 pub use view::SimView;

@@ -26,6 +26,11 @@ fn struct_layouts_match_the_c_header() {
     assert_eq!(offset_of!(gg_stats, kinetic_energy), 64);
     assert_eq!(offset_of!(gg_stats, roundoff_contacts), 104);
     assert_eq!(offset_of!(gg_stats, repeat_collisions), 112);
+    assert_eq!(size_of::<gg_shear_stress>(), 128);
+    assert_eq!(offset_of!(gg_shear_stress, kinetic), 40);
+    assert_eq!(offset_of!(gg_shear_stress, collisional), 72);
+    assert_eq!(offset_of!(gg_shear_stress, collisions), 112);
+    assert_eq!(offset_of!(gg_shear_stress, work), 120);
     assert_eq!(size_of::<gg_observer_def>(), 40);
     assert_eq!(size_of::<gg_collision_event>(), 56);
     assert_eq!(size_of::<gg_kick_event>(), 24);
