@@ -67,9 +67,9 @@ fn an_elastic_sheared_gas_gains_the_boundary_work() {
 #[test]
 fn an_unsheared_gas_has_no_shear_stress() {
     let mut sim = Sim::new(&sheared(0.9).shear_rate(0.0)).unwrap();
-    assert_eq!(sim.shear_stress().err().expect("read").status, Status::InvalidArgument);
-    assert_eq!(sim.reset_shear_stress().err().expect("reset").status, Status::InvalidArgument);
-    assert_eq!(sim.velocity_profile(0).err().expect("0 bins").status, Status::OutOfRange);
+    assert_eq!(sim.shear_stress().expect_err("read").status, Status::InvalidArgument);
+    assert_eq!(sim.reset_shear_stress().expect_err("reset").status, Status::InvalidArgument);
+    assert_eq!(sim.velocity_profile(0).expect_err("0 bins").status, Status::OutOfRange);
 }
 
 #[test]
