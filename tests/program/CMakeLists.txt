@@ -27,6 +27,7 @@ gg_program_test(program_full_disk ${GG_PY} ${here}/check_full_disk.py ${GG_EXE})
 set_tests_properties(program_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 gg_program_test(program_resume ${GG_PY} ${here}/check_resume.py ${GG_EXE} ${here}/scenes/resume.toml)
 gg_program_test(program_resume_walls ${GG_PY} ${here}/check_resume.py ${GG_EXE} ${here}/scenes/resume_walls.toml)
+gg_program_test(program_resume_shear ${GG_PY} ${here}/check_resume.py ${GG_EXE} ${here}/scenes/resume_shear.toml)
 gg_program_test(program_mixtures ${GG_PY} ${here}/check_mixtures.py ${GG_EXE} ${here}/scenes/mixture.toml
                 ${PROJECT_SOURCE_DIR}/programs/granulargas/examples)
 gg_program_test(program_walls ${GG_PY} ${here}/check_walls.py ${GG_EXE}
