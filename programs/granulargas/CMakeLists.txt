@@ -51,6 +51,7 @@ add_library(granulargas_program_lib STATIC
   lib/replica/records.cpp
   lib/replica/replica.cpp
   lib/replica/results.cpp
+  lib/replica/shear_record.cpp
   lib/replica/sim_io.cpp
   lib/replica/tables.cpp
   lib/replica/trajectory_recorder.cpp
@@ -115,7 +116,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/bindings/python/granulargas DESTINATION 
         PATTERN __pycache__ EXCLUDE)
 install(FILES examples/fig1.toml examples/fig6_sweep.toml examples/fig2_sweep.toml examples/all_measurements.toml
         examples/binary_mixture.toml examples/rough_cooling.toml examples/cooling_clusters.toml
-        examples/vibrated_bed.toml
+        examples/vibrated_bed.toml examples/sheared_gas.toml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/examples)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/granulargas.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/program.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
