@@ -396,8 +396,9 @@ typedef struct gg_config {
                                  closer than its radius to a wall (GG_ERR_OVERLAP). Since 0.4. */
     int32_t boundary_y;     /**< A ::gg_boundary for the y axis. Default GG_BOUNDARY_PERIODIC. Since 0.4. */
     double wall_restitution; /**< e_w in [0, 1]: a disk meeting a wall at normal speed u leaves
-                                 it at e_w u (smooth walls: the tangential velocity and the spin
-                                 are kept, also for rough disks). Default 1. Since 0.4. */
+                                 it at e_w u (the tangential velocity and the spin are kept unless
+                                 wall_tangential_restitution makes the walls rough). Default 1.
+                                 Since 0.4. */
     double wall_elastic_speed; /**< u_e >= 0, velocity units: impacts on a wall slower than u_e
                                  are elastic (as the TC model makes disk collisions), so that a
                                  disk bouncing under gravity on an inelastic wall makes finitely
@@ -453,6 +454,21 @@ typedef struct gg_config {
                                  be within a quarter of the speed limit (GG_ERR_OUT_OF_RANGE).
                                  The boundary's work is gg_stats::energy_injected_shear. See
                                  docs/shear.md. Since 0.4. */
+    double wall_tangential_restitution; /**< beta_w in [-1, 1], the walls' tangential restitution,
+                                 in the convention of tangential_restitution: the tangential
+                                 velocity of a disk's contact point with the wall (in the wall's
+                                 frame) becomes -beta_w times itself, exchanging momentum along
+                                 the wall with the disk's spin (moment of inertia q m r^2, q =
+                                 inertia or the species' gg_mixture::inertia). -1 (the default,
+                                 and what a caller of an older, shorter gg_config gets) is the
+                                 smooth wall: tangential velocity and spin kept, every trajectory
+                                 as before bit for bit; +1 perfectly rough. Any other value on a
+                                 scene with walls keeps every disk's spin (also with smooth
+                                 disk-disk collisions) and counts the energy lost,
+                                 (m q / (1 + q)) (1 - beta_w^2) g_t^2 / 2, in
+                                 gg_stats::energy_dissipated_walls. Non-finite:
+                                 GG_ERR_NOT_FINITE; outside [-1, 1]: GG_ERR_OUT_OF_RANGE.
+                                 See docs/walls.md. Since 0.4. */
 } gg_config;
 
 /** The largest gg_config::threads and gg_sim_set_threads() accept. */
@@ -1558,7 +1574,7 @@ enum gg_wall_event_flags {
  *        gg_sim_observe_wall_collisions().
  *
  * Delivered as arrays of records of the size the host registered with (this
- * header's sizeof, 88 in 0.4): its layout is frozen per size, and a later
+ * header's sizeof, 128; 88 without the tangential part): its layout is frozen per size, and a later
  * release that appends fields accepts every older size too. Velocities are
  * along the wall's inward normal (into the box: +x at x = 0, -x at x = L,
  * and so on), in length / time; energies in units of (disk mass) length^2 /
@@ -1585,13 +1601,26 @@ typedef struct gg_wall_event {
     double normal_velocity_before; /**< The disk's velocity along the inward normal just before
                                         (less than wall_velocity: it approaches the wall). */
     double normal_velocity_after;  /**< Just after: wall_velocity + restitution u. The tangential
-                                        velocity and the spin are unchanged (smooth walls). */
+                                        velocity and the spin are unchanged at smooth walls. */
     double restitution;            /**< The restitution applied: gg_config::wall_restitution, or 1
                                         below the elastic speed. */
     double energy_dissipated;      /**< m (u^2 - (restitution u)^2) / 2, the loss in the wall's
                                         frame, >= 0. */
     double energy_injected;        /**< The wall's work on the disk, the kinetic energy gained plus
                                         energy_dissipated; exactly 0 at a fixed wall. */
+    /* Since 0.4's rough walls (record_size 128); a host registered with 88 gets the fields above. */
+    double tangential_velocity_before; /**< The disk's velocity along the wall's tangent t just
+                                        before, t = (-n_y, n_x) for n the unit vector from the disk
+                                        towards the wall (so +y at x = 0, -x at y = 0). */
+    double tangential_velocity_after;  /**< The same just after; equal to before at a smooth wall. */
+    double spin_before;            /**< The disk's angular velocity (counter-clockwise, radians /
+                                        time) just before; 0 where spins are not kept. */
+    double spin_after;             /**< Just after. The contact point's tangential velocity
+                                        tangential_velocity + r spin becomes
+                                        -tangential_restitution times itself. */
+    double tangential_restitution; /**< gg_config::wall_tangential_restitution (-1: smooth). The
+                                        energy_dissipated above includes the tangential loss,
+                                        (m q / (1 + q)) (1 - beta_w^2) g_t^2 / 2. */
 } gg_wall_event;
 
 /**
@@ -1619,7 +1648,8 @@ typedef int32_t (*gg_wall_callback)(void* user_data, const gg_sim* sim, const gg
  * @param sim         A handle.
  * @param def         Delivery options (batch_size; sample fields ignored); copied.
  * @param record_size sizeof(gg_wall_event) as the host sees it: the stride
- *                    of the arrays it receives (88 in 0.4).
+ *                    of the arrays it receives (128, or 88 for the record
+ *                    without the tangential part).
  * @param callback    The function to call; must stay valid while registered.
  * @param id          Receives the observer's id (removed with
  *                    gg_sim_remove_observer()).

@@ -126,7 +126,7 @@ GG_API gg_status gg_sim_observe_wall_collisions(gg_sim* sim, const gg_observer_d
         if (f.status != GG_OK) return f;
         f = gg::check_size<gg_wall_event>(record_size, std::string(fn) + ": record_size");
         if (f.status != GG_OK) return f;
-        *id = sim->observers.add_walls(d, callback);
+        *id = sim->observers.add_walls(d, callback, record_size);
         sim->refresh_sink();
         return ok();
     });

@@ -76,7 +76,7 @@ Failure build_sim(const gg_config& c, const gg_mixture* mixture, std::unique_ptr
         v = maxwell_velocities_mixed(p.mixture.by_disk([](const Species& s) { return s.mass; }), init.kT,
                                      streams.velocities);
     sim->engine.set_state(r, v);
-    if (maxwell && is_rough(p.model) && p.n > 1) {
+    if (maxwell && keeps_spins(p) && p.n > 1) {
         std::vector<double> inertia(static_cast<size_t>(p.n));
         for (int32_t i = 0; i < p.n; ++i) {
             const DiskKinds::Kind& k = sim->engine.kinds().kind(sim->engine.species(i));

@@ -21,14 +21,15 @@ struct Released;
 // gg_config's sizes by what each appended (the first released in 0.1, the
 // second in 0.3; walls, threads and shear on the way to 0.4).
 constexpr uint32_t kConfigSize01 = 128, kConfigSize03 = 160, kConfigSizeWalls = 232, kConfigSizeThreads = 240,
-                   kConfigSizeShear = 248;
+                   kConfigSizeShear = 248, kConfigSizeRoughWalls = 256;
 
 // Sizes in release order (0.1, then each release that appended a field);
 // the last is this library's sizeof. `fill` names the call that sets it.
 template <>
 struct Released<gg_config> {
-    static constexpr uint32_t sizes[] = {128, 160, 232, 240, 248};  // kConfigSize01 .. kConfigSizeShear
-    // 0.3: tangential_restitution .. inertia; 0.4: boundary_x .. vibration_phase, then threads, then shear_rate
+    static constexpr uint32_t sizes[] = {128, 160, 232, 240, 248, 256};  // kConfigSize01 .. kConfigSizeRoughWalls
+    // 0.3: tangential_restitution .. inertia; 0.4: boundary_x .. vibration_phase, then threads, then shear_rate,
+    // then wall_tangential_restitution
     static constexpr const char* name = "gg_config";
     static constexpr const char* fill = "gg_config_default()";
 };
@@ -77,7 +78,8 @@ struct Released<gg_collision_record> {
 };
 template <>
 struct Released<gg_wall_event> {
-    static constexpr uint32_t sizes[] = {88};  // since 0.4; record_size of gg_sim_observe_wall_collisions
+    static constexpr uint32_t sizes[] = {88, 128};  // since 0.4; record_size of gg_sim_observe_wall_collisions
+    // 128: tangential_velocity_before .. tangential_restitution (rough walls)
     static constexpr const char* name = "gg_wall_event";
     static constexpr const char* fill = "sizeof(gg_wall_event)";
 };
@@ -96,7 +98,7 @@ struct Released<gg_fit> {
 
 static_assert(Released<gg_config>::sizes[0] == kConfigSize01 && Released<gg_config>::sizes[1] == kConfigSize03 &&
                   Released<gg_config>::sizes[2] == kConfigSizeWalls && Released<gg_config>::sizes[3] == kConfigSizeThreads &&
-                  Released<gg_config>::sizes[4] == kConfigSizeShear,
+                  Released<gg_config>::sizes[4] == kConfigSizeShear && Released<gg_config>::sizes[5] == kConfigSizeRoughWalls,
               "gg_config's sizes are the named ones");
 
 // Every released size ends at a field of today's layout.
@@ -106,6 +108,8 @@ static_assert(offsetof(gg_config, tangential_restitution) == 128, "gg_config of 
 static_assert(offsetof(gg_config, boundary_x) == 160, "gg_config of 0.3 ends at inertia");
 static_assert(offsetof(gg_config, threads) == kConfigSizeWalls, "gg_config's walls end at vibration_phase");
 static_assert(offsetof(gg_config, shear_rate) == kConfigSizeThreads, "gg_config's threads end at reserved3");
+static_assert(offsetof(gg_config, wall_tangential_restitution) == kConfigSizeShear, "gg_config's shear ends at shear_rate");
+static_assert(offsetof(gg_wall_event, tangential_velocity_before) == 88, "gg_wall_event of 88 bytes ends at energy_injected");
 static_assert(offsetof(gg_stats, wall_collisions) == 128, "gg_stats of 0.3 ends at rotational_energy");
 static_assert(offsetof(gg_stats, energy_injected_shear) == 160, "gg_stats's walls end at potential_energy");
 static_assert(offsetof(gg_collision_model, tangential_restitution) == 40, "gg_collision_model of 0.2 ends at tc_time");

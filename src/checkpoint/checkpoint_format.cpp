@@ -35,21 +35,24 @@ constexpr size_t kConfigBytesBefore6 = 128;
 // Format 6 stored 0.3's (160 bytes); format 7 the configuration up to the
 // thread count, which is no part of a simulation's state (it does not
 // change the trajectory); format 8 those bytes, then shear_rate (which
-// does), and the struct_size of the two (240).
+// does), and the struct_size of the two (240); format 9 also
+// wall_tangential_restitution (248).
 constexpr size_t kConfigBytes6 = 160;
 constexpr size_t kConfigBytes7 = offsetof(gg_config, threads);
 constexpr size_t kConfigBytes8 = kConfigBytes7 + sizeof(double);
-static_assert(offsetof(gg_config, shear_rate) + sizeof(double) == sizeof(gg_config),
-              "format 8 stores the fields before threads and shear_rate, the last");
+constexpr size_t kConfigBytes9 = kConfigBytes8 + sizeof(double);
+static_assert(offsetof(gg_config, wall_tangential_restitution) + sizeof(double) == sizeof(gg_config) &&
+                  offsetof(gg_config, shear_rate) + sizeof(double) == offsetof(gg_config, wall_tangential_restitution),
+              "format 9 stores the fields before threads, shear_rate and wall_tangential_restitution, the last");
 struct StoredConfig {
-    unsigned char bytes[kConfigBytes8];
+    unsigned char bytes[kConfigBytes9];
 };
-// The bytes format 8 stores, their struct_size theirs.
+// The bytes format 9 stores, their struct_size theirs.
 StoredConfig stored_config(gg_config c) {
-    c.struct_size = kConfigBytes8;
+    c.struct_size = kConfigBytes9;
     StoredConfig s;
     std::memcpy(s.bytes, &c, kConfigBytes7);
-    std::memcpy(s.bytes + kConfigBytes7, &c.shear_rate, sizeof c.shear_rate);
+    std::memcpy(s.bytes + kConfigBytes7, &c.shear_rate, 2 * sizeof(double));
     return s;
 }
 
@@ -131,7 +134,8 @@ Failure read_checkpoint_header(const unsigned char* data, size_t size, const gg_
         return fail(GG_ERR_CHECKPOINT, "checkpoint written by library version " + version_string(writer) +
                                            ", not a " + std::to_string(GG_VERSION_MAJOR) +
                                            ".x version (this library is " GG_VERSION_STRING ")");
-    const size_t config_bytes = version >= 8   ? kConfigBytes8
+    const size_t config_bytes = version >= 9   ? kConfigBytes9
+                                : version >= 8 ? kConfigBytes8
                                 : version >= 7 ? kConfigBytes7
                                 : version >= 6 ? kConfigBytes6
                                                : kConfigBytesBefore6;
@@ -144,7 +148,8 @@ Failure read_checkpoint_header(const unsigned char* data, size_t size, const gg_
                                            std::to_string(config_bytes));
     config = defaults;
     std::memcpy(&config, body, version >= 8 ? kConfigBytes7 : config_bytes);
-    if (version >= 8) std::memcpy(&config.shear_rate, body + kConfigBytes7, sizeof config.shear_rate);
+    // shear_rate (format 8) and wall_tangential_restitution (9) follow, adjacent in gg_config too.
+    if (version >= 8) std::memcpy(&config.shear_rate, body + kConfigBytes7, config_bytes - kConfigBytes7);
     config.struct_size = sizeof(gg_config);
     rest = body + config_bytes;
     rest_size = payload - config_bytes;

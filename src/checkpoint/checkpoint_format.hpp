@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The checkpoint format, version 8 (versions 2 to 7 are read too):
+// The checkpoint format, version 9 (versions 2 to 8 are read too):
 //
 //   offset  size  field
 //        0     8  magic "GGCKPT\r\n" (the CR LF catches text-mode transfers)
-//        8     4  format version (8)
+//        8     4  format version (9)
 //       12     4  byte order marker 0x01020304 as written by the host
 //       16     4  library version that wrote it, MAJOR*10000+MINOR*100+PATCH;
 //                 its major version must be the reader's
@@ -12,10 +12,11 @@
 //       32     8  FNV-1a 64 of bytes 0..31 followed by the payload
 //       40     -  payload: gg_config as returned by gg_sim_get_config
 //                 without its thread count (threads, reserved3): its first
-//                 232 bytes, then shear_rate, 240 bytes with struct_size
-//                 240; the first 232 bytes alone, with the walls, in
-//                 format 7; 160, the layout of 0.3, in format 6; 128, the
-//                 layout of 0.1 and 0.2, in formats 2 to 5),
+//                 232 bytes, then shear_rate and wall_tangential_restitution,
+//                 248 bytes with struct_size 248; without the last (smooth
+//                 walls), 240 bytes, in format 8; the first 232 bytes alone,
+//                 with the walls, in format 7; 160, the layout of 0.3, in
+//                 format 6; 128, the layout of 0.1 and 0.2, in formats 2 to 5),
 //                 then (format 6) the mixture's species as mixture_fields
 //                 lists them, then the engine's saved state
 //                 (engine/saved_state.hpp) as saved_state_fields lists it
@@ -35,7 +36,7 @@
 
 namespace gg {
 
-inline constexpr uint32_t kCheckpointVersion = 8;
+inline constexpr uint32_t kCheckpointVersion = 9;
 inline constexpr uint32_t kOldestCheckpointVersion = 2;
 inline constexpr size_t kCheckpointHeaderSize = 40;
 

@@ -48,6 +48,7 @@ void fill_default_config(gg_config& c) {
     c.vibration_phase = 0.0;
     c.threads = 1;
     c.shear_rate = 0.0;
+    c.wall_tangential_restitution = -1.0;
 }
 
 namespace {
@@ -297,6 +298,11 @@ Failure check_boundary(const gg_config& c, const MixtureShape& shape, double sig
                            c.wall_restitution >= 0.0 && c.wall_restitution <= 1.0, "[0, 1]") ||
         check.out_of_range("wall_elastic_speed", c.wall_elastic_speed, c.wall_elastic_speed >= 0.0, "[0, inf)"))
         return f;
+    if (check.not_finite("wall_tangential_restitution", c.wall_tangential_restitution) ||
+        check.out_of_range("wall_tangential_restitution", c.wall_tangential_restitution,
+                           c.wall_tangential_restitution >= -1.0 && c.wall_tangential_restitution <= 1.0,
+                           "[-1, 1] (-1: smooth walls, +1: perfectly rough)"))
+        return f;
     const double g[2] = {c.gravity_x, c.gravity_y};
     const int32_t kind[2] = {c.boundary_x, c.boundary_y};
     const char* names[2] = {"gravity_x", "gravity_y"};
@@ -441,6 +447,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     p.boundary.omega = c.vibration_frequency;
     p.boundary.phase = c.vibration_phase;
     p.boundary.shear_rate = c.shear_rate;
+    p.boundary.wall_tangential_restitution = c.wall_tangential_restitution;
     init.positions = c.init_positions;
     init.velocities = c.init_velocities;
     init.kT = c.init_kT;
@@ -478,6 +485,7 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.vibration_frequency = b.omega;
     out.vibration_phase = b.phase;
     out.shear_rate = b.shear_rate;
+    out.wall_tangential_restitution = b.wall_tangential_restitution;
 }
 
 }  // namespace gg

@@ -35,6 +35,9 @@ struct Boundary {
     // Lees-Edwards shear (docs/shear.md, engine_shear.cpp): gamma_dot >= 0;
     // the image above the box slides at +gamma_dot L along x.
     double shear_rate = 0.0;
+    // beta_w in [-1, 1]: the contact point's tangential velocity becomes
+    // -beta_w times itself at a wall (engine_walls.cpp); -1 = smooth.
+    double wall_tangential_restitution = -1.0;
 
     bool walled(int axis) const { return kind[axis] == BoundaryKind::Walls; }
     bool any_wall() const { return walled(0) || walled(1); }
@@ -50,6 +53,8 @@ struct Boundary {
     bool sheared() const { return shear_rate != 0.0; }
     // Whether the scene needs the engine's bounded path (walls, gravity or shear).
     bool bounded() const { return any_wall() || has_gravity() || sheared(); }
+    // Walls that exchange tangential momentum with the spins (and so need them kept).
+    bool rough_walls() const { return any_wall() && wall_tangential_restitution != -1.0; }
 };
 
 // The normal speed a disk leaves a wall with, having met it at normal speed

@@ -4,7 +4,8 @@
 namespace gg {
 
 void DiskKinds::build(int32_t n, const SpeciesTable& table, double mass, double diameter, double inertia,
-                      double amplitude, const CollisionModel& model, const std::vector<int32_t>& slot_of) {
+                      double amplitude, const CollisionModel& model, const std::vector<int32_t>& slot_of,
+                      bool rough_walls) {
     n_ = n;
     kinds_.clear();
     species_.clear();
@@ -24,6 +25,7 @@ void DiskKinds::build(int32_t n, const SpeciesTable& table, double mass, double 
     equal_masses_ = true;
     for (const Kind& k : kinds_) equal_masses_ = equal_masses_ && k.mass == kinds_.front().mass;
     spin_.clear();
+    if (rough_walls) spin_.assign(static_cast<size_t>(n), 0.0);
     set_model(model, table);
 }
 

@@ -25,10 +25,10 @@ public:
     };
 
     // From a mixture's table (species by id, put into slots by slot_of), or
-    // for n disks alike (mass, diameter, q, amplitude); spins kept if
-    // `rough`.
+    // for n disks alike (mass, diameter, q, amplitude); spins kept if the
+    // model is rough or `rough_walls`.
     void build(int32_t n, const SpeciesTable& table, double mass, double diameter, double inertia, double amplitude,
-               const CollisionModel& model, const std::vector<int32_t>& slot_of);
+               const CollisionModel& model, const std::vector<int32_t>& slot_of, bool rough_walls);
     // The pairs' restitutions under a new model (pairs without their own
     // value follow its restitution); spins start at 0 for a model that is
     // the first to be rough.

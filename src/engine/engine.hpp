@@ -327,7 +327,12 @@ private:
     // engine_walls.cpp: walls and gravity (bounded_ scenes only).
     void earliest_crossing_bounded(int32_t i, double t, Pending& ev) const;
     void process_wall(int32_t i, double t, int axis, int32_t step);
-    void report_wall(int32_t i, double t, int axis, int32_t step, double w, double vn);
+    struct TangentialBefore {
+        double vt, w;  // velocity along the wall's tangent, spin
+    };
+    double rough_wall(int32_t i, double dt, int axis, int32_t step, TangentialBefore& before);
+    void report_wall(int32_t i, double t, int axis, int32_t step, double w, double vn,
+                     const TangentialBefore& tangential);
     double radius_of_slot(int32_t i) const;
     double wall_time(bool moving, int side, double lo, double hi, double z, double u, double g, double a, double t,
                      bool& contact) const;

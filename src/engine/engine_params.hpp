@@ -76,9 +76,12 @@ template <class P>
 struct Sheared {
     static constexpr bool kSized = P::kSized, kGeneral = P::kGeneral, kShear = true;
 };
+// Spins are kept for rough disks and at rough walls (also with smooth
+// disk-disk collisions, which leave them as they are).
+inline bool keeps_spins(const EngineParams& p) { return is_rough(p.model) || p.boundary.rough_walls(); }
 inline Physics physics_of(const EngineParams& p) {
     if (!p.mixture.empty() && p.mixture.sized()) return Physics::Sized;
-    if (!p.mixture.empty() || is_rough(p.model) || p.model.law != RestitutionLaw::Constant) return Physics::General;
+    if (!p.mixture.empty() || keeps_spins(p) || p.model.law != RestitutionLaw::Constant) return Physics::General;
     return Physics::Plain;
 }
 

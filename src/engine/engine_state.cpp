@@ -60,7 +60,8 @@ Engine::Engine(const EngineParams& p)
     id_of_.resize(static_cast<size_t>(p.n));
     for (int32_t k = 0; k < p.n; ++k) id_of_[k] = k;
     derive_slots();
-    kinds_.build(p.n, p.mixture, p.mass, p.diameter, p.inertia, p.drive.amplitude, p.model, slot_of_);
+    kinds_.build(p.n, p.mixture, p.mass, p.diameter, p.inertia, p.drive.amplitude, p.model, slot_of_,
+                 p.boundary.rough_walls());
     init_speed_guard();
     init_shear(0.0, 0);
     // Gravity can add at most the fall across the box to the kinetic

@@ -22,6 +22,7 @@
 #include <limits>
 
 #include "collision/wall_contact.hpp"
+#include "collision/wall_rule.hpp"
 #include "engine/engine.hpp"
 
 namespace gg {
@@ -138,6 +139,8 @@ void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
     const double w = moving ? b.wall_speed(t) : 0.0;  // inward
     const double vn = (d.v[axis] + g * dt) * inward;
     const double u = w - vn;  // approach speed in the wall's frame
+    const bool rough = b.rough_walls();
+    TangentialBefore tangential{0.0, 0.0};
     if (u > 0.0) {
         const double out = wall_rebound_speed(b, u);
         const double vn_after = w + out;
@@ -145,7 +148,7 @@ void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
         d.v[axis] = inward * vn_after - g * dt;
         d.r[axis] = p - d.v[axis] * dt;
         const double m = kinds_.of(i).mass;
-        const double lost = 0.5 * m * (u * u - out * out);
+        const double lost = 0.5 * m * (u * u - out * out) + (rough ? rough_wall(i, dt, axis, step, tangential) : 0.0);
         if (lost != 0.0) {
             dissipated_.add(lost);
             wall_dissipated_.add(lost);
@@ -160,17 +163,41 @@ void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
         // The velocity changed: no partner is known to be separating.
         separated_from_[i] = -1;
         if (!approaching_partner_.empty()) approaching_partner_[i] = -1;
-        if (sink_) report_wall(i, t, axis, step, w, vn);
+        if (sink_) report_wall(i, t, axis, step, w, vn, tangential);
     }
     predict_one(i, t);
 }
 
+// The tangential part of rough disk i's collision at the `step` end of
+// `axis`, dt after the epoch (collision/wall_rule.hpp): its velocity along
+// the wall and its spin change, the position stays; `before` gets them as
+// they were. Returns the energy lost. The wall moves along its normal only,
+// so its frame's tangential velocities are the lab's.
+double Engine::rough_wall(int32_t i, double dt, int axis, int32_t step, TangentialBefore& before) {
+    const int k = 1 - axis;
+    const double sign = axis == 0 ? step : -step;  // t = (-n_y, n_x), n = step e_axis
+    const double g = params_.boundary.gravity[k];
+    Motion& d = motion_[i];
+    double& w = kinds_.spins()[static_cast<size_t>(i)];
+    const DiskKinds::Kind& kind = kinds_.of(i);
+    before = {sign * (d.v[k] + g * dt), w};
+    const WallTangential after = rough_wall_rule(before.vt, w, kind.mass, kind.radius, kind.inertia,
+                                                 params_.boundary.wall_tangential_restitution);
+    const double p = d.r[k] + d.v[k] * dt;  // the position, but for the g term
+    d.v[k] = sign * after.vt - g * dt;
+    d.r[k] = p - d.v[k] * dt;
+    w = after.w;
+    return after.lost;
+}
+
 // The record of disk i's collision at time t with the wall at the `step`
-// end of `axis` (w the wall's and vn the disk's inward velocity before),
+// end of `axis` (w the wall's and vn the disk's inward velocity before; the
+// tangential velocity and spin before, if the walls are rough),
 // for the wall observers, if any. The impact's numbers are process_wall's,
 // computed again by the same expressions (so bit for bit the stats'), which
 // keeps process_wall's registers free of them when no one observes.
-void Engine::report_wall(int32_t i, double t, int axis, int32_t step, double w, double vn) {
+void Engine::report_wall(int32_t i, double t, int axis, int32_t step, double w, double vn,
+                         const TangentialBefore& tangential) {
     if (!sink_->wants_wall_collisions()) return;
     const Boundary& b = params_.boundary;
     const bool moving = b.vibrating(axis, step);
@@ -178,10 +205,25 @@ void Engine::report_wall(int32_t i, double t, int axis, int32_t step, double w, 
     const double out = wall_rebound_speed(b, u);
     const double vn_after = w + out;
     const double m = kinds_.of(i).mass;
-    const double lost = 0.5 * m * (u * u - out * out);
-    const double work = moving ? 0.5 * m * (vn_after * vn_after - vn * vn) + lost : 0.0;
+    const double lost_normal = 0.5 * m * (u * u - out * out);
+    const double work = moving ? 0.5 * m * (vn_after * vn_after - vn * vn) + lost_normal : 0.0;
     const bool elastic = u < b.elastic_speed;
-    const WallImpact impact{w, vn, vn_after, elastic ? 1.0 : b.wall_restitution, lost, work, elastic, moving};
+    // The tangential part from the disk as it left, and as it came.
+    const int k = 1 - axis;
+    const double sign = axis == 0 ? step : -step;
+    const double vt_after = sign * velocity_at_slot(i)[k];
+    const bool rough = b.rough_walls();
+    const double vt_before = rough ? tangential.vt : vt_after;
+    const double spin_after = kinds_.has_spin() ? kinds_.spins()[static_cast<size_t>(i)] : 0.0;
+    const double spin_before = rough ? tangential.w : spin_after;
+    const double lost = rough ? lost_normal + rough_wall_rule(vt_before, spin_before, m, kinds_.of(i).radius,
+                                                              kinds_.of(i).inertia, b.wall_tangential_restitution)
+                                                  .lost
+                              : lost_normal;
+    const WallImpact impact{w,         vn,       vn_after,    elastic ? 1.0 : b.wall_restitution,
+                            lost,      work,     elastic,     moving,
+                            vt_before, vt_after, spin_before, spin_after,
+                            b.wall_tangential_restitution};
     const double L = params_.box_length;
     const Vec r = position_at_slot(i);
     const int32_t wall = 1 + 2 * axis + (step > 0 ? 1 : 0);  // gg_wall: X_LOW 1, X_HIGH 2, Y_LOW 3, Y_HIGH 4

@@ -65,6 +65,8 @@ struct WallImpact {
     double wall_velocity, vn_before, vn_after;
     double restitution, energy_dissipated, energy_injected;
     bool elastic, moving;
+    // Along the wall's tangent (gg_wall_event's), and the spin.
+    double vt_before, vt_after, spin_before, spin_after, tangential_restitution;
 };
 struct WallRecord {
     double time;

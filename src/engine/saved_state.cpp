@@ -39,7 +39,7 @@ std::string check_sizes(const SavedState& s, const EngineParams& p) {
     if (s.approaching_partner.size() != (tracks_repeats(p) ? n : 0)) return "repeat partners do not have N entries";
     if (s.cells.size() != (s.listed ? 0 : n)) return "cells do not have N entries";
     if (s.spins.size() != 0 && s.spins.size() != n) return "spins do not have N entries";
-    if (is_rough(p.model) && s.spins.size() != n) return "rough disks without spins";
+    if (keeps_spins(p) && s.spins.size() != n) return "rough disks or walls without spins";
     for (const double w : s.spins)
         if (!std::isfinite(w)) return "a spin is not finite";
     return "";
@@ -270,7 +270,7 @@ std::string Engine::restore(const SavedState& s) {
     id_of_ = s.id;
     derive_slots();
     kinds_.build(params_.n, params_.mixture, params_.mass, params_.diameter, params_.inertia, params_.drive.amplitude,
-                 params_.model, slot_of_);
+                 params_.model, slot_of_, params_.boundary.rough_walls());
     if (!s.spins.empty()) kinds_.set_spins(s.spins);
     separated_from_ = s.separated_from;
     last_collision_ = s.last_collision;

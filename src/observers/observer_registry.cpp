@@ -2,6 +2,7 @@
 #include "observers/observer_registry.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 namespace gg {
@@ -34,8 +35,8 @@ gg_observer_id ObserverRegistry::add_kicks(const gg_observer_def& def, gg_kick_c
     return next_id_++;
 }
 
-gg_observer_id ObserverRegistry::add_walls(const gg_observer_def& def, gg_wall_callback cb) {
-    walls_.push_back({next_id_, cb, def.user_data, def.batch_size, {}, false});
+gg_observer_id ObserverRegistry::add_walls(const gg_observer_def& def, gg_wall_callback cb, uint32_t record_size) {
+    walls_.push_back({next_id_, cb, def.user_data, def.batch_size, {}, false, record_size});
     walls_.back().buffer.reserve(static_cast<size_t>(std::min<int64_t>(def.batch_size, 1 << 14)));
     return next_id_++;
 }
@@ -104,6 +105,12 @@ Control ObserverRegistry::deliver(S& s, const char* kind) {
     if (s.buffer.empty() || s.removed) {
         s.buffer.clear();
         return Control::Continue;
+    }
+    if (s.record_size < sizeof(s.buffer[0])) {
+        // In place, front to back: record k moves to k * record_size, never past its own start.
+        unsigned char* base = reinterpret_cast<unsigned char*>(s.buffer.data());
+        for (size_t k = 1; k < s.buffer.size(); ++k)
+            std::memmove(base + k * s.record_size, base + k * sizeof(s.buffer[0]), s.record_size);
     }
     ++depth_;
     const int32_t r = s.callback(s.user, owner_, s.buffer.data(), static_cast<int64_t>(s.buffer.size()));
@@ -214,9 +221,10 @@ Control ObserverRegistry::on_wall_collision(const WallRecord& w) {
     const WallImpact& m = w.impact;
     const uint32_t flags = (m.elastic ? static_cast<uint32_t>(GG_WALL_EVENT_ELASTIC) : 0u) |
                            (m.moving ? static_cast<uint32_t>(GG_WALL_EVENT_MOVING) : 0u);
-    const gg_wall_event ev{w.time,           w.disk,      w.wall,        flags,
-                           w.x,              w.y,         m.wall_velocity, m.vn_before,
-                           m.vn_after,       m.restitution, m.energy_dissipated, m.energy_injected};
+    const gg_wall_event ev{w.time,         w.disk,        w.wall,        flags,         w.x,
+                           w.y,            m.wall_velocity, m.vn_before, m.vn_after,    m.restitution,
+                           m.energy_dissipated, m.energy_injected, m.vt_before, m.vt_after, m.spin_before,
+                           m.spin_after,   m.tangential_restitution};
     return push(walls_, ev, "wall collision");
 }
 

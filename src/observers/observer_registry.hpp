@@ -21,7 +21,8 @@ public:
     gg_observer_id add_collisions(const gg_observer_def& def, gg_collision_detail_callback cb);
     gg_observer_id add_collisions(const gg_observer_def& def, gg_collision_record_callback cb);
     gg_observer_id add_kicks(const gg_observer_def& def, gg_kick_callback cb);
-    gg_observer_id add_walls(const gg_observer_def& def, gg_wall_callback cb);
+    // record_size: a released size of gg_wall_event, the stride delivered.
+    gg_observer_id add_walls(const gg_observer_def& def, gg_wall_callback cb, uint32_t record_size);
     gg_observer_id add_samples(const gg_observer_def& def, double t0, gg_sample_callback cb);
     bool remove(gg_observer_id id);
     // Observers a measurement registered for itself: the host did not
@@ -68,6 +69,9 @@ private:
         int64_t batch;
         std::vector<Event> buffer;
         bool removed = false;
+        // The host's record size when shorter than Event's (an older
+        // layout, its prefix): deliver() packs the buffer to that stride.
+        uint32_t record_size = sizeof(Event);
     };
     struct Sampler {
         gg_observer_id id;
