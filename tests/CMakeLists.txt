@@ -57,6 +57,7 @@ gg_add_test(test_vibrating_wall "api;physics;stress")
 gg_add_test(test_shear "api;physics")
 gg_add_test(test_vibrated_bed "physics")
 gg_add_test(test_wall_events "api;physics")
+gg_add_test(test_rough_walls "api;physics")
 gg_add_test(test_usf_theory "physics")
 # Internal units, compiled from their sources (not part of the C API): data
 # structures whose correctness the physics tests can only see indirectly.

@@ -50,8 +50,9 @@ static void test_released_values_are_pinned(void** state) {
     assert_int_equal(GG_STOP, 1);
     /* Version 0.1 layouts (x86_64 and every LP64 platform). */
     /* 0.3: tangential_restitution .. inertia appended to 0.1's 128; 0.4: boundary_x .. vibration_phase,
-       then threads, then shear_rate */
-    assert_int_equal(sizeof(gg_config), 248);
+       then threads, then shear_rate, then wall_tangential_restitution */
+    assert_int_equal(sizeof(gg_config), 256);
+    assert_int_equal(offsetof(gg_config, wall_tangential_restitution), 248);
     assert_int_equal(offsetof(gg_config, threads), 232);
     assert_int_equal(offsetof(gg_config, shear_rate), 240);
     assert_int_equal(offsetof(gg_config, boundary_x), 160);

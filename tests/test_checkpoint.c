@@ -145,8 +145,8 @@ static void test_damage_is_refused(void** state) {
 
     /* Another format version, with a consistent checksum: unknown ones, 1
        (written by 0.1.0 and the development builds after it, no longer
-       read), and 2 to 7, whose payloads are laid out otherwise. */
-    const unsigned char versions[] = {9, 0, 1, 2, 3, 4, 5, 6, 7};
+       read), and 2 to 8, whose payloads are laid out otherwise. */
+    const unsigned char versions[] = {10, 0, 1, 2, 3, 4, 5, 6, 7, 8};
     for (size_t k = 0; k < sizeof versions; ++k) {
         memcpy(bad, buf, (size_t)size);
         bad[8] = versions[k];
@@ -154,7 +154,7 @@ static void test_damage_is_refused(void** state) {
         memcpy(bad + 32, &hv, sizeof hv);
         assert_int_equal(gg_sim_load_buffer(bad, size, &b), GG_ERR_CHECKPOINT);
         assert_null(b);
-        if (versions[k] < 2 || versions[k] > 7) assert_non_null(strstr(gg_last_error(), "version"));
+        if (versions[k] < 2 || versions[k] > 8) assert_non_null(strstr(gg_last_error(), "version"));
     }
 
     /* Crafted payloads (damage with a recomputed checksum): refused or, if
@@ -321,11 +321,11 @@ static void test_reads_format_4_and_continues_as_its_writer(void** state) {
         assert_int_equal(version, 4);
         gg_sim* sim = NULL;
         assert_gg_ok(gg_sim_create_from_buffer(buf, size, &sim));
-        /* Saved again: format 7, the same state. */
+        /* Saved again: format 9, the same state. */
         int64_t size5;
         unsigned char* buf5 = save(sim, &size5);
         memcpy(&version, buf5 + 8, 4);
-        assert_int_equal(version, 8);
+        assert_int_equal(version, 9);
         gg_sim* again = NULL;
         assert_gg_ok(gg_sim_create_from_buffer(buf5, size5, &again));
         assert_true(same_state(sim, again));
@@ -345,7 +345,7 @@ typedef void (*LoadedCheck)(const gg_config* c, int64_t size, int64_t size8);
 
 /* The checkpoint of `format` named want->name (tests/data) loads, `check`
    sees its configuration and the sizes of the file and of its copy saved
-   again (format 8), the copy holds the same state, and the loaded one
+   again (format 9), the copy holds the same state, and the loaded one
    continues to t_end as its writer did, bit for bit. */
 static void reads_and_continues(const Continuation* want, int format, double t_end, LoadedCheck check) {
     char path[512];
@@ -362,7 +362,7 @@ static void reads_and_continues(const Continuation* want, int format, double t_e
     assert_gg_ok(gg_sim_get_config(sim, &c));
     unsigned char* buf8 = save(sim, &size8);
     memcpy(&version, buf8 + 8, 4);
-    assert_int_equal(version, 8);
+    assert_int_equal(version, 9);
     check(&c, size, size8);
     gg_sim* again = NULL;
     assert_gg_ok(gg_sim_create_from_buffer(buf8, size8, &again));
@@ -377,7 +377,7 @@ static void reads_and_continues(const Continuation* want, int format, double t_e
 
 /* Checkpoints of format 6, the last before walls and gravity, written by
    the library of 47d4355 (tests/data/make_checkpoints_format_6.c, which
-   printed this table): each loads, is saved again in format 8 as the same
+   printed this table): each loads, is saved again in format 9 as the same
    state, and continues as its writer did, bit for bit. */
 static const Continuation kFormat6[] = {
     {"driven", 1318, 2000, 0, 2, 0, 365, 0x1.091e9f5ed96ffp-2, 0x806ac1caefdd806dULL},
@@ -387,6 +387,7 @@ static const Continuation kFormat6[] = {
 static void loaded_periodic(const gg_config* c, int64_t size, int64_t size8) {
     (void)size, (void)size8;
     assert_true(c->boundary_x == GG_BOUNDARY_PERIODIC && c->boundary_y == GG_BOUNDARY_PERIODIC && c->gravity_y == 0.0);
+    assert_true(c->wall_tangential_restitution == -1.0);
 }
 
 static void test_reads_format_6_and_continues_as_its_writer(void** state) {
@@ -399,7 +400,7 @@ static void test_reads_format_6_and_continues_as_its_writer(void** state) {
    vibrating wall; the first 232 bytes of gg_config, no thread count),
    written by the library of 7dd16cd (tests/data/make_checkpoints_format_7.c,
    which printed this table): each loads unsheared on one thread, is saved
-   again in format 8 as the same state, and continues as its writer did,
+   again in format 9 as the same state, and continues as its writer did,
    bit for bit. */
 static const Continuation kFormat7[] = {
     {"bed", 6875, 0, 3172, 1567, 0, 10, 0x1.4cfc45ab56362p+5, 0x726fae33a8e1a67cULL},
@@ -409,10 +410,11 @@ static const Continuation kFormat7[] = {
 static void loaded_walled_unsheared(const gg_config* c, int64_t size, int64_t size8) {
     assert_int_equal(c->boundary_y, GG_BOUNDARY_WALLS);
     assert_int_equal(c->threads, 1);
-    assert_true(c->shear_rate == 0.0);
-    /* shear_rate, then the state's shear fields (a time, a cell count, a
-       compensated sum's two parts): the rest as format 7 laid it out */
-    assert_int_equal(size8, size + 8 + 8 + 8 + 16);
+    assert_true(c->shear_rate == 0.0 && c->wall_tangential_restitution == -1.0);  /* smooth walls */
+    /* shear_rate and wall_tangential_restitution, then the state's shear
+       fields (a time, a cell count, a compensated sum's two parts): the
+       rest as format 7 laid it out */
+    assert_int_equal(size8, size + 8 + 8 + 8 + 8 + 16);
 }
 
 static void test_reads_format_7_and_continues_as_its_writer(void** state) {

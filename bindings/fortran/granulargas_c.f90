@@ -88,6 +88,7 @@ module granulargas_c
     real(c_double) :: vibration_amplitude = 0, vibration_frequency = 0, vibration_phase = 0
     integer(c_int32_t) :: threads = 0, reserved3 = 0
     real(c_double) :: shear_rate = 0
+    real(c_double) :: wall_tangential_restitution = 0
   end type
 
   !> gg_stats (0.4 layout, 168 bytes): prepare with gg_stats_init().
@@ -191,6 +192,8 @@ module granulargas_c
     real(c_double) :: x = 0, y = 0, wall_velocity = 0
     real(c_double) :: normal_velocity_before = 0, normal_velocity_after = 0, restitution = 0
     real(c_double) :: energy_dissipated = 0, energy_injected = 0
+    real(c_double) :: tangential_velocity_before = 0, tangential_velocity_after = 0
+    real(c_double) :: spin_before = 0, spin_after = 0, tangential_restitution = 0
   end type
 
   !> gg_observer_def: fill with gg_observer_def_default().

@@ -1145,7 +1145,9 @@ GG_API gg_status gg_sim_set_pair_restitution(gg_sim* sim, int32_t a, int32_t b, 
 
 /**
  * @brief Angular velocities (radians per time unit, counter-clockwise) of
- *        every disk; 0 for smooth disks, whose spin is never kept.
+ *        every disk; 0 for smooth disks between smooth walls, whose spin
+ *        is never kept (rough walls, gg_config::wall_tangential_restitution,
+ *        keep it).
  * @param sim    A handle.
  * @param w      Caller's array of `length` values.
  * @param length Must be N.
@@ -1611,7 +1613,7 @@ typedef struct gg_wall_event {
     /* Since 0.4's rough walls (record_size 128); a host registered with 88 gets the fields above. */
     double tangential_velocity_before; /**< The disk's velocity along the wall's tangent t just
                                         before, t = (-n_y, n_x) for n the unit vector from the disk
-                                        towards the wall (so +y at x = 0, -x at y = 0). */
+                                        towards the wall (so -y at x = 0, +x at y = 0). */
     double tangential_velocity_after;  /**< The same just after; equal to before at a smooth wall. */
     double spin_before;            /**< The disk's angular velocity (counter-clockwise, radians /
                                         time) just before; 0 where spins are not kept. */

@@ -148,13 +148,15 @@ void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
         d.v[axis] = inward * vn_after - g * dt;
         d.r[axis] = p - d.v[axis] * dt;
         const double m = kinds_.of(i).mass;
-        const double lost = 0.5 * m * (u * u - out * out) + (rough ? rough_wall(i, dt, axis, step, tangential) : 0.0);
+        const double lost_normal = 0.5 * m * (u * u - out * out);
+        // The tangential impulse does no work on a wall moving along its normal.
+        const double lost = rough ? lost_normal + rough_wall(i, dt, axis, step, tangential) : lost_normal;
         if (lost != 0.0) {
             dissipated_.add(lost);
             wall_dissipated_.add(lost);
         }
         if (moving) {
-            const double work = 0.5 * m * (vn_after * vn_after - vn * vn) + lost;
+            const double work = 0.5 * m * (vn_after * vn_after - vn * vn) + lost_normal;
             injected_.add(work);
             wall_injected_.add(work);
         }

@@ -106,6 +106,8 @@ program layout
     offset(c_loc(v_gg_config%threads), c_loc(v_gg_config)))
   call expect("gg_config.shear_rate", &
     offset(c_loc(v_gg_config%shear_rate), c_loc(v_gg_config)))
+  call expect("gg_config.wall_tangential_restitution", &
+    offset(c_loc(v_gg_config%wall_tangential_restitution), c_loc(v_gg_config)))
   call expect("gg_stats.energy_injected_walls", &
     offset(c_loc(v_gg_stats%energy_injected_walls), c_loc(v_gg_stats)))
   call expect("gg_stats", int(c_sizeof(v_gg_stats), c_int64_t))
@@ -400,6 +402,16 @@ program layout
     offset(c_loc(v_gg_wall_event%energy_dissipated), c_loc(v_gg_wall_event)))
   call expect("gg_wall_event.energy_injected", &
     offset(c_loc(v_gg_wall_event%energy_injected), c_loc(v_gg_wall_event)))
+  call expect("gg_wall_event.tangential_velocity_before", &
+    offset(c_loc(v_gg_wall_event%tangential_velocity_before), c_loc(v_gg_wall_event)))
+  call expect("gg_wall_event.tangential_velocity_after", &
+    offset(c_loc(v_gg_wall_event%tangential_velocity_after), c_loc(v_gg_wall_event)))
+  call expect("gg_wall_event.spin_before", &
+    offset(c_loc(v_gg_wall_event%spin_before), c_loc(v_gg_wall_event)))
+  call expect("gg_wall_event.spin_after", &
+    offset(c_loc(v_gg_wall_event%spin_after), c_loc(v_gg_wall_event)))
+  call expect("gg_wall_event.tangential_restitution", &
+    offset(c_loc(v_gg_wall_event%tangential_restitution), c_loc(v_gg_wall_event)))
   print '(i0,a,i0,a)', checked, ' sizes and offsets checked, ', failures, ' wrong'
   if (failures /= 0 .or. checked < 100) error stop 1
 contains

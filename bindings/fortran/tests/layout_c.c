@@ -50,6 +50,7 @@ int64_t gg_test_c_layout(const char* name) {
         {"gg_config.vibration_phase", offsetof(gg_config, vibration_phase)},
         {"gg_config.threads", offsetof(gg_config, threads)},
         {"gg_config.shear_rate", offsetof(gg_config, shear_rate)},
+        {"gg_config.wall_tangential_restitution", offsetof(gg_config, wall_tangential_restitution)},
         {"gg_stats.energy_injected_walls", offsetof(gg_stats, energy_injected_walls)},
         {"gg_stats", sizeof(gg_stats)},
         {"gg_stats.struct_size", offsetof(gg_stats, struct_size)},
@@ -204,6 +205,11 @@ int64_t gg_test_c_layout(const char* name) {
         {"gg_wall_event.restitution", offsetof(gg_wall_event, restitution)},
         {"gg_wall_event.energy_dissipated", offsetof(gg_wall_event, energy_dissipated)},
         {"gg_wall_event.energy_injected", offsetof(gg_wall_event, energy_injected)},
+        {"gg_wall_event.tangential_velocity_before", offsetof(gg_wall_event, tangential_velocity_before)},
+        {"gg_wall_event.tangential_velocity_after", offsetof(gg_wall_event, tangential_velocity_after)},
+        {"gg_wall_event.spin_before", offsetof(gg_wall_event, spin_before)},
+        {"gg_wall_event.spin_after", offsetof(gg_wall_event, spin_after)},
+        {"gg_wall_event.tangential_restitution", offsetof(gg_wall_event, tangential_restitution)},
     };
     for (size_t k = 0; k < sizeof table / sizeof table[0]; ++k)
         if (strcmp(table[k].name, name) == 0) return (int64_t)table[k].value;

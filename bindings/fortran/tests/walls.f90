@@ -143,6 +143,29 @@ program walls
   call check(abs(tally%injected - st%energy_injected_walls) <= 1e-12_c_double * st%energy_injected_walls, &
              "the events' work is the stats'")
 
+  ! Rough walls (beta_w = 0.5): set and read back, the spins take energy
+  ! from the walls and the balance closes with the rotational energy;
+  ! beta_w outside [-1, 1] is refused by name.
+  call check(same(back%wall_tangential_restitution, -1.0_c_double), "smooth walls by default")
+  c%wall_tangential_restitution = 0.5_c_double
+  call sim%create(c)
+  back = sim%config()
+  call check(same(back%wall_tangential_restitution, 0.5_c_double), "the walls' tangential restitution")
+  s0 = sim%stats()
+  e0 = s0%kinetic_energy + s0%potential_energy + s0%rotational_energy
+  call sim%advance_time(5.0_c_double)
+  st = sim%stats()
+  balance = st%energy_injected - st%energy_dissipated - &
+            (st%kinetic_energy + st%potential_energy + st%rotational_energy - e0)
+  call check(st%rotational_energy > 0 .and. abs(balance) <= 1e-9_c_double * st%energy_injected, &
+             "the energy balance at rough walls, spins included")
+  c%wall_tangential_restitution = 1.5_c_double
+  msg = ""
+  call sim%create(c, stat=s, errmsg=msg)
+  call check(s == GG_ERR_OUT_OF_RANGE .and. index(msg, "wall_tangential_restitution") > 0, &
+             "beta_w outside [-1, 1] refused by name")
+  c%wall_tangential_restitution = -1
+
   ! Gravity along the periodic axis: refused by name.
   c%gravity_x = 0.5_c_double
   msg = ""

@@ -46,6 +46,7 @@ mutable struct Config
     threads::Int32
     reserved3::Int32
     shear_rate::Float64
+    wall_tangential_restitution::Float64
 end
 
 "gg_stats: counters and energies (0.4 layout)."
@@ -200,8 +201,9 @@ end
 
 """
 gg_wall_event: one collision of a disk with a wall (0.4). Velocities along
-the wall's inward normal; `wall` a GG_WALL_* value, `flags` GG_WALL_EVENT_*
-bits; energies with the disk's mass.
+the wall's inward normal, then along its tangent with the spin (rough
+walls); `wall` a GG_WALL_* value, `flags` GG_WALL_EVENT_* bits; energies
+with the disk's mass.
 """
 struct WallEvent
     time::Float64
@@ -216,6 +218,11 @@ struct WallEvent
     restitution::Float64
     energy_dissipated::Float64
     energy_injected::Float64
+    tangential_velocity_before::Float64
+    tangential_velocity_after::Float64
+    spin_before::Float64
+    spin_after::Float64
+    tangential_restitution::Float64
 end
 
 "gg_observer_def: how an observer is delivered."

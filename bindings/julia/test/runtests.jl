@@ -196,4 +196,29 @@ end
         e
     end
     @test err isa GranularGasError && err.status == GG.GG_ERR_INVALID_ARGUMENT && occursin("gravity_x", err.message)
+    # Rough walls (beta_w = 0.4): the contact point's tangential velocity
+    # v_t + r w is reversed times beta_w, the balance closes with the spins.
+    @test Config().wall_tangential_restitution == -1.0
+    c.wall_tangential_restitution = 0.4
+    s = Sim(c)
+    r = 0.5 * config(s).diameter
+    s0 = stats(s)
+    events = WallEvent[]
+    observe_wall_collisions!(ev -> (append!(events, ev); nothing), s; batch = 16)
+    advance_time!(s, 10.0)
+    st = stats(s)
+    @test length(events) > 500 && all(e -> e.tangential_restitution == 0.4, events)
+    @test all(e -> isapprox(e.tangential_velocity_after + r * e.spin_after,
+                            -0.4 * (e.tangential_velocity_before + r * e.spin_before); atol = 1e-12), events)
+    e0 = s0.kinetic_energy + s0.potential_energy + s0.rotational_energy
+    @test abs(st.energy_injected - st.energy_dissipated -
+              (st.kinetic_energy + st.potential_energy + st.rotational_energy - e0)) <= 1e-9 * st.energy_injected
+    close(s)
+    err = try
+        Sim(Config(boundary_y = GG.GG_BOUNDARY_WALLS, wall_tangential_restitution = 2.0)); nothing
+    catch e
+        e
+    end
+    @test err isa GranularGasError && err.status == GG.GG_ERR_OUT_OF_RANGE &&
+          occursin("wall_tangential_restitution", err.message)
 end

@@ -91,7 +91,8 @@ class gg_config(Structure):
                 ("wall_restitution", c_double), ("wall_elastic_speed", c_double), ("gravity_x", c_double),
                 ("gravity_y", c_double), ("vibrating_wall", c_int32), ("reserved2", c_int32),
                 ("vibration_amplitude", c_double), ("vibration_frequency", c_double), ("vibration_phase", c_double),
-                ("threads", c_int32), ("reserved3", c_int32), ("shear_rate", c_double)]
+                ("threads", c_int32), ("reserved3", c_int32), ("shear_rate", c_double),
+                ("wall_tangential_restitution", c_double)]
 
 
 class gg_stats(Structure):
@@ -173,7 +174,9 @@ class gg_wall_event(Structure):
     _fields_ = [("time", c_double), ("disk", c_int64), ("wall", c_int32), ("flags", c_uint32), ("x", c_double),
                 ("y", c_double), ("wall_velocity", c_double), ("normal_velocity_before", c_double),
                 ("normal_velocity_after", c_double), ("restitution", c_double), ("energy_dissipated", c_double),
-                ("energy_injected", c_double)]
+                ("energy_injected", c_double), ("tangential_velocity_before", c_double),
+                ("tangential_velocity_after", c_double), ("spin_before", c_double), ("spin_after", c_double),
+                ("tangential_restitution", c_double)]
 
 
 class gg_measure_def(Structure):
@@ -214,13 +217,16 @@ collision_record_dtype = np.dtype({
     "formats": [collision_detail_dtype, "<i4", "<i4", "<f8", "<f8", "<f8", "<f8", "<f8", "<f8"],
     "offsets": [0, 168, 172, 176, 184, 192, 200, 208, 216], "itemsize": 224})
 
-# gg_wall_event (0.4): one collision of a disk with a wall; its itemsize is
-# the record_size the wall observers register with.
+# gg_wall_event (0.4, with the rough walls' tangential part): one collision
+# of a disk with a wall; its itemsize is the record_size the wall observers
+# register with.
 wall_dtype = np.dtype({
     "names": ["time", "disk", "wall", "flags", "x", "y", "wall_velocity", "normal_velocity_before",
-              "normal_velocity_after", "restitution", "energy_dissipated", "energy_injected"],
-    "formats": ["<f8", "<i8", "<i4", "<u4", "<f8", "<f8", "<f8", "<f8", "<f8", "<f8", "<f8", "<f8"],
-    "offsets": [0, 8, 16, 20, 24, 32, 40, 48, 56, 64, 72, 80], "itemsize": 88})
+              "normal_velocity_after", "restitution", "energy_dissipated", "energy_injected",
+              "tangential_velocity_before", "tangential_velocity_after", "spin_before", "spin_after",
+              "tangential_restitution"],
+    "formats": ["<f8", "<i8", "<i4", "<u4"] + ["<f8"] * 13,
+    "offsets": [0, 8, 16, 20, 24, 32, 40, 48, 56, 64, 72, 80, 88, 96, 104, 112, 120], "itemsize": 128})
 
 # ---- callbacks ------------------------------------------------------------------
 # The record pointers are declared void*: the same ABI, and ctypes then

@@ -227,6 +227,9 @@ class Config:
                                 "bits for every count (not kept in checkpoints). Default 1.")
     shear_rate = Field[float]("real", "gamma_dot >= 0 of Lees-Edwards shear (1 / time; docs/shear.md). "
                               "Default 0 (the periodic box).")
+    wall_tangential_restitution = Field[float]("real", "beta_w in [-1, 1], the walls' tangential restitution "
+                                                       "(docs/walls.md): -1 smooth walls, +1 perfectly rough; "
+                                                       "other values keep every disk's spin. Default -1.")
 
     def __init__(self, **fields: Any) -> None:
         raw = C.gg_config()

@@ -28,6 +28,7 @@ int main(void) {
     FIELD(gg_config, vibration_amplitude); FIELD(gg_config, vibration_frequency); FIELD(gg_config, vibration_phase);
     FIELD(gg_config, threads); FIELD(gg_config, reserved3);
     FIELD(gg_config, shear_rate);
+    FIELD(gg_config, wall_tangential_restitution);
     SIZE(gg_stats);
     FIELD(gg_stats, struct_size); FIELD(gg_stats, reserved0); FIELD(gg_stats, time);
     FIELD(gg_stats, n_particles); FIELD(gg_stats, collisions); FIELD(gg_stats, kicks);
@@ -72,6 +73,8 @@ int main(void) {
     FIELD(gg_wall_event, x); FIELD(gg_wall_event, y); FIELD(gg_wall_event, wall_velocity);
     FIELD(gg_wall_event, normal_velocity_before); FIELD(gg_wall_event, normal_velocity_after);
     FIELD(gg_wall_event, restitution); FIELD(gg_wall_event, energy_dissipated); FIELD(gg_wall_event, energy_injected);
+    FIELD(gg_wall_event, tangential_velocity_before); FIELD(gg_wall_event, tangential_velocity_after);
+    FIELD(gg_wall_event, spin_before); FIELD(gg_wall_event, spin_after); FIELD(gg_wall_event, tangential_restitution);
     SIZE(gg_observer_def);
     FIELD(gg_observer_def, struct_size); FIELD(gg_observer_def, reserved0); FIELD(gg_observer_def, user_data);
     FIELD(gg_observer_def, batch_size); FIELD(gg_observer_def, sample_interval);

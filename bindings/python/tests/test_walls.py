@@ -62,3 +62,34 @@ def test_a_wall_observer_can_stop_and_a_periodic_scene_has_none():
         with periodic.record(collisions=False, walls=True) as rec:
             periodic.advance_collisions(300)
         assert len(rec.walls) == 0
+
+
+def test_rough_walls_obey_the_rule_and_balance():
+    """beta_w = 0.4 on smooth disks (q = 0.5, diameter from the area
+    fraction): every event's contact velocity g_t = v_t + r w becomes
+    -beta_w g_t, its momentum along the wall goes to the spin (the angular
+    momentum about the contact point, m r (q r w - v_t), kept), and the energy balance closes with the rotational energy."""
+    beta_w, q = 0.4, 0.5
+    with bed(wall_tangential_restitution=beta_w) as sim:
+        assert sim.config().wall_tangential_restitution == beta_w
+        r = 0.5 * sim.config().diameter
+        s0 = sim.stats()
+        with sim.record(collisions=False, walls=True) as rec:
+            assert sim.advance_time(10.0)
+        s = sim.stats()
+        w = rec.walls
+        assert len(w) == s.wall_collisions - s0.wall_collisions > 500
+        assert (w["tangential_restitution"] == beta_w).all()
+        g0 = w["tangential_velocity_before"] + r * w["spin_before"]
+        g1 = w["tangential_velocity_after"] + r * w["spin_after"]
+        assert np.allclose(g1, -beta_w * g0, rtol=0, atol=1e-12 * np.abs(g0).max())
+        l0 = q * r * w["spin_before"] - w["tangential_velocity_before"]
+        l1 = q * r * w["spin_after"] - w["tangential_velocity_after"]
+        assert np.allclose(l1, l0, rtol=0, atol=1e-12 * np.abs(l0).max())
+        assert np.sum(w["energy_dissipated"]) == pytest.approx(s.energy_dissipated_walls - s0.energy_dissipated_walls,
+                                                               rel=1e-12)
+        e = lambda t: t.kinetic_energy + t.potential_energy + t.rotational_energy
+        change = (s.energy_injected - s.energy_dissipated) - (s0.energy_injected - s0.energy_dissipated)
+        assert abs(e(s) - e(s0) - change) <= 1e-9 * s.energy_injected
+    with pytest.raises(gg.OutOfRangeError, match="wall_tangential_restitution"):
+        bed(wall_tangential_restitution=-1.5)

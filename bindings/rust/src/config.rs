@@ -180,6 +180,9 @@ impl Config {
         vibration_phase, get_vibration_phase, vibration_phase: f64;
         /// gamma_dot >= 0 (1 / time) of Lees-Edwards shear (docs/shear.md); 0 = the periodic box.
         shear_rate, get_shear_rate, shear_rate: f64;
+        /// beta_w in [-1, 1], the walls' tangential restitution (docs/walls.md, "Rough walls"):
+        /// -1 smooth walls (the default), +1 perfectly rough; other values keep the spins.
+        wall_tangential_restitution, get_wall_tangential_restitution, wall_tangential_restitution: f64;
     }
     enum_setters! {
         /// The rotation policy.

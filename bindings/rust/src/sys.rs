@@ -138,6 +138,7 @@ pub struct gg_config {
     pub threads: i32,
     pub reserved3: i32,
     pub shear_rate: f64,
+    pub wall_tangential_restitution: f64,
 }
 
 #[repr(C)]

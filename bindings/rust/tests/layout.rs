@@ -5,7 +5,8 @@ use std::mem::{offset_of, size_of};
 
 #[test]
 fn struct_layouts_match_the_c_header() {
-    assert_eq!(size_of::<gg_config>(), 248);
+    assert_eq!(size_of::<gg_config>(), 256);
+    assert_eq!(offset_of!(gg_config, wall_tangential_restitution), 248);
     assert_eq!(offset_of!(gg_config, threads), 232);
     assert_eq!(offset_of!(gg_config, shear_rate), 240);
     assert_eq!(offset_of!(gg_config, vibration_phase), 224);
@@ -52,6 +53,7 @@ fn struct_layouts_match_the_c_header() {
     assert_eq!(offset_of!(gg_collision_record, wj_after), 200);
     assert_eq!(offset_of!(gg_collision_record, tangential_restitution), 208);
     assert_eq!(size_of::<granulargas::CollisionRecord>(), 224); // the record_size the safe layer registers
+    // The 0.4 record without the rough walls' part: the library delivers that stride.
     assert_eq!(size_of::<gg_wall_event>(), 88);
     assert_eq!(offset_of!(gg_wall_event, disk), 8);
     assert_eq!(offset_of!(gg_wall_event, wall), 16);

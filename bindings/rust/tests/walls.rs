@@ -86,6 +86,29 @@ fn bad_wall_values_are_refused() {
     assert!(e.message.contains("vibration_amplitude"), "{}", e.message);
     // The vibrating wall on a periodic axis.
     assert!(Sim::new(&bed().boundary_x(Boundary::Periodic).vibrating_wall(Wall::XLow)).is_err());
+    let e = Sim::new(&bed().wall_tangential_restitution(1.5)).err().expect("accepted");
+    assert_eq!(e.status, Status::OutOfRange);
+    assert!(e.message.contains("wall_tangential_restitution"), "{}", e.message);
+    assert_eq!(refused(bed().wall_tangential_restitution(f64::NAN)), Status::NotFinite);
+}
+
+// Rough walls (beta_w = 0.5): the field comes back, the smooth disks' spins
+// take energy from the walls, and the balance closes with the rotational
+// energy.
+#[test]
+fn rough_walls_spin_the_disks_up() {
+    assert_eq!(Config::default().get_wall_tangential_restitution(), -1.0);
+    let mut sim = Sim::new(&bed().wall_tangential_restitution(0.5)).unwrap();
+    assert_eq!(sim.config().unwrap().get_wall_tangential_restitution(), 0.5);
+    sim.set_angular_velocities(&[0.0; 100]).unwrap();
+    let s0 = sim.stats().unwrap();
+    assert!(sim.advance_time(10.0).unwrap());
+    let s = sim.stats().unwrap();
+    assert!(s.rotational_energy > 0.0 && s.wall_collisions > 100);
+    let before = s0.kinetic_energy + s0.rotational_energy + s0.potential_energy;
+    let after = s.kinetic_energy + s.rotational_energy + s.potential_energy;
+    let change = (s.energy_injected - s.energy_dissipated) - (s0.energy_injected - s0.energy_dissipated);
+    assert!((after - before - change).abs() <= 1e-9 * s.energy_injected, "{} vs {}", after - before, change);
 }
 
 // Keeps every wall event it receives.
