@@ -106,7 +106,8 @@ void Engine::earliest_crossing_bounded(int32_t i, double t, Pending& ev) const {
 // the vibrating wall's search reached t without a contact; the disk is
 // only predicted again). In the wall's frame its normal velocity u is
 // reversed times e_w (elastic below the elastic speed): it leaves at the
-// wall's velocity w plus e_w u. The energy the impact dissipates in the
+// wall's velocity w plus e_w u; at rough walls its velocity along the wall
+// and its spin change too (rough_wall). The energy the impact dissipates in the
 // wall's frame, m (u^2 - (e_w u)^2) / 2, is counted as dissipation (at
 // walls and in total), the work of a moving wall as injected energy (by
 // the walls and in total). Wall contacts join the collapse watch, so that
