@@ -58,6 +58,7 @@ gg_add_test(test_shear "api;physics")
 gg_add_test(test_vibrated_bed "physics")
 gg_add_test(test_wall_events "api;physics")
 gg_add_test(test_rough_walls "api;physics")
+target_compile_definitions(test_rough_walls PRIVATE GG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gg_add_test(test_usf_theory "physics")
 # Internal units, compiled from their sources (not part of the C API): data
 # structures whose correctness the physics tests can only see indirectly.

@@ -6,7 +6,8 @@
    balance closes to round-off at rough walls, fixed and vibrating; elastic
    smooth disks spun up by perfectly rough walls reach equipartition between
    their translational and rotational temperatures; a checkpoint continues
-   bit for bit; and beta_w = -1 is the smooth wall of before, bit for bit. */
+   bit for bit, one of format 8 loads with smooth walls; and beta_w = -1 is
+   the smooth wall of before, bit for bit. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -349,6 +350,39 @@ static void test_smooth_walls_as_before(void** state) {
     gg_sim_destroy(sim);
 }
 
+/* A checkpoint of format 8, the last before rough walls, written by the
+   library of 9ad607e (tests/data/make_checkpoint_format_8.c, which printed
+   the numbers): a bed of rough disks between smooth walls loads with
+   beta_w = -1, is saved again in format 9, and continues from t = 1 to 2
+   as its writer did, bit for bit (spins included). */
+static void test_reads_format_8(void** state) {
+    (void)state;
+    gg_sim* sim = NULL;
+    assert_gg_ok(gg_sim_create_from_file(GG_TEST_DATA_DIR "/checkpoint_format_8_rough_bed.ggckpt", &sim));
+    gg_config c;
+    c.struct_size = sizeof c;
+    assert_gg_ok(gg_sim_get_config(sim, &c));
+    assert_true(c.wall_tangential_restitution == -1.0 && c.boundary_y == GG_BOUNDARY_WALLS);
+    gg_sim* copy = checkpoint_copy(sim);  /* format 9 */
+    assert_gg_ok(gg_sim_advance_until(sim, 2.0));
+    assert_gg_ok(gg_sim_advance_until(copy, 2.0));
+    assert_same_trajectory(sim, copy);
+    double a[300];
+    uint64_t h = 0xcbf29ce484222325ULL;
+    assert_gg_ok(gg_sim_get_positions(sim, a, 300));
+    h = fnv1a(a, sizeof a, h);
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, a, 300));
+    h = fnv1a(a, sizeof a, h);
+    assert_gg_ok(gg_sim_get_angular_velocities(sim, a, 150));
+    h = fnv1a(a, 150 * sizeof a[0], h);
+    const gg_stats s = read_stats(sim);
+    assert_int_equal(s.collisions, 2238);
+    assert_int_equal(s.wall_collisions, 417);
+    assert_true(h == 0x9a56e42eda35861aULL);
+    gg_sim_destroy(sim);
+    gg_sim_destroy(copy);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_refused_by_name),
@@ -358,6 +392,7 @@ int main(void) {
         cmocka_unit_test(test_equipartition_at_rough_walls),
         cmocka_unit_test(test_checkpoint_continues),
         cmocka_unit_test(test_smooth_walls_as_before),
+        cmocka_unit_test(test_reads_format_8),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -40,9 +40,9 @@ static void reseal(unsigned char* p, size_t size) {
 }
 
 /* Where the engine state begins in a checkpoint of a gas of one kind: the
-   header, the configuration up to the thread count and shear_rate, the
-   mixture's six empty tables. */
-enum { kState = 40 + (int)offsetof(gg_config, threads) + 8 + 6 * 8 };
+   header, the configuration up to the thread count, shear_rate and
+   wall_tangential_restitution, the mixture's six empty tables. */
+enum { kState = 40 + (int)offsetof(gg_config, threads) + 16 + 6 * 8 };
 
 /* Checkpoint k with one of its times (the clock, the next kick, the epoch at
    kState, + 8, + 16) forged. */

@@ -443,13 +443,10 @@ class Sim(SpeciesMethods, LawMethods):
                            C.gg_collision_record_callback)
 
     def observe_wall_collisions(self, fn: ObserverFn, batch_size: int = 64) -> int:
-        """Calls fn(events) with the collisions of disks with the walls (a
-        structured array of wall_dtype: time, disk, wall, flags, the centre,
-        the wall's and the disk's normal velocities, the restitution, the
-        energy dissipated and the wall's work, the tangential velocity and
-        the spin before and after, the tangential restitution); one record
-        per collision stats().wall_collisions counts. Returns the observer
-        id."""
+        """Calls fn(events) with the disks' wall collisions (wall_dtype: time,
+        disk, wall, flags, centre, normal and tangential velocities, spins,
+        restitutions, energy dissipated, the wall's work); one record per
+        collision stats().wall_collisions counts. Returns the observer id."""
         def register(ptr: int, d: Any, thunk: Any, oid: Any) -> int:
             return lib.gg_sim_observe_wall_collisions(ptr, d, wall_dtype.itemsize, thunk, oid)
         return self._batch(fn, batch_size, wall_dtype, "gg_sim_observe_wall_collisions", register,
