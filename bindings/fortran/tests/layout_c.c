@@ -50,6 +50,7 @@ int64_t gg_test_c_layout(const char* name) {
         {"gg_config.vibration_phase", offsetof(gg_config, vibration_phase)},
         {"gg_config.threads", offsetof(gg_config, threads)},
         {"gg_config.shear_rate", offsetof(gg_config, shear_rate)},
+        {"gg_config.wall_tangential_restitution", offsetof(gg_config, wall_tangential_restitution)},
         {"gg_stats.energy_injected_walls", offsetof(gg_stats, energy_injected_walls)},
         {"gg_stats", sizeof(gg_stats)},
         {"gg_stats.struct_size", offsetof(gg_stats, struct_size)},
@@ -216,6 +217,11 @@ int64_t gg_test_c_layout(const char* name) {
         {"gg_shear_stress.since", offsetof(gg_shear_stress, since)},
         {"gg_shear_stress.collisions", offsetof(gg_shear_stress, collisions)},
         {"gg_shear_stress.work", offsetof(gg_shear_stress, work)},
+        {"gg_wall_event.tangential_velocity_before", offsetof(gg_wall_event, tangential_velocity_before)},
+        {"gg_wall_event.tangential_velocity_after", offsetof(gg_wall_event, tangential_velocity_after)},
+        {"gg_wall_event.spin_before", offsetof(gg_wall_event, spin_before)},
+        {"gg_wall_event.spin_after", offsetof(gg_wall_event, spin_after)},
+        {"gg_wall_event.tangential_restitution", offsetof(gg_wall_event, tangential_restitution)},
     };
     for (size_t k = 0; k < sizeof table / sizeof table[0]; ++k)
         if (strcmp(table[k].name, name) == 0) return (int64_t)table[k].value;
