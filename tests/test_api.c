@@ -128,11 +128,12 @@ static void test_released_values_are_pinned(void** state) {
     assert_int_equal(GG_MEASURE_PLACE_WINDOWS, 11);
     assert_int_equal(GG_WINDOW_HANN, 0);
     assert_int_equal(GG_WINDOW_RECTANGULAR, 1);
-    assert_int_equal(sizeof(gg_measure_def), 152);
+    assert_int_equal(sizeof(gg_measure_def), 160);
     assert_int_equal(offsetof(gg_measure_def, frame), 32);
     assert_int_equal(offsetof(gg_measure_def, particles), 96);
     assert_int_equal(offsetof(gg_measure_def, fit2_max), 136);
     assert_int_equal(offsetof(gg_measure_def, repeat_window), 144);
+    assert_int_equal(offsetof(gg_measure_def, axis), 152);
     assert_int_equal(sizeof(gg_fit), 88);
     assert_int_equal(offsetof(gg_fit, chi2_dof), 72);
 }

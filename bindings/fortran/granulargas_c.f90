@@ -228,6 +228,7 @@ module granulargas_c
     integer(c_int64_t) :: particle_count = 0
     real(c_double) :: fit_min = 0, fit_max = 0, fit2_min = 0, fit2_max = 0
     real(c_double) :: repeat_window = 0
+    integer(c_int32_t) :: axis = 0
   end type
 
   !> gg_fit: prepare with gg_fit_init().

@@ -130,9 +130,10 @@ enum gg_measure_kind {
      *  its species' thermal speed sqrt(2 T_s / m_s), sample by sample). Since 0.3. */
     GG_MEASURE_SPECIES = 12,
     /** Beyond the paper, walls, gravity and shear: time-averaged profiles along the axis z
-     *  of gravity, else the walled axis (y if both), else the gradient y of Lees-Edwards shear
-     *  (u_t is then the flow velocity u_x(y); since 0.4 too); refused with
-     *  GG_ERR_INVALID_ARGUMENT when the scene has none of them. In `bins` slices of [range_min, range_max) (default the box
+     *  that gg_measure_def::axis names, else that of gravity, else the walled axis (y if
+     *  both), else the gradient y of Lees-Edwards shear (u_t is then the flow velocity
+     *  u_x(y); since 0.4 too); refused with GG_ERR_INVALID_ARGUMENT when axis is -1 and the
+     *  scene has none of them. In `bins` slices of [range_min, range_max) (default the box
      *  [0, L)): "axis" (0 = x, 1 = y), "z_edges" (bins + 1, length); "density" (number per
      *  unit area), "u_z", "u_t" (mean velocity along and across z, length / time, the
      *  mass-weighted mean m v / m of the slice), "T" (temperature of the motion relative to
@@ -189,6 +190,13 @@ typedef struct gg_measure_def {
                                  finite) earlier. 0 (the default) keeps every collision;
                                  ::GG_MEASURE_REPEATS counts the repeats it defines (default
                                  1e-9). Hosts built against 0.2 headers get 0. */
+    int32_t axis;           /**< Since 0.4. ::GG_MEASURE_PROFILE's axis z: 0 = x, 1 = y, or -1
+                                 (the default, and what hosts built against older headers get)
+                                 for the scene's own: gravity's axis, else the walled one (y if
+                                 both), else the gradient y of Lees-Edwards shear. Set to 0 or 1
+                                 it may be any axis, also of a fully periodic box (the density
+                                 of clusters along x, say). Other kinds ignore it. Outside
+                                 {-1, 0, 1}: GG_ERR_OUT_OF_RANGE. */
 } gg_measure_def;
 
 /** Opaque handle to one measurement. Create with gg_measure_create(). */

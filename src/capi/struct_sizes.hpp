@@ -85,7 +85,7 @@ struct Released<gg_wall_event> {
 };
 template <>
 struct Released<gg_measure_def> {
-    static constexpr uint32_t sizes[] = {144, 152};  // 0.3: repeat_window
+    static constexpr uint32_t sizes[] = {144, 152, 160};  // 0.3: repeat_window; 0.4: axis
     static constexpr const char* name = "gg_measure_def";
     static constexpr const char* fill = "gg_measure_def_default()";
 };
@@ -114,6 +114,7 @@ static_assert(offsetof(gg_stats, wall_collisions) == 128, "gg_stats of 0.3 ends 
 static_assert(offsetof(gg_stats, energy_injected_shear) == 160, "gg_stats's walls end at potential_energy");
 static_assert(offsetof(gg_collision_model, tangential_restitution) == 40, "gg_collision_model of 0.2 ends at tc_time");
 static_assert(offsetof(gg_measure_def, repeat_window) == 144, "gg_measure_def of 0.2 ends at fit2_max");
+static_assert(offsetof(gg_measure_def, axis) == 152, "gg_measure_def of 0.3 ends at repeat_window");
 
 template <class T>
 constexpr bool size_is_current() {

@@ -29,6 +29,7 @@ void common_defaults(gg_measure_def& d, int32_t kind) {
     d.particle_count = 16;
     d.fit_min = d.fit_max = d.fit2_min = d.fit2_max = std::numeric_limits<double>::quiet_NaN();
     d.repeat_window = 0;
+    d.axis = -1;
 }
 
 const KindEntry* find_kind(int32_t kind) {

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Beyond the paper: profiles along a walled axis (GG_MEASURE_PROFILE,
 // docs/measurements.md), for gases in gravity and vibrated beds, and the
-// velocity profile of a sheared gas. The axis z is the one gravity acts
-// along, else the walled one (y if both are), else the gradient y of
-// Lees-Edwards shear (u_t is then the flow velocity u_x(y)).
+// velocity profile of a sheared gas. The axis z is the caller's
+// (gg_measure_def::axis), else the one gravity acts along, else the walled
+// one (y if both are), else the gradient y of Lees-Edwards shear (u_t is
+// then the flow velocity u_x(y)).
 // At every sample each disk adds to its slice of z: a count, its mass m,
 // its momentum m v and m v^2; the centre of mass height (mass-weighted,
 // every disk) and its square are kept per sample. The slices' time
@@ -33,9 +34,11 @@ using Entry = std::vector<double>;
 enum : size_t { kTime = 0, kSamples, kCom, kCom2, kHead };
 enum : size_t { kCount = 0, kMass, kPz, kPt, kMv2, kPer };
 
-// The profile's axis: 0 (x) or 1 (y), or -1 when the scene has no walled
-// axis, no gravity and no shear.
-int profile_axis(const SimInfo& s) {
+// The profile's axis: 0 (x) or 1 (y), the caller's `chosen` one if it is
+// one of them, or -1 when the scene has no walled axis, no gravity and no
+// shear to choose from.
+int profile_axis(const SimInfo& s, int32_t chosen) {
+    if (chosen == 0 || chosen == 1) return chosen;
     if (s.gravity[1] != 0.0) return 1;
     if (s.gravity[0] != 0.0) return 0;
     if (s.boundary[1] == GG_BOUNDARY_WALLS) return 1;
@@ -48,7 +51,7 @@ class ProfileMeasure final : public Measurement {
 public:
     ProfileMeasure(const gg_measure_def& def, const SimInfo& sim)
         : Measurement(def, sim),
-          axis_(static_cast<size_t>(profile_axis(sim))),
+          axis_(static_cast<size_t>(profile_axis(sim, def.axis))),
           bins_(static_cast<size_t>(def.bins)),
           lo_(def.range_max > 0 ? def.range_min : 0.0),
           hi_(def.range_max > 0 ? def.range_max : sim.box),
@@ -200,11 +203,14 @@ void defaults(gg_measure_def& d) {
 }
 
 Failure make(const gg_measure_def& d, const SimInfo& s, std::unique_ptr<Measurement>& out) {
-    if (profile_axis(s) < 0)
+    if (d.axis < -1 || d.axis > 1)
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "axis = " + std::to_string(d.axis) + " must be 0 (x), 1 (y) or -1 (the scene's own)", "axis");
+    if (profile_axis(s, d.axis) < 0)
         return fail(GG_ERR_INVALID_ARGUMENT,
                     "the scene has no walled axis, no gravity and no shear: a profile is taken along the axis of "
                     "gravity, else along a walled one (gg_config::boundary_x, boundary_y), else along the "
-                    "gradient of the shear (gg_config::shear_rate)",
+                    "gradient of the shear (gg_config::shear_rate), unless gg_measure_def::axis names one",
                     "kind");
     if (Failure f = require_range_count(d.bins, 1, 1 << 12, "bins"); f.failed()) return f;
     if (!std::isfinite(d.range_min) || !std::isfinite(d.range_max))

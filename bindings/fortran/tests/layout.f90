@@ -283,6 +283,8 @@ program layout
     offset(c_loc(v_gg_measure_def%fit2_max), c_loc(v_gg_measure_def)))
   call expect("gg_measure_def.repeat_window", &
     offset(c_loc(v_gg_measure_def%repeat_window), c_loc(v_gg_measure_def)))
+  call expect("gg_measure_def.axis", &
+    offset(c_loc(v_gg_measure_def%axis), c_loc(v_gg_measure_def)))
   call expect("gg_fit", int(c_sizeof(v_gg_fit), c_int64_t))
   call expect("gg_fit.struct_size", &
     offset(c_loc(v_gg_fit%struct_size), c_loc(v_gg_fit)))

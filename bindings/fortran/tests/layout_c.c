@@ -142,6 +142,7 @@ int64_t gg_test_c_layout(const char* name) {
         {"gg_measure_def.fit2_min", offsetof(gg_measure_def, fit2_min)},
         {"gg_measure_def.fit2_max", offsetof(gg_measure_def, fit2_max)},
         {"gg_measure_def.repeat_window", offsetof(gg_measure_def, repeat_window)},
+        {"gg_measure_def.axis", offsetof(gg_measure_def, axis)},
         {"gg_fit", sizeof(gg_fit)},
         {"gg_fit.struct_size", offsetof(gg_fit, struct_size)},
         {"gg_fit.n_params", offsetof(gg_fit, n_params)},

@@ -258,6 +258,7 @@ mutable struct MeasureDef
     fit2_min::Float64
     fit2_max::Float64
     repeat_window::Float64
+    axis::Int32
 end
 
 "gg_fit: parameters of a fit with their standard errors."

@@ -186,7 +186,7 @@ class gg_measure_def(Structure):
                 ("cell_size", c_double), ("segment_length", c_int64), ("capacity", c_int64),
                 ("blocks", c_int64), ("particles", POINTER(c_int64)), ("particle_count", c_int64),
                 ("fit_min", c_double), ("fit_max", c_double), ("fit2_min", c_double),
-                ("fit2_max", c_double), ("repeat_window", c_double)]
+                ("fit2_max", c_double), ("repeat_window", c_double), ("axis", c_int32)]
 
 
 class gg_fit(Structure):

@@ -18,6 +18,7 @@ if TYPE_CHECKING:
 
 _ENUMS = {"frame": Frame, "window": Window}
 _INTEGERS = {"bins", "segment_length", "capacity", "blocks", "particle_count"}
+_INT32 = {"axis"}  # the profile's axis: 0 = x, 1 = y, -1 the scene's own
 _FIELDS = [f for f, _ in C.gg_measure_def._fields_ if f not in ("struct_size", "kind")]
 
 
@@ -38,6 +39,8 @@ def _measure_def(kind: Kind, params: Dict[str, Any]) -> Tuple[Any, Optional[np.n
             d.particle_count = keep.size
         elif k in _ENUMS:
             setattr(d, k, int(_args.member(v, _ENUMS[k], k)))
+        elif k in _INT32:
+            setattr(d, k, _args.integer(v, k, _args.INT32))
         elif k in _INTEGERS:
             setattr(d, k, _args.integer(v, k))
         elif k in _FIELDS:

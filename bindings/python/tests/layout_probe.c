@@ -103,6 +103,7 @@ int main(void) {
     FIELD(gg_measure_def, particle_count); FIELD(gg_measure_def, fit_min); FIELD(gg_measure_def, fit_max);
     FIELD(gg_measure_def, fit2_min); FIELD(gg_measure_def, fit2_max);
     FIELD(gg_measure_def, repeat_window);
+    FIELD(gg_measure_def, axis);
     SIZE(gg_fit);
     FIELD(gg_fit, struct_size); FIELD(gg_fit, n_params); FIELD(gg_fit, params); FIELD(gg_fit, errors);
     FIELD(gg_fit, chi2_dof); FIELD(gg_fit, dof);

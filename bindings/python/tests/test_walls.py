@@ -93,3 +93,18 @@ def test_rough_walls_obey_the_rule_and_balance():
         assert abs(e(s) - e(s0) - change) <= 1e-9 * s.energy_injected
     with pytest.raises(gg.OutOfRangeError, match="wall_tangential_restitution"):
         bed(wall_tangential_restitution=-1.5)
+
+
+def test_profile_along_a_named_axis():
+    # gg_measure_def::axis: the bed's own axis is gravity's (y); named, x.
+    # Out of range refused by name, also past int32 (never truncated).
+    with bed() as sim:
+        with sim.measure(gg.Kind.PROFILE, bins=4) as own, sim.measure(gg.Kind.PROFILE, bins=4, axis=0) as across:
+            assert sim.advance_time(2.0)
+            assert own.scalar("axis") == 1.0 and across.scalar("axis") == 0.0
+            assert not np.allclose(own.get("density"), across.get("density"))
+        for bad in (2, -2, 1 << 32, 1 << 40):
+            with pytest.raises((gg.OutOfRangeError, gg.FieldError)):
+                sim.measure(gg.Kind.PROFILE, axis=bad)
+        with pytest.raises(gg.ArgumentTypeError):
+            sim.measure(gg.Kind.PROFILE, axis=0.5)

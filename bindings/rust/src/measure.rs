@@ -82,6 +82,9 @@ impl MeasureDef {
         /// Kinds that take collisions leave out immediate same-pair repeats at
         /// most this much time apart (0 keeps every collision).
         repeat_window, get_repeat_window, repeat_window: f64;
+        /// The profile's axis: 0 = x, 1 = y, -1 (the default) the scene's own
+        /// (gravity's, else the walled one, else the shear's gradient).
+        axis, get_axis, axis: i32;
     }
 
     /// The frame of velocities.

@@ -72,11 +72,12 @@ fn struct_layouts_match_the_c_header() {
     assert_eq!(offset_of!(gg_wall_event, energy_injected), 80);
     assert_eq!(offset_of!(gg_collision_model, rotation_policy), 24);
     assert_eq!(offset_of!(gg_collision_model, tc_time), 32);
-    assert_eq!(size_of::<gg_measure_def>(), 152);
+    assert_eq!(size_of::<gg_measure_def>(), 160);
     assert_eq!(offset_of!(gg_measure_def, frame), 32);
     assert_eq!(offset_of!(gg_measure_def, particles), 96);
     assert_eq!(offset_of!(gg_measure_def, fit2_max), 136);
     assert_eq!(offset_of!(gg_measure_def, repeat_window), 144);
+    assert_eq!(offset_of!(gg_measure_def, axis), 152);
     assert_eq!(size_of::<gg_fit>(), 88);
     assert_eq!(offset_of!(gg_fit, chi2_dof), 72);
 }

@@ -193,3 +193,19 @@ fn wall_events_add_up_to_the_stats() {
     let _bomb = sim.remove_observer(bomb).unwrap();
     assert!(sim.advance_time(1.0).unwrap());
 }
+
+#[test]
+fn a_profile_takes_the_named_axis() {
+    use granulargas::{Kind, MeasureDef};
+    let mut sim = Sim::new(&bed()).unwrap();
+    assert_eq!(MeasureDef::new(Kind::Profile).get_axis(), -1);
+    let own = sim.attach(&MeasureDef::new(Kind::Profile).bins(4)).unwrap();
+    let across = sim.attach(&MeasureDef::new(Kind::Profile).bins(4).axis(0)).unwrap();
+    sim.advance_time(2.0).unwrap();
+    assert_eq!(sim.measure(own).unwrap().scalar("axis").unwrap(), 1.0);
+    assert_eq!(sim.measure(across).unwrap().scalar("axis").unwrap(), 0.0);
+    for bad in [2, -2, i32::MAX, i32::MIN] {
+        let err = sim.attach(&MeasureDef::new(Kind::Profile).axis(bad)).unwrap_err();
+        assert_eq!(err.status, Status::OutOfRange);
+    }
+}

@@ -157,6 +157,7 @@ pub struct gg_measure_def {
     pub fit2_min: f64,
     pub fit2_max: f64,
     pub repeat_window: f64,
+    pub axis: i32,
 }
 
 #[repr(C)]

@@ -76,6 +76,12 @@ void window_keys(MeasureKeyAdder& add) {
 }
 
 void shape_keys(MeasureKeyAdder& add) {
+    add("axis", "choice: auto, x, y", "", "The profile's axis z (auto: gravity's, else the walled one, else the shear's gradient; x or y: that one, in any box).",
+        [](MeasureSpec& m, const toml::node& n, const std::string& key) {
+            const std::string a = read_choice(n, key, {"auto", "x", "y"});
+            m.def.axis = a == "x" ? 0 : a == "y" ? 1 : -1;
+        },
+        [](const MeasureSpec& m) { return nlohmann::ordered_json(m.def.axis == 0 ? "x" : m.def.axis == 1 ? "y" : "auto"); });
     add.integer("bins", &gg_measure_def::bins, 0, 1000000, "Histogram or radial bins (per decade on logarithmic scales); 0 = the kind's automatic choice.");
     add.real("range_max", &gg_measure_def::range_max, 0, false, "kind's", "Upper end of a histogram (velocity: v^2) or k range (structure: 1/length); 0 = automatic.", false);
     add.real("cell_size", &gg_measure_def::cell_size, 0, true, "sigma", "Coarse-graining cell side (correlations), in diameters.", false);
@@ -254,9 +260,10 @@ const std::vector<KindInfo>& measure_kinds() {
          "interval interval_unit start stop frame bins range_max blocks capacity fit_min results",
          "Beyond the paper: per species of a mixture (or rough disks) the partial and rotational temperatures, "
          "their ratios, a2, collision rates per pair of species, the scaled speed distribution"},
-        {"profile", GG_MEASURE_PROFILE, "interval interval_unit start stop frame bins blocks capacity fit_min results",
-         "Beyond the paper, walls and gravity: density, mean velocity and temperature profiles along gravity (else "
-         "the walled axis), the centre of mass height and its fluctuation"},
+        {"profile", GG_MEASURE_PROFILE, "interval interval_unit start stop frame axis bins blocks capacity fit_min results",
+         "Beyond the paper, walls, gravity and shear: density, mean velocity and temperature profiles along `axis` "
+         "(auto: gravity, else the walled axis, else the shear's gradient), the centre of mass height and its "
+         "fluctuation"},
     };
     return k;
 }
