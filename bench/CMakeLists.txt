@@ -24,8 +24,14 @@ gg_add_bench(gg_bench_fixed bench_fixed_work.c)
 gg_add_bench(gg_bench_memory_latency memory_latency.c)
 
 # Counters and hashes of final states of a fixed set of scenes: two builds
-# that print the same simulate the same trajectories (bench/compare.sh).
-gg_add_bench(gg_checksum checksum.c)
+# that print the same simulate the same trajectories (bench/compare.sh, which
+# compiles checksum.c against each build's public interface alone). This
+# build's also has --split (the engine's internals: the archive).
+add_executable(gg_checksum checksum.c checksum_split.cpp)
+target_link_libraries(gg_checksum PRIVATE granulargas_static)
+target_include_directories(gg_checksum PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(gg_checksum PRIVATE GG_CHECKSUM_SPLIT=1)
+target_compile_options(gg_checksum PRIVATE ${GG_WARNINGS})
 
 # The C column of the bindings' cost per event (bench/bindings_cost.py).
 gg_add_bench(gg_bench_binding_cost bench_binding_cost.c)

@@ -13,10 +13,14 @@
  * storage order of large systems (N >= 16384, free and driven), and a run
  * cut by a checkpoint (saved and loaded by the same library).
  *
- * Usage: gg_checksum [--quick] [--threads N]
+ * Usage: gg_checksum [--quick] [--threads N] [--split]
  *   --quick: fewer events, for a smoke run; --threads N: every simulation
  *   on N threads (gg_sim_set_threads, where the library has it), which must
- *   print the same lines as one thread.
+ *   print the same lines as one thread. --split (the in-tree build only,
+ *   bench/checksum_split.cpp): the kick's split passes forced on every
+ *   simulation, even those too small to split on their own and on one
+ *   thread, which must print the same lines too; each scene's count of split
+ *   kicks and scans goes to stderr.
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -24,6 +28,14 @@
 #include <string.h>
 
 #include "granulargas/granulargas.h"
+
+static int threads = 1;
+
+#ifdef GG_CHECKSUM_SPLIT
+static int split = 0;
+void gg_checksum_force_split(gg_sim* sim, int32_t threads);
+void gg_checksum_split_passes(const gg_sim* sim, int64_t* kicks, int64_t* scans);
+#endif
 
 static void die(const char* what, const gg_sim* sim) {
     fprintf(stderr, "gg_checksum: %s: %s\n", what, sim ? gg_sim_last_error(sim) : gg_last_error());
@@ -64,12 +76,25 @@ static void report(const char* name, const gg_sim* sim, uint64_t observed) {
     if (observed) printf(" events=%016llx", (unsigned long long)observed);
     printf("\n");
     fflush(stdout);
+#ifdef GG_CHECKSUM_SPLIT
+    if (split) {
+        int64_t kicks = 0, scans = 0;
+        gg_checksum_split_passes(sim, &kicks, &scans);
+        fprintf(stderr, "%-30s split kicks=%lld scans=%lld\n", name, (long long)kicks, (long long)scans);
+    }
+#endif
 }
 
-static int threads = 1;
 
-/* Puts sim on `threads` threads (a library without them: one). */
+/* Puts sim on `threads` threads (a library without them: one), with the
+   split passes forced where --split. */
 static gg_sim* threaded(gg_sim* sim) {
+#ifdef GG_CHECKSUM_SPLIT
+    if (split) {
+        gg_checksum_force_split(sim, threads);
+        return sim;
+    }
+#endif
 #ifdef GG_MAX_THREADS
     if (threads > 1 && gg_sim_set_threads(sim, threads) != GG_OK) die("gg_sim_set_threads", sim);
 #endif
@@ -155,10 +180,18 @@ int main(int argc, char** argv) {
             quick = 1;
         else if (!strcmp(argv[a], "--threads") && a + 1 < argc)
             threads = atoi(argv[++a]);
+#ifdef GG_CHECKSUM_SPLIT
+        else if (!strcmp(argv[a], "--split"))
+            split = 1;
+#endif
         else {
-            fprintf(stderr, "usage: gg_checksum [--quick] [--threads N]\n");
+            fprintf(stderr, "usage: gg_checksum [--quick] [--threads N] [--split]\n");
             return 2;
         }
+    }
+    if (threads < 1) {
+        fprintf(stderr, "gg_checksum: --threads needs a count of at least 1\n");
+        return 2;
     }
     const double f = quick ? 0.1 : 1.0;
     printf("# gg_checksum, granulargas %s\n", gg_version_string());

@@ -100,6 +100,14 @@ gg_add_engine_test(test_threads_engine "unit" 120)
 target_include_directories(test_threads_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gg_add_engine_test(test_saved_state "unit;api" 120)
 
+# gg_checksum's scenes with the kick's split passes forced, on 1, 2 and 4
+# threads: the serial run's bits (bench/checksum_split.cpp).
+if(TARGET gg_checksum)
+  add_test(NAME checksum_split
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads/check_checksum_split.sh $<TARGET_FILE:gg_checksum>)
+  set_tests_properties(checksum_split PROPERTIES LABELS "api;physics;slow" TIMEOUT 600)
+endif()
+
 add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
                   COMMENT "Long stress runs: N = 10^6 and 10^9 collisions (about an hour)")
 

@@ -192,6 +192,7 @@ void Engine::scan_listed_split(double t, double horizon, double reach2) {
         }
     });
     th.times.scan += since(t0);
+    ++th.times.scans;
     t0 = Clock::now();
     for (const std::vector<PairMeeting>& hits : th.hits) note_meetings(hits.data(), hits.size());
     th.times.merge += since(t0);

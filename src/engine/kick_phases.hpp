@@ -9,10 +9,10 @@ namespace gg {
 // Seconds spent in each phase of the split kicks since Engine::set_threads:
 // the kick pass, its serial sums, the mean's removal, the predictions' pair
 // scan, their serial merge, the calendar's filing, and the choice of the
-// window (near list builds, renumbering); and the kicks counted.
+// window (near list builds, renumbering); and the kicks and the scans split.
 struct KickPhaseTimes {
     double kick = 0.0, sums = 0.0, mean = 0.0, scan = 0.0, merge = 0.0, filing = 0.0, list = 0.0;
-    int64_t kicks = 0;
+    int64_t kicks = 0, scans = 0;
     // CPU seconds of the pool's runs (ThreadPool): their critical path, and
     // the calling thread's share of them.
     double critical_cpu = 0.0, caller_cpu = 0.0;
