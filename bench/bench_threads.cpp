@@ -9,10 +9,12 @@
 // wall clock says little about two threads, the time the split blocks would
 // take on dedicated cores from each thread's CPU time.
 //
-//   gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W] N...
+//   gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W]
+//                    [--threshold D] N...
 //
 // Defaults: T = 2, P = 200 periods per block, K = 4 blocks of each, W = 200
-// periods before the first block, N = 10000 100000 1000000.
+// periods before the first block, N = 10000 100000 1000000; D, the disks per
+// thread at which the T-thread blocks split a pass, the engine's own.
 #include <time.h>
 
 #include <algorithm>
@@ -45,8 +47,11 @@ struct Block {
 };
 
 // P periods on `threads` threads (split: the split passes, even on one).
+int32_t threshold = -1;  // --threshold, or -1: the engine's
+
 Block run_block(gg_sim* sim, int32_t threads, bool split, int periods, double period) {
     sim->engine.set_threads(threads, split);
+    if (!split && threshold >= 0) sim->engine.set_split_threshold(threshold);
     Block b;
     const double w0 = now(CLOCK_MONOTONIC), c0 = now(CLOCK_PROCESS_CPUTIME_ID), m0 = now(CLOCK_THREAD_CPUTIME_ID);
     if (gg_sim_advance_time(sim, periods * period) != GG_OK) {
@@ -105,6 +110,8 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
                     "merge %.3f, filing %.3f, list builds %.3f, events and the rest %.3f; total %.3f\n",
                     what, t.kick * unit, t.sums * unit, t.mean * unit, t.scan * unit, t.merge * unit,
                     t.filing * unit, t.list * unit, rest * unit, b.wall * unit);
+        std::printf("    pool runs %lld, %lld of them waking a sleeping worker\n", static_cast<long long>(t.runs),
+                    static_cast<long long>(t.wakeups));
         return rest;
     };
     const double rest1 = phases("split on 1 thread ", p1);
@@ -139,10 +146,13 @@ int main(int argc, char** argv) {
             blocks = std::atoi(argv[++a]);
         else if (!std::strcmp(argv[a], "--warmup") && more)
             warmup = std::atoi(argv[++a]);
+        else if (!std::strcmp(argv[a], "--threshold") && more)
+            threshold = std::atoi(argv[++a]);
         else if (std::atoll(argv[a]) > 0)
             sizes.push_back(std::atoll(argv[a]));
         else {
-            std::fprintf(stderr, "usage: gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W] N...\n");
+            std::fprintf(stderr, "usage: gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W] "
+                                 "[--threshold D] N...\n");
             return 2;
         }
     }

@@ -99,6 +99,9 @@ public:
     // `split` runs the split passes even on one (for their phase times).
     void set_threads(int32_t threads, bool split = false);
     int32_t threads() const;
+    // The disks per task at which a pass splits (half as many listed pairs
+    // for the predictions' scan): the tuned default but in benchmarks.
+    void set_split_threshold(int32_t disks_per_task);
     using PhaseTimes = KickPhaseTimes;  // engine/kick_phases.hpp
     PhaseTimes phase_times() const;
 

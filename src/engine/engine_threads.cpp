@@ -35,7 +35,6 @@ namespace {
 // pass saves (measured: 5000 disks per task ran 0.64 times as fast as one
 // thread, on dedicated cores, bench_threads).
 constexpr int32_t kMinDisksPerTask = 8192;
-constexpr size_t kMinPairsPerTask = 4096;
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -43,9 +42,9 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 }  // namespace
 
 struct Engine::Threads {
-    Threads(int32_t n, bool s) : pool(n), split(s) {}
+    Threads(int32_t n, bool split) : pool(n), min_disks(split ? 0 : kMinDisksPerTask) {}
     ThreadPool pool;
-    bool split;                  // the split passes even with one task
+    int32_t min_disks;           // disks per task at which a pass splits (0: always)
     int32_t chunk_n = -1;        // the disk count `jump` was formed for
     int32_t chunk = 0;           // disks per range: a multiple of kKickLanes
     std::unique_ptr<XoshiroJump> jump;  // chunk / 2 steps: one range of every lane
@@ -67,17 +66,22 @@ void Engine::set_threads(int32_t threads, bool split) {
 
 int32_t Engine::threads() const { return threads_ ? threads_->pool.size() : 1; }
 
+void Engine::set_split_threshold(int32_t disks_per_task) {
+    if (threads_) threads_->min_disks = std::max(disks_per_task, 0);
+}
+
 Engine::PhaseTimes Engine::phase_times() const {
     if (!threads_) return PhaseTimes{};
     PhaseTimes t = threads_->times;
     t.critical_cpu = threads_->pool.critical_seconds();
     t.caller_cpu = threads_->pool.caller_seconds();
+    t.runs = threads_->pool.runs();
+    t.wakeups = threads_->pool.wakeups();
     return t;
 }
 
 bool Engine::split_kick() const {
-    const int32_t tasks = threads_->pool.size();
-    return threads_->split || params_.n >= kMinDisksPerTask * tasks;
+    return int64_t{params_.n} >= int64_t{threads_->min_disks} * threads_->pool.size();
 }
 
 // The uniform kick over ranges; returns what kick_all returns.
@@ -143,6 +147,10 @@ double Engine::kick_split(Vec& vsum, double& fastest2) {
 
 // v -= mean for every disk (the epoch is now_), over ranges of disks.
 void Engine::subtract_mean(const Vec& mean) {
+    if (!split_kick()) {
+        for (Motion& d : motion_) d.v -= mean;
+        return;
+    }
     Threads& th = *threads_;
     const int32_t tasks = th.pool.size(), n = params_.n;
     const Clock::time_point t0 = Clock::now();
@@ -158,7 +166,8 @@ void Engine::subtract_mean(const Vec& mean) {
 ThreadPool* Engine::list_pool() { return split_kick() ? &threads_->pool : nullptr; }
 
 bool Engine::split_scan() const {
-    return threads_->split || near_.pairs().size() >= kMinPairsPerTask * static_cast<size_t>(threads_->pool.size());
+    const size_t min_pairs = static_cast<size_t>(threads_->min_disks) / 2;
+    return near_.pairs().size() >= min_pairs * static_cast<size_t>(threads_->pool.size());
 }
 
 // predict_window_listed_of's scan of the near list, over ranges of pairs;

@@ -16,6 +16,8 @@ struct KickPhaseTimes {
     // CPU seconds of the pool's runs (ThreadPool): their critical path, and
     // the calling thread's share of them.
     double critical_cpu = 0.0, caller_cpu = 0.0;
+    // The pool's runs, and those that had to wake a sleeping worker.
+    int64_t runs = 0, wakeups = 0;
 };
 
 // A listed pair (lower slot first) that meets at tc, before the next kick.

@@ -1,11 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A small persistent pool of threads for the engine's passes over the disks
 // (engine/engine_threads.cpp): run(f) calls f(0) .. f(size() - 1) at once,
-// f(0) on the calling thread, and returns when all have returned. Workers
-// sleep between runs. The work a task does must not depend on which thread
-// runs it, so that the results are the same for every pool size.
+// f(0) on the calling thread, and returns when all have returned. The work a
+// task does must not depend on which thread runs it, so that the results are
+// the same for every pool size.
+//
+// Between runs a worker spins for a short while (kSpin) before it sleeps on
+// a condition variable, and so does the caller waiting for the workers: the
+// engine runs a few passes per kick, tens of microseconds apart, and waking
+// a sleeping thread costs about 20 microseconds on this machine (measured:
+// docs/parallel.md), as much as a pass over 10^4 disks.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -17,6 +25,10 @@ namespace gg {
 
 class ThreadPool {
 public:
+    // How long a thread spins for the next run (a worker) or for the
+    // workers (the caller) before it sleeps.
+    static constexpr std::chrono::microseconds kSpin{50};
+
     // `size` tasks per run (>= 1): size - 1 worker threads are started.
     explicit ThreadPool(int size);
     ~ThreadPool();
@@ -33,6 +45,9 @@ public:
     // cores), and of task 0 (the calling thread's share).
     double critical_seconds() const { return critical_; }
     double caller_seconds() const { return caller_; }
+    // The runs so far, and how many of them found some worker asleep.
+    int64_t runs() const { return runs_; }
+    int64_t wakeups() const { return wakeups_; }
 
 private:
     void work(int t);
@@ -43,11 +58,13 @@ private:
     std::mutex mutex_;
     std::condition_variable start_, done_;
     const std::function<void(int)>* task_ = nullptr;
-    uint64_t generation_ = 0;  // runs started
-    int running_ = 0;          // workers still in the current run
-    bool stop_ = false;
+    std::atomic<uint64_t> generation_{0};  // runs started (written under mutex_)
+    std::atomic<int> running_{0};          // workers still in the current run
+    int sleepers_ = 0;                     // workers waiting on start_ (under mutex_)
+    bool stop_ = false;                    // under mutex_
     std::vector<double> cpu_;  // each task's CPU seconds in the current run
     double critical_ = 0.0, caller_ = 0.0;
+    int64_t runs_ = 0, wakeups_ = 0;
 };
 
 }  // namespace gg
