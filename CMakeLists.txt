@@ -74,6 +74,7 @@ set(GG_SOURCES
   src/engine/engine_walls.cpp
   src/engine/engine_shear.cpp
   src/engine/near_list.cpp
+  src/engine/near_list_split.cpp
   src/engine/saved_state.cpp
   src/engine/kick_pass.cpp
   src/engine/renumber.cpp

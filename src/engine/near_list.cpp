@@ -92,12 +92,15 @@ void NearList::build(Motion* m, double skin, ThreadPool* pool) {
     bounds_.skin = skin;
     const double cut = diameter_ + skin;
     const int32_t bins = bins_per_side(cut);
-    sort_into_bins(m, bins);
-    if (pool && pool->size() > 1 && bins >= 2 * pool->size())
+    if (pool && pool->size() > 1 && bins >= 2 * pool->size()) {
+        sort_into_bins_split(m, bins, *pool);
         list_pairs_split(bins, cut * cut, *pool);
-    else
+        derive_partners_split(*pool);
+    } else {
+        sort_into_bins(m, bins);
         list_pairs(bins, cut * cut);
-    derive_partners();
+        derive_partners();
+    }
     in_use_ = true;
     bounds_.reach = 0.0;
 }
@@ -203,7 +206,8 @@ void NearList::list_pairs(int32_t bins, double cut2) {
 }
 
 // list_pairs over ranges of rows of bins on the pool, each into its own
-// vectors, then concatenated in row order: the serial scan's list.
+// vectors, then concatenated in row order (each task copying its own): the
+// serial scan's list.
 void NearList::list_pairs_split(int32_t bins, double cut2, ThreadPool& pool) {
     const int tasks = pool.size();
     part_pairs_.resize(static_cast<size_t>(tasks));
@@ -217,16 +221,15 @@ void NearList::list_pairs_split(int32_t bins, double cut2, ThreadPool& pool) {
         list_rows(r0, r1, bins, cut2, part_pairs_[k], part_images_[k], count);
         counts[k] = count;
     });
-    size_t total = 0;
-    for (const size_t c : counts) total += c;
-    pairs_.resize(total);
-    images_.resize(total);
-    size_t at = 0;
-    for (size_t k = 0; k < counts.size(); ++k) {
-        std::copy_n(part_pairs_[k].begin(), counts[k], pairs_.begin() + static_cast<std::ptrdiff_t>(at));
-        std::copy_n(part_images_[k].begin(), counts[k], images_.begin() + static_cast<std::ptrdiff_t>(at));
-        at += counts[k];
-    }
+    std::vector<size_t> at(static_cast<size_t>(tasks) + 1, 0);
+    for (size_t k = 0; k < counts.size(); ++k) at[k + 1] = at[k] + counts[k];
+    pairs_.resize(at.back());
+    images_.resize(at.back());
+    pool.run([&](int t) {
+        const size_t k = static_cast<size_t>(t);
+        std::copy_n(part_pairs_[k].begin(), counts[k], pairs_.begin() + static_cast<std::ptrdiff_t>(at[k]));
+        std::copy_n(part_images_[k].begin(), counts[k], images_.begin() + static_cast<std::ptrdiff_t>(at[k]));
+    });
 }
 
 // Each disk's partners (start_, adj_), by a counting sort of the pairs.

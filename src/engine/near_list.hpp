@@ -72,8 +72,9 @@ public:
     // Lists every pair of the n disks m[0 .. n) closer than sigma + skin,
     // after wrapping each position into the box (the disks stay where they
     // are; their records change by whole box lengths). Puts the list in use.
-    // With a pool of several threads the pair scan is split over rows of
-    // bins and its pairs concatenated in row order: the same list.
+    // With a pool of several threads the sort into bins, the pair scan
+    // (over rows of bins, its pairs concatenated in row order) and the
+    // partner lists are split: the same list.
     void build(Motion* m, double skin, ThreadPool* pool = nullptr);
     // The list the engine had, rebuilt from positions m (not wrapped, as the
     // records were at the last kick): in use with `bounds`, last kick at
@@ -123,6 +124,9 @@ private:
     void list_rows(int32_t row0, int32_t row1, int32_t bins, double cut2, std::vector<Pair>& out_pairs,
                    std::vector<Vec>& out_images, size_t& count) const;
     void derive_partners();
+    // The same over a pool (engine/near_list_split.cpp): the same arrays.
+    void sort_into_bins_split(Motion* m, int32_t bins, ThreadPool& pool);
+    void derive_partners_split(ThreadPool& pool);
 
     int32_t n_;
     double length_;

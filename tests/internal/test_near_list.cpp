@@ -5,7 +5,9 @@
 // collide alike, to round-off, over some 10^3 collisions per system. Also
 // with every collision leaving the list (near_cap_scale = 0), the path taken
 // when a collision makes a disk faster than the list allows. Internal unit
-// test: the list is not visible through the C interface.
+// test: the list is not visible through the C interface. And a build split
+// over a pool of 2, 3 or 4 threads (its sort into bins, pair search and
+// partner lists) gives the serial build's list bit for bit.
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
@@ -17,10 +19,13 @@ extern "C" {  // Debian's cmocka.h has no C++ guard
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <vector>
 
 #include "engine/engine.hpp"
+#include "engine/near_list.hpp"
+#include "parallel/thread_pool.hpp"
 
 namespace {
 
@@ -116,12 +121,54 @@ void leaving_the_list_changes_nothing(void**) {
     for (const Scene& s : kScenes) compare(s, 0.0);
 }
 
+// Random disks, some outside the box (the build wraps them) and some in
+// clumps (bins of many disks), in boxes of 3 bins a side and of many.
+void split_build_is_the_serial_build(void**) {
+    gg::Xoshiro256pp g(7);
+    for (const int32_t n : {40, 5000, 60000}) {
+        const double length = 1.0, diameter = std::sqrt(4.0 * 0.3 / (gg::kPi * n));
+        std::vector<gg::Motion> disks(static_cast<size_t>(n));
+        for (int32_t i = 0; i < n; ++i) {
+            gg::Motion& d = disks[static_cast<size_t>(i)];
+            const double spread = i % 7 == 0 ? 0.01 : 1.0;  // every seventh near (0.3, 0.6), plus whole boxes
+            for (int k = 0; k < gg::kDim; ++k)
+                d.r[k] = (spread < 1.0 ? 0.3 + 0.3 * k : 0.0) + spread * g.uniform() + std::floor(3.0 * g.symmetric());
+        }
+        const double skin = 0.5 * diameter;
+        std::vector<gg::Motion> serial_disks = disks;
+        gg::NearList serial(n, length, diameter, true);
+        serial.build(serial_disks.data(), skin);
+        assert_true(serial.pairs().size() > static_cast<size_t>(n) / 4);
+        for (const int threads : {2, 3, 4}) {
+            gg::ThreadPool pool(threads);
+            std::vector<gg::Motion> split_disks = disks;
+            gg::NearList split(n, length, diameter, true);
+            split.build(split_disks.data(), skin, &pool);
+            split.build(split_disks.data(), skin, &pool);  // again, into the kept storage
+            if (n >= 5000) assert_true(pool.runs() == 2 * 7);  // both builds split: 3 + 2 + 2 runs each
+            assert_true(std::memcmp(split_disks.data(), serial_disks.data(), disks.size() * sizeof(gg::Motion)) == 0);
+            assert_true(split.pairs().size() == serial.pairs().size());
+            assert_true(std::memcmp(split.pairs().data(), serial.pairs().data(),
+                                    serial.pairs().size() * sizeof(gg::NearList::Pair)) == 0);
+            assert_true(std::memcmp(split.images().data(), serial.images().data(),
+                                    serial.images().size() * sizeof(gg::Vec)) == 0);
+            for (int32_t i = 0; i < n; ++i) {
+                const int32_t* a = split.partners_begin(i);
+                const int32_t* b = serial.partners_begin(i);
+                assert_true(split.partners_end(i) - a == serial.partners_end(i) - b);
+                assert_true(std::equal(a, split.partners_end(i), b));
+            }
+        }
+    }
+}
+
 }  // namespace
 
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(listed_and_gridded_collide_alike),
         cmocka_unit_test(leaving_the_list_changes_nothing),
+        cmocka_unit_test(split_build_is_the_serial_build),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
