@@ -58,3 +58,10 @@ add_executable(gg_bench_threads bench_threads.cpp)
 target_link_libraries(gg_bench_threads PRIVATE granulargas_static)
 target_include_directories(gg_bench_threads PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 target_compile_options(gg_bench_threads PRIVATE ${GG_WARNINGS})
+
+# The memory bandwidth on 1 and 2 tasks of the engine's pool: a STREAM-like
+# triad and the mean pass's access to the disk records (docs/parallel.md).
+add_executable(gg_bench_stream bench_stream.cpp)
+target_link_libraries(gg_bench_stream PRIVATE granulargas_static)
+target_include_directories(gg_bench_stream PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(gg_bench_stream PRIVATE ${GG_WARNINGS})

@@ -10,11 +10,13 @@
 // take on dedicated cores from each thread's CPU time.
 //
 //   gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W]
-//                    [--threshold D] N...
+//                    [--threshold D] [--json FILE] N...
 //
 // Defaults: T = 2, P = 200 periods per block, K = 4 blocks of each, W = 200
 // periods before the first block, N = 10000 100000 1000000; D, the disks per
 // thread at which the T-thread blocks split a pass, the engine's own.
+// FILE gets every N's medians, spreads and phases as JSON, the input of
+// bench/parallel_table.py (the tables of docs/parallel.md).
 #include <time.h>
 
 #include <algorithm>
@@ -48,6 +50,8 @@ struct Block {
 
 // P periods on `threads` threads (split: the split passes, even on one).
 int32_t threshold = -1;  // --threshold, or -1: the engine's
+FILE* json = nullptr;     // --json
+bool json_first = true;
 
 Block run_block(gg_sim* sim, int32_t threads, bool split, int periods, double period) {
     sim->engine.set_threads(threads, split);
@@ -71,6 +75,21 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// "name": [median, smallest, largest]
+void json_spread(const char* name, const std::vector<double>& v) {
+    std::fprintf(json, ", \"%s\": [%.4g, %.4g, %.4g]", name, median(v), *std::min_element(v.begin(), v.end()),
+                 *std::max_element(v.begin(), v.end()));
+}
+
+void json_phases(const char* name, const gg::Engine::PhaseTimes& t, double wall, double unit) {
+    const double rest = wall - (t.kick + t.sums + t.mean + t.scan + t.merge + t.filing + t.list);
+    std::fprintf(json,
+                 ", \"%s\": {\"kick\": %.4g, \"sums\": %.4g, \"mean\": %.4g, \"scan\": %.4g, \"merge\": %.4g, "
+                 "\"filing\": %.4g, \"list\": %.4g, \"rest\": %.4g, \"total\": %.4g}",
+                 name, t.kick * unit, t.sums * unit, t.mean * unit, t.scan * unit, t.merge * unit, t.filing * unit,
+                 t.list * unit, rest * unit, wall * unit);
+}
+
 void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
     const gg_config c = gg_wide_config(n, 1);
     gg_sim* sim = nullptr;
@@ -80,7 +99,7 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
     }
     run_block(sim, 1, false, warmup, c.kick_period);
     const double unit = 1e9 / (static_cast<double>(n) * periods);  // s per block -> ns per disk per period
-    std::vector<double> w1, w2, c1, c2;
+    std::vector<double> w1, w2, c1, c2, ratio;  // ratio: each pair of blocks' wall-clock speed-up
     Block p1, p2;  // the phases, split on one and on T threads (the last block of each)
     for (int k = 0; k < blocks; ++k) {
         // Alternating order, so that a drift of the machine hits both alike.
@@ -90,6 +109,7 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
             (many ? w2 : w1).push_back(b.wall * unit);
             (many ? c2 : c1).push_back(b.cpu * unit);
         }
+        ratio.push_back(w1.back() / w2.back());
     }
     p1 = run_block(sim, 1, true, periods, c.kick_period);
     p2 = run_block(sim, threads, true, periods, c.kick_period);
@@ -127,6 +147,21 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
     std::printf("  serial fraction %.3f; Amdahl: S(2) = %.2f, S(16) = %.2f, S(64) = %.2f\n", ser / (par + ser),
                 (par + ser) / (ser + par / 2), (par + ser) / (ser + par / 16), (par + ser) / (ser + par / 64));
     std::fflush(stdout);
+    if (json) {
+        std::fprintf(json, "%s\n  {\"n\": %lld, \"threads\": %d, \"threshold\": %d, \"blocks\": %d, \"periods\": %d",
+                     json_first ? "" : ",", static_cast<long long>(n), threads, threshold, blocks, periods);
+        json_spread("wall1", w1);
+        json_spread("wall2", w2);
+        json_spread("cpu1", c1);
+        json_spread("cpu2", c2);
+        json_spread("ratio", ratio);
+        std::fprintf(json, ", \"dedicated1\": %.4g, \"dedicated2\": %.4g", p1.dedicated() * unit, p2.dedicated() * unit);
+        json_phases("phases1", p1.phases, p1.wall, unit);
+        json_phases("phases2", p2.phases, p2.wall, unit);
+        std::fprintf(json, "}");
+        std::fflush(json);
+        json_first = false;
+    }
     gg_sim_destroy(sim);
 }
 
@@ -148,11 +183,18 @@ int main(int argc, char** argv) {
             warmup = std::atoi(argv[++a]);
         else if (!std::strcmp(argv[a], "--threshold") && more)
             threshold = std::atoi(argv[++a]);
-        else if (std::atoll(argv[a]) > 0)
+        else if (!std::strcmp(argv[a], "--json") && more) {
+            json = std::fopen(argv[++a], "w");
+            if (!json) {
+                std::perror(argv[a]);
+                return 1;
+            }
+            std::fprintf(json, "[");
+        } else if (std::atoll(argv[a]) > 0)
             sizes.push_back(std::atoll(argv[a]));
         else {
             std::fprintf(stderr, "usage: gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W] "
-                                 "[--threshold D] N...\n");
+                                 "[--threshold D] [--json FILE] N...\n");
             return 2;
         }
     }
@@ -162,5 +204,9 @@ int main(int argc, char** argv) {
     }
     if (sizes.empty()) sizes = {10000, 100000, 1000000};
     for (const int64_t n : sizes) bench(n, threads, periods, blocks, warmup);
+    if (json) {
+        std::fprintf(json, "\n]\n");
+        std::fclose(json);
+    }
     return 0;
 }

@@ -14,8 +14,15 @@
 
 static gg_config wide(int64_t n) { return gg_wide_config(n, 11); }
 
-/* 10000 disks per thread at 4 threads: every pass splits (at least 8192
-   disks or 4096 listed pairs per thread; test_threads_engine checks it). */
+/* The disks per thread from which a pass splits here (the library's own
+   threshold, tuned for speed, is far above these systems;
+   tests/support/split_threshold.cpp). */
+void gg_test_split_threshold(int32_t disks_per_thread);
+enum { kSplitAt = 8192 };
+
+/* 10000 disks per thread at 4 threads: every pass splits (at least kSplitAt
+   disks or kSplitAt / 2 listed pairs per thread; test_threads_engine checks
+   it). */
 enum { kN = 40000, kPeriods = 60 };
 
 /* A scene: its configuration, and a mixture or NULL. */
@@ -202,6 +209,7 @@ static void test_refusals(void** state) {
 }
 
 int main(void) {
+    gg_test_split_threshold(kSplitAt);
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_refusals),
         cmocka_unit_test(test_fig1_wide),

@@ -104,6 +104,9 @@ public:
     // The disks per task at which a pass splits (half as many listed pairs
     // for the predictions' scan): the tuned default but in benchmarks.
     void set_split_threshold(int32_t disks_per_task);
+    // The same for every pool formed from now on, in this process: tests
+    // lower it so that their systems split (the results never depend on it).
+    static void set_default_split_threshold(int32_t disks_per_task);
     using PhaseTimes = KickPhaseTimes;  // engine/kick_phases.hpp
     PhaseTimes phase_times() const;
 

@@ -17,6 +17,7 @@
 //   (NearList::build), its pairs concatenated in row order.
 // The events between kicks stay on the calling thread.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 
 #include "collision/contact_time.hpp"
@@ -32,9 +33,13 @@ namespace {
 // A pass is split only where each task gets at least this many disks (or
 // listed pairs, about 0.6 per disk in the Fig. 1 regime): below, waking the
 // pool and moving the disks between the cores' caches cost more than the
-// pass saves (measured: 5000 disks per task ran 0.64 times as fast as one
-// thread, on dedicated cores, bench_threads).
-constexpr int32_t kMinDisksPerTask = 8192;
+// pass saves. Measured (docs/parallel.md, "Where two threads pay"): with
+// every pass split, two threads ran 0.16, 0.30, 0.59 and 0.81 times as fast
+// as one at N = 10^4, 3 x 10^4, 10^5 and 3 x 10^5, and 1.28 times at 10^6,
+// on this shared machine (medians of 5 blocks); so two threads split from
+// N = 2^19 on.
+constexpr int32_t kMinDisksPerTask = 1 << 18;
+std::atomic<int32_t> default_min_disks{kMinDisksPerTask};
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -42,7 +47,7 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 }  // namespace
 
 struct Engine::Threads {
-    Threads(int32_t n, bool split) : pool(n), min_disks(split ? 0 : kMinDisksPerTask) {}
+    Threads(int32_t n, bool split) : pool(n), min_disks(split ? 0 : default_min_disks.load()) {}
     ThreadPool pool;
     int32_t min_disks;           // disks per task at which a pass splits (0: always)
     int32_t chunk_n = -1;        // the disk count `jump` was formed for
@@ -70,6 +75,10 @@ void Engine::set_split_threshold(int32_t disks_per_task) {
     if (threads_) threads_->min_disks = std::max(disks_per_task, 0);
 }
 
+void Engine::set_default_split_threshold(int32_t disks_per_task) {
+    default_min_disks.store(std::max(disks_per_task, 0));
+}
+
 Engine::PhaseTimes Engine::phase_times() const {
     if (!threads_) return PhaseTimes{};
     PhaseTimes t = threads_->times;
@@ -90,7 +99,7 @@ double Engine::kick_split(Vec& vsum, double& fastest2) {
     const int32_t tasks = th.pool.size(), n = params_.n;
     if (th.chunk_n != n) {
         // Ranges of whole groups of four; every range but the last full
-        // (n >= kMinDisksPerTask * tasks leaves disks to the last one).
+        // (the last may be short, or empty for a few disks on many tasks).
         th.chunk = ((n + tasks - 1) / tasks + kKickLanes - 1) / kKickLanes * kKickLanes;
         th.jump = std::make_unique<XoshiroJump>(static_cast<uint64_t>(th.chunk / kKickLanes) * 2);
         th.terms.assign(2 * static_cast<size_t>(n), 0.0);

@@ -54,9 +54,19 @@ std::vector<unsigned char> bytes(const gg_sim* sim) {
     return b;
 }
 
-// Two threads at N = 20000 and four at 40000 (test_threads' size): every
-// kick split, and the predictions' scan.
+// Two threads at N = 20000 and four at 40000 (test_threads' size, and its
+// threshold of 8192 disks per thread): every kick split, the predictions'
+// scan and the list builds; at the library's own threshold, none.
 void test_split_runs(void**) {
+    {
+        gg_config c = wide(40000);
+        c.threads = 2;
+        gg_sim* sim = make(c);
+        assert_int_equal(gg_sim_advance_time(sim, 10 * c.kick_period), GG_OK);
+        assert_true(sim->engine.phase_times().kicks == 0 && sim->engine.phase_times().runs == 0);
+        gg_sim_destroy(sim);
+    }
+    gg::Engine::set_default_split_threshold(8192);
     for (const int32_t threads : {2, 4}) {
         gg_config c = wide(20000 * threads / 2);
         c.threads = threads;
