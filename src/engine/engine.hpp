@@ -101,8 +101,10 @@ public:
     // `split` runs the split passes even on one (for their phase times).
     void set_threads(int32_t threads, bool split = false);
     int32_t threads() const;
-    // The disks per task at which a pass splits (half as many listed pairs
-    // for the predictions' scan): the tuned default but in benchmarks.
+    // The disks per task from which every pass splits (half as many listed
+    // pairs for the predictions' scan), untuned: by default passes split
+    // from a floor only where timing them says it is faster
+    // (engine/split_tuner.hpp). For benchmarks.
     void set_split_threshold(int32_t disks_per_task);
     // The same for every pool formed from now on, in this process: tests
     // lower it so that their systems split (the results never depend on it).
@@ -300,6 +302,8 @@ private:
     };
     std::unique_ptr<Threads, ThreadsDeleter> threads_;
     bool split_kick() const;
+    void begin_kick_passes();  // at a kick: whether its passes split
+    void end_kick_passes();    // after its predictions
     double kick_split(Vec& vsum, double& fastest2);
     void subtract_mean(const Vec& mean);
     bool split_scan() const;

@@ -76,6 +76,7 @@ RunResult Engine::process_kick(Control& control) {
     // the kick is kept, and restored if the kick took a disk past its limit.
     const bool checked = kick_may_pass_limit();
     if (checked) save_before_kick();
+    if (threads_) begin_kick_passes();
     double speed = 0.0;
     const double injected = apply_kick(speed);
     if (checked && !kick_within_limit()) return RunResult::SpeedLimit;
@@ -97,6 +98,7 @@ RunResult Engine::process_kick(Control& control) {
     } else {
         predict_all();
     }
+    if (threads_) end_kick_passes();
     if (sink_ && sink_->wants_kicks())
         control = sink_->on_kick(KickRecord{now_, counters_.kicks, injected});
     // The speed limit keeps every energy finite; this is the guard of last

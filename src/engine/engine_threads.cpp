@@ -23,6 +23,7 @@
 #include "collision/contact_time.hpp"
 #include "engine/engine.hpp"
 #include "engine/kick_pass.hpp"
+#include "engine/split_tuner.hpp"
 #include "parallel/thread_pool.hpp"
 #include "rng/xoshiro_jump.hpp"
 
@@ -30,16 +31,18 @@ namespace gg {
 
 namespace {
 
-// A pass is split only where each task gets at least this many disks (or
+// A pass may split only where each task gets at least this many disks (or
 // listed pairs, about 0.6 per disk in the Fig. 1 regime): below, waking the
 // pool and moving the disks between the cores' caches cost more than the
 // pass saves. Measured (docs/parallel.md, "Where two threads pay"): with
 // every pass split, two threads ran 0.16, 0.30, 0.59 and 0.81 times as fast
-// as one at N = 10^4, 3 x 10^4, 10^5 and 3 x 10^5, and 1.28 times at 10^6,
-// on this shared machine (medians of 5 blocks); so two threads split from
-// N = 2^19 on.
-constexpr int32_t kMinDisksPerTask = 1 << 18;
+// as one at N = 10^4, 3 x 10^4, 10^5 and 3 x 10^5, and 1.28 times at 10^6
+// (medians of 5 blocks, this shared machine); by the CPU critical path, as
+// on two dedicated cores, 0.42, 0.81, 0.99, 1.03 and 1.29. Above it the
+// passes split where timing says they are faster (SplitTuner).
+constexpr int32_t kMinDisksPerTask = 1 << 15;
 std::atomic<int32_t> default_min_disks{kMinDisksPerTask};
+std::atomic<bool> default_tuned{true};
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -47,9 +50,15 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 }  // namespace
 
 struct Engine::Threads {
-    Threads(int32_t n, bool split) : pool(n), min_disks(split ? 0 : default_min_disks.load()) {}
+    Threads(int32_t n, bool split)
+        : pool(n), min_disks(split ? 0 : default_min_disks.load()), tuned(!split && default_tuned.load()) {}
     ThreadPool pool;
-    int32_t min_disks;           // disks per task at which a pass splits (0: always)
+    int32_t min_disks;           // disks per task at which a pass may split (0: always)
+    bool tuned;                  // above min_disks, split where SplitTuner says
+    SplitTuner tuner;
+    bool split_now = false;      // the passes of this kick split
+    bool timing = false;         // the kick's passes are being timed for the tuner
+    std::chrono::steady_clock::time_point kick_start;
     int32_t chunk_n = -1;        // the disk count `jump` was formed for
     int32_t chunk = 0;           // disks per range: a multiple of kKickLanes
     std::unique_ptr<XoshiroJump> jump;  // chunk / 2 steps: one range of every lane
@@ -72,11 +81,31 @@ void Engine::set_threads(int32_t threads, bool split) {
 int32_t Engine::threads() const { return threads_ ? threads_->pool.size() : 1; }
 
 void Engine::set_split_threshold(int32_t disks_per_task) {
-    if (threads_) threads_->min_disks = std::max(disks_per_task, 0);
+    if (!threads_) return;
+    threads_->min_disks = std::max(disks_per_task, 0);
+    threads_->tuned = false;
 }
 
 void Engine::set_default_split_threshold(int32_t disks_per_task) {
     default_min_disks.store(std::max(disks_per_task, 0));
+    default_tuned.store(false);
+}
+
+// Whether this kick's passes split: above the threshold, and (tuned) in the
+// mode the tuner gives this kick, whose passes are then timed.
+void Engine::begin_kick_passes() {
+    Threads& th = *threads_;
+    const bool above = int64_t{params_.n} >= int64_t{th.min_disks} * th.pool.size();
+    th.timing = above && th.tuned && th.pool.size() > 1;
+    th.split_now = above && (!th.timing || th.tuner.split());
+    if (th.timing) th.kick_start = Clock::now();
+}
+
+void Engine::end_kick_passes() {
+    Threads& th = *threads_;
+    if (!th.timing) return;
+    th.tuner.record(since(th.kick_start));
+    th.timing = false;
 }
 
 Engine::PhaseTimes Engine::phase_times() const {
@@ -86,12 +115,12 @@ Engine::PhaseTimes Engine::phase_times() const {
     t.caller_cpu = threads_->pool.caller_seconds();
     t.runs = threads_->pool.runs();
     t.wakeups = threads_->pool.wakeups();
+    t.trials = threads_->tuner.trials();
+    t.trials_split = threads_->tuner.chosen();
     return t;
 }
 
-bool Engine::split_kick() const {
-    return int64_t{params_.n} >= int64_t{threads_->min_disks} * threads_->pool.size();
-}
+bool Engine::split_kick() const { return threads_->split_now; }
 
 // The uniform kick over ranges; returns what kick_all returns.
 double Engine::kick_split(Vec& vsum, double& fastest2) {
@@ -176,7 +205,7 @@ ThreadPool* Engine::list_pool() { return split_kick() ? &threads_->pool : nullpt
 
 bool Engine::split_scan() const {
     const size_t min_pairs = static_cast<size_t>(threads_->min_disks) / 2;
-    return near_.pairs().size() >= min_pairs * static_cast<size_t>(threads_->pool.size());
+    return threads_->split_now && near_.pairs().size() >= min_pairs * static_cast<size_t>(threads_->pool.size());
 }
 
 // predict_window_listed_of's scan of the near list, over ranges of pairs;

@@ -18,6 +18,8 @@ struct KickPhaseTimes {
     double critical_cpu = 0.0, caller_cpu = 0.0;
     // The pool's runs, and those that had to wake a sleeping worker.
     int64_t runs = 0, wakeups = 0;
+    // The tuner's trials (engine/split_tuner.hpp), and those that chose the split.
+    int64_t trials = 0, trials_split = 0;
 };
 
 // A listed pair (lower slot first) that meets at tc, before the next kick.

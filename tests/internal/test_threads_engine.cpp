@@ -10,6 +10,7 @@
 
 // Before cmocka.h, whose fail() macro would rename gg::fail.
 #include "capi/sim_handle.hpp"
+#include "engine/split_tuner.hpp"
 #include "granulargas/granulargas.h"
 #include "rng/xoshiro256pp.hpp"
 #include "rng/xoshiro_jump.hpp"
@@ -113,6 +114,28 @@ void test_split_fewer_disks_than_tasks(void**) {
     gg_sim_destroy(split);
 }
 
+// The tuner alternates serial and split kicks in a trial, then keeps the
+// mode whose median was faster (a slow outlier in the faster mode's trial
+// does not flip it) until the next trial.
+void test_tuner_chooses_the_faster(void**) {
+    for (const bool split_faster : {false, true}) {
+        gg::SplitTuner tuner;
+        for (int trial = 0; trial < 3; ++trial) {
+            for (int k = 0; k < 2 * gg::SplitTuner::kSamples; ++k) {
+                assert_true(tuner.split() == (k % 2 == 1));
+                const bool fast = tuner.split() == split_faster;
+                tuner.record(k == 2 * (gg::SplitTuner::kSamples - 1) + (split_faster ? 1 : 0) ? 1.0 : fast ? 0.5 : 0.6);
+            }
+            for (int k = 2 * gg::SplitTuner::kSamples; k < gg::SplitTuner::kEvery; ++k) {
+                assert_true(tuner.split() == split_faster);
+                tuner.record(0.5);
+            }
+        }
+        assert_int_equal(tuner.trials(), 3);
+        assert_int_equal(tuner.chosen(), split_faster ? 3 : 0);
+    }
+}
+
 }  // namespace
 
 int main() {
@@ -121,6 +144,7 @@ int main() {
         cmocka_unit_test(test_split_runs),
         cmocka_unit_test(test_split_on_one_thread),
         cmocka_unit_test(test_split_fewer_disks_than_tasks),
+        cmocka_unit_test(test_tuner_chooses_the_faster),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
