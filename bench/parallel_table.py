@@ -30,12 +30,15 @@ def spread(v, digits=2):
     return f"{v[0]:.{digits}f} ({v[1]:.{digits}f}-{v[2]:.{digits}f})"
 
 
-def crossover(rows):
-    out = ["| N | wall, 1 thread | wall, 2 threads | speed-up (range over block pairs) | on dedicated cores |",
+def crossover(rows, tuned=False):
+    """With every pass split, the last column is the critical paths' ratio;
+    at the library's choice, the tuner's trials and those choosing the split."""
+    last = "tuner's trials (chose the split)" if tuned else "on dedicated cores"
+    out = [f"| N | wall, 1 thread | wall, 2 threads | speed-up (range over block pairs) | {last} |",
            "|---|---|---|---|---|"]
     for r in rows:
-        out.append(f"| {n_text(r['n'])} | {spread(r['wall1'])} | {spread(r['wall2'])} | {spread(r['ratio'])} | "
-                   f"{r['dedicated1'] / r['dedicated2']:.2f} |")
+        end = f"{r['trials']} ({r['trials_split']})" if tuned else f"{r['dedicated1'] / r['dedicated2']:.2f}"
+        out.append(f"| {n_text(r['n'])} | {spread(r['wall1'])} | {spread(r['wall2'])} | {spread(r['ratio'])} | {end} |")
     return out
 
 
@@ -45,6 +48,25 @@ def phases(rows):
     for r in rows:
         for t, p in ((1, r["phases1"]), (r["threads"], r["phases2"])):
             out.append(f"| {n_text(r['n'])} | {t} | " + " | ".join(f"{p[k]:.2f}" for k in keys) + " |")
+    return out
+
+
+def amdahl(rows):
+    """Amdahl's S(2) from the one-thread phases: the kick, the mean and the
+    scan split, the rest serial; then also the list builds split (they
+    include the serial renumbering and resynchronisation: an upper bound)
+    and the sums' continuation two threads need (its two-thread time)."""
+    out = ["| N | serial fraction, list builds serial | S(2) | serial fraction, list builds split | S(2) |",
+           "|---|---|---|---|---|"]
+    for r in rows:
+        p, q = r["phases1"], r["phases2"]
+        total = sum(p[k] for k in ("kick", "mean", "scan", "merge", "filing", "list", "rest"))
+        par1 = p["kick"] + p["mean"] + p["scan"]
+        par2 = par1 + p["list"]
+        f1, f2 = (total - par1) / total, (total - par2) / total
+        s1 = total / (total - par1 + par1 / 2 + q["sums"])
+        s2 = total / (total - par2 + par2 / 2 + q["sums"])
+        out.append(f"| {n_text(r['n'])} | {f1:.2f} | {s1:.2f} | {f2:.2f} | {s2:.2f} |")
     return out
 
 
@@ -84,8 +106,9 @@ def main():
     streams = json.load(open(a.stream))
     tables = {
         "split-always": crossover(split),
-        "split-default": crossover(default),
+        "split-default": crossover(default, tuned=True),
         "phases": phases(split),
+        "amdahl": amdahl(split),
         "stream": stream(streams),
         "bandwidth": bandwidth(split, streams),
     }
