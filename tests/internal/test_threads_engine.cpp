@@ -55,6 +55,25 @@ std::vector<unsigned char> bytes(const gg_sim* sim) {
     return b;
 }
 
+// At the library's own threshold and above its floor, the tuner's trial
+// runs kicks serial and split, alternating (and whatever it then chooses):
+// the serial bits. Runs before anything lowers the default threshold.
+void test_tuned_is_serial(void**) {
+    const gg_config c = wide(70000);
+    gg_sim* plain = make(c);
+    gg_config c2 = c;
+    c2.threads = 2;
+    gg_sim* tuned = make(c2);
+    assert_int_equal(gg_sim_advance_time(plain, 20 * c.kick_period), GG_OK);
+    assert_int_equal(gg_sim_advance_time(tuned, 20 * c.kick_period), GG_OK);
+    const gg::Engine::PhaseTimes t = tuned->engine.phase_times();
+    assert_int_equal(t.trials, 1);
+    assert_true(t.kicks >= gg::SplitTuner::kSamples);  // the trial's split kicks at least
+    assert_true(bytes(plain) == bytes(tuned));
+    gg_sim_destroy(plain);
+    gg_sim_destroy(tuned);
+}
+
 // Two threads at N = 20000 and four at 40000 (test_threads' size, and its
 // threshold of 8192 disks per thread): every kick split, the predictions'
 // scan and the list builds; at the library's own threshold, none.
@@ -141,6 +160,7 @@ void test_tuner_chooses_the_faster(void**) {
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_jump_is_steps),
+        cmocka_unit_test(test_tuned_is_serial),
         cmocka_unit_test(test_split_runs),
         cmocka_unit_test(test_split_on_one_thread),
         cmocka_unit_test(test_split_fewer_disks_than_tasks),
