@@ -23,7 +23,14 @@ gg_add_test(test_hostile_values "api")
 gg_add_test(test_hostile_files "api")
 gg_add_test(test_hostile_measure "api")
 gg_add_test(test_hostile_threads "api")
-gg_add_test(test_threads "api;physics")
+# test_threads lowers the split threshold (tests/support/split_threshold.cpp):
+# linked to the static library alone, whose internals that reaches.
+add_executable(test_threads test_threads.c support/split_threshold.cpp)
+target_include_directories(test_threads PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(test_threads PRIVATE granulargas_static PkgConfig::CMOCKA PkgConfig::GSL m)
+target_compile_options(test_threads PRIVATE ${GG_WARNINGS})
+add_test(NAME test_threads COMMAND test_threads)
+set_tests_properties(test_threads PROPERTIES LABELS "api;physics" TIMEOUT 600)
 target_link_libraries(test_hostile_threads PRIVATE Threads::Threads)
 gg_add_test(test_collision_rule "physics")
 gg_add_test(test_elastic "physics")
@@ -102,6 +109,14 @@ gg_add_engine_test(test_kick_pass "unit" 60)
 gg_add_engine_test(test_threads_engine "unit" 120)
 target_include_directories(test_threads_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gg_add_engine_test(test_saved_state "unit;api" 120)
+
+# gg_checksum's scenes with the kick's split passes forced, on 1, 2 and 4
+# threads: the serial run's bits (bench/checksum_split.cpp).
+if(TARGET gg_checksum)
+  add_test(NAME checksum_split
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads/check_checksum_split.sh $<TARGET_FILE:gg_checksum>)
+  set_tests_properties(checksum_split PROPERTIES LABELS "api;physics;slow" TIMEOUT 600)
+endif()
 
 add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
                   COMMENT "Long stress runs: N = 10^6 and 10^9 collisions (about an hour)")

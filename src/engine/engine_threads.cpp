@@ -17,11 +17,13 @@
 //   (NearList::build), its pairs concatenated in row order.
 // The events between kicks stay on the calling thread.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 
 #include "collision/contact_time.hpp"
 #include "engine/engine.hpp"
 #include "engine/kick_pass.hpp"
+#include "engine/split_tuner.hpp"
 #include "parallel/thread_pool.hpp"
 #include "rng/xoshiro_jump.hpp"
 
@@ -29,13 +31,18 @@ namespace gg {
 
 namespace {
 
-// A pass is split only where each task gets at least this many disks (or
+// A pass may split only where each task gets at least this many disks (or
 // listed pairs, about 0.6 per disk in the Fig. 1 regime): below, waking the
 // pool and moving the disks between the cores' caches cost more than the
-// pass saves (measured: 5000 disks per task ran 0.64 times as fast as one
-// thread, on dedicated cores, bench_threads).
-constexpr int32_t kMinDisksPerTask = 8192;
-constexpr size_t kMinPairsPerTask = 4096;
+// pass saves. Measured (docs/parallel.md, "Where two threads pay"): with
+// every pass split, two threads ran 0.16, 0.30, 0.59 and 0.81 times as fast
+// as one at N = 10^4, 3 x 10^4, 10^5 and 3 x 10^5, and 1.28 times at 10^6
+// (medians of 5 blocks, this shared machine); by the CPU critical path, as
+// on two dedicated cores, 0.42, 0.81, 0.99, 1.03 and 1.29. Above it the
+// passes split where timing says they are faster (SplitTuner).
+constexpr int32_t kMinDisksPerTask = 1 << 15;
+std::atomic<int32_t> default_min_disks{kMinDisksPerTask};
+std::atomic<bool> default_tuned{true};
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -43,9 +50,15 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 }  // namespace
 
 struct Engine::Threads {
-    Threads(int32_t n, bool s) : pool(n), split(s) {}
+    Threads(int32_t n, bool split)
+        : pool(n), min_disks(split ? 0 : default_min_disks.load()), tuned(!split && default_tuned.load()) {}
     ThreadPool pool;
-    bool split;                  // the split passes even with one task
+    int32_t min_disks;           // disks per task at which a pass may split (0: always)
+    bool tuned;                  // above min_disks, split where SplitTuner says
+    SplitTuner tuner;
+    bool split_now = false;      // the passes of this kick split
+    bool timing = false;         // the kick's passes are being timed for the tuner
+    std::chrono::steady_clock::time_point kick_start;
     int32_t chunk_n = -1;        // the disk count `jump` was formed for
     int32_t chunk = 0;           // disks per range: a multiple of kKickLanes
     std::unique_ptr<XoshiroJump> jump;  // chunk / 2 steps: one range of every lane
@@ -67,18 +80,47 @@ void Engine::set_threads(int32_t threads, bool split) {
 
 int32_t Engine::threads() const { return threads_ ? threads_->pool.size() : 1; }
 
+void Engine::set_split_threshold(int32_t disks_per_task) {
+    if (!threads_) return;
+    threads_->min_disks = std::max(disks_per_task, 0);
+    threads_->tuned = false;
+}
+
+void Engine::set_default_split_threshold(int32_t disks_per_task) {
+    default_min_disks.store(std::max(disks_per_task, 0));
+    default_tuned.store(false);
+}
+
+// Whether this kick's passes split: above the threshold, and (tuned) in the
+// mode the tuner gives this kick, whose passes are then timed.
+void Engine::begin_kick_passes() {
+    Threads& th = *threads_;
+    const bool above = int64_t{params_.n} >= int64_t{th.min_disks} * th.pool.size();
+    th.timing = above && th.tuned && th.pool.size() > 1;
+    th.split_now = above && (!th.timing || th.tuner.split());
+    if (th.timing) th.kick_start = Clock::now();
+}
+
+void Engine::end_kick_passes() {
+    Threads& th = *threads_;
+    if (!th.timing) return;
+    th.tuner.record(since(th.kick_start));
+    th.timing = false;
+}
+
 Engine::PhaseTimes Engine::phase_times() const {
     if (!threads_) return PhaseTimes{};
     PhaseTimes t = threads_->times;
     t.critical_cpu = threads_->pool.critical_seconds();
     t.caller_cpu = threads_->pool.caller_seconds();
+    t.runs = threads_->pool.runs();
+    t.wakeups = threads_->pool.wakeups();
+    t.trials = threads_->tuner.trials();
+    t.trials_split = threads_->tuner.chosen();
     return t;
 }
 
-bool Engine::split_kick() const {
-    const int32_t tasks = threads_->pool.size();
-    return threads_->split || params_.n >= kMinDisksPerTask * tasks;
-}
+bool Engine::split_kick() const { return threads_->split_now; }
 
 // The uniform kick over ranges; returns what kick_all returns.
 double Engine::kick_split(Vec& vsum, double& fastest2) {
@@ -86,7 +128,7 @@ double Engine::kick_split(Vec& vsum, double& fastest2) {
     const int32_t tasks = th.pool.size(), n = params_.n;
     if (th.chunk_n != n) {
         // Ranges of whole groups of four; every range but the last full
-        // (n >= kMinDisksPerTask * tasks leaves disks to the last one).
+        // (the last may be short, or empty for a few disks on many tasks).
         th.chunk = ((n + tasks - 1) / tasks + kKickLanes - 1) / kKickLanes * kKickLanes;
         th.jump = std::make_unique<XoshiroJump>(static_cast<uint64_t>(th.chunk / kKickLanes) * 2);
         th.terms.assign(2 * static_cast<size_t>(n), 0.0);
@@ -143,6 +185,10 @@ double Engine::kick_split(Vec& vsum, double& fastest2) {
 
 // v -= mean for every disk (the epoch is now_), over ranges of disks.
 void Engine::subtract_mean(const Vec& mean) {
+    if (!split_kick()) {
+        for (Motion& d : motion_) d.v -= mean;
+        return;
+    }
     Threads& th = *threads_;
     const int32_t tasks = th.pool.size(), n = params_.n;
     const Clock::time_point t0 = Clock::now();
@@ -158,7 +204,8 @@ void Engine::subtract_mean(const Vec& mean) {
 ThreadPool* Engine::list_pool() { return split_kick() ? &threads_->pool : nullptr; }
 
 bool Engine::split_scan() const {
-    return threads_->split || near_.pairs().size() >= kMinPairsPerTask * static_cast<size_t>(threads_->pool.size());
+    const size_t min_pairs = static_cast<size_t>(threads_->min_disks) / 2;
+    return threads_->split_now && near_.pairs().size() >= min_pairs * static_cast<size_t>(threads_->pool.size());
 }
 
 // predict_window_listed_of's scan of the near list, over ranges of pairs;
@@ -192,6 +239,7 @@ void Engine::scan_listed_split(double t, double horizon, double reach2) {
         }
     });
     th.times.scan += since(t0);
+    ++th.times.scans;
     t0 = Clock::now();
     for (const std::vector<PairMeeting>& hits : th.hits) note_meetings(hits.data(), hits.size());
     th.times.merge += since(t0);

@@ -10,6 +10,7 @@
 
 // Before cmocka.h, whose fail() macro would rename gg::fail.
 #include "capi/sim_handle.hpp"
+#include "engine/split_tuner.hpp"
 #include "granulargas/granulargas.h"
 #include "rng/xoshiro256pp.hpp"
 #include "rng/xoshiro_jump.hpp"
@@ -54,9 +55,38 @@ std::vector<unsigned char> bytes(const gg_sim* sim) {
     return b;
 }
 
-// Two threads at N = 20000 and four at 40000 (test_threads' size): every
-// kick split, and the predictions' scan.
+// At the library's own threshold and above its floor, the tuner's trial
+// runs kicks serial and split, alternating (and whatever it then chooses):
+// the serial bits. Runs before anything lowers the default threshold.
+void test_tuned_is_serial(void**) {
+    const gg_config c = wide(70000);
+    gg_sim* plain = make(c);
+    gg_config c2 = c;
+    c2.threads = 2;
+    gg_sim* tuned = make(c2);
+    assert_int_equal(gg_sim_advance_time(plain, 20 * c.kick_period), GG_OK);
+    assert_int_equal(gg_sim_advance_time(tuned, 20 * c.kick_period), GG_OK);
+    const gg::Engine::PhaseTimes t = tuned->engine.phase_times();
+    assert_int_equal(t.trials, 1);
+    assert_true(t.kicks >= gg::SplitTuner::kSamples);  // the trial's split kicks at least
+    assert_true(bytes(plain) == bytes(tuned));
+    gg_sim_destroy(plain);
+    gg_sim_destroy(tuned);
+}
+
+// Two threads at N = 20000 and four at 40000 (test_threads' size, and its
+// threshold of 8192 disks per thread): every kick split, the predictions'
+// scan and the list builds; at the library's own threshold, none.
 void test_split_runs(void**) {
+    {
+        gg_config c = wide(40000);
+        c.threads = 2;
+        gg_sim* sim = make(c);
+        assert_int_equal(gg_sim_advance_time(sim, 10 * c.kick_period), GG_OK);
+        assert_true(sim->engine.phase_times().kicks == 0 && sim->engine.phase_times().runs == 0);
+        gg_sim_destroy(sim);
+    }
+    gg::Engine::set_default_split_threshold(8192);
     for (const int32_t threads : {2, 4}) {
         gg_config c = wide(20000 * threads / 2);
         c.threads = threads;
@@ -103,14 +133,38 @@ void test_split_fewer_disks_than_tasks(void**) {
     gg_sim_destroy(split);
 }
 
+// The tuner alternates serial and split kicks in a trial, then keeps the
+// mode whose median was faster (a slow outlier in the faster mode's trial
+// does not flip it) until the next trial.
+void test_tuner_chooses_the_faster(void**) {
+    for (const bool split_faster : {false, true}) {
+        gg::SplitTuner tuner;
+        for (int trial = 0; trial < 3; ++trial) {
+            for (int k = 0; k < 2 * gg::SplitTuner::kSamples; ++k) {
+                assert_true(tuner.split() == (k % 2 == 1));
+                const bool fast = tuner.split() == split_faster;
+                tuner.record(k == 2 * (gg::SplitTuner::kSamples - 1) + (split_faster ? 1 : 0) ? 1.0 : fast ? 0.5 : 0.6);
+            }
+            for (int k = 2 * gg::SplitTuner::kSamples; k < gg::SplitTuner::kEvery; ++k) {
+                assert_true(tuner.split() == split_faster);
+                tuner.record(0.5);
+            }
+        }
+        assert_int_equal(tuner.trials(), 3);
+        assert_int_equal(tuner.chosen(), split_faster ? 3 : 0);
+    }
+}
+
 }  // namespace
 
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_jump_is_steps),
+        cmocka_unit_test(test_tuned_is_serial),
         cmocka_unit_test(test_split_runs),
         cmocka_unit_test(test_split_on_one_thread),
         cmocka_unit_test(test_split_fewer_disks_than_tasks),
+        cmocka_unit_test(test_tuner_chooses_the_faster),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
