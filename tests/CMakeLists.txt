@@ -111,11 +111,14 @@ target_include_directories(test_threads_engine PRIVATE ${PROJECT_SOURCE_DIR}/tes
 gg_add_engine_test(test_saved_state "unit;api" 120)
 
 # gg_checksum's scenes with the kick's split passes forced, on 1, 2 and 4
-# threads: the serial run's bits (bench/checksum_split.cpp).
+# threads: the serial run's bits (bench/checksum_split.cpp). --quick (a
+# tenth of the events, a few seconds) in the suite, which also runs under
+# the sanitizers and at -O0; the full length is
+# `tests/threads/check_checksum_split.sh build/bench/gg_checksum`.
 if(TARGET gg_checksum)
   add_test(NAME checksum_split
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads/check_checksum_split.sh $<TARGET_FILE:gg_checksum>)
-  set_tests_properties(checksum_split PROPERTIES LABELS "api;physics;slow" TIMEOUT 600)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads/check_checksum_split.sh $<TARGET_FILE:gg_checksum> --quick)
+  set_tests_properties(checksum_split PROPERTIES LABELS "api;physics" TIMEOUT 600)
 endif()
 
 add_custom_target(stress-long COMMAND test_stress --long DEPENDS test_stress USES_TERMINAL
