@@ -67,6 +67,7 @@ set(GG_SOURCES
   src/engine/disk_kinds.cpp
   src/engine/engine_general.cpp
   src/engine/engine_kick.cpp
+  src/engine/engine_thermostat.cpp
   src/engine/speed_guard.cpp
   src/engine/engine_predict.cpp
   src/engine/engine_state.cpp

@@ -259,7 +259,13 @@ enum gg_rotation_policy {
 enum gg_drive_kind {
     GG_DRIVE_NONE = 0,     /**< No driving: a free (cooling or elastic) gas. */
     GG_DRIVE_PERIODIC = 1, /**< A kick at every t = k T, k = 1, 2, ... (the paper's). */
-    GG_DRIVE_POISSON = 2   /**< Kicks at Poisson times with mean spacing T. */
+    GG_DRIVE_POISSON = 2,  /**< Kicks at Poisson times with mean spacing T. */
+    GG_DRIVE_THERMOSTAT = 3 /**< No kicks: at every t = k T the velocities relative to the flow
+                                 (sheared: u_x = gamma_dot (y - L/2); else the mean velocity)
+                                 are scaled by one factor so that the kinetic temperature
+                                 sum m |c|^2 / (2 N) equals gg_config::init_kT (which must then
+                                 be > 0). Its energy is in gg_stats::energy_injected (either
+                                 sign). See docs/shear.md. Since 0.4. */
 };
 
 /** The random velocity increment of one disk at one kick. */
@@ -448,8 +454,8 @@ typedef struct gg_config {
     double shear_rate;      /**< gamma_dot >= 0, 1 / time: Lees-Edwards boundaries (uniform shear
                                  flow u_x = gamma_dot (y - L/2)); the image of the box above it
                                  slides at +gamma_dot L along x. 0 (the default) is the periodic
-                                 box, bit for bit. Requires both axes periodic, no gravity and
-                                 drive = GG_DRIVE_NONE (GG_ERR_INVALID_ARGUMENT); gamma_dot L must
+                                 box, bit for bit. Requires both axes periodic and no gravity
+                                 (GG_ERR_INVALID_ARGUMENT); any drive may act; gamma_dot L must
                                  be within a quarter of the speed limit (GG_ERR_OUT_OF_RANGE).
                                  The boundary's work is gg_stats::energy_injected_shear. See
                                  docs/shear.md. Since 0.4. */
@@ -678,7 +684,9 @@ typedef struct gg_stats {
     double kinetic_energy;     /**< Sum of (1/2) m v^2, lab frame. */
     double kinetic_energy_com; /**< The same in the centre-of-mass frame. */
     double energy_injected;    /**< Total energy injected by kicks (after centre-of-mass removal) and,
-                                    since 0.4, by a vibrating wall (energy_injected_walls). */
+                                    since 0.4, by a vibrating wall (energy_injected_walls), the
+                                    Lees-Edwards boundary (energy_injected_shear) and the
+                                    thermostat (GG_DRIVE_THERMOSTAT: the rest, of either sign). */
     double energy_dissipated;  /**< Total energy lost in collisions (since 0.4, with walls too:
                                     energy_dissipated_walls). */
     double initial_kinetic_energy; /**< Kinetic energy when the velocities were last set (create,
@@ -1352,7 +1360,8 @@ typedef struct gg_collision_event {
 typedef struct gg_kick_event {
     double time;            /**< Time of the kick. */
     int64_t index;          /**< 1 for the first kick. */
-    double energy_injected; /**< Kinetic energy gained, centre-of-mass removal included. */
+    double energy_injected; /**< Kinetic energy gained, centre-of-mass removal included (the
+                                 thermostat's rescaling, GG_DRIVE_THERMOSTAT: either sign). */
 } gg_kick_event;
 
 /** One sample of the synchronised state; read it with the gg_sim_get_* calls. */

@@ -125,7 +125,7 @@ Failure check_numbers(const gg_config& c) {
 Failure check_enums(const gg_config& c) {
     Failure f = ok();
     const FieldCheck check{"config.", f};
-    if (check.bad_enum("drive", c.drive, 3) || check.bad_enum("kick_distribution", c.kick_distribution, 2) ||
+    if (check.bad_enum("drive", c.drive, 4) || check.bad_enum("kick_distribution", c.kick_distribution, 2) ||
         check.bad_enum("com_policy", c.com_policy, 2) || check.bad_enum("init_positions", c.init_positions, 4) ||
         check.bad_enum("init_velocities", c.init_velocities, 2))
         return f;
@@ -215,8 +215,14 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
     // The whole energy N kT in one disk must still be a speed within the limit.
     const double n = static_cast<double>(c.n_particles);
     const double m_min = c.mass * shape.m_min;
+    // The thermostat's temperature is init_kT: positive, and as bounded.
+    const bool thermostat = c.drive == GG_DRIVE_THERMOSTAT;
+    if (check.out_of_range("init_kT", c.init_kT, !thermostat || c.init_kT > 0.0,
+                           "(0, inf) with drive = GG_DRIVE_THERMOSTAT (its temperature)"))
+        return f;
     if (check.out_of_range("init_kT", c.init_kT,
-                           c.init_velocities != GG_INIT_MAXWELL || 2.0 * n * c.init_kT <= m_min * vmax * vmax,
+                           (c.init_velocities != GG_INIT_MAXWELL && !thermostat) ||
+                               2.0 * n * c.init_kT <= m_min * vmax * vmax,
                            "[0, " + num(0.5 * m_min * vmax * vmax / n) +
                                "], for which no speed can exceed the limit of GG_MAGNITUDE_LIMIT"))
         return f;
@@ -254,8 +260,7 @@ Failure check_vibration(const gg_config& c, const MixtureShape& shape, double si
     return ok();
 }
 
-// Lees-Edwards shear (docs/shear.md): a periodic box without gravity and
-// undriven (the near list of driven scenes knows no sliding images), and the
+// Lees-Edwards shear (docs/shear.md): a periodic box without gravity, and the
 // images' relative speed gamma_dot L within a quarter of the speed limit, so
 // that the velocity a crossing of the sliding boundary adds stays far below it.
 Failure check_shear(const gg_config& c, const MixtureShape& shape) {
@@ -272,10 +277,7 @@ Failure check_shear(const gg_config& c, const MixtureShape& shape) {
     const char* why = c.boundary_x != GG_BOUNDARY_PERIODIC || c.boundary_y != GG_BOUNDARY_PERIODIC
                           ? "needs both axes periodic (boundary_x = boundary_y = GG_BOUNDARY_PERIODIC)"
                       : c.gravity_x != 0.0 || c.gravity_y != 0.0 ? "needs gravity_x = gravity_y = 0"
-                      : c.drive != GG_DRIVE_NONE
-                          ? "needs drive = GG_DRIVE_NONE (kicks with shear are not offered yet: the near list of "
-                            "driven scenes knows no sliding images)"
-                          : nullptr;
+                                                                 : nullptr;
     if (why)
         return fail(GG_ERR_INVALID_ARGUMENT, "config.shear_rate = " + num(gamma) + " (Lees-Edwards shear) " + why,
                     "shear_rate");
@@ -424,6 +426,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     p.drive.distribution = static_cast<KickDistribution>(c.kick_distribution);
     p.drive.period = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_period;
     p.drive.amplitude = c.drive == GG_DRIVE_NONE ? 0.0 : c.kick_amplitude;
+    p.drive.temperature = c.drive == GG_DRIVE_THERMOSTAT ? c.init_kT : 0.0;
     p.com = static_cast<ComPolicy>(c.com_policy);
     p.seed = c.seed;
     p.inertia = c.inertia;

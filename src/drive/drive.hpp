@@ -11,7 +11,9 @@
 
 namespace gg {
 
-enum class DriveKind : int32_t { None = 0, Periodic = 1, Poisson = 2 };
+// Thermostat: no kicks; at every t = k T the velocities relative to the
+// flow are scaled to the temperature `temperature` (engine_thermostat.cpp).
+enum class DriveKind : int32_t { None = 0, Periodic = 1, Poisson = 2, Thermostat = 3 };
 enum class KickDistribution : int32_t { Uniform = 0, Gaussian = 1 };
 
 struct Drive {
@@ -19,12 +21,14 @@ struct Drive {
     KickDistribution distribution = KickDistribution::Uniform;
     double period = 0.0;     // T
     double amplitude = 0.0;  // dV
+    double temperature = 0.0;  // the thermostat's kT (energy), Thermostat only
 
     // Time of kick number k+1 given that kick k happened at t_k. Periodic
     // kicks are computed as (k+1) T, never accumulated, so they do not drift.
     double next_kick_time(int64_t kicks_done, double t_last, Xoshiro256pp& times) const {
         switch (kind) {
             case DriveKind::Periodic:
+            case DriveKind::Thermostat:
                 return static_cast<double>(kicks_done + 1) * period;
             case DriveKind::Poisson:
                 return t_last + period * times.exponential();

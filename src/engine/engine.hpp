@@ -348,6 +348,9 @@ private:
     // would pass the speed limit, and was not made: nothing changed).
     RunResult process_kick(Control& control);
     double apply_kick(double& speed);
+    // engine_thermostat.cpp: the sheared kick's centre-of-mass removal, the thermostat.
+    double remove_peculiar_mean(const Vec& momentum, double& speed);
+    double apply_thermostat(double& speed);
     double kick_all(Vec& vsum, double& fastest2);
     void plan_window(double speed, double span);
     void start_list(double skin);

@@ -62,6 +62,7 @@ std::string check_clock(const SavedState& s, const EngineParams& p) {
             if (s.next_kick != kInf || kicks != 0) return "kicks in a scene without a drive";
             return "";
         case DriveKind::Periodic:
+        case DriveKind::Thermostat:
             last_kick = static_cast<double>(kicks) * drive.period;
             if (s.next_kick != static_cast<double>(kicks + 1) * drive.period || s.time < last_kick ||
                 s.time > s.next_kick)
@@ -82,7 +83,7 @@ std::string check_clock(const SavedState& s, const EngineParams& p) {
             break;
     }
     if (kicks > 0 && s.epoch < last_kick) return "the epoch of the positions lies before the last kick";
-    if (s.listed && (kicks == 0 || (drive.kind == DriveKind::Periodic && s.epoch != last_kick)))
+    if (s.listed && (kicks == 0 || (drive.kind != DriveKind::Poisson && s.epoch != last_kick)))
         return "a near list in use, but the epoch is not the time of the last kick";
     return "";
 }

@@ -28,6 +28,7 @@ class Drive(enum.IntEnum):
     NONE = 0
     PERIODIC = 1
     POISSON = 2
+    THERMOSTAT = 3
 
 
 class KickDistribution(enum.IntEnum):

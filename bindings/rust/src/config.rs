@@ -30,7 +30,7 @@ c_enum!(
 );
 c_enum!(
     /// `gg_drive_kind`: when energy is injected.
-    Drive { None = 0, Periodic = 1, Poisson = 2 }
+    Drive { None = 0, Periodic = 1, Poisson = 2, Thermostat = 3 }
 );
 c_enum!(
     /// `gg_kick_distribution`: the random velocity increment of a kick.

@@ -50,6 +50,7 @@ pub const GG_ROTATION_SKIP: i32 = 2;
 pub const GG_DRIVE_NONE: i32 = 0;
 pub const GG_DRIVE_PERIODIC: i32 = 1;
 pub const GG_DRIVE_POISSON: i32 = 2;
+pub const GG_DRIVE_THERMOSTAT: i32 = 3;
 pub const GG_KICK_UNIFORM: i32 = 0;
 pub const GG_KICK_GAUSSIAN: i32 = 1;
 pub const GG_COM_SUBTRACT: i32 = 0;
