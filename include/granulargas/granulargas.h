@@ -875,7 +875,9 @@ GG_API gg_status gg_sim_get_disks(const gg_sim* sim, int64_t first, int64_t coun
  * Ends a collapse (GG_ERR_COLLAPSE): the collapse watch starts afresh.
  * @return GG_OK; GG_ERR_NULL_POINTER; GG_ERR_ARRAY_LENGTH;
  *         GG_ERR_NOT_FINITE; GG_ERR_OUTSIDE_BOX; GG_ERR_OVERLAP if two disks
- *         are closer than sigma (1 - ::GG_OVERLAP_TOLERANCE);
+ *         are closer than sigma (1 - ::GG_OVERLAP_TOLERANCE) (in a sheared
+ *         box, since 0.4, also through the images shifted by the offset now,
+ *         gg_shear_stress::offset);
  *         GG_ERR_IN_CALLBACK; GG_ERR_BUSY. On any error the simulation is
  *         unchanged.
  */

@@ -43,7 +43,10 @@ Failure read_vectors(const double* a, int64_t length, std::vector<Vec>& out, con
     return ok();
 }
 
-Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r, const char* fn, double t) {
+// t: the time the positions are for; shear_offset: a sheared box's offset of
+// its images then (0 unsheared).
+Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r, const char* fn, double t,
+                           double shear_offset) {
     for (size_t i = 0; i < r.size(); ++i)
         for (int d = 0; d < gg::kDim; ++d)
             if (!(r[i][d] >= 0.0 && r[i][d] < p.box_length))
@@ -64,7 +67,7 @@ Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r,
     }
     if (!p.mixture.empty()) {
         const std::vector<double> d = p.mixture.by_disk([](const gg::Species& s) { return s.diameter; });
-        const gg::OverlapPair o = gg::find_overlap_sized(p.box_length, d, r, GG_OVERLAP_TOLERANCE);
+        const gg::OverlapPair o = gg::find_overlap_sized(p.box_length, d, r, GG_OVERLAP_TOLERANCE, shear_offset);
         if (o.i >= 0)
             return fail(GG_ERR_OVERLAP, std::string(fn) + ": disks " + std::to_string(o.i) + " and " +
                                             std::to_string(o.j) + " are " + std::to_string(o.distance) +
@@ -72,7 +75,7 @@ Failure validate_positions(const gg::EngineParams& p, const std::vector<Vec>& r,
                                             std::to_string(0.5 * (d[static_cast<size_t>(o.i)] + d[static_cast<size_t>(o.j)])));
         return ok();
     }
-    const gg::OverlapPair o = gg::find_overlap(p.box_length, p.diameter, r, GG_OVERLAP_TOLERANCE);
+    const gg::OverlapPair o = gg::find_overlap(p.box_length, p.diameter, r, GG_OVERLAP_TOLERANCE, shear_offset);
     if (o.i >= 0)
         return fail(GG_ERR_OVERLAP, std::string(fn) + ": disks " + std::to_string(o.i) + " and " +
                                         std::to_string(o.j) + " are " + std::to_string(o.distance) +
@@ -163,7 +166,7 @@ GG_API gg_status gg_sim_set_positions(gg_sim* sim, const double* xy, int64_t len
         std::vector<Vec> r;
         f = read_vectors(xy, length, r, fn, "xy");
         if (f.status != GG_OK) return f;
-        f = validate_positions(sim->engine.params(), r, fn, sim->engine.time());
+        f = validate_positions(sim->engine.params(), r, fn, sim->engine.time(), sim->engine.shear_offset());
         if (f.status != GG_OK) return f;
         sim->engine.set_positions(r);
         return ok();

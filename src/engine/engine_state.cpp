@@ -41,8 +41,8 @@ Engine::Engine(const EngineParams& p)
       contact_guard2_(p.diameter * p.diameter * (1.0 + 1e-8)),
       grid_(p.box_length, p.diameter, p.n, engine_cell_size(p)),
       calendar_(p.n, p.drive.kind == DriveKind::None || p.tuning.calendar_queue),
-      // Bounded scenes predict from the grid alone: the near list knows
-      // neither walls nor curved paths.
+      // Bounded scenes (walls, gravity, shear) predict from the grid alone:
+      // the near list knows neither walls nor curved paths nor sliding images.
       near_(p.n, p.box_length, p.diameter,
             p.tuning.near_list && p.drive.kind != DriveKind::None && !p.boundary.bounded(),
             p.tuning.near_cap_scale, p.tuning.near_bin_scale),

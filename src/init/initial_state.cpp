@@ -171,23 +171,47 @@ std::vector<double> maxwell_spins(const std::vector<double>& inertia, double kT,
     return w;
 }
 
-OverlapPair find_overlap(double L, double sigma, const std::vector<Vec>& r, double tolerance) {
-    return find_overlap_sized(L, std::vector<double>(r.size(), sigma), r, tolerance);
+OverlapPair find_overlap(double L, double sigma, const std::vector<Vec>& r, double tolerance, double shear_offset) {
+    return find_overlap_sized(L, std::vector<double>(r.size(), sigma), r, tolerance, shear_offset);
 }
 
-OverlapPair find_overlap_sized(double L, const std::vector<double>& d, const std::vector<Vec>& r, double tolerance) {
+// Sheared (shear_offset != 0): the grid's pairs within the box, then each
+// disk of the top rows against the images above it, the bottom rows
+// shifted by the offset: the columns whose images lie within the block of
+// i's own column, one more on each side for the offset's fraction of a cell.
+OverlapPair find_overlap_sized(double L, const std::vector<double>& d, const std::vector<Vec>& r, double tolerance,
+                               double shear_offset) {
     const int32_t n = static_cast<int32_t>(r.size());
     const double largest = *std::max_element(d.begin(), d.end());
+    const bool sheared = shear_offset != 0.0;
     CellGrid grid(L, largest, n);
     for (int32_t i = 0; i < n; ++i) grid.insert(i, grid.coord_of(r[i]));
     OverlapPair found;
+    const auto test = [&](int32_t i, int32_t j, const Vec& shift) {
+        const double limit = 0.5 * (d[i] + d[j]) * (1.0 - tolerance);
+        const double d2 = norm2(r[j] + shift - r[i]);
+        if (d2 < limit * limit) found = i < j ? OverlapPair{i, j, std::sqrt(d2)} : OverlapPair{j, i, std::sqrt(d2)};
+    };
     for (int32_t i = 0; i < n && found.i < 0; ++i) {
         grid.for_each_neighbour(grid.coord(i), [&](int32_t j, const Vec& shift) {
-            if (found.i >= 0 || j <= i) return;
-            const double limit = 0.5 * (d[i] + d[j]) * (1.0 - tolerance);
-            const double d2 = norm2(r[j] + shift - r[i]);
-            if (d2 < limit * limit) found = OverlapPair{i, j, std::sqrt(d2)};
+            if (found.i >= 0 || j <= i || (sheared && shift[1] != 0.0)) return;
+            test(i, j, shift);
         });
+    }
+    if (!sheared) return found;
+    const int32_t m = grid.cells_per_side(), k = grid.layers();
+    const double cs = grid.cell_size();
+    Vec shift;
+    shift[0] = shear_offset;
+    shift[1] = L;
+    for (int32_t i = 0; i < n && found.i < 0; ++i) {
+        const CellGrid::Coord c = grid.coord(i);
+        if (c[1] + k < m) continue;
+        const int32_t cx = static_cast<int32_t>(std::floor((r[i][0] - shear_offset) / cs));
+        for (int32_t cy = std::max(0, c[1] - m + 1); cy <= std::min(m - 1, c[1] + k - m) && found.i < 0; ++cy)
+            grid.for_each_in_row(cy, cx - k - 1, cx + k + 1, shift, [&](int32_t j, const Vec& s) {
+                if (found.i < 0 && j != i) test(i, j, s);
+            });
     }
     return found;
 }

@@ -57,8 +57,13 @@ struct OverlapPair {
     int32_t i = -1, j = -1;
     double distance = 0.0;
 };
-OverlapPair find_overlap(double L, double sigma, const std::vector<Vec>& r, double tolerance);
+OverlapPair find_overlap(double L, double sigma, const std::vector<Vec>& r, double tolerance,
+                         double shear_offset = 0.0);
 // The first pair (i < j) closer than (d_i + d_j) / 2 (1 - tolerance), or {-1, -1}.
-OverlapPair find_overlap_sized(double L, const std::vector<double>& d, const std::vector<Vec>& r, double tolerance);
+// shear_offset: a Lees-Edwards box whose image above is shifted by it
+// along x (docs/shear.md); pairs across y = L then meet as j's shifted
+// image (and i, j are any order). 0 is the periodic box.
+OverlapPair find_overlap_sized(double L, const std::vector<double>& d, const std::vector<Vec>& r, double tolerance,
+                               double shear_offset = 0.0);
 
 }  // namespace gg
