@@ -57,7 +57,9 @@ def enskog_kinetic_ratio(phi):
 
 
 def nu_boltzmann(n, sigma, T, m=1.0):
-    """p / eta0 = 2 sqrt(pi) n sigma sqrt(T / m) (dilute, n per unit area)."""
+    """p / eta0 = 2 sqrt(pi) n sigma sqrt(T / m) (n per unit area): also the
+    Maxwellian collision rate per disk (the cross-section of a disk is 2 sigma);
+    chi times it is the Enskog rate."""
     return 2.0 * math.sqrt(math.pi) * n * sigma * math.sqrt(T / m)
 
 
@@ -115,7 +117,7 @@ def run_one(phi, n, seed, a_star, t_transient, t_sample, period, dt):
             "eta": eta, "eta_over_eta0": eta / e0,
             "eta_kin_over_eta0": -0.5 * (kinm[1] + kinm[2]) / gamma / e0,
             "p_over_nT": 0.5 * (P[0] + P[3]) / (n * T),
-            "rate_over_enskog": 2.0 * ncoll / n / t_sample / (chi * nu_boltzmann(n, sigma, T) / 2.0),
+            "rate_over_enskog": 2.0 * ncoll / n / t_sample / (chi * nu_boltzmann(n, sigma, T)),
             "collisions": ncoll, "wall_s": wall}
 
 

@@ -59,6 +59,7 @@ gg_add_test(test_shear_driven "api;physics")
 gg_add_test(test_vibrated_bed "physics")
 gg_add_test(test_wall_events "api;physics")
 gg_add_test(test_usf_theory "physics")
+gg_add_test(test_enskog_viscosity "physics")
 # Internal units, compiled from their sources (not part of the C API): data
 # structures whose correctness the physics tests can only see indirectly.
 function(gg_add_unit_test name)
