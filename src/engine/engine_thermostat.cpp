@@ -46,7 +46,7 @@ double Engine::apply_thermostat(double& speed) {
     if (dt != 0.0)
         for (Motion& d : motion_) d.r += d.v * dt;
     epoch_ = now_;
-    const bool sheared = sheared_;
+    const bool sheared = shear_.on;
     const double g = params_.boundary.shear_rate, half = 0.5 * params_.box_length;
     const Vec mean = sheared ? Vec{} : mean_velocity();
     const auto flow = [&](const Motion& d) {
