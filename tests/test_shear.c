@@ -64,9 +64,8 @@ static void test_refusals(void** state) {
     c = sheared_config(100, 0.1, 1.0, 1.0, 1);
     c.boundary_x = GG_BOUNDARY_WALLS;
     assert_create_refused(&c, GG_ERR_INVALID_ARGUMENT, "shear_rate");
-    c = sheared_config(100, 0.1, 1.0, 1.0, 1);
-    c.drive = GG_DRIVE_PERIODIC;
-    assert_create_refused(&c, GG_ERR_INVALID_ARGUMENT, "shear_rate");
+    /* (A drive on a sheared box is accepted since the thermostat came:
+       test_shear_driven.c.) */
     c = sheared_config(100, 0.1, 1.0, -1.0, 1);
     assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "shear_rate");
     c = sheared_config(100, 0.1, 1.0, NAN, 1);

@@ -350,7 +350,9 @@ private:
     // would pass the speed limit, and was not made: nothing changed).
     RunResult process_kick(Control& control);
     double apply_kick(double& speed);
-    // engine_thermostat.cpp: the sheared kick's centre-of-mass removal, the thermostat.
+    // engine_thermostat.cpp: apply_kick's form where flow_kick_ is set (the
+    // thermostat, or kicks in a sheared box), relative to the flow.
+    double apply_kick_in_flow(double& speed);
     double remove_peculiar_mean(const Vec& momentum, double& speed);
     double apply_thermostat(double& speed);
     double kick_all(Vec& vsum, double& fastest2);
@@ -472,6 +474,9 @@ private:
     CompensatedSum dissipated_;
     WallState walls_;   // engine/boundary_state.hpp
     ShearState shear_;  // engine/boundary_state.hpp
+    // The kicks act relative to a flow (apply_kick_in_flow): the thermostat,
+    // or a sheared box. The paper's kicks test this one flag.
+    bool flow_kick_ = false;
     double initial_energy_ = 0.0;
     RandomStreams rng_;
     EventSink* sink_ = nullptr;

@@ -48,7 +48,7 @@ double Engine::kick_all(Vec& vsum, double& fastest2) {
 GG_ALWAYS_INLINE double Engine::apply_kick(double& speed) {
     now_ = next_kick_;
     if (walls_.gravity) move_epoch_with_gravity();  // the kick passes take present velocities
-    if (params_.drive.kind == DriveKind::Thermostat) return apply_thermostat(speed);  // engine_thermostat.cpp
+    if (flow_kick_) return apply_kick_in_flow(speed);  // engine_thermostat.cpp
     const double m = params_.mass;
     // Disks of one kind (the paper's gas, and rough disks or a law alone)
     // take the paper's kick pass; vsum is the sum of the velocities, else
@@ -59,7 +59,6 @@ GG_ALWAYS_INLINE double Engine::apply_kick(double& speed) {
     double injected = plain ? m * kick_all(vsum, fastest2) : kick_all_general(vsum, fastest2);
     speed = std::sqrt(fastest2);
     if (params_.com == ComPolicy::Subtract) {
-        if (shear_.on) return injected + remove_peculiar_mean(plain ? m * vsum : vsum, speed);
         const double total = plain ? 0.0 : total_mass();
         const Vec mean = plain ? vsum * (1.0 / params_.n) : vsum * (1.0 / total);
         injected -= plain ? 0.5 * m * params_.n * norm2(mean) : 0.5 * total * norm2(mean);
@@ -76,10 +75,8 @@ GG_ALWAYS_INLINE double Engine::apply_kick(double& speed) {
 RunResult Engine::process_kick(Control& control) {
     // Near the speed limit only (engine/speed_guard.cpp): the state before
     // the kick is kept, and restored if the kick took a disk past its limit.
-    // The thermostat's rescaling (its factor unbounded) and a sheared kick
-    // (the flow's part of its mean peculiar velocity, up to gamma_dot L / 2,
-    // is not bounded by the increments) are always checked.
-    const bool checked = kick_may_pass_limit() || params_.drive.kind == DriveKind::Thermostat || shear_.on;
+    // (The thermostat's and a sheared box's kicks are always checked.)
+    const bool checked = kick_may_pass_limit();
     if (checked) save_before_kick();
     double speed = 0.0;
     const double injected = apply_kick(speed);

@@ -63,6 +63,7 @@ Engine::Engine(const EngineParams& p)
     kinds_.build(p.n, p.mixture, p.mass, p.diameter, p.inertia, p.drive.amplitude, p.model, slot_of_);
     init_speed_guard();
     init_shear(0.0, 0);
+    flow_kick_ = p.drive.kind == DriveKind::Thermostat || p.boundary.sheared();
     // Gravity can add at most the fall across the box to the kinetic
     // energy (g lies along walled axes: config.cpp).
     const double fall = (std::fabs(p.boundary.gravity[0]) + std::fabs(p.boundary.gravity[1])) * p.box_length;

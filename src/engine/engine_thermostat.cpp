@@ -12,6 +12,20 @@
 
 namespace gg {
 
+// apply_kick in a sheared box or with the thermostat (now_ is the kick's
+// time, the epoch moved under gravity): the thermostat's rescaling, or the
+// paper's increments with the mean peculiar velocity removed.
+double Engine::apply_kick_in_flow(double& speed) {
+    if (params_.drive.kind == DriveKind::Thermostat) return apply_thermostat(speed);
+    const bool plain = kinds_.count() == 1 && params_.mixture.empty();
+    Vec vsum;
+    double fastest2 = 0.0;
+    const double injected = plain ? params_.mass * kick_all(vsum, fastest2) : kick_all_general(vsum, fastest2);
+    speed = std::sqrt(fastest2);
+    if (params_.com != ComPolicy::Subtract) return injected;
+    return injected + remove_peculiar_mean(plain ? params_.mass * vsum : vsum, speed);
+}
+
 // The sheared kick's centre-of-mass removal: the mean peculiar velocity
 // (the momentum less the flow's, sum m_k u(y_k), over the total mass)
 // taken from every disk, so that the gas stays at rest in the frame of

@@ -59,8 +59,13 @@ void Engine::init_speed_guard() {
     // adds at most the largest increment, the centre of mass's removal at
     // most as much again; within half the least limit, no check.
     if (params_.drive.distribution == KickDistribution::Gaussian) amplitude *= kLargestNormal / std::sqrt(3.0);
+    // The thermostat's factor, and a sheared kick's removal of the mean
+    // peculiar velocity (the flow's part of it up to gamma_dot L / 2), are
+    // not bounded by the increments: every such kick is checked.
+    const bool unbounded = params_.drive.kind == DriveKind::Thermostat || params_.boundary.sheared();
     const double room = 0.5 * least / (params_.com == ComPolicy::Subtract ? 2.0 : 1.0) - amplitude;
-    guard_.kick_energy = room > 0.0 ? 0.5 * m_min * room * room : -std::numeric_limits<double>::infinity();
+    guard_.kick_energy =
+        room > 0.0 && !unbounded ? 0.5 * m_min * room * room : -std::numeric_limits<double>::infinity();
     guard_.quiet_energy = std::min(guard_.collision_energy, guard_.kick_energy);
 }
 
@@ -84,14 +89,16 @@ std::string Engine::past_limit(int32_t k) const {
     const DiskKinds::Kind& kind = kinds_.of(k);
     const double vmax = guard_.kind_limit[static_cast<size_t>(kinds_.species(k))];
     const Vec& v = motion_[static_cast<size_t>(k)].v;
-    const std::string disk = "disk " + std::to_string(id_of_[static_cast<size_t>(k)]);
+    // The text only for a disk past its limit: checked kicks ask of every disk.
+    const auto disk = [&] { return "disk " + std::to_string(id_of_[static_cast<size_t>(k)]); };
     for (int c = 0; c < kDim; ++c)
         if (!(std::fabs(v[c]) <= vmax))
-            return disk + " a velocity component of " + number_text(v[c]) + ", beyond " + number_text(vmax) +
+            return disk() + " a velocity component of " + number_text(v[c]) + ", beyond " + number_text(vmax) +
                    ", the largest for which m N v^2 and (v L)^2 stay within GG_MAGNITUDE_LIMIT";
+    if (!kinds_.has_spin()) return "";
     const double w = spin(id_of_[static_cast<size_t>(k)]);
     if (!spin_within_limit(kind.inertia * kind.mass * kind.radius * kind.radius, w, params_.n))
-        return disk + " the spin " + number_text(w) + ", for which I w^2 N exceeds GG_MAGNITUDE_LIMIT";
+        return disk() + " the spin " + number_text(w) + ", for which I w^2 N exceeds GG_MAGNITUDE_LIMIT";
     return "";
 }
 

@@ -19,7 +19,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 
 const std::vector<std::string> kRotation{"rotate_anyway", "resample", "skip"};
-const std::vector<std::string> kDrive{"none", "periodic", "poisson"};
+// By gg_drive_kind (its index); GG_DRIVE_THERMOSTAT is named, not offered as a choice.
+const std::vector<std::string> kDrive{"none", "periodic", "poisson", "thermostat"};
 const std::vector<std::string> kKick{"uniform", "gaussian"};
 const std::vector<std::string> kCom{"subtract", "free"};
 const std::vector<std::string> kPositions{"random", "square_lattice", "hex_lattice", "compressed", "file"};
