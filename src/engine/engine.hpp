@@ -475,8 +475,9 @@ private:
     WallState walls_;   // engine/boundary_state.hpp
     ShearState shear_;  // engine/boundary_state.hpp
     // The kicks act relative to a flow (apply_kick_in_flow): the thermostat,
-    // or a sheared box. The paper's kicks test this one flag.
+    // or a sheared box; kick_extras_: that or gravity (apply_kick's one test).
     bool flow_kick_ = false;
+    bool kick_extras_ = false;
     double initial_energy_ = 0.0;
     RandomStreams rng_;
     EventSink* sink_ = nullptr;

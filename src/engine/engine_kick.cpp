@@ -47,8 +47,11 @@ double Engine::kick_all(Vec& vsum, double& fastest2) {
 // the energy injected; `speed` gets a bound on every speed after the kick.
 GG_ALWAYS_INLINE double Engine::apply_kick(double& speed) {
     now_ = next_kick_;
-    if (walls_.gravity) move_epoch_with_gravity();  // the kick passes take present velocities
-    if (flow_kick_) return apply_kick_in_flow(speed);  // engine_thermostat.cpp
+    // The paper's kicks test one flag: neither gravity nor a flow.
+    if (kick_extras_) {
+        if (walls_.gravity) move_epoch_with_gravity();  // the kick passes take present velocities
+        if (flow_kick_) return apply_kick_in_flow(speed);  // engine_thermostat.cpp
+    }
     const double m = params_.mass;
     // Disks of one kind (the paper's gas, and rough disks or a law alone)
     // take the paper's kick pass; vsum is the sum of the velocities, else

@@ -64,6 +64,7 @@ Engine::Engine(const EngineParams& p)
     init_speed_guard();
     init_shear(0.0, 0);
     flow_kick_ = p.drive.kind == DriveKind::Thermostat || p.boundary.sheared();
+    kick_extras_ = flow_kick_ || walls_.gravity;
     // Gravity can add at most the fall across the box to the kinetic
     // energy (g lies along walled axes: config.cpp).
     const double fall = (std::fabs(p.boundary.gravity[0]) + std::fabs(p.boundary.gravity[1])) * p.box_length;
