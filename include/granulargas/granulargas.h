@@ -370,7 +370,8 @@ typedef struct gg_config {
     int32_t rotation_policy; /**< A ::gg_rotation_policy. Default GG_ROTATION_ROTATE_ANYWAY. */
     int32_t drive;          /**< A ::gg_drive_kind. Default GG_DRIVE_PERIODIC. */
     double kick_period;     /**< T > 0 (required when drive != NONE), and at least
-                                 ::GG_MIN_KICK_PERIOD_FRACTION of the system's time scale.
+                                 ::GG_MIN_KICK_PERIOD_FRACTION of the system's time scale;
+                                 with GG_DRIVE_THERMOSTAT the interval of its rescalings.
                                  Default 0.002. */
     double kick_amplitude;  /**< dV >= 0, in velocity units, within ::GG_MAGNITUDE_LIMIT (a run
                                  stops before a kick would take a disk past the limit). Default 0.001. */
@@ -379,7 +380,9 @@ typedef struct gg_config {
     int32_t init_positions; /**< A ::gg_init_positions. Default GG_INIT_RANDOM. */
     int32_t init_velocities; /**< A ::gg_init_velocities. Default GG_INIT_MAXWELL. */
     double init_kT;         /**< kT >= 0 of the initial Maxwellian, energy units; the velocities it
-                                 gives must lie within ::GG_MAGNITUDE_LIMIT. Default 1e-3. */
+                                 gives must lie within ::GG_MAGNITUDE_LIMIT. With
+                                 GG_DRIVE_THERMOSTAT (since 0.4) also the thermostat's
+                                 temperature, then > 0 (GG_ERR_OUT_OF_RANGE). Default 1e-3. */
     uint64_t seed;          /**< Seed of all random streams; same seed, same run. Default 1. */
     double tc_time;         /**< TC model (Luding and McNamara) against inelastic collapse: a
                                  collision within tc_time of either disk's previous collision is
