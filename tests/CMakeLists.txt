@@ -63,11 +63,13 @@ gg_add_test(test_gravity "api;physics")
 gg_add_test(test_profile_axis "api;physics")
 gg_add_test(test_vibrating_wall "api;physics;stress")
 gg_add_test(test_shear "api;physics")
+gg_add_test(test_shear_driven "api;physics")
 gg_add_test(test_vibrated_bed "physics")
 gg_add_test(test_wall_events "api;physics")
 gg_add_test(test_rough_walls "api;physics")
 target_compile_definitions(test_rough_walls PRIVATE GG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gg_add_test(test_usf_theory "physics")
+gg_add_test(test_enskog_viscosity "physics")
 # Internal units, compiled from their sources (not part of the C API): data
 # structures whose correctness the physics tests can only see indirectly.
 function(gg_add_unit_test name)

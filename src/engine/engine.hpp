@@ -365,6 +365,11 @@ private:
     // would pass the speed limit, and was not made: nothing changed).
     RunResult process_kick(Control& control);
     double apply_kick(double& speed);
+    // engine_thermostat.cpp: apply_kick's form where flow_kick_ is set (the
+    // thermostat, or kicks in a sheared box), relative to the flow.
+    double apply_kick_in_flow(double& speed);
+    double remove_peculiar_mean(const Vec& momentum, double& speed);
+    double apply_thermostat(double& speed);
     double kick_all(Vec& vsum, double& fastest2);
     void plan_window(double speed, double span);
     void start_list(double skin);
@@ -484,6 +489,10 @@ private:
     CompensatedSum dissipated_;
     WallState walls_;   // engine/boundary_state.hpp
     ShearState shear_;  // engine/boundary_state.hpp
+    // The kicks act relative to a flow (apply_kick_in_flow): the thermostat,
+    // or a sheared box; kick_extras_: that or gravity (apply_kick's one test).
+    bool flow_kick_ = false;
+    bool kick_extras_ = false;
     double initial_energy_ = 0.0;
     RandomStreams rng_;
     EventSink* sink_ = nullptr;

@@ -41,8 +41,8 @@ Engine::Engine(const EngineParams& p)
       contact_guard2_(p.diameter * p.diameter * (1.0 + 1e-8)),
       grid_(p.box_length, p.diameter, p.n, engine_cell_size(p)),
       calendar_(p.n, p.drive.kind == DriveKind::None || p.tuning.calendar_queue),
-      // Bounded scenes predict from the grid alone: the near list knows
-      // neither walls nor curved paths.
+      // Bounded scenes (walls, gravity, shear) predict from the grid alone:
+      // the near list knows neither walls nor curved paths nor sliding images.
       near_(p.n, p.box_length, p.diameter,
             p.tuning.near_list && p.drive.kind != DriveKind::None && !p.boundary.bounded(),
             p.tuning.near_cap_scale, p.tuning.near_bin_scale),
@@ -64,6 +64,8 @@ Engine::Engine(const EngineParams& p)
                  p.boundary.rough_walls());
     init_speed_guard();
     init_shear(0.0, 0);
+    flow_kick_ = p.drive.kind == DriveKind::Thermostat || p.boundary.sheared();
+    kick_extras_ = flow_kick_ || walls_.gravity;
     // Gravity can add at most the fall across the box to the kinetic
     // energy (g lies along walled axes: config.cpp).
     const double fall = (std::fabs(p.boundary.gravity[0]) + std::fabs(p.boundary.gravity[1])) * p.box_length;
