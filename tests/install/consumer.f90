@@ -23,7 +23,7 @@ program consumer
     stop 1
   end if
   ! The derived types must match the C layouts (tests/test_api.c pins them).
-  if (c_sizeof(def) /= 152 .or. c_sizeof(fit) /= 88) stop 1
+  if (c_sizeof(def) /= 160 .or. c_sizeof(fit) /= 88) stop 1
   if (gg_measure_def_default(def, GG_MEASURE_ENERGY, int(c_sizeof(def), c_int32_t)) /= GG_OK) stop 1
   def%interval = 0.02_c_double
   if (gg_measure_create(sim, def, energy) /= GG_OK) stop 1

@@ -138,7 +138,6 @@ BAD = [
     (SHEAR + "interval = 0.0\n", ["bad.toml:4:12: shear.interval: 0 is outside (0, inf)"]),
     (SHEAR + "speed = 1.0\n", ["bad.toml:4:1: shear.speed: unknown key; [shear] has: rate, interval"]),
     # The library's refusals, named by their scene key.
-    ("[shear]\nrate = 0.5\n", ["bad.toml:2:8: shear.rate:", "drive"]),
     (SHEAR + "rate = 0.5\n[walls]\ny = \"walls\"\n", ["bad.toml:4:8: shear.rate:", "periodic"]),
     (SHEAR + "rate = 0.5\n[walls]\nx = \"walls\"\n[gravity]\nx = -1.0\n", ["bad.toml:4:8: shear.rate:"]),
     (SHEAR + "rate = 1e300\n", ["bad.toml:4:8: shear.rate:", "speed limit"]),
@@ -152,6 +151,11 @@ for text, pieces in BAD:
     for piece in pieces:
         if piece not in p.stderr:
             failures.append(f"{text!r}: {piece!r} not in: {p.stderr.strip()}")
+
+# 5. Any drive shears: the paper's kicks and the thermostat pass the check.
+for drive in ("periodic", "thermostat"):
+    path = write("driven.toml", f"[drive]\nkind = \"{drive}\"\n[shear]\nrate = 0.5\n")
+    run("run", path, "--check", expect=0)
 
 for f in failures:
     print("FAIL:", f)

@@ -70,8 +70,14 @@ def test_an_unsheared_gas_has_no_shear_stress():
     (dict(shear_rate=-1.0), gg.OutOfRangeError),
     (dict(shear_rate=math.nan), gg.NotFiniteError),
     (dict(boundary_y=gg.Boundary.WALLS), gg.InvalidArgumentError),
-    (dict(drive=gg.Drive.PERIODIC), gg.InvalidArgumentError),
 ])
 def test_bad_shear_rates_are_refused(fields, error):
     with pytest.raises(error, match="shear_rate"):
         sheared(0.9, **fields)
+
+
+def test_any_drive_shears_and_the_thermostat_needs_a_temperature():
+    with sheared(0.9, drive=gg.Drive.PERIODIC) as sim:
+        assert sim.advance_time(0.1)
+    with pytest.raises(gg.OutOfRangeError, match="init_kT"):
+        sheared(0.9, drive=gg.Drive.THERMOSTAT, init_kT=0.0)

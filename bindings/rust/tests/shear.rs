@@ -80,5 +80,7 @@ fn bad_shear_rates_are_refused() {
     let e = refused(sheared(0.9).boundary_y(Boundary::Walls));
     assert_eq!(e.status, Status::InvalidArgument);
     assert!(e.message.contains("shear_rate"), "{}", e.message);
-    assert_eq!(refused(sheared(0.9).drive(Drive::Periodic)).status, Status::InvalidArgument);
+    // Any drive shears; the thermostat needs a temperature.
+    assert!(Sim::new(&sheared(0.9).drive(Drive::Periodic)).is_ok());
+    assert_eq!(refused(sheared(0.9).drive(Drive::Thermostat).init_kt(0.0)).status, Status::OutOfRange);
 }

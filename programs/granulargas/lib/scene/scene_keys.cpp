@@ -114,9 +114,11 @@ void system_keys(KeyAdder& add) {
 }
 
 void drive_keys(KeyAdder& add) {
-    add("drive.kind", "choice: periodic, poisson, none", "", "Kicks at t = k T (periodic, the paper's), at Poisson times of mean spacing T, or none (a free gas).",
+    add("drive.kind", "choice: periodic, poisson, thermostat, none", "",
+        "Kicks at t = k T (periodic, the paper's), at Poisson times of mean spacing T, a thermostat (no kicks: at every "
+        "t = k T the velocities relative to the flow are scaled to the temperature initial.kT > 0), or none (a free gas).",
         [](Scene& s, const toml::node& n, const std::string& key) {
-            const std::string c = read_choice(n, key, {"periodic", "poisson", "none"});
+            const std::string c = read_choice(n, key, {"periodic", "poisson", "thermostat", "none"});
             s.config.drive = static_cast<int32_t>(std::find(kDrive.begin(), kDrive.end(), c) - kDrive.begin());
         },
         [](const Scene& s) { return nlohmann::ordered_json(kDrive.at(static_cast<size_t>(s.config.drive))); });
@@ -299,7 +301,7 @@ void wall_keys(KeyAdder& add) {
 void shear_keys(KeyAdder& add) {
     add("shear.rate", "float", "1/time",
         "Shear rate gamma_dot >= 0 of Lees-Edwards boundaries (the uniform shear flow u_x(y) = gamma_dot (y - L/2), "
-        "docs/shear.md); 0 is the periodic box. Needs drive.kind = \"none\", periodic walls and no gravity.",
+        "docs/shear.md); 0 is the periodic box. Needs periodic walls and no gravity; any drive.kind.",
         [](Scene& s, const toml::node& n, const std::string& key) { s.config.shear_rate = real_in(n, key, 0, kInf, false, true); },
         [](const Scene& s) { return nlohmann::ordered_json(s.config.shear_rate); });
     add("shear.interval", "float", "time",
