@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Walls, gravity and the vibrating wall in scene files: the keys accepted
+"""Walls, rough walls, gravity and the vibrating wall in scene files: the keys accepted
 and the resolved scene read back to itself; the example vibrated bed run,
 its results.csv and run.json carrying the wall counters and the potential
 energy, and its energy balance (with the potential energy) closing, also
@@ -119,6 +119,8 @@ BAD = [
     ("[walls]\nx = \"wall\"\n", ["bad.toml:2:5: walls.x: \"wall\" is not one of periodic, walls"]),
     ("[walls]\nrestitution = 1.5\n", ["bad.toml:2:15: walls.restitution: 1.5 is outside [0, 1]"]),
     ("[walls]\nelastic_speed = -1.0\n", ["bad.toml:2:17: walls.elastic_speed: -1 is outside [0, inf)"]),
+    ("[walls]\ntangential_restitution = 1.5\n", ["bad.toml:2:26: walls.tangential_restitution: 1.5 is outside [-1, 1]"]),
+    ("[walls]\ntangential_restitution = nan\n", ["walls.tangential_restitution: nan is not allowed here"]),
     ("[walls]\nvibrating = \"floor\"\n", ["bad.toml:2:13: walls.vibrating: \"floor\" is not one of none, x_low"]),
     ("[walls]\nvibration_amplitude = -0.1\n", ["walls.vibration_amplitude: -0.1 is outside [0, inf)"]),
     ("[walls]\nvibration_frequency = inf\n", ["walls.vibration_frequency: inf is outside [0, inf)"]),
@@ -143,6 +145,21 @@ for text, pieces in BAD:
     for piece in pieces:
         if piece not in p.stderr:
             failures.append(f"{text!r}: {piece!r} not in: {p.stderr.strip()}")
+
+# 5. Rough walls: the key reaches the library, the resolved scene and each
+# replica's record, and a run's energy balance still closes.
+rough = run("run", write("rough.toml", "[system]\nn_particles = 64\n[walls]\nx = \"walls\"\ny = \"walls\"\n"
+                         "restitution = 0.9\ntangential_restitution = 0.5\n[run]\nburn_in = 0.5\nduration = 0.5\n"
+                         "replicas = 1\n"), "-o", "rough")
+with open(os.path.join(work, "rough", "run.json")) as f:
+    rj = json.load(f)
+if rj["scene"]["walls"].get("tangential_restitution") != 0.5:
+    failures.append(f"rough walls: the resolved scene has {rj['scene']['walls']}")
+if rj["effective_config"].get("wall_tangential_restitution") != 0.5:
+    failures.append("rough walls: run.json's effective_config lacks wall_tangential_restitution = 0.5")
+with open(os.path.join(work, "rough", "checkpoints", "replica-0.result.json")) as f:
+    if json.load(f)["config"].get("wall_tangential_restitution") != 0.5:
+        failures.append("rough walls: the replica's record lacks wall_tangential_restitution = 0.5")
 
 for f in failures:
     print("FAIL:", f)

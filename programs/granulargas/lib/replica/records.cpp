@@ -103,7 +103,7 @@ const std::pair<const char*, double gg_config::*> kWallReals[] = {
     {"wall_restitution", &gg_config::wall_restitution},       {"wall_elastic_speed", &gg_config::wall_elastic_speed},
     {"gravity_x", &gg_config::gravity_x},                     {"gravity_y", &gg_config::gravity_y},
     {"vibration_amplitude", &gg_config::vibration_amplitude}, {"vibration_frequency", &gg_config::vibration_frequency},
-    {"vibration_phase", &gg_config::vibration_phase}};
+    {"vibration_phase", &gg_config::vibration_phase},         {"wall_tangential_restitution", &gg_config::wall_tangential_restitution}};
 }  // namespace
 
 nlohmann::ordered_json config_to_json(const gg_config& c) {
@@ -121,6 +121,7 @@ nlohmann::ordered_json config_to_json(const gg_config& c) {
         for (const auto& [name, field] : kWallInts) j[name] = c.*field;
         for (const auto& [name, field] : kWallReals) j[name] = c.*field;
     }
+    if (c.shear_rate != 0.0) j["shear_rate"] = c.shear_rate;
     return j;
 }
 
@@ -147,6 +148,7 @@ gg_config config_from_json(const nlohmann::ordered_json& j) {
     c.tc_time = j.at("tc_time").get<double>();
     for (const auto& [name, field] : kWallInts) c.*field = j.value(name, c.*field);
     for (const auto& [name, field] : kWallReals) c.*field = j.value(name, c.*field);
+    c.shear_rate = j.value("shear_rate", c.shear_rate);
     return c;
 }
 

@@ -46,6 +46,7 @@ std::string config_key(const std::string& field) {
         {"boundary_y", "walls.y"},
         {"wall_restitution", "walls.restitution"},
         {"wall_elastic_speed", "walls.elastic_speed"},
+        {"wall_tangential_restitution", "walls.tangential_restitution"},
         {"vibrating_wall", "walls.vibrating"},
         {"vibration_amplitude", "walls.vibration_amplitude"},
         {"vibration_frequency", "walls.vibration_frequency"},

@@ -276,7 +276,11 @@ void wall_keys(KeyAdder& add) {
     boundary("walls.x", &gg_config::boundary_x, "x");
     boundary("walls.y", &gg_config::boundary_y, "y");
     real("walls.restitution", &gg_config::wall_restitution, "", 0, 1, false, false,
-         "Normal restitution e_w of the walls, in [0, 1]; tangential velocity and spin are kept.");
+         "Normal restitution e_w of the walls, in [0, 1]; tangential velocity and spin are kept unless "
+         "walls.tangential_restitution makes the walls rough.");
+    real("walls.tangential_restitution", &gg_config::wall_tangential_restitution, "", -1, 1, false, false,
+         "Tangential restitution beta_w of the walls, in [-1, 1]: the contact point's tangential velocity becomes "
+         "-beta_w times itself (-1: smooth walls; +1: perfectly rough; docs/walls.md, \"Rough walls\").");
     real("walls.elastic_speed", &gg_config::wall_elastic_speed, "length/time", 0, kInf, false, true,
          "Impacts on a wall slower than this are elastic (against a disk's collapse on an inelastic floor); 0 = off.");
     add("walls.vibrating", "choice: none, x_low, x_high, y_low, y_high", "",
