@@ -59,7 +59,9 @@ fn struct_layouts_match_the_c_header() {
     assert_eq!(offset_of!(gg_collision_record, tangential_restitution), 208);
     assert_eq!(size_of::<granulargas::CollisionRecord>(), 224); // the record_size the safe layer registers
     // The 0.4 record without the rough walls' part: the library delivers that stride.
-    assert_eq!(size_of::<gg_wall_event>(), 88);
+    assert_eq!(size_of::<gg_wall_event>(), 128);
+    assert_eq!(offset_of!(gg_wall_event, tangential_velocity_before), 88);
+    assert_eq!(offset_of!(gg_wall_event, tangential_restitution), 120);
     assert_eq!(offset_of!(gg_wall_event, disk), 8);
     assert_eq!(offset_of!(gg_wall_event, wall), 16);
     assert_eq!(offset_of!(gg_wall_event, flags), 20);

@@ -209,3 +209,34 @@ fn a_profile_takes_the_named_axis() {
         assert_eq!(err.status, Status::OutOfRange);
     }
 }
+
+// The 128-byte record of rough walls: every event's contact point (the
+// tangential velocity plus r w, r = 1/2 here) leaves at -beta_w times the
+// speed it came with, and a smooth wall's events keep both.
+#[test]
+fn rough_wall_events_obey_the_rule() {
+    let mut sim = Sim::new(&bed().wall_tangential_restitution(0.5)).unwrap();
+    let id = sim.observe_wall_collisions_with(1, Tally::default()).unwrap();
+    assert!(sim.advance_time(5.0).unwrap());
+    let t = sim.observer(id).unwrap();
+    assert!(t.events.len() > 50);
+    let mut spun = 0;
+    for e in &t.events {
+        assert_eq!(e.tangential_restitution, 0.5);
+        let before = e.tangential_velocity_before + 0.5 * e.spin_before;
+        let after = e.tangential_velocity_after + 0.5 * e.spin_after;
+        let scale = 1e-12 * (1.0 + e.tangential_velocity_before.abs() + e.spin_before.abs());
+        assert!((after + 0.5 * before).abs() <= scale, "{after} against -0.5 x {before}");
+        if e.spin_after != e.spin_before {
+            spun += 1;
+        }
+    }
+    assert!(spun > 50);
+    let mut smooth = Sim::new(&bed()).unwrap();
+    let id = smooth.observe_wall_collisions_with(1, Tally::default()).unwrap();
+    assert!(smooth.advance_time(5.0).unwrap());
+    for e in &smooth.observer(id).unwrap().events {
+        assert_eq!(e.tangential_restitution, -1.0);
+        assert_eq!((e.tangential_velocity_after, e.spin_after), (e.tangential_velocity_before, e.spin_before));
+    }
+}

@@ -264,7 +264,9 @@ pub struct gg_collision_record {
 
 /// One collision of a disk with a wall (`gg_wall_event`, 0.4): velocities
 /// along the wall's inward normal, `wall` a `GG_WALL_*`, `flags`
-/// `GG_WALL_EVENT_*` bits, energies with the disk's mass.
+/// `GG_WALL_EVENT_*` bits, energies with the disk's mass; then (the
+/// 128-byte record of rough walls) the velocity along the wall's tangent
+/// and the spin before and after, and the tangential restitution applied.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct gg_wall_event {
@@ -280,6 +282,11 @@ pub struct gg_wall_event {
     pub restitution: f64,
     pub energy_dissipated: f64,
     pub energy_injected: f64,
+    pub tangential_velocity_before: f64,
+    pub tangential_velocity_after: f64,
+    pub spin_before: f64,
+    pub spin_after: f64,
+    pub tangential_restitution: f64,
 }
 
 /// Opaque C handle (`gg_sim`).
