@@ -25,7 +25,7 @@ import vibrated_bed as vb
 
 R = 0.8
 BEDS = [b for b in vb.BEDS if b[0] in ("1 layer", "6 layers")]
-VARIANTS = [(5.0, 1.0), (20.0, 1.0), (80.0, 1.0), (20.0, 0.9)]  # (Gamma, e_w)
+VARIANTS = [(2.0, 1.0), (5.0, 1.0), (20.0, 1.0), (80.0, 1.0), (20.0, 0.9)]  # (Gamma, e_w)
 
 
 def main():
