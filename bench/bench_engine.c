@@ -19,7 +19,8 @@
  *                driven-NAME-N-T[-PHI] (e.g. driven-fig6corner-1024-0.0001,
  *                driven-dense-10000-0.002-0.5; PHI defaults to 0.16; NAME
  *                wide grows the box with N, L^2 = N / 1024, keeping the
- *                Fig. 1 system's diameter);
+ *                Fig. 1 system's diameter; NAME walls puts flat walls
+ *                across y, box across x and y);
  *                bench/compare.sh interleaves two builds case by case.
  *                Beyond the paper, each against the case of the paper's
  *                gas at the same N and density: mixture-N-PHI (elastic,
@@ -99,6 +100,9 @@ static void bench_driven(const char* name, int64_t n, double period, double phi,
        collisions per disk per kick and travel per kick in diameters. In the
        unit box these grow as N^(1/3) (T_g as N^(-1/3), sigma as N^(-1/2)). */
     if (strcmp(name, "wide") == 0) c.box_length = sqrt((double)n / 1024.0);
+    /* "walls": flat elastic walls across y; "box": across x and y (no gravity). */
+    if (strcmp(name, "walls") == 0 || strcmp(name, "box") == 0) c.boundary_y = GG_BOUNDARY_WALLS;
+    if (strcmp(name, "box") == 0) c.boundary_x = GG_BOUNDARY_WALLS;
     if (phi > 0.45) c.init_positions = GG_INIT_SQUARE_LATTICE;
     c.mass = 2.0;
     c.init_kT = 1.2e-3;

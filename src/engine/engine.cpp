@@ -193,6 +193,8 @@ void Engine::process_crossing(int32_t i, double t) {
     // never triggers it, and in a gas of one temperature the scheduled moves
     // (renumber()) always come first.
     if (std::abs(motion_[i].v[axis]) * (t - epoch_) > kEpochSpan * params_.box_length) move_epoch();
+    // Listed between walls the only crossings are wall contacts (listed_wall).
+    if (walls_.bounded && near_.in_use()) return process_wall(i, t, axis, step);
     CellGrid::Coord c = grid_.coord(i);
     const int32_t m = grid_.cells_per_side();
     c[axis] += step;

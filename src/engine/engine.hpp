@@ -339,6 +339,9 @@ private:
     // engine_walls.cpp: walls and gravity (walls_.bounded scenes only).
     void earliest_crossing_bounded(int32_t i, double t, Pending& ev) const;
     void process_wall(int32_t i, double t, int axis, int32_t step);
+    // Listed between fixed walls (no cells kept): a disk's wall contact, and every disk's at a kick.
+    void listed_wall(int32_t i, double t, Pending& ev) const;
+    void listed_walls_at_kick(double t);
     struct TangentialBefore {
         double vt, w;  // velocity along the wall's tangent, spin
     };

@@ -95,7 +95,8 @@ void Engine::note_meetings(const PairMeeting* m, size_t count) {
 
 // The listed kick's predictions (every disk synchronised at now_, the epoch):
 // the disks the last window gave an event or a separated partner are reset,
-// then every listed pair is tested. No crossings: the cells are not kept.
+// then (between walls) every disk's wall contact is found and every listed
+// pair is tested. No cell crossings: the cells are not kept.
 void Engine::predict_window_listed() {
     if (physics_ == Physics::Sized)
         predict_window_listed_of<true>();
@@ -112,6 +113,7 @@ void Engine::predict_window_listed_of() {
         clear_prediction(pending_[k]);
     }
     with_event_.clear();
+    if (walls_.bounded) listed_walls_at_kick(t);  // fixed walls only: the list's scenes
     // Most listed pairs cannot meet within the window: with dr = r_j - r_i,
     // dv = v_j - v_i, b = dr . dv and c = |dr|^2 - sigma^2, contact at some
     // tau <= span needs c + 2 b tau <= 0 (as |dr + dv tau|^2 >= c + sigma^2 +

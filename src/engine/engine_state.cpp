@@ -30,6 +30,15 @@ double engine_cell_size(const EngineParams& p) {
     return std::max(std::sqrt(per_cell / density), reach);
 }
 
+// Driven scenes keep a near list, periodic or between fixed flat walls
+// (engine_walls_listed.cpp). Gravity (curved paths), a vibrating wall
+// (contacts searched along its path, speeds it raises) and shear (sliding
+// images) predict from the grid alone.
+bool keeps_near_list(const EngineParams& p) {
+    const Boundary& b = p.boundary;
+    return p.tuning.near_list && p.drive.kind != DriveKind::None && !b.has_gravity() && !b.vibrates() && !b.sheared();
+}
+
 }  // namespace
 
 Engine::Engine(const EngineParams& p)
@@ -41,11 +50,7 @@ Engine::Engine(const EngineParams& p)
       contact_guard2_(p.diameter * p.diameter * (1.0 + 1e-8)),
       grid_(p.box_length, p.diameter, p.n, engine_cell_size(p)),
       calendar_(p.n, p.drive.kind == DriveKind::None || p.tuning.calendar_queue),
-      // Bounded scenes (walls, gravity, shear) predict from the grid alone:
-      // the near list knows neither walls nor curved paths nor sliding images.
-      near_(p.n, p.box_length, p.diameter,
-            p.tuning.near_list && p.drive.kind != DriveKind::None && !p.boundary.bounded(),
-            p.tuning.near_cap_scale, p.tuning.near_bin_scale),
+      near_(p.n, p.box_length, p.diameter, keeps_near_list(p), p.tuning.near_cap_scale, p.tuning.near_bin_scale),
       motion_(static_cast<size_t>(p.n)),
       pending_(static_cast<size_t>(p.n)),
       separated_from_(static_cast<size_t>(p.n), -1),
@@ -56,6 +61,7 @@ Engine::Engine(const EngineParams& p)
     walls_.bounded = p.boundary.bounded();
     walls_.gravity = p.boundary.has_gravity();
     grid_.set_walls(p.boundary.walled(0), p.boundary.walled(1));
+    near_.set_walls(p.boundary.walled(0), p.boundary.walled(1));
     next_kick_ = params_.drive.next_kick_time(0, 0.0, rng_.kick_times);
     id_of_.resize(static_cast<size_t>(p.n));
     for (int32_t k = 0; k < p.n; ++k) id_of_[k] = k;

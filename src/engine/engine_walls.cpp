@@ -167,8 +167,65 @@ void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
         separated_from_[i] = -1;
         if (!approaching_partner_.empty()) approaching_partner_[i] = -1;
         if (sink_) report_wall(i, t, axis, step, w, vn, tangential);
+        // A fixed smooth wall never makes a disk faster; a rough one can
+        // (its spin's energy): the near list's bound, as at a collision.
+        if (near_.enabled()) {
+            const double v2 = norm2(d.v);
+            near_.note_speed2(v2);
+            if (near_.in_use() && near_.too_fast(v2)) return leave_list(t);
+        }
     }
     predict_one(i, t);
+}
+
+// Listed between fixed flat walls (no gravity, no vibrating wall:
+// keeps_near_list), where no cells are kept: the time disk i, straight from
+// its record, meets a wall, by earliest_crossing_bounded's expressions for
+// a disk in a wall's cell, so the grid's time bit for bit; ties to axis 0
+// as there. +inf at or past the horizon.
+void Engine::listed_wall(int32_t i, double t, Pending& ev) const {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    const Boundary& b = params_.boundary;
+    const double a = radius_of_slot(i);
+    const double L = params_.box_length;
+    const Motion& d = motion_[i];
+    double tc[kDim];
+    for (int k = 0; k < kDim; ++k) {
+        const double x = epoch_ + ((d.v[k] > 0.0 ? L - a : a) - d.r[k]) / d.v[k];
+        tc[k] = !b.walled(k) || d.v[k] == 0.0 ? inf : (x < t ? t : x);
+    }
+    static_assert(kDim == 2, "written for 2D");
+    const bool any0 = tc[0] < next_kick_;
+    const bool take1 = tc[1] < (any0 ? tc[0] : next_kick_);
+    const int axis = take1 ? 1 : 0;
+    ev.crossing_time = any0 || take1 ? tc[axis] : inf;
+    if (any0 || take1) {
+        ev.axis = static_cast<int8_t>(axis);
+        ev.step = d.v[axis] > 0.0 ? 1 : -1;
+    }
+}
+
+// At a listed kick (every disk at the epoch t): the disks that can reach a
+// wall within the window get their contact (listed_wall) and join
+// with_event_. A disk farther from each wall than it travels (with
+// may_cross's margins) is skipped without the division.
+void Engine::listed_walls_at_kick(double t) {
+    const Boundary& b = params_.boundary;
+    const double L = params_.box_length;
+    const double travel = (next_kick_ - t) * (1.0 + 1e-9) + 1e-12 * std::fabs(t);
+    for (int32_t i = 0; i < params_.n; ++i) {
+        const Motion& d = motion_[i];
+        const double a = radius_of_slot(i);
+        bool may = false;
+        for (int k = 0; k < kDim; ++k) {
+            const double gap = d.v[k] > 0.0 ? L - a - d.r[k] : d.r[k] - a;
+            may |= b.walled(k) && !(gap > std::fabs(d.v[k]) * travel);
+        }
+        if (!may) continue;
+        Pending& ev = pending_[i];
+        listed_wall(i, t, ev);
+        if (ev.crossing_time < next_kick_) with_event_.push_back(i);
+    }
 }
 
 // The tangential part of rough disk i's collision at the `step` end of

@@ -17,30 +17,37 @@ constexpr int32_t kAhead[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
 
 // The bins ahead of bin (bx, by) of a grid of bins x bins over a box of side
 // L: each one's range [from, to) in the binned order and the periodic shift
-// of its disks (nonzero only where the block wraps around the box).
+// of its disks (nonzero only where the block wraps around the box). Where it
+// wraps across a walled axis the range is empty ([0, 0): the row above the
+// top row of a walled y is then empty as one run too, list_rows' inner case).
 struct Ahead {
     int32_t from[4], to[4];
     Vec shift[4];
 };
 
-GG_ALWAYS_INLINE Ahead ahead_of(int32_t bx, int32_t by, int32_t bins, double L, const int32_t* start) {
+GG_ALWAYS_INLINE Ahead ahead_of(int32_t bx, int32_t by, int32_t bins, double L, const int32_t* start,
+                                const bool* walled) {
     Ahead a;
     for (int o = 0; o < 4; ++o) {
         int32_t x = bx + kAhead[o][0], y = by + kAhead[o][1];
         a.shift[o] = Vec{};
+        bool cut = false;
         if (x < 0) {
             x += bins;
             a.shift[o][0] = -L;
+            cut = walled[0];
         } else if (x >= bins) {
             x -= bins;
             a.shift[o][0] = L;
+            cut = walled[0];
         }
         if (y >= bins) {
             y -= bins;
             a.shift[o][1] = L;
+            cut = cut || walled[1];
         }
-        a.from[o] = start[y * bins + x];
-        a.to[o] = start[y * bins + x + 1];
+        a.from[o] = cut ? 0 : start[y * bins + x];
+        a.to[o] = cut ? 0 : start[y * bins + x + 1];
     }
     return a;
 }
@@ -153,7 +160,7 @@ GG_ALWAYS_INLINE void NearList::list_rows(int32_t row0, int32_t row1, int32_t bi
             const int32_t b = by * bins + bx;
             const int32_t s0 = start[b], s1 = start[b + 1];
             if (s0 == s1) continue;
-            const Ahead a = ahead_of(bx, by, bins, length_, start);
+            const Ahead a = ahead_of(bx, by, bins, length_, start, walled_);
             size_t need = static_cast<size_t>(s1 - s0) * static_cast<size_t>(s1 - s0 - 1) / 2;
             for (int o = 0; o < 4; ++o) need += static_cast<size_t>(s1 - s0) * static_cast<size_t>(a.to[o] - a.from[o]);
             // Room for every candidate past the pairs so far (grown within

@@ -55,6 +55,13 @@ public:
     NearList(int32_t n, double box_length, double diameter, bool enabled, double cap_scale = 1.0,
              double bin_scale = 1.0);
 
+    // Walled axes (engine/boundary.hpp): no pair is listed at an image
+    // across them (the cell grid's set_walls).
+    void set_walls(bool x, bool y) {
+        walled_[0] = x;
+        walled_[1] = y;
+    }
+
     bool enabled() const { return enabled_; }
     bool in_use() const { return in_use_; }
     double skin() const { return bounds_.skin; }
@@ -108,7 +115,9 @@ public:
     const int32_t* partners_end(int32_t i) const { return adj_.data() + start_[static_cast<size_t>(i) + 1]; }
     // The periodic shift (0 or -+L per axis) that takes a difference of two
     // positions to its nearest image: positions inside the box, or (in use)
-    // within half a skin of where they were wrapped into it.
+    // within half a skin of where they were wrapped into it. Along a walled
+    // axis it is 0 for every listed pair with no test: listed partners stay
+    // closer than sigma + 2 skin < L / 2 (choose_skin keeps L >= 3 (sigma + skin)).
     Vec nearest_shift(const Vec& d) const {
         const double half = 0.5 * length_;
         Vec s;
@@ -133,6 +142,7 @@ private:
     double diameter_;
     double area_fraction_;
     bool enabled_;
+    bool walled_[kDim] = {false, false};
     double cap_scale_;
     double bin_scale_;
     bool in_use_ = false;

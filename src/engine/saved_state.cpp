@@ -151,18 +151,20 @@ std::string check_disks(const SavedState& s, int32_t cells_per_side) {
 }
 
 // Pending events: times from the present to the next kick, partners in
-// range, crossings along an axis, none while listed; nothing set for an
+// range, crossings along an axis, while listed only wall contacts (along a
+// walled axis); nothing set for an
 // event that is not there.
 // Step +-2 (a search of the vibrating wall to be resumed) only where a
 // wall vibrates.
-std::string check_events(const SavedState& s, bool vibrating) {
+std::string check_events(const SavedState& s, const Boundary& b) {
+    const bool vibrating = b.vibrates();
     const size_t n = s.events.size();
     for (size_t k = 0; k < n; ++k) {
         const SavedEvent& e = s.events[k];
         const bool collision = e.collision_time != kInf, crossing = e.crossing_time != kInf;
         const bool collision_ok = collision ? e.partner >= 0 && partner_ok(e.partner, k, n)
                                             : e.partner == -1 && e.partner_changes == 0;
-        const bool crossing_ok = crossing ? !s.listed && e.axis >= 0 && e.axis < kDim && (e.step == 1 || e.step == -1 ||
+        const bool crossing_ok = crossing ? e.axis >= 0 && e.axis < kDim && (!s.listed || b.walled(e.axis)) && (e.step == 1 || e.step == -1 ||
                                                                             (vibrating && (e.step == 2 || e.step == -2)))
                                           : e.axis == 0 && e.step == 0;
         if (!valid_event_time(e.collision_time, s.time, s.next_kick) ||
@@ -260,7 +262,7 @@ std::string Engine::restore(const SavedState& s) {
     if (why.empty()) why = check_clock(s, params_);
     if (why.empty()) why = check_collisions(s);
     if (why.empty()) why = check_disks(s, grid_.cells_per_side());
-    if (why.empty()) why = check_events(s, params_.boundary.vibrates());
+    if (why.empty()) why = check_events(s, params_.boundary);
     if (why.empty()) why = check_algorithm(s, params_, near_.enabled());
     if (why.empty()) why = check_shear(s, params_, grid_.cell_size(), grid_.cells_per_side());
     if (!why.empty()) return why;

@@ -50,7 +50,7 @@ namespace gg {
 // One disk's pending event. No padding bytes but the named ones (zero).
 struct SavedEvent {
     double collision_time = std::numeric_limits<double>::infinity();  // +inf: none before the next kick
-    double crossing_time = std::numeric_limits<double>::infinity();   // +inf: none (always, while listed)
+    double crossing_time = std::numeric_limits<double>::infinity();   // +inf: none; while listed, only wall contacts
     int32_t partner = -1;           // the collision candidate's partner (slot), -1 with none
     uint32_t partner_changes = 0;   // collisions of the partner since the prediction, mod 2^32: 0 = it holds
     int8_t axis = 0;                // the crossing's axis and direction (+1 or -1)

@@ -30,14 +30,16 @@ void Engine::predict(int32_t i, double t) {
 }
 
 // Listed: disk i's earliest collision after time t with its listed
-// partners (no crossings while listed), each at the image nearest at the
-// epoch, which is the one nearest now (both disks are within half a skin of
-// where they were at the build).
+// partners (no cell crossings while listed; between walls its wall
+// contact, as the grid would find it: engine_walls.cpp), each at the image
+// nearest at the epoch, which is the one nearest now (both disks are
+// within half a skin of where they were at the build).
 template <bool Sized>
 void Engine::predict_listed(int32_t i, double t) {
     Pending& ev = pending_[i];
     ev.collision_time = std::numeric_limits<double>::infinity();
     ev.partner = -1;
+    if (walls_.bounded) listed_wall(i, t, ev);
     const int32_t* first = near_.partners_begin(i);
     const int32_t* last = near_.partners_end(i);
     const Vec ri = motion_[i].r;
