@@ -401,10 +401,16 @@ static void test_reads_format_6_and_continues_as_its_writer(void** state) {
    written by the library of 7dd16cd (tests/data/make_checkpoints_format_7.c,
    which printed this table): each loads unsheared on one thread, is saved
    again in format 9 as the same state, and continues as its writer did,
-   bit for bit. */
+   bit for bit. But the channel: its writer predicted driven scenes
+   between walls from the cell grid alone, this library from the near list
+   (docs/walls.md, "The algorithm"): the same collisions, stale events and
+   repeats, 465 cell crossings instead of the writer's 915 (none in listed
+   windows), and the state to round-off (kinetic energy 0x1.ab17d3d9a58a5p-3
+   then, one unit in the last place off now; hash 0xf8766cec3fdda562 then):
+   the row is this library's continuation. */
 static const Continuation kFormat7[] = {
     {"bed", 6875, 0, 3172, 1567, 0, 10, 0x1.4cfc45ab56362p+5, 0x726fae33a8e1a67cULL},
-    {"channel", 294, 1000, 915, 1, 0, 3, 0x1.ab17d3d9a58a5p-3, 0xf8766cec3fdda562ULL},
+    {"channel", 294, 1000, 465, 1, 0, 3, 0x1.ab17d3d9a58a4p-3, 0x46550ac002af5756ULL},
 };
 
 static void loaded_walled_unsheared(const gg_config* c, int64_t size, int64_t size8) {
