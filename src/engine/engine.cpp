@@ -193,14 +193,13 @@ void Engine::process_crossing(int32_t i, double t) {
     // never triggers it, and in a gas of one temperature the scheduled moves
     // (renumber()) always come first.
     if (std::abs(motion_[i].v[axis]) * (t - epoch_) > kEpochSpan * params_.box_length) move_epoch();
-    // Listed between walls the only crossings are wall contacts (listed_wall).
-    if (walls_.bounded && near_.in_use()) return process_wall(i, t, axis, step);
     CellGrid::Coord c = grid_.coord(i);
     const int32_t m = grid_.cells_per_side();
     c[axis] += step;
     // Past the last cell of an axis: a periodic wrap, or on a walled axis
-    // the disk's contact with the wall (earliest_crossing_bounded), or
-    // across the sliding boundary of a sheared box.
+    // the disk's contact with the wall (earliest_crossing_bounded; listed,
+    // listed_wall files the disk in the wall's cell for it), or across the
+    // sliding boundary of a sheared box.
     if constexpr (Shear) {
         if (axis == 1 && (c[1] >= m || c[1] < 0)) return process_shear_crossing<Sized>(i, t, step);
     }

@@ -23,8 +23,9 @@
 // - In driven scenes a kick tests only the pairs of a near list
 //   (engine/near_list.hpp) while the list holds every pair that can meet
 //   before the next kick ("listed"): no cells are kept and no crossings
-//   scheduled then, and a disk whose velocity changes is predicted against
-//   its listed partners. Otherwise ("gridded", and always in free scenes)
+//   scheduled then (between fixed walls only wall contacts: listed_wall),
+//   and a disk whose velocity changes is predicted against its listed
+//   partners. Otherwise ("gridded", and always in free scenes)
 //   predictions search the cells around a disk and crossings move disks
 //   between cells.
 // - Stopping (end time, collision count, a stop request) never modifies the
@@ -340,7 +341,8 @@ private:
     void earliest_crossing_bounded(int32_t i, double t, Pending& ev) const;
     void process_wall(int32_t i, double t, int axis, int32_t step);
     // Listed between fixed walls (no cells kept): a disk's wall contact, and every disk's at a kick.
-    void listed_wall(int32_t i, double t, Pending& ev) const;
+    void listed_wall(int32_t i, double t, Pending& ev);
+    void file_at_wall(int32_t i, const Pending& ev);
     void listed_walls_at_kick(double t);
     struct TangentialBefore {
         double vt, w;  // velocity along the wall's tangent, spin

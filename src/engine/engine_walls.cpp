@@ -183,7 +183,7 @@ void Engine::process_wall(int32_t i, double t, int axis, int32_t step) {
 // its record, meets a wall, by earliest_crossing_bounded's expressions for
 // a disk in a wall's cell, so the grid's time bit for bit; ties to axis 0
 // as there. +inf at or past the horizon.
-void Engine::listed_wall(int32_t i, double t, Pending& ev) const {
+void Engine::listed_wall(int32_t i, double t, Pending& ev) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     const Boundary& b = params_.boundary;
     const double a = radius_of_slot(i);
@@ -202,7 +202,20 @@ void Engine::listed_wall(int32_t i, double t, Pending& ev) const {
     if (any0 || take1) {
         ev.axis = static_cast<int8_t>(axis);
         ev.step = d.v[axis] > 0.0 ? 1 : -1;
+        file_at_wall(i, ev);
     }
+}
+
+// Listed, the cells are not kept, but a disk with a wall contact pending
+// is filed in that wall's cell: process_crossing then finds no cell past
+// it and calls process_wall, as in a gridded window, with no test of its
+// own on the periodic scenes' crossings.
+void Engine::file_at_wall(int32_t i, const Pending& ev) {
+    CellGrid::Coord c = grid_.coord(i);
+    const int32_t edge = ev.step > 0 ? grid_.cells_per_side() - 1 : 0;
+    if (c[ev.axis] == edge) return;
+    c[ev.axis] = edge;
+    grid_.move(i, c);
 }
 
 // At a listed kick (every disk at the epoch t): the disks that can reach a

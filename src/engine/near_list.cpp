@@ -25,6 +25,7 @@ struct Ahead {
     Vec shift[4];
 };
 
+template <bool Walled>
 GG_ALWAYS_INLINE Ahead ahead_of(int32_t bx, int32_t by, int32_t bins, double L, const int32_t* start,
                                 const bool* walled) {
     Ahead a;
@@ -46,8 +47,8 @@ GG_ALWAYS_INLINE Ahead ahead_of(int32_t bx, int32_t by, int32_t bins, double L, 
             a.shift[o][1] = L;
             cut = cut || walled[1];
         }
-        a.from[o] = cut ? 0 : start[y * bins + x];
-        a.to[o] = cut ? 0 : start[y * bins + x + 1];
+        a.from[o] = Walled && cut ? 0 : start[y * bins + x];
+        a.to[o] = Walled && cut ? 0 : start[y * bins + x + 1];
     }
     return a;
 }
@@ -149,6 +150,7 @@ void NearList::sort_into_bins(Motion* m, int32_t bins) {
 // of a pair across the box edge depends in its last bits on the order.
 // Rows [row0, row1) of bins into out_pairs and out_images from `count` on
 // (advanced; the vectors may be longer than count).
+template <bool Walled>
 GG_ALWAYS_INLINE void NearList::list_rows(int32_t row0, int32_t row1, int32_t bins, double cut2,
                                           std::vector<Pair>& out_pairs, std::vector<Vec>& out_images,
                                           size_t& count) const {
@@ -160,7 +162,7 @@ GG_ALWAYS_INLINE void NearList::list_rows(int32_t row0, int32_t row1, int32_t bi
             const int32_t b = by * bins + bx;
             const int32_t s0 = start[b], s1 = start[b + 1];
             if (s0 == s1) continue;
-            const Ahead a = ahead_of(bx, by, bins, length_, start, walled_);
+            const Ahead a = ahead_of<Walled>(bx, by, bins, length_, start, walled_);
             size_t need = static_cast<size_t>(s1 - s0) * static_cast<size_t>(s1 - s0 - 1) / 2;
             for (int o = 0; o < 4; ++o) need += static_cast<size_t>(s1 - s0) * static_cast<size_t>(a.to[o] - a.from[o]);
             // Room for every candidate past the pairs so far (grown within
@@ -207,7 +209,10 @@ GG_ALWAYS_INLINE void NearList::list_rows(int32_t row0, int32_t row1, int32_t bi
 
 void NearList::list_pairs(int32_t bins, double cut2) {
     size_t count = 0;
-    list_rows(0, bins, bins, cut2, pairs_, images_, count);
+    if (walled_[0] || walled_[1])
+        list_rows<true>(0, bins, bins, cut2, pairs_, images_, count);
+    else
+        list_rows<false>(0, bins, bins, cut2, pairs_, images_, count);
     pairs_.resize(count);
     images_.resize(count);
 }
@@ -225,7 +230,10 @@ void NearList::list_pairs_split(int32_t bins, double cut2, ThreadPool& pool) {
         const int32_t r0 = static_cast<int32_t>(int64_t{bins} * t / tasks);
         const int32_t r1 = static_cast<int32_t>(int64_t{bins} * (t + 1) / tasks);
         size_t count = 0;
-        list_rows(r0, r1, bins, cut2, part_pairs_[k], part_images_[k], count);
+        if (walled_[0] || walled_[1])
+            list_rows<true>(r0, r1, bins, cut2, part_pairs_[k], part_images_[k], count);
+        else
+            list_rows<false>(r0, r1, bins, cut2, part_pairs_[k], part_images_[k], count);
         counts[k] = count;
     });
     std::vector<size_t> at(static_cast<size_t>(tasks) + 1, 0);

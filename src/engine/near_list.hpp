@@ -13,7 +13,11 @@
 // speed x span more in the coming window if no disk gets faster than
 // `speed` (the engine leaves the list when a collision makes one faster
 // than too_fast allows); so the pair cannot close the gap while
-// 2 (reach + speed span) < skin.
+// 2 (reach + speed span) < skin. Between fixed flat walls the same holds:
+// a disk's displacement is at most its path's length, however it bounces,
+// and only a rough wall can make it faster (noted as a collision's speed).
+// Under gravity it would not as it stands (speeds grow between events, and
+// the records hold the epoch's velocities): such scenes keep no list.
 #pragma once
 
 #include <algorithm>
@@ -130,6 +134,7 @@ private:
     void sort_into_bins(Motion* m, int32_t bins);
     void list_pairs(int32_t bins, double cut2);
     void list_pairs_split(int32_t bins, double cut2, ThreadPool& pool);
+    template <bool Walled>  // some axis walled (periodic scenes take the scan without its test)
     void list_rows(int32_t row0, int32_t row1, int32_t bins, double cut2, std::vector<Pair>& out_pairs,
                    std::vector<Vec>& out_images, size_t& count) const;
     void derive_partners();

@@ -338,6 +338,8 @@ void Engine::rebuild_derived(const SavedState& s) {
         near_.leave();
         return;
     }
+    for (int32_t k = 0; k < params_.n; ++k)  // listed between walls: wall contacts (listed_wall)
+        if (pending_[k].crossing_time != kInf) file_at_wall(k, pending_[k]);
     near_.restore(motion_.data(), s.near, epoch_);
     near_.set_window(next_kick_ - epoch_);
     for (int32_t k = 0; k < params_.n; ++k) touched_in_window_.push_back(k);
