@@ -17,38 +17,30 @@ constexpr int32_t kAhead[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
 
 // The bins ahead of bin (bx, by) of a grid of bins x bins over a box of side
 // L: each one's range [from, to) in the binned order and the periodic shift
-// of its disks (nonzero only where the block wraps around the box). Where it
-// wraps across a walled axis the range is empty ([0, 0): the row above the
-// top row of a walled y is then empty as one run too, list_rows' inner case).
+// of its disks (nonzero only where the block wraps around the box).
 struct Ahead {
     int32_t from[4], to[4];
     Vec shift[4];
 };
 
-template <bool Walled>
-GG_ALWAYS_INLINE Ahead ahead_of(int32_t bx, int32_t by, int32_t bins, double L, const int32_t* start,
-                                const bool* walled) {
+GG_ALWAYS_INLINE Ahead ahead_of(int32_t bx, int32_t by, int32_t bins, double L, const int32_t* start) {
     Ahead a;
     for (int o = 0; o < 4; ++o) {
         int32_t x = bx + kAhead[o][0], y = by + kAhead[o][1];
         a.shift[o] = Vec{};
-        bool cut = false;
         if (x < 0) {
             x += bins;
             a.shift[o][0] = -L;
-            cut = walled[0];
         } else if (x >= bins) {
             x -= bins;
             a.shift[o][0] = L;
-            cut = walled[0];
         }
         if (y >= bins) {
             y -= bins;
             a.shift[o][1] = L;
-            cut = cut || walled[1];
         }
-        a.from[o] = Walled && cut ? 0 : start[y * bins + x];
-        a.to[o] = Walled && cut ? 0 : start[y * bins + x + 1];
+        a.from[o] = start[y * bins + x];
+        a.to[o] = start[y * bins + x + 1];
     }
     return a;
 }
@@ -103,10 +95,12 @@ void NearList::build(Motion* m, double skin, ThreadPool* pool) {
     if (pool && pool->size() > 1 && bins >= 2 * pool->size()) {
         sort_into_bins_split(m, bins, *pool);
         list_pairs_split(bins, cut * cut, *pool);
+        if (walled_[0] || walled_[1]) drop_walled_images();
         derive_partners_split(*pool);
     } else {
         sort_into_bins(m, bins);
         list_pairs(bins, cut * cut);
+        if (walled_[0] || walled_[1]) drop_walled_images();
         derive_partners();
     }
     in_use_ = true;
@@ -150,7 +144,6 @@ void NearList::sort_into_bins(Motion* m, int32_t bins) {
 // of a pair across the box edge depends in its last bits on the order.
 // Rows [row0, row1) of bins into out_pairs and out_images from `count` on
 // (advanced; the vectors may be longer than count).
-template <bool Walled>
 GG_ALWAYS_INLINE void NearList::list_rows(int32_t row0, int32_t row1, int32_t bins, double cut2,
                                           std::vector<Pair>& out_pairs, std::vector<Vec>& out_images,
                                           size_t& count) const {
@@ -162,7 +155,7 @@ GG_ALWAYS_INLINE void NearList::list_rows(int32_t row0, int32_t row1, int32_t bi
             const int32_t b = by * bins + bx;
             const int32_t s0 = start[b], s1 = start[b + 1];
             if (s0 == s1) continue;
-            const Ahead a = ahead_of<Walled>(bx, by, bins, length_, start, walled_);
+            const Ahead a = ahead_of(bx, by, bins, length_, start);
             size_t need = static_cast<size_t>(s1 - s0) * static_cast<size_t>(s1 - s0 - 1) / 2;
             for (int o = 0; o < 4; ++o) need += static_cast<size_t>(s1 - s0) * static_cast<size_t>(a.to[o] - a.from[o]);
             // Room for every candidate past the pairs so far (grown within
@@ -209,10 +202,7 @@ GG_ALWAYS_INLINE void NearList::list_rows(int32_t row0, int32_t row1, int32_t bi
 
 void NearList::list_pairs(int32_t bins, double cut2) {
     size_t count = 0;
-    if (walled_[0] || walled_[1])
-        list_rows<true>(0, bins, bins, cut2, pairs_, images_, count);
-    else
-        list_rows<false>(0, bins, bins, cut2, pairs_, images_, count);
+    list_rows(0, bins, bins, cut2, pairs_, images_, count);
     pairs_.resize(count);
     images_.resize(count);
 }
@@ -230,10 +220,7 @@ void NearList::list_pairs_split(int32_t bins, double cut2, ThreadPool& pool) {
         const int32_t r0 = static_cast<int32_t>(int64_t{bins} * t / tasks);
         const int32_t r1 = static_cast<int32_t>(int64_t{bins} * (t + 1) / tasks);
         size_t count = 0;
-        if (walled_[0] || walled_[1])
-            list_rows<true>(r0, r1, bins, cut2, part_pairs_[k], part_images_[k], count);
-        else
-            list_rows<false>(r0, r1, bins, cut2, part_pairs_[k], part_images_[k], count);
+        list_rows(r0, r1, bins, cut2, part_pairs_[k], part_images_[k], count);
         counts[k] = count;
     });
     std::vector<size_t> at(static_cast<size_t>(tasks) + 1, 0);
@@ -245,6 +232,22 @@ void NearList::list_pairs_split(int32_t bins, double cut2, ThreadPool& pool) {
         std::copy_n(part_pairs_[k].begin(), counts[k], pairs_.begin() + static_cast<std::ptrdiff_t>(at[k]));
         std::copy_n(part_images_[k].begin(), counts[k], images_.begin() + static_cast<std::ptrdiff_t>(at[k]));
     });
+}
+
+// Between walls: the scan's pairs at an image across a walled axis removed
+// (the cell grid has none), the rest kept in their order. The scan itself
+// stays the periodic scenes' own.
+void NearList::drop_walled_images() {
+    size_t kept = 0;
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+        const Vec& s = images_[k];
+        if ((walled_[0] && s[0] != 0.0) || (walled_[1] && s[1] != 0.0)) continue;
+        pairs_[kept] = pairs_[k];
+        images_[kept] = s;
+        ++kept;
+    }
+    pairs_.resize(kept);
+    images_.resize(kept);
 }
 
 // Each disk's partners (start_, adj_), by a counting sort of the pairs.

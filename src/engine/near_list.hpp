@@ -134,7 +134,7 @@ private:
     void sort_into_bins(Motion* m, int32_t bins);
     void list_pairs(int32_t bins, double cut2);
     void list_pairs_split(int32_t bins, double cut2, ThreadPool& pool);
-    template <bool Walled>  // some axis walled (periodic scenes take the scan without its test)
+    void drop_walled_images();
     void list_rows(int32_t row0, int32_t row1, int32_t bins, double cut2, std::vector<Pair>& out_pairs,
                    std::vector<Vec>& out_images, size_t& count) const;
     void derive_partners();
