@@ -226,13 +226,16 @@ void Engine::listed_walls_at_kick(double t) {
     const Boundary& b = params_.boundary;
     const double L = params_.box_length;
     const double travel = (next_kick_ - t) * (1.0 + 1e-9) + 1e-12 * std::fabs(t);
+    const bool sized = physics_ == Physics::Sized;
+    const double radius = 0.5 * params_.diameter;
+    const int k0 = b.walled(0) ? 0 : 1, k1 = b.walled(1) ? 1 : 0;  // the walled axes (one twice)
     for (int32_t i = 0; i < params_.n; ++i) {
         const Motion& d = motion_[i];
-        const double a = radius_of_slot(i);
+        const double a = sized ? kinds_.radii()[i] : radius;
         bool may = false;
-        for (int k = 0; k < kDim; ++k) {
+        for (const int k : {k0, k1}) {
             const double gap = d.v[k] > 0.0 ? L - a - d.r[k] : d.r[k] - a;
-            may |= b.walled(k) && !(gap > std::fabs(d.v[k]) * travel);
+            may |= !(gap > std::fabs(d.v[k]) * travel);
         }
         if (!may) continue;
         Pending& ev = pending_[i];
