@@ -141,6 +141,16 @@ static void test_walls_gravity(void** state) {
     assert_threads_agree(&s, "walls and gravity");
 }
 
+/* Walls on both axes, no gravity: listed (docs/walls.md), wall contacts at the kicks' wall pass. */
+static void test_walls_listed(void** state) {
+    (void)state;
+    scene s = {wide(kN), NULL};
+    s.config.boundary_x = GG_BOUNDARY_WALLS;
+    s.config.boundary_y = GG_BOUNDARY_WALLS;
+    s.config.wall_restitution = 0.9;
+    assert_threads_agree(&s, "walls, listed");
+}
+
 /* Changed mid-run (1 -> 3 -> 2), and after a checkpoint (which starts on
    one thread): the one-thread run's state throughout. */
 static void test_set_threads_mid_run(void** state) {
@@ -220,6 +230,7 @@ int main(void) {
         cmocka_unit_test(test_gaussian),
         cmocka_unit_test(test_mixture),
         cmocka_unit_test(test_walls_gravity),
+        cmocka_unit_test(test_walls_listed),
         cmocka_unit_test(test_set_threads_mid_run),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
