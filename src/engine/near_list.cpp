@@ -95,10 +95,12 @@ void NearList::build(Motion* m, double skin, ThreadPool* pool) {
     if (pool && pool->size() > 1 && bins >= 2 * pool->size()) {
         sort_into_bins_split(m, bins, *pool);
         list_pairs_split(bins, cut * cut, *pool);
+        if (walled_[0] || walled_[1]) drop_walled_images();
         derive_partners_split(*pool);
     } else {
         sort_into_bins(m, bins);
         list_pairs(bins, cut * cut);
+        if (walled_[0] || walled_[1]) drop_walled_images();
         derive_partners();
     }
     in_use_ = true;
@@ -230,6 +232,22 @@ void NearList::list_pairs_split(int32_t bins, double cut2, ThreadPool& pool) {
         std::copy_n(part_pairs_[k].begin(), counts[k], pairs_.begin() + static_cast<std::ptrdiff_t>(at[k]));
         std::copy_n(part_images_[k].begin(), counts[k], images_.begin() + static_cast<std::ptrdiff_t>(at[k]));
     });
+}
+
+// Between walls: the scan's pairs at an image across a walled axis removed
+// (the cell grid has none), the rest kept in their order. The scan itself
+// stays the periodic scenes' own.
+void NearList::drop_walled_images() {
+    size_t kept = 0;
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+        const Vec& s = images_[k];
+        if ((walled_[0] && s[0] != 0.0) || (walled_[1] && s[1] != 0.0)) continue;
+        pairs_[kept] = pairs_[k];
+        images_[kept] = s;
+        ++kept;
+    }
+    pairs_.resize(kept);
+    images_.resize(kept);
 }
 
 // Each disk's partners (start_, adj_), by a counting sort of the pairs.

@@ -13,7 +13,11 @@
 // speed x span more in the coming window if no disk gets faster than
 // `speed` (the engine leaves the list when a collision makes one faster
 // than too_fast allows); so the pair cannot close the gap while
-// 2 (reach + speed span) < skin.
+// 2 (reach + speed span) < skin. Between fixed flat walls the same holds:
+// a disk's displacement is at most its path's length, however it bounces,
+// and only a rough wall can make it faster (noted as a collision's speed).
+// Under gravity it would not as it stands (speeds grow between events, and
+// the records hold the epoch's velocities): such scenes keep no list.
 #pragma once
 
 #include <algorithm>
@@ -54,6 +58,13 @@ public:
     // into (the order of the pairs, never which). Both are 1 but in tests.
     NearList(int32_t n, double box_length, double diameter, bool enabled, double cap_scale = 1.0,
              double bin_scale = 1.0);
+
+    // Walled axes (engine/boundary.hpp): no pair is listed at an image
+    // across them (the cell grid's set_walls).
+    void set_walls(bool x, bool y) {
+        walled_[0] = x;
+        walled_[1] = y;
+    }
 
     bool enabled() const { return enabled_; }
     bool in_use() const { return in_use_; }
@@ -108,7 +119,9 @@ public:
     const int32_t* partners_end(int32_t i) const { return adj_.data() + start_[static_cast<size_t>(i) + 1]; }
     // The periodic shift (0 or -+L per axis) that takes a difference of two
     // positions to its nearest image: positions inside the box, or (in use)
-    // within half a skin of where they were wrapped into it.
+    // within half a skin of where they were wrapped into it. Along a walled
+    // axis it is 0 for every listed pair with no test: listed partners stay
+    // closer than sigma + 2 skin < L / 2 (choose_skin keeps L >= 3 (sigma + skin)).
     Vec nearest_shift(const Vec& d) const {
         const double half = 0.5 * length_;
         Vec s;
@@ -121,6 +134,7 @@ private:
     void sort_into_bins(Motion* m, int32_t bins);
     void list_pairs(int32_t bins, double cut2);
     void list_pairs_split(int32_t bins, double cut2, ThreadPool& pool);
+    void drop_walled_images();
     void list_rows(int32_t row0, int32_t row1, int32_t bins, double cut2, std::vector<Pair>& out_pairs,
                    std::vector<Vec>& out_images, size_t& count) const;
     void derive_partners();
@@ -133,6 +147,7 @@ private:
     double diameter_;
     double area_fraction_;
     bool enabled_;
+    bool walled_[kDim] = {false, false};
     double cap_scale_;
     double bin_scale_;
     bool in_use_ = false;
