@@ -251,10 +251,13 @@ def test_a_missing_library_is_a_clear_import_error(tmp_path):
 
 
 def test_set_threads_keeps_the_trajectory():
-    """A simulation large enough for its kicks to split (20000 disks: 8192
-    per thread) run on 2 threads from the start, and one switched to 3
-    midway, give the one thread's positions, velocities and statistics bit
-    for bit; counts outside [1, 256] and non-integers are refused."""
+    """The binding's set_threads: 20000 disks run on 2 threads from the
+    start, and switched to 3 midway, give the one thread's positions,
+    velocities and statistics bit for bit; counts outside [1, 256] and
+    non-integers are refused. (20000 disks are below the library's floor of
+    2^15 disks per thread, so the passes run serial here: that the split
+    passes keep the bits is tested in C, test_threads, test_threads_engine
+    and checksum_split, which force or reach the split.)"""
     cfg = dict(n_particles=20000, box_length=4.42, seed=5)
     with gg.Sim(**cfg) as one, gg.Sim(**cfg) as two, gg.Sim(**cfg) as switched:
         two.set_threads(2)

@@ -315,9 +315,12 @@ fn power_law_fit_is_exact_on_exact_data() {
     assert_eq!(fit_power_law(&x, &y, Some(&err)).unwrap().params.len(), 2);
 }
 
-// 20000 disks (8192 per thread: the kicks split) on 2 threads from the start
-// and on 3 from midway give the one thread's state bit for bit; counts
-// outside [1, 256] are refused with the library's status.
+// The binding's set_threads: 20000 disks on 2 threads from the start and on
+// 3 from midway give the one thread's state bit for bit; counts outside
+// [1, 256] are refused with the library's status. (20000 disks are below the
+// library's floor of 2^15 disks per thread, so the passes run serial: the
+// split passes' bits are tested in C, test_threads, test_threads_engine and
+// checksum_split, which force or reach the split.)
 #[test]
 fn set_threads_keeps_the_trajectory() {
     let cfg = Config::default().particles(20000).box_length(4.42).seed(5);
