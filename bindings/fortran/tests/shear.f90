@@ -107,8 +107,15 @@ program shear
   msg = ""
   call other%create(c, stat=s, errmsg=msg)
   call check(s == GG_ERR_INVALID_ARGUMENT .and. index(msg, "shear_rate") > 0, "shear with walls refused by name")
-  ! The main program's variables are never finalized.
+  ! The main program's variables are never finalized, nor its arrays freed
+  ! (LeakSanitizer counts them).
   call sim%destroy()
+  if (allocated(xy)) deallocate(xy)
+  if (allocated(v)) deallocate(v)
+  if (allocated(u)) deallocate(u)
+  if (allocated(v1)) deallocate(v1)
+  if (allocated(v2)) deallocate(v2)
+  if (allocated(counts)) deallocate(counts)
   print '(a)', "fortran_shear: all checks passed"
 contains
   !> Equal bit for bit.
