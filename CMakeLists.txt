@@ -72,6 +72,7 @@ set(GG_SOURCES
   src/engine/engine_predict.cpp
   src/engine/engine_state.cpp
   src/engine/engine_threads.cpp
+  src/engine/engine_groups.cpp
   src/engine/engine_walls.cpp
   src/engine/engine_shear.cpp
   src/engine/engine_shear_listed.cpp
@@ -100,7 +101,11 @@ set(GG_SOURCES
   src/measure/tracers.cpp
   src/measure/velocity.cpp
   src/observers/observer_registry.cpp
+  src/parallel/active_set.cpp
+  src/parallel/pair_search.cpp
+  src/parallel/seeded_groups.cpp
   src/parallel/thread_pool.cpp
+  src/parallel/window_groups.cpp
   src/rng/xoshiro_jump.cpp
 )
 

@@ -44,8 +44,9 @@ gg_add_bench(gg_stats_check stats_check.c)
 # bench/vibrated_bed_breaks.py, docs/vibrated_bed.md).
 gg_add_bench(gg_vibrated_bed vibrated_bed.c)
 
-# The groups of a window (src/parallel, not in the library yet) in the
-# driven scenes: sizes, cost, the threaded engine's predicted speed-up.
+# The groups of a window (src/parallel; the shared library hides them, so
+# they are compiled in) in the driven scenes: sizes, cost, the threaded
+# engine's predicted speed-up.
 gg_add_bench(gg_bench_groups bench_groups.cpp)
 target_sources(gg_bench_groups PRIVATE ${PROJECT_SOURCE_DIR}/src/parallel/window_groups.cpp
                ${PROJECT_SOURCE_DIR}/src/parallel/pair_search.cpp ${PROJECT_SOURCE_DIR}/src/parallel/active_set.cpp

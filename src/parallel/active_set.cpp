@@ -29,8 +29,8 @@ DiskBound ActiveSet::of(const WindowDisks& d, int32_t i) const {
     const int32_t k = pos_[at(i)];
     if (k >= 0 && at(k) < bound_.size()) return bound_[at(k)];
     DiskBound b;
-    b.s = std::sqrt(norm2(d.v[i]));
-    b.centre_velocity = d.v[i];
+    b.s = std::sqrt(norm2(d.vel(i)));
+    b.centre_velocity = d.vel(i);
     return b;
 }
 
@@ -57,7 +57,7 @@ void ActiveSet::update_bounds(const WindowDisks& d, UnionFind& uf) {
         }
         const size_t g = at(group[k] = slot_[at(r)]);
         mass[g] += d.m(i);
-        momentum[g] += d.m(i) * d.v[i];
+        momentum[g] += d.m(i) * d.vel(i);
         ++count[g];
     }
     for (int32_t r : roots) slot_[at(r)] = -1;
@@ -68,8 +68,8 @@ void ActiveSet::update_bounds(const WindowDisks& d, UnionFind& uf) {
         const int32_t i = disks_[k];
         const size_t g = at(group[k]);
         const double rot = count[g] > 1 ? d.erot(i) : 0.0;
-        e_int[g] += 0.5 * d.m(i) * norm2(d.v[i] - V[g]) + rot;  // a sum of squares, never a difference
-        e_lab[g] += 0.5 * d.m(i) * norm2(d.v[i]) + rot;
+        e_int[g] += 0.5 * d.m(i) * norm2(d.vel(i) - V[g]) + rot;  // a sum of squares, never a difference
+        e_lab[g] += 0.5 * d.m(i) * norm2(d.vel(i)) + rot;
     }
     bound_.resize(disks_.size());
     for (size_t k = 0; k < disks_.size(); ++k) {

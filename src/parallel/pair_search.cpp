@@ -39,7 +39,7 @@ Binned bin(const WindowDisks& d, int32_t cells) {
     std::vector<int32_t> cell_of(at(d.n));
     b.start.assign(at(cells * cells + 1), 0);
     for (int32_t i = 0; i < d.n; ++i) {
-        const int32_t c = cell_index(d.r[i][0], scale, cells) + cells * cell_index(d.r[i][1], scale, cells);
+        const int32_t c = cell_index(d.pos(i)[0], scale, cells) + cells * cell_index(d.pos(i)[1], scale, cells);
         cell_of[at(i)] = c;
         ++b.start[at(c + 1)];
     }
@@ -50,7 +50,7 @@ Binned bin(const WindowDisks& d, int32_t cells) {
     for (int32_t i = 0; i < d.n; ++i) {
         const int32_t k = fill[at(cell_of[at(i)])]++;
         b.disk[at(k)] = i;
-        b.r[at(k)] = d.r[i];
+        b.r[at(k)] = d.pos(i);
     }
     return b;
 }

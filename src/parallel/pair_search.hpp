@@ -29,9 +29,17 @@ Search search_pairs(const WindowDisks& d, double limit, PairSearch how);
 
 // Each disk's neighbours (CSR: adj[start[i] .. start[i + 1])): every pair
 // with gap <= coverage. coverage -1 when the search gave up (Search::whole).
+// A view of such lists held elsewhere (the engine's near list): start has
+// n + 1 entries.
+struct NeighbourView {
+    const int32_t* start = nullptr;
+    const int32_t* adj = nullptr;
+    double coverage = -1.0;
+};
 struct NeighbourList {
     std::vector<int32_t> start, adj;
     double coverage = -1.0;
+    NeighbourView view() const { return NeighbourView{start.data(), adj.data(), coverage}; }
 };
 NeighbourList neighbours_within(const WindowDisks& d, double coverage);
 

@@ -27,6 +27,7 @@ struct SparseGroups {
     std::vector<int32_t> members;  // group after group, each in disk order; groups in order of their lowest disk
     std::vector<int32_t> start;    // group g: members[start[g] .. start[g + 1])
     int32_t passes = 0;
+    double fastest = 0.0;  // the largest speed bound s_i of a grouped disk (0 if none)
     // False if a reach could pass the neighbour list's coverage: then the
     // groups are not known to be valid (form_window_groups, or the window
     // run serially).
@@ -47,15 +48,30 @@ public:
     // seeds: at least every pair of disks that may meet in free flight
     // within tau (free_flight_seeds); near: every pair with gap <= its
     // coverage; fastest: at least every disk's speed.
-    SparseGroups form(const WindowDisks& d, double tau, const std::vector<Seed>& seeds, const NeighbourList& near,
+    SparseGroups form(const WindowDisks& d, double tau, const std::vector<Seed>& seeds, const NeighbourView& near,
                       double fastest);
+    SparseGroups form(const WindowDisks& d, double tau, const std::vector<Seed>& seeds, const NeighbourList& near,
+                      double fastest) {
+        return form(d, tau, seeds, near.view(), fastest);
+    }
 
 private:
-    bool join_pass(const WindowDisks& d, double tau, const NeighbourList& near);
+    bool join_pass(const WindowDisks& d, double tau, const NeighbourView& near, double fastest);
+    void mark_dirty();
+    void prefetch_disk(const WindowDisks& d, int32_t i) const;
+    void prefetch_seeds(const WindowDisks& d, const std::vector<Seed>& seeds, const NeighbourView& near) const;
+    void prefetch_partners(const WindowDisks& d, const NeighbourView& near) const;
     SparseGroups collect();
 
     UnionFind uf_{0};
     ActiveSet active_;
+    // Per disk (all -1 or 0 between formations): a root's group label in
+    // collect; whether a disk's group, or a root's, changed in the last pass.
+    std::vector<int32_t> label_;
+    std::vector<uint8_t> dirty_disk_, dirty_root_;
+    // Scratch: the members a pass visits, the disks it joined others to,
+    // each member's group and the groups' fill positions in collect.
+    std::vector<int32_t> members_, joins_, group_, fill_;
 };
 
 }  // namespace gg::parallel

@@ -50,16 +50,6 @@ int32_t WindowGroups::largest() const {
     return m;
 }
 
-Vec nearest_difference(const WindowDisks& d, int32_t i, int32_t j) {
-    const double L = d.box_length, half = 0.5 * L;
-    Vec dr = d.r[j] - d.r[i];
-    for (int k = 0; k < kDim; ++k) {
-        if (dr[k] > half) dr[k] -= L;
-        else if (dr[k] < -half) dr[k] += L;
-    }
-    return dr;
-}
-
 double pair_gap(const WindowDisks& d, int32_t i, int32_t j) {
     return std::sqrt(norm2(nearest_difference(d, i, j))) - (d.a(i) + d.a(j));
 }
@@ -67,8 +57,8 @@ double pair_gap(const WindowDisks& d, int32_t i, int32_t j) {
 DiskBound disk_bound(const WindowDisks& d, int32_t i, int32_t count, const Vec& V, double e_int, double e_lab) {
     DiskBound b;
     if (count == 1) {  // a lone disk keeps its velocity
-        b.s = std::sqrt(norm2(d.v[i]));
-        b.centre_velocity = d.v[i];
+        b.s = std::sqrt(norm2(d.vel(i)));
+        b.centre_velocity = d.vel(i);
         return b;
     }
     b.alone = false;
@@ -107,7 +97,7 @@ bool may_touch(const WindowDisks& d, const DiskBound& bi, const DiskBound& bj, i
     if (!(gap <= pair_reach(bi, bj, sigma, tau))) return false;
     if (!bi.alone || !bj.alone) return true;
     const double grown = sigma * (1.0 + kReachSlack);
-    return contact_time(nearest_difference(d, i, j), d.v[i], d.v[j], grown * grown) <= tau * (1.0 + kReachSlack);
+    return contact_time(nearest_difference(d, i, j), d.vel(i), d.vel(j), grown * grown) <= tau * (1.0 + kReachSlack);
 }
 
 WindowGroups form_window_groups(const WindowDisks& d, double tau, PairSearch how) {
@@ -116,7 +106,7 @@ WindowGroups form_window_groups(const WindowDisks& d, double tau, PairSearch how
     ActiveSet a;
     a.reset(d.n);
     double lone_fastest = 0.0;
-    for (int32_t i = 0; i < d.n; ++i) lone_fastest = std::max(lone_fastest, norm2(d.v[i]));
+    for (int32_t i = 0; i < d.n; ++i) lone_fastest = std::max(lone_fastest, norm2(d.vel(i)));
     lone_fastest = std::sqrt(lone_fastest);
     const double diameter = largest_diameter(d);
     Search s;

@@ -4,7 +4,7 @@
 // no disk of one group can touch a disk of another, whatever the collisions
 // inside the groups do. The groups' events then commute: each group can be
 // run on its own, in its own time order, and the union of the runs is the
-// serial run. Groundwork for a threaded engine: nothing runs threads yet.
+// serial run (engine/engine_groups.cpp runs them on threads).
 //
 // The bound (docs/parallel.md, "The bound", proves it). For a set G of disks
 // let M, V = P / M be its mass and centre-of-mass velocity, E_int its
@@ -32,6 +32,7 @@
 // them), and repeat until a pass joins nothing.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -47,18 +48,23 @@ inline constexpr int32_t kAllPairsMaxDisks = 4096;
 
 // The disks at the start of a window, by index 0 .. n-1. Positions inside
 // [0, L)^2 (any image will do: distances are taken to the nearest image).
-// Null arrays take the uniform value.
+// Disk i's position and velocity are r[i stride] and v[i stride] (stride 2
+// reads them from the engine's 32-byte records). Null arrays take the
+// uniform value.
 struct WindowDisks {
     int32_t n = 0;
     double box_length = 1.0;
     const Vec* r = nullptr;
     const Vec* v = nullptr;
+    int32_t stride = 1;
     const double* mass = nullptr;
     double uniform_mass = 1.0;
     const double* radius = nullptr;
     double uniform_radius = 0.0;
     double largest_radius = 0.0;  // with `radius`: its largest value if known (else found, O(n))
     const double* rotational_energy = nullptr;  // (1/2) I w^2 per disk, rough disks
+    const Vec& pos(int32_t i) const { return r[static_cast<ptrdiff_t>(i) * stride]; }
+    const Vec& vel(int32_t i) const { return v[static_cast<ptrdiff_t>(i) * stride]; }
     double m(int32_t i) const { return mass ? mass[i] : uniform_mass; }
     double a(int32_t i) const { return radius ? radius[i] : uniform_radius; }
     double erot(int32_t i) const { return rotational_energy ? rotational_energy[i] : 0.0; }
@@ -96,11 +102,20 @@ std::vector<DiskBound> group_bounds(const WindowDisks& d, const std::vector<int3
 double pair_reach(const DiskBound& bi, const DiskBound& bj, double sigma_ij, double tau);
 // Nearest-image gap |r_i - r_j| - (a_i + a_j), and the difference r_j - r_i.
 double pair_gap(const WindowDisks& d, int32_t i, int32_t j);
-Vec nearest_difference(const WindowDisks& d, int32_t i, int32_t j);
 // Whether i and j, in different groups, may touch within tau (above): the
 // partition is valid if no such pair is left.
 bool may_touch(const WindowDisks& d, const DiskBound& bi, const DiskBound& bj, int32_t i, int32_t j, double gap,
                double tau);
+
+inline Vec nearest_difference(const WindowDisks& d, int32_t i, int32_t j) {
+    const double L = d.box_length, half = 0.5 * L;
+    Vec dr = d.pos(j) - d.pos(i);
+    for (int k = 0; k < kDim; ++k) {
+        if (dr[k] > half) dr[k] -= L;
+        else if (dr[k] < -half) dr[k] += L;
+    }
+    return dr;
+}
 
 // The valid partition the fixed point above reaches for a window tau >= 0.
 WindowGroups form_window_groups(const WindowDisks& d, double tau, PairSearch search = PairSearch::Cells);
