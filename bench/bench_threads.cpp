@@ -10,11 +10,13 @@
 // take on dedicated cores from each thread's CPU time.
 //
 //   gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W]
-//                    [--threshold D] [--json FILE] N...
+//                    [--threshold D] [--rotation-off] [--json FILE] N...
 //
 // Defaults: T = 2, P = 200 periods per block, K = 4 blocks of each, W = 200
 // periods before the first block, N = 10000 100000 1000000; D, the disks per
 // thread at which the T-thread blocks split a pass, the engine's own.
+// --rotation-off: the Fig. 1 system without the Deltour-Barrat rotation,
+// whose windows' events run by independent groups (engine_groups.cpp).
 // FILE gets every N's medians, spreads and phases as JSON, the input of
 // bench/parallel_table.py (the tables of docs/parallel.md).
 #include <time.h>
@@ -51,6 +53,7 @@ struct Block {
 // P periods on `threads` threads (split: the split passes, even on one).
 int32_t threshold = -1;  // --threshold, or -1: the engine's
 FILE* json = nullptr;     // --json
+bool rotation_off = false;  // --rotation-off
 bool json_first = true;
 
 Block run_block(gg_sim* sim, int32_t threads, bool split, int periods, double period) {
@@ -69,6 +72,9 @@ Block run_block(gg_sim* sim, int32_t threads, bool split, int periods, double pe
     return b;
 }
 
+// The windows' events by groups: their formation, events and merge.
+double grouped(const gg::Engine::PhaseTimes& t) { return t.group_form + t.group_events + t.group_merge; }
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const size_t n = v.size();
@@ -82,16 +88,21 @@ void json_spread(const char* name, const std::vector<double>& v) {
 }
 
 void json_phases(const char* name, const gg::Engine::PhaseTimes& t, double wall, double unit) {
-    const double rest = wall - (t.kick + t.sums + t.mean + t.scan + t.merge + t.filing + t.list);
+    const double rest = wall - (t.kick + t.sums + t.mean + t.scan + t.merge + t.filing + t.list + grouped(t));
     std::fprintf(json,
                  ", \"%s\": {\"kick\": %.4g, \"sums\": %.4g, \"mean\": %.4g, \"scan\": %.4g, \"merge\": %.4g, "
-                 "\"filing\": %.4g, \"list\": %.4g, \"rest\": %.4g, \"total\": %.4g}",
+                 "\"filing\": %.4g, \"list\": %.4g, \"group_form\": %.4g, \"group_events\": %.4g, "
+                 "\"group_merge\": %.4g, \"windows_grouped\": %lld, \"windows_refused\": %lld, "
+                 "\"windows_undone\": %lld, \"rest\": %.4g, \"total\": %.4g}",
                  name, t.kick * unit, t.sums * unit, t.mean * unit, t.scan * unit, t.merge * unit, t.filing * unit,
-                 t.list * unit, rest * unit, wall * unit);
+                 t.list * unit, t.group_form * unit, t.group_events * unit, t.group_merge * unit,
+                 static_cast<long long>(t.windows_grouped), static_cast<long long>(t.windows_refused),
+                 static_cast<long long>(t.windows_undone), rest * unit, wall * unit);
 }
 
 void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
-    const gg_config c = gg_wide_config(n, 1);
+    gg_config c = gg_wide_config(n, 1);
+    if (rotation_off) c.rotation_max = 0.0;
     gg_sim* sim = nullptr;
     if (gg_sim_create(&c, &sim) != GG_OK) {
         std::fprintf(stderr, "gg_bench_threads: %s\n", gg_last_error());
@@ -132,11 +143,15 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
                 static_cast<long long>(trials), static_cast<long long>(trials_split));
     const auto phases = [&](const char* what, const Block& b) {
         const gg::Engine::PhaseTimes& t = b.phases;
-        const double rest = b.wall - (t.kick + t.sums + t.mean + t.scan + t.merge + t.filing + t.list);
+        const double rest = b.wall - (t.kick + t.sums + t.mean + t.scan + t.merge + t.filing + t.list + grouped(t));
         std::printf("  %s, wall ns/disk/period: kick %.3f, sums %.3f, mean %.3f, predictions' scan %.3f, "
-                    "merge %.3f, filing %.3f, list builds %.3f, events and the rest %.3f; total %.3f\n",
+                    "merge %.3f, filing %.3f, list builds %.3f, groups: forming %.3f, events %.3f, merge %.3f; "
+                    "events and the rest %.3f; total %.3f\n",
                     what, t.kick * unit, t.sums * unit, t.mean * unit, t.scan * unit, t.merge * unit,
-                    t.filing * unit, t.list * unit, rest * unit, b.wall * unit);
+                    t.filing * unit, t.list * unit, t.group_form * unit, t.group_events * unit, t.group_merge * unit,
+                    rest * unit, b.wall * unit);
+        std::printf("    windows by groups %lld, refused %lld, undone %lld\n", static_cast<long long>(t.windows_grouped),
+                    static_cast<long long>(t.windows_refused), static_cast<long long>(t.windows_undone));
         std::printf("    pool runs %lld, %lld of them waking a sleeping worker\n", static_cast<long long>(t.runs),
                     static_cast<long long>(t.wakeups));
         return rest;
@@ -146,11 +161,12 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
     std::printf("  on dedicated cores (CPU critical path, waking aside) ns/disk/period: 1 thread %.3f, %d threads "
                 "%.3f: speed-up %.3f\n",
                 p1.dedicated() * unit, threads, p2.dedicated() * unit, p1.dedicated() / p2.dedicated());
-    // Amdahl from the one-task phases: kick, mean and scan split; the rest
-    // (sums, merge, filing, list builds, events) serial.
+    // Amdahl from the one-task phases: kick, mean, scan and the groups'
+    // events split; the rest (sums, merge, filing, list builds, forming and
+    // merging the groups, the events of windows not run by groups) serial.
     const gg::Engine::PhaseTimes& t = p1.phases;
-    const double par = t.kick + t.mean + t.scan;
-    const double ser = t.sums + t.merge + t.filing + t.list + rest1;
+    const double par = t.kick + t.mean + t.scan + t.group_events;
+    const double ser = t.sums + t.merge + t.filing + t.list + t.group_form + t.group_merge + rest1;
     std::printf("  serial fraction %.3f; Amdahl: S(2) = %.2f, S(16) = %.2f, S(64) = %.2f\n", ser / (par + ser),
                 (par + ser) / (ser + par / 2), (par + ser) / (ser + par / 16), (par + ser) / (ser + par / 64));
     std::fflush(stdout);
@@ -192,6 +208,8 @@ int main(int argc, char** argv) {
             warmup = std::atoi(argv[++a]);
         else if (!std::strcmp(argv[a], "--threshold") && more)
             threshold = std::atoi(argv[++a]);
+        else if (!std::strcmp(argv[a], "--rotation-off"))
+            rotation_off = true;
         else if (!std::strcmp(argv[a], "--json") && more) {
             json = std::fopen(argv[++a], "w");
             if (!json) {
@@ -203,7 +221,7 @@ int main(int argc, char** argv) {
             sizes.push_back(std::atoll(argv[a]));
         else {
             std::fprintf(stderr, "usage: gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W] "
-                                 "[--threshold D] [--json FILE] N...\n");
+                                 "[--threshold D] [--rotation-off] [--json FILE] N...\n");
             return 2;
         }
     }

@@ -107,13 +107,13 @@ gg_add_engine_test(test_engine_guards "unit" 60)
 gg_add_engine_test(test_near_list "unit;physics" 120)
 gg_add_engine_test(test_near_list_walls "unit;physics" 120)
 gg_add_engine_test(test_near_list_shear "unit;physics" 120)
-# The groups of a window (src/parallel, not in the library yet) against the
-# engine's collisions, through the C API.
+# The groups of a window (src/parallel) against the engine's collisions,
+# through the C API.
 gg_add_engine_test(test_window_groups_engine "unit;physics" 120)
-target_sources(test_window_groups_engine PRIVATE ${GG_PARALLEL_SOURCES})
 target_include_directories(test_window_groups_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 gg_add_engine_test(test_kick_pass "unit" 60)
 gg_add_engine_test(test_threads_engine "unit" 120)
+gg_add_engine_test(test_group_windows "unit" 120)
 target_include_directories(test_threads_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gg_add_engine_test(test_saved_state "unit;api" 120)
 

@@ -2,6 +2,7 @@
 // The event loop and what it calls for each event: a collision, a cell
 // crossing (the kick is engine_kick.cpp), and the predictions they make.
 #include "engine/engine.hpp"
+#include "engine/group_window.hpp"
 #include "engine/sheared_block.hpp"
 #include "engine/single_predictions.hpp"
 
@@ -46,6 +47,7 @@ RunResult Engine::start_run(int64_t collision_target, int64_t event_target) {
 
 // A run that ends early: observers get what they have buffered.
 RunResult Engine::finish(RunResult r) {
+    if (threads_) end_timed_period();
     if (sink_) sink_->flush();
     return r;
 }
@@ -135,10 +137,14 @@ RunResult Engine::run_loop(double t_end, int64_t collision_target, int64_t event
             r = process_kick(control);
             if (r == RunResult::NotFinite) non_finite_ = true;
             if (r == RunResult::Done) r = after_kick(control);
+            // With threads, the window's events by independent groups
+            // (engine_groups.cpp), where this loop would run it whole.
+            if (filing_deferred_) GroupedWindow(*this).after_listed_kick(t_end, collision_target, event_target, r, control);
         }
         if (r != RunResult::Done) return finish(r);
         if (control != Control::Continue) break;
     }
+    if (threads_) end_timed_period();
     if (sink_) {
         const Control flushed = sink_->flush();
         if (control == Control::Continue) control = flushed;
@@ -243,17 +249,6 @@ void Engine::resting_contact(int32_t i, int32_t j, double t) {
     ++counters_.roundoff_contacts;
     predict_any<Sized, Shear>(i, t);
     predict_any<Sized, Shear>(j, t);
-}
-
-// The restitution of a collision of i and j at time t. TC model: a disk
-// that collided less than tc ago collides elastically (last_collision_ is
-// empty in scenes without it).
-inline double Engine::restitution_now(int32_t i, int32_t j, double t) {
-    if (last_collision_.empty()) return rule_.restitution;
-    const double tc = params_.model.tc_time;
-    const bool recent = t - last_collision_[i] < tc || t - last_collision_[j] < tc;
-    last_collision_[i] = last_collision_[j] = t;
-    return recent ? 1.0 : rule_.restitution;
 }
 
 // After a collision of i and j: the partner each left approaching (none if

@@ -69,6 +69,7 @@
 namespace gg {
 
 struct SavedState;
+class GroupedWindow;  // engine/group_window.hpp
 
 class Engine {
 public:
@@ -221,7 +222,7 @@ private:
     RunResult process_collision(int32_t i, double t, Control& control);
     template <bool Sized, bool Shear>
     void resting_contact(int32_t i, int32_t j, double t);
-    double restitution_now(int32_t i, int32_t j, double t);
+    double restitution_now(int32_t i, int32_t j, double t);  // single_predictions.hpp
     void note_repeat(int32_t i, int32_t j, bool separating, bool repeat);
     template <class P>
     CollisionDetail detail_of(const Vec (&before)[2], const Vec& vi, const Vec& vj, const Vec& n,
@@ -281,14 +282,17 @@ private:
     std::unique_ptr<Threads, ThreadsDeleter> threads_;
     bool split_kick() const;
     void begin_kick_passes();  // at a kick: whether its passes split
-    void end_kick_passes();    // after its predictions
+    void end_timed_period();   // as a run returns
     double kick_split(Vec& vsum, double& fastest2);
     void subtract_mean(const Vec& mean);
     bool split_scan() const;
     template <bool Sized>
     void scan_listed_split(double t, double horizon, double reach2);
     void file_with_event();
+    void file_listed(const std::vector<int32_t>& with_event);
     void plan_window_timed(double speed, double span);
+    // engine_groups.cpp: a listed window's events by independent groups.
+    friend class GroupedWindow;
     ThreadPool* list_pool();
     void earliest_crossing(int32_t i, double t, Pending& ev) const;
     template <bool Sized, bool Shear>
@@ -487,6 +491,10 @@ private:
     // or a sheared box; kick_extras_: that or gravity (apply_kick's one test).
     bool flow_kick_ = false;
     bool kick_extras_ = false;
+    // Where a window may run by groups (engine_groups.cpp), the listed
+    // kick's predictions leave the calendar unfiled (and say so).
+    bool defer_filing_ = false;
+    bool filing_deferred_ = false;
     double initial_energy_ = 0.0;
     RandomStreams rng_;
     EventSink* sink_ = nullptr;

@@ -6,6 +6,7 @@
 
 #include "common/inline.hpp"
 #include "engine/engine.hpp"
+#include "engine/group_window.hpp"
 #include "engine/kick_pass.hpp"
 
 namespace gg {
@@ -101,11 +102,12 @@ RunResult Engine::process_kick(Control& control) {
         plan_window(speed, span);
     if (near_.in_use()) {
         near_.set_window(span);
+        defer_filing_ = threads_ && GroupedWindow::scene(*this);
         predict_window_listed();
+        defer_filing_ = false;
     } else {
         predict_all();
     }
-    if (threads_) end_kick_passes();
     if (sink_ && sink_->wants_kicks())
         control = sink_->on_kick(KickRecord{now_, counters_.kicks, injected});
     // The speed limit keeps every energy finite; this is the guard of last

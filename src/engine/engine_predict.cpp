@@ -122,9 +122,12 @@ void Engine::predict_window_listed_of() {
             if (c > closing * reach2) continue;
             consider_pair<Sized>(q.i, q.j, dr, t, horizon);
         }
-        calendar_.clear();
-        for (const int32_t i : with_event_) calendar_.set(i, pending_[i].time());
+        if (!defer_filing_) {
+            calendar_.clear();
+            for (const int32_t i : with_event_) calendar_.set(i, pending_[i].time());
+        }
     }
+    filing_deferred_ = defer_filing_;
     touched_in_window_.swap(with_event_);
 }
 

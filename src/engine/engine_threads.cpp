@@ -15,7 +15,7 @@
 //   order, exactly as the serial scan would;
 // - a new near list's search for pairs, over rows of bins
 //   (NearList::build), its pairs concatenated in row order.
-// The events between kicks stay on the calling thread.
+// The events between kicks run by independent groups (engine_groups.cpp).
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -24,10 +24,8 @@
 
 #include "collision/contact_time.hpp"
 #include "engine/engine.hpp"
+#include "engine/engine_threads.hpp"
 #include "engine/kick_pass.hpp"
-#include "engine/split_tuner.hpp"
-#include "parallel/thread_pool.hpp"
-#include "rng/xoshiro_jump.hpp"
 
 namespace gg {
 
@@ -71,24 +69,9 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 }  // namespace
 
-struct Engine::Threads {
-    Threads(int32_t n, bool split)
-        : pool(n), min_disks(split ? 0 : default_min_disks.load()), tuned(!split && default_tuned.load()) {}
-    ThreadPool pool;
-    int32_t min_disks;           // disks per task at which a pass may split (0: always)
-    bool tuned;                  // above min_disks, split where SplitTuner says
-    SplitTuner tuner;
-    bool split_now = false;      // the passes of this kick split
-    bool timing = false;         // the kick's passes are being timed for the tuner
-    std::chrono::steady_clock::time_point kick_start;
-    int32_t chunk_n = -1;        // the disk count `jump` was formed for
-    int32_t chunk = 0;           // disks per range: a multiple of kKickLanes
-    std::unique_ptr<XoshiroJump> jump;  // chunk / 2 steps: one range of every lane
-    std::vector<double> terms;   // gains of the ranges after the first
-    std::vector<double> fastest;  // per range
-    std::vector<std::vector<PairMeeting>> hits;  // per range of pairs
-    PhaseTimes times;
-};
+
+Engine::Threads::Threads(int32_t n, bool split)
+    : pool(n), min_disks(split ? 0 : default_min_disks.load()), tuned(!split && default_tuned.load()) {}
 
 void Engine::ThreadsDeleter::operator()(Threads* t) const { delete t; }
 
@@ -114,20 +97,24 @@ void Engine::set_default_split_threshold(int32_t disks_per_task) {
 }
 
 // Whether this kick's passes split: above the threshold, and (tuned) in the
-// mode the tuner gives this kick, whose passes are then timed.
+// mode the tuner gives this kick. The tuner is given whole periods, kick to
+// kick (the window's events, by groups where the passes split, included),
+// so that it judges what the mode costs in all: the period the last kick
+// opened ends here.
 void Engine::begin_kick_passes() {
     Threads& th = *threads_;
+    const Clock::time_point start = Clock::now();
+    if (th.timing) th.tuner.record(std::chrono::duration<double>(start - th.kick_start).count());
     const bool above = int64_t{params_.n} >= int64_t{th.min_disks} * th.pool.size();
     th.timing = above && th.tuned && th.pool.size() > 1;
     th.split_now = above && (!th.timing || th.tuner.split());
-    if (th.timing) th.kick_start = Clock::now();
+    th.kick_start = start;
 }
 
-void Engine::end_kick_passes() {
-    Threads& th = *threads_;
-    if (!th.timing) return;
-    th.tuner.record(since(th.kick_start));
-    th.timing = false;
+// A run that returns leaves its last period untimed: the host's time
+// between runs is not the mode's.
+void Engine::end_timed_period() {
+    if (threads_) threads_->timing = false;
 }
 
 Engine::PhaseTimes Engine::phase_times() const {
@@ -265,7 +252,7 @@ void Engine::scan_listed_split(double t, double horizon, double reach2) {
     t0 = Clock::now();
     for (const std::vector<PairMeeting>& hits : th.hits) note_meetings(hits.data(), hits.size());
     th.times.merge += since(t0);
-    file_with_event();
+    if (!defer_filing_) file_with_event();
 }
 
 template void Engine::scan_listed_split<true>(double, double, double);
@@ -277,10 +264,13 @@ void Engine::plan_window_timed(double speed, double span) {
     threads_->times.list += since(t0);
 }
 
-void Engine::file_with_event() {
+void Engine::file_with_event() { file_listed(with_event_); }
+
+// Files the disks a listed kick's predictions gave an event.
+void Engine::file_listed(const std::vector<int32_t>& with_event) {
     const Clock::time_point t0 = Clock::now();
     calendar_.clear();
-    for (const int32_t i : with_event_) calendar_.set(i, pending_[i].time());
+    for (const int32_t i : with_event) calendar_.set(i, pending_[i].time());
     threads_->times.filing += since(t0);
 }
 

@@ -20,6 +20,12 @@ struct KickPhaseTimes {
     int64_t runs = 0, wakeups = 0;
     // The tuner's trials (engine/split_tuner.hpp), and those that chose the split.
     int64_t trials = 0, trials_split = 0;
+    // The windows' events by groups (engine/engine_groups.cpp): seconds
+    // forming the groups, running them on the pool, and merging their sums
+    // (or undoing them); the windows run so, and those tried and then run
+    // serially (the formation or its checks refused, or undone), by reason.
+    double group_form = 0.0, group_events = 0.0, group_merge = 0.0;
+    int64_t windows_grouped = 0, windows_refused = 0, windows_undone = 0;
 };
 
 // A listed pair (lower slot first) that meets at tc, before the next kick.

@@ -140,6 +140,9 @@ public:
     // Disk i's partners: [partners_begin(i), partners_end(i)).
     const int32_t* partners_begin(int32_t i) const { return adj_.data() + start_[static_cast<size_t>(i)]; }
     const int32_t* partners_end(int32_t i) const { return adj_.data() + start_[static_cast<size_t>(i) + 1]; }
+    // The same as arrays: disk i's partners are partner_data()[partner_starts()[i] .. partner_starts()[i + 1]).
+    const int32_t* partner_starts() const { return start_.data(); }
+    const int32_t* partner_data() const { return adj_.data(); }
     // The periodic shift (0 or -+L per axis) that takes a difference of two
     // positions to its nearest image: positions inside the box, or (in use)
     // within half a skin of where they were wrapped into it. Along a walled

@@ -3,7 +3,8 @@
 // where they are inlined into the event loop, and by the files of the
 // whole-window predictions): a disk's whole block from the grid, its listed
 // partners, the search for its earliest contact over any visit of
-// neighbours, and a pair's meeting noted in both disks' predictions.
+// neighbours, and a pair's meeting noted in both disks' predictions; and a
+// collision's restitution (engine.cpp and engine_groups.cpp).
 #pragma once
 
 #include <limits>
@@ -115,6 +116,17 @@ GG_ALWAYS_INLINE void Engine::note_pair(int32_t i, int32_t j, double tc) {
     }
     with_event_.push_back(i);
     with_event_.push_back(j);
+}
+
+// The restitution of a collision of i and j at time t. TC model: a disk
+// that collided less than tc ago collides elastically (last_collision_ is
+// empty in scenes without it).
+inline double Engine::restitution_now(int32_t i, int32_t j, double t) {
+    if (last_collision_.empty()) return rule_.restitution;
+    const double tc = params_.model.tc_time;
+    const bool recent = t - last_collision_[i] < tc || t - last_collision_[j] < tc;
+    last_collision_[i] = last_collision_[j] = t;
+    return recent ? 1.0 : rule_.restitution;
 }
 
 template <bool Sized, bool Shear>

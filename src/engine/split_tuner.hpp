@@ -5,10 +5,11 @@
 // cores are shared (the second thread waiting for one) or whose caches the
 // split thrashes, the serial passes can be the faster, and two threads must
 // never run slower than one. Every kEvery kicks a trial runs kSamples kicks
-// of each mode, alternating (serial first); the medians of their passes'
-// wall times choose the mode of the kicks up to the next trial: split only
-// if strictly faster. A trial kick that also builds a near list weighs
-// little in the median of its mode.
+// of each mode, alternating (serial first); the medians of their periods'
+// wall times (kick to kick: the passes and the window's events, by groups
+// where the passes split) choose the mode of the kicks up to the next
+// trial: split only if strictly faster. A trial kick that also builds a
+// near list weighs little in the median of its mode.
 #pragma once
 
 #include <algorithm>
@@ -23,7 +24,7 @@ public:
 
     // The mode of the coming kick.
     bool split() const { return split_; }
-    // The coming kick's passes, in the mode split(), took `seconds`.
+    // The period of the kick made in the mode split() took `seconds`.
     void record(double seconds) {
         const int phase = static_cast<int>(count_ % kEvery);
         if (phase < 2 * kSamples) samples_[phase % 2][phase / 2] = seconds;

@@ -99,6 +99,35 @@ void test_split_runs(void**) {
     }
 }
 
+// The window's events by groups (engine/engine_groups.cpp): with the
+// rotation off, on 2 and 3 threads, most windows run so, and the state is
+// the serial one byte for byte; with the rotation drawn from the shared
+// stream, none does.
+void test_group_windows(void**) {
+    gg::Engine::set_default_split_threshold(4096);
+    gg_config c = wide(20000);
+    c.rotation_max = 0.0;
+    gg_sim* plain = make(c);
+    assert_int_equal(gg_sim_advance_time(plain, 60 * c.kick_period), GG_OK);
+    for (const int32_t threads : {2, 3}) {
+        gg_config ct = c;
+        ct.threads = threads;
+        gg_sim* sim = make(ct);
+        assert_int_equal(gg_sim_advance_time(sim, 60 * c.kick_period), GG_OK);
+        const gg::Engine::PhaseTimes t = sim->engine.phase_times();
+        assert_true(t.windows_grouped >= 50);
+        assert_true(bytes(plain) == bytes(sim));
+        gg_sim_destroy(sim);
+    }
+    gg_sim_destroy(plain);
+    gg_config rot = wide(20000);
+    rot.threads = 2;
+    gg_sim* sim = make(rot);
+    assert_int_equal(gg_sim_advance_time(sim, 20 * c.kick_period), GG_OK);
+    assert_int_equal(sim->engine.phase_times().windows_grouped, 0);
+    gg_sim_destroy(sim);
+}
+
 // The split passes with one task: the serial bits, through the split code.
 void test_split_on_one_thread(void**) {
     const gg_config c = wide(6000 + 2);
@@ -163,6 +192,7 @@ int main() {
         cmocka_unit_test(test_tuned_is_serial),
         cmocka_unit_test(test_split_runs),
         cmocka_unit_test(test_split_on_one_thread),
+        cmocka_unit_test(test_group_windows),
         cmocka_unit_test(test_split_fewer_disks_than_tasks),
         cmocka_unit_test(test_tuner_chooses_the_faster),
     };
