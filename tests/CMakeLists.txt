@@ -65,6 +65,8 @@ gg_add_test(test_gravity "api;physics")
 gg_add_test(test_profile_axis "api;physics")
 gg_add_test(test_vibrating_wall "api;physics;stress")
 gg_add_test(test_sawtooth_wall "api;physics")
+gg_add_test(test_keyed_rotation "api;physics")
+target_compile_definitions(test_keyed_rotation PRIVATE GG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gg_add_test(test_shear "api;physics")
 gg_add_test(test_shear_driven "api;physics")
 gg_add_test(test_vibrated_bed "physics")
@@ -116,6 +118,7 @@ gg_add_engine_test(test_kick_pass "unit" 60)
 gg_add_engine_test(test_threads_engine "unit" 120)
 target_include_directories(test_threads_engine PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gg_add_engine_test(test_saved_state "unit;api" 120)
+gg_add_engine_test(test_keyed_draws "unit;physics" 120)
 
 # gg_checksum's scenes with the kick's split passes forced, on 1, 2 and 4
 # threads: the serial run's bits (bench/checksum_split.cpp). --quick (a

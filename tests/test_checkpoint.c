@@ -114,8 +114,8 @@ static void test_damage_is_refused(void** state) {
 
     /* Another format version, with a consistent checksum: unknown ones, 1
        (written by 0.1.0 and the development builds after it, no longer
-       read), and 2 to 8, whose payloads are laid out otherwise. */
-    const unsigned char versions[] = {10, 0, 1, 2, 3, 4, 5, 6, 7, 8};
+       read), and 2 to 9, whose payloads are laid out otherwise. */
+    const unsigned char versions[] = {11, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
     for (size_t k = 0; k < sizeof versions; ++k) {
         memcpy(bad, buf, (size_t)size);
         bad[8] = versions[k];
@@ -123,7 +123,7 @@ static void test_damage_is_refused(void** state) {
         memcpy(bad + 32, &hv, sizeof hv);
         assert_int_equal(gg_sim_load_buffer(bad, size, &b), GG_ERR_CHECKPOINT);
         assert_null(b);
-        if (versions[k] < 2 || versions[k] > 8) assert_non_null(strstr(gg_last_error(), "version"));
+        if (versions[k] < 2 || versions[k] > 10) assert_non_null(strstr(gg_last_error(), "version"));
     }
 
     /* Crafted payloads (damage with a recomputed checksum): refused or, if

@@ -136,11 +136,11 @@ static void test_reads_format_4_and_continues_as_its_writer(void** state) {
         assert_int_equal(version, 4);
         gg_sim* sim = NULL;
         assert_gg_ok(gg_sim_create_from_buffer(buf, size, &sim));
-        /* Saved again: format 9, the same state. */
+        /* Saved again: format 10, the same state. */
         int64_t size5;
         unsigned char* buf5 = save(sim, &size5);
         memcpy(&version, buf5 + 8, 4);
-        assert_int_equal(version, 9);
+        assert_int_equal(version, 10);
         gg_sim* again = NULL;
         assert_gg_ok(gg_sim_create_from_buffer(buf5, size5, &again));
         assert_true(same_state(sim, again));
@@ -160,7 +160,7 @@ typedef void (*LoadedCheck)(const gg_config* c, int64_t size, int64_t size8);
 
 /* The checkpoint of `format` named want->name (tests/data) loads, `check`
    sees its configuration and the sizes of the file and of its copy saved
-   again (format 9), the copy holds the same state, and the loaded one
+   again (format 10), the copy holds the same state, and the loaded one
    continues to t_end as its writer did, bit for bit. */
 static void reads_and_continues(const Continuation* want, int format, double t_end, LoadedCheck check) {
     char path[512];
@@ -177,7 +177,7 @@ static void reads_and_continues(const Continuation* want, int format, double t_e
     assert_gg_ok(gg_sim_get_config(sim, &c));
     unsigned char* buf8 = save(sim, &size8);
     memcpy(&version, buf8 + 8, 4);
-    assert_int_equal(version, 9);
+    assert_int_equal(version, 10);
     check(&c, size, size8);
     gg_sim* again = NULL;
     assert_gg_ok(gg_sim_create_from_buffer(buf8, size8, &again));
@@ -192,7 +192,7 @@ static void reads_and_continues(const Continuation* want, int format, double t_e
 
 /* Checkpoints of format 6, the last before walls and gravity, written by
    the library of 47d4355 (tests/data/make_checkpoints_format_6.c, which
-   printed this table): each loads, is saved again in format 9 as the same
+   printed this table): each loads, is saved again in format 10 as the same
    state, and continues as its writer did, bit for bit. */
 static const Continuation kFormat6[] = {
     {"driven", 1318, 2000, 0, 2, 0, 365, 0x1.091e9f5ed96ffp-2, 0x806ac1caefdd806dULL},
@@ -215,7 +215,7 @@ static void test_reads_format_6_and_continues_as_its_writer(void** state) {
    vibrating wall; the first 232 bytes of gg_config, no thread count),
    written by the library of 7dd16cd (tests/data/make_checkpoints_format_7.c,
    which printed this table): each loads unsheared on one thread, is saved
-   again in format 9 as the same state, and continues as its writer did,
+   again in format 10 as the same state, and continues as its writer did,
    bit for bit. But the channel: its writer predicted driven scenes
    between walls from the cell grid alone, this library from the near list
    (docs/walls.md, "The algorithm"): the same collisions, stale events and
@@ -232,10 +232,10 @@ static void loaded_walled_unsheared(const gg_config* c, int64_t size, int64_t si
     assert_int_equal(c->boundary_y, GG_BOUNDARY_WALLS);
     assert_int_equal(c->threads, 1);
     assert_true(c->shear_rate == 0.0 && c->wall_tangential_restitution == -1.0);  /* smooth walls */
-    /* shear_rate and wall_tangential_restitution, then the state's shear
-       fields (a time, a cell count, a compensated sum's two parts): the
-       rest as format 7 laid it out */
-    assert_int_equal(size8, size + 8 + 8 + 8 + 8 + 16);
+    /* shear_rate, wall_tangential_restitution, rotation_draws and 4 zero
+       bytes, then the state's shear fields (a time, a cell count, a
+       compensated sum's two parts): the rest as format 7 laid it out */
+    assert_int_equal(size8, size + 8 + 8 + 8 + 8 + 8 + 16);
 }
 
 static void test_reads_format_7_and_continues_as_its_writer(void** state) {

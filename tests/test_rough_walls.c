@@ -337,7 +337,7 @@ static void test_smooth_walls_as_before(void** state) {
 /* A checkpoint of format 8, the last before rough walls, written by the
    library of 9ad607e (tests/data/make_checkpoint_format_8.c, which printed
    the numbers): a bed of rough disks between smooth walls loads with
-   beta_w = -1, is saved again in format 9, and continues from t = 1 to 2
+   beta_w = -1, is saved again in format 10, and continues from t = 1 to 2
    as its writer did, bit for bit (spins included). */
 static void test_reads_format_8(void** state) {
     (void)state;
@@ -347,7 +347,7 @@ static void test_reads_format_8(void** state) {
     c.struct_size = sizeof c;
     assert_gg_ok(gg_sim_get_config(sim, &c));
     assert_true(c.wall_tangential_restitution == -1.0 && c.boundary_y == GG_BOUNDARY_WALLS);
-    gg_sim* copy = checkpoint_copy(sim);  /* format 9 */
+    gg_sim* copy = checkpoint_copy(sim);  /* format 10 */
     assert_gg_ok(gg_sim_advance_until(sim, 2.0));
     assert_gg_ok(gg_sim_advance_until(copy, 2.0));
     assert_same_trajectory(sim, copy);

@@ -197,9 +197,6 @@ static void test_refusals(void** state) {
         assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "threads");
     }
     c.threads = 2;
-    c.reserved3 = 1;
-    assert_create_refused(&c, GG_ERR_INVALID_ARGUMENT, "reserved3");
-    c.reserved3 = 0;
     gg_sim* sim = create_sim(&c);
     for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
         assert_int_equal(gg_sim_set_threads(sim, bad[k]), GG_ERR_OUT_OF_RANGE);

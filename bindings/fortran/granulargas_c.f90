@@ -37,6 +37,7 @@ module granulargas_c
   ! ---- configuration enums --------------------------------------------------
   integer(c_int32_t), parameter, public :: GG_ROTATION_ROTATE_ANYWAY = 0, GG_ROTATION_RESAMPLE = 1, &
     GG_ROTATION_SKIP = 2
+  integer(c_int32_t), parameter, public :: GG_ROTATION_DRAWS_STREAM = 0, GG_ROTATION_DRAWS_KEYED = 1
   integer(c_int32_t), parameter, public :: GG_DRIVE_NONE = 0, GG_DRIVE_PERIODIC = 1, &
     GG_DRIVE_POISSON = 2, GG_DRIVE_THERMOSTAT = 3
   integer(c_int32_t), parameter, public :: GG_KICK_UNIFORM = 0, GG_KICK_GAUSSIAN = 1
@@ -87,7 +88,7 @@ module granulargas_c
     real(c_double) :: wall_restitution = 0, wall_elastic_speed = 0, gravity_x = 0, gravity_y = 0
     integer(c_int32_t) :: vibrating_wall = 0, vibration_path = 0
     real(c_double) :: vibration_amplitude = 0, vibration_frequency = 0, vibration_phase = 0
-    integer(c_int32_t) :: threads = 0, reserved3 = 0
+    integer(c_int32_t) :: threads = 0, rotation_draws = 0
     real(c_double) :: shear_rate = 0
     real(c_double) :: wall_tangential_restitution = 0
   end type

@@ -255,6 +255,23 @@ enum gg_rotation_policy {
     GG_ROTATION_SKIP = 2
 };
 
+/** Where the Deltour-Barrat angles come from (gg_config::rotation_draws).
+ *  Since 0.4. See docs/model.md, "Where the angles come from". */
+enum gg_rotation_draws {
+    /** One random stream of the seed, drawn in the order the collisions are
+     *  processed (the default, and every earlier version's trajectory bit
+     *  for bit). */
+    GG_ROTATION_DRAWS_STREAM = 0,
+    /** Each collision's angles (the first, and GG_ROTATION_RESAMPLE's second)
+     *  are a function of the seed, the two disks' ids and the collision time
+     *  alone, independent of the order events are processed in (so that
+     *  collisions of disjoint groups of disks may be processed in any order
+     *  and give the same trajectory). A different trajectory from
+     *  GG_ROTATION_DRAWS_STREAM for the same seed; statistically the same
+     *  gas: the same uniform law of the angle and the same policies. */
+    GG_ROTATION_DRAWS_KEYED = 1
+};
+
 /** When energy is injected. */
 enum gg_drive_kind {
     GG_DRIVE_NONE = 0,     /**< No driving: a free (cooling or elastic) gas. */
@@ -471,7 +488,10 @@ typedef struct gg_config {
                                  thread). A process that forks must not use such a simulation in
                                  the child (its threads stay in the parent). Default 1 (no thread
                                  is started). Since 0.4. */
-    int32_t reserved3;      /**< Must be 0. Since 0.4. */
+    int32_t rotation_draws; /**< A ::gg_rotation_draws: where the rotation angles come from
+                                 (another value: GG_ERR_OUT_OF_RANGE). Fixed at creation
+                                 (gg_sim_set_collision_model() keeps it) and kept by
+                                 checkpoints. Default GG_ROTATION_DRAWS_STREAM. Since 0.4. */
     double shear_rate;      /**< gamma_dot >= 0, 1 / time: Lees-Edwards boundaries (uniform shear
                                  flow u_x = gamma_dot (y - L/2)); the image of the box above it
                                  slides at +gamma_dot L along x. 0 (the default) is the periodic
@@ -991,7 +1011,8 @@ GG_API gg_status gg_sim_get_collision_model(const gg_sim* sim, gg_collision_mode
  *        run: restitution, rotation, rotation policy, TC model (for example
  *        to leave an inelastic collapse by switching on the rotation or the
  *        TC model). Positions, velocities, clocks, counters and random
- *        streams stay; gg_sim_get_config() and checkpoints report the new
+ *        streams stay, and so does gg_config::rotation_draws (fixed at
+ *        creation); gg_sim_get_config() and checkpoints report the new
  *        model. When the TC model is switched on, no earlier collision
  *        counts as recent. Ends a collapse: the collapse watch starts
  *        afresh. Measurements keep the parameters they were created with.

@@ -107,7 +107,7 @@ static_assert(offsetof(gg_stats, rotational_energy) == 120, "gg_stats of 0.2 end
 static_assert(offsetof(gg_config, tangential_restitution) == 128, "gg_config of 0.1 ends at tc_time");
 static_assert(offsetof(gg_config, boundary_x) == 160, "gg_config of 0.3 ends at inertia");
 static_assert(offsetof(gg_config, threads) == kConfigSizeWalls, "gg_config's walls end at vibration_phase");
-static_assert(offsetof(gg_config, shear_rate) == kConfigSizeThreads, "gg_config's threads end at reserved3");
+static_assert(offsetof(gg_config, shear_rate) == kConfigSizeThreads, "gg_config's threads end at rotation_draws");
 static_assert(offsetof(gg_config, wall_tangential_restitution) == kConfigSizeShear, "gg_config's shear ends at shear_rate");
 static_assert(offsetof(gg_wall_event, tangential_velocity_before) == 88, "gg_wall_event of 88 bytes ends at energy_injected");
 static_assert(offsetof(gg_stats, wall_collisions) == 128, "gg_stats of 0.3 ends at rotational_energy");

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "checkpoint/checkpoint_format.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <string>
@@ -36,23 +37,27 @@ constexpr size_t kConfigBytesBefore6 = 128;
 // thread count, which is no part of a simulation's state (it does not
 // change the trajectory); format 8 those bytes, then shear_rate (which
 // does), and the struct_size of the two (240); format 9 also
-// wall_tangential_restitution (248).
+// wall_tangential_restitution (248); format 10 also rotation_draws (which
+// changes the trajectory, unlike the thread count beside it) and 4 zero
+// bytes (256).
 constexpr size_t kConfigBytes6 = 160;
 constexpr size_t kConfigBytes7 = offsetof(gg_config, threads);
 constexpr size_t kConfigBytes8 = kConfigBytes7 + sizeof(double);
 constexpr size_t kConfigBytes9 = kConfigBytes8 + sizeof(double);
+constexpr size_t kConfigBytes10 = kConfigBytes9 + 2 * sizeof(int32_t);
 static_assert(offsetof(gg_config, wall_tangential_restitution) + sizeof(double) == sizeof(gg_config) &&
                   offsetof(gg_config, shear_rate) + sizeof(double) == offsetof(gg_config, wall_tangential_restitution),
-              "format 9 stores the fields before threads, shear_rate and wall_tangential_restitution, the last");
+              "format 10 stores the fields before threads, shear_rate and wall_tangential_restitution, the last");
 struct StoredConfig {
-    unsigned char bytes[kConfigBytes9];
+    unsigned char bytes[kConfigBytes10];
 };
-// The bytes format 9 stores, their struct_size theirs.
+// The bytes format 10 stores, their struct_size theirs.
 StoredConfig stored_config(gg_config c) {
-    c.struct_size = kConfigBytes9;
-    StoredConfig s;
+    c.struct_size = kConfigBytes10;
+    StoredConfig s{};
     std::memcpy(s.bytes, &c, kConfigBytes7);
     std::memcpy(s.bytes + kConfigBytes7, &c.shear_rate, 2 * sizeof(double));
+    std::memcpy(s.bytes + kConfigBytes9, &c.rotation_draws, sizeof(int32_t));
     return s;
 }
 
@@ -134,7 +139,8 @@ Failure read_checkpoint_header(const unsigned char* data, size_t size, const gg_
         return fail(GG_ERR_CHECKPOINT, "checkpoint written by library version " + version_string(writer) +
                                            ", not a " + std::to_string(GG_VERSION_MAJOR) +
                                            ".x version (this library is " GG_VERSION_STRING ")");
-    const size_t config_bytes = version >= 9   ? kConfigBytes9
+    const size_t config_bytes = version >= 10  ? kConfigBytes10
+                                : version >= 9 ? kConfigBytes9
                                 : version >= 8 ? kConfigBytes8
                                 : version >= 7 ? kConfigBytes7
                                 : version >= 6 ? kConfigBytes6
@@ -149,7 +155,15 @@ Failure read_checkpoint_header(const unsigned char* data, size_t size, const gg_
     config = defaults;
     std::memcpy(&config, body, version >= 8 ? kConfigBytes7 : config_bytes);
     // shear_rate (format 8) and wall_tangential_restitution (9) follow, adjacent in gg_config too.
-    if (version >= 8) std::memcpy(&config.shear_rate, body + kConfigBytes7, config_bytes - kConfigBytes7);
+    if (version >= 8)
+        std::memcpy(&config.shear_rate, body + kConfigBytes7, std::min(config_bytes, kConfigBytes9) - kConfigBytes7);
+    // rotation_draws (10) then 4 zero bytes; older formats load as GG_ROTATION_DRAWS_STREAM (the defaults').
+    if (version >= 10) {
+        std::memcpy(&config.rotation_draws, body + kConfigBytes9, sizeof(int32_t));
+        int32_t zero = 0;
+        std::memcpy(&zero, body + kConfigBytes9 + sizeof(int32_t), sizeof zero);
+        if (zero != 0) return fail(GG_ERR_CHECKPOINT, "checkpoint configuration: reserved bytes set");
+    }
     config.struct_size = sizeof(gg_config);
     rest = body + config_bytes;
     rest_size = payload - config_bytes;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The checkpoint format, version 9 (versions 2 to 8 are read too):
+// The checkpoint format, version 10 (versions 2 to 9 are read too):
 //
 //   offset  size  field
 //        0     8  magic "GGCKPT\r\n" (the CR LF catches text-mode transfers)
@@ -11,9 +11,11 @@
 //       24     8  payload size in bytes
 //       32     8  FNV-1a 64 of bytes 0..31 followed by the payload
 //       40     -  payload: gg_config as returned by gg_sim_get_config
-//                 without its thread count (threads, reserved3): its first
-//                 232 bytes, then shear_rate and wall_tangential_restitution,
-//                 248 bytes with struct_size 248; without the last (smooth
+//                 without its thread count (threads): its first 232 bytes,
+//                 then shear_rate, wall_tangential_restitution,
+//                 rotation_draws and 4 zero bytes, 256 bytes with
+//                 struct_size 256; without the last two (rotation_draws
+//                 STREAM), 248 bytes, in format 9; without the last (smooth
 //                 walls), 240 bytes, in format 8; the first 232 bytes alone,
 //                 with the walls, in format 7; 160, the layout of 0.3, in
 //                 format 6; 128, the layout of 0.1 and 0.2, in formats 2 to 5),
@@ -36,7 +38,7 @@
 
 namespace gg {
 
-inline constexpr uint32_t kCheckpointVersion = 9;
+inline constexpr uint32_t kCheckpointVersion = 10;
 inline constexpr uint32_t kOldestCheckpointVersion = 2;
 inline constexpr size_t kCheckpointHeaderSize = 40;
 

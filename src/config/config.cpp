@@ -128,7 +128,7 @@ Failure check_enums(const gg_config& c) {
     const FieldCheck check{"config.", f};
     if (check.bad_enum("drive", c.drive, 4) || check.bad_enum("kick_distribution", c.kick_distribution, 2) ||
         check.bad_enum("com_policy", c.com_policy, 2) || check.bad_enum("init_positions", c.init_positions, 4) ||
-        check.bad_enum("init_velocities", c.init_velocities, 2))
+        check.bad_enum("init_velocities", c.init_velocities, 2) || check.bad_enum("rotation_draws", c.rotation_draws, 2))
         return f;
     return ok();
 }
@@ -420,7 +420,6 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     if (!f.failed()) f = check_drive_and_start(c, shape, sigma);
     if (!f.failed()) f = check_boundary(c, shape, sigma);
     if (!f.failed()) f = check_threads(c.threads, "config.threads");
-    if (!f.failed() && c.reserved3 != 0) f = fail(GG_ERR_INVALID_ARGUMENT, "config.reserved3 must be 0", "reserved3");
     if (f.failed()) return f;
     p.n = static_cast<int32_t>(c.n_particles);
     p.box_length = c.box_length;
@@ -451,6 +450,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     p.boundary.sawtooth = c.vibration_path == GG_VIBRATION_SAWTOOTH;
     p.boundary.shear_rate = c.shear_rate;
     p.boundary.wall_tangential_restitution = c.wall_tangential_restitution;
+    p.keyed_rotation = c.rotation_draws == GG_ROTATION_DRAWS_KEYED;
     init.positions = c.init_positions;
     init.velocities = c.init_velocities;
     init.kT = c.init_kT;
@@ -490,6 +490,7 @@ void describe_config(const EngineParams& p, const InitSpec& init, gg_config& out
     out.vibration_path = b.sawtooth ? GG_VIBRATION_SAWTOOTH : GG_VIBRATION_SINE;
     out.shear_rate = b.shear_rate;
     out.wall_tangential_restitution = b.wall_tangential_restitution;
+    out.rotation_draws = p.keyed_rotation ? GG_ROTATION_DRAWS_KEYED : GG_ROTATION_DRAWS_STREAM;
 }
 
 }  // namespace gg

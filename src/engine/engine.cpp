@@ -328,6 +328,9 @@ GG_ALWAYS_INLINE RunResult Engine::process_collision(int32_t i, double t, Contro
             return RunResult::LawFailed;
         }
         R = general.restitution;
+    } else if (rule_.rotation_max > 0.0 && keyed_rotation_) {
+        Xoshiro256pp keyed = keyed_rotation(i, j, t);
+        out = rule_.apply(a.v, b.v, n, keyed, R);
     } else {
         out = rule_.rotation_max > 0.0 ? rule_.apply(a.v, b.v, n, rng_.rotation, R) : rule_.reflect(a.v, b.v, n, R);
     }

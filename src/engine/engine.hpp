@@ -63,6 +63,7 @@
 #include "engine/pending_event.hpp"
 #include "geometry/cell_grid.hpp"
 #include "geometry/vec.hpp"
+#include "rng/keyed_stream.hpp"
 #include "rng/xoshiro256pp.hpp"
 #include "species/species.hpp"
 
@@ -120,6 +121,19 @@ public:
     // counters().collisions.
     int64_t repeat_collisions() const { return repeat_collisions_; }
     RandomStreams& streams() { return rng_; }
+    // gg_config::rotation_draws = GG_ROTATION_DRAWS_KEYED: the generator
+    // the collision of slots i and j at time t draws its angles from, a
+    // function of the seed, the disks' ids (not slots: renumbering keeps
+    // it), t and their velocities (motion_, as the rule is about to see
+    // them) alone (rng/keyed_stream.hpp).
+    bool keyed_rotation() const { return keyed_rotation_; }
+    Xoshiro256pp keyed_rotation(int32_t i, int32_t j, double t) const {
+        const int32_t a = id_of_[static_cast<size_t>(i)], b = id_of_[static_cast<size_t>(j)];
+        const Vec& va = motion_[static_cast<size_t>(a < b ? i : j)].v;
+        const Vec& vb = motion_[static_cast<size_t>(a < b ? j : i)].v;
+        const double v[4] = {va[0], va[1], vb[0], vb[1]};
+        return keyed_stream(rotation_key_, a < b ? a : b, a < b ? b : a, t, v);
+    }
 
     // Replaces the state. Positions must lie in [0, L); the caller validates.
     void set_positions(const std::vector<Vec>& r);
@@ -489,6 +503,10 @@ private:
     bool kick_extras_ = false;
     double initial_energy_ = 0.0;
     RandomStreams rng_;
+    // Rotation angles keyed by collision rather than drawn from
+    // rng_.rotation in event order (keyed_rotation()), and their key.
+    bool keyed_rotation_;
+    uint64_t rotation_key_;
     EventSink* sink_ = nullptr;
     // Set by request_stop() from any thread, read once per event by run().
     std::atomic<bool> stop_requested_{false};

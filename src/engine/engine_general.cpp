@@ -101,7 +101,9 @@ bool Engine::collide_general(int32_t i, int32_t j, double t, const Vec& n, Colli
     d.species_j = kinds_.species(j);
     d.wi_before = wi ? *wi : 0.0;
     d.wj_before = wj ? *wj : 0.0;
-    out = general_rule_.apply(motion_[i].v, motion_[j].v, wi, wj, n, pair, e, beta, rng_.rotation,
+    Xoshiro256pp keyed;
+    Xoshiro256pp& angles = keyed_rotation_ ? (keyed = keyed_rotation(i, j, t)) : rng_.rotation;
+    out = general_rule_.apply(motion_[i].v, motion_[j].v, wi, wj, n, pair, e, beta, angles,
                               d.contact_tangential_speed);
     d.wi_after = wi ? *wi : 0.0;
     d.wj_after = wj ? *wj : 0.0;

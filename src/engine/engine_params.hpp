@@ -46,6 +46,7 @@ struct EngineParams {
     double inertia = 0.5;   // q = I / (m r^2) of every disk (a mixture's are its species')
     SpeciesTable mixture;   // empty: every disk alike
     Boundary boundary;      // periodic, g = 0 by default (engine/boundary.hpp)
+    bool keyed_rotation = false;  // gg_config::rotation_draws == GG_ROTATION_DRAWS_KEYED
 };
 
 // The TC model changes a collision only if some collisions are inelastic;

@@ -56,7 +56,9 @@ Engine::Engine(const EngineParams& p)
       last_collision_(uses_tc_model(p) ? static_cast<size_t>(p.n) : 0, -std::numeric_limits<double>::infinity()),
       approaching_partner_(tracks_repeats(p) ? static_cast<size_t>(p.n) : 0, -1),
       collapse_limit_(std::max<int64_t>(100000, 100 * static_cast<int64_t>(p.n))),
-      rng_(p.seed) {
+      rng_(p.seed),
+      keyed_rotation_(p.keyed_rotation),
+      rotation_key_(rotation_key(p.seed)) {
     walls_.bounded = p.boundary.bounded();
     walls_.gravity = p.boundary.has_gravity();
     grid_.set_walls(p.boundary.walled(0), p.boundary.walled(1));

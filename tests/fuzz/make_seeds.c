@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Writes the initial fuzzing corpora: valid configurations, states and
    checkpoints of small scenes (free and driven, each engine feature on in
-   some: rotation policies, R < 1, the TC model, Poisson and Gaussian kicks,
+   some: rotation policies, keyed rotation draws, R < 1, the TC model, Poisson and Gaussian kicks,
    a free centre of mass), saved mid-run so that the calendar, the cell lists
    and the pending events are non-trivial; and each driven checkpoint again
    with its times forged (the checksum recomputed): the next kick at 1e10 and
@@ -143,6 +143,7 @@ int main(int argc, char** argv) {
         c.rotation_policy = k % 3;
         c.seed = (uint64_t)k;
         if (k == 6) c.tc_time = 1e-4;                /* the TC model */
+        if (k == 3 || k == 5 || k == 13) c.rotation_draws = GG_ROTATION_DRAWS_KEYED; /* keyed angles, each policy */
         if (k == 7) c.kick_distribution = GG_KICK_GAUSSIAN;
         if (k == 8) c.com_policy = GG_COM_FREE;
         if (k >= 9 && k < 12) { /* walls (a channel, a closed box), gravity, a vibrating floor */

@@ -120,6 +120,16 @@ program api
   call sim%create(cfg, stat=stat, errmsg=msg)
   call check(stat == GG_ERR_OUT_OF_RANGE .and. index(msg, "restitution") > 0, "bad config refused: " // trim(msg))
   call check(.not. c_associated(sim%handle), "no handle after a failed create")
+  cfg = gg_default_config()
+  call check(cfg%rotation_draws == GG_ROTATION_DRAWS_STREAM, "the stream's rotation draws by default")
+  cfg%rotation_draws = 2
+  call sim%create(cfg, stat=stat, errmsg=msg)
+  call check(stat == GG_ERR_OUT_OF_RANGE .and. index(msg, "rotation_draws") > 0, "bad draws refused: " // trim(msg))
+  cfg%rotation_draws = GG_ROTATION_DRAWS_KEYED
+  call sim%create(cfg)
+  cfg = sim%config()
+  call check(cfg%rotation_draws == GG_ROTATION_DRAWS_KEYED, "keyed rotation draws read back")
+  call sim%destroy()
 
   cfg = gg_default_config()
   cfg%n_particles = 256

@@ -105,6 +105,8 @@ program layout
     offset(c_loc(v_gg_config%vibration_phase), c_loc(v_gg_config)))
   call expect("gg_config.threads", &
     offset(c_loc(v_gg_config%threads), c_loc(v_gg_config)))
+  call expect("gg_config.rotation_draws", &
+    offset(c_loc(v_gg_config%rotation_draws), c_loc(v_gg_config)))
   call expect("gg_config.shear_rate", &
     offset(c_loc(v_gg_config%shear_rate), c_loc(v_gg_config)))
   call expect("gg_config.wall_tangential_restitution", &

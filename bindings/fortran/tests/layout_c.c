@@ -49,6 +49,7 @@ int64_t gg_test_c_layout(const char* name) {
         {"gg_config.vibration_frequency", offsetof(gg_config, vibration_frequency)},
         {"gg_config.vibration_phase", offsetof(gg_config, vibration_phase)},
         {"gg_config.threads", offsetof(gg_config, threads)},
+        {"gg_config.rotation_draws", offsetof(gg_config, rotation_draws)},
         {"gg_config.shear_rate", offsetof(gg_config, shear_rate)},
         {"gg_config.wall_tangential_restitution", offsetof(gg_config, wall_tangential_restitution)},
         {"gg_stats.energy_injected_walls", offsetof(gg_stats, energy_injected_walls)},

@@ -44,7 +44,7 @@ mutable struct Config
     vibration_frequency::Float64
     vibration_phase::Float64
     threads::Int32
-    reserved3::Int32
+    rotation_draws::Int32
     shear_rate::Float64
     wall_tangential_restitution::Float64
 end

@@ -25,6 +25,10 @@ end
         e
     end
     @test err isa GranularGasError && err.status == GG.GG_ERR_OUT_OF_RANGE && occursin("restitution", err.message)
+    @test_throws GranularGasError Sim(Config(rotation_draws = Int32(2)))
+    keyed = Sim(Config(n_particles = 256, rotation_draws = GG.GG_ROTATION_DRAWS_KEYED))
+    @test config(keyed).rotation_draws == GG.GG_ROTATION_DRAWS_KEYED
+    close(keyed)
     s = Sim(Config(n_particles = 256))
     @test_throws GranularGasError advance_until!(s, -1.0)
     @test !isempty(last_error(s))

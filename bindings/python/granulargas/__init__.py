@@ -19,7 +19,7 @@ restype, the structs, and numpy dtypes of the event records.
 from ._capi import (collision_detail_dtype, collision_dtype, collision_record_dtype, kick_dtype, library_path,
                     sample_dtype, wall_dtype)
 from ._config import (Boundary, CollisionFlags, CollisionModel, ComPolicy, Config, Drive, Fit, Frame, InitPositions,
-                      InitVelocities, KickDistribution, Kind, RestitutionLaw, RotationPolicy, Sample, Stats,
+                      InitVelocities, KickDistribution, Kind, RestitutionLaw, RotationDraws, RotationPolicy, Sample, Stats,
                       VibrationPath, Wall, WallEventFlags, Window)
 from ._errors import (ArgumentTypeError, ArrayLengthError, BusyError, CallbackFailedError, CheckpointError,
                       ClosedError, CollapseError, FieldError, FileError, FitFailedError, GranularGasError,
@@ -49,7 +49,7 @@ __version__ = "0.3.0"
 __all__ = [
     "CONTINUE", "STOP", "Boundary", "CollisionFlags", "CollisionModel", "ComPolicy", "Config", "Drive", "Fit", "Frame",
     "Impact", "InitPositions", "InitVelocities", "KickDistribution", "Kind", "Measure", "Recorder", "Results",
-    "RestitutionLaw", "RotationPolicy", "Sample", "ShearStress", "Sim", "Species", "Stats", "Status", "VibrationPath", "Wall", "WallEventFlags", "Window",
+    "RestitutionLaw", "RotationDraws", "RotationPolicy", "Sample", "ShearStress", "Sim", "Species", "Stats", "Status", "VibrationPath", "Wall", "WallEventFlags", "Window",
     "collision_detail_dtype", "collision_dtype", "collision_record_dtype", "error_for", "fit_collision_rate", "fit_power_law", "kick_dtype",
     "library_path", "sample_dtype", "set_interrupt_handling", "status_string", "version", "wall_dtype",
     "GranularGasError", "ArgumentTypeError", "ArrayLengthError", "BusyError", "CallbackFailedError",

@@ -91,7 +91,7 @@ class gg_config(Structure):
                 ("wall_restitution", c_double), ("wall_elastic_speed", c_double), ("gravity_x", c_double),
                 ("gravity_y", c_double), ("vibrating_wall", c_int32), ("vibration_path", c_int32),
                 ("vibration_amplitude", c_double), ("vibration_frequency", c_double), ("vibration_phase", c_double),
-                ("threads", c_int32), ("reserved3", c_int32), ("shear_rate", c_double),
+                ("threads", c_int32), ("rotation_draws", c_int32), ("shear_rate", c_double),
                 ("wall_tangential_restitution", c_double)]
 
 

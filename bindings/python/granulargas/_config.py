@@ -23,6 +23,15 @@ class RotationPolicy(enum.IntEnum):
     SKIP = 2
 
 
+class RotationDraws(enum.IntEnum):
+    """gg_rotation_draws: where the rotation angles come from: one stream in
+    the order collisions are processed (STREAM), or a function of the seed,
+    the pair's ids and the collision time (KEYED: a different trajectory,
+    statistically the same gas; docs/model.md)."""
+    STREAM = 0
+    KEYED = 1
+
+
 class Drive(enum.IntEnum):
     """gg_drive_kind: when energy is injected."""
     NONE = 0
@@ -236,6 +245,10 @@ class Config:
     vibration_phase = Field[float]("real", "The vibrating wall's phase at t = 0 (radians). Default 0.")
     threads = Field[int]("int32", "Threads the kicks run on, in [1, GG_MAX_THREADS]; the trajectory is the same "
                                 "bits for every count (not kept in checkpoints). Default 1.")
+    rotation_draws = Field[RotationDraws]("enum", "Where the rotation angles come from, a RotationDraws: STREAM, "
+                                                  "or KEYED (by the pair's ids and the collision time, independent "
+                                                  "of the order of events). Fixed at creation. Default STREAM.",
+                                          RotationDraws)
     shear_rate = Field[float]("real", "gamma_dot >= 0 of Lees-Edwards shear (1 / time; docs/shear.md). "
                               "Default 0 (the periodic box).")
     wall_tangential_restitution = Field[float]("real", "beta_w in [-1, 1], the walls' tangential restitution "
@@ -252,7 +265,7 @@ class Config:
     @classmethod
     def fields(cls) -> List[str]:
         """The field names, in the order of the C struct."""
-        return [f for f, _ in C.gg_config._fields_ if f not in ("struct_size", "reserved0", "reserved1", "reserved3")]
+        return [f for f, _ in C.gg_config._fields_ if f not in ("struct_size", "reserved0", "reserved1")]
 
     @classmethod
     def _field(cls, name: str) -> Field:

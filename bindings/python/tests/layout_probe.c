@@ -26,7 +26,7 @@ int main(void) {
     FIELD(gg_config, wall_restitution); FIELD(gg_config, wall_elastic_speed); FIELD(gg_config, gravity_x);
     FIELD(gg_config, gravity_y); FIELD(gg_config, vibrating_wall); FIELD(gg_config, vibration_path);
     FIELD(gg_config, vibration_amplitude); FIELD(gg_config, vibration_frequency); FIELD(gg_config, vibration_phase);
-    FIELD(gg_config, threads); FIELD(gg_config, reserved3);
+    FIELD(gg_config, threads); FIELD(gg_config, rotation_draws);
     FIELD(gg_config, shear_rate);
     FIELD(gg_config, wall_tangential_restitution);
     SIZE(gg_stats);

@@ -158,7 +158,7 @@ def test_reprs_say_what_an_object_is(sim):
 def test_configuration_fields_are_discoverable():
     c = gg.Config()
     fields = gg.Config.fields()
-    assert fields[0] == "n_particles" and "tc_time" in fields and len(fields) == 36
+    assert fields[0] == "n_particles" and "tc_time" in fields and len(fields) == 37
     assert set(fields) <= set(dir(c))
     for f in fields:
         assert getattr(gg.Config, f).__doc__, f

@@ -40,6 +40,22 @@ def test_config_fields_and_enums():
         assert got.diameter == 0.01 and got.area_fraction > 0
 
 
+def test_keyed_rotation_draws_reach_the_library():
+    """RotationDraws: the default stream, keyed read back and a different
+    trajectory of the same seed, reproducible; another value refused by name."""
+    assert gg.Config().rotation_draws is gg.RotationDraws.STREAM
+    runs = []
+    for draws in (gg.RotationDraws.STREAM, gg.RotationDraws.KEYED, gg.RotationDraws.KEYED):
+        with gg.Sim(n_particles=256, restitution=0.5, seed=4, rotation_draws=draws) as s:
+            assert s.config().rotation_draws == draws
+            assert s.advance_time(1.0)
+            runs.append(s.positions().copy())
+    assert not np.array_equal(runs[0], runs[1]) and np.array_equal(runs[1], runs[2])
+    with pytest.raises(gg.GranularGasError) as e:
+        gg.Sim(rotation_draws=2)
+    assert e.value.status == gg.Status.ERR_OUT_OF_RANGE and "rotation_draws" in e.value.message
+
+
 def test_a_bad_configuration_raises_with_the_message():
     with pytest.raises(gg.GranularGasError) as e:
         gg.Sim(restitution=1.5)

@@ -29,6 +29,12 @@ c_enum!(
     RotationPolicy { RotateAnyway = 0, Resample = 1, Skip = 2 }
 );
 c_enum!(
+    /// `gg_rotation_draws`: where the rotation angles come from: one stream in the order
+    /// collisions are processed, or keyed by the pair's ids and the collision time
+    /// (a different trajectory, statistically the same gas).
+    RotationDraws { Stream = 0, Keyed = 1 }
+);
+c_enum!(
     /// `gg_drive_kind`: when energy is injected.
     Drive { None = 0, Periodic = 1, Poisson = 2, Thermostat = 3 }
 );
@@ -212,6 +218,8 @@ impl Config {
         vibrating_wall, get_vibrating_wall, vibrating_wall: Wall;
         /// The vibrating wall's path (default the sine).
         vibration_path, get_vibration_path, vibration_path: VibrationPath;
+        /// Where the rotation angles come from (default the stream; fixed at creation).
+        rotation_draws, get_rotation_draws, rotation_draws: RotationDraws;
     }
 
     /// The disk diameter sigma > 0 (the area fraction is then derived).

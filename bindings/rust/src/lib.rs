@@ -120,7 +120,7 @@ pub use sim_measures::AttachedMeasure;
 
 pub use config::{
     Boundary, CollisionModel, ComPolicy, Config, Drive, Frame, InitPositions, InitVelocities, KickDistribution, Kind,
-    RestitutionLaw, RotationPolicy, VibrationPath, Wall, Window,
+    RestitutionLaw, RotationDraws, RotationPolicy, VibrationPath, Wall, Window,
 };
 pub use error::{status_string, version, version_number, Error, Result, Status};
 pub use fit::{fit_collision_rate, fit_power_law, Fit};

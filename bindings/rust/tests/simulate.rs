@@ -5,7 +5,7 @@
 // checked, a simulation moved to another thread with its observers.
 use granulargas::{
     fit_collision_rate, fit_power_law, CollisionEvent, CollisionObserver, Config, Control, Frame, Kind, Measure,
-    MeasureDef, RotationPolicy, Sim, SimView, Status,
+    MeasureDef, RotationDraws, RotationPolicy, Sim, SimView, Status,
 };
 use std::sync::atomic::{AtomicI64, Ordering};
 use std::sync::Arc;
@@ -25,6 +25,21 @@ fn energy_balance_closes() {
     assert!(sim.validate().unwrap() < 1e-9);
     assert_eq!(sim.positions().unwrap().len(), 512);
     assert_eq!(sim.config().unwrap().get_particles(), 256);
+}
+
+// Keyed rotation draws: read back, another trajectory of the same seed, reproducible.
+#[test]
+fn keyed_rotation_draws_reach_the_library() {
+    assert_eq!(small().get_rotation_draws(), Some(RotationDraws::Stream));
+    let run = |draws: RotationDraws| {
+        let mut sim = Sim::new(&small().rotation_draws(draws)).unwrap();
+        assert_eq!(sim.config().unwrap().get_rotation_draws(), Some(draws));
+        assert!(sim.advance_time(1.0).unwrap());
+        sim.positions().unwrap()
+    };
+    let keyed = run(RotationDraws::Keyed);
+    assert_ne!(run(RotationDraws::Stream), keyed);
+    assert_eq!(run(RotationDraws::Keyed), keyed);
 }
 
 // A struct observer: what it gathers is read back through its typed id.

@@ -45,7 +45,7 @@ pub struct gg_config {
     pub vibration_frequency: f64,
     pub vibration_phase: f64,
     pub threads: i32,
-    pub reserved3: i32,
+    pub rotation_draws: i32,
     pub shear_rate: f64,
     pub wall_tangential_restitution: f64,
 }

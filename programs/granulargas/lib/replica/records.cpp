@@ -122,6 +122,7 @@ nlohmann::ordered_json config_to_json(const gg_config& c) {
         for (const auto& [name, field] : kWallReals) j[name] = c.*field;
     }
     if (c.shear_rate != 0.0) j["shear_rate"] = c.shear_rate;
+    if (c.rotation_draws != GG_ROTATION_DRAWS_STREAM) j["rotation_draws"] = c.rotation_draws;
     return j;
 }
 
@@ -149,6 +150,7 @@ gg_config config_from_json(const nlohmann::ordered_json& j) {
     for (const auto& [name, field] : kWallInts) c.*field = j.value(name, c.*field);
     for (const auto& [name, field] : kWallReals) c.*field = j.value(name, c.*field);
     c.shear_rate = j.value("shear_rate", c.shear_rate);
+    c.rotation_draws = j.value("rotation_draws", c.rotation_draws);
     return c;
 }
 

@@ -28,6 +28,7 @@ std::string config_key(const std::string& field) {
         {"restitution", "system.restitution"},
         {"rotation_max", "system.rotation_max_degrees"},
         {"rotation_policy", "system.rotation_policy"},
+        {"rotation_draws", "system.rotation_draws"},
         {"tc_time", "system.tc_time"},
         {"drive", "drive.kind"},
         {"kick_period", "drive.period"},

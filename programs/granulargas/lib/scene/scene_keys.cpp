@@ -19,6 +19,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 
 const std::vector<std::string> kRotation{"rotate_anyway", "resample", "skip"};
+const std::vector<std::string> kDraws{"stream", "keyed"};  // index = gg_rotation_draws
 // By gg_drive_kind (its index); GG_DRIVE_THERMOSTAT is named, not offered as a choice.
 const std::vector<std::string> kDrive{"none", "periodic", "poisson", "thermostat"};
 const std::vector<std::string> kKick{"uniform", "gaussian"};
@@ -109,6 +110,14 @@ void system_keys(KeyAdder& add) {
             s.config.rotation_policy = static_cast<int32_t>(std::find(kRotation.begin(), kRotation.end(), c) - kRotation.begin());
         },
         [](const Scene& s) { return nlohmann::ordered_json(kRotation.at(static_cast<size_t>(s.config.rotation_policy))); });
+    add("system.rotation_draws", "choice: stream, keyed", "",
+        "Where the rotation angles come from: one stream in the order of the collisions, or keyed by the pair's ids and "
+        "the collision time (a different trajectory, the same gas; docs/model.md).",
+        [](Scene& s, const toml::node& n, const std::string& key) {
+            const std::string c = read_choice(n, key, kDraws);
+            s.config.rotation_draws = static_cast<int32_t>(std::find(kDraws.begin(), kDraws.end(), c) - kDraws.begin());
+        },
+        [](const Scene& s) { return nlohmann::ordered_json(kDraws.at(static_cast<size_t>(s.config.rotation_draws))); });
     add("system.tc_time", "float", "time", "TC model against inelastic collapse: a collision within tc_time of either disk's previous one is elastic; 0 = off.",
         [](Scene& s, const toml::node& n, const std::string& key) { s.config.tc_time = real_in(n, key, 0, kInf, false, true); },
         [](const Scene& s) { return nlohmann::ordered_json(s.config.tc_time); });
