@@ -35,10 +35,12 @@ static unsigned char* checkpoint_of(const gg_sim* sim, int64_t* size) {
 }
 
 /* Offsets in a checkpoint: a 40-byte header, then the payload's gg_config
-   (docs/abi.md, its bytes up to the thread count, then shear_rate and wall_tangential_restitution), the mixture's six tables (each a count, all
-   empty here), then the engine state, whose per-disk records begin after
-   two clocks and a count: position, velocity, time. */
-enum { kPayload = 40, kConfigN = kPayload + 8, kConfigDiameter = kPayload + 24, kState = kPayload + (int)offsetof(gg_config, threads) + 16 + 6 * 8,
+   (docs/abi.md, its bytes up to the thread count, then shear_rate,
+   wall_tangential_restitution, rotation_draws and 4 zero bytes), the
+   mixture's six tables (each a count, all empty here), then the engine
+   state, whose per-disk records begin after two clocks and a count:
+   position, velocity, time. */
+enum { kPayload = 40, kConfigN = kPayload + 8, kConfigDiameter = kPayload + 24, kState = kPayload + (int)offsetof(gg_config, threads) + 24 + 6 * 8,
        kFirstVelocity = kState + 16 + 8 + 16, kWriterVersion = 16 };
 
 static void test_checkpoint_claiming_many_disks(void** state) {

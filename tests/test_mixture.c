@@ -285,7 +285,7 @@ static void test_checkpoint_bitwise(void** state) {
     assert_gg_ok(gg_sim_checkpoint_size(a, &size));
     unsigned char* buf = malloc((size_t)size);
     assert_gg_ok(gg_sim_save_buffer(a, buf, size, NULL));
-    assert_int_equal(buf[8], 9);
+    assert_int_equal(buf[8], 10);
     gg_sim* r = NULL;
     assert_gg_ok(gg_sim_create_from_buffer(buf, size, &r));
     unsigned char* again = malloc((size_t)size);

@@ -263,12 +263,14 @@ enum gg_rotation_draws {
      *  for bit). */
     GG_ROTATION_DRAWS_STREAM = 0,
     /** Each collision's angles (the first, and GG_ROTATION_RESAMPLE's second)
-     *  are a function of the seed, the two disks' ids and the collision time
-     *  alone, independent of the order events are processed in (so that
-     *  collisions of disjoint groups of disks may be processed in any order
-     *  and give the same trajectory). A different trajectory from
-     *  GG_ROTATION_DRAWS_STREAM for the same seed; statistically the same
-     *  gas: the same uniform law of the angle and the same policies. */
+     *  are a function of the seed, the two disks' ids, the collision time
+     *  and the two disks' velocities just before it (which tell apart an
+     *  immediate repeat at the same time) alone, independent of the order
+     *  events are processed in (so that collisions of disjoint groups of
+     *  disks may be processed in any order and give the same trajectory).
+     *  A different trajectory from GG_ROTATION_DRAWS_STREAM for the same
+     *  seed; statistically the same gas: the same uniform law of the angle
+     *  and the same policies. */
     GG_ROTATION_DRAWS_KEYED = 1
 };
 
