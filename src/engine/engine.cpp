@@ -328,11 +328,10 @@ GG_ALWAYS_INLINE RunResult Engine::process_collision(int32_t i, double t, Contro
             return RunResult::LawFailed;
         }
         R = general.restitution;
-    } else if (rule_.rotation_max > 0.0 && keyed_rotation_) {
-        Xoshiro256pp keyed = keyed_rotation(i, j, t);
-        out = rule_.apply(a.v, b.v, n, keyed, R);
+    } else if (rule_.rotation_max > 0.0) {
+        out = keyed_rotation_ ? collide_keyed(i, j, t, n, R) : rule_.apply(a.v, b.v, n, rng_.rotation, R);
     } else {
-        out = rule_.rotation_max > 0.0 ? rule_.apply(a.v, b.v, n, rng_.rotation, R) : rule_.reflect(a.v, b.v, n, R);
+        out = rule_.reflect(a.v, b.v, n, R);
     }
     if constexpr (P::kShear) b.v[0] -= image_vx;
     if (extras) {

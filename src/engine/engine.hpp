@@ -364,6 +364,9 @@ private:
     void file(int32_t i);
     void file_all();
     // engine_general.cpp: the collisions of General and Sized scenes.
+    // The plain rule with keyed rotation draws (engine_general.cpp): out of
+    // the event loop's line, so that the stream's path stays as it was.
+    CollisionRule::Outcome collide_keyed(int32_t i, int32_t j, double t, const Vec& n, double R);
     bool collide_general(int32_t i, int32_t j, double t, const Vec& n, CollisionRule::Outcome& out,
                          GeneralCollision& g);
     bool law_restitution(int32_t i, int32_t j, double t, const Vec& n, double& e, double& beta);

@@ -73,6 +73,13 @@ bool Engine::law_restitution(int32_t i, int32_t j, double t, const Vec& n, doubl
     return false;
 }
 
+// The plain rule's collision of slots i and j at time t along n, R, its
+// angles from the keyed generator of the collision.
+CollisionRule::Outcome Engine::collide_keyed(int32_t i, int32_t j, double t, const Vec& n, double R) {
+    Xoshiro256pp keyed = keyed_rotation(i, j, t);
+    return rule_.apply(motion_[static_cast<size_t>(i)].v, motion_[static_cast<size_t>(j)].v, n, keyed, R);
+}
+
 // The collision of slots i and j at time t along n (touching, approaching):
 // velocities and spins updated by the general rule, the TC model applied
 // after the law. `d` gets the rule's part of the detailed record, every
