@@ -73,6 +73,13 @@ bool Engine::law_restitution(int32_t i, int32_t j, double t, const Vec& n, doubl
     return false;
 }
 
+// The plain rule's collision of slots i and j at time t along n, R, its
+// angles from the keyed generator of the collision.
+CollisionRule::Outcome Engine::collide_keyed(int32_t i, int32_t j, double t, const Vec& n, double R) {
+    Xoshiro256pp keyed = keyed_rotation(i, j, t);
+    return rule_.apply(motion_[static_cast<size_t>(i)].v, motion_[static_cast<size_t>(j)].v, n, keyed, R);
+}
+
 // The collision of slots i and j at time t along n (touching, approaching):
 // velocities and spins updated by the general rule, the TC model applied
 // after the law. `d` gets the rule's part of the detailed record, every
@@ -101,7 +108,9 @@ bool Engine::collide_general(int32_t i, int32_t j, double t, const Vec& n, Colli
     d.species_j = kinds_.species(j);
     d.wi_before = wi ? *wi : 0.0;
     d.wj_before = wj ? *wj : 0.0;
-    out = general_rule_.apply(motion_[i].v, motion_[j].v, wi, wj, n, pair, e, beta, rng_.rotation,
+    Xoshiro256pp keyed;
+    Xoshiro256pp& angles = keyed_rotation_ ? (keyed = keyed_rotation(i, j, t)) : rng_.rotation;
+    out = general_rule_.apply(motion_[i].v, motion_[j].v, wi, wj, n, pair, e, beta, angles,
                               d.contact_tangential_speed);
     d.wi_after = wi ? *wi : 0.0;
     d.wj_after = wj ? *wj : 0.0;
