@@ -4,7 +4,8 @@
  * driven systems run on 1, 2, 3 and 4 threads give the same state bit for
  * bit (every checkpoint byte: positions, velocities, spins, pending events,
  * random streams, counters, energies), in the scenes whose kicks split over
- * the threads (the Fig. 1 system with its box grown, rotation off, rough
+ * the threads (the Fig. 1 system with its box grown, rotation off or its
+ * angles keyed (the windows' events then by groups, too), rough
  * disks, Poisson kicks, the centre of mass left free, the unit box) and in
  * those whose kicks stay serial (Gaussian kicks, a mixture, walls and
  * gravity); the thread count changed mid-run and after loading a
@@ -90,6 +91,14 @@ static void test_rotation_off_odd_n(void** state) {
     s.config.rotation_max = 0.0;
     s.config.restitution = 0.5;
     assert_threads_agree(&s, "rotation off, R = 0.5, N odd");
+}
+
+/* The angles keyed by the collision: the windows' events run by groups. */
+static void test_keyed_angles(void** state) {
+    (void)state;
+    scene s = {wide(n_disks()), NULL};
+    s.config.rotation_draws = GG_ROTATION_DRAWS_KEYED;
+    assert_threads_agree(&s, "Fig. 1, box grown, keyed angles");
 }
 
 static void test_rough(void** state) {
@@ -224,6 +233,7 @@ int main(void) {
         cmocka_unit_test(test_refusals),
         cmocka_unit_test(test_fig1_wide),
         cmocka_unit_test(test_rotation_off_odd_n),
+        cmocka_unit_test(test_keyed_angles),
         cmocka_unit_test(test_rough),
         cmocka_unit_test(test_poisson_free_com),
         cmocka_unit_test(test_unit_box),

@@ -2,40 +2,9 @@
 // The event-driven engine: N hard disks in a periodic box, advanced exactly
 // from one event to the next.
 //
-// The model (docs/model.md). Disks of diameter sigma and mass m move in
-// straight lines between events. Two disks that touch collide by the
-// collision rule (collision/collision_rule.hpp: restitution R, the
-// Deltour-Barrat rotation, the TC model) at the contact time
-// (collision/contact_time.hpp). The drive (drive/drive.hpp) adds a random
-// velocity to every disk at every kick, periodic or Poisson in time, and
-// the centre of mass's velocity is then removed or kept (ComPolicy).
-//
-// The algorithm.
-// - One pending event per disk: its earliest collision candidate and the
-//   time it leaves its cell of the grid (geometry/cell_grid.hpp). The
-//   calendar (calendar/event_calendar.hpp) gives the earliest; at equal
-//   times the lower slot. A prediction records its partner's collision
-//   count and is found stale when it comes due, instead of being deleted.
-// - No prediction reaches past the next kick, which changes every velocity.
-//   A kick moves every disk to the present, kicks it, and predicts afresh
-//   within the new window: in the paper's regime most disks then have no
-//   event before the next kick and are not in the calendar at all.
-// - In driven scenes a kick tests only the pairs of a near list
-//   (engine/near_list.hpp) while the list holds every pair that can meet
-//   before the next kick ("listed"): no cells are kept and no crossings
-//   scheduled then (between fixed walls only wall contacts: listed_wall),
-//   and a disk whose velocity changes is predicted against its listed
-//   partners. Otherwise ("gridded", and always in free scenes)
-//   predictions search the cells around a disk and crossings move disks
-//   between cells.
-// - Stopping (end time, collision count, a stop request) never modifies the
-//   state, so a run split over several calls is bitwise one call.
-//
-// The event loop is run(); a collision is process_collision, a crossing
-// process_crossing, a kick process_kick (engine_kick.cpp).
-//
-// Positions are stored from a shared epoch (engine/motion.hpp), and disks
-// by slot, not by the caller's id (engine/renumber.cpp, "Slots and ids").
+// The model and the algorithm, and where each part lives: README.md in
+// this folder. The event loop is run(); a collision is process_collision,
+// a crossing process_crossing, a kick process_kick (engine_kick.cpp).
 #pragma once
 
 #include <atomic>

@@ -56,11 +56,12 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 // A scene whose listed windows may run by groups: its kick split (the
 // tuner's choice, engine_threads.cpp), equal smooth disks in a periodic
-// box, the angle not drawn from the shared stream.
+// box, the angle not drawn from the shared stream (rotation off, or keyed:
+// gg_config::rotation_draws).
 bool GroupedWindow::scene(const Engine& e_) {
     const Engine::Threads& th = *e_.threads_;
     return th.split_now && th.pool.size() >= 2 && e_.physics_ == Physics::Plain && !e_.walls_.bounded && !e_.shear_.on &&
-           !(e_.rule_.rotation_max > 0.0);
+           (e_.keyed_rotation_ || !(e_.rule_.rotation_max > 0.0));
 }
 
 // This window, by groups: the serial loop would run it whole, from this
@@ -215,8 +216,8 @@ void GroupedWindow::run_group(int32_t k, GroupTally& tally) {
 }
 
 // process_collision's path for this engine's windows by groups (equal disks,
-// periodic box, no observer records, the angle not from the shared stream):
-// the same arithmetic, its shared sums into the tally.
+// periodic box, no observer records, no angle from the shared stream): the
+// same arithmetic, its shared sums into the tally.
 void GroupedWindow::group_collision(int32_t i, double t, int32_t k, GroupTally& tally) {
     const int32_t j = e_.pending_[i].partner;
     // Predictions never pair disks of different groups (group_predict, and
@@ -254,7 +255,10 @@ void GroupedWindow::group_collision(int32_t i, double t, int32_t k, GroupTally& 
     const bool tracks = !e_.approaching_partner_.empty();
     const bool repeat = tracks && e_.approaching_partner_[i] == j && e_.approaching_partner_[j] == i;
     const double R = e_.restitution_now(i, j, t);
-    const CollisionRule::Outcome out = e_.rule_.reflect(a.v, b.v, n, R);
+    // The angle keyed by the collision (rng/keyed_stream.hpp), never the
+    // shared stream (scene() refuses it).
+    const CollisionRule::Outcome out =
+        e_.rule_.rotation_max > 0.0 ? e_.collide_keyed(i, j, t, n, R) : e_.rule_.reflect(a.v, b.v, n, R);
     if (tracks) {
         e_.approaching_partner_[i] = out.separating ? -1 : j;
         e_.approaching_partner_[j] = out.separating ? -1 : i;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The windows' events by independent groups (engine/engine_groups.cpp)
 // against the serial engine, state bit for bit: where the windows run by
-// groups, where the formation is refused (a collision could make a disk too
+// groups (rotation off or keyed by the collision), where the formation is refused (a collision could make a disk too
 // fast for the near list; groups too large or not covered when the kicks
 // are a hundred times the Fig. 1 amplitude), and where a grouped window is
 // undone because the serial loop would have acted inside it (the progress
@@ -112,6 +112,12 @@ void test_grouped_windows(void**) {
         assert_true(t.windows_grouped >= 100);
         assert_int_equal(t.windows_undone, 0);
     }
+    // The Fig. 1 rotation (5 degrees, rotate anyway: repeats tracked), its
+    // angles keyed by the collision (gg_config::rotation_draws).
+    gg::EngineParams keyed = params(16384, 1.0, 0.001);
+    keyed.model.rotation_max = 5.0 * gg::kPi / 180.0;
+    keyed.keyed_rotation = true;
+    assert_true(compare(keyed, 2, 1024, {40, 150}).windows_grouped >= 100);
     // Sticky and denser (R = 0.1, phi = 0.3): larger groups, chains of
     // collisions within a window, dissipations of every size.
     const gg::Engine::PhaseTimes t = compare(params(16384, 1.0, 0.001, 1.0, 0.3, 0.1), 2, 1024, {50, 150});

@@ -102,7 +102,7 @@ void test_split_runs(void**) {
 // The window's events by groups (engine/engine_groups.cpp): with the
 // rotation off, on 2 and 3 threads, most windows run so, and the state is
 // the serial one byte for byte; with the rotation drawn from the shared
-// stream, none does.
+// stream, none does; with its angles keyed by the collision, they do.
 void test_group_windows(void**) {
     gg::Engine::set_default_split_threshold(4096);
     gg_config c = wide(20000);
@@ -125,6 +125,18 @@ void test_group_windows(void**) {
     gg_sim* sim = make(rot);
     assert_int_equal(gg_sim_advance_time(sim, 20 * c.kick_period), GG_OK);
     assert_int_equal(sim->engine.phase_times().windows_grouped, 0);
+    gg_sim_destroy(sim);
+    // The angles keyed by the collision: by groups again.
+    gg_config keyed = wide(20000);
+    keyed.rotation_draws = GG_ROTATION_DRAWS_KEYED;
+    gg_sim* serial = make(keyed);
+    keyed.threads = 2;
+    sim = make(keyed);
+    assert_int_equal(gg_sim_advance_time(serial, 60 * c.kick_period), GG_OK);
+    assert_int_equal(gg_sim_advance_time(sim, 60 * c.kick_period), GG_OK);
+    assert_true(sim->engine.phase_times().windows_grouped >= 50);
+    assert_true(bytes(serial) == bytes(sim));
+    gg_sim_destroy(serial);
     gg_sim_destroy(sim);
 }
 
