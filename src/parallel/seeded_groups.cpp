@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace gg::parallel {
 namespace {
@@ -31,119 +33,175 @@ std::vector<Seed> free_flight_seeds(const WindowDisks& d, double tau, const Neig
     return seeds;
 }
 
+int32_t SeededGrouper::local(int32_t i) {
+    int32_t& k = local_[at(i)];
+    if (k < 0) {
+        k = static_cast<int32_t>(disk_.size());
+        disk_.push_back(i);
+        parent_.push_back(k);
+        dirty_.push_back(1);  // new: its pairs are tested in the next pass
+    }
+    return k;
+}
+
+int32_t SeededGrouper::find(int32_t k) {
+    while (parent_[at(k)] != k) {
+        int32_t& p = parent_[at(k)];
+        p = parent_[at(p)];  // halving
+        k = p;
+    }
+    return k;
+}
+
+// Joins by the lower local index as root (the groups do not depend on it).
+bool SeededGrouper::unite(int32_t a, int32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return false;
+    if (b < a) std::swap(a, b);
+    parent_[at(b)] = a;
+    return true;
+}
+
+DiskBound SeededGrouper::bound_of(const WindowDisks& d, int32_t i) const {
+    const int32_t k = local_[at(i)];
+    if (k >= 0 && at(k) < bounded_) return bound_[at(k)];
+    DiskBound b;
+    b.s = std::sqrt(norm2(d.vel(i)));
+    b.centre_velocity = d.vel(i);
+    return b;
+}
+
+// Every member's bounds under the present groups (parallel/window_groups.hpp,
+// disk_bound); a group's sums in the order its disks came.
+void SeededGrouper::update_bounds(const WindowDisks& d) {
+    const size_t m = disk_.size();
+    mass_.assign(m, 0.0);
+    e_int_.assign(m, 0.0);
+    e_lab_.assign(m, 0.0);
+    momentum_.assign(m, Vec{});
+    count_.assign(m, 0);
+    for (size_t k = 0; k < m; ++k) {
+        const int32_t i = disk_[k];
+        const size_t r = at(find(static_cast<int32_t>(k)));
+        mass_[r] += d.m(i);
+        momentum_[r] += d.m(i) * d.vel(i);
+        ++count_[r];
+    }
+    for (size_t k = 0; k < m; ++k) {
+        const int32_t i = disk_[k];
+        const size_t r = at(find(static_cast<int32_t>(k)));
+        const Vec V = momentum_[r] * (1.0 / mass_[r]);
+        const double rot = count_[r] > 1 ? d.erot(i) : 0.0;
+        e_int_[r] += 0.5 * d.m(i) * norm2(d.vel(i) - V) + rot;  // a sum of squares, never a difference
+        e_lab_[r] += 0.5 * d.m(i) * norm2(d.vel(i)) + rot;
+    }
+    bound_.resize(m);
+    for (size_t k = 0; k < m; ++k) {
+        const size_t r = at(find(static_cast<int32_t>(k)));
+        bound_[k] = disk_bound(d, disk_[k], count_[r], momentum_[r] * (1.0 / mass_[r]), e_int_[r], e_lab_[r]);
+    }
+    bounded_ = m;
+}
+
 // Tests the neighbours of every joined disk; true if it joined any. A
 // neighbour whose gap exceeds what i and the fastest disk could close
-// (every s_j <= `fastest`) is turned away by the gap alone, before its group
-// and bounds are looked up: most are (the reach is a few hundredths of a
-// diameter in the paper's windows, the list's gaps up to its skin). A pair
-// neither of whose groups changed in the last pass has the bounds it had
-// there, where it was not joined: it is not tested again.
+// (every s_j <= `fastest`) is turned away by the distance alone, before its
+// group and bounds are looked up: most are (the reach is a few hundredths
+// of a diameter in the paper's windows, the list's gaps up to its skin). A
+// pair neither of whose groups changed in the last pass has the bounds it
+// had there, where it was not joined: it is not tested again.
 bool SeededGrouper::join_pass(const WindowDisks& d, double tau, const NeighbourView& near, double fastest) {
-    members_ = active_.disks();  // a copy: joins add to it
     joins_.clear();
-    for (int32_t i : members_) {
-        const DiskBound bi = active_.of(d, i);
+    const size_t members = disk_.size();  // joins add to it
+    for (size_t k = 0; k < members; ++k) {
+        const int32_t i = disk_[k];
+        const DiskBound bi = bound_[k];
         if (bi.alone) continue;
-        const bool dirty_i = dirty_disk_[at(i)] != 0;
-        for (int32_t k = near.start[at(i)]; k < near.start[at(i + 1)]; ++k) {
-            const int32_t j = near.adj[at(k)];
-            if (!dirty_i && !dirty_disk_[at(j)]) continue;
+        const bool dirty_i = dirty_[k] != 0;
+        for (int32_t q = near.start[at(i)]; q < near.start[at(i + 1)]; ++q) {
+            const int32_t j = near.adj[at(q)];
+            const int32_t lj = local_[at(j)];
+            if (!dirty_i && !(lj >= 0 && dirty_[at(lj)])) continue;
             const double sigma = d.a(i) + d.a(j);
             const double within = sigma + tau * (bi.s + fastest) * (1.0 + kReachSlack) + kReachSlack * sigma;
             const double dist2 = norm2(nearest_difference(d, i, j));
             if (!(dist2 <= within * within * (1.0 + 1e-12))) continue;
-            if (uf_.find(i) == uf_.find(j)) continue;
-            if (!may_touch(d, bi, active_.of(d, j), i, j, std::sqrt(dist2) - sigma, tau)) continue;
-            active_.add(j);
-            if (uf_.unite(i, j)) joins_.push_back(i);
+            if (lj >= 0 && find(static_cast<int32_t>(k)) == find(lj)) continue;
+            if (!may_touch(d, bi, bound_of(d, j), i, j, std::sqrt(dist2) - sigma, tau)) continue;
+            if (unite(static_cast<int32_t>(k), local(j))) joins_.push_back(static_cast<int32_t>(k));
         }
     }
     return !joins_.empty();
 }
 
-// The formation touches a few disks scattered over arrays of N: their
-// records are requested all at once, so that the misses overlap, in two
-// rounds (what the seeds' disks' own entries say, then their partners').
-void SeededGrouper::prefetch_disk(const WindowDisks& d, int32_t i) const {
-    uf_.prefetch(i);
-    active_.prefetch(i);
-    gg::prefetch(&dirty_disk_[at(i)]);
-    gg::prefetch(&d.pos(i));
-}
-
-void SeededGrouper::prefetch_seeds(const WindowDisks& d, const std::vector<Seed>& seeds, const NeighbourView& near) const {
-    for (const Seed& s : seeds) {
-        for (const int32_t i : {s.first, s.second}) {
-            prefetch_disk(d, i);
-            gg::prefetch(&label_[at(i)]);
-            gg::prefetch(near.start + i);
-        }
-    }
-}
-
-void SeededGrouper::prefetch_partners(const WindowDisks& d, const NeighbourView& near) const {
-    for (const int32_t i : active_.disks()) gg::prefetch(near.adj + near.start[at(i)]);
-    for (const int32_t i : active_.disks())
-        for (int32_t k = near.start[at(i)]; k < near.start[at(i + 1)]; ++k) prefetch_disk(d, near.adj[at(k)]);
-}
-
-// After a pass that joined: the disks of the groups it changed are the
+// After a pass that joined: the members of the groups it changed are the
 // next pass's dirty ones.
 void SeededGrouper::mark_dirty() {
-    for (const int32_t i : members_) dirty_disk_[at(i)] = 0;
-    for (const int32_t i : joins_) dirty_root_[at(uf_.find(i))] = 1;
-    for (const int32_t i : active_.disks()) dirty_disk_[at(i)] = dirty_root_[at(uf_.find(i))];
-    for (const int32_t i : joins_) dirty_root_[at(uf_.find(i))] = 0;
+    std::vector<uint8_t>& root_dirty = dirty_;  // reused: cleared, then set at roots, then spread
+    std::fill(root_dirty.begin(), root_dirty.end(), 0);
+    for (const int32_t k : joins_) root_dirty[at(find(k))] = 1;
+    for (size_t k = 0; k < disk_.size(); ++k)
+        if (root_dirty[at(find(static_cast<int32_t>(k)))]) root_dirty[k] = 1;
 }
 
-// The groups of the members, and the grouper emptied for the next window.
+// The groups of the members, each in disk order and numbered in order of
+// its lowest disk, and the grouper emptied for the next window.
 SparseGroups SeededGrouper::collect() {
-    const std::vector<int32_t>& members = active_.disks();  // sorted by the last update_bounds
+    const size_t m = disk_.size();
+    std::vector<std::pair<int32_t, int32_t>> by_group(m);  // (root's lowest disk, disk)
+    std::vector<int32_t>& lowest = count_;                 // reused, per root
+    lowest.assign(m, std::numeric_limits<int32_t>::max());
+    for (size_t k = 0; k < m; ++k) {
+        int32_t& low = lowest[at(find(static_cast<int32_t>(k)))];
+        low = std::min(low, disk_[k]);
+    }
+    for (size_t k = 0; k < m; ++k) by_group[k] = {lowest[at(find(static_cast<int32_t>(k)))], disk_[k]};
+    std::sort(by_group.begin(), by_group.end());
     SparseGroups out;
-    group_.resize(members.size());
-    int32_t groups = 0;  // numbered in order of their lowest disk
-    for (size_t k = 0; k < members.size(); ++k) {
-        int32_t& label = label_[at(uf_.find(members[k]))];
-        if (label < 0) label = groups++;
-        group_[k] = label;
+    out.members.resize(m);
+    for (size_t k = 0; k < m; ++k) {
+        if (k == 0 || by_group[k].first != by_group[k - 1].first) out.start.push_back(static_cast<int32_t>(k));
+        out.members[k] = by_group[k].second;
     }
-    out.start.assign(at(groups) + 1, 0);
-    for (size_t k = 0; k < members.size(); ++k) ++out.start[at(group_[k] + 1)];
-    for (size_t g = 1; g < out.start.size(); ++g) out.start[g] += out.start[g - 1];
-    fill_.assign(out.start.begin(), out.start.end() - 1);
-    out.members.resize(members.size());
-    for (size_t k = 0; k < members.size(); ++k) out.members[at(fill_[at(group_[k])]++)] = members[k];
-    for (const int32_t i : members) {
-        label_[at(uf_.find(i))] = -1;
-        dirty_disk_[at(i)] = 0;
-    }
-    uf_.reset(members);
+    out.start.push_back(static_cast<int32_t>(m));
+    for (const int32_t i : disk_) local_[at(i)] = -1;
+    disk_.clear();
+    parent_.clear();
+    dirty_.clear();
+    bounded_ = 0;
     return out;
 }
 
+// The formation touches a few disks scattered over arrays of N: their
+// entries are requested all at once, so that the misses overlap, in two
+// rounds (the seeds' own, then their partners').
 SparseGroups SeededGrouper::form(const WindowDisks& d, double tau, const std::vector<Seed>& seeds,
                                  const NeighbourView& near, double fastest) {
-    if (uf_.elements() != d.n) {
-        uf_ = UnionFind(d.n);
-        label_.assign(at(d.n), -1);
-        dirty_disk_.assign(at(d.n), 0);
-        dirty_root_.assign(at(d.n), 0);
-    }
-    active_.reset(d.n);
-    prefetch_seeds(d, seeds, near);
+    if (local_.size() != at(d.n)) local_.assign(at(d.n), -1);
     for (const Seed& s : seeds) {
-        active_.add(s.first);
-        active_.add(s.second);
-        uf_.unite(s.first, s.second);
-        dirty_disk_[at(s.first)] = dirty_disk_[at(s.second)] = 1;  // the first pass tests every member
+        for (const int32_t i : {s.first, s.second}) {
+            gg::prefetch(&local_[at(i)]);
+            gg::prefetch(&d.pos(i));
+            gg::prefetch(near.start + i);
+        }
+    }
+    for (const Seed& s : seeds) unite(local(s.first), local(s.second));
+    for (const int32_t i : disk_) gg::prefetch(near.adj + near.start[at(i)]);
+    for (const int32_t i : disk_) {
+        for (int32_t q = near.start[at(i)]; q < near.start[at(i + 1)]; ++q) {
+            gg::prefetch(&d.pos(near.adj[at(q)]));
+            gg::prefetch(&local_[at(near.adj[at(q)])]);
+        }
     }
     const double diameter = largest_diameter(d);
     int32_t passes = 0;
     bool covered = true;
+    double grouped = 0.0;
     for (;;) {
-        active_.update_bounds(d, uf_);
-        if (passes == 0) prefetch_partners(d, near);
-        const double grouped = active_.fastest();
+        update_bounds(d);
+        grouped = 0.0;
+        for (const DiskBound& b : bound_) grouped = std::max(grouped, b.s);
         const double need = tau * (grouped + fastest) * (1.0 + kReachSlack) + kReachSlack * diameter;
         if (!(need <= near.coverage)) {
             covered = false;
@@ -153,10 +211,9 @@ SparseGroups SeededGrouper::form(const WindowDisks& d, double tau, const std::ve
         if (!join_pass(d, tau, near, std::max(grouped, fastest))) break;
         mark_dirty();
     }
-    const double grouped_fastest = active_.fastest();
     SparseGroups out = collect();
     out.passes = passes;
-    out.fastest = grouped_fastest;
+    out.fastest = grouped;
     out.covered = covered;
     return out;
 }

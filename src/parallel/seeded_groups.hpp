@@ -15,9 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "parallel/active_set.hpp"
 #include "parallel/pair_search.hpp"
-#include "parallel/union_find.hpp"
 #include "parallel/window_groups.hpp"
 
 namespace gg::parallel {
@@ -43,6 +41,11 @@ using Seed = std::pair<int32_t, int32_t>;
 // at a kick find.
 std::vector<Seed> free_flight_seeds(const WindowDisks& d, double tau, const NeighbourList& near);
 
+// The formation works on the disks it has joined so far, numbered in the
+// order they came (local indices): their union-find, groups' sums and
+// bounds live in short arrays, and the only per-disk array it touches is
+// the map to local indices, so that each disk costs few cache misses (the
+// disks are a few hundred scattered over arrays of 10^5 to 10^6).
 class SeededGrouper {
 public:
     // seeds: at least every pair of disks that may meet in free flight
@@ -56,22 +59,27 @@ public:
     }
 
 private:
+    int32_t local(int32_t i);  // i's local index, added if new
+    int32_t find(int32_t k);
+    bool unite(int32_t a, int32_t b);
+    DiskBound bound_of(const WindowDisks& d, int32_t i) const;  // a member's as last computed, else alone
+    void update_bounds(const WindowDisks& d);
     bool join_pass(const WindowDisks& d, double tau, const NeighbourView& near, double fastest);
     void mark_dirty();
-    void prefetch_disk(const WindowDisks& d, int32_t i) const;
-    void prefetch_seeds(const WindowDisks& d, const std::vector<Seed>& seeds, const NeighbourView& near) const;
-    void prefetch_partners(const WindowDisks& d, const NeighbourView& near) const;
     SparseGroups collect();
 
-    UnionFind uf_{0};
-    ActiveSet active_;
-    // Per disk (all -1 or 0 between formations): a root's group label in
-    // collect; whether a disk's group, or a root's, changed in the last pass.
-    std::vector<int32_t> label_;
-    std::vector<uint8_t> dirty_disk_, dirty_root_;
-    // Scratch: the members a pass visits, the disks it joined others to,
-    // each member's group and the groups' fill positions in collect.
-    std::vector<int32_t> members_, joins_, group_, fill_;
+    std::vector<int32_t> local_;  // per disk: its local index, or -1 (all -1 between formations)
+    // Per local index: the disk, its union-find parent, whether its group
+    // changed in the last pass, its bound as last computed (bounded_ of
+    // them: the later ones joined since), and scratch for its root.
+    std::vector<int32_t> disk_, parent_;
+    std::vector<uint8_t> dirty_;
+    std::vector<DiskBound> bound_;
+    size_t bounded_ = 0;
+    std::vector<double> mass_, e_int_, e_lab_;
+    std::vector<Vec> momentum_;
+    std::vector<int32_t> count_;
+    std::vector<int32_t> joins_;  // the local indices a pass joined others to
 };
 
 }  // namespace gg::parallel
