@@ -31,6 +31,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "collision/contact_time.hpp"
 #include "engine/engine.hpp"
@@ -113,31 +114,51 @@ bool GroupedWindow::run() {
     parallel::NeighbourView near{e_.near_.partner_starts(), e_.near_.partner_data(),
                                  (e_.near_.skin() - 2.0 * e_.near_.bounds().reach) * (1.0 - 1e-9)};
     const double fastest = std::sqrt(e_.near_.bounds().speed2);
-    gw.groups = gw.grouper.form(d, e_.next_kick_ - e_.now_, gw.seeds, near, fastest);
     const parallel::SparseGroups& g = gw.groups;
-    const double s2 = g.fastest * g.fastest * (1.0 + 1e-6);
-    th.times.group_form += since(t0);
-    // Not covered, too large, or a collision could make a disk too fast for
-    // the list (the serial loop would then leave it): serially.
-    if (!(near.coverage > 0.0) || !g.covered || g.groups() == 0 || g.largest() > kMaxGroup || e_.near_.too_fast(s2)) {
-        ++th.times.windows_refused;
-        return false;
-    }
-    t0 = Clock::now();
-    if (gw.group_of.size() != static_cast<size_t>(n)) gw.group_of.assign(static_cast<size_t>(n), -1);
-    save_grouped();
     const int tasks = th.pool.size();
     gw.tallies.resize(static_cast<size_t>(tasks));
     gw.next.store(0, std::memory_order_relaxed);
+    // One run of the pool: task 0 forms the groups while the others wait
+    // for them, so that a worker asleep since the kick's last pass wakes
+    // during the formation rather than after it.
+    std::atomic<int> formed{0};  // 1: go, -1: refused
+    Clock::time_point t1;
     th.pool.run([&](int task) {
         GroupTally& tally = gw.tallies[static_cast<size_t>(task)];
         tally.clear();
+        if (task == 0) {
+            gw.groups = gw.grouper.form(d, e_.next_kick_ - e_.now_, gw.seeds, near, fastest);
+            const double s2 = g.fastest * g.fastest * (1.0 + 1e-6);
+            // Not covered, too large, or a collision could make a disk too
+            // fast for the list (the serial loop would then leave it).
+            const bool go = near.coverage > 0.0 && g.covered && g.groups() > 0 && g.largest() <= kMaxGroup &&
+                            !e_.near_.too_fast(s2);
+            t1 = Clock::now();
+            if (go) {
+                if (gw.group_of.size() != static_cast<size_t>(n)) gw.group_of.assign(static_cast<size_t>(n), -1);
+                save_grouped();
+            }
+            formed.store(go ? 1 : -1, std::memory_order_release);
+            if (!go) return;
+        } else {
+            int state;
+            for (int spins = 0; (state = formed.load(std::memory_order_acquire)) == 0; ++spins)
+                if (spins > 64) std::this_thread::yield();
+            if (state < 0) return;
+        }
         for (;;) {
             const int32_t k = gw.next.fetch_add(1, std::memory_order_relaxed);
             if (k >= g.groups()) break;
             run_group(k, tally);
         }
     });
+    th.times.group_form += std::chrono::duration<double>(t1 - t0).count();
+    if (formed.load(std::memory_order_relaxed) < 0) {
+        ++th.times.windows_refused;
+        th.times.group_events += since(t1);
+        return false;
+    }
+    t0 = t1;
     th.times.group_events += since(t0);
     t0 = Clock::now();
     const bool merged = merge_groups();
