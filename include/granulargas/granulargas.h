@@ -479,10 +479,17 @@ typedef struct gg_config {
                                  as many disks per thread as the environment variable
                                  GRANULARGAS_SPLIT_THRESHOLD gives when the library loads (a
                                  whole number in [0, 2^30]; anything else is ignored), untimed,
-                                 for tests. Everything else, and the events between kicks, runs on
-                                 the calling thread. On a 2-core machine shared with other work,
-                                 2 threads have measured 0.5-1.2 times as fast as 1
-                                 (docs/parallel.md). The threads are the library's own,
+                                 for tests. Where those passes split, a window's events between
+                                 two kicks run by independent groups of disks over the threads
+                                 too, if the disks are of one kind, smooth, in a periodic box,
+                                 with the rotation off or its angles keyed by the collision
+                                 (rotation_draws), and nothing is to stop or be observed inside
+                                 the window (no end time, collision count, sample or collision
+                                 observer before the next kick; docs/parallel_events.md).
+                                 Everything else runs on the calling thread. On a 2-core
+                                 machine shared with other work, 2 threads have measured 0.5-1.3
+                                 times as fast as 1 (docs/parallel_events.md). The threads are
+                                 the library's own,
                                  started at creation (or by gg_sim_set_threads()) and ended by
                                  gg_sim_destroy(); they work only inside the gg_sim_advance_*()
                                  calls, sleep between kicks, and never call the host's callbacks
