@@ -121,7 +121,7 @@ GG_ALWAYS_INLINE void Engine::note_pair(int32_t i, int32_t j, double tc) {
 // The restitution of a collision of i and j at time t. TC model: a disk
 // that collided less than tc ago collides elastically (last_collision_ is
 // empty in scenes without it).
-inline double Engine::restitution_now(int32_t i, int32_t j, double t) {
+GG_ALWAYS_INLINE double Engine::restitution_now(int32_t i, int32_t j, double t) {
     if (last_collision_.empty()) return rule_.restitution;
     const double tc = params_.model.tc_time;
     const bool recent = t - last_collision_[i] < tc || t - last_collision_[j] < tc;
