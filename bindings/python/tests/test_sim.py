@@ -275,7 +275,13 @@ def test_set_threads_keeps_the_trajectory():
     GRANULARGAS_SPLIT_THRESHOLD=4096, so that the passes split here; without
     it they run serial. The split passes' bits are also tested in C,
     test_threads, test_threads_engine and checksum_split.)"""
-    cfg = dict(n_particles=20000, box_length=4.42, seed=5)
+    for draws in (gg.RotationDraws.STREAM, gg.RotationDraws.KEYED):
+        _threads_alike(dict(n_particles=20000, box_length=4.42, seed=5, rotation_draws=draws))
+
+
+def _threads_alike(cfg):
+    """test_set_threads_keeps_the_trajectory for one configuration (keyed
+    angles: the windows' events also run by groups, docs/parallel_events.md)."""
     with gg.Sim(**cfg) as one, gg.Sim(**cfg) as two, gg.Sim(**cfg) as switched:
         two.set_threads(2)
         for s in (one, two, switched):

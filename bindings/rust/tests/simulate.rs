@@ -337,9 +337,17 @@ fn power_law_fit_is_exact_on_exact_data() {
 // GRANULARGAS_SPLIT_THRESHOLD=4096, so that the passes split here; without
 // it they run serial. The split passes' bits are also tested in C,
 // test_threads, test_threads_engine and checksum_split.)
+// With keyed angles the windows' events also run by groups
+// (docs/parallel_events.md).
 #[test]
 fn set_threads_keeps_the_trajectory() {
-    let cfg = Config::default().particles(20000).box_length(4.42).seed(5);
+    for draws in [RotationDraws::Stream, RotationDraws::Keyed] {
+        threads_alike(&Config::default().particles(20000).box_length(4.42).seed(5).rotation_draws(draws));
+    }
+}
+
+fn threads_alike(cfg: &Config) {
+    let cfg = *cfg;
     let mut one = Sim::new(&cfg).unwrap();
     let mut two = Sim::new(&cfg).unwrap();
     let mut switched = Sim::new(&cfg).unwrap();
