@@ -10,7 +10,7 @@
 // take on dedicated cores from each thread's CPU time.
 //
 //   gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W]
-//                    [--threshold D] [--rotation-off | --keyed] [--json FILE] N...
+//                    [--threshold D] [--rotation-off | --keyed] [--unit] [--json FILE] N...
 //
 // Defaults: T = 2, P = 200 periods per block, K = 4 blocks of each, W = 200
 // periods before the first block, N = 10000 100000 1000000; D, the disks per
@@ -18,7 +18,9 @@
 // --rotation-off: the Fig. 1 system without the Deltour-Barrat rotation;
 // --keyed: with its angles keyed by the collision (gg_config::
 // rotation_draws). With either the windows' events run by independent
-// groups where the passes split (engine_groups.cpp).
+// groups where the passes split (engine_groups.cpp). --unit: the N disks
+// in the unit box (phi = 0.16 kept: smaller disks, more collisions per
+// disk), instead of the box grown with N.
 // FILE gets every N's medians, spreads and phases as JSON, the input of
 // bench/parallel_table.py (the tables of docs/parallel.md).
 #include <time.h>
@@ -57,6 +59,7 @@ int32_t threshold = -1;  // --threshold, or -1: the engine's
 FILE* json = nullptr;     // --json
 bool rotation_off = false;  // --rotation-off
 bool keyed = false;         // --keyed
+bool unit_box = false;      // --unit
 bool json_first = true;
 
 Block run_block(gg_sim* sim, int32_t threads, bool split, int periods, double period) {
@@ -107,6 +110,7 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
     gg_config c = gg_wide_config(n, 1);
     if (rotation_off) c.rotation_max = 0.0;
     if (keyed) c.rotation_draws = GG_ROTATION_DRAWS_KEYED;
+    if (unit_box) c.box_length = 1.0;
     gg_sim* sim = nullptr;
     if (gg_sim_create(&c, &sim) != GG_OK) {
         std::fprintf(stderr, "gg_bench_threads: %s\n", gg_last_error());
@@ -216,6 +220,8 @@ int main(int argc, char** argv) {
             rotation_off = true;
         else if (!std::strcmp(argv[a], "--keyed"))
             keyed = true;
+        else if (!std::strcmp(argv[a], "--unit"))
+            unit_box = true;
         else if (!std::strcmp(argv[a], "--json") && more) {
             json = std::fopen(argv[++a], "w");
             if (!json) {
@@ -227,7 +233,7 @@ int main(int argc, char** argv) {
             sizes.push_back(std::atoll(argv[a]));
         else {
             std::fprintf(stderr, "usage: gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W] "
-                                 "[--threshold D] [--rotation-off | --keyed] [--json FILE] N...\n");
+                                 "[--threshold D] [--rotation-off | --keyed] [--unit] [--json FILE] N...\n");
             return 2;
         }
     }
