@@ -30,8 +30,10 @@ struct Key {
 const std::vector<Key>& keys();
 const Key* find_key(const std::string& path);  // nullptr if unknown
 // Whether a key is written out (scene.toml, run.json) only when the scene
-// sets it away from its default: the walls' and gravity's keys, so that a
-// periodic scene's outputs stay those it had before they existed.
+// sets it away from its default: the walls', gravity's and shear's keys and
+// system.rotation_draws, so that the outputs of a scene without them (the
+// paper's, whose bands hash its resolved scene) stay those it had before
+// they existed.
 bool default_when_periodic(const std::string& path);
 // Whether key k is left out of scene s's written scene (see above).
 bool left_out(const Key& k, const Scene& s);

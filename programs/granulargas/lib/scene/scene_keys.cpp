@@ -339,7 +339,8 @@ void shear_keys(KeyAdder& add) {
 }  // namespace
 
 bool default_when_periodic(const std::string& path) {
-    return path.rfind("walls.", 0) == 0 || path.rfind("gravity.", 0) == 0 || path.rfind("shear.", 0) == 0;
+    return path.rfind("walls.", 0) == 0 || path.rfind("gravity.", 0) == 0 || path.rfind("shear.", 0) == 0 ||
+           path == "system.rotation_draws";
 }
 
 const std::vector<Key>& keys() {
