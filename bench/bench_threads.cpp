@@ -10,7 +10,8 @@
 // take on dedicated cores from each thread's CPU time.
 //
 //   gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W]
-//                    [--threshold D] [--rotation-off | --keyed] [--unit] [--json FILE] N...
+//                    [--threshold D] [--rotation-off | --keyed] [--unit] [--amplitude A]
+//                    [--json FILE] N...
 //
 // Defaults: T = 2, P = 200 periods per block, K = 4 blocks of each, W = 200
 // periods before the first block, N = 10000 100000 1000000; D, the disks per
@@ -20,7 +21,8 @@
 // rotation_draws). With either the windows' events run by independent
 // groups where the passes split (engine_groups.cpp). --unit: the N disks
 // in the unit box (phi = 0.16 kept: smaller disks, more collisions per
-// disk), instead of the box grown with N.
+// disk), instead of the box grown with N. --amplitude: the kicks' dV
+// (the Fig. 1 system's 0.001 by default; larger ones make the groups large).
 // FILE gets every N's medians, spreads and phases as JSON, the input of
 // bench/parallel_table.py (the tables of docs/parallel.md).
 #include <time.h>
@@ -60,6 +62,7 @@ FILE* json = nullptr;     // --json
 bool rotation_off = false;  // --rotation-off
 bool keyed = false;         // --keyed
 bool unit_box = false;      // --unit
+double amplitude = 0.0;     // --amplitude, or 0: the scene's own
 bool json_first = true;
 
 Block run_block(gg_sim* sim, int32_t threads, bool split, int periods, double period) {
@@ -111,6 +114,7 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
     if (rotation_off) c.rotation_max = 0.0;
     if (keyed) c.rotation_draws = GG_ROTATION_DRAWS_KEYED;
     if (unit_box) c.box_length = 1.0;
+    if (amplitude > 0.0) c.kick_amplitude = amplitude;
     gg_sim* sim = nullptr;
     if (gg_sim_create(&c, &sim) != GG_OK) {
         std::fprintf(stderr, "gg_bench_threads: %s\n", gg_last_error());
@@ -222,6 +226,8 @@ int main(int argc, char** argv) {
             keyed = true;
         else if (!std::strcmp(argv[a], "--unit"))
             unit_box = true;
+        else if (!std::strcmp(argv[a], "--amplitude") && more)
+            amplitude = std::atof(argv[++a]);
         else if (!std::strcmp(argv[a], "--json") && more) {
             json = std::fopen(argv[++a], "w");
             if (!json) {
@@ -233,7 +239,7 @@ int main(int argc, char** argv) {
             sizes.push_back(std::atoll(argv[a]));
         else {
             std::fprintf(stderr, "usage: gg_bench_threads [--threads T] [--periods P] [--blocks K] [--warmup W] "
-                                 "[--threshold D] [--rotation-off | --keyed] [--unit] [--json FILE] N...\n");
+                                 "[--threshold D] [--rotation-off | --keyed] [--unit] [--amplitude A] [--json FILE] N...\n");
             return 2;
         }
     }
