@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A listed window's events by independent groups over the pool, bit for
-// bit the serial run (docs/parallel_threaded.md, "The window's events on
-// threads").
+// bit the serial run (docs/parallel_events.md).
 //
 // Right after a kick's predictions the disks that can meet before the next
 // kick are known (the seeds: every pair noted by the predictions). The
