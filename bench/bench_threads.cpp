@@ -123,7 +123,7 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
     run_block(sim, 1, false, warmup, c.kick_period);
     const double unit = 1e9 / (static_cast<double>(n) * periods);  // s per block -> ns per disk per period
     std::vector<double> w1, w2, c1, c2, ratio;  // ratio: each pair of blocks' wall-clock speed-up
-    int64_t trials = 0, trials_split = 0;        // the T-thread blocks' tuner (engine/split_tuner.hpp)
+    int64_t trials = 0, trials_split = 0, trials_groups = 0;  // the T-thread blocks' tuner (engine/split_tuner.hpp)
     Block p1, p2;  // the phases, split on one and on T threads (the last block of each)
     for (int k = 0; k < blocks; ++k) {
         // Alternating order, so that a drift of the machine hits both alike.
@@ -135,6 +135,7 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
             if (many) {
                 trials += b.phases.trials;
                 trials_split += b.phases.trials_split;
+                trials_groups += b.phases.trials_groups;
             }
         }
         ratio.push_back(w1.back() / w2.back());
@@ -151,8 +152,9 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
                 threads, median(w2), median(w1) / median(w2));
     std::printf("  CPU  ns/disk/period: 1 thread %.3f, %d threads %.3f (all threads' CPU time)\n", median(c1),
                 threads, median(c2));
-    std::printf("  the tuner's trials on %d threads: %lld, %lld of them choosing the split\n", threads,
-                static_cast<long long>(trials), static_cast<long long>(trials_split));
+    std::printf("  the tuner's trials on %d threads: %lld, %lld of them choosing the split (%lld with the groups)\n",
+                threads, static_cast<long long>(trials), static_cast<long long>(trials_split),
+                static_cast<long long>(trials_groups));
     const auto phases = [&](const char* what, const Block& b) {
         const gg::Engine::PhaseTimes& t = b.phases;
         const double rest = b.wall - (t.kick + t.sums + t.mean + t.scan + t.merge + t.filing + t.list + grouped(t));
@@ -190,8 +192,9 @@ void bench(int64_t n, int32_t threads, int periods, int blocks, int warmup) {
         json_spread("cpu1", c1);
         json_spread("cpu2", c2);
         json_spread("ratio", ratio);
-        std::fprintf(json, ", \"trials\": %lld, \"trials_split\": %lld", static_cast<long long>(trials),
-                     static_cast<long long>(trials_split));
+        std::fprintf(json, ", \"trials\": %lld, \"trials_split\": %lld, \"trials_groups\": %lld",
+                     static_cast<long long>(trials), static_cast<long long>(trials_split),
+                     static_cast<long long>(trials_groups));
         std::fprintf(json, ", \"dedicated1\": %.4g, \"dedicated2\": %.4g", p1.dedicated() * unit, p2.dedicated() * unit);
         json_phases("phases1", p1.phases, p1.wall, unit);
         json_phases("phases2", p2.phases, p2.wall, unit);

@@ -54,13 +54,13 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 }  // namespace
 
-// A scene whose listed windows may run by groups: its kick split (the
-// tuner's choice, engine_threads.cpp), equal smooth disks in a periodic
+// A scene whose listed windows may run by groups: its kick split with the
+// groups (the tuner's choice, engine_threads.cpp), equal smooth disks in a periodic
 // box, the angle not drawn from the shared stream (rotation off, or keyed:
 // gg_config::rotation_draws).
 bool GroupedWindow::scene(const Engine& e_) {
     const Engine::Threads& th = *e_.threads_;
-    return th.split_now && th.pool.size() >= 2 && e_.physics_ == Physics::Plain && !e_.walls_.bounded && !e_.shear_.on &&
+    return th.groups_now && th.split_now && th.pool.size() >= 2 && e_.physics_ == Physics::Plain && !e_.walls_.bounded && !e_.shear_.on &&
            (e_.keyed_rotation_ || !(e_.rule_.rotation_max > 0.0));
 }
 

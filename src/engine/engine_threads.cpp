@@ -108,6 +108,7 @@ void Engine::begin_kick_passes() {
     const bool above = int64_t{params_.n} >= int64_t{th.min_disks} * th.pool.size();
     th.timing = above && th.tuned && th.pool.size() > 1;
     th.split_now = above && (!th.timing || th.tuner.split());
+    th.groups_now = above && (!th.timing || th.tuner.groups());
     th.kick_start = start;
 }
 
@@ -126,6 +127,7 @@ Engine::PhaseTimes Engine::phase_times() const {
     t.wakeups = threads_->pool.wakeups();
     t.trials = threads_->tuner.trials();
     t.trials_split = threads_->tuner.chosen();
+    t.trials_groups = threads_->tuner.chosen_groups();
     return t;
 }
 

@@ -22,6 +22,7 @@ struct Engine::Threads {
     bool tuned;                  // above min_disks, split where SplitTuner says
     SplitTuner tuner;
     bool split_now = false;      // the passes of this kick split
+    bool groups_now = false;     // and its window's events may run by groups
     bool timing = false;         // the period the last kick opened is being timed for the tuner
     std::chrono::steady_clock::time_point kick_start;
     int32_t chunk_n = -1;        // the disk count `jump` was formed for

@@ -18,8 +18,9 @@ struct KickPhaseTimes {
     double critical_cpu = 0.0, caller_cpu = 0.0;
     // The pool's runs, and those that had to wake a sleeping worker.
     int64_t runs = 0, wakeups = 0;
-    // The tuner's trials (engine/split_tuner.hpp), and those that chose the split.
-    int64_t trials = 0, trials_split = 0;
+    // The tuner's trials (engine/split_tuner.hpp), those that chose the
+    // split, and those that chose it with the window's events by groups.
+    int64_t trials = 0, trials_split = 0, trials_groups = 0;
     // The windows' events by groups (engine/engine_groups.cpp): seconds
     // forming the groups, running them on the pool, and merging their sums
     // (or undoing them); the windows run so, and those tried and then run

@@ -5,10 +5,10 @@
 // cores are shared (the second thread waiting for one) or whose caches the
 // split thrashes, the serial passes can be the faster, and two threads must
 // never run slower than one. Every kEvery kicks a trial runs kSamples kicks
-// of each mode, alternating (serial first); the medians of their periods'
-// wall times (kick to kick: the passes and the window's events, by groups
-// where the passes split) choose the mode of the kicks up to the next
-// trial: split only if strictly faster. A trial kick that also builds a
+// of each mode (serial, split, split with the window's events by groups),
+// in turn; the medians of their periods' wall times (kick to kick) choose
+// the mode of the kicks up to the next trial: a later mode only if
+// strictly faster. A trial kick that also builds a
 // near list weighs little in the median of its mode.
 #pragma once
 
@@ -21,26 +21,37 @@ class SplitTuner {
 public:
     static constexpr int kEvery = 256;
     static constexpr int kSamples = 4;
+    // The modes: the passes serial; split; split, and the window's events
+    // by groups where the scene allows (engine_groups.cpp), which can cost
+    // more than they save where the groups are large.
+    static constexpr int kModes = 3;
 
     // The mode of the coming kick.
-    bool split() const { return split_; }
-    // The period of the kick made in the mode split() took `seconds`.
+    bool split() const { return mode_ >= 1; }
+    bool groups() const { return mode_ == 2; }
+    // The period of the kick made in the present mode took `seconds`.
     void record(double seconds) {
         const int phase = static_cast<int>(count_ % kEvery);
-        if (phase < 2 * kSamples) samples_[phase % 2][phase / 2] = seconds;
+        if (phase < kModes * kSamples) samples_[phase % kModes][phase / kModes] = seconds;
         ++count_;
         const int next = static_cast<int>(count_ % kEvery);
-        if (next < 2 * kSamples)
-            split_ = next % 2 == 1;
-        else if (next == 2 * kSamples) {
-            split_ = median(samples_[1]) < median(samples_[0]);
-            chosen_ += split_ ? 1 : 0;
+        if (next < kModes * kSamples) {
+            mode_ = next % kModes;
+        } else if (next == kModes * kSamples) {
+            int best = 0;  // a mode wins only if strictly faster than the ones before it
+            for (int m = 1; m < kModes; ++m)
+                if (median(samples_[m]) < median(samples_[best])) best = m;
+            mode_ = best;
+            chosen_ += best >= 1 ? 1 : 0;
+            chosen_groups_ += best == 2 ? 1 : 0;
             ++trials_;
         }
     }
-    // Trials so far, and how many of them chose the split.
+    // Trials so far, how many of them chose the split, and how many the
+    // split with the groups.
     int64_t trials() const { return trials_; }
     int64_t chosen() const { return chosen_; }
+    int64_t chosen_groups() const { return chosen_groups_; }
 
 private:
     static double median(const double (&s)[kSamples]) {
@@ -50,9 +61,9 @@ private:
         return 0.5 * (v[kSamples / 2 - 1] + v[kSamples / 2]);
     }
     int64_t count_ = 0;
-    bool split_ = false;
-    double samples_[2][kSamples] = {};
-    int64_t trials_ = 0, chosen_ = 0;
+    int mode_ = 0;
+    double samples_[kModes][kSamples] = {};
+    int64_t trials_ = 0, chosen_ = 0, chosen_groups_ = 0;
 };
 
 }  // namespace gg

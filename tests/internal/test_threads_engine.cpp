@@ -174,26 +174,34 @@ void test_split_fewer_disks_than_tasks(void**) {
     gg_sim_destroy(split);
 }
 
-// The tuner alternates serial and split kicks in a trial, then keeps the
-// mode whose median was faster (a slow outlier in the faster mode's trial
-// does not flip it) until the next trial.
+// The tuner runs serial, split and split-with-groups kicks in turn in a
+// trial, then keeps the mode whose median was fastest (a slow outlier in
+// that mode's trial does not flip it) until the next trial.
 void test_tuner_chooses_the_faster(void**) {
-    for (const bool split_faster : {false, true}) {
+    constexpr int modes = gg::SplitTuner::kModes, samples = gg::SplitTuner::kSamples;
+    for (int faster = 0; faster < modes; ++faster) {
         gg::SplitTuner tuner;
         for (int trial = 0; trial < 3; ++trial) {
-            for (int k = 0; k < 2 * gg::SplitTuner::kSamples; ++k) {
-                assert_true(tuner.split() == (k % 2 == 1));
-                const bool fast = tuner.split() == split_faster;
-                tuner.record(k == 2 * (gg::SplitTuner::kSamples - 1) + (split_faster ? 1 : 0) ? 1.0 : fast ? 0.5 : 0.6);
+            for (int k = 0; k < modes * samples; ++k) {
+                const int mode = k % modes;  // the modes in turn, serial first
+                assert_true(tuner.split() == (mode >= 1) && tuner.groups() == (mode == 2));
+                // The faster mode's last sample an outlier: the median ignores it.
+                const bool outlier = mode == faster && k / modes == samples - 1;
+                tuner.record(outlier ? 1.0 : mode == faster ? 0.5 : 0.6);
             }
-            for (int k = 2 * gg::SplitTuner::kSamples; k < gg::SplitTuner::kEvery; ++k) {
-                assert_true(tuner.split() == split_faster);
+            for (int k = modes * samples; k < gg::SplitTuner::kEvery; ++k) {
+                assert_true(tuner.split() == (faster >= 1) && tuner.groups() == (faster == 2));
                 tuner.record(0.5);
             }
         }
         assert_int_equal(tuner.trials(), 3);
-        assert_int_equal(tuner.chosen(), split_faster ? 3 : 0);
+        assert_int_equal(tuner.chosen(), faster >= 1 ? 3 : 0);
+        assert_int_equal(tuner.chosen_groups(), faster == 2 ? 3 : 0);
     }
+    // Equal medians: the earlier mode (serial before split before groups).
+    gg::SplitTuner tie;
+    for (int k = 0; k < gg::SplitTuner::kModes * gg::SplitTuner::kSamples; ++k) tie.record(0.5);
+    assert_false(tie.split());
 }
 
 }  // namespace
