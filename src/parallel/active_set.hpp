@@ -9,8 +9,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/prefetch.hpp"
-
 #include "parallel/union_find.hpp"
 #include "parallel/window_groups.hpp"
 
@@ -21,11 +19,6 @@ public:
     // Empties the set for n disks: O(members) once sized.
     void reset(int32_t n);
     bool contains(int32_t i) const { return pos_[static_cast<size_t>(i)] >= 0; }
-    // Starts loading i's entries (results never depend on it).
-    void prefetch(int32_t i) const {
-        gg::prefetch(&pos_[static_cast<size_t>(i)]);
-        gg::prefetch(&slot_[static_cast<size_t>(i)]);
-    }
     // Adds i if absent (the bounds are stale until update_bounds).
     void add(int32_t i);
     const std::vector<int32_t>& disks() const { return disks_; }

@@ -12,8 +12,6 @@
 #include <utility>
 #include <vector>
 
-#include "common/prefetch.hpp"
-
 namespace gg::parallel {
 
 class UnionFind {
@@ -51,11 +49,6 @@ public:
         }
     }
     int32_t elements() const { return static_cast<int32_t>(parent_.size()); }
-    // Starts loading a's entries (results never depend on it).
-    void prefetch(int32_t a) const {
-        gg::prefetch(&parent_[static_cast<size_t>(a)]);
-        gg::prefetch(&size_[static_cast<size_t>(a)]);
-    }
 
 private:
     std::vector<int32_t> parent_;
