@@ -159,13 +159,30 @@ GG_ALWAYS_INLINE void NearList::list_rows(int32_t row0, int32_t row1, int32_t bi
     const int32_t* const id = binned_.data();
     const int32_t* const start = bin_start_.data();
     for (int32_t by = row0; by < row1; ++by) {
+        // The row above (wrapped), whose bins bx - 1 .. bx + 1 are one run
+        // of binned_ away from the box's left and right edges.
+        const int32_t above = (by + 1 < bins ? by + 1 : 0) * bins;
+        Vec up{};
+        up[1] = by + 1 < bins ? 0.0 : length_;
         for (int32_t bx = 0; bx < bins; ++bx) {
             const int32_t b = by * bins + bx;
             const int32_t s0 = start[b], s1 = start[b + 1];
             if (s0 == s1) continue;
-            const Ahead a = ahead_of(bx, by, bins, length_, start);
-            size_t need = static_cast<size_t>(s1 - s0) * static_cast<size_t>(s1 - s0 - 1) / 2;
-            for (int o = 0; o < 4; ++o) need += static_cast<size_t>(s1 - s0) * static_cast<size_t>(a.to[o] - a.from[o]);
+            const bool inner = bx > 0 && bx + 1 < bins;
+            Ahead a;
+            if (inner) {
+                a.to[0] = start[b + 2];
+                a.from[1] = start[above + bx - 1];
+                a.to[3] = start[above + bx + 2];
+                a.shift[2] = up;
+            } else {
+                a = ahead_of(bx, by, bins, length_, start);
+            }
+            const size_t ahead = inner ? static_cast<size_t>(a.to[0] - s1) + static_cast<size_t>(a.to[3] - a.from[1])
+                                       : static_cast<size_t>(a.to[0] - a.from[0]) + static_cast<size_t>(a.to[1] - a.from[1]) +
+                                             static_cast<size_t>(a.to[2] - a.from[2]) + static_cast<size_t>(a.to[3] - a.from[3]);
+            const size_t here = static_cast<size_t>(s1 - s0);
+            const size_t need = here * (here - 1) / 2 + here * ahead;
             // Room for every candidate past the pairs so far (grown within
             // a capacity kept from list to list: only what grows is filled).
             if (out_pairs.size() < count + need) {
@@ -181,8 +198,7 @@ GG_ALWAYS_INLINE void NearList::list_rows(int32_t row0, int32_t row1, int32_t bi
             // Away from the box's left and right edges, the rest of the bin
             // and the next bin are one run of binned_, and so are the three
             // bins of the row above: two loops, not five (their exits are
-            // what mispredicts).
-            const bool inner = bx > 0 && bx + 1 < bins;
+            // what mispredicts), and no periodic shift along x.
             for (int32_t at = s0; at < s1; ++at) {
                 const int32_t i = id[at];
                 const Vec ri = rb[at];
