@@ -81,6 +81,7 @@ set(GG_SOURCES
   src/engine/saved_state.cpp
   src/engine/kick_pass.cpp
   src/engine/renumber.cpp
+  src/engine/renumber_split.cpp
   src/geometry/cell_grid.cpp
   src/init/compress.cpp
   src/init/initial_state.cpp
@@ -104,6 +105,7 @@ set(GG_SOURCES
   src/parallel/active_set.cpp
   src/parallel/pair_search.cpp
   src/parallel/seeded_groups.cpp
+  src/parallel/split_sort.cpp
   src/parallel/thread_pool.cpp
   src/parallel/window_groups.cpp
   src/rng/xoshiro_jump.cpp

@@ -121,6 +121,8 @@ public:
     bool has_spin() const { return kinds_.has_spin(); }
     int32_t species(int32_t id) const { return kinds_.species(slot_of_[id]); }
     const DiskKinds& kinds() const { return kinds_; }
+    // The cell grid as last filed (tests compare engines' storage).
+    const CellGrid& cell_grid() const { return grid_; }
     Physics physics() const { return physics_; }
     // The centre-of-mass velocity (the mean velocity for equal masses).
     Vec mean_velocity() const;
@@ -394,10 +396,13 @@ private:
     std::string past_limit(int32_t k) const;
     // saved_state.cpp: what a restored state does not keep.
     void rebuild_derived(const SavedState& s);
-    // renumber.cpp: the storage order.
+    // renumber.cpp: the storage order; renumber_split.cpp: at a split
+    // kick, over the pool.
     bool renumbering() const;
     void renumber(bool refile_calendar);
     void derive_slots();
+    void resync_and_renumber();
+    void resync_and_renumber_split(ThreadPool& pool);
 
     EngineParams params_;
     Physics physics_;

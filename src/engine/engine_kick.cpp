@@ -126,13 +126,13 @@ void Engine::plan_window(double speed, double span) {
     const bool renumber_due = renumbering() && counters_.kicks - renumbered_at_kick_ >= kRenumberKicks;
     const double skin = near_.enabled() ? near_.choose_skin(speed * span / params_.diameter, span) : 0.0;
     const bool list = skin > 0.0 && near_.covers(0.0, 2.0 * speed, span, skin);
-    if (!list || renumber_due || !near_.in_use())
-        resync_all();
-    else if (shear_.on)
-        wrap_sheared_strays();  // engine_shear_listed.cpp
     if (renumber_due) {
-        renumber(false);
+        resync_and_renumber();  // renumber_split.cpp
         renumbered_at_kick_ = counters_.kicks;
+    } else if (!list || !near_.in_use()) {
+        resync_all();
+    } else if (shear_.on) {
+        wrap_sheared_strays();  // engine_shear_listed.cpp
     }
     if (list)
         start_list(skin);

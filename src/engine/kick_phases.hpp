@@ -27,6 +27,8 @@ struct KickPhaseTimes {
     // serially (the formation or its checks refused, or undone), by reason.
     double group_form = 0.0, group_events = 0.0, group_merge = 0.0;
     int64_t windows_grouped = 0, windows_refused = 0, windows_undone = 0;
+    // The renumberings done over the pool (engine/renumber_split.cpp).
+    int64_t renumbers_split = 0;
 };
 
 // A listed pair (lower slot first) that meets at tc, before the next kick.

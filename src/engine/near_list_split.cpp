@@ -1,57 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The counting sorts of a near list's build (NearList::sort_into_bins and
 // NearList::derive_partners) over a pool of threads, giving the serial
-// arrays bit for bit. Each task owns a range of the sort's keys (rows of
-// bins; disks) and reads all the input in its serial order, counting and
-// placing only its own keys: within a key the order stays the input's, as
-// in the serial sort, and the tasks' ranges are joined by one serial sum of
-// their counts. Every task reads the whole input (4 bytes a disk, 8 a
-// pair), a cost that grows with the threads: meant for a few.
+// arrays bit for bit (parallel/split_sort.hpp: each task owns a range of
+// the keys, rows of bins or disks, and reads all the input, 4 bytes a disk
+// or 8 a pair).
 #include <algorithm>
 
 #include "common/inline.hpp"
 #include "engine/near_list.hpp"
+#include "parallel/split_sort.hpp"
 #include "parallel/thread_pool.hpp"
 
 namespace gg {
 
-namespace {
-
-// Keys [lo, hi) of task t of `tasks` over `keys`.
-struct KeyRange {
-    int32_t lo, hi;
-};
-KeyRange key_range(int64_t keys, int t, int tasks, int64_t unit = 1) {
-    const int64_t units = keys / unit;
-    const int64_t lo = units * t / tasks * unit, hi = t + 1 == tasks ? keys : units * (t + 1) / tasks * unit;
-    return {static_cast<int32_t>(lo), static_cast<int32_t>(hi)};
-}
-
-// start[lo + 1 .. hi] holds the counts of keys lo .. hi - 1: their running
-// sum within the range; returns the range's total.
-int32_t running_sum(int32_t* start, KeyRange r) {
-    for (int32_t k = r.lo + 1; k < r.hi; ++k) start[k + 1] += start[k];
-    return r.hi > r.lo ? start[r.hi] : 0;
-}
-
-// Adds the ranges before t to start[lo + 1 .. hi]; `fill` gets each key's
-// first place (key lo's is `offset`, start[lo] being the task before's).
-void place_range(int32_t* start, KeyRange r, int32_t offset, std::vector<int32_t>& fill) {
-    fill.resize(static_cast<size_t>(r.hi - r.lo));
-    for (int32_t k = r.lo; k < r.hi; ++k) {
-        start[k + 1] += offset;
-        fill[static_cast<size_t>(k - r.lo)] = k == r.lo ? offset : start[k];
-    }
-}
-
-// Every task's first place: the totals before it.
-std::vector<int32_t> offsets(const std::vector<int32_t>& totals) {
-    std::vector<int32_t> o(totals.size(), 0);
-    for (size_t t = 1; t < totals.size(); ++t) o[t] = o[t - 1] + totals[t - 1];
-    return o;
-}
-
-}  // namespace
+using namespace split_sort;
 
 // sort_into_bins over the pool: the wrap and each disk's bin over ranges of
 // disks, then the count and the placing over ranges of rows of bins.

@@ -41,6 +41,18 @@ void CellGrid::remove(int32_t i) {
     next_[i] = -1;
 }
 
+void CellGrid::clear_heads(int64_t c0, int64_t c1) { std::fill(head_.begin() + c0, head_.begin() + c1, -1); }
+
+void CellGrid::file_sorted(int32_t k0, int32_t k1, const Coord* coords) {
+    const int32_t n = static_cast<int32_t>(next_.size());
+    for (int32_t k = k0; k < k1; ++k) {
+        const int64_t f = flat(coords[k]);
+        coord_[k] = coords[k];
+        next_[k] = k > 0 && flat(coords[k - 1]) == f ? k - 1 : -1;
+        if (k + 1 == n || flat(coords[k + 1]) != f) head_[f] = k;
+    }
+}
+
 void CellGrid::clear() {
     std::fill(head_.begin(), head_.end(), -1);
     std::fill(next_.begin(), next_.end(), -1);

@@ -58,6 +58,13 @@ public:
     }
     const Coord& coord(int32_t i) const { return coord_[i]; }
     void clear();
+    // What clear() and then insert(k, coords[k]) for k = 0 .. n - 1 give,
+    // where the disks are sorted by flat cell, in pieces that can run on
+    // separate threads: the heads of the cells [c0, c1) emptied (all of
+    // them before any file_sorted), then the disks [k0, k1) filed (each
+    // list runs from high to low disk, as insert's).
+    void clear_heads(int64_t c0, int64_t c1);
+    void file_sorted(int32_t k0, int32_t k1, const Coord* coords);
 
     // Calls f(j, shift) for every disk j in the neighbour block of cell c,
     // where shift is the periodic image offset to add to j's position.

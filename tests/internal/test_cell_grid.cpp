@@ -159,6 +159,39 @@ void test_walks_agree_several_layers(void** state) {
     check_all_cells(s, 2.5);
 }
 
+// file_sorted in pieces (the renumbering on threads) against clear() and
+// insert in order: every cell's list and every disk's coordinates, for
+// disks sorted by cell, the pieces split inside cells and at their edges;
+// the heads cleared over ranges of cells, of a grid filed before (stale).
+void test_file_sorted_is_insert(void** state) {
+    (void)state;
+    for (const double L : {40.0, 12.0, 3.5}) {
+        Scene s = random_scene(L, 1.0, L > 10.0 ? 700 : 9, 5);
+        std::vector<gg::CellGrid::Coord> coords;
+        for (const gg::Vec& p : s.r) coords.push_back(s.grid.coord_of(p));
+        std::stable_sort(coords.begin(), coords.end(),
+                         [&](const auto& a, const auto& b) { return s.grid.flat(a) < s.grid.flat(b); });
+        const int32_t n = static_cast<int32_t>(coords.size());
+        gg::CellGrid inserted = s.grid;
+        inserted.clear();
+        for (int32_t k = 0; k < n; ++k) inserted.insert(k, coords[static_cast<size_t>(k)]);
+        const int32_t m = s.grid.cells_per_side();
+        for (const int pieces : {1, 2, 3, 7}) {
+            gg::CellGrid filed = s.grid;  // its lists those of the unsorted filing
+            for (int p = 0; p < pieces; ++p) filed.clear_heads(int64_t{m} * m * p / pieces, int64_t{m} * m * (p + 1) / pieces);
+            for (int p = 0; p < pieces; ++p)
+                filed.file_sorted(n * p / pieces, n * (p + 1) / pieces, coords.data());
+            for (int32_t k = 0; k < n; ++k) assert_true(filed.coord(k) == inserted.coord(k));
+            for (int32_t cy = 0; cy < m; ++cy)
+                for (int32_t cx = 0; cx < m; ++cx) {
+                    const gg::CellGrid::Coord c{cx, cy};
+                    assert_true(record([&](auto&& f) { filed.for_each_in_block(c, 0, 0, 0, 0, f); }) ==
+                                record([&](auto&& f) { inserted.for_each_in_block(c, 0, 0, 0, 0, f); }));
+                }
+        }
+    }
+}
+
 }  // namespace
 
 int main(void) {
@@ -167,6 +200,7 @@ int main(void) {
         cmocka_unit_test(test_walks_agree_crowded),
         cmocka_unit_test(test_walks_agree_small_box),
         cmocka_unit_test(test_walks_agree_several_layers),
+        cmocka_unit_test(test_file_sorted_is_insert),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

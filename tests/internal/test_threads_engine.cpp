@@ -99,6 +99,39 @@ void test_split_runs(void**) {
     }
 }
 
+// The renumbering at a split kick (engine/renumber_split.cpp; every 64
+// kicks from 16384 disks on) on 2 and 3 threads: the serial bits, over
+// two renumberings and the windows after them.
+void test_split_renumbering(void**) {
+    gg::Engine::set_default_split_threshold(8192);
+    for (const int32_t threads : {2, 3}) {
+        const gg_config c = wide(10000 * threads);  // past 8192 a thread
+        gg_sim* plain = make(c);
+        assert_int_equal(gg_sim_advance_time(plain, 200 * c.kick_period), GG_OK);
+        gg_config ct = c;
+        ct.threads = threads;
+        gg_sim* split = make(ct);
+        assert_int_equal(gg_sim_advance_time(split, 200 * c.kick_period), GG_OK);
+        assert_true(split->engine.phase_times().renumbers_split >= 2);
+        assert_true(bytes(plain) == bytes(split));
+        // The grid as the last renumbering filed it (the listed windows
+        // since do not keep it): every cell's list, every disk's cell.
+        const gg::CellGrid& a = plain->engine.cell_grid();
+        const gg::CellGrid& b = split->engine.cell_grid();
+        const int32_t m = a.cells_per_side();
+        for (int32_t k = 0; k < c.n_particles; ++k) assert_true(a.coord(k) == b.coord(k));
+        for (int32_t cy = 0; cy < m; ++cy)
+            for (int32_t cx = 0; cx < m; ++cx) {
+                std::vector<int32_t> in_a, in_b;
+                a.for_each_in_block({cx, cy}, 0, 0, 0, 0, [&](int32_t j, const gg::Vec&) { in_a.push_back(j); });
+                b.for_each_in_block({cx, cy}, 0, 0, 0, 0, [&](int32_t j, const gg::Vec&) { in_b.push_back(j); });
+                assert_true(in_a == in_b);
+            }
+        gg_sim_destroy(split);
+        gg_sim_destroy(plain);
+    }
+}
+
 // The window's events by groups (engine/engine_groups.cpp): with the
 // rotation off, on 2 and 3 threads, most windows run so, and the state is
 // the serial one byte for byte; with the rotation drawn from the shared
@@ -211,6 +244,7 @@ int main() {
         cmocka_unit_test(test_jump_is_steps),
         cmocka_unit_test(test_tuned_is_serial),
         cmocka_unit_test(test_split_runs),
+        cmocka_unit_test(test_split_renumbering),
         cmocka_unit_test(test_split_on_one_thread),
         cmocka_unit_test(test_group_windows),
         cmocka_unit_test(test_split_fewer_disks_than_tasks),

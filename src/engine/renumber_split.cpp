@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The renumbering at a kick (engine/renumber.cpp) over the pool, where the
+// kick's passes split: resync_all() then renumber(false), giving every array
+// bit for bit, the cell grid's lists included. At N = 10^5 the serial pair
+// takes some 6 ms every kRenumberKicks kicks, about 1 ns per disk and period,
+// the largest serial part of a split kick after the near list's build.
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "engine/engine.hpp"
+#include "engine/engine_threads.hpp"
+#include "parallel/split_sort.hpp"
+#include "parallel/thread_pool.hpp"
+
+namespace gg {
+
+// Periodic boxes only: resync's walls, gravity and shear stay serial.
+void Engine::resync_and_renumber() {
+    ThreadPool* pool = threads_ && !walls_.bounded && !walls_.gravity && !shear_.on && renumbering() ? list_pool() : nullptr;
+    if (pool && pool->size() > 1) return resync_and_renumber_split(*pool);
+    resync_all();
+    renumber(false);
+}
+
+void Engine::resync_and_renumber_split(ThreadPool& pool) {
+    ++threads_->times.renumbers_split;
+    const int32_t n = params_.n;
+    const int tasks = pool.size();
+    const auto range = [&](int t, int64_t count) {
+        return std::pair<int64_t, int64_t>{count * t / tasks, count * (t + 1) / tasks};
+    };
+    // resync_all's positions (every disk at now_, wrapped) and their cells;
+    // its filing is not needed: the grid is refiled below.
+    const double L = params_.box_length;
+    std::vector<CellGrid::Coord> coord(static_cast<size_t>(n));
+    std::vector<int32_t> key(static_cast<size_t>(n));
+    pool.run([&](int t) {
+        const auto [b, e] = range(t, n);
+        for (int64_t k = b; k < e; ++k) {
+            Vec r = position_at_slot(static_cast<int32_t>(k));
+            for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
+            motion_[static_cast<size_t>(k)].r = r;
+            coord[static_cast<size_t>(k)] = grid_.coord_of(r);
+            key[static_cast<size_t>(k)] = static_cast<int32_t>(grid_.flat(coord[static_cast<size_t>(k)]));
+        }
+    });
+    epoch_ = now_;
+    near_.leave();
+    next_renumber_ = std::numeric_limits<int64_t>::max();  // renumber()'s, for a driven scene
+
+    // renumber()'s counting sort by cell: old slot of each new slot.
+    const int64_t cells = static_cast<int64_t>(grid_.cells_per_side()) * grid_.cells_per_side();
+    std::vector<int32_t> start;
+    std::vector<int32_t> old_of(static_cast<size_t>(n));
+    split_counting_sort(key.data(), n, static_cast<int32_t>(cells), pool, start, old_of.data());
+    std::vector<int32_t> new_of(static_cast<size_t>(n));
+    pool.run([&](int t) {
+        const auto [b, e] = range(t, n);
+        for (int64_t to = b; to < e; ++to) new_of[static_cast<size_t>(old_of[static_cast<size_t>(to)])] = static_cast<int32_t>(to);
+    });
+
+    auto permute = [&](auto& v) {
+        const auto copy = v;
+        pool.run([&](int t) {
+            const auto [b, e] = range(t, n);
+            for (int64_t to = b; to < e; ++to) v[static_cast<size_t>(to)] = copy[static_cast<size_t>(old_of[static_cast<size_t>(to)])];
+        });
+    };
+    permute(motion_);
+    if (!last_collision_.empty()) permute(last_collision_);
+    permute(pending_);
+    permute(separated_from_);
+    if (!approaching_partner_.empty()) permute(approaching_partner_);
+    for (int32_t& k : approaching_set_) k = new_of[static_cast<size_t>(k)];
+    permute(id_of_);
+    kinds_.permute(old_of);
+    std::vector<CellGrid::Coord> coords(static_cast<size_t>(n));  // coords in the new order
+    pool.run([&](int t) {
+        const auto [b, e] = range(t, n);
+        for (int64_t k = b; k < e; ++k) {
+            const size_t s = static_cast<size_t>(k);
+            slot_of_[static_cast<size_t>(id_of_[s])] = static_cast<int32_t>(k);  // derive_slots: ids are a permutation
+            int32_t& lp = separated_from_[s];
+            if (lp >= 0) lp = new_of[static_cast<size_t>(lp)];
+            if (!approaching_partner_.empty() && approaching_partner_[s] >= 0)
+                approaching_partner_[s] = new_of[static_cast<size_t>(approaching_partner_[s])];
+            int32_t& partner = pending_[s].partner;
+            if (partner >= 0) partner = new_of[static_cast<size_t>(partner)];
+            coords[s] = coord[static_cast<size_t>(old_of[s])];
+        }
+        const auto [c0, c1] = range(t, cells);
+        grid_.clear_heads(c0, c1);
+    });
+    pool.run([&](int t) {
+        const auto [b, e] = range(t, n);
+        grid_.file_sorted(static_cast<int32_t>(b), static_cast<int32_t>(e), coords.data());
+    });
+}
+
+}  // namespace gg
