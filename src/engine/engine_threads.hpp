@@ -33,6 +33,16 @@ struct Engine::Threads {
     std::vector<std::vector<PairMeeting>> hits;  // per range of pairs
     PhaseTimes times;
     GroupWindow groups;  // engine_groups.cpp
+    // The split renumbering's arrays (renumber_split.cpp), kept: fresh ones
+    // would be faulted in page by page at every renumbering.
+    struct Renumbering {
+        std::vector<int32_t> key, start, old_of, new_of;
+        std::vector<CellGrid::Coord> coord, coords;
+        std::vector<Motion> motion;
+        std::vector<Pending> pending;
+        std::vector<int32_t> ints;
+        std::vector<double> reals;
+    } renumbering;
 };
 
 }  // namespace gg
