@@ -10,6 +10,7 @@
 #include "engine/engine.hpp"
 #include "engine/group_window.hpp"
 #include "engine/split_tuner.hpp"
+#include "parallel/split_sort.hpp"
 #include "parallel/thread_pool.hpp"
 #include "rng/xoshiro_jump.hpp"
 
@@ -42,6 +43,7 @@ struct Engine::Threads {
         std::vector<Pending> pending;
         std::vector<int32_t> ints;
         std::vector<double> reals;
+        split_sort::Spans spans;
     } renumbering;
 };
 

@@ -36,6 +36,7 @@
 
 #include "engine/motion.hpp"
 #include "geometry/vec.hpp"
+#include "parallel/split_sort.hpp"
 
 namespace gg {
 
@@ -201,6 +202,7 @@ private:
     std::vector<int32_t> binned_;
     std::vector<Vec> binned_r_;
     // A split scan's pairs and images per range of rows.
+    split_sort::Spans spans_;  // the split sorts' scratch
     std::vector<std::vector<Pair>> part_pairs_;
     std::vector<std::vector<Vec>> part_images_;
 };

@@ -16,7 +16,9 @@ namespace gg {
 using namespace split_sort;
 
 // sort_into_bins over the pool: the wrap and each disk's bin over ranges of
-// disks, then the count and the placing over ranges of rows of bins.
+// disks, then the count and the placing over ranges of rows of bins, each
+// task visiting the blocks of disks with bins in its rows (the disks are
+// stored in cell order: about its share).
 void NearList::sort_into_bins_split(Motion* m, int32_t bins, ThreadPool& pool) {
     const double per = bins / length_;
     const int tasks = pool.size();
@@ -26,28 +28,31 @@ void NearList::sort_into_bins_split(Motion* m, int32_t bins, ThreadPool& pool) {
     bin_of_.resize(static_cast<size_t>(n_));
     binned_.resize(static_cast<size_t>(n_));
     binned_r_.resize(static_cast<size_t>(n_));
+    spans_.resize(n_);
+    int32_t* const bin_of = bin_of_.data();
     pool.run([&](int t) {
-        const KeyRange d = key_range(n_, t, tasks);
-        for (int32_t k = d.lo; k < d.hi; ++k) {
+        const KeyRange blocks = key_range(spans_.blocks(), t, tasks);
+        const int64_t end = std::min<int64_t>(n_, blocks.hi * Spans::kBlock);
+        for (int64_t k = blocks.lo * Spans::kBlock; k < end; ++k) {
             Vec& r = m[k].r;
             int32_t c[kDim];
             for (int a = 0; a < kDim; ++a) {
                 r[a] = wrap_coordinate(r[a], length_);
                 c[a] = std::min(bins - 1, static_cast<int32_t>(r[a] * per));
             }
-            bin_of_[static_cast<size_t>(k)] = c[1] * bins + c[0];
+            bin_of[k] = c[1] * bins + c[0];
         }
+        spans_.summarise(blocks.lo, blocks.hi, [&](int64_t k, auto&& note) { note(bin_of[k]); });
     });
     std::vector<int32_t> totals(static_cast<size_t>(tasks));
     int32_t* const start = bin_start_.data();
-    const int32_t* const bin_of = bin_of_.data();
     pool.run([&](int t) {
         const KeyRange r = key_range(keys, t, tasks, bins);
         std::fill(start + r.lo + 1, start + r.hi + 1, 0);
-        for (int32_t k = 0; k < n_; ++k) {
+        spans_.for_items(r, [&](int64_t k) {
             const int32_t b = bin_of[k];
             if (b >= r.lo && b < r.hi) ++start[b + 1];
-        }
+        });
         totals[static_cast<size_t>(t)] = running_sum(start, r);
     });
     const std::vector<int32_t> first = offsets(totals);
@@ -55,17 +60,18 @@ void NearList::sort_into_bins_split(Motion* m, int32_t bins, ThreadPool& pool) {
         const KeyRange r = key_range(keys, t, tasks, bins);
         std::vector<int32_t> fill;
         place_range(start, r, first[static_cast<size_t>(t)], fill);
-        for (int32_t k = 0; k < n_; ++k) {
+        spans_.for_items(r, [&](int64_t k) {
             const int32_t b = bin_of[k];
-            if (b < r.lo || b >= r.hi) continue;
+            if (b < r.lo || b >= r.hi) return;
             const size_t at = static_cast<size_t>(fill[static_cast<size_t>(b - r.lo)]++);
-            binned_[at] = k;
+            binned_[at] = static_cast<int32_t>(k);
             binned_r_[at] = m[k].r;
-        }
+        });
     });
 }
 
-// derive_partners over the pool, over ranges of disks.
+// derive_partners over the pool, over ranges of disks, each task visiting
+// the blocks of pairs that name its disks (pairs are listed bin by bin).
 void NearList::derive_partners_split(ThreadPool& pool) {
     const int tasks = pool.size();
     start_.resize(static_cast<size_t>(n_) + 1);
@@ -74,15 +80,22 @@ void NearList::derive_partners_split(ThreadPool& pool) {
     std::vector<int32_t> totals(static_cast<size_t>(tasks));
     int32_t* const start = start_.data();
     const Pair* const pairs = pairs_.data();
-    const size_t count = pairs_.size();
+    spans_.resize(static_cast<int64_t>(pairs_.size()));
+    pool.run([&](int t) {
+        const KeyRange blocks = key_range(spans_.blocks(), t, tasks);
+        spans_.summarise(blocks.lo, blocks.hi, [&](int64_t k, auto&& note) {
+            note(pairs[k].i);
+            note(pairs[k].j);
+        });
+    });
     pool.run([&](int t) {
         const KeyRange r = key_range(n_, t, tasks);
         std::fill(start + r.lo + 1, start + r.hi + 1, 0);
-        for (size_t k = 0; k < count; ++k) {
+        spans_.for_items(r, [&](int64_t k) {
             const Pair q = pairs[k];
             if (q.i >= r.lo && q.i < r.hi) ++start[q.i + 1];
             if (q.j >= r.lo && q.j < r.hi) ++start[q.j + 1];
-        }
+        });
         totals[static_cast<size_t>(t)] = running_sum(start, r);
     });
     const std::vector<int32_t> first = offsets(totals);
@@ -91,11 +104,11 @@ void NearList::derive_partners_split(ThreadPool& pool) {
         const KeyRange r = key_range(n_, t, tasks);
         std::vector<int32_t> fill;
         place_range(start, r, first[static_cast<size_t>(t)], fill);
-        for (size_t k = 0; k < count; ++k) {
+        spans_.for_items(r, [&](int64_t k) {
             const Pair q = pairs[k];
             if (q.i >= r.lo && q.i < r.hi) adj[fill[static_cast<size_t>(q.i - r.lo)]++] = q.j;
             if (q.j >= r.lo && q.j < r.hi) adj[fill[static_cast<size_t>(q.j - r.lo)]++] = q.i;
-        }
+        });
     });
 }
 

@@ -56,7 +56,7 @@ void Engine::resync_and_renumber_split(ThreadPool& pool) {
     const int64_t cells = static_cast<int64_t>(grid_.cells_per_side()) * grid_.cells_per_side();
     w.old_of.resize(un);
     w.new_of.resize(un);
-    split_counting_sort(w.key.data(), n, static_cast<int32_t>(cells), pool, w.start, w.old_of.data());
+    split_counting_sort(w.key.data(), n, static_cast<int32_t>(cells), pool, w.start, w.old_of.data(), w.spans);
     const int32_t* const old_of = w.old_of.data();
     int32_t* const new_of = w.new_of.data();
 

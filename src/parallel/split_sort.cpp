@@ -37,20 +37,25 @@ std::vector<int32_t> offsets(const std::vector<int32_t>& totals) {
 }  // namespace split_sort
 
 void split_counting_sort(const int32_t* key, int32_t n, int32_t keys, ThreadPool& pool, std::vector<int32_t>& start,
-                         int32_t* order, int64_t unit) {
+                         int32_t* order, split_sort::Spans& spans, int64_t unit) {
     using namespace split_sort;
     const int tasks = pool.size();
     start.resize(static_cast<size_t>(keys) + 1);
     start[0] = 0;
     int32_t* const s = start.data();
+    spans.resize(n);
     std::vector<int32_t> totals(static_cast<size_t>(tasks));
+    pool.run([&](int t) {
+        const KeyRange blocks = key_range(spans.blocks(), t, tasks);
+        spans.summarise(blocks.lo, blocks.hi, [&](int64_t k, auto&& note) { note(key[k]); });
+    });
     pool.run([&](int t) {
         const KeyRange r = key_range(keys, t, tasks, unit);
         std::fill(s + r.lo + 1, s + r.hi + 1, 0);
-        for (int32_t k = 0; k < n; ++k) {
+        spans.for_items(r, [&](int64_t k) {
             const int32_t b = key[k];
             if (b >= r.lo && b < r.hi) ++s[b + 1];
-        }
+        });
         totals[static_cast<size_t>(t)] = running_sum(s, r);
     });
     const std::vector<int32_t> first = offsets(totals);
@@ -58,10 +63,10 @@ void split_counting_sort(const int32_t* key, int32_t n, int32_t keys, ThreadPool
         const KeyRange r = key_range(keys, t, tasks, unit);
         std::vector<int32_t> fill;
         place_range(s, r, first[static_cast<size_t>(t)], fill);
-        for (int32_t k = 0; k < n; ++k) {
+        spans.for_items(r, [&](int64_t k) {
             const int32_t b = key[k];
-            if (b >= r.lo && b < r.hi) order[fill[static_cast<size_t>(b - r.lo)]++] = k;
-        }
+            if (b >= r.lo && b < r.hi) order[fill[static_cast<size_t>(b - r.lo)]++] = static_cast<int32_t>(k);
+        });
     });
 }
 
