@@ -8,6 +8,7 @@
 #include "engine/engine.hpp"
 #include "engine/group_window.hpp"
 #include "engine/kick_pass.hpp"
+#include "parallel/thread_pool.hpp"
 
 namespace gg {
 
@@ -146,14 +147,24 @@ void Engine::plan_window(double speed, double span) {
 // ones a window touched). The engine's cell grid is not touched: listed,
 // it is not kept (resync_all refiles it when the engine leaves the list).
 void Engine::start_list(double skin) {
+    ThreadPool* const pool = threads_ && !shear_.on ? list_pool() : nullptr;
     if (shear_.on)
         near_.build(motion_.data(), skin, nullptr, shear_delta(now_));  // serial
     else
-        near_.build(motion_.data(), skin, threads_ ? list_pool() : nullptr);
-    for (size_t k = 0; k < motion_.size(); ++k) {
-        separated_from_[k] = -1;
-        clear_prediction(pending_[k]);
-    }
+        near_.build(motion_.data(), skin, pool);
+    const auto reset = [&](size_t b, size_t e) {
+        for (size_t k = b; k < e; ++k) {
+            separated_from_[k] = -1;
+            clear_prediction(pending_[k]);
+        }
+    };
+    if (pool)
+        pool->run([&](int t) {
+            const size_t n = motion_.size(), tasks = static_cast<size_t>(pool->size());
+            reset(n * static_cast<size_t>(t) / tasks, n * static_cast<size_t>(t + 1) / tasks);
+        });
+    else
+        reset(0, motion_.size());
     touched_in_window_.clear();
 }
 
