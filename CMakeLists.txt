@@ -195,7 +195,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/granulargasConfigVersion.
 install(FILES ${PROJECT_BINARY_DIR}/granulargasConfig.cmake
               ${PROJECT_BINARY_DIR}/granulargasConfigVersion.cmake
         DESTINATION ${GG_CMAKE_DIR})
-install(FILES README.md docs/model.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md docs/model.md docs/model_limits.md docs/model_algorithm.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(GG_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -655,7 +655,7 @@ GG_API gg_status gg_sim_advance_time(gg_sim* sim, double duration);
  * check after no collision has happened while the disks moved, at their
  * rms speed relative to the centre of mass, 100 L^2 / sigma (a pair whose
  * relative orbit closes without touching has covered it by then;
- * docs/model.md). The time is then where the search gave up, and the run
+ * docs/model_limits.md). The time is then where the search gave up, and the run
  * can go on from there.
  * @param sim   A handle.
  * @param count >= 0.
@@ -761,7 +761,7 @@ typedef struct gg_stats {
     int64_t roundoff_contacts; /**< Predicted contacts that the collision found not approaching
                                     (touching pairs whose normal speed is lost in round-off):
                                     handled as resting contacts, no velocity change, not counted
-                                    as collisions. See docs/model.md. */
+                                    as collisions. See docs/model_limits.md. */
     int64_t repeat_collisions; /**< Since 0.2. Collisions that were immediate repeats (also counted
                                     in `collisions`): the pair's previous collision left it touching
                                     and approaching (GG_ROTATION_ROTATE_ANYWAY only). Defined in

@@ -34,7 +34,7 @@
  * Names are part of the API: they are only ever added. Every kind also has
  * "callback_seconds", the wall time spent in its callbacks (its cost).
  * Each kind's results are listed with its ::gg_measure_kind value and
- * specified in docs/measurements.md. Fit results come with their
+ * specified in docs/measurements_kinds.md. Fit results come with their
  * standard errors (name + "_error"); fits are done with GSL, spectra and
  * correlations use FFTW (FFTW_ESTIMATE plans, so results are reproducible).
  * The first fit turns GSL's abort-on-error handler off for the process
@@ -66,8 +66,8 @@ extern "C" {
  * What a measurement measures: one kind per figure of the paper. Each value
  * names the figure and the results it gives; what each result is exactly
  * (definitions, units, normalisations, the fields of ::gg_measure_def it
- * reads, defaults, fit ranges) is specified in docs/measurements.md, "The
- * kinds". Lengths: n_s = samples taken, N = disks.
+ * reads, defaults, fit ranges) is specified in docs/measurements_kinds.md,
+ * "The kinds, exactly". Lengths: n_s = samples taken, N = disks.
  */
 enum gg_measure_kind {
     /** Fig. 1, energy per particle: "time", "energy" (n_s, at most `capacity`
@@ -121,7 +121,7 @@ enum gg_measure_kind {
      *  "alpha_error", "dispersion", "dispersion_error", "cells",
      *  "disk_dispersion", "disk_dispersion_error". Since 0.3. */
     GG_MEASURE_PLACE_WINDOWS = 11,
-    /** Beyond the paper, mixtures and rough disks, per species (docs/measurements.md):
+    /** Beyond the paper, mixtures and rough disks, per species (docs/measurements_kinds.md):
      *  "time" (n_s); "T", "T_rot" (n_s x S: partial translational temperature m <v^2> / 2
      *  and rotational temperature I <w^2> of each species at each sample); "T_mean",
      *  "T_rot_mean", "T_ratio" (T_s / T_0), "a2" (S each, with "_error"), "collision_rate"
@@ -155,7 +155,7 @@ enum gg_window {
 /**
  * @brief Parameters of a measurement. Fill with gg_measure_def_default(),
  *        which sets the defaults of the chosen kind; each kind reads only
- *        the fields docs/measurements.md names for it. Sizes accepted: 144
+ *        the fields docs/measurements_kinds.md names for it. Sizes accepted: 144
  *        (0.1) and 152 (0.3, repeat_window).
  */
 typedef struct gg_measure_def {
@@ -175,7 +175,7 @@ typedef struct gg_measure_def {
     int64_t segment_length; /**< Welch segment length (points). */
     int64_t capacity;       /**< Most items stored (places, snapshots, collisions of a series,
                                  sample sums, points of the energy and collision-count series:
-                                 each kind's entry in docs/measurements.md says what happens
+                                 each kind's entry in docs/measurements_kinds.md says what happens
                                  at the capacity). Bounds the measurement's memory. */
     int64_t blocks;         /**< Blocks for error bars, in [2, 1000]. Default 16. */
     const int64_t* particles; /**< Marked disks (tracers), copied at creation; NULL = evenly spaced. */

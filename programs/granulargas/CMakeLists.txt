@@ -119,4 +119,6 @@ install(FILES examples/fig1.toml examples/fig6_sweep.toml examples/fig2_sweep.to
         examples/vibrated_bed.toml examples/sheared_gas.toml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/granulargas/examples)
 install(FILES ${PROJECT_SOURCE_DIR}/docs/granulargas.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(FILES ${PROJECT_SOURCE_DIR}/docs/program.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/docs/program.md ${PROJECT_SOURCE_DIR}/docs/program_outputs.md
+              ${PROJECT_SOURCE_DIR}/docs/program_sweeps.md ${PROJECT_SOURCE_DIR}/docs/program_paper.md
+              ${PROJECT_SOURCE_DIR}/docs/program_guarantees.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

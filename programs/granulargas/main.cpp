@@ -45,7 +45,7 @@ An output folder has one writer (a second granulargas writing there is
 refused), and a folder that holds files is refused unless --resume or
 --force; a full disk is exit status 1 with the files written so far whole
 (--resume continues once there is space); one SIGINT or SIGTERM stops every
-replica at its next event. docs/program.md, "Guarantees", says all of it.
+replica at its next event. docs/program_guarantees.md says all of it.
 
 Exit status:
   0  success
@@ -56,7 +56,7 @@ Exit status:
   4  a sweep finished, but some of its runs failed
   5  paper --quick: a headline number outside its band
 
-Documentation: docs/program.md (installed in share/doc/granulargas), man granulargas.
+Documentation: docs/program.md and docs/program_*.md (installed in share/doc/granulargas), man granulargas.
 )";
 
 const char* kRunHelp = R"(Usage: granulargas run [SCENE.toml] [options]

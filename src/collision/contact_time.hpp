@@ -11,7 +11,7 @@ namespace gg {
 // Relative approach speeds below this fraction of the pair's speeds are
 // below the resolution of the velocities themselves: a collision could not
 // change them (its velocity change would be under one ulp), so such a pair
-// counts as not approaching. Stated in docs/model.md.
+// counts as not approaching. Stated in docs/model_limits.md.
 inline constexpr double kApproachResolution = 1e-14;
 
 // dr = r_j - r_i (image included), vi and vj the velocities (dv = vj - vi),

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Beyond the paper: profiles along a walled axis (GG_MEASURE_PROFILE,
-// docs/measurements.md), for gases in gravity and vibrated beds, and the
+// docs/measurements_kinds.md), for gases in gravity and vibrated beds, and the
 // velocity profile of a sheared gas. The axis z is the caller's
 // (gg_measure_def::axis), else the one gravity acts along, else the walled
 // one (y if both are), else the gradient y of Lees-Edwards shear (u_t is

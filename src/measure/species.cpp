@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Beyond the paper: the measurements of a mixture or of rough disks per
-// species (GG_MEASURE_SPECIES, docs/measurements.md). At every sample, per
+// species (GG_MEASURE_SPECIES, docs/measurements_kinds.md). At every sample, per
 // species: the partial temperatures T_s = m_s <v^2> / 2 and
 // T_rot,s = I_s <w^2> (2D, one rotational degree of freedom), the moments
 // of a2 = <v^4> / (2 <v^2>^2) - 1, the collisions per pair of species since

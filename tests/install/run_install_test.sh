@@ -105,6 +105,8 @@ if [ -x "$prefix/bin/granulargas" ]; then
     || { ldd "$prefix/bin/granulargas"; echo "granulargas not resolved to $libdir (RPATH \$ORIGIN/../lib)"; exit 1; }
   "$prefix/bin/granulargas" --version
   for f in share/man/man1/granulargas.1 share/doc/granulargas/program.md \
+           share/doc/granulargas/program_outputs.md share/doc/granulargas/program_sweeps.md \
+           share/doc/granulargas/program_paper.md share/doc/granulargas/program_guarantees.md \
            share/granulargas/python/granulargas_analysis/plot.py share/granulargas/python/granulargas/__init__.py \
            share/granulargas/paper/plan.toml share/granulargas/paper/quick.toml \
            share/granulargas/examples/fig1.toml share/granulargas/examples/fig6_sweep.toml; do

@@ -42,7 +42,7 @@ _state = {"enabled": True, "depth": 0, "old_handler": None, "old_fd": -1, "pipe"
 def set_interrupt_handling(enabled: bool) -> None:
     """Turns Ctrl-C handling during advances on (the default) or off. Off
     saves the few microseconds per advance call that the handling costs
-    (docs/bindings.md); Ctrl-C then waits for the advance to return."""
+    (docs/bindings_python.md); Ctrl-C then waits for the advance to return."""
     _state["enabled"] = bool(enabled)
 
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Runs the pip install commands exactly as README.md and docs/bindings.md
+# Runs the pip install commands exactly as README.md and docs/bindings_python.md
 # write them (read from those files), offline, in a copy of the source
 # layout, then a short simulation with the installed package from outside
 # the source tree; fails if pip wrote anything into bindings/python.
@@ -11,9 +11,9 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 readme=$(grep -o '`/usr/bin/python3 -m venv[^`]*`' "$src/README.md" | tr -d '`')
-docs=$(grep -E '^    (/usr/bin/python3 -m venv|venv/bin/pip install)' "$src/docs/bindings.md" | sed 's/^    //')
+docs=$(grep -E '^    (/usr/bin/python3 -m venv|venv/bin/pip install)' "$src/docs/bindings_python.md" | sed 's/^    //')
 [ -n "$readme" ] || { echo "README.md shows no '/usr/bin/python3 -m venv ...' install command"; exit 1; }
-[ "$(printf '%s\n' "$docs" | wc -l)" -eq 2 ] || { echo "docs/bindings.md: expected 2 install lines: $docs"; exit 1; }
+[ "$(printf '%s\n' "$docs" | wc -l)" -eq 2 ] || { echo "docs/bindings_python.md: expected 2 install lines: $docs"; exit 1; }
 
 try() {  # what, commands
   local root=$tmp/$1

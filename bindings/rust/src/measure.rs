@@ -18,7 +18,7 @@ use std::ffi::CStr;
 /// assert_eq!(def.get_interval(), 0.01);
 /// ```
 ///
-/// docs/measurements.md says which fields each kind reads.
+/// docs/measurements_kinds.md says which fields each kind reads.
 #[derive(Clone, Debug)]
 pub struct MeasureDef {
     raw: sys::gg_measure_def,

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Builds the Rust example of docs/bindings.md as a new user would: a crate
+"""Builds the Rust example of docs/bindings_rust.md as a new user would: a crate
 whose Cargo.toml has the docs' [dependencies] line, next to a link named
 `granulargas` to the source tree (so that the docs' relative path is used
 as written), the docs' program as its main.rs, `cargo build --offline` with
@@ -13,9 +13,8 @@ import sys
 import tempfile
 
 src, libdir, target, cargo = sys.argv[1:5]
-with open(os.path.join(src, "docs", "bindings.md")) as f:
-    docs = f.read()
-rust = docs[docs.index("## Rust (`bindings/rust`)"):docs.index("## Python (`bindings/python`)")]
+with open(os.path.join(src, "docs", "bindings_rust.md")) as f:
+    rust = f.read()
 toml = re.search(r"```toml\n(.*?)```", rust, re.S).group(1)
 program = re.search(r"```rust\n(.*?)```", rust, re.S).group(1)
 build = re.search(r"^    (.*cargo build --offline)$", rust, re.M).group(1)

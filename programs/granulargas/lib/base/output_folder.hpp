@@ -5,7 +5,7 @@
 // writes, and a second writer is refused, naming the first. A folder is
 // claimed only when it is new or empty, or with --resume (the same run's
 // folder) or --force (replace what a run writes there); links inside it are
-// never written through. The rules are in docs/program.md, "Guarantees".
+// never written through. The rules are in docs/program_guarantees.md.
 #pragma once
 
 #include <stdexcept>

@@ -13,5 +13,5 @@ behind its verdicts.
     findings the investigations (docs/reproduction/findings.md)
 
 Installed with the program in share/granulargas/python; the program runs
-it with that folder on PYTHONPATH (docs/program.md, "Figures").
+it with that folder on PYTHONPATH (docs/program_outputs.md, "Figures").
 """

@@ -4,7 +4,7 @@
 Usage: python3 -m granulargas_analysis.plot run DIR      one PNG per measurement in DIR/figures
        python3 -m granulargas_analysis.plot sweep DIR    the sweep's fits in DIR/figures
 
-granulargas runs this after a run (docs/program.md, "Figures"); it can also
+granulargas runs this after a run (docs/program_outputs.md, "Figures"); it can also
 be rerun by hand, with share/granulargas/python on PYTHONPATH. Prints
 "wrote PATH" per figure. Exit status 3 when matplotlib is missing (the run
 itself never depends on it).
