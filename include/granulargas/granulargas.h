@@ -313,7 +313,7 @@ enum gg_init_positions {
      *  start: up to about phi = 0.85 for N = 10^3, closer to 0.9069 for large N. */
     GG_INIT_HEX_LATTICE = 2,
     /** Random positions at the target area fraction, then compressed out of
-     *  their overlaps (soft-disk overlap relaxation, docs/model.md): for
+     *  their overlaps (soft-disk overlap relaxation, docs/mixtures.md): for
      *  dense gases and mixtures where random addition finds no room, up to
      *  phi = 0.7 and beyond (a bidisperse 1:1.4 mixture jams near 0.84).
      *  Since 0.3. */
@@ -328,7 +328,7 @@ enum gg_restitution_law {
     /** Viscoelastic spheres (Brilliantov and Poeschel): e(g) = 1 - C1 delta g^(1/5)
      *  + C2 delta^2 g^(2/5) with g the normal impact speed, C1 = 1.15344, C2 = (3/5) C1^2 and
      *  delta = gg_config::viscoelastic_delta; e tends to 1 for slow impacts. See
-     *  gg_viscoelastic_restitution() and docs/model.md. */
+     *  gg_viscoelastic_restitution() and docs/mixtures.md. */
     GG_RESTITUTION_VISCOELASTIC = 1,
     /** The host's function, set with gg_sim_set_restitution_callback(), gives each
      *  collision's restitution from the impact; an advance without one fails with
@@ -1289,7 +1289,7 @@ GG_API gg_status gg_sim_set_restitution_callback(gg_sim* sim, gg_restitution_cal
  * @param normal_speed The normal impact speed g >= 0.
  * @param delta        delta >= 0.
  * @return e(g) in [7/12, 1] (the series' minimum is kept for larger
- *         delta g^(1/5), docs/model.md); NaN for a negative or non-finite
+ *         delta g^(1/5), docs/mixtures.md); NaN for a negative or non-finite
  *         argument. Thread-safe; cannot fail otherwise. Since 0.3.
  */
 GG_API double gg_viscoelastic_restitution(double normal_speed, double delta);

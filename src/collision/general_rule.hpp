@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The collision of two disks of any masses and sizes, smooth or rough
-// (docs/model.md, "Mixtures and rough disks"), with the Deltour-Barrat
+// (docs/mixtures.md, "The collision"), with the Deltour-Barrat
 // rotation of CollisionRule as an independent option.
 //
 // n is the unit vector from i to j at contact, t = (-n_y, n_x), g = v_i - v_j.

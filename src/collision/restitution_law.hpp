@@ -16,7 +16,7 @@
 // and the elastic limit. The series holds for small delta g^(1/5): its
 // minimum, eps = 1 - C1^2 / (4 C2) = 7/12, lies at x* = delta g^(1/5) =
 // C1 / (2 C2); beyond, the truncated series would rise again, and the law
-// keeps its minimum instead (documented in docs/model.md).
+// keeps its minimum instead (documented in docs/mixtures.md).
 #pragma once
 
 #include <cmath>

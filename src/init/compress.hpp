@@ -13,7 +13,7 @@
 
 namespace gg {
 
-// Compression (docs/model.md, "Initial positions"): uniformly random
+// Compression (docs/mixtures.md, "Initial positions"): uniformly random
 // positions at the final area fraction, then the overlaps removed by
 // minimising the soft-disk energy sum over overlapping pairs of
 // (1 - r / s_ij)^2 / 2, s_ij the pair's contact distance inflated by

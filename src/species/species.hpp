@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The species of a mixture (docs/model.md, "Mixtures and rough disks"): what
+// The species of a mixture (docs/mixtures.md, "Species"): what
 // each disk is. A species has a diameter, a mass, a moment of inertia
 // q = I / (m r^2) and a kick amplitude; each pair of species has its own
 // normal restitution. A gas of one kind of disk has no table: its diameter,

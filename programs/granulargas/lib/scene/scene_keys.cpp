@@ -160,7 +160,7 @@ void collision_keys(KeyAdder& add) {
         [](Scene& s, const toml::node& n, const std::string& key) { s.config.inertia = real_in(n, key, 0, 1, true, false); },
         [](const Scene& s) { return nlohmann::ordered_json(s.config.inertia); });
     add("collision.restitution_law", "choice: constant, viscoelastic", "",
-        "Normal restitution: constant (system.restitution, or a pair of species' own) or viscoelastic (Brilliantov and Poeschel, e(g) = 1 - C1 delta g^(1/5) + C2 delta^2 g^(2/5) of the normal impact speed g; docs/model.md).",
+        "Normal restitution: constant (system.restitution, or a pair of species' own) or viscoelastic (Brilliantov and Poeschel, e(g) = 1 - C1 delta g^(1/5) + C2 delta^2 g^(2/5) of the normal impact speed g; docs/mixtures.md).",
         [](Scene& s, const toml::node& n, const std::string& key) {
             const std::string c = read_choice(n, key, kLaws);
             s.config.restitution_law = c == "viscoelastic" ? GG_RESTITUTION_VISCOELASTIC : GG_RESTITUTION_CONSTANT;
