@@ -66,3 +66,9 @@ add_executable(gg_bench_stream bench_stream.cpp)
 target_link_libraries(gg_bench_stream PRIVATE granulargas_static)
 target_include_directories(gg_bench_stream PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(gg_bench_stream PRIVATE ${GG_WARNINGS})
+
+# The near list's build on one thread and split (the engine's internals: the
+# archive), ms per build.
+add_executable(gg_bench_near_list bench_near_list.cpp)
+target_link_libraries(gg_bench_near_list PRIVATE granulargas_static)
+target_include_directories(gg_bench_near_list PRIVATE ${PROJECT_SOURCE_DIR}/src)
