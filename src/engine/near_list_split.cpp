@@ -16,15 +16,13 @@ namespace gg {
 using namespace split_sort;
 
 // sort_into_bins over the pool: the wrap and each disk's bin over ranges of
-// disks, then the count and the placing over ranges of rows of bins, each
-// task visiting the blocks of disks with bins in its rows (the disks are
-// stored in cell order: about its share).
+// disks, the counting sort over ranges of rows of bins (each task visiting
+// the blocks of disks with bins in its rows; the disks are stored in cell
+// order: about its share), then the binned positions.
 void NearList::sort_into_bins_split(Motion* m, int32_t bins, ThreadPool& pool) {
     const double per = bins / length_;
     const int tasks = pool.size();
     const int64_t keys = int64_t{bins} * bins;
-    bin_start_.resize(static_cast<size_t>(keys) + 1);
-    bin_start_[0] = 0;
     bin_of_.resize(static_cast<size_t>(n_));
     binned_.resize(static_cast<size_t>(n_));
     binned_r_.resize(static_cast<size_t>(n_));
@@ -44,29 +42,10 @@ void NearList::sort_into_bins_split(Motion* m, int32_t bins, ThreadPool& pool) {
         }
         spans_.summarise(blocks.lo, blocks.hi, [&](int64_t k, auto&& note) { note(bin_of[k]); });
     });
-    std::vector<int32_t> totals(static_cast<size_t>(tasks));
-    int32_t* const start = bin_start_.data();
+    split_counting_sort(bin_of, static_cast<int32_t>(keys), pool, bin_start_, binned_.data(), spans_, bins);
     pool.run([&](int t) {
-        const KeyRange r = key_range(keys, t, tasks, bins);
-        std::fill(start + r.lo + 1, start + r.hi + 1, 0);
-        spans_.for_items(r, [&](int64_t k) {
-            const int32_t b = bin_of[k];
-            if (b >= r.lo && b < r.hi) ++start[b + 1];
-        });
-        totals[static_cast<size_t>(t)] = running_sum(start, r);
-    });
-    const std::vector<int32_t> first = offsets(totals);
-    pool.run([&](int t) {
-        const KeyRange r = key_range(keys, t, tasks, bins);
-        std::vector<int32_t> fill;
-        place_range(start, r, first[static_cast<size_t>(t)], fill);
-        spans_.for_items(r, [&](int64_t k) {
-            const int32_t b = bin_of[k];
-            if (b < r.lo || b >= r.hi) return;
-            const size_t at = static_cast<size_t>(fill[static_cast<size_t>(b - r.lo)]++);
-            binned_[at] = static_cast<int32_t>(k);
-            binned_r_[at] = m[k].r;
-        });
+        const KeyRange r = key_range(n_, t, tasks);
+        for (int32_t at = r.lo; at < r.hi; ++at) binned_r_[static_cast<size_t>(at)] = m[binned_[static_cast<size_t>(at)]].r;
     });
 }
 

@@ -4,6 +4,7 @@
 // bit for bit, the cell grid's lists included. At N = 10^5 the serial pair
 // takes some 6 ms every kRenumberKicks kicks, about 1 ns per disk and period,
 // the largest serial part of a split kick after the near list's build.
+#include <algorithm>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -37,9 +38,11 @@ void Engine::resync_and_renumber_split(ThreadPool& pool) {
     const double L = params_.box_length;
     w.coord.resize(un);
     w.key.resize(un);
+    w.spans.resize(n);
     pool.run([&](int t) {
-        const auto [b, e] = range(t, n);
-        for (int64_t k = b; k < e; ++k) {
+        const split_sort::KeyRange blocks = split_sort::key_range(w.spans.blocks(), t, tasks);
+        const int64_t end = std::min<int64_t>(n, blocks.hi * split_sort::Spans::kBlock);
+        for (int64_t k = blocks.lo * split_sort::Spans::kBlock; k < end; ++k) {
             const size_t s = static_cast<size_t>(k);
             Vec r = position_at_slot(static_cast<int32_t>(k));
             for (int d = 0; d < kDim; ++d) r[d] = wrap_coordinate(r[d], L);
@@ -47,6 +50,7 @@ void Engine::resync_and_renumber_split(ThreadPool& pool) {
             w.coord[s] = grid_.coord_of(r);
             w.key[s] = static_cast<int32_t>(grid_.flat(w.coord[s]));
         }
+        w.spans.summarise(blocks.lo, blocks.hi, [&](int64_t k, auto&& note) { note(w.key[static_cast<size_t>(k)]); });
     });
     epoch_ = now_;
     near_.leave();
@@ -56,7 +60,7 @@ void Engine::resync_and_renumber_split(ThreadPool& pool) {
     const int64_t cells = static_cast<int64_t>(grid_.cells_per_side()) * grid_.cells_per_side();
     w.old_of.resize(un);
     w.new_of.resize(un);
-    split_counting_sort(w.key.data(), n, static_cast<int32_t>(cells), pool, w.start, w.old_of.data(), w.spans);
+    split_counting_sort(w.key.data(), static_cast<int32_t>(cells), pool, w.start, w.old_of.data(), w.spans);
     const int32_t* const old_of = w.old_of.data();
     int32_t* const new_of = w.new_of.data();
 

@@ -36,19 +36,14 @@ std::vector<int32_t> offsets(const std::vector<int32_t>& totals) {
 
 }  // namespace split_sort
 
-void split_counting_sort(const int32_t* key, int32_t n, int32_t keys, ThreadPool& pool, std::vector<int32_t>& start,
-                         int32_t* order, split_sort::Spans& spans, int64_t unit) {
+void split_counting_sort(const int32_t* key, int32_t keys, ThreadPool& pool, std::vector<int32_t>& start, int32_t* order,
+                         const split_sort::Spans& spans, int64_t unit) {
     using namespace split_sort;
     const int tasks = pool.size();
     start.resize(static_cast<size_t>(keys) + 1);
     start[0] = 0;
     int32_t* const s = start.data();
-    spans.resize(n);
     std::vector<int32_t> totals(static_cast<size_t>(tasks));
-    pool.run([&](int t) {
-        const KeyRange blocks = key_range(spans.blocks(), t, tasks);
-        spans.summarise(blocks.lo, blocks.hi, [&](int64_t k, auto&& note) { note(key[k]); });
-    });
     pool.run([&](int t) {
         const KeyRange r = key_range(keys, t, tasks, unit);
         std::fill(s + r.lo + 1, s + r.hi + 1, 0);

@@ -82,12 +82,12 @@ struct Spans {
 
 }  // namespace split_sort
 
-// Sorts the items 0 .. n - 1 by key[item] (each in [0, keys)), stably:
-// start (keys + 1 entries) gets each key's first place and start[keys] = n,
-// order[place] the item placed there (n entries, owned by the caller);
-// `spans` is the caller's scratch. Keys are split among the tasks in whole
-// units of `unit`.
-void split_counting_sort(const int32_t* key, int32_t n, int32_t keys, ThreadPool& pool, std::vector<int32_t>& start,
-                         int32_t* order, split_sort::Spans& spans, int64_t unit = 1);
+// Sorts the items 0 .. n - 1 by key[item] (each in [0, keys)), stably,
+// where `spans` summarises the n items' keys (the caller's pass that forms
+// them does it): start (keys + 1 entries) gets each key's first place and
+// start[keys] = n, order[place] the item placed there (n entries, owned by
+// the caller). Keys are split among the tasks in whole units of `unit`.
+void split_counting_sort(const int32_t* key, int32_t keys, ThreadPool& pool, std::vector<int32_t>& start, int32_t* order,
+                         const split_sort::Spans& spans, int64_t unit = 1);
 
 }  // namespace gg

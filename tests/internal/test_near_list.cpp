@@ -97,7 +97,7 @@ void split_build_is_the_serial_build(void**) {
             gg::NearList split(n, length, diameter, true);
             split.build(split_disks.data(), skin, &pool);
             split.build(split_disks.data(), skin, &pool);  // again, into the kept storage
-            if (n >= 5000) assert_true(pool.runs() == 2 * 8);  // both builds split: 3 + 2 + 3 runs each
+            if (n >= 5000) assert_true(pool.runs() == 2 * 9);  // both builds split: 4 + 2 + 3 runs each
             assert_true(std::memcmp(split_disks.data(), serial_disks.data(), disks.size() * sizeof(gg::Motion)) == 0);
             assert_true(split.pairs().size() == serial.pairs().size());
             assert_true(std::memcmp(split.pairs().data(), serial.pairs().data(),
