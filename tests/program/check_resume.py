@@ -155,31 +155,35 @@ def sigterm_during(out, extra, label, attempts=1, inside=False):
     return False
 
 
-def lasting(seconds, key, base):
+def lasting(seconds, key, base, *extra):
     """A value of the scene's time `key` (run.duration or run.burn_in) that
-    makes the run last about `seconds` of wall time on this build: a
-    Release build runs the walls scene about 13 times faster than a Debug
-    or sanitized one, where a fixed 1000 time units took 250 s of the
-    test's 300. Timed from a run of `base` time units; kept within
-    [20, 1000] time units (20 still outlasts the signal's 0.2 s wait)."""
-    d = os.path.join(work, f"calibrate_{key}")
-    t0 = time.perf_counter()
-    subprocess.run([program, "run", scene, "-o", d, "-q", "--no-figures", "--set", f"{key}={base}",
-                    "--set", "checkpoint.interval=0.0"], capture_output=True, timeout=300)
-    wall = max(time.perf_counter() - t0, 1e-3)
-    subprocess.run(["rm", "-rf", d])
-    return min(1000.0, max(20.0, round(base * seconds / wall)))
+    makes the run with `extra` settings last about `seconds` of wall time
+    on this build: a Release build runs the walls scene about 13 times
+    faster than a Debug or sanitized one, where a fixed 1000 time units
+    took 250 s of the test's 300. Timed from a run of `base` time units
+    with the same settings (the faster of two, so that a moment of load
+    makes it longer, not shorter); kept within [20, 1000] time units."""
+    walls = []
+    for attempt in range(2):
+        d = os.path.join(work, f"calibrate_{key}_{attempt}")
+        t0 = time.perf_counter()
+        subprocess.run([program, "run", scene, "-o", d, "-q", "--no-figures", *extra, "--set", f"{key}={base}"],
+                       capture_output=True, timeout=300)
+        walls.append(max(time.perf_counter() - t0, 1e-3))
+        subprocess.run(["rm", "-rf", d])
+    return min(1000.0, max(20.0, round(base * seconds / min(walls))))
 
 
-long_duration = lasting(1.5, "run.duration", 40)
+long_duration = lasting(2.0, "run.duration", 40, "--set", "checkpoint.interval=0.0", "--set", "trajectory.interval=1.0")
 longer = ["--set", f"run.duration={long_duration:.1f}", "--set", "checkpoint.interval=0.0",
           "--set", f"trajectory.interval={long_duration / 40:.3f}"]
 run("long_whole", *longer)
 if sigterm_during("long", longer, "SIGTERM while recording"):
     run("long", "--resume", *longer)
     same_outputs("long_whole", "long", "SIGTERM while recording")
-inside = ["--set", "trajectory.during=\"run\"", "--set", "measure=[{kind=\"energy\"}]",
-          "--set", f"run.burn_in={lasting(1.0, 'run.burn_in', 30):.1f}", "--set", "checkpoint.interval=0.0"]
+quiet_burn_in = ["--set", "trajectory.during=\"run\"", "--set", "measure=[{kind=\"energy\"}]",
+                 "--set", "checkpoint.interval=0.0"]
+inside = [*quiet_burn_in, "--set", f"run.burn_in={lasting(1.5, 'run.burn_in', 60, *quiet_burn_in):.1f}"]
 run("inside_whole", *inside)
 if sigterm_during("inside", inside, "SIGTERM inside an advance", attempts=3, inside=True):
     run("inside", "--resume", *inside)
@@ -221,5 +225,6 @@ if "differs" not in p.stderr:
 
 for f in failures:
     print("FAIL " + f)
-print(f"{n} files compared per resume; long run {long_duration:g} time units; {len(failures)} failed")
+print(f"{n} files compared per resume; long run {long_duration:g} time units, quiet burn-in {inside[-1]}; "
+      f"{len(failures)} failed")
 sys.exit(1 if failures else 0)
