@@ -121,8 +121,7 @@ public:
     bool has_spin() const { return kinds_.has_spin(); }
     int32_t species(int32_t id) const { return kinds_.species(slot_of_[id]); }
     const DiskKinds& kinds() const { return kinds_; }
-    // The cell grid as last filed (tests compare engines' storage).
-    const CellGrid& cell_grid() const { return grid_; }
+    const CellGrid& cell_grid() const { return grid_; }  // as last filed (tests)
     Physics physics() const { return physics_; }
     // The centre-of-mass velocity (the mean velocity for equal masses).
     Vec mean_velocity() const;
@@ -396,8 +395,7 @@ private:
     std::string past_limit(int32_t k) const;
     // saved_state.cpp: what a restored state does not keep.
     void rebuild_derived(const SavedState& s);
-    // renumber.cpp: the storage order; renumber_split.cpp: at a split
-    // kick, over the pool.
+    // renumber.cpp: the storage order (renumber_split.cpp: over the pool).
     bool renumbering() const;
     void renumber(bool refile_calendar);
     void derive_slots();
