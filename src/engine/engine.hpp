@@ -38,6 +38,7 @@
 
 namespace gg {
 
+struct ReorderTwins;  // engine/reorder_twins.hpp
 struct SavedState;
 class GroupedWindow;  // engine/group_window.hpp
 
@@ -399,8 +400,9 @@ private:
     bool renumbering() const;
     void renumber(bool refile_calendar);
     void derive_slots();
+    void reorder(const std::vector<int32_t>& old_of, const std::vector<int32_t>& new_of,
+                 const CellGrid::Coord* old_cells, ThreadPool* pool, ReorderTwins& twins);
     void resync_and_renumber();
-    void resync_and_renumber_split(ThreadPool& pool);
 
     EngineParams params_;
     Physics physics_;

@@ -9,6 +9,7 @@
 
 #include "engine/engine.hpp"
 #include "engine/group_window.hpp"
+#include "engine/reorder_twins.hpp"
 #include "engine/split_tuner.hpp"
 #include "parallel/split_sort.hpp"
 #include "parallel/thread_pool.hpp"
@@ -38,12 +39,9 @@ struct Engine::Threads {
     // would be faulted in page by page at every renumbering.
     struct Renumbering {
         std::vector<int32_t> key, start, old_of, new_of;
-        std::vector<CellGrid::Coord> coord, coords;
-        std::vector<Motion> motion;
-        std::vector<Pending> pending;
-        std::vector<int32_t> ints;
-        std::vector<double> reals;
+        std::vector<CellGrid::Coord> coord;  // each old slot's cell
         split_sort::Spans spans;
+        ReorderTwins twins;
     } renumbering;
 };
 

@@ -40,6 +40,8 @@
 #include <numeric>
 
 #include "engine/engine.hpp"
+#include "engine/reorder_twins.hpp"
+#include "parallel/thread_pool.hpp"
 
 namespace gg {
 
@@ -74,36 +76,67 @@ void Engine::renumber(bool refile_calendar) {
         new_of[static_cast<size_t>(k)] = to;
     }
 
-    auto permute = [&](auto& v) {
-        auto copy = v;
-        for (int64_t to = 0; to < n; ++to) v[static_cast<size_t>(to)] = copy[static_cast<size_t>(old_of[to])];
-    };
-    permute(motion_);
-    if (!last_collision_.empty()) permute(last_collision_);
-    permute(pending_);
-    permute(separated_from_);
-    if (!approaching_partner_.empty()) permute(approaching_partner_);
-    for (int32_t& k : approaching_set_) k = new_of[static_cast<size_t>(k)];
-    permute(id_of_);
-    kinds_.permute(old_of);
-    derive_slots();
-    near_.leave();  // the near list names slots
-    for (int32_t k = 0; k < n; ++k) {
-        int32_t& lp = separated_from_[k];
-        if (lp >= 0) lp = new_of[static_cast<size_t>(lp)];
-        if (!approaching_partner_.empty() && approaching_partner_[k] >= 0) approaching_partner_[k] = new_of[static_cast<size_t>(approaching_partner_[k])];
-        int32_t& partner = pending_[k].partner;
-        if (partner >= 0) partner = new_of[static_cast<size_t>(partner)];
-    }
-
-    // Cell lists: coordinates follow their disks; lists are refiled in slot
-    // order (inserting at the head, so each list runs from high to low slot).
-    std::vector<CellGrid::Coord> coords(static_cast<size_t>(n));
-    for (int32_t k = 0; k < n; ++k) coords[static_cast<size_t>(k)] = grid_.coord(old_of[k]);
-    grid_.clear();
-    for (int32_t k = 0; k < n; ++k) grid_.insert(k, coords[static_cast<size_t>(k)]);
+    ReorderTwins twins;
+    reorder(old_of, new_of, grid_.coords(), nullptr, twins);
 
     if (refile_calendar) file_all();
+}
+
+// The order old_of (the old slot of each new slot) and new_of (its
+// inverse) applied: every per-disk array gathered (into `twins`, then
+// swapped in), the slots, the cross references between disks, and the cell
+// lists refiled from old_cells (each old slot's cell) in slot order, each
+// list running from high to low slot as insert() at the head leaves it.
+// Over the pool's ranges of disks where `pool`, else on this thread.
+void Engine::reorder(const std::vector<int32_t>& old_of, const std::vector<int32_t>& new_of,
+                     const CellGrid::Coord* old_cells, ThreadPool* pool, ReorderTwins& twins) {
+    const int64_t n = params_.n;
+    // f(b, e) over [0, count): a range a task, or all of it on this thread.
+    const auto over = [&](int64_t count, auto&& f) {
+        if (!pool) return f(int64_t{0}, count);
+        const int tasks = pool->size();
+        pool->run([&](int t) { f(count * t / tasks, count * (t + 1) / tasks); });
+    };
+    const auto permute = [&](auto& v, auto& twin) {
+        twin.resize(v.size());
+        over(n, [&](int64_t b, int64_t e) {
+            for (int64_t to = b; to < e; ++to) twin[static_cast<size_t>(to)] = v[static_cast<size_t>(old_of[static_cast<size_t>(to)])];
+        });
+        v.swap(twin);
+    };
+    permute(motion_, twins.motion);
+    if (!last_collision_.empty()) permute(last_collision_, twins.reals);
+    permute(pending_, twins.pending);
+    permute(separated_from_, twins.ints);
+    if (!approaching_partner_.empty()) permute(approaching_partner_, twins.ints);
+    for (int32_t& k : approaching_set_) k = new_of[static_cast<size_t>(k)];
+    permute(id_of_, twins.ints);
+    kinds_.permute(old_of);
+    if (pool)  // a running engine's ids are a permutation: scattered in parallel
+        over(n, [&](int64_t b, int64_t e) {
+            for (int64_t k = b; k < e; ++k) slot_of_[static_cast<size_t>(id_of_[static_cast<size_t>(k)])] = static_cast<int32_t>(k);
+        });
+    else
+        derive_slots();
+    near_.leave();  // the near list names slots
+    twins.coords.resize(static_cast<size_t>(n));
+    over(n, [&](int64_t b, int64_t e) {
+        for (int64_t k = b; k < e; ++k) {
+            const size_t s = static_cast<size_t>(k);
+            int32_t& lp = separated_from_[s];
+            if (lp >= 0) lp = new_of[static_cast<size_t>(lp)];
+            if (!approaching_partner_.empty() && approaching_partner_[s] >= 0)
+                approaching_partner_[s] = new_of[static_cast<size_t>(approaching_partner_[s])];
+            int32_t& partner = pending_[s].partner;
+            if (partner >= 0) partner = new_of[static_cast<size_t>(partner)];
+            twins.coords[s] = old_cells[old_of[s]];
+        }
+    });
+    const int64_t cells = static_cast<int64_t>(grid_.cells_per_side()) * grid_.cells_per_side();
+    over(cells, [&](int64_t b, int64_t e) { grid_.clear_heads(b, e); });
+    over(n, [&](int64_t b, int64_t e) {
+        grid_.file_sorted(static_cast<int32_t>(b), static_cast<int32_t>(e), twins.coords.data());
+    });
 }
 
 // slot_of_ from id_of_. Ids out of range or repeated (a damaged checkpoint)

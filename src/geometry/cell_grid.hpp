@@ -57,6 +57,7 @@ public:
         insert(i, c);
     }
     const Coord& coord(int32_t i) const { return coord_[i]; }
+    const Coord* coords() const { return coord_.data(); }
     void clear();
     // What clear() and then insert(k, coords[k]) for k = 0 .. n - 1 give,
     // where the disks are sorted by flat cell, in pieces that can run on
