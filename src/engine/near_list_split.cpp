@@ -2,8 +2,8 @@
 // The counting sorts of a near list's build (NearList::sort_into_bins and
 // NearList::derive_partners) over a pool of threads, giving the serial
 // arrays bit for bit (parallel/split_sort.hpp: each task owns a range of
-// the keys, rows of bins or disks, and reads all the input, 4 bytes a disk
-// or 8 a pair).
+// the keys, rows of bins or disks, and reads the blocks of the input, 4
+// bytes a disk or 8 a pair, that hold some of them).
 #include <algorithm>
 
 #include "common/inline.hpp"
