@@ -4,12 +4,15 @@
 // so the choice is free to change from kick to kick; on a machine whose
 // cores are shared (the second thread waiting for one) or whose caches the
 // split thrashes, the serial passes can be the faster, and two threads must
-// never run slower than one. Every kEvery kicks a trial runs kSamples kicks
-// of each mode (serial, split, split with the window's events by groups),
-// in turn; the medians of their periods' wall times (kick to kick) choose
-// the mode of the kicks up to the next trial: a later mode only if
-// strictly faster. A trial kick that also builds a
-// near list weighs little in the median of its mode.
+// never run slower than one. Every kEvery kicks a trial runs each mode
+// (serial, split, split with the window's events by groups) in turn for
+// kSettle + kSamples kicks: the first kSettle periods of a mode are not
+// counted, as they pay for the change itself (the disks' records moving
+// between the cores' caches, and, on a new pool, its first allocations);
+// the medians of the others' wall times (kick to kick) choose the mode of
+// the kicks up to the next trial: a later mode only if strictly faster. A
+// trial kick that also builds a near list weighs little in the median of
+// its mode.
 #pragma once
 
 #include <algorithm>
@@ -20,11 +23,14 @@ namespace gg {
 class SplitTuner {
 public:
     static constexpr int kEvery = 256;
-    static constexpr int kSamples = 4;
+    static constexpr int kSettle = 1;
+    static constexpr int kSamples = 5;
     // The modes: the passes serial; split; split, and the window's events
     // by groups where the scene allows (engine_groups.cpp), which can cost
     // more than they save where the groups are large.
     static constexpr int kModes = 3;
+    // The kicks of a trial, each mode's in a run.
+    static constexpr int kTrial = kModes * (kSettle + kSamples);
 
     // The mode of the coming kick.
     bool split() const { return mode_ >= 1; }
@@ -32,12 +38,15 @@ public:
     // The period of the kick made in the present mode took `seconds`.
     void record(double seconds) {
         const int phase = static_cast<int>(count_ % kEvery);
-        if (phase < kModes * kSamples) samples_[phase % kModes][phase / kModes] = seconds;
+        if (phase < kTrial) {
+            const int k = phase % (kSettle + kSamples);
+            if (k >= kSettle) samples_[phase / (kSettle + kSamples)][k - kSettle] = seconds;
+        }
         ++count_;
         const int next = static_cast<int>(count_ % kEvery);
-        if (next < kModes * kSamples) {
-            mode_ = next % kModes;
-        } else if (next == kModes * kSamples) {
+        if (next < kTrial) {
+            mode_ = next / (kSettle + kSamples);
+        } else if (next == kTrial) {
             int best = 0;  // a mode wins only if strictly faster than the ones before it
             for (int m = 1; m < kModes; ++m)
                 if (median(samples_[m]) < median(samples_[best])) best = m;
@@ -58,7 +67,7 @@ private:
         double v[kSamples];
         std::copy(s, s + kSamples, v);
         std::sort(v, v + kSamples);
-        return 0.5 * (v[kSamples / 2 - 1] + v[kSamples / 2]);
+        return kSamples % 2 ? v[kSamples / 2] : 0.5 * (v[kSamples / 2 - 1] + v[kSamples / 2]);
     }
     int64_t count_ = 0;
     int mode_ = 0;

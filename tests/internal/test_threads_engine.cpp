@@ -207,22 +207,27 @@ void test_split_fewer_disks_than_tasks(void**) {
     gg_sim_destroy(split);
 }
 
-// The tuner runs serial, split and split-with-groups kicks in turn in a
-// trial, then keeps the mode whose median was fastest (a slow outlier in
-// that mode's trial does not flip it) until the next trial.
+// The tuner runs each mode in turn in a trial (serial, split, split with
+// groups), kSettle + kSamples kicks each in a run, then keeps the mode whose
+// median was fastest until the next trial, neither a slow settling period
+// nor a slow outlier among the samples flipping it.
 void test_tuner_chooses_the_faster(void**) {
-    constexpr int modes = gg::SplitTuner::kModes, samples = gg::SplitTuner::kSamples;
+    constexpr int modes = gg::SplitTuner::kModes, settle = gg::SplitTuner::kSettle;
+    constexpr int samples = gg::SplitTuner::kSamples, run = settle + samples;
+    static_assert(gg::SplitTuner::kTrial == modes * run, "a trial is every mode's run");
     for (int faster = 0; faster < modes; ++faster) {
         gg::SplitTuner tuner;
         for (int trial = 0; trial < 3; ++trial) {
-            for (int k = 0; k < modes * samples; ++k) {
-                const int mode = k % modes;  // the modes in turn, serial first
+            for (int k = 0; k < modes * run; ++k) {
+                const int mode = k / run;  // each mode's kicks in a run, serial first
                 assert_true(tuner.split() == (mode >= 1) && tuner.groups() == (mode == 2));
-                // The faster mode's last sample an outlier: the median ignores it.
-                const bool outlier = mode == faster && k / modes == samples - 1;
-                tuner.record(outlier ? 1.0 : mode == faster ? 0.5 : 0.6);
+                // The faster mode's settling periods ten times slower than the
+                // others', and its last sample an outlier.
+                const bool settling = k % run < settle, outlier = k % run == run - 1;
+                const double t = mode == faster ? (settling ? 5.0 : outlier ? 1.0 : 0.5) : 0.6;
+                tuner.record(t);
             }
-            for (int k = modes * samples; k < gg::SplitTuner::kEvery; ++k) {
+            for (int k = modes * run; k < gg::SplitTuner::kEvery; ++k) {
                 assert_true(tuner.split() == (faster >= 1) && tuner.groups() == (faster == 2));
                 tuner.record(0.5);
             }
@@ -233,7 +238,7 @@ void test_tuner_chooses_the_faster(void**) {
     }
     // Equal medians: the earlier mode (serial before split before groups).
     gg::SplitTuner tie;
-    for (int k = 0; k < gg::SplitTuner::kModes * gg::SplitTuner::kSamples; ++k) tie.record(0.5);
+    for (int k = 0; k < gg::SplitTuner::kTrial; ++k) tie.record(0.5);
     assert_false(tie.split());
 }
 
