@@ -268,7 +268,7 @@ private:
     bool split_kick() const;
     void begin_kick_passes();  // at a kick: whether its passes split
     void end_timed_period();   // as a run returns
-    double kick_split(Vec& vsum, double& fastest2);
+    double kick_split(Vec& vsum, double& fastest2, bool remove_mean);
     void subtract_mean(const Vec& mean);
     bool split_scan() const;
     template <bool Sized>
@@ -357,6 +357,12 @@ private:
     double remove_peculiar_mean(const Vec& momentum, double& speed);
     double apply_thermostat(double& speed);
     double kick_all(Vec& vsum, double& fastest2);
+    // Whether kick_all splits its pass over the pool (kick_split).
+    bool split_uniform_kick() const {
+        return params_.drive.distribution == KickDistribution::Uniform && threads_ && split_kick();
+    }
+    // The plain gas's mean velocity from the sum of the velocities.
+    Vec plain_mean(const Vec& vsum) const { return vsum * (1.0 / params_.n); }
     void plan_window(double speed, double span);
     void start_list(double skin);
     void leave_list(double t);

@@ -29,7 +29,7 @@ double Engine::kick_all(Vec& vsum, double& fastest2) {
     double* const disks = motion_.data()->r.c.data();
     const Drive& drive = params_.drive;
     KickSums sums;
-    if (drive.distribution == KickDistribution::Uniform && threads_ && split_kick()) return kick_split(vsum, fastest2);
+    if (split_uniform_kick()) return kick_split(vsum, fastest2, false);
     if (drive.distribution == KickDistribution::Uniform) {
         XoshiroLanes lanes(gens);
         kick_pass_uniform(disks, params_.n, dt, drive.amplitude, lanes, sums);
@@ -59,19 +59,25 @@ GG_ALWAYS_INLINE double Engine::apply_kick(double& speed) {
     // take the paper's kick pass; vsum is the sum of the velocities, else
     // of the momenta.
     const bool plain = kinds_.count() == 1 && params_.mixture.empty();
+    const bool remove = params_.com == ComPolicy::Subtract;
+    // A split uniform kick removes the plain mean in its own run of the pool.
+    const bool removed = plain && remove && split_uniform_kick();
     Vec vsum;
     double fastest2 = 0.0;
-    double injected = plain ? m * kick_all(vsum, fastest2) : kick_all_general(vsum, fastest2);
+    double injected = plain ? m * (removed ? kick_split(vsum, fastest2, true) : kick_all(vsum, fastest2))
+                            : kick_all_general(vsum, fastest2);
     speed = std::sqrt(fastest2);
-    if (params_.com == ComPolicy::Subtract) {
+    if (remove) {
         const double total = plain ? 0.0 : total_mass();
-        const Vec mean = plain ? vsum * (1.0 / params_.n) : vsum * (1.0 / total);
+        const Vec mean = plain ? plain_mean(vsum) : vsum * (1.0 / total);
         injected -= plain ? 0.5 * m * params_.n * norm2(mean) : 0.5 * total * norm2(mean);
         // The epoch is now_: the disks stay where they are.
-        if (threads_)
-            subtract_mean(mean);
-        else
-            for (Motion& d : motion_) d.v -= mean;
+        if (!removed) {
+            if (threads_)
+                subtract_mean(mean);
+            else
+                for (Motion& d : motion_) d.v -= mean;
+        }
         speed += std::sqrt(norm2(mean));
     }
     return injected;

@@ -6,10 +6,12 @@
 //   kKickLanes, each range's four lanes jumped ahead to where the serial
 //   pass has them (rng/xoshiro_jump.hpp); the first range sums as the serial
 //   pass does, the others store their gains, and the serial pass's running
-//   sums are then continued over them in slot order on one thread (a sum of
-//   rounded terms depends on its order, and the serial order is the one the
-//   paper's scenes have always had);
-// - the removal of the mean velocity, disk by disk;
+//   sums are then continued over them in slot order, range after range,
+//   each by its own task (a sum of rounded terms depends on its order, and
+//   the serial order is the one the paper's scenes have always had); then,
+//   in the same run of the pool, the removal of the mean velocity;
+// - the removal of the mean velocity alone (kicks other than the uniform's),
+//   disk by disk;
 // - the near list's pair scan after a kick: each range of pairs collects the
 //   pairs that meet before the horizon, and one thread enters them in pair
 //   order, exactly as the serial scan would;
@@ -133,8 +135,14 @@ Engine::PhaseTimes Engine::phase_times() const {
 
 bool Engine::split_kick() const { return threads_->split_now; }
 
-// The uniform kick over ranges; returns what kick_all returns.
-double Engine::kick_split(Vec& vsum, double& fastest2) {
+// The uniform kick over ranges, in one run of the pool; returns what
+// kick_all returns. Range 0 sums as the serial pass does; every later range
+// stores its gains, and its own task continues the running sums over them
+// once the chain has passed the ranges before it (on data in its own
+// core's caches, in slot order: the serial sums). With remove_mean (the
+// plain gas's centre of mass removed: apply_kick) every task then takes the
+// mean, plain_mean of the whole chain's sums, from its own range's disks.
+double Engine::kick_split(Vec& vsum, double& fastest2, bool remove_mean) {
     Threads& th = *threads_;
     const int32_t tasks = th.pool.size(), n = params_.n;
     if (th.chunk_n != n) {
@@ -162,25 +170,41 @@ double Engine::kick_split(Vec& vsum, double& fastest2) {
     }
     double* const disks = motion_.data()->r.c.data();
     const double amplitude = params_.drive.amplitude;
-    KickPartials p;
-    Clock::time_point t0 = Clock::now();
+    KickPartials p;                  // the chain's running sums, written by one task at a time
+    std::atomic<int> reached{0};     // the ranges the chain has passed
+    const Clock::time_point t0 = Clock::now();
+    Clock::time_point own = t0, chained = t0;  // task 0's range kicked; the chain's end
     th.pool.run([&](int t) {
         const int32_t b = begin(t), e = begin(t + 1);
-        XoshiroLanes& own = lanes[static_cast<size_t>(t)];
-        if (t == 0)
-            kick_pass_uniform_partial(disks, e, dt, amplitude, own, p);
-        else
-            kick_pass_uniform_terms(disks + 4 * static_cast<int64_t>(b), e - b, dt, amplitude, own,
-                                    th.terms.data() + 2 * static_cast<int64_t>(b), th.fastest[static_cast<size_t>(t)]);
+        XoshiroLanes& lane = lanes[static_cast<size_t>(t)];
+        if (t == 0) {
+            kick_pass_uniform_partial(disks, e, dt, amplitude, lane, p);
+            own = Clock::now();
+        } else {
+            double* const terms = th.terms.data() + 2 * static_cast<int64_t>(b);
+            double& f = th.fastest[static_cast<size_t>(t)];
+            kick_pass_uniform_terms(disks + 4 * static_cast<int64_t>(b), e - b, dt, amplitude, lane, terms, f);
+            ThreadPool::wait_until(reached, t);
+            kick_sums_continue(disks, th.terms.data(), b, e, p);
+            p.fastest2 = p.fastest2 < f ? f : p.fastest2;
+        }
+        reached.store(t + 1, std::memory_order_release);
+        if (!remove_mean) return;
+        ThreadPool::wait_until(reached, tasks);
+        if (t == 0) chained = Clock::now();
+        KickSums sums;
+        kick_sums(p, sums);
+        const Vec mean = plain_mean(Vec{sums.vsum[0], sums.vsum[1]});
+        for (int32_t k = b; k < e; ++k) motion_[static_cast<size_t>(k)].v -= mean;
     });
-    th.times.kick += since(t0);
-    t0 = Clock::now();
-    for (int t = 1; t < tasks; ++t) {
-        kick_sums_continue(disks, th.terms.data(), begin(t), begin(t + 1), p);
-        const double f = th.fastest[static_cast<size_t>(t)];
-        p.fastest2 = p.fastest2 < f ? f : p.fastest2;
+    const Clock::time_point t1 = Clock::now();
+    th.times.kick += std::chrono::duration<double>(own - t0).count();
+    if (remove_mean) {
+        th.times.sums += std::chrono::duration<double>(chained - own).count();
+        th.times.mean += std::chrono::duration<double>(t1 - chained).count();
+    } else {
+        th.times.sums += std::chrono::duration<double>(t1 - own).count();
     }
-    th.times.sums += since(t0);
     ++th.times.kicks;
     // The lanes of the range with the last disk (ranges past it, empty when
     // a pool of many splits a few disks, were jumped past the end).

@@ -37,6 +37,15 @@ bool spin_until(Done&& done) {
 
 }  // namespace
 
+void ThreadPool::wait_until(const std::atomic<int>& count, int value) {
+    for (int k = 0; count.load(std::memory_order_acquire) < value; ++k) {
+        if (k < (1 << 16))
+            relax();
+        else
+            std::this_thread::yield();  // the task waited for has no core of its own
+    }
+}
+
 double ThreadPool::thread_cpu() {
     timespec ts;
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);

@@ -39,6 +39,10 @@ public:
     // Calls task(t) for t in [0, size()), task 0 on this thread; returns when
     // every call has returned. Not reentrant; tasks must not throw.
     void run(const std::function<void(int)>& task);
+    // Within a run: returns once `count` is at least `value` (an acquire
+    // load), spinning, then yielding the core. For a task waiting on lower-
+    // numbered tasks only, which never wait on it.
+    static void wait_until(const std::atomic<int>& count, int value);
 
     // CPU seconds (each thread's own clock) summed over the runs so far: of
     // the slowest task of each run (the runs' critical path on dedicated
