@@ -7,6 +7,7 @@
 
 #include "collision/contact_time.hpp"
 #include "common/inline.hpp"
+#include "common/prefetch.hpp"
 #include "engine/engine.hpp"
 #include "engine/single_predictions.hpp"
 
@@ -113,10 +114,17 @@ void Engine::predict_window_listed_of() {
     } else {
         const Motion* m = motion_.data();
         const Vec* image = near_.images().data();
-        for (const NearList::Pair& q : near_.pairs()) {
+        const NearList::Pair* const pairs = near_.pairs().data();
+        const size_t count = near_.pairs().size();
+        for (size_t k = 0; k < count; ++k) {
+            if (k + kNearScanAhead < count) {
+                prefetch(&m[pairs[k + kNearScanAhead].i]);
+                prefetch(&m[pairs[k + kNearScanAhead].j]);
+            }
+            const NearList::Pair& q = pairs[k];
             const Motion& a = m[q.i];
             const Motion& b = m[q.j];
-            const Vec dr = b.r + *image++ - a.r;
+            const Vec dr = b.r + image[k] - a.r;
             const double c = norm2(dr) - contact2<Sized>(q.i, q.j);
             const double closing = -dot(dr, b.v - a.v);
             if (c > closing * reach2) continue;

@@ -25,6 +25,7 @@
 #include <cstdlib>
 
 #include "collision/contact_time.hpp"
+#include "common/prefetch.hpp"
 #include "engine/engine.hpp"
 #include "engine/engine_threads.hpp"
 #include "engine/kick_pass.hpp"
@@ -276,6 +277,10 @@ void Engine::scan_listed_split(double t, double horizon, double reach2) {
         const Motion* m = motion_.data();
         const Vec* image = near_.images().data();
         for (size_t k = b; k < e; ++k) {
+            if (k + kNearScanAhead < e) {
+                prefetch(&m[pairs[k + kNearScanAhead].i]);
+                prefetch(&m[pairs[k + kNearScanAhead].j]);
+            }
             const NearList::Pair& q = pairs[k];
             const Motion& a = m[q.i];
             const Motion& o = m[q.j];

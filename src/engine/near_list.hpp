@@ -47,6 +47,14 @@ class ThreadPool;  // parallel/thread_pool.hpp
 // (docs/performance.md, "The kick and the near list").
 inline constexpr double kNearSkins[] = {0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.85, 1.0, 1.2, 1.5, 2.0, 2.5, 3.0};
 inline constexpr double kNearBuildCost = 8.0;
+// How many pairs ahead of the one it tests a scan of the list requests both
+// disks' records: the pairs come bin by bin, the records in the engine's
+// cell order, so at large N each pair's two records are cache misses the
+// hardware does not foresee. Measured (gg_bench_threads, N = 10^6, the
+// scan after a kick on one thread): 6.4-6.5 ns per disk with none, 4.0-5.8
+// with 8 ahead, 3.1-3.4 with 32, 2.2-2.5 with 64, 2.3-3.1 with 128 or 256;
+// at N = 10^5, 2.3-2.5 with none and 2.1-2.2 with 16-64.
+inline constexpr size_t kNearScanAhead = 64;
 
 class NearList {
 public:
