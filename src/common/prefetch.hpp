@@ -2,8 +2,13 @@
 // A hint to start loading the cache line holding *p, for every compiler: the
 // event loop names the data of the next event ahead of time, because at large
 // N each event otherwise begins with cache misses in a row. A no-op where the
-// compiler offers no prefetch; results never depend on it.
+// compiler offers no prefetch; results never depend on it. Always inlined:
+// a call left out of line is a call to a function without side effects,
+// which GCC deletes (it did so in the near list's scan, so that the scan
+// requested nothing).
 #pragma once
+
+#include "common/inline.hpp"
 
 #if defined(_MSC_VER) && !defined(__clang__)
 #include <intrin.h>
@@ -11,7 +16,7 @@
 
 namespace gg {
 
-inline void prefetch(const void* p) {
+GG_ALWAYS_INLINE void prefetch(const void* p) {
 #if defined(__GNUC__) || defined(__clang__)
     __builtin_prefetch(p);
 #elif defined(_MSC_VER) && (defined(_M_X64) || defined(_M_IX86))

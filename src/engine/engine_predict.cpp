@@ -7,7 +7,6 @@
 
 #include "collision/contact_time.hpp"
 #include "common/inline.hpp"
-#include "common/prefetch.hpp"
 #include "engine/engine.hpp"
 #include "engine/single_predictions.hpp"
 
@@ -116,20 +115,16 @@ void Engine::predict_window_listed_of() {
         const Vec* image = near_.images().data();
         const NearList::Pair* const pairs = near_.pairs().data();
         const size_t count = near_.pairs().size();
-        for (size_t k = 0; k < count; ++k) {
-            if (k + kNearScanAhead < count) {
-                prefetch(&m[pairs[k + kNearScanAhead].i]);
-                prefetch(&m[pairs[k + kNearScanAhead].j]);
-            }
+        scan_pairs_ahead(pairs, m, 0, count, count, [&](size_t k) GG_ALWAYS_INLINE_LAMBDA {
             const NearList::Pair& q = pairs[k];
             const Motion& a = m[q.i];
             const Motion& b = m[q.j];
             const Vec dr = b.r + image[k] - a.r;
             const double c = norm2(dr) - contact2<Sized>(q.i, q.j);
             const double closing = -dot(dr, b.v - a.v);
-            if (c > closing * reach2) continue;
+            if (c > closing * reach2) return;
             consider_pair<Sized>(q.i, q.j, dr, t, horizon);
-        }
+        });
         if (!defer_filing_) {
             calendar_.clear();
             for (const int32_t i : with_event_) calendar_.set(i, pending_[i].time());

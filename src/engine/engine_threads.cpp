@@ -25,7 +25,6 @@
 #include <cstdlib>
 
 #include "collision/contact_time.hpp"
-#include "common/prefetch.hpp"
 #include "engine/engine.hpp"
 #include "engine/engine_threads.hpp"
 #include "engine/kick_pass.hpp"
@@ -276,21 +275,17 @@ void Engine::scan_listed_split(double t, double horizon, double reach2) {
         const size_t e = count * static_cast<size_t>(task + 1) / static_cast<size_t>(tasks);
         const Motion* m = motion_.data();
         const Vec* image = near_.images().data();
-        for (size_t k = b; k < e; ++k) {
-            if (k + kNearScanAhead < e) {
-                prefetch(&m[pairs[k + kNearScanAhead].i]);
-                prefetch(&m[pairs[k + kNearScanAhead].j]);
-            }
+        scan_pairs_ahead(pairs.data(), m, b, e, count, [&](size_t k) GG_ALWAYS_INLINE_LAMBDA {
             const NearList::Pair& q = pairs[k];
             const Motion& a = m[q.i];
             const Motion& o = m[q.j];
             const Vec dr = o.r + image[k] - a.r;
             const double c = norm2(dr) - contact2<Sized>(q.i, q.j);
             const double closing = -dot(dr, o.v - a.v);
-            if (c > closing * reach2) continue;
+            if (c > closing * reach2) return;
             const double tc = t + contact_time(dr, a.v, o.v, contact2<Sized>(q.i, q.j));
             if (tc < horizon) hits.push_back(PairMeeting{q.i, q.j, tc});
-        }
+        });
     });
     th.times.scan += since(t0);
     ++th.times.scans;

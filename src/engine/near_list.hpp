@@ -34,6 +34,8 @@
 #include <limits>
 #include <vector>
 
+#include "common/inline.hpp"
+#include "common/prefetch.hpp"
 #include "engine/motion.hpp"
 #include "geometry/vec.hpp"
 #include "parallel/split_sort.hpp"
@@ -53,8 +55,12 @@ inline constexpr double kNearBuildCost = 8.0;
 // hardware does not foresee. Measured (gg_bench_threads, N = 10^6, the
 // scan after a kick on one thread): 6.4-6.5 ns per disk with none, 4.0-5.8
 // with 8 ahead, 3.1-3.4 with 32, 2.2-2.5 with 64, 2.3-3.1 with 128 or 256;
-// at N = 10^5, 2.3-2.5 with none and 2.1-2.2 with 16-64.
+// at N = 10^5, 2.3-2.5 with none and 2.1-2.2 with 16-64. Lists of fewer
+// than kNearScanAheadFrom pairs (whose records stay in the caches) request
+// nothing: there the requests were 3-6 % more instructions for the paper's
+// N = 1024.
 inline constexpr size_t kNearScanAhead = 64;
+inline constexpr size_t kNearScanAheadFrom = size_t{1} << 15;
 
 class NearList {
 public:
@@ -214,5 +220,21 @@ private:
     std::vector<std::vector<Pair>> part_pairs_;
     std::vector<std::vector<Vec>> part_images_;
 };
+
+// f(k) for the pairs k in [b, e) of a list of `total`, in order, each pair's
+// records requested kNearScanAhead pairs before f reaches it where the list
+// is long enough to need it.
+template <class F>
+GG_ALWAYS_INLINE void scan_pairs_ahead(const NearList::Pair* pairs, const Motion* m, size_t b, size_t e, size_t total,
+                                       F&& f) {
+    const bool ahead = total >= kNearScanAheadFrom;
+    for (size_t k = b; k < e; ++k) {
+        if (ahead && k + kNearScanAhead < e) {
+            prefetch(&m[pairs[k + kNearScanAhead].i]);
+            prefetch(&m[pairs[k + kNearScanAhead].j]);
+        }
+        f(k);
+    }
+}
 
 }  // namespace gg
