@@ -158,19 +158,13 @@ void Engine::start_list(double skin) {
         near_.build(motion_.data(), skin, nullptr, shear_delta(now_));  // serial
     else
         near_.build(motion_.data(), skin, pool);
-    const auto reset = [&](size_t b, size_t e) {
-        for (size_t k = b; k < e; ++k) {
+    const auto reset = [&](int64_t b, int64_t e) {
+        for (size_t k = static_cast<size_t>(b); k < static_cast<size_t>(e); ++k) {
             separated_from_[k] = -1;
             clear_prediction(pending_[k]);
         }
     };
-    if (pool)
-        pool->run([&](int t) {
-            const size_t n = motion_.size(), tasks = static_cast<size_t>(pool->size());
-            reset(n * static_cast<size_t>(t) / tasks, n * static_cast<size_t>(t + 1) / tasks);
-        });
-    else
-        reset(0, motion_.size());
+    for_ranges(pool, static_cast<int64_t>(motion_.size()), reset);
     touched_in_window_.clear();
 }
 

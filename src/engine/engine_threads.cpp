@@ -238,15 +238,11 @@ void Engine::subtract_mean(const Vec& mean) {
         for (Motion& d : motion_) d.v -= mean;
         return;
     }
-    Threads& th = *threads_;
-    const int32_t tasks = th.pool.size(), n = params_.n;
     const Clock::time_point t0 = Clock::now();
-    th.pool.run([&](int t) {
-        const int32_t b = static_cast<int32_t>(int64_t{n} * t / tasks);
-        const int32_t e = static_cast<int32_t>(int64_t{n} * (t + 1) / tasks);
-        for (int32_t k = b; k < e; ++k) motion_[static_cast<size_t>(k)].v -= mean;
+    for_ranges(&threads_->pool, params_.n, [&](int64_t b, int64_t e) {
+        for (int64_t k = b; k < e; ++k) motion_[static_cast<size_t>(k)].v -= mean;
     });
-    th.times.mean += since(t0);
+    threads_->times.mean += since(t0);
 }
 
 // The pool for a near list's build, or null where the disks are too few.

@@ -92,11 +92,7 @@ void Engine::reorder(const std::vector<int32_t>& old_of, const std::vector<int32
                      const CellGrid::Coord* old_cells, ThreadPool* pool, ReorderTwins& twins) {
     const int64_t n = params_.n;
     // f(b, e) over [0, count): a range a task, or all of it on this thread.
-    const auto over = [&](int64_t count, auto&& f) {
-        if (!pool) return f(int64_t{0}, count);
-        const int tasks = pool->size();
-        pool->run([&](int t) { f(count * t / tasks, count * (t + 1) / tasks); });
-    };
+    const auto over = [&](int64_t count, auto&& f) { for_ranges(pool, count, f); };
     const auto permute = [&](auto& v, auto& twin) {
         twin.resize(v.size());
         over(n, [&](int64_t b, int64_t e) {

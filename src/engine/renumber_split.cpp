@@ -32,9 +32,6 @@ void Engine::resync_and_renumber() {
     const int32_t n = params_.n;
     const size_t un = static_cast<size_t>(n);
     const int tasks = pool.size();
-    const auto range = [&](int t, int64_t count) {
-        return std::pair<int64_t, int64_t>{count * t / tasks, count * (t + 1) / tasks};
-    };
     // resync_all's positions (every disk at now_, wrapped) and their cells;
     // its filing is not needed: the grid is refiled below.
     const double L = params_.box_length;
@@ -63,8 +60,7 @@ void Engine::resync_and_renumber() {
     w.old_of.resize(un);
     w.new_of.resize(un);
     split_counting_sort(w.key.data(), static_cast<int32_t>(cells), pool, w.start, w.old_of.data(), w.spans);
-    pool.run([&](int t) {
-        const auto [b, e] = range(t, n);
+    for_ranges(&pool, n, [&](int64_t b, int64_t e) {
         for (int64_t to = b; to < e; ++to) w.new_of[static_cast<size_t>(w.old_of[static_cast<size_t>(to)])] = static_cast<int32_t>(to);
     });
     reorder(w.old_of, w.new_of, w.coord.data(), &pool, w.twins);

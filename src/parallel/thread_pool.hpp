@@ -71,4 +71,18 @@ private:
     int64_t runs_ = 0, wakeups_ = 0;
 };
 
+// f(b, e) over [0, count) split into the pool's tasks' ranges, task t's
+// [count t / T, count (t + 1) / T), in one run; or f(0, count) on this
+// thread where pool is null. Each range's work must not depend on the
+// others' (they run at once).
+template <class F>
+void for_ranges(ThreadPool* pool, int64_t count, F&& f) {
+    if (!pool) {
+        f(int64_t{0}, count);
+        return;
+    }
+    const int64_t tasks = pool->size();
+    pool->run([&](int t) { f(count * t / tasks, count * (t + 1) / tasks); });
+}
+
 }  // namespace gg
