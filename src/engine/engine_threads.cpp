@@ -146,41 +146,27 @@ double Engine::kick_split(Vec& vsum, double& fastest2, bool remove_mean) {
     Threads& th = *threads_;
     const int32_t tasks = th.pool.size(), n = params_.n;
     if (th.chunk_n != n) {
-        // Ranges of whole groups of four. Range 0's task has no sums to
-        // continue, so it takes more disks: with a continuation costing c
-        // times a disk's kick, the chain through T - 1 equal ranges of r
-        // disks ends with range 0 when that has (1 + (T - 1) c) r disks;
-        // c = 1/2 (measured: 0.35 at N = 10^5, 0.6-1.1 at 10^6 where the
-        // continuation waits on memory) gives (T + 1) / (3 T - 1) of them,
-        // 0.6 on two threads. Every later range but the last is full (the
-        // last may be short, or empty for a few disks on many tasks).
-        const auto fours = [](int64_t k) { return static_cast<int32_t>((k + kKickLanes - 1) / kKickLanes * kKickLanes); };
-        th.first = std::min(n, fours(int64_t{n} * (tasks + 1) / (3 * tasks - 1)));
-        th.chunk = tasks > 1 ? fours((int64_t{n} - th.first + tasks - 2) / (tasks - 1)) : 0;
-        th.jump_first = std::make_unique<XoshiroJump>(static_cast<uint64_t>(th.first / kKickLanes) * 2);
+        // Ranges of whole groups of four; every range but the last full
+        // (the last may be short, or empty for a few disks on many tasks).
+        th.chunk = ((n + tasks - 1) / tasks + kKickLanes - 1) / kKickLanes * kKickLanes;
         th.jump = std::make_unique<XoshiroJump>(static_cast<uint64_t>(th.chunk / kKickLanes) * 2);
         th.terms.assign(2 * static_cast<size_t>(n), 0.0);
         th.fastest.assign(static_cast<size_t>(tasks), 0.0);
         th.chunk_n = n;
     }
-    const int32_t first = th.first, chunk = th.chunk;
-    const auto begin = [&](int t) {
-        return t == 0 ? 0 : static_cast<int32_t>(std::min(int64_t{n}, first + int64_t{t - 1} * chunk));
-    };
+    const int32_t chunk = th.chunk;
+    const auto begin = [&](int t) { return std::min(n, t * chunk); };
     const double dt = now_ - epoch_;
     Xoshiro256pp* const gens[kKickLanes] = {&rng_.kicks, &rng_.kick_lanes[0], &rng_.kick_lanes[1],
                                             &rng_.kick_lanes[2]};
     std::vector<XoshiroLanes> lanes(static_cast<size_t>(tasks), XoshiroLanes(gens));
-    int last = 0;  // the range with the last disk (ranges past it, if any, empty)
     for (int t = 1; t < tasks; ++t) {
         uint64_t (&w)[4][kKickLanes] = lanes[static_cast<size_t>(t)].words();
         const uint64_t (&prev)[4][kKickLanes] = lanes[static_cast<size_t>(t - 1)].words();
-        const XoshiroJump& jump = t == 1 ? *th.jump_first : *th.jump;
         for (int l = 0; l < kKickLanes; ++l) {
-            const XoshiroJump::State s = jump.apply({prev[0][l], prev[1][l], prev[2][l], prev[3][l]});
+            const XoshiroJump::State s = th.jump->apply({prev[0][l], prev[1][l], prev[2][l], prev[3][l]});
             for (int k = 0; k < 4; ++k) w[k][l] = s[static_cast<size_t>(k)];
         }
-        if (begin(t) < n) last = t;
     }
     double* const disks = motion_.data()->r.c.data();
     const double amplitude = params_.drive.amplitude;
@@ -220,9 +206,9 @@ double Engine::kick_split(Vec& vsum, double& fastest2, bool remove_mean) {
         th.times.sums += std::chrono::duration<double>(t1 - own).count();
     }
     ++th.times.kicks;
-    // The lanes of the range with the last disk (ranges past it were jumped
-    // past the end).
-    lanes[static_cast<size_t>(last)].store(gens);
+    // The lanes of the range with the last disk (ranges past it, empty when
+    // a pool of many splits a few disks, were jumped past the end).
+    lanes[static_cast<size_t>((n - 1) / chunk)].store(gens);
     epoch_ = now_;
     KickSums sums;
     kick_sums(p, sums);

@@ -27,11 +27,9 @@ struct Engine::Threads {
     bool groups_now = false;     // and its window's events may run by groups
     bool timing = false;         // the period the last kick opened is being timed for the tuner
     std::chrono::steady_clock::time_point kick_start;
-    int32_t chunk_n = -1;        // the disk count the ranges were formed for
-    int32_t first = 0;           // disks in range 0, a multiple of kKickLanes (or all)
-    int32_t chunk = 0;           // disks per later range, a multiple of kKickLanes
-    std::unique_ptr<XoshiroJump> jump_first;  // first / 2 steps: range 0 of every lane
-    std::unique_ptr<XoshiroJump> jump;        // chunk / 2 steps: a later range of every lane
+    int32_t chunk_n = -1;        // the disk count `jump` was formed for
+    int32_t chunk = 0;           // disks per range: a multiple of kKickLanes
+    std::unique_ptr<XoshiroJump> jump;  // chunk / 2 steps: one range of every lane
     std::vector<double> terms;   // gains of the ranges after the first
     std::vector<double> fastest;  // per range
     std::vector<std::vector<PairMeeting>> hits;  // per range of pairs
