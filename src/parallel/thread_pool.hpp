@@ -3,7 +3,11 @@
 // (engine/engine_threads.cpp): run(f) calls f(0) .. f(size() - 1) at once,
 // f(0) on the calling thread, and returns when all have returned. The work a
 // task does must not depend on which thread runs it, so that the results are
-// the same for every pool size.
+// the same for every pool size. Every task of a run runs at once, each on
+// its own thread, so a task may wait (wait_until) for what other tasks of
+// the same run publish, as long as no task waits for one that waits for it
+// before publishing (the split kick's chain: task t waits for t - 1's sums,
+// then every task for the last's).
 //
 // Between runs a worker spins for a short while (kSpin) before it sleeps on
 // a condition variable, and so does the caller waiting for the workers: the
@@ -40,8 +44,8 @@ public:
     // every call has returned. Not reentrant; tasks must not throw.
     void run(const std::function<void(int)>& task);
     // Within a run: returns once `count` is at least `value` (an acquire
-    // load), spinning, then yielding the core. For a task waiting on lower-
-    // numbered tasks only, which never wait on it.
+    // load), spinning, then yielding the core. Only for what tasks publish
+    // before they wait themselves (above): a cycle of waits never returns.
     static void wait_until(const std::atomic<int>& count, int value);
 
     // CPU seconds (each thread's own clock) summed over the runs so far: of
