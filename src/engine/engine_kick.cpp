@@ -73,8 +73,8 @@ GG_ALWAYS_INLINE double Engine::apply_kick(double& speed) {
         injected -= plain ? 0.5 * m * params_.n * norm2(mean) : 0.5 * total * norm2(mean);
         // The epoch is now_: the disks stay where they are.
         if (!removed) {
-            if (threads_)
-                subtract_mean(mean);
+            if (threads_ && split_kick())
+                subtract_mean(mean);  // over the pool
             else
                 for (Motion& d : motion_) d.v -= mean;
         }

@@ -10,8 +10,8 @@
 //   each by its own task (a sum of rounded terms depends on its order, and
 //   the serial order is the one the paper's scenes have always had); then,
 //   in the same run of the pool, the removal of the mean velocity;
-// - the removal of the mean velocity alone (kicks other than the uniform's),
-//   disk by disk;
+// - the removal of the mean velocity alone (after any other kick: Gaussian
+//   increments, or several kinds of disk), disk by disk;
 // - the near list's pair scan after a kick: each range of pairs collects the
 //   pairs that meet before the horizon, and one thread enters them in pair
 //   order, exactly as the serial scan would;
@@ -218,12 +218,9 @@ double Engine::kick_split(Vec& vsum, double& fastest2, bool remove_mean) {
     return sums.gain[0] + sums.gain[1];
 }
 
-// v -= mean for every disk (the epoch is now_), over ranges of disks.
+// v -= mean for every disk (the epoch is now_), over the pool's ranges of
+// disks (the kick's passes split: apply_kick removes it inline otherwise).
 void Engine::subtract_mean(const Vec& mean) {
-    if (!split_kick()) {
-        for (Motion& d : motion_) d.v -= mean;
-        return;
-    }
     const Clock::time_point t0 = Clock::now();
     for_ranges(&threads_->pool, params_.n, [&](int64_t b, int64_t e) {
         for (int64_t k = b; k < e; ++k) motion_[static_cast<size_t>(k)].v -= mean;

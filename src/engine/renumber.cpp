@@ -91,11 +91,9 @@ void Engine::renumber(bool refile_calendar) {
 void Engine::reorder(const std::vector<int32_t>& old_of, const std::vector<int32_t>& new_of,
                      const CellGrid::Coord* old_cells, ThreadPool* pool, ReorderTwins& twins) {
     const int64_t n = params_.n;
-    // f(b, e) over [0, count): a range a task, or all of it on this thread.
-    const auto over = [&](int64_t count, auto&& f) { for_ranges(pool, count, f); };
     const auto permute = [&](auto& v, auto& twin) {
         twin.resize(v.size());
-        over(n, [&](int64_t b, int64_t e) {
+        for_ranges(pool, n, [&](int64_t b, int64_t e) {
             for (int64_t to = b; to < e; ++to) twin[static_cast<size_t>(to)] = v[static_cast<size_t>(old_of[static_cast<size_t>(to)])];
         });
         v.swap(twin);
@@ -109,14 +107,14 @@ void Engine::reorder(const std::vector<int32_t>& old_of, const std::vector<int32
     permute(id_of_, twins.ints);
     kinds_.permute(old_of);
     if (pool)  // a running engine's ids are a permutation: scattered in parallel
-        over(n, [&](int64_t b, int64_t e) {
+        for_ranges(pool, n, [&](int64_t b, int64_t e) {
             for (int64_t k = b; k < e; ++k) slot_of_[static_cast<size_t>(id_of_[static_cast<size_t>(k)])] = static_cast<int32_t>(k);
         });
     else
         derive_slots();
     near_.leave();  // the near list names slots
     twins.coords.resize(static_cast<size_t>(n));
-    over(n, [&](int64_t b, int64_t e) {
+    for_ranges(pool, n, [&](int64_t b, int64_t e) {
         for (int64_t k = b; k < e; ++k) {
             const size_t s = static_cast<size_t>(k);
             int32_t& lp = separated_from_[s];
@@ -129,8 +127,8 @@ void Engine::reorder(const std::vector<int32_t>& old_of, const std::vector<int32
         }
     });
     const int64_t cells = static_cast<int64_t>(grid_.cells_per_side()) * grid_.cells_per_side();
-    over(cells, [&](int64_t b, int64_t e) { grid_.clear_heads(b, e); });
-    over(n, [&](int64_t b, int64_t e) {
+    for_ranges(pool, cells, [&](int64_t b, int64_t e) { grid_.clear_heads(b, e); });
+    for_ranges(pool, n, [&](int64_t b, int64_t e) {
         grid_.file_sorted(static_cast<int32_t>(b), static_cast<int32_t>(e), twins.coords.data());
     });
 }
