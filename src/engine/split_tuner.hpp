@@ -29,8 +29,9 @@ public:
     // by groups where the scene allows (engine_groups.cpp), which can cost
     // more than they save where the groups are large.
     static constexpr int kModes = 3;
-    // The kicks of a trial, each mode's in a run.
-    static constexpr int kTrial = kModes * (kSettle + kSamples);
+    // The kicks of one mode's run in a trial, and of a trial.
+    static constexpr int kRun = kSettle + kSamples;
+    static constexpr int kTrial = kModes * kRun;
 
     // The mode of the coming kick.
     bool split() const { return mode_ >= 1; }
@@ -39,13 +40,13 @@ public:
     void record(double seconds) {
         const int phase = static_cast<int>(count_ % kEvery);
         if (phase < kTrial) {
-            const int k = phase % (kSettle + kSamples);
-            if (k >= kSettle) samples_[phase / (kSettle + kSamples)][k - kSettle] = seconds;
+            const int k = phase % kRun;
+            if (k >= kSettle) samples_[phase / kRun][k - kSettle] = seconds;
         }
         ++count_;
         const int next = static_cast<int>(count_ % kEvery);
         if (next < kTrial) {
-            mode_ = next / (kSettle + kSamples);
+            mode_ = next / kRun;
         } else if (next == kTrial) {
             int best = 0;  // a mode wins only if strictly faster than the ones before it
             for (int m = 1; m < kModes; ++m)

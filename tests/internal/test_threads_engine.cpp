@@ -56,8 +56,9 @@ std::vector<unsigned char> bytes(const gg_sim* sim) {
 }
 
 // At the library's own threshold and above its floor, the tuner's trial
-// runs kicks serial and split, alternating (and whatever it then chooses):
-// the serial bits. Runs before anything lowers the default threshold.
+// runs kicks serial, then split, then split with groups (and whatever it
+// then chooses): the serial bits. Runs before anything lowers the default
+// threshold.
 void test_tuned_is_serial(void**) {
     const gg_config c = wide(70000);
     gg_sim* plain = make(c);
@@ -213,8 +214,8 @@ void test_split_fewer_disks_than_tasks(void**) {
 // nor a slow outlier among the samples flipping it.
 void test_tuner_chooses_the_faster(void**) {
     constexpr int modes = gg::SplitTuner::kModes, settle = gg::SplitTuner::kSettle;
-    constexpr int samples = gg::SplitTuner::kSamples, run = settle + samples;
-    static_assert(gg::SplitTuner::kTrial == modes * run, "a trial is every mode's run");
+    constexpr int samples = gg::SplitTuner::kSamples, run = gg::SplitTuner::kRun;
+    static_assert(run == settle + samples && gg::SplitTuner::kTrial == modes * run, "a trial is every mode's run");
     for (int faster = 0; faster < modes; ++faster) {
         gg::SplitTuner tuner;
         for (int trial = 0; trial < 3; ++trial) {
