@@ -16,6 +16,7 @@ phases of the block whose every pass split on two threads, and the ratio
 by the CPU critical path (as on dedicated cores). The documents' A/B tables
 are this output, pasted with the raw file committed beside them.
 """
+import argparse
 import re
 import statistics
 import subprocess
@@ -51,14 +52,10 @@ def parse(text):
             body = m.group(2).replace("groups: forming", "forming").replace("; events and the rest", ", rest").replace("; total", ", total")
             vals = {}
             for part in body.split(","):
-                part = part.strip()
-                mm = re.match(r"(.+?) ([\d.]+)$", part)
-                if mm:
-                    name = mm.group(1)
-                    if name == "events" and "forming" in vals and "events" not in vals:
-                        vals["events"] = float(mm.group(2))
-                    elif name not in vals:
-                        vals[name] = float(mm.group(2))
+                mm = re.match(r"(.+?) ([\d.]+)$", part.strip())
+                # The first of a name: the scan's merge, not the groups'.
+                if mm and mm.group(1) not in vals:
+                    vals[mm.group(1)] = float(mm.group(2))
             r[key] = vals
         runs.setdefault(build, []).append(r)
     return runs
@@ -96,21 +93,23 @@ def table(text):
 
 
 def run(argv):
-    k = argv.index("--runs")
-    count = int(argv[k + 1])
-    o = argv.index("--out")
-    out = argv[o + 1]
-    rest = [a for i, a in enumerate(argv) if i not in (k, k + 1, o, o + 1)]
-    sep = rest.index("--")
-    (a, b), args = rest[:sep], rest[sep + 1:]
+    """Runs the two builds alternately; returns the printed lines, headed."""
+    sep = argv.index("--") if "--" in argv else len(argv)
+    parser = argparse.ArgumentParser(prog="threads_ab.py run")
+    parser.add_argument("--runs", type=int, required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("a")
+    parser.add_argument("b")
+    opts = parser.parse_args(argv[:sep])
+    args = argv[sep + 1:]
     text = ""
-    for r in range(count):
+    for r in range(opts.runs):
         for name in ("AB" if r % 2 == 0 else "BA"):
-            build = a if name == "A" else b
+            build = opts.a if name == "A" else opts.b
             done = subprocess.run([f"{build}/bench/gg_bench_threads", *args], capture_output=True, text=True,
                                   check=True)
             text += f"== {name} run {r + 1} ({build})\n" + done.stdout
-    with open(out, "w") as f:
+    with open(opts.out, "w") as f:
         f.write(text)
     return text
 
