@@ -3,9 +3,8 @@
 // event loop names the data of the next event ahead of time, because at large
 // N each event otherwise begins with cache misses in a row. A no-op where the
 // compiler offers no prefetch; results never depend on it. Always inlined:
-// a call left out of line is a call to a function without side effects,
-// which GCC deletes (it did so in the near list's scan, so that the scan
-// requested nothing).
+// left out of line, it is a call to a function without side effects, which
+// GCC deletes.
 #pragma once
 
 #include "common/inline.hpp"
