@@ -163,12 +163,118 @@ static void test_heavy_pair_collides_finitely(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+/* gg_sim_create_mixture refuses `mix` with GG_ERR_OUT_OF_RANGE, naming
+ * `field`. */
+static void assert_mixture_refused(const gg_config* c, const gg_mixture* mix, const char* field) {
+    gg_sim* sim = NULL;
+    assert_int_equal(gg_sim_create_mixture(c, mix, &sim), GG_ERR_OUT_OF_RANGE);
+    assert_null(sim);
+    assert_string_equal(gg_last_error_field(), field);
+}
+
+/* The rough rule divides by q m as by m, so q m has the mass's floor,
+ * 1 / GG_MAGNITUDE_LIMIT (fuzz_mixture: q = 8e-320 of a species of mass
+ * 4.7e-62 made q m = 0, a NaN spin, then NaN positions); and the smallest
+ * species' diameter must square, as the largest's must. */
+static void test_moment_and_diameter_floors(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 4;
+    c.area_fraction = 0.05;
+    c.drive = GG_DRIVE_NONE;
+    int64_t counts[2] = {2, 2};
+    const double light[2] = {1.0, 1e-270};
+    double q[2] = {0.5, 1e-20};        /* q m = 1e-290 */
+    gg_mixture mix = binary_mixture(counts, NULL, light);
+    mix.inertia = q;
+    assert_mixture_refused(&c, &mix, "inertia");
+    assert_non_null(strstr(gg_last_error(), "mixture->inertia[1]"));
+    q[1] = 1e-9;                        /* q m = 1e-279 */
+    gg_sim* sim = create_mixture(&c, &mix);
+    assert_gg_ok(gg_sim_destroy(sim));
+    mix.inertia = NULL;                 /* config.inertia for each species */
+    c.inertia = 1e-20;
+    assert_mixture_refused(&c, &mix, "inertia");
+    c.mass = 1e-270;                    /* one species: config.inertia x config.mass */
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "inertia");
+    c.inertia = 1e-9;
+    sim = NULL;
+    assert_gg_ok(gg_sim_create(&c, &sim));
+    assert_gg_ok(gg_sim_destroy(sim));
+    c = test_config();
+    c.n_particles = 4;
+    c.area_fraction = 0.05;
+    const double tiny[2] = {1.0, 1e-200};
+    mix = binary_mixture(counts, tiny, NULL);
+    assert_mixture_refused(&c, &mix, "diameters");
+    assert_non_null(strstr(gg_last_error(), "smallest species' diameter"));
+}
+
+/* A rough collision of a disk of mass 1 with one of mass 1e-270, q = 1e-9
+ * and radius 9e-48: q m a = 9e-327 is 0 in double precision, and J_t /
+ * (q m a) was infinite. The spins come out finite, and the collision keeps
+ * the total momentum. */
+static void test_tiny_rough_disk_spins_finitely(void** state) {
+    (void)state;
+    gg_config c = test_config();
+    c.n_particles = 4;
+    c.area_fraction = 0.05;
+    c.drive = GG_DRIVE_NONE;
+    c.init_velocities = GG_INIT_AT_REST;
+    c.restitution = 1.0;
+    c.rotation_max = 0.0;
+    c.tangential_restitution = 0.3;
+    int64_t counts[2] = {2, 2};
+    const double d[2] = {1.0, 1e-46}, m[2] = {1.0, 1e-270}, q[2] = {0.5, 1e-9};
+    gg_mixture mix = binary_mixture(counts, d, m);
+    mix.inertia = q;
+    gg_sim* sim = create_mixture(&c, &mix);
+    int32_t species[4];
+    assert_gg_ok(gg_sim_get_species(sim, species, 4));
+    int big = -1, small = -1, others[2], o = 0;
+    for (int k = 0; k < 4; ++k) {
+        if (species[k] == 0 && big < 0) big = k;
+        else if (species[k] == 1 && small < 0) small = k;
+        else others[o++] = k;
+    }
+    /* The pair on the line y = 1/4, the big disk spinning and moving toward
+     * the small one at rest; the other two at rest on y = 3/4. */
+    double x[8], v[8] = {0}, w[4] = {0};
+    x[2 * big] = 0.3;
+    x[2 * big + 1] = 0.25;
+    x[2 * small] = 0.5;
+    x[2 * small + 1] = 0.25;
+    for (int k = 0; k < 2; ++k) {
+        x[2 * others[k]] = 0.25 + 0.5 * k;
+        x[2 * others[k] + 1] = 0.75;
+    }
+    assert_gg_ok(gg_sim_set_positions(sim, x, 8));
+    v[2 * big] = 1e-3;
+    w[big] = 1.0;
+    assert_gg_ok(gg_sim_set_velocities(sim, v, 8));
+    assert_gg_ok(gg_sim_set_angular_velocities(sim, w, 4));
+    assert_gg_ok(gg_sim_advance_time(sim, 300.0));   /* they meet after < 200 */
+    gg_stats st;
+    gg_stats_init(&st, sizeof st);
+    assert_gg_ok(gg_sim_get_stats(sim, &st));
+    assert_true(st.collisions >= 1);
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 8));
+    assert_gg_ok(gg_sim_get_angular_velocities(sim, w, 4));
+    for (int k = 0; k < 8; ++k) assert_true(isfinite(v[k]));
+    for (int k = 0; k < 4; ++k) assert_true(isfinite(w[k]));
+    assert_true(w[small] != 0.0);
+    assert_gg_ok(gg_sim_validate(sim, NULL));
+    assert_gg_ok(gg_sim_destroy(sim));
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_speed_limits_per_species),
         cmocka_unit_test(test_mixture_kicks_stop_at_the_speed_limit),
         cmocka_unit_test(test_general_collision_stops_at_the_speed_limit),
         cmocka_unit_test(test_heavy_pair_collides_finitely),
+        cmocka_unit_test(test_moment_and_diameter_floors),
+        cmocka_unit_test(test_tiny_rough_disk_spins_finitely),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -182,8 +182,10 @@ GG_API const char* gg_version_string(void);
  *
  * - Where values enter they are refused with GG_ERR_OUT_OF_RANGE, naming
  *   the value: gg_sim_create() and gg_sim_create_mixture() (also a mass
- *   with m N > GG_MAGNITUDE_LIMIT or m < 1 / GG_MAGNITUDE_LIMIT, a kick
- *   amplitude dV or initial thermal speed beyond the speed above),
+ *   with m N > GG_MAGNITUDE_LIMIT or m < 1 / GG_MAGNITUDE_LIMIT, a q m
+ *   below 1 / GG_MAGNITUDE_LIMIT (q = I / (m r^2): a rough collision
+ *   divides by q m as by m), a kick amplitude dV or initial thermal speed
+ *   beyond the speed above),
  *   gg_sim_set_velocities(), gg_sim_set_angular_velocities(), loading a
  *   checkpoint (GG_ERR_CHECKPOINT), gg_measure_feed_sample().
  * - A run never passes it: an advance stops with GG_ERR_OUT_OF_RANGE, its
@@ -426,7 +428,8 @@ typedef struct gg_config {
     double viscoelastic_delta; /**< delta >= 0 of GG_RESTITUTION_VISCOELASTIC, in (velocity)^(-1/5)
                                  (ignored by the other laws). Default 0. Since 0.3. */
     double inertia;         /**< q = I / (m r^2) in (0, 1] of every disk (1/2 for a uniform disk,
-                                 1 for a ring); matters only for rough disks. A mixture's species
+                                 1 for a ring), with q m >= 1 / ::GG_MAGNITUDE_LIMIT (else
+                                 GG_ERR_OUT_OF_RANGE); matters only for rough disks. A mixture's species
                                  have their own (gg_mixture::inertia). Default 0.5. Since 0.3. */
     int32_t boundary_x;     /**< A ::gg_boundary for the x axis. Default GG_BOUNDARY_PERIODIC.
                                  With walls on an axis only GG_INIT_RANDOM places disks clear of
@@ -1082,11 +1085,13 @@ typedef struct gg_mixture {
     const int64_t* counts;         /**< S counts >= 0 adding up to gg_config::n_particles, or NULL
                                         when `species` is given (exactly one of the two). Default NULL. */
     const double* diameters;       /**< S diameters > 0, in units of sigma; the largest must stay below
-                                        half the box. NULL: all 1. Default NULL. */
+                                        half the box, the smallest (times sigma) must square to a
+                                        nonzero double. NULL: all 1. Default NULL. */
     const double* masses;          /**< S masses > 0, in units of gg_config::mass, within
                                         ::GG_MAGNITUDE_LIMIT. NULL: all 1. Default NULL. */
-    const double* inertia;         /**< S moments of inertia q = I / (m r^2) in (0, 1]. NULL: all
-                                        gg_config::inertia. Default NULL. */
+    const double* inertia;         /**< S moments of inertia q = I / (m r^2) in (0, 1], each with
+                                        q m >= 1 / ::GG_MAGNITUDE_LIMIT (m the species' mass). NULL:
+                                        all gg_config::inertia. Default NULL. */
     const double* kick_amplitudes; /**< S kick amplitudes dV >= 0 (velocity units), each species'
                                         kicks of the drive. NULL: all gg_config::kick_amplitude.
                                         Default NULL. */

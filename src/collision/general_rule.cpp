@@ -2,10 +2,24 @@
 #include "collision/general_rule.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "collision/rotation.hpp"
 
 namespace gg {
+
+namespace {
+
+// J_t / (q m a). The configuration keeps q m at least 1 / GG_MAGNITUDE_LIMIT
+// (fuzz_mixture found q m = 0: 0 / 0, a NaN spin, then NaN positions), but
+// times a tiny radius the product can still leave the normal range: there,
+// and only there, divide in turn, so that every other disk keeps these bits.
+inline double spin_change(double jt, double qm, double a) {
+    const double moment = qm * a;
+    return moment >= std::numeric_limits<double>::min() ? jt / moment : jt / qm / a;
+}
+
+}  // namespace
 
 CollisionRule::Outcome GeneralRule::apply(Vec& vi, Vec& vj, double* wi, double* wj, const Vec& n,
                                           const ContactPair& p, double e, double beta, Xoshiro256pp& rng,
@@ -28,8 +42,8 @@ CollisionRule::Outcome GeneralRule::apply(Vec& vi, Vec& vj, double* wi, double* 
     if (rough) {
         mt = 1.0 / (1.0 / p.mi + 1.0 / p.mj + 1.0 / (p.qi * p.mi) + 1.0 / (p.qj * p.mj));
         jt = (1.0 + beta) * mt * gt;
-        *wi -= jt / (p.qi * p.mi * p.ai);
-        *wj -= jt / (p.qj * p.mj * p.aj);
+        *wi -= spin_change(jt, p.qi * p.mi, p.ai);
+        *wj -= spin_change(jt, p.qj * p.mj, p.aj);
     }
     CollisionRule::Outcome out{gn, 0.5 * mu * (1.0 - e * e) * gn * gn + 0.5 * mt * (1.0 - beta * beta) * gt * gt,
                                true};

@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
+
+#include "common/number_text.hpp"
 
 namespace gg {
 
@@ -58,13 +59,6 @@ void assign(To& to, const From& from) {
     to = static_cast<To>(from);
 }
 
-std::string num(double x) {
-    std::ostringstream s;
-    s.precision(17);
-    s << x;
-    return s.str();
-}
-
 // The checks of one field, each naming it in the message (after `prefix`,
 // "config." or "model->") and as the failure's field; each returns true and
 // sets f when the value fails.
@@ -74,12 +68,12 @@ struct FieldCheck {
 
     bool not_finite(const char* name, double x) const {
         if (std::isfinite(x)) return false;
-        f = fail(GG_ERR_NOT_FINITE, std::string(prefix) + name + " is " + num(x) + "; it must be a finite number", name);
+        f = fail(GG_ERR_NOT_FINITE, std::string(prefix) + name + " is " + number_text(x) + "; it must be a finite number", name);
         return true;
     }
     bool out_of_range(const char* name, double x, bool ok, const std::string& range) const {
         if (ok) return false;
-        f = fail(GG_ERR_OUT_OF_RANGE, std::string(prefix) + name + " = " + num(x) + " is outside " + range, name);
+        f = fail(GG_ERR_OUT_OF_RANGE, std::string(prefix) + name + " = " + number_text(x) + " is outside " + range, name);
         return true;
     }
     bool bad_enum(const char* name, int32_t x, int32_t count) const {
@@ -118,6 +112,10 @@ Failure check_numbers(const gg_config& c) {
                            c.mass >= 1.0 / GG_MAGNITUDE_LIMIT &&
                                c.mass * static_cast<double>(c.n_particles) <= GG_MAGNITUDE_LIMIT,
                            "[1 / GG_MAGNITUDE_LIMIT, GG_MAGNITUDE_LIMIT / N] (energies would overflow)"))
+        return f;
+    // The rough rule divides by q m as it divides by m (general_rule.cpp).
+    if (check.out_of_range("inertia", c.inertia, c.inertia * c.mass >= 1.0 / GG_MAGNITUDE_LIMIT,
+                           "(0, 1] with inertia x mass >= 1 / GG_MAGNITUDE_LIMIT (the spins' impulses would overflow)"))
         return f;
     return ok();
 }
@@ -163,23 +161,29 @@ Failure derive_diameter(const gg_config& c, const MixtureShape& shape, double& s
                            c.area_fraction < 2.0 * std::numeric_limits<double>::min();
     if (c.diameter > 0.0 && c.area_fraction > 0.0 && std::fabs(sigma - c.diameter) > 1e-9 * c.diameter && !subnormal)
         return fail(GG_ERR_INVALID_ARGUMENT,
-                    "config.diameter = " + num(c.diameter) + " and config.area_fraction = " + num(c.area_fraction) +
-                        " disagree (phi = pi N sigma^2 / (4 L^2) gives sigma = " + num(sigma) +
+                    "config.diameter = " + number_text(c.diameter) + " and config.area_fraction = " + number_text(c.area_fraction) +
+                        " disagree (phi = pi N sigma^2 / (4 L^2) gives sigma = " + number_text(sigma) +
                         "); set one of them to 0",
                     given);
     if (c.diameter > 0.0) sigma = c.diameter;
     const double phi = kPi * n * sigma * sigma / (4.0 * L * L);
     if (phi > kCloseFraction)
-        return fail(GG_ERR_OUT_OF_RANGE, "area fraction " + num(phi) + " exceeds close packing pi/(2 sqrt 3) = 0.9069",
+        return fail(GG_ERR_OUT_OF_RANGE, "area fraction " + number_text(phi) + " exceeds close packing pi/(2 sqrt 3) = 0.9069",
                     given);
     if (!(sigma * sigma > 0.0) || !std::isfinite(sigma * sigma))
         return fail(GG_ERR_OUT_OF_RANGE,
-                    "diameter " + num(sigma) +
+                    "diameter " + number_text(sigma) +
                         " cannot be squared in double precision; scale the box or the area fraction",
                     given);
+    const double smallest = sigma * shape.d_min;
+    if (!(smallest * smallest > 0.0))
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "the smallest species' diameter " + number_text(smallest) +
+                        " cannot be squared in double precision; scale the mixture's diameters",
+                    "diameters");
     if (!(sigma * shape.d_max < 0.5 * L))
         return fail(GG_ERR_OUT_OF_RANGE,
-                    "diameter " + num(sigma * shape.d_max) + " must be smaller than half the box length " + num(L),
+                    "diameter " + number_text(sigma * shape.d_max) + " must be smaller than half the box length " + number_text(L),
                     given);
     return ok();
 }
@@ -195,7 +199,7 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
             return f;
         if (check.out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude >= 0.0, "[0, inf)")) return f;
         if (check.out_of_range("kick_amplitude", c.kick_amplitude, c.kick_amplitude <= vmax,
-                               "[0, " + num(vmax) +
+                               "[0, " + number_text(vmax) +
                                    "], the largest speed for which m N v^2 and (v L)^2 stay below GG_MAGNITUDE_LIMIT"))
             return f;
         // Each kick costs O(N): more than 1 / GG_MIN_KICK_PERIOD_FRACTION kicks
@@ -207,8 +211,8 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
         const double tau = u > 0.0 ? sigma * shape.d_min / u : 1.0;
         const double t_min = GG_MIN_KICK_PERIOD_FRACTION * tau;
         if (check.out_of_range("kick_period", c.kick_period, c.kick_period >= t_min,
-                               "[" + num(t_min) + ", inf): GG_MIN_KICK_PERIOD_FRACTION of the time scale sigma / u = " +
-                                   num(tau) + ", u = max(dV, sqrt(2 kT / m)) (kT only for Maxwell initial velocities; "
+                               "[" + number_text(t_min) + ", inf): GG_MIN_KICK_PERIOD_FRACTION of the time scale sigma / u = " +
+                                   number_text(tau) + ", u = max(dV, sqrt(2 kT / m)) (kT only for Maxwell initial velocities; "
                                    "1 time unit when u = 0)"))
             return f;
     }
@@ -224,7 +228,7 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
     if (check.out_of_range("init_kT", c.init_kT,
                            (c.init_velocities != GG_INIT_MAXWELL && !thermostat) ||
                                2.0 * n * c.init_kT <= m_min * vmax * vmax,
-                           "[0, " + num(0.5 * m_min * vmax * vmax / n) +
+                           "[0, " + number_text(0.5 * m_min * vmax * vmax / n) +
                                "], for which no speed can exceed the limit of GG_MAGNITUDE_LIMIT"))
         return f;
     return ok();
@@ -246,7 +250,7 @@ Failure check_vibration(const gg_config& c, const MixtureShape& shape, double si
                            "[0, (L / 2 - the largest diameter) / 2)") ||
         check.out_of_range("vibration_frequency", c.vibration_frequency,
                            c.vibration_frequency >= 0.0 && A * c.vibration_frequency <= 0.25 * vmax,
-                           "[0, inf) with A omega within a quarter of the speed limit " + num(vmax)))
+                           "[0, inf) with A omega within a quarter of the speed limit " + number_text(vmax)))
         return f;
     if (c.vibrating_wall != GG_WALL_NONE) {
         const bool x = c.vibrating_wall == GG_WALL_X_LOW || c.vibrating_wall == GG_WALL_X_HIGH;
@@ -270,7 +274,7 @@ Failure check_shear(const gg_config& c, const MixtureShape& shape) {
     const double vmax = speed_limit(c.mass * shape.m_max, c.n_particles, L);
     if (check.not_finite("shear_rate", gamma) ||
         check.out_of_range("shear_rate", gamma, gamma >= 0.0 && gamma * L <= 0.25 * vmax,
-                           "[0, inf) with gamma_dot L within a quarter of the speed limit " + num(vmax) +
+                           "[0, inf) with gamma_dot L within a quarter of the speed limit " + number_text(vmax) +
                                " (for the opposite sense, mirror x)"))
         return f;
     if (gamma == 0.0) return ok();
@@ -279,7 +283,7 @@ Failure check_shear(const gg_config& c, const MixtureShape& shape) {
                       : c.gravity_x != 0.0 || c.gravity_y != 0.0 ? "needs gravity_x = gravity_y = 0"
                                                                  : nullptr;
     if (why)
-        return fail(GG_ERR_INVALID_ARGUMENT, "config.shear_rate = " + num(gamma) + " (Lees-Edwards shear) " + why,
+        return fail(GG_ERR_INVALID_ARGUMENT, "config.shear_rate = " + number_text(gamma) + " (Lees-Edwards shear) " + why,
                     "shear_rate");
     return ok();
 }
@@ -310,7 +314,7 @@ Failure check_boundary(const gg_config& c, const MixtureShape& shape, double sig
     for (int k = 0; k < 2; ++k)
         if (g[k] != 0.0 && kind[k] != GG_BOUNDARY_WALLS)
             return fail(GG_ERR_INVALID_ARGUMENT,
-                        std::string("config.") + names[k] + " = " + num(g[k]) +
+                        std::string("config.") + names[k] + " = " + number_text(g[k]) +
                             " is along a periodic axis, where the disks would accelerate without bound; set " +
                             (k == 0 ? "boundary_x" : "boundary_y") + " = GG_BOUNDARY_WALLS or the component to 0",
                         names[k]);
@@ -324,14 +328,14 @@ Failure check_boundary(const gg_config& c, const MixtureShape& shape, double sig
     const double drop = (std::fabs(g[0]) + std::fabs(g[1])) * c.kick_period * c.kick_period;
     if (c.drive != GG_DRIVE_NONE && !(drop <= L))
         return fail(GG_ERR_OUT_OF_RANGE,
-                    "config.gravity_x, gravity_y: |g| T^2 = " + num(drop) + " exceeds the box length " + num(L) +
+                    "config.gravity_x, gravity_y: |g| T^2 = " + number_text(drop) + " exceeds the box length " + number_text(L) +
                         ": a disk would fall more than the box in one kick period",
                     g[0] != 0.0 ? "gravity_x" : "gravity_y");
     const double fall = n * c.mass * shape.m_max * (std::fabs(g[0]) + std::fabs(g[1])) * L;
     const double bound = 0.125 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * c.mass * shape.m_min / (L * L));
     if (!(fall <= bound))
         return fail(GG_ERR_OUT_OF_RANGE,
-                    "config.gravity_x, gravity_y: N m |g| L = " + num(fall) + " exceeds " + num(bound) +
+                    "config.gravity_x, gravity_y: N m |g| L = " + number_text(fall) + " exceeds " + number_text(bound) +
                         ", beyond which a fall across the box could take energies past GG_MAGNITUDE_LIMIT",
                     g[0] != 0.0 ? "gravity_x" : "gravity_y");
     return ok();
@@ -390,7 +394,7 @@ Failure check_speeds(const EngineParams& p, const double* v, int64_t length, con
     for (int64_t k = 0; k < length; ++k)
         if (const double vmax = speed_limit(mass_of(p, k / 2), p.n, p.box_length); !(std::fabs(v[k]) <= vmax))
             return fail(GG_ERR_OUT_OF_RANGE, fn + "v[" + std::to_string(k) + "] (disk " + std::to_string(k / 2) +
-                                                 ") = " + num(v[k]) + " exceeds " + num(vmax) +
+                                                 ") = " + number_text(v[k]) + " exceeds " + number_text(vmax) +
                                                  ", the largest speed for which m N v^2 and (v L)^2 stay below "
                                                  "GG_MAGNITUDE_LIMIT (energies would overflow)");
     return ok();

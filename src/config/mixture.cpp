@@ -6,6 +6,8 @@
 #include <limits>
 #include <string>
 
+#include "common/number_text.hpp"
+
 namespace gg {
 
 void fill_default_mixture(gg_mixture& m) {
@@ -26,7 +28,7 @@ Failure check_values(const double* a, int32_t s, double lo, double hi, bool open
     for (int32_t k = 0; k < s; ++k) {
         if (!std::isfinite(a[k])) return fail(GG_ERR_NOT_FINITE, at(name, k) + " is not finite", name);
         if (!((open_lo ? a[k] > lo : a[k] >= lo) && a[k] <= hi))
-            return fail(GG_ERR_OUT_OF_RANGE, at(name, k) + " = " + std::to_string(a[k]) + " is outside " + range, name);
+            return fail(GG_ERR_OUT_OF_RANGE, at(name, k) + " = " + number_text(a[k]) + " is outside " + range, name);
     }
     return ok();
 }
@@ -84,7 +86,7 @@ Failure check_restitution(const gg_mixture& m) {
                 return fail(GG_ERR_NOT_FINITE, at("restitution", a * s + b) + " is infinite", "restitution");
             if (!(r >= 0.0 && r <= 1.0))
                 return fail(GG_ERR_OUT_OF_RANGE,
-                            at("restitution", a * s + b) + " = " + std::to_string(r) +
+                            at("restitution", a * s + b) + " = " + number_text(r) +
                                 " is outside [0, 1] (NaN: the configuration's)",
                             "restitution");
         }
@@ -119,13 +121,19 @@ Failure check_mixture(const gg_config& c, const gg_mixture& m, MixtureShape& sha
         const double mass = c.mass * w;
         if (!(mass >= 1.0 / GG_MAGNITUDE_LIMIT && mass * static_cast<double>(c.n_particles) <= GG_MAGNITUDE_LIMIT))
             return fail(GG_ERR_OUT_OF_RANGE,
-                        at("masses", k) + " x config.mass = " + std::to_string(mass) +
+                        at("masses", k) + " x config.mass = " + number_text(mass) +
                             " is outside [1 / GG_MAGNITUDE_LIMIT, GG_MAGNITUDE_LIMIT / N] (energies would overflow)",
                         "masses");
+        const double q = value_or(m.inertia, k, c.inertia);
+        if (!(q * mass >= 1.0 / GG_MAGNITUDE_LIMIT))
+            return fail(GG_ERR_OUT_OF_RANGE,
+                        at("inertia", k) + " x its mass = " + number_text(q * mass) +
+                            " is below 1 / GG_MAGNITUDE_LIMIT (the spins' impulses would overflow)",
+                        "inertia");
         const double amplitude = value_or(m.kick_amplitudes, k, c.kick_amplitude);
         if (c.drive != GG_DRIVE_NONE && !(amplitude <= speed_limit(mass, c.n_particles, c.box_length)))
             return fail(GG_ERR_OUT_OF_RANGE,
-                        at("kick_amplitudes", k) + " = " + std::to_string(amplitude) +
+                        at("kick_amplitudes", k) + " = " + number_text(amplitude) +
                             " exceeds the largest speed for which m N v^2 and (v L)^2 stay below GG_MAGNITUDE_LIMIT",
                         "kick_amplitudes");
         shape.sum_d2 += static_cast<double>(count[static_cast<size_t>(k)]) * d * d;
