@@ -100,16 +100,26 @@ static gg_status run_bounded_observed(gg_sim* sim, int detailed) {
        of crossings beyond the time limit). */
     int32_t species = 0;
     if (gg_sim_get_species_count(sim, &species) != GG_OK) __builtin_trap();
-    for (int32_t k = 0; c.drive != GG_DRIVE_NONE && k < species; ++k) {
+    double d_max = 0.0;
+    for (int32_t k = 0; k < species; ++k) {
         gg_species_info info;
         if (gg_species_info_init(&info, sizeof info) != GG_OK || gg_sim_get_species_info(sim, k, &info) != GG_OK)
             __builtin_trap();
-        if (info.kick_amplitude > v) v = info.kick_amplitude;
+        if (c.drive != GG_DRIVE_NONE && info.kick_amplitude > v) v = info.kick_amplitude;
+        if (info.diameter > d_max) d_max = info.diameter;
     }
     if (!(v <= 1e3 * L)) return GG_OK;
     if (v < 1e-6 * L) v = 1e-6 * L;
     const double duration = 0.05 * L / v;
     if (c.drive != GG_DRIVE_NONE && !(c.kick_period >= duration / 2000.0)) return GG_OK;
+    /* The cells are sized for the largest pair, and every kick predicts each
+       disk against the disks of its cell's neighbours: one large disk among
+       many small ones puts the small ones in a few cells, O(N^2) per kick
+       (fuzz_mixture: 420 disks of 6e-68 and one of 0.45, 2 x 2 cells, 559
+       kicks took 21 s). Valid but slow: not run beyond 2e7 pair checks. */
+    const double n = (double)s.n_particles, per_side = floor(L / d_max);
+    const double near = fmin(n, 9.0 * n / fmax(1.0, per_side * per_side));
+    if (c.drive != GG_DRIVE_NONE && !(duration / c.kick_period * n * near <= 2e7)) return GG_OK;
     /* Sheared: a shift event per cell width the images slide, about M of
        them per unit of strain gamma_dot t, and each crossing of the sliding
        boundary adds gamma_dot L to a speed: a strain beyond 100 is not run. */
