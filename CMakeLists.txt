@@ -62,6 +62,7 @@ set(GG_SOURCES
   src/collision/general_rule.cpp
   src/common/regular_file.cpp
   src/config/config.cpp
+  src/config/boundary_checks.cpp
   src/config/mixture.cpp
   src/engine/engine.cpp
   src/engine/disk_kinds.cpp

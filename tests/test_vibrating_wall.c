@@ -95,6 +95,20 @@ static void test_refused(void** state) {
     assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_amplitude");
     c = bed_config(1e-3, 1e300, 1);
     assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_frequency");
+    /* A omega = 1e9 is a speed the limit allows, but 1.6e11 periods per
+       unit time are beyond GG_MIN_KICK_PERIOD_FRACTION of the time scale
+       (fuzz_config: omega = 1.7e98 ran for ever); a standing wall may have
+       any omega. */
+    c = bed_config(1e-3, 1e12, 1);
+    assert_create_refused(&c, GG_ERR_OUT_OF_RANGE, "vibration_frequency");
+    assert_non_null(strstr(gg_last_error(), "GG_MIN_KICK_PERIOD_FRACTION"));
+    c = bed_config(0.0, 1e12, 1);
+    gg_sim* standing = NULL;
+    assert_int_equal(gg_sim_create(&c, &standing), GG_OK);
+    gg_sim_destroy(standing);
+    c = bed_config(1e-3, 1e6, 1);
+    assert_int_equal(gg_sim_create(&c, &standing), GG_OK);
+    gg_sim_destroy(standing);
     c = bed_config(1e-3, INFINITY, 1);
     assert_create_refused(&c, GG_ERR_NOT_FINITE, "vibration_frequency");
     c = bed_config(1e-3, 10.0, 1);

@@ -230,8 +230,11 @@ GG_API const char* gg_version_string(void);
  * unit when u = 0. Each kick costs O(N), so a smaller period would give
  * more than 10^7 kicks while a disk crosses its own diameter, and an
  * advance of one time unit would practically never end. The paper's Fig. 1
- * system accepts T >= 3.5e-8 (it uses 2e-3). A long advance can always be
- * stopped with gg_sim_request_stop().
+ * system accepts T >= 3.5e-8 (it uses 2e-3). The same bound holds for the
+ * period 2 pi / omega of a moving vibrating wall (gg_config::vibration_frequency),
+ * with tau = sigma / u as above (dV counting only with a drive; since 0.4):
+ * a disk within the wall's reach needs a step of the wall's contact search
+ * per period. A long advance can always be stopped with gg_sim_request_stop().
  */
 #define GG_MIN_KICK_PERIOD_FRACTION 1e-7
 
@@ -466,8 +469,11 @@ typedef struct gg_config {
                                  (GG_ERR_OUT_OF_RANGE). 0: the wall stays put (the fixed wall's
                                  trajectory, bit for bit). Default 0. Since 0.4. */
     double vibration_frequency; /**< omega >= 0, radians per time unit, with A omega within a
-                                 quarter of the speed limit (GG_ERR_OUT_OF_RANGE). 0: the wall
-                                 stays put at its place, as for A = 0. Default 0. Since 0.4. */
+                                 quarter of the speed limit and, while the wall moves (A > 0),
+                                 a period 2 pi / omega of at least ::GG_MIN_KICK_PERIOD_FRACTION
+                                 of the time scale tau that the kick period obeys
+                                 (GG_ERR_OUT_OF_RANGE). 0: the wall stays put at its place, as
+                                 for A = 0. Default 0. Since 0.4. */
     double vibration_phase; /**< The phase at t = 0, radians, finite. Default 0. Since 0.4. */
     int32_t threads;        /**< Threads one simulation runs its kicks on, in [1, ::GG_MAX_THREADS]
                                  (0, negative or larger: GG_ERR_OUT_OF_RANGE). The trajectory,

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "common/number_text.hpp"
+#include "config/boundary_checks.hpp"
+#include "config/field_check.hpp"
 
 namespace gg {
 
@@ -58,33 +60,6 @@ template <class To, class From>
 void assign(To& to, const From& from) {
     to = static_cast<To>(from);
 }
-
-// The checks of one field, each naming it in the message (after `prefix`,
-// "config." or "model->") and as the failure's field; each returns true and
-// sets f when the value fails.
-struct FieldCheck {
-    const char* prefix;
-    Failure& f;
-
-    bool not_finite(const char* name, double x) const {
-        if (std::isfinite(x)) return false;
-        f = fail(GG_ERR_NOT_FINITE, std::string(prefix) + name + " is " + number_text(x) + "; it must be a finite number", name);
-        return true;
-    }
-    bool out_of_range(const char* name, double x, bool ok, const std::string& range) const {
-        if (ok) return false;
-        f = fail(GG_ERR_OUT_OF_RANGE, std::string(prefix) + name + " = " + number_text(x) + " is outside " + range, name);
-        return true;
-    }
-    bool bad_enum(const char* name, int32_t x, int32_t count) const {
-        if (x >= 0 && x < count) return false;
-        f = fail(GG_ERR_OUT_OF_RANGE,
-                 std::string(prefix) + name + " = " + std::to_string(x) + " is not one of the " + std::to_string(count) +
-                     " defined values",
-                 name);
-        return true;
-    }
-};
 
 // Numbers and finiteness: the count, and every double but the collision
 // model's (check_collision_model).
@@ -188,6 +163,17 @@ Failure derive_diameter(const gg_config& c, const MixtureShape& shape, double& s
     return ok();
 }
 
+// The system's time scale sigma / u for the bounds of
+// GG_MIN_KICK_PERIOD_FRACTION: the smallest diameter over the speed scale
+// u = max(dV, each species' dV, sqrt(2 kT / m) of Maxwell initial
+// velocities), or 1 time unit when u = 0.
+double time_scale(const gg_config& c, const MixtureShape& shape, double sigma) {
+    const double thermal =
+        c.init_velocities == GG_INIT_MAXWELL ? std::sqrt(2.0 * c.init_kT / (c.mass * shape.m_min)) : 0.0;
+    const double u = std::max({c.drive != GG_DRIVE_NONE ? c.kick_amplitude : 0.0, shape.amplitude_max, thermal});
+    return u > 0.0 ? sigma * shape.d_min / u : 1.0;
+}
+
 // The drive's period and amplitude, where there is a drive, and the
 // initial temperature.
 Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, double sigma) {
@@ -205,10 +191,7 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
         // Each kick costs O(N): more than 1 / GG_MIN_KICK_PERIOD_FRACTION kicks
         // while a disk crosses its own diameter at the configuration's speed
         // scale u would make advancing one time unit practically endless.
-        const double thermal =
-            c.init_velocities == GG_INIT_MAXWELL ? std::sqrt(2.0 * c.init_kT / (c.mass * shape.m_min)) : 0.0;
-        const double u = std::max({c.kick_amplitude, shape.amplitude_max, thermal});
-        const double tau = u > 0.0 ? sigma * shape.d_min / u : 1.0;
+        const double tau = time_scale(c, shape, sigma);
         const double t_min = GG_MIN_KICK_PERIOD_FRACTION * tau;
         if (check.out_of_range("kick_period", c.kick_period, c.kick_period >= t_min,
                                "[" + number_text(t_min) + ", inf): GG_MIN_KICK_PERIOD_FRACTION of the time scale sigma / u = " +
@@ -231,113 +214,6 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
                            "[0, " + number_text(0.5 * m_min * vmax * vmax / n) +
                                "], for which no speed can exceed the limit of GG_MAGNITUDE_LIMIT"))
         return f;
-    return ok();
-}
-
-// The vibrating wall: one of a walled axis, never reaching the middle of
-// the box, never moving faster than a quarter of the speed limit.
-Failure check_vibration(const gg_config& c, const MixtureShape& shape, double sigma) {
-    Failure f = ok();
-    const FieldCheck check{"config.", f};
-    if (check.bad_enum("vibrating_wall", c.vibrating_wall, 5) || check.bad_enum("vibration_path", c.vibration_path, 2) ||
-        check.not_finite("vibration_amplitude", c.vibration_amplitude) ||
-        check.not_finite("vibration_frequency", c.vibration_frequency) ||
-        check.not_finite("vibration_phase", c.vibration_phase))
-        return f;
-    const double A = c.vibration_amplitude, L = c.box_length;
-    const double vmax = speed_limit(c.mass * shape.m_max, c.n_particles, L);
-    if (check.out_of_range("vibration_amplitude", A, A >= 0.0 && 2.0 * A + sigma * shape.d_max < 0.5 * L,
-                           "[0, (L / 2 - the largest diameter) / 2)") ||
-        check.out_of_range("vibration_frequency", c.vibration_frequency,
-                           c.vibration_frequency >= 0.0 && A * c.vibration_frequency <= 0.25 * vmax,
-                           "[0, inf) with A omega within a quarter of the speed limit " + number_text(vmax)))
-        return f;
-    if (c.vibrating_wall != GG_WALL_NONE) {
-        const bool x = c.vibrating_wall == GG_WALL_X_LOW || c.vibrating_wall == GG_WALL_X_HIGH;
-        if ((x ? c.boundary_x : c.boundary_y) != GG_BOUNDARY_WALLS)
-            return fail(GG_ERR_INVALID_ARGUMENT,
-                        std::string("config.vibrating_wall names a wall of the ") + (x ? "x" : "y") +
-                            " axis, which is periodic; set " + (x ? "boundary_x" : "boundary_y") +
-                            " = GG_BOUNDARY_WALLS",
-                        "vibrating_wall");
-    }
-    return ok();
-}
-
-// Lees-Edwards shear (docs/shear.md): a periodic box without gravity, and the
-// images' relative speed gamma_dot L within a quarter of the speed limit, so
-// that the velocity a crossing of the sliding boundary adds stays far below it.
-Failure check_shear(const gg_config& c, const MixtureShape& shape) {
-    Failure f = ok();
-    const FieldCheck check{"config.", f};
-    const double gamma = c.shear_rate, L = c.box_length;
-    const double vmax = speed_limit(c.mass * shape.m_max, c.n_particles, L);
-    if (check.not_finite("shear_rate", gamma) ||
-        check.out_of_range("shear_rate", gamma, gamma >= 0.0 && gamma * L <= 0.25 * vmax,
-                           "[0, inf) with gamma_dot L within a quarter of the speed limit " + number_text(vmax) +
-                               " (for the opposite sense, mirror x)"))
-        return f;
-    if (gamma == 0.0) return ok();
-    const char* why = c.boundary_x != GG_BOUNDARY_PERIODIC || c.boundary_y != GG_BOUNDARY_PERIODIC
-                          ? "needs both axes periodic (boundary_x = boundary_y = GG_BOUNDARY_PERIODIC)"
-                      : c.gravity_x != 0.0 || c.gravity_y != 0.0 ? "needs gravity_x = gravity_y = 0"
-                                                                 : nullptr;
-    if (why)
-        return fail(GG_ERR_INVALID_ARGUMENT, "config.shear_rate = " + number_text(gamma) + " (Lees-Edwards shear) " + why,
-                    "shear_rate");
-    return ok();
-}
-
-// Walls and gravity (engine/boundary.hpp). The fall across the box, the
-// most energy gravity can give, must stay within half the energy below
-// which the speed limit needs no checks (engine/speed_guard.cpp).
-Failure check_boundary(const gg_config& c, const MixtureShape& shape, double sigma) {
-    Failure f = ok();
-    const FieldCheck check{"config.", f};
-    if (check.bad_enum("boundary_x", c.boundary_x, 2) || check.bad_enum("boundary_y", c.boundary_y, 2) ||
-        check.not_finite("wall_restitution", c.wall_restitution) ||
-        check.not_finite("wall_elastic_speed", c.wall_elastic_speed) || check.not_finite("gravity_x", c.gravity_x) ||
-        check.not_finite("gravity_y", c.gravity_y))
-        return f;
-    if (check.out_of_range("wall_restitution", c.wall_restitution,
-                           c.wall_restitution >= 0.0 && c.wall_restitution <= 1.0, "[0, 1]") ||
-        check.out_of_range("wall_elastic_speed", c.wall_elastic_speed, c.wall_elastic_speed >= 0.0, "[0, inf)"))
-        return f;
-    if (check.not_finite("wall_tangential_restitution", c.wall_tangential_restitution) ||
-        check.out_of_range("wall_tangential_restitution", c.wall_tangential_restitution,
-                           c.wall_tangential_restitution >= -1.0 && c.wall_tangential_restitution <= 1.0,
-                           "[-1, 1] (-1: smooth walls, +1: perfectly rough)"))
-        return f;
-    const double g[2] = {c.gravity_x, c.gravity_y};
-    const int32_t kind[2] = {c.boundary_x, c.boundary_y};
-    const char* names[2] = {"gravity_x", "gravity_y"};
-    for (int k = 0; k < 2; ++k)
-        if (g[k] != 0.0 && kind[k] != GG_BOUNDARY_WALLS)
-            return fail(GG_ERR_INVALID_ARGUMENT,
-                        std::string("config.") + names[k] + " = " + number_text(g[k]) +
-                            " is along a periodic axis, where the disks would accelerate without bound; set " +
-                            (k == 0 ? "boundary_x" : "boundary_y") + " = GG_BOUNDARY_WALLS or the component to 0",
-                        names[k]);
-    if (Failure v = check_vibration(c, shape, sigma); v.failed()) return v;
-    if (Failure v = check_shear(c, shape); v.failed()) return v;
-    const double n = static_cast<double>(c.n_particles), L = c.box_length;
-    // A driven scene's positions are kept from the epoch of the last kick,
-    // r(e) = r - v (t - e) + g (t - e)^2 / 2: a drop over one period far
-    // beyond the box would leave r(e) so far away that the positions lose
-    // their bits (a fuzzed checkpoint with |g| T^2 = 1e264 L went non-finite).
-    const double drop = (std::fabs(g[0]) + std::fabs(g[1])) * c.kick_period * c.kick_period;
-    if (c.drive != GG_DRIVE_NONE && !(drop <= L))
-        return fail(GG_ERR_OUT_OF_RANGE,
-                    "config.gravity_x, gravity_y: |g| T^2 = " + number_text(drop) + " exceeds the box length " + number_text(L) +
-                        ": a disk would fall more than the box in one kick period",
-                    g[0] != 0.0 ? "gravity_x" : "gravity_y");
-    const double fall = n * c.mass * shape.m_max * (std::fabs(g[0]) + std::fabs(g[1])) * L;
-    const double bound = 0.125 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * c.mass * shape.m_min / (L * L));
-    if (!(fall <= bound))
-        return fail(GG_ERR_OUT_OF_RANGE,
-                    "config.gravity_x, gravity_y: N m |g| L = " + number_text(fall) + " exceeds " + number_text(bound) +
-                        ", beyond which a fall across the box could take energies past GG_MAGNITUDE_LIMIT",
-                    g[0] != 0.0 ? "gravity_x" : "gravity_y");
     return ok();
 }
 
@@ -422,7 +298,7 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     if (!f.failed()) f = check_enums(c);
     if (!f.failed()) f = derive_diameter(c, shape, sigma);
     if (!f.failed()) f = check_drive_and_start(c, shape, sigma);
-    if (!f.failed()) f = check_boundary(c, shape, sigma);
+    if (!f.failed()) f = check_boundary(c, shape, sigma, time_scale(c, shape, sigma));
     if (!f.failed()) f = check_threads(c.threads, "config.threads");
     if (f.failed()) return f;
     p.n = static_cast<int32_t>(c.n_particles);

@@ -112,6 +112,11 @@ static gg_status run_bounded_observed(gg_sim* sim, int detailed) {
     if (v < 1e-6 * L) v = 1e-6 * L;
     const double duration = 0.05 * L / v;
     if (c.drive != GG_DRIVE_NONE && !(c.kick_period >= duration / 2000.0)) return GG_OK;
+    /* A moving wall costs a search step per period for a disk in its reach:
+       no more than 2000 periods either. */
+    if (c.vibrating_wall != GG_WALL_NONE && c.vibration_amplitude > 0.0 &&
+        !(c.vibration_frequency * duration <= 2000.0 * 6.283185307179586))
+        return GG_OK;
     /* The cells are sized for the largest pair, and every kick predicts each
        disk against the disks of its cell's neighbours: one large disk among
        many small ones puts the small ones in a few cells, O(N^2) per kick
