@@ -117,6 +117,18 @@ static void test_general_collision_stops_at_the_speed_limit(void** state) {
     assert_gg_ok(gg_sim_destroy(sim));
 }
 
+/* Advances the four-disk `sim` by t, which must bring at least one
+ * collision, and reads its velocities into v[8], each finite. */
+static void advance_through_a_collision(gg_sim* sim, double t, double* v) {
+    assert_gg_ok(gg_sim_advance_time(sim, t));
+    gg_stats st;
+    gg_stats_init(&st, sizeof st);
+    assert_gg_ok(gg_sim_get_stats(sim, &st));
+    assert_true(st.collisions >= 1);
+    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 8));
+    for (int k = 0; k < 8; ++k) assert_true(isfinite(v[k]));
+}
+
 /* Two disks of a species near the mass bound collide head on: their
  * masses' product overflows a double, the collision must not (fuzz_mixture:
  * a pair of 1.6e159 disks went NaN). */
@@ -152,13 +164,7 @@ static void test_heavy_pair_collides_finitely(void** state) {
     v[2 * heavy[0]] = 1e-3;
     v[2 * heavy[1]] = -1e-3;
     assert_gg_ok(gg_sim_set_velocities(sim, v, 8));
-    assert_gg_ok(gg_sim_advance_time(sim, 150.0));   /* they meet after < 100 */
-    gg_stats st;
-    gg_stats_init(&st, sizeof st);
-    assert_gg_ok(gg_sim_get_stats(sim, &st));
-    assert_true(st.collisions >= 1);
-    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 8));
-    for (int k = 0; k < 8; ++k) assert_true(isfinite(v[k]));
+    advance_through_a_collision(sim, 150.0, v);   /* they meet after < 100 */
     assert_gg_ok(gg_sim_validate(sim, NULL));
     assert_gg_ok(gg_sim_destroy(sim));
 }
@@ -212,8 +218,8 @@ static void test_moment_and_diameter_floors(void** state) {
 
 /* A rough collision of a disk of mass 1 with one of mass 1e-270, q = 1e-9
  * and radius 9e-48: q m a = 9e-327 is 0 in double precision, and J_t /
- * (q m a) was infinite. The spins come out finite, and the collision keeps
- * the total momentum. */
+ * (q m a) was infinite. The spins come out finite, the small disk's
+ * changed. */
 static void test_tiny_rough_disk_spins_finitely(void** state) {
     (void)state;
     gg_config c = test_config();
@@ -253,14 +259,8 @@ static void test_tiny_rough_disk_spins_finitely(void** state) {
     w[big] = 1.0;
     assert_gg_ok(gg_sim_set_velocities(sim, v, 8));
     assert_gg_ok(gg_sim_set_angular_velocities(sim, w, 4));
-    assert_gg_ok(gg_sim_advance_time(sim, 300.0));   /* they meet after < 200 */
-    gg_stats st;
-    gg_stats_init(&st, sizeof st);
-    assert_gg_ok(gg_sim_get_stats(sim, &st));
-    assert_true(st.collisions >= 1);
-    assert_gg_ok(gg_sim_get_velocities(sim, GG_FRAME_LAB, v, 8));
+    advance_through_a_collision(sim, 300.0, v);   /* they meet after < 200 */
     assert_gg_ok(gg_sim_get_angular_velocities(sim, w, 4));
-    for (int k = 0; k < 8; ++k) assert_true(isfinite(v[k]));
     for (int k = 0; k < 4; ++k) assert_true(isfinite(w[k]));
     assert_true(w[small] != 0.0);
     assert_gg_ok(gg_sim_validate(sim, NULL));
