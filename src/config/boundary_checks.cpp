@@ -119,8 +119,8 @@ Failure check_boundary(const gg_config& c, const MixtureShape& shape, double sig
     const double drop = (std::fabs(g[0]) + std::fabs(g[1])) * c.kick_period * c.kick_period;
     if (c.drive != GG_DRIVE_NONE && !(drop <= L))
         return fail(GG_ERR_OUT_OF_RANGE,
-                    "config.gravity_x, gravity_y: |g| T^2 = " + number_text(drop) + " exceeds the box length " + number_text(L) +
-                        ": a disk would fall more than the box in one kick period",
+                    "config.gravity_x, gravity_y: |g| T^2 = " + number_text(drop) + " exceeds the box length " +
+                        number_text(L) + ": a disk would fall more than the box in one kick period",
                     g[0] != 0.0 ? "gravity_x" : "gravity_y");
     const double fall = n * c.mass * shape.m_max * (std::fabs(g[0]) + std::fabs(g[1])) * L;
     const double bound = 0.125 * GG_MAGNITUDE_LIMIT * std::min(0.5 / n, 0.5 * c.mass * shape.m_min / (L * L));

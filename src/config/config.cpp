@@ -136,15 +136,16 @@ Failure derive_diameter(const gg_config& c, const MixtureShape& shape, double& s
                            c.area_fraction < 2.0 * std::numeric_limits<double>::min();
     if (c.diameter > 0.0 && c.area_fraction > 0.0 && std::fabs(sigma - c.diameter) > 1e-9 * c.diameter && !subnormal)
         return fail(GG_ERR_INVALID_ARGUMENT,
-                    "config.diameter = " + number_text(c.diameter) + " and config.area_fraction = " + number_text(c.area_fraction) +
+                    "config.diameter = " + number_text(c.diameter) +
+                        " and config.area_fraction = " + number_text(c.area_fraction) +
                         " disagree (phi = pi N sigma^2 / (4 L^2) gives sigma = " + number_text(sigma) +
                         "); set one of them to 0",
                     given);
     if (c.diameter > 0.0) sigma = c.diameter;
     const double phi = kPi * n * sigma * sigma / (4.0 * L * L);
     if (phi > kCloseFraction)
-        return fail(GG_ERR_OUT_OF_RANGE, "area fraction " + number_text(phi) + " exceeds close packing pi/(2 sqrt 3) = 0.9069",
-                    given);
+        return fail(GG_ERR_OUT_OF_RANGE,
+                    "area fraction " + number_text(phi) + " exceeds close packing pi/(2 sqrt 3) = 0.9069", given);
     if (!(sigma * sigma > 0.0) || !std::isfinite(sigma * sigma))
         return fail(GG_ERR_OUT_OF_RANGE,
                     "diameter " + number_text(sigma) +
@@ -158,7 +159,8 @@ Failure derive_diameter(const gg_config& c, const MixtureShape& shape, double& s
                     "diameters");
     if (!(sigma * shape.d_max < 0.5 * L))
         return fail(GG_ERR_OUT_OF_RANGE,
-                    "diameter " + number_text(sigma * shape.d_max) + " must be smaller than half the box length " + number_text(L),
+                    "diameter " + number_text(sigma * shape.d_max) + " must be smaller than half the box length " +
+                        number_text(L),
                     given);
     return ok();
 }
@@ -194,8 +196,10 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
         const double tau = time_scale(c, shape, sigma);
         const double t_min = GG_MIN_KICK_PERIOD_FRACTION * tau;
         if (check.out_of_range("kick_period", c.kick_period, c.kick_period >= t_min,
-                               "[" + number_text(t_min) + ", inf): GG_MIN_KICK_PERIOD_FRACTION of the time scale sigma / u = " +
-                                   number_text(tau) + ", u = max(dV, sqrt(2 kT / m)) (kT only for Maxwell initial velocities; "
+                               "[" + number_text(t_min) +
+                                   ", inf): GG_MIN_KICK_PERIOD_FRACTION of the time scale sigma / u = " +
+                                   number_text(tau) +
+                                   ", u = max(dV, sqrt(2 kT / m)) (kT only for Maxwell initial velocities; "
                                    "1 time unit when u = 0)"))
             return f;
     }

@@ -22,12 +22,14 @@ struct FieldCheck {
 
     bool not_finite(const char* name, double x) const {
         if (std::isfinite(x)) return false;
-        f = fail(GG_ERR_NOT_FINITE, std::string(prefix) + name + " is " + number_text(x) + "; it must be a finite number", name);
+        f = fail(GG_ERR_NOT_FINITE, std::string(prefix) + name + " is " + number_text(x) + "; it must be a finite number",
+                 name);
         return true;
     }
     bool out_of_range(const char* name, double x, bool ok, const std::string& range) const {
         if (ok) return false;
-        f = fail(GG_ERR_OUT_OF_RANGE, std::string(prefix) + name + " = " + number_text(x) + " is outside " + range, name);
+        f = fail(GG_ERR_OUT_OF_RANGE, std::string(prefix) + name + " = " + number_text(x) + " is outside " + range,
+                 name);
         return true;
     }
     bool bad_enum(const char* name, int32_t x, int32_t count) const {
