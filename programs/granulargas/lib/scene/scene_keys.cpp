@@ -156,7 +156,7 @@ void collision_keys(KeyAdder& add) {
     add("collision.tangential_restitution", "float", "", "Rough disks: tangential restitution beta in [-1, 1]; -1 is smooth (no spin), +1 perfectly rough.",
         [](Scene& s, const toml::node& n, const std::string& key) { s.config.tangential_restitution = real_in(n, key, -1, 1, false, false); },
         [](const Scene& s) { return nlohmann::ordered_json(s.config.tangential_restitution); });
-    add("collision.inertia", "float", "", "Moment of inertia q = I / (m r^2) in (0, 1] of every disk (1/2 uniform, 1 a ring); a species may set its own. Matters only for rough disks.",
+    add("collision.inertia", "float", "", "Moment of inertia q = I / (m r^2) in (0, 1] of every disk (1/2 uniform, 1 a ring), with q m >= 1 / GG_MAGNITUDE_LIMIT; a species may set its own. Matters only for rough disks.",
         [](Scene& s, const toml::node& n, const std::string& key) { s.config.inertia = real_in(n, key, 0, 1, true, false); },
         [](const Scene& s) { return nlohmann::ordered_json(s.config.inertia); });
     add("collision.restitution_law", "choice: constant, viscoelastic", "",
@@ -310,7 +310,7 @@ void wall_keys(KeyAdder& add) {
     real("walls.vibration_amplitude", &gg_config::vibration_amplitude, "length", 0, kInf, false, true,
          "Amplitude A >= 0 of the vibrating wall (2 A + the largest diameter below L / 2).");
     real("walls.vibration_frequency", &gg_config::vibration_frequency, "radian/time", 0, kInf, false, true,
-         "Angular frequency omega >= 0 of the vibrating wall.");
+         "Angular frequency omega >= 0 of the vibrating wall (A omega within a quarter of the speed limit; while A > 0, a period of at least GG_MIN_KICK_PERIOD_FRACTION of the time scale the kick period obeys).");
     real("walls.vibration_phase", &gg_config::vibration_phase, "radian", -kInf, kInf, true, true,
          "Phase of the vibrating wall at t = 0.");
     real("gravity.x", &gg_config::gravity_x, "length/time^2", -kInf, kInf, true, true,
