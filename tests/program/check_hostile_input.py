@@ -68,6 +68,19 @@ with open(os.path.join(work, "utf8.toml"), "wb") as f:
     f.write("\ufeff# Schöne Grüße\nname = \"Größe\"\n[run]\nrun\u021durn_in = 1.0\n".encode())
 check("non-ASCII in a key", ["run", "utf8.toml", "--check"], 2,
       ["utf8.toml:4:4: a character outside ASCII outside a string or comment"])
+# The same test of toml++ 3.3 skips a line-ending backslash's blanks
+# (marzer/tomlplusplus#190; fuzz_scene found '"""\' then U+FE7F): a
+# non-ASCII character after a backslash in a basic string is refused, with
+# or without blanks and line ends between; elsewhere in strings it reads.
+for what, text in (("right after", '"""\\\ufe7fa'), ("after a line end", 'name = """a\\\n  \u00e9"""\n'),
+                   ("in a one-line string", 'name = "a\\ \u00a7"\n')):
+    with open(os.path.join(work, "backslash.toml"), "wb") as f:
+        f.write(text.encode())
+    check(f"non-ASCII {what} a backslash", ["run", "backslash.toml", "--check"], 2,
+          ["backslash.toml:1:", "after a backslash in a basic string", "refused before parsing"])
+with open(os.path.join(work, "backslash.toml"), "wb") as f:
+    f.write('name = """a\\\n  b \u00e9"""\n[run]\nburn_in = 1.0\n'.encode())
+check("non-ASCII later in a continued string", ["run", "backslash.toml", "--check"], 0, [])
 
 # 2. What is not a regular file, wherever the program reads one.
 fifo = os.path.join(work, "pipe.toml")

@@ -121,6 +121,7 @@ private:
             while (!end()) {
                 if (escapes && peek() == '\\') {
                     step();
+                    after_backslash();
                     if (!end()) step();
                 } else if (peek() == q && peek(1) == q && peek(2) == q) {
                     step(), step(), step();
@@ -136,6 +137,7 @@ private:
         while (!end() && peek() != '\n') {
             if (escapes && peek() == '\\') {
                 step();
+                after_backslash();
                 if (!end() && peek() != '\n') step();
             } else if (peek() == q) {
                 step();
@@ -144,6 +146,22 @@ private:
                 step();
             }
         }
+    }
+
+    // Just after a backslash in a basic string. toml++ 3.3 skips the blanks
+    // and line ends of a line-ending backslash with the whitespace test that
+    // reaches __builtin_unreachable() on most non-ASCII characters
+    // (marzer/tomlplusplus#190; fuzz_scene: """\ then U+FE7F). So a non-ASCII
+    // character there, after blanks and line ends or none, is refused; TOML
+    // allows it only after a line-ending backslash, as the text that
+    // continues the string.
+    void after_backslash() {
+        size_t k = 0;
+        while (peek(k) == ' ' || peek(k) == '\t' || peek(k) == '\r' || peek(k) == '\n') ++k;
+        if (static_cast<unsigned char>(peek(k)) >= 0x80 && !hit_.line)
+            hit_ = ScanProblem{line_, column_,
+                               "a character outside ASCII after a backslash in a basic string (with or without "
+                               "blanks and line ends between them), which toml++ 3.3 cannot read safely"};
     }
 
     // A dotted key: the number of its components (0: none here).

@@ -7,7 +7,8 @@
 // headers, and a document 50,000 levels deep overflows the stack). The scan
 // also refuses non-ASCII characters outside strings and comments, which
 // TOML allows nowhere else and on some of which toml++ 3.3's whitespace
-// test reaches __builtin_unreachable() (undefined behaviour).
+// test reaches __builtin_unreachable() (undefined behaviour), and for the
+// same reason a non-ASCII character after a backslash in a basic string.
 #pragma once
 
 #include <cstddef>
@@ -36,7 +37,8 @@ constexpr std::uint64_t kMaxTomlBytes = std::uint64_t{64} << 20;
 constexpr int kMaxTomlDepth = 64;
 
 // Where a document first nests deeper than `limit` (the key or bracket
-// that does) or has a non-ASCII character outside a string or comment:
+// that does) or has a non-ASCII character outside a string or comment (or
+// after a backslash and blanks in a basic string):
 // 1-based line and column and why, or line 0 when neither. A scan of the
 // text that does not parse it: malformed TOML is left to the parser, but no
 // TOML, well-formed or not, gets past.
