@@ -177,8 +177,8 @@ double time_scale(const gg_config& c, const MixtureShape& shape, double sigma) {
 }
 
 // The drive's period and amplitude, where there is a drive, and the
-// initial temperature.
-Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, double sigma) {
+// initial temperature; tau is time_scale's.
+Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, double tau) {
     Failure f = ok();
     const FieldCheck check{"config.", f};
     const double vmax = speed_limit(c.mass * shape.m_max, c.n_particles, c.box_length);
@@ -193,7 +193,6 @@ Failure check_drive_and_start(const gg_config& c, const MixtureShape& shape, dou
         // Each kick costs O(N): more than 1 / GG_MIN_KICK_PERIOD_FRACTION kicks
         // while a disk crosses its own diameter at the configuration's speed
         // scale u would make advancing one time unit practically endless.
-        const double tau = time_scale(c, shape, sigma);
         const double t_min = GG_MIN_KICK_PERIOD_FRACTION * tau;
         if (check.out_of_range("kick_period", c.kick_period, c.kick_period >= t_min,
                                "[" + number_text(t_min) +
@@ -301,8 +300,9 @@ Failure translate_config(const gg_config& c, EngineParams& p, InitSpec& init, co
     if (!f.failed()) f = check_collision_model(model, "config.");
     if (!f.failed()) f = check_enums(c);
     if (!f.failed()) f = derive_diameter(c, shape, sigma);
-    if (!f.failed()) f = check_drive_and_start(c, shape, sigma);
-    if (!f.failed()) f = check_boundary(c, shape, sigma, time_scale(c, shape, sigma));
+    const double tau = f.failed() ? 1.0 : time_scale(c, shape, sigma);
+    if (!f.failed()) f = check_drive_and_start(c, shape, tau);
+    if (!f.failed()) f = check_boundary(c, shape, sigma, tau);
     if (!f.failed()) f = check_threads(c.threads, "config.threads");
     if (f.failed()) return f;
     p.n = static_cast<int32_t>(c.n_particles);
