@@ -8,13 +8,19 @@
 
 #include "support/test_support.h"
 
-/* Four disks at rest, undriven, two of mass 1 and two of `heavy`: the
- * mixtures at the mass bounds. `c` may carry other settings. */
-static gg_sim* two_and_two(gg_config c, double heavy) {
+/* `c` for four disks at rest, undriven, at area fraction 0.05. */
+static gg_config four_at_rest(gg_config c) {
     c.n_particles = 4;
     c.area_fraction = 0.05;
     c.drive = GG_DRIVE_NONE;
     c.init_velocities = GG_INIT_AT_REST;
+    return c;
+}
+
+/* Four disks at rest, undriven, two of mass 1 and two of `heavy`: the
+ * mixtures at the mass bounds. `c` may carry other settings. */
+static gg_sim* two_and_two(gg_config c, double heavy) {
+    c = four_at_rest(c);
     int64_t counts[2] = {2, 2};
     const double m[2] = {1.0, heavy};
     gg_mixture mix = binary_mixture(counts, NULL, m);
@@ -184,10 +190,7 @@ static void assert_mixture_refused(const gg_config* c, const gg_mixture* mix, co
  * species' diameter must square, as the largest's must. */
 static void test_moment_and_diameter_floors(void** state) {
     (void)state;
-    gg_config c = test_config();
-    c.n_particles = 4;
-    c.area_fraction = 0.05;
-    c.drive = GG_DRIVE_NONE;
+    gg_config c = four_at_rest(test_config());
     int64_t counts[2] = {2, 2};
     const double light[2] = {1.0, 1e-270};
     double q[2] = {0.5, 1e-20};        /* q m = 1e-290 */
@@ -207,9 +210,7 @@ static void test_moment_and_diameter_floors(void** state) {
     sim = NULL;
     assert_gg_ok(gg_sim_create(&c, &sim));
     assert_gg_ok(gg_sim_destroy(sim));
-    c = test_config();
-    c.n_particles = 4;
-    c.area_fraction = 0.05;
+    c = four_at_rest(test_config());
     const double tiny[2] = {1.0, 1e-200};
     mix = binary_mixture(counts, tiny, NULL);
     assert_mixture_refused(&c, &mix, "diameters");
@@ -222,11 +223,7 @@ static void test_moment_and_diameter_floors(void** state) {
  * changed. */
 static void test_tiny_rough_disk_spins_finitely(void** state) {
     (void)state;
-    gg_config c = test_config();
-    c.n_particles = 4;
-    c.area_fraction = 0.05;
-    c.drive = GG_DRIVE_NONE;
-    c.init_velocities = GG_INIT_AT_REST;
+    gg_config c = four_at_rest(test_config());
     c.restitution = 1.0;
     c.rotation_max = 0.0;
     c.tangential_restitution = 0.3;
